@@ -1,0 +1,123 @@
+// The scene model tavs renders: triangle meshes placed by a node hierarchy, one light, one camera, a
+// homogeneous participating medium, and animations that move some nodes. Loaded from glTF 2.0
+// (gltf_loader.h) or built in code (tests, the host API). All quantities are in scene units.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace tavs::scene {
+
+// One glTF mesh primitive (triangles only), in the local space of the node that references it.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  // one per position; generated (area-weighted) when the file has none
+    std::vector<uint32_t> indices;   // triangle list, 3 per triangle (non-indexed input gets 0..n-1)
+    // Triangles-with-adjacency index list (6 per triangle, the GL_TRIANGLES_ADJACENCY layout:
+    // v0, adj(v0v1), v1, adj(v1v2), v2, adj(v2v0)). A boundary edge (no neighbour) stores the
+    // triangle's own opposite vertex, i.e. adj == the third vertex of the same triangle, which the
+    // shadow-volume geometry shader detects and always extrudes. Built by buildAdjacency().
+    std::vector<uint32_t> adjacency;
+    bool closed = false;  // every edge has exactly two triangles (a closed 2-manifold)
+    glm::vec4 baseColor{1.0f};
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local-space AABB of positions
+};
+
+struct Trs {
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // (w, x, y, z)
+    glm::vec3 scale{1.0f};
+};
+
+struct Node {
+    std::string name;
+    int parent = -1;                    // index into Scene::nodes, -1 for a root
+    std::vector<uint32_t> children;
+    bool hasMatrix = false;             // glTF `matrix` given (then `trs` is ignored and not animatable)
+    glm::mat4 matrix{1.0f};
+    Trs trs;                            // rest pose
+    std::vector<uint32_t> meshes;       // indices into Scene::meshes (one per primitive of its glTF mesh)
+    bool animated = false;              // driven by an animation channel itself
+    bool moving = false;                // animated itself or has an animated ancestor
+};
+
+enum class Interpolation { Step, Linear, CubicSpline };
+enum class Path { Translation, Rotation, Scale };
+
+struct Channel {
+    uint32_t node = 0;
+    Path path = Path::Translation;
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<float> times;    // strictly increasing, validated
+    std::vector<glm::vec4> values;  // vec3 in xyz for T/S, quaternion (x,y,z,w) for R;
+                                    // CUBICSPLINE: 3 per key (in-tangent, value, out-tangent)
+};
+
+struct Animation {
+    std::string name;
+    std::vector<Channel> channels;
+    float duration = 0.0f;  // last key time over all channels
+};
+
+struct Camera {
+    bool fromFile = false;
+    glm::mat4 cameraToWorld{1.0f};  // camera looks down its local -Z, +Y up (glTF convention)
+    float yfov = 0.8f;              // radians
+    float aspect = 0.0f;            // 0 = use the output image's aspect
+    float znear = 0.05f;
+    float zfar = 1000.0f;           // glTF infinite projection -> a far distance from the scene bounds
+};
+
+enum class LightType { Spot, Directional };
+
+struct Light {
+    bool fromFile = false;
+    LightType type = LightType::Spot;
+    glm::vec3 position{0.0f};       // world; unused for directional
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // world, unit, the direction light travels
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;         // candela for spot (W/sr-like), lux for directional (glTF units)
+    float range = 0.0f;             // 0 = infinite
+    float innerConeAngle = 0.0f;    // radians, spot only
+    float outerConeAngle = 0.7853981f;
+};
+
+struct Medium {
+    bool fromFile = false;
+    glm::vec3 sigmaA{0.0f};  // absorption per scene unit
+    glm::vec3 sigmaS{0.0f};  // scattering per scene unit
+    float g = 0.0f;          // Henyey-Greenstein asymmetry, (-1, 1)
+    glm::vec3 sigmaT() const { return sigmaA + sigmaS; }
+};
+
+struct Scene {
+    std::string sourcePath;
+    std::vector<Mesh> meshes;
+    std::vector<Node> nodes;
+    std::vector<uint32_t> roots;
+    std::vector<Animation> animations;
+    Camera camera;
+    Light light;
+    Medium medium;
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // world AABB of all meshes at t = 0
+
+    // Local transform of every node at time t (seconds; all animations play together and loop over
+    // their own duration), then composed down the hierarchy into world transforms (one per node).
+    std::vector<glm::mat4> worldTransforms(double t) const;
+    bool hasMotion() const;  // any node is moving
+};
+
+// Instances to draw: (mesh, node) pairs in a stable order; moving ones are flagged.
+struct DrawItem {
+    uint32_t mesh = 0;
+    uint32_t node = 0;
+    bool moving = false;
+};
+std::vector<DrawItem> drawItems(const Scene& scene);
+
+}  // namespace tavs::scene

@@ -1,0 +1,6 @@
+# Command-line tools. Each lives in its own folder.
+foreach(tool render profile view)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()

@@ -1,0 +1,18 @@
+# OpenImageIO 2.4.7's exported target lists /usr/include/opencv4, which Debian does not ship unless
+# OpenCV is installed; CMake refuses imported targets with missing include directories. Drop them.
+function(tavs_strip_missing_include_dirs target)
+  if(NOT TARGET ${target})
+    return()
+  endif()
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(NOT dirs)
+    return()
+  endif()
+  set(kept "")
+  foreach(d IN LISTS dirs)
+    if(d MATCHES "^\\$<" OR EXISTS "${d}")
+      list(APPEND kept "${d}")
+    endif()
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${kept}")
+endfunction()
