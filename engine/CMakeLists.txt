@@ -3,6 +3,7 @@
 #   tavs_graph  (engine/src/graph) frame graph, no device needed
 #   tavs_scene  (engine/src/scene) glTF loading, validation, animation, adjacency
 #   tavs_vk     (engine/src/vk)    Vulkan device, memory, pipelines, queries, the graph's Vulkan backend
+#   tavs_io     (engine/src/io)    EXR / PNG files through OpenImageIO
 #   tavs_engine (engine/src/render + ../passes) the passes and the renderer that wires them into a frame
 function(tavs_module name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -35,9 +36,17 @@ target_link_libraries(tavs_scene PUBLIC tavs_core PRIVATE TinyGLTF::TinyGLTF nlo
 tavs_module(tavs_vk ${CMAKE_CURRENT_SOURCE_DIR}/src/vk)
 target_link_libraries(tavs_vk PUBLIC tavs_core tavs_graph PRIVATE fmt::fmt)
 
+tavs_module(tavs_io ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+target_link_libraries(tavs_io PUBLIC tavs_core PRIVATE OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+
 file(GLOB_RECURSE TAVS_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
-add_library(tavs_engine STATIC ${TAVS_ENGINE_SOURCES})
+if(TAVS_ENGINE_SOURCES)
+  add_library(tavs_engine STATIC ${TAVS_ENGINE_SOURCES})
+  target_compile_options(tavs_engine PRIVATE ${TAVS_WARNINGS})
+  target_link_libraries(tavs_engine PUBLIC tavs_core tavs_graph tavs_scene tavs_vk PRIVATE tavs_shaders fmt::fmt)
+else()
+  add_library(tavs_engine INTERFACE)
+  target_link_libraries(tavs_engine INTERFACE tavs_core tavs_graph tavs_scene tavs_vk)
+endif()
 add_library(tavs::engine ALIAS tavs_engine)
-target_compile_options(tavs_engine PRIVATE ${TAVS_WARNINGS})
-target_link_libraries(tavs_engine PUBLIC tavs_core tavs_graph tavs_scene tavs_vk PRIVATE tavs_shaders fmt::fmt)

@@ -1,4 +1,5 @@
-# Compiles GLSL to SPIR-V at build time with glslangValidator and embeds each module as a C array
+# Compiles GLSL to SPIR-V (SPIR-V 1.5 via --target-env vulkan1.2: 1.6 would emit LocalSizeId, which
+# needs the maintenance4 feature a host may not enable) at build time with glslangValidator and embeds each module as a C array
 # (glslangValidator --vn). A shader error fails the build. Generates shaders/embedded.h with one
 # `tavs::shaders::<name>()` accessor per shader returning a std::span<const uint32_t>.
 function(tavs_embed_shaders target)
@@ -17,7 +18,7 @@ function(tavs_embed_shaders target)
     set(header ${out_dir}/${name_we}_${ext_clean}.h)
     add_custom_command(
       OUTPUT ${header}
-      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -I${ARG_INCLUDE_DIR} --vn ${var} -o ${header} ${src}
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${ARG_INCLUDE_DIR} --vn ${var} -o ${header} ${src}
       DEPENDS ${src} ${common_headers}
       COMMENT "glslang: ${name_we}${ext}"
       VERBATIM)

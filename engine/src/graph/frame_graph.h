@@ -68,10 +68,12 @@ public:
 
 private:
     friend class FrameGraph;
-    PassContext(const class FrameGraph& g, VkCommandBuffer cmd, uint64_t frame) : graph_(g), cmd_(cmd), frame_(frame) {}
+    PassContext(const class FrameGraph& g, VkCommandBuffer cmd, uint64_t frame, uint32_t pass)
+        : graph_(g), cmd_(cmd), frame_(frame), pass_(pass) {}
     const class FrameGraph& graph_;
     VkCommandBuffer cmd_;
     uint64_t frame_;
+    uint32_t pass_;  // the declared pass being recorded: only its declared resources may be looked up
 };
 
 // One barrier batch emitted before a pass (or at the end of the frame for exported resources).
@@ -128,8 +130,11 @@ public:
     // An image the host owns: it arrives in `current` and is left in `final` (the graph emits the
     // transition at the end of the frame; final.layout UNDEFINED = leave it as the last pass used it).
     ImageHandle importImage(const std::string& name, const PhysicalImage& image, ImageState current, ImageState final);
+    // A host buffer: it arrives after (stages, access) and, when a final stage or access is given, is
+    // left visible to it (e.g. HOST / HOST_READ for a readback after the frame's fence).
     BufferHandle importBuffer(const std::string& name, const PhysicalBuffer& buffer, VkPipelineStageFlags2 stages,
-                              VkAccessFlags2 access);
+                              VkAccessFlags2 access, VkPipelineStageFlags2 finalStages = VK_PIPELINE_STAGE_2_NONE,
+                              VkAccessFlags2 finalAccess = VK_ACCESS_2_NONE);
     // A persistent image: its physical image and sync state survive the frame; written versions are
     // never culled (the next frame may read them). Its state is updated in place by execute().
     ImageHandle usePersistent(PersistentImage& image);

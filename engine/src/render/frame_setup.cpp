@@ -1,0 +1,93 @@
+#include "render/frame_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace tavs::render {
+namespace {
+
+static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 10 * 16, "FrameUniforms must match its std140 layout");
+static_assert(sizeof(gpu::DrawPush) == 64 + 2 * 16, "DrawPush must match its std430 layout");
+
+// Vulkan clip space has y pointing down; flipping the projection keeps world +Y up on screen.
+glm::mat4 vulkanPerspective(float fovy, float aspect, float znear, float zfar) {
+    glm::mat4 p = glm::perspectiveRH_ZO(fovy, aspect, znear, zfar);
+    p[1][1] *= -1.0f;
+    return p;
+}
+
+glm::vec3 anyPerpendicular(glm::vec3 d) {
+    return std::abs(d.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+}
+
+}  // namespace
+
+CameraState cameraState(const scene::Camera& camera, float imageAspect) {
+    CameraState s;
+    s.position = glm::vec3(camera.cameraToWorld[3]);
+    s.view = glm::inverse(camera.cameraToWorld);
+    // The output image's aspect wins over the file's aspectRatio, so pixels stay square at any --size.
+    const float aspect = imageAspect;
+    s.znear = camera.znear;
+    s.zfar = camera.zfar;
+    s.proj = vulkanPerspective(camera.yfov, aspect, s.znear, s.zfar);
+    return s;
+}
+
+LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax) {
+    LightState s;
+    s.type = light.type;
+    s.position = light.position;
+    s.direction = glm::normalize(light.direction);
+    s.radiance = light.color * light.intensity;
+    s.cosInner = std::cos(light.innerConeAngle);
+    s.cosOuter = std::cos(light.outerConeAngle);
+    const glm::vec3 centre = 0.5f * (bmin + bmax);
+    const float radius = std::max(0.5f * glm::length(bmax - bmin), 1e-6f);
+    s.radius = 1e-4f * radius;
+    if (light.type == scene::LightType::Spot) {
+        glm::mat4 view = glm::lookAtRH(s.position, s.position + s.direction, anyPerpendicular(s.direction));
+        float farthest = glm::length(centre - s.position) + radius;
+        s.zfar = std::max(farthest * 1.01f, 1e-5f);
+        s.znear = std::max(s.zfar * 1e-4f, 1e-6f);
+        // A square frustum containing the outer cone (fov = 2 * outer), with a little margin for PCF.
+        float fov = std::min(2.0f * light.outerConeAngle * 1.05f + 0.02f, glm::radians(170.0f));
+        s.viewProj = vulkanPerspective(fov, 1.0f, s.znear, s.zfar) * view;
+        s.planePoint = s.position;
+    } else {
+        glm::vec3 eye = centre - s.direction * (radius * 2.0f);
+        glm::mat4 view = glm::lookAtRH(eye, centre, anyPerpendicular(s.direction));
+        glm::mat4 ortho = glm::orthoRH_ZO(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+        ortho[1][1] *= -1.0f;
+        s.viewProj = ortho * view;
+        s.znear = radius * 0.5f;
+        s.zfar = radius * 3.5f;
+        s.planePoint = centre - s.direction * radius;  // light enters the scene's bounding sphere here
+        s.position = eye;
+    }
+    return s;
+}
+
+gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
+                                 const SurfaceSettings& surface, uint32_t width, uint32_t height) {
+    gpu::FrameUniforms u{};
+    u.viewProj = cam.proj * cam.view;
+    u.invViewProj = glm::inverse(u.viewProj);
+    u.lightViewProj = light.viewProj;
+    u.invLightViewProj = glm::inverse(light.viewProj);
+    u.cameraPos = glm::vec4(cam.position, cam.zfar);
+    u.lightPos = glm::vec4(light.position, light.type == scene::LightType::Directional ? float(gpu::kLightDirectional) : float(gpu::kLightSpot));
+    u.lightDir = glm::vec4(light.direction, light.cosOuter);
+    u.lightRadiance = glm::vec4(light.present ? light.radiance : glm::vec3(0.0f), light.cosInner);
+    u.sigmaS = glm::vec4(medium.sigmaS, medium.g);
+    u.sigmaT = glm::vec4(medium.sigmaT(), light.radius);
+    u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear, light.zfar);
+    u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
+    u.ambient = glm::vec4(surface.ambient, 0.0f);
+    u.lightPlane = glm::vec4(light.planePoint, light.present ? 1.0f : 0.0f);
+    return u;
+}
+
+}  // namespace tavs::render

@@ -1,0 +1,47 @@
+// Per-frame camera and light state derived from the scene: view/projection matrices (Vulkan clip space:
+// y down, depth 0..1, so image row 0 is the top), the light's shadow-map projection fitted to the scene,
+// and the FrameUniforms block the shaders read.
+#pragma once
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+#include "shaders/common/shared_types.h"
+
+namespace tavs::render {
+
+struct CameraState {
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+    glm::vec3 position{0.0f};
+    float znear = 0.05f, zfar = 100.0f;
+    friend bool operator==(const CameraState&, const CameraState&) = default;
+};
+
+struct LightState {
+    bool present = true;
+    scene::LightType type = scene::LightType::Spot;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+    glm::vec3 radiance{1.0f};  // colour * intensity
+    float cosInner = 1.0f, cosOuter = 0.7f;
+    glm::mat4 viewProj{1.0f};  // world -> light clip
+    float znear = 0.05f, zfar = 100.0f;
+    glm::vec3 planePoint{0.0f};  // directional: where light enters the scene bounds
+    float radius = 1e-4f;        // clamps 1/d^2 near the light
+    friend bool operator==(const LightState&, const LightState&) = default;
+};
+
+CameraState cameraState(const scene::Camera& camera, float imageAspect);
+// boundsMin/Max: world bounds of everything that can cast or receive (all frames of the animation).
+LightState lightState(const scene::Light& light, glm::vec3 boundsMin, glm::vec3 boundsMax);
+
+struct SurfaceSettings {
+    glm::vec3 ambient{0.02f};
+    int pcfRadius = 1;
+    uint32_t shadowMapSize = 1024;
+};
+
+gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
+                                 const SurfaceSettings& surface, uint32_t width, uint32_t height);
+
+}  // namespace tavs::render

@@ -1,0 +1,33 @@
+// The scene's meshes on the GPU: one interleaved vertex buffer (position, normal), a triangle index
+// buffer and a triangles-with-adjacency index buffer (for the shadow-volume geometry shader) per mesh.
+// Buffers are host-visible so the same code serves the owned and the host-device paths without staging.
+#pragma once
+#include <vector>
+
+#include "scene/scene.h"
+#include "vk/resources.h"
+
+namespace tavs::render {
+
+struct GpuMesh {
+    vk::Buffer vertices;   // 24 bytes per vertex: vec3 position, vec3 normal
+    vk::Buffer indices;    // uint32 triangle list
+    vk::Buffer adjacency;  // uint32, 6 per triangle
+    uint32_t indexCount = 0;
+    uint32_t adjacencyCount = 0;
+    glm::vec4 baseColor{1.0f};
+};
+
+class GpuScene {
+public:
+    GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene);
+    const std::vector<GpuMesh>& meshes() const { return meshes_; }
+    const std::vector<scene::DrawItem>& items() const { return items_; }
+    static constexpr uint32_t kVertexStride = 24;
+
+private:
+    std::vector<GpuMesh> meshes_;
+    std::vector<scene::DrawItem> items_;
+};
+
+}  // namespace tavs::render

@@ -1,0 +1,96 @@
+// The renderer: owns the GPU scene, the pass pipelines and the persistent resources, and builds the
+// frame graph for one frame (shadow map -> surface -> [scatter] -> combine -> [readbacks]) into a
+// command buffer it is handed. It never submits; the owned-device tools use vk::CommandRunner for that.
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graph/frame_graph.h"
+#include "graph/persistent.h"
+#include "passes/combine_pass.h"
+#include "passes/pass_frame.h"
+#include "passes/shadow_map_pass.h"
+#include "passes/surface_pass.h"
+#include "render/frame_setup.h"
+#include "render/gpu_scene.h"
+#include "scene/scene.h"
+#include "vk/context.h"
+#include "vk/memory.h"
+#include "vk/resources.h"
+#include "vk/vulkan_backend.h"
+
+namespace tavs::render {
+
+enum class Aov { Beauty, Surface, Depth, Count };
+const char* aovName(Aov a);
+std::optional<Aov> aovFromName(const std::string& name);
+
+struct RendererSettings {
+    uint32_t width = 512, height = 512;
+    passes::ShadowMapSettings shadow;
+    SurfaceSettings surface;
+    uint32_t framesInFlight = 1;
+};
+
+struct FrameRequest {
+    double time = 0.0;
+    double previousTime = 0.0;
+    bool reset = false;            // forget all history
+    std::vector<Aov> readback;     // AOVs to copy to host buffers (owned-device tools)
+};
+
+class Renderer {
+public:
+    Renderer(const vk::Context& ctx, const RendererSettings& settings);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    void setScene(const scene::Scene& scene);
+    const scene::Scene& scene() const { return scene_; }
+    const RendererSettings& settings() const { return settings_; }
+    void resize(uint32_t width, uint32_t height);
+
+    // Records frame `frameNumber` into cmd. Frames in flight: the caller must have waited for frame
+    // frameNumber - framesInFlight before calling.
+    void record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequest& request);
+
+    // After the frame's fence: the AOV as RGBA float, row 0 at the top (width*height*4 values).
+    std::vector<float> readAov(Aov aov, uint64_t frameNumber) const;
+    // Per-pass GPU times of the newest frame whose timestamps are available (never waits).
+    std::optional<vk::FrameTimings> lastTimings();
+    const graph::CompiledPlan& lastPlan() const { return lastPlan_; }
+    const vk::Context& context() const { return ctx_; }
+    const LightState& light() const { return light_; }
+    const CameraState& camera() const { return camera_; }
+
+private:
+    void ensurePersistent();
+
+    const vk::Context& ctx_;
+    RendererSettings settings_;
+    vk::MemoryAllocator memory_;
+    vk::ResourceAllocator resources_;
+    vk::VulkanBackend backend_;
+    passes::Samplers samplers_;
+    passes::ShadowMapPass shadowMapPass_;
+    passes::SurfacePass surfacePass_;
+    passes::CombinePass combinePass_;
+
+    scene::Scene scene_;
+    std::unique_ptr<GpuScene> gpuScene_;
+    glm::vec3 motionBoundsMin_{0.0f}, motionBoundsMax_{0.0f};
+    std::vector<vk::Buffer> uniforms_;  // one per frame in flight
+    graph::PersistentImage noShadow_{"no_shadow", VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
+    // Readback targets per AOV and frame-in-flight slot.
+    std::vector<std::array<std::unique_ptr<graph::PersistentBuffer>, size_t(Aov::Count)>> readback_;
+    std::vector<glm::mat4> world_, previousWorld_;
+    CameraState camera_;
+    LightState light_;
+    graph::CompiledPlan lastPlan_;
+};
+
+}  // namespace tavs::render

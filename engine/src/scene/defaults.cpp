@@ -1,0 +1,102 @@
+#include "scene/defaults.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+
+namespace tavs::scene {
+namespace {
+
+constexpr float kDefaultYfov = 0.8f;
+constexpr float kFogOpticalDepth = 0.3f;
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Radius of the bounding sphere around the AABB, never zero (a single point still needs a frame).
+float boundsRadius(const Scene& s) {
+    const float r = 0.5f * glm::length(s.boundsMax - s.boundsMin);
+    return r > 1e-6f ? r : 0.5f;
+}
+
+}  // namespace
+
+void computeBounds(Scene& scene) {
+    const std::vector<glm::mat4> world = scene.worldTransforms(0.0);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    bool any = false;
+    for (const DrawItem& item : drawItems(scene)) {
+        const Mesh& mesh = scene.meshes[item.mesh];
+        if (mesh.positions.empty()) continue;
+        const glm::mat4& m = world[item.node];
+        // Transform the 8 corners of the local AABB: exact enough for framing, and O(1) per mesh.
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
+                              (c & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
+            const glm::vec3 w = glm::vec3(m * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+        any = true;
+    }
+    if (!any) {
+        lo = glm::vec3(-0.5f);
+        hi = glm::vec3(0.5f);
+    }
+    if (!finite(lo) || !finite(hi))
+        throwBadInput((scene.sourcePath.empty() ? std::string("scene") : scene.sourcePath) +
+                      ": scene bounds: not finite at t=0 (a transform overflows)");
+    scene.boundsMin = lo;
+    scene.boundsMax = hi;
+}
+
+void applyDefaults(Scene& scene) {
+    computeBounds(scene);
+    const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
+    const float radius = boundsRadius(scene);
+
+    if (!scene.camera.fromFile) {
+        Camera cam;
+        cam.yfov = kDefaultYfov;
+        // Far enough that the bounding sphere fits the vertical field of view, with 10% margin.
+        const float distance = 1.1f * radius / std::sin(0.5f * kDefaultYfov);
+        const glm::vec3 eye = centre + distance * glm::normalize(glm::vec3(0.0f, 0.5f, 1.0f));
+        cam.cameraToWorld = glm::inverse(glm::lookAt(eye, centre, glm::vec3(0.0f, 1.0f, 0.0f)));
+        cam.znear = std::max(0.5f * (distance - radius), 1e-3f * distance);
+        cam.zfar = 1.5f * (distance + radius);
+        scene.camera = cam;
+    } else if (!(scene.camera.zfar > 0.0f)) {
+        // Infinite projection in the file: far plane just beyond the farthest point of the bounds.
+        const glm::vec3 eye = glm::vec3(scene.camera.cameraToWorld[3]);
+        const float reach = glm::length(eye - centre) + radius;
+        scene.camera.zfar = std::max(1.5f * reach, 2.0f * scene.camera.znear);
+    }
+
+    if (!scene.light.fromFile) {
+        Light light;
+        light.type = LightType::Spot;
+        const float height = 2.0f * radius;
+        light.position = centre + glm::vec3(0.0f, height, 0.0f);
+        light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+        // The bounding sphere subtends asin(r / h) = 30 degrees from there; 20% margin for the penumbra.
+        light.outerConeAngle = std::min(1.2f * std::asin(radius / height), 1.5f);
+        light.innerConeAngle = 0.8f * light.outerConeAngle;
+        light.intensity = height * height;  // E = I / d^2 = 1 at the centre
+        scene.light = light;
+    }
+
+    if (!scene.medium.fromFile) {
+        const float diagonal = 2.0f * radius;
+        // sigma_t = sigma_s + sigma_a = 1.1 sigma_s, and sigma_t * diagonal = kFogOpticalDepth.
+        const float sigmaS = kFogOpticalDepth / (1.1f * diagonal);
+        Medium medium;
+        medium.sigmaS = glm::vec3(sigmaS);
+        medium.sigmaA = glm::vec3(0.1f * sigmaS);
+        medium.g = 0.0f;
+        scene.medium = medium;
+    }
+}
+
+}  // namespace tavs::scene

@@ -1,0 +1,22 @@
+// glTF 2.0 (.gltf / .glb) -> Scene. Everything is validated first (validate.h); any problem throws
+// tavs::Error(BadInput) with a one-line "<file>: <element>: <what>" message. After loading, missing
+// camera / light / medium are filled by applyDefaults (defaults.h).
+//
+// Supported: triangle lists, strips and fans (strips/fans are converted to lists), indexed (u8/u16/u32)
+// or not; POSITION (float VEC3), NORMAL (float VEC3, generated area-weighted when absent); node
+// hierarchy with TRS or matrix; the first perspective camera and the first KHR_lights_punctual spot or
+// directional light on a node of the loaded scene (lowest node index); T/R/S animations with STEP,
+// LINEAR and CUBICSPLINE; the medium from scene (or root) extras.tavs.medium (medium_extras.h).
+// Refused with a clear message: points/lines, sparse accessors, orthographic cameras, point lights,
+// required extensions other than KHR_lights_punctual. Ignored: materials beyond baseColorFactor,
+// textures, skins, morph targets and "weights" animation channels.
+#pragma once
+#include <string>
+
+#include "scene/scene.h"
+
+namespace tavs::scene {
+
+Scene loadScene(const std::string& path);
+
+}  // namespace tavs::scene

@@ -1,0 +1,42 @@
+// What every pass's record function may use besides graph resources: the device, the scene's GPU
+// buffers, this frame's node transforms (now and at the previous frame), the frame's uniform block and
+// shared samplers. Owned by the renderer; valid for the duration of one FrameGraph::execute().
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/gpu_scene.h"
+#include "shaders/common/shared_types.h"
+#include "vk/context.h"
+#include "vk/pipeline.h"
+
+namespace tavs::passes {
+
+struct Samplers {
+    vk::Sampler shadowCompare;  // linear + LESS_OR_EQUAL comparison: hardware 2x2 PCF per tap
+    vk::Sampler nearestClamp;
+    vk::Sampler linearClamp;
+};
+
+struct PassFrame {
+    const vk::Context* ctx = nullptr;
+    const render::GpuScene* scene = nullptr;
+    const std::vector<glm::mat4>* world = nullptr;          // per node, this frame
+    const std::vector<glm::mat4>* previousWorld = nullptr;  // per node, previous frame
+    VkBuffer uniforms = VK_NULL_HANDLE;                     // FrameUniforms for this frame
+    uint32_t width = 0, height = 0;
+    float cameraFar = 100.0f;  // distance written where a ray hits nothing
+    const Samplers* samplers = nullptr;
+};
+
+// Viewport and scissor covering w x h.
+void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h);
+
+// Formats used across passes.
+constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kShadowMapFormat = VK_FORMAT_D32_SFLOAT;
+
+}  // namespace tavs::passes

@@ -1,0 +1,15 @@
+// Readback: copies an image into a host-visible persistent buffer so the tools can write it to disk
+// after the frame's fence. Only the owned-device tools use it; a host engine keeps images on the GPU.
+#pragma once
+#include <string>
+
+#include "graph/frame_graph.h"
+#include "graph/persistent.h"
+#include "passes/pass_frame.h"
+
+namespace tavs::passes {
+
+void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name, graph::ImageHandle image,
+                     graph::PersistentBuffer& target);
+
+}  // namespace tavs::passes

@@ -1,0 +1,71 @@
+#include "passes/shadow_map_pass.h"
+
+#include "shaders/embedded.h"
+
+namespace tavs::passes {
+
+ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
+    vk::GraphicsPipelineDesc d;
+    d.name = "shadow_map";
+    d.vert = shaders::shadow_map_vert();
+    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+    d.cull = VK_CULL_MODE_NONE;  // open meshes (a single plane) must cast too
+    d.depthBias = true;
+    d.depthTest = true;
+    d.depthWrite = true;
+    d.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    d.depthFormat = kShadowMapFormat;
+    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
+    d.pushConstantSize = sizeof(gpu::DrawPush);
+    d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
+    pipeline_ = vk::Pipeline(ctx, d);
+}
+
+graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ShadowMapSettings& settings) const {
+    struct Data {
+        graph::ImageHandle depth;
+    };
+    const auto& data = graph.addPass<Data>(
+        "shadow_map",
+        [&](graph::PassBuilder& b, Data& d) {
+            d.depth = b.createImage("shadow_map", {kShadowMapFormat, settings.size, settings.size});
+            d.depth = b.write(d.depth, graph::Access::DepthStencilWrite);
+        },
+        [this, frame, settings](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            depth.imageView = pc.image(d.depth).view;
+            depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+            depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            depth.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, {settings.size, settings.size}};
+            ri.layerCount = 1;
+            ri.pDepthAttachment = &depth;
+            fn.vkCmdBeginRendering(cmd, &ri);
+            setViewport(*frame.ctx, cmd, settings.size, settings.size);
+            fn.vkCmdSetDepthBias(cmd, settings.biasConstant, 0.0f, settings.biasSlope);
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, pipeline_);
+            for (const auto& item : frame.scene->items()) {
+                const auto& mesh = frame.scene->meshes()[item.mesh];
+                if (!mesh.indexCount) continue;
+                gpu::DrawPush push{};
+                push.model = (*frame.world)[item.node];
+                push.baseColor = mesh.baseColor;
+                fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+                VkDeviceSize offset = 0;
+                VkBuffer vb = mesh.vertices.handle();
+                fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                fn.vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+                fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+            }
+            fn.vkCmdEndRendering(cmd);
+        });
+    return data.depth;
+}
+
+}  // namespace tavs::passes

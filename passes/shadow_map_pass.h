@@ -1,0 +1,23 @@
+// Shadow map: depth of every mesh from the light, with constant + slope-scaled depth bias.
+#pragma once
+#include "graph/frame_graph.h"
+#include "passes/pass_frame.h"
+
+namespace tavs::passes {
+
+struct ShadowMapSettings {
+    uint32_t size = 1024;
+    float biasConstant = 1.25f;  // in units of the depth format's minimum resolvable difference
+    float biasSlope = 1.75f;
+};
+
+class ShadowMapPass {
+public:
+    explicit ShadowMapPass(const vk::Context& ctx);
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ShadowMapSettings& settings) const;
+
+private:
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace tavs::passes

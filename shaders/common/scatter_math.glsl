@@ -1,0 +1,532 @@
+// scatter_math.glsl -- the single-scattering maths of tavs, ONE text for GLSL and C++.
+//
+// GLSL: `#include "common/scatter_math.glsl"` (GL_GOOGLE_include_directive). C++: include
+// engine/src/core/scatter_math.h, which includes this file inside namespace tavs::sm with glm in scope and
+// defines SM_CPP, SM_FN (= inline) and SM_INOUT(T) (= T&). The text therefore keeps to the common subset of
+// GLSL 4.50 and C++20/glm: float literals carry an `f`, no arrays, no constructors of structs, no `out`,
+// no implicit int->float conversions, no identifiers reserved in either language.
+//
+// ------------------------------------------------------------------------------------------------------
+// THE QUANTITY (the `scatter` AOV). View ray r(t) = o + t w, |w| = 1, t in [t0, t1]:
+//
+//   L = integral sigma_s * p(cos theta) * I * color * A(x) * V(x) * exp(-sigma_t (d(x) + t)) / d(x)^2 dt
+//
+// d(x) = |x - Lpos| (directional: distance of x from the light's bounding plane, and no 1/d^2).
+// PHASE SIGN CONVENTION: theta is the angle between the direction the light travels at x, (x - Lpos)/d,
+// and the direction the scattered light leaves towards the eye, -w:
+//
+//   cos theta = dot((x - Lpos)/d, -w) = dot((Lpos - x)/d, w)      (directional: dot(lightDir, -w))
+//
+// so cos theta = 1 when the camera looks straight at the light (light travelling towards the eye) and
+// forward scattering (g > 0) brightens that view, as it must.
+// HG (Henyey & Greenstein 1941): p(c) = (1 - g^2) / (4 pi (1 + g^2 - 2 g c)^{3/2}), integrates to 1 over
+// the sphere. A(x) is the KHR_lights_punctual spot falloff (see smSpotCone).
+//
+// ------------------------------------------------------------------------------------------------------
+// THE SUBSTITUTION (spot / point light). q = Lpos - o, t_c = dot(q, w) (closest approach on the line),
+// h = |q x w| (distance of the light from the line, computed as a cross product, never as
+// sqrt(|q|^2 - t_c^2)), n = unit vector from the closest point towards the light, u = t - t_c. Then
+// x - Lpos = u w - h n and d^2 = h^2 + u^2. Wyman & Ramsey / Sun et al. (2005) use the angle
+// xi = atan(u / h): t = t_c + h tan xi, d = h / cos xi, dt / d^2 = dxi / h, so the 1/d^2 peak becomes a
+// bounded integrand on (-pi/2, pi/2). We use the equivalent half-angle psi = (xi + pi/2) / 2 = theta / 2
+// and its tangent scaled by h:
+//
+//   E(t) = d + u = d + t - t_c = h tan psi,  E in (0, inf), strictly increasing along the ray,
+//   u = (E^2 - h^2) / (2E),   d = (E^2 + h^2) / (2E),   dt / d^2 = 2 dE / (E^2 + h^2) = (2 / h) dpsi,
+//   cos theta = -u / d = (h^2 - E^2) / (h^2 + E^2) = cos 2psi,  sin theta = h / d = 2 E h / (h^2 + E^2),
+//   1 - cos theta = 2E^2 / (E^2 + h^2),  1 + cos theta = 2h^2 / (E^2 + h^2)   (used in HG: no cancellation),
+//   dot(spotDir, (x - Lpos)/d) = (u sw - h sn) / d = -(sw cos theta + sn sin theta),  sw = dot(spotDir, w),
+//                                                                               sn = dot(spotDir, n),
+//   d + t = t_c + E     (Sun et al.'s "T_sv + T_vp" path; >= 0, so exp(-sigma_t (t_c + E)) only decays)
+//
+//   L_segment = sigma_s I color (2 / h) integral_{psi(t0)}^{psi(t1)} p(cos 2psi) A exp(-sigma_t (t_c + E)) dpsi.
+//
+// Everything is a rational function of E / max(E, h) and h / max(E, h): no trig of the global angle and no
+// overflow for any scene scale. The integrand in psi is smooth and bounded (|.| <= max p), except for the
+// kink of A at the inner cone (we split there) and sharp features we grade panels for (below).
+//
+// QUADRATURE (smSpotPiece). Composite 4-point Gauss-Legendre in psi. Panel boundaries are the union of
+//   (a) a uniform grid in psi, spacing <= SM_PANEL_PSI (pi/16)           -- the smooth geometry/cone part;
+//   (b) a uniform grid in optical path sigma_t,max * (t_c + E), spacing SM_PANEL_TAU optical units, up to
+//       SM_TAU_CUTOFF                                                    -- extinction (dense media);
+//   (c) for |g| > 0.1 a geometric grid E = h 2^(-+j) towards the HG peak (theta -> 0 is E -> 0 for g > 0,
+//       theta -> pi is E -> inf for g < 0), down to the peak width (1 - |g|) / sqrt(|g|).
+// Each panel [Ea, Eb] is integrated in its own local angle delta = psi - psi(Ea) in [0, dpsi]:
+//   dpsi = atan(h (Eb - Ea), h^2 + Ea Eb)           (exact angle difference, no global angle),
+//   E(delta) = h (Ea cos delta + h sin delta) / (h cos delta - Ea sin delta)   (tan addition theorem),
+// which keeps fp32 accurate for segments far from the closest approach, where psi itself is within an ulp
+// of pi/2 (a plain tan(psi) loses everything there). The cancellation in the denominator is bounded by
+// 1/0.07 (a Gauss node is never closer than 0.07 dpsi to the panel end). Panel boundaries need not be
+// accurate: the panels always tile [E(t0), E(t1)] exactly.
+// Measured against the double-precision reference (tests/math): see tests/math/scatter_math_test.cpp.
+//
+// GUARDS. h is clamped below by the light's physical radius (SmSpotLight.radius, e.g. 1e-4 x scene size):
+// for a light on the ray the integral of 1/d^2 diverges, so the light is treated as never closer than
+// its radius to the line (the camera at the light is the same case). A tiny relative floor keeps the
+// normalised quantities clear of fp32 denormals for a radius of 0. sigma_t is never divided by (the
+// optical grid divides only when sigma_t,max * span exceeds SM_PANEL_TAU); sigma_t = 0 and sigma_s = 0
+// are exact. No exp() of a positive argument is ever formed.
+// ------------------------------------------------------------------------------------------------------
+#ifndef TAVS_SCATTER_MATH_GLSL
+#define TAVS_SCATTER_MATH_GLSL
+
+#ifndef SM_CPP
+#define SM_FN
+#define SM_INOUT(T) inout T
+#endif
+
+const float SM_PI = 3.14159265358979f;
+const float SM_INV_4PI = 0.0795774715459477f;
+const float SM_PANEL_PSI = 0.19634954f;  // pi / 16: widest panel in psi (psi spans at most pi / 2)
+const float SM_PANEL_TAU = 2.0f;         // widest panel in optical units of the densest channel
+const float SM_TAU_CUTOFF = 60.0f;       // optical depth after which every channel is negligible (e^-60)
+const int SM_MAX_PANELS = 64;            // per piece; the last panel takes the rest if ever reached
+// 4-point Gauss-Legendre on [-1, 1] (Abramowitz & Stegun 25.4.30).
+const float SM_GL4_X1 = 0.339981043584856f;
+const float SM_GL4_X2 = 0.861136311594053f;
+const float SM_GL4_W1 = 0.652145154862546f;
+const float SM_GL4_W2 = 0.347854845137454f;
+
+// ---------------------------------------------------------------------------------------------- inputs
+struct SmMedium {
+    vec3 sigmaS;  // scattering coefficient per unit length, RGB
+    vec3 sigmaT;  // extinction coefficient per unit length, RGB (>= sigmaS)
+    float g;      // HG asymmetry, clamped to [-0.999, 0.999]
+};
+
+struct SmSpotLight {  // a spot (or, with cosOuter = -1, a point) light
+    vec3 position;
+    vec3 direction;   // unit spot axis (the direction the light travels on the axis)
+    float cosInner;   // cos(innerConeAngle)
+    float cosOuter;   // cos(outerConeAngle), outer angle <= pi/2 (cosOuter >= 0) for a spot; -1: point light
+    float intensity;  // scalar intensity I
+    vec3 color;       // RGB colour
+    float radius;     // physical radius: the light is never closer than this to a ray (> 0)
+};
+
+struct SmDirLight {
+    vec3 direction;   // unit direction the light travels
+    vec3 planePoint;  // a point on the bounding plane (perpendicular to direction) where light enters
+    float intensity;
+    vec3 color;
+};
+
+// Per-ray constants of the spot substitution (smSpotRaySetup), shared by every segment / step of the ray.
+struct SmSpotRay {
+    float tc;         // closest approach t_c = dot(Lpos - o, w)
+    float h;          // max(|(Lpos - o) x w|, radius)
+    float sw;         // dot(spotDir, w)
+    float sn;         // dot(spotDir, n)
+    float cosOuter;   // cone factor parameters (copied from the light)
+    float coneScale;  // 1 / max(0.001, cosInner - cosOuter)
+    float tOut0;      // [tOut0, tOut1]: the part of [0, tMax] inside the outer cone (empty: tOut1 <= tOut0)
+    float tOut1;
+    float tIn0;       // [tIn0, tIn1]: the part where A == 1 (the KHR falloff's kink), empty likewise
+    float tIn1;
+};
+
+// ------------------------------------------------------------------------------------------ elementary
+// sqrt(a^2 + b^2) without overflow / underflow of the squares.
+SM_FN float smHypot(float a, float b) {
+    float m = max(abs(a), abs(b));
+    float r = min(abs(a), abs(b)) / max(m, 1e-37f);
+    return m * sqrt(1.0f + r * r);
+}
+
+// a*b - c*d to ~1.5 ulp (Kahan's algorithm with fma; Jeannerod, Louvet & Muller 2013).
+SM_FN float smDiffOfProducts(float a, float b, float c, float d) {
+    float cd = c * d;
+    float err = fma(-c, d, cd);
+    float dop = fma(a, b, -cd);
+    return dop + err;
+}
+
+// Cross product with the Kahan difference of products: h = |q x w| stays accurate when the light is
+// nearly on the ray (plain a*b - c*d loses all digits there: the products are ~|q|, the result ~h).
+SM_FN vec3 smCrossAccurate(vec3 a, vec3 b) {
+    return vec3(smDiffOfProducts(a.y, b.z, a.z, b.y), smDiffOfProducts(a.z, b.x, a.x, b.z),
+                smDiffOfProducts(a.x, b.y, a.y, b.x));
+}
+
+// Some unit vector perpendicular to the unit vector w (Duff et al. 2017, "Building an orthonormal basis,
+// revisited").
+SM_FN vec3 smAnyPerpendicular(vec3 w) {
+    float s = w.z >= 0.0f ? 1.0f : -1.0f;
+    float a = -1.0f / (s + w.z);
+    float b = w.x * w.y * a;
+    return vec3(1.0f + s * w.x * w.x * a, s * b, -s * w.x);
+}
+
+// (1 - exp(-x)) / x for x >= 0, without cancellation near 0 and without dividing by 0: Taylor series
+// sum_k (-x)^k / (k+1)! below 0.5 (8 terms, truncation x^8/9! < 1.1e-8), direct formula above (relative
+// rounding <= 2 eps / x <= 2.4e-7). Equals 1 at x = 0 (the sigma_t -> 0 limit).
+SM_FN float smOneMinusExpOverX(float x) {
+    float xs = max(x, 0.0f);
+    if (xs < 0.5f) {
+        float s = 1.0f / 40320.0f;
+        s = 1.0f / 5040.0f - xs * s;
+        s = 1.0f / 720.0f - xs * s;
+        s = 1.0f / 120.0f - xs * s;
+        s = 1.0f / 24.0f - xs * s;
+        s = 1.0f / 6.0f - xs * s;
+        s = 0.5f - xs * s;
+        return 1.0f - xs * s;
+    }
+    return (1.0f - exp(-xs)) / xs;
+}
+
+// ------------------------------------------------------------------------------------------- phase
+// HG from 1 - cos theta and 1 + cos theta (callers that know them without cancellation pass them):
+// 1 + g^2 - 2 g c = (1 - g)^2 + 2 g (1 - c) for g >= 0 and (1 + g)^2 - 2 g (1 + c) for g < 0, both sums of
+// non-negative terms, so the base never cancels and is >= (1 - |g|)^2 > 0. g = 0 gives exactly 1/(4 pi).
+SM_FN float smHgPhaseSplit(float oneMinusCos, float onePlusCos, float g) {
+    float gc = clamp(g, -0.999f, 0.999f);
+    float base = gc >= 0.0f ? (1.0f - gc) * (1.0f - gc) + 2.0f * gc * max(oneMinusCos, 0.0f)
+                            : (1.0f + gc) * (1.0f + gc) - 2.0f * gc * max(onePlusCos, 0.0f);
+    return SM_INV_4PI * ((1.0f - gc) * (1.0f + gc)) / (base * sqrt(base));
+}
+
+// Henyey-Greenstein phase function of cos theta (sign convention in the header comment).
+SM_FN float smHgPhase(float cosTheta, float g) {
+    float c = clamp(cosTheta, -1.0f, 1.0f);
+    return smHgPhaseSplit(1.0f - c, 1.0f + c, g);
+}
+
+// ------------------------------------------------------------------------------------------ spot cone
+// KHR_lights_punctual recommended falloff: scale = 1 / max(0.001, cosInner - cosOuter),
+// offset = -cosOuter * scale, a = clamp(cd * scale + offset, 0, 1), A = a^2. Evaluated as
+// (cd - cosOuter) * scale (the same value, one rounding fewer near the outer edge).
+SM_FN float smSpotConeScale(float cosInner, float cosOuter) {
+    return 1.0f / max(0.001f, cosInner - cosOuter);
+}
+SM_FN float smSpotConeScaled(float cosAngle, float cosOuter, float scale) {
+    float a = clamp((cosAngle - cosOuter) * scale, 0.0f, 1.0f);
+    return a * a;
+}
+// cosAngle = dot(spotDir, (x - Lpos) / d).
+SM_FN float smSpotCone(float cosAngle, float cosInner, float cosOuter) {
+    return smSpotConeScaled(cosAngle, cosOuter, smSpotConeScale(cosInner, cosOuter));
+}
+
+// F(t) = dot(v, axis) - cosA |v| with v = p + t w: >= 0 exactly inside the cone's forward nappe. F is
+// concave in t (linear minus convex), so {t : F >= 0} is one interval.
+SM_FN float smConeF(vec3 p, vec3 w, vec3 axis, float cosA, float t) {
+    vec3 v = p + t * w;
+    return dot(v, axis) - cosA * length(v);
+}
+
+// Clips the ray segment o + t w, t in [t0, t1] (finite), to the convex cone {x : dot(x - apex, axis) >=
+// cosA |x - apex|} (cosA >= 0: half-angle <= pi/2). Returns false (t0, t1 untouched) if the intersection
+// is empty or a point. Method: the cone's quadric (dot(v, axis))^2 - cosA^2 |v|^2 = 0 gives at most two
+// crossing candidates (both nappes); they cut [t0, t1] into at most three pieces on each of which F has
+// one sign, decided by F at the piece's midpoint; the result is the hull of the inside pieces. This needs
+// no case analysis and is robust for rays through the apex (a double root), camera at the apex (p = 0),
+// rays parallel to the surface (a = 0: the far root goes to +-inf, or the linear case), grazing rays
+// (disc < 0: no candidates) and the camera inside or outside. Roots use the cancellation-free form
+// qq = -(b + sign(b) sqrt(disc)), r = qq / a, c / qq.
+SM_FN bool smClipRayToCone(vec3 o, vec3 w, vec3 apex, vec3 axis, float cosA, SM_INOUT(float) t0,
+                           SM_INOUT(float) t1) {
+    if (!(t1 > t0)) return false;
+    vec3 p = o - apex;
+    float ws = dot(w, axis);
+    float ps = dot(p, axis);
+    float c2 = cosA * cosA;
+    float qa = ws * ws - c2;
+    float qb = ws * ps - c2 * dot(w, p);
+    float qc = ps * ps - c2 * dot(p, p);
+    float ra = t1;
+    float rb = t1;
+    if (qa != 0.0f) {
+        float disc = qb * qb - qa * qc;
+        if (disc >= 0.0f) {
+            float sq = sqrt(disc);
+            float qq = -(qb + (qb >= 0.0f ? sq : -sq));
+            ra = qq / qa;
+            rb = qq != 0.0f ? qc / qq : ra;
+        }
+    } else if (qb != 0.0f) {
+        ra = -0.5f * qc / qb;
+        rb = ra;
+    }
+    float b1 = clamp(min(ra, rb), t0, t1);
+    float b2 = clamp(max(ra, rb), t0, t1);
+    float lo = t1;
+    float hi = t0;
+    if (b1 > t0 && smConeF(p, w, axis, cosA, 0.5f * (t0 + b1)) >= 0.0f) {
+        lo = min(lo, t0);
+        hi = max(hi, b1);
+    }
+    if (b2 > b1 && smConeF(p, w, axis, cosA, 0.5f * (b1 + b2)) >= 0.0f) {
+        lo = min(lo, b1);
+        hi = max(hi, b2);
+    }
+    if (t1 > b2 && smConeF(p, w, axis, cosA, 0.5f * (b2 + t1)) >= 0.0f) {
+        lo = min(lo, b2);
+        hi = max(hi, t1);
+    }
+    if (!(hi > lo)) return false;
+    t0 = lo;
+    t1 = hi;
+    return true;
+}
+
+// Spot cone clip of the brief's signature: the cone of the light's outer angle.
+SM_FN bool smClipRayToSpotCone(vec3 o, vec3 w, vec3 lightPos, vec3 spotDir, float cosOuter,
+                               SM_INOUT(float) t0, SM_INOUT(float) t1) {
+    if (cosOuter < 0.0f) return t1 > t0;  // a point light: no cone
+    return smClipRayToCone(o, w, lightPos, spotDir, cosOuter, t0, t1);
+}
+
+// ------------------------------------------------------------------------------------ spot: per ray
+// E(u) = d + u with d = sqrt(h^2 + u^2), without cancellation for u < 0 (far before the light, where
+// d + u -> h^2 / (2|u|)): d + u = h^2 / (d - u).
+SM_FN float smSpotE(float h, float u) {
+    float d = smHypot(h, u);
+    return u >= 0.0f ? d + u : h * (h / (d - u));
+}
+
+// Per-ray setup for smSpotSegment: closest approach, distance to the line, cone intervals on [0, tMax]
+// (tMax finite: the view ray's hit distance, or the far distance for the sky).
+SM_FN SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax) {
+    SmSpotRay r;
+    vec3 q = light.position - o;
+    r.tc = dot(q, w);
+    vec3 c = smCrossAccurate(q, w);
+    float cm = max(abs(c.x), max(abs(c.y), abs(c.z)));
+    vec3 cs = c / max(cm, 1e-37f);
+    float hTrue = cm * length(cs);
+    // n = w x (q x w) / |q x w| = (q - t_c w) / h; any perpendicular if the light is exactly on the line.
+    vec3 n = cm > 0.0f ? normalize(cross(w, cs)) : smAnyPerpendicular(w);
+    // The relative floor only matters for radius <= 0: it keeps h / max(E, h) >= ~5e-18 (no denormals).
+    float hFloor = max(light.radius, 1e-17f * (length(q) + abs(tMax)));
+    r.h = max(max(hTrue, hFloor), 1e-30f);
+    r.sw = dot(light.direction, w);
+    r.sn = dot(light.direction, n);
+    bool isSpot = light.cosOuter >= 0.0f;
+    r.cosOuter = isSpot ? light.cosOuter : -2.0f;
+    r.coneScale = isSpot ? smSpotConeScale(light.cosInner, light.cosOuter) : 1.0f;
+    r.tOut0 = 0.0f;
+    r.tOut1 = tMax;
+    r.tIn0 = 0.0f;
+    r.tIn1 = tMax;
+    if (isSpot) {
+        if (!smClipRayToCone(o, w, light.position, light.direction, light.cosOuter, r.tOut0, r.tOut1)) {
+            r.tOut0 = 0.0f;
+            r.tOut1 = 0.0f;
+        }
+        // A reaches 1 where cd >= cosOuter + 1 / scale (= cosInner unless inner and outer are < 0.001 apart).
+        float cosKink = light.cosOuter + 1.0f / r.coneScale;
+        if (cosKink >= 1.0f ||
+            !smClipRayToCone(o, w, light.position, light.direction, cosKink, r.tIn0, r.tIn1)) {
+            r.tIn0 = 0.0f;
+            r.tIn1 = 0.0f;
+        }
+    }
+    return r;
+}
+
+// -------------------------------------------------------------------------------- spot: quadrature
+// The integrand in psi, without the constant factor sigma_s I color (2/h): p * A * exp(-sigma_t (t_c + E)).
+SM_FN vec3 smSpotNode(SmSpotRay r, SmMedium m, float E) {
+    float mx = max(E, r.h);
+    float eh = E / mx;
+    float hh = r.h / mx;
+    float e2 = eh * eh;
+    float h2 = hh * hh;
+    float inv = 1.0f / (e2 + h2);  // e2 + h2 in [1, 2]
+    float cosT = (h2 - e2) * inv;
+    float sinT = 2.0f * eh * hh * inv;
+    float phase = smHgPhaseSplit(2.0f * e2 * inv, 2.0f * h2 * inv, m.g);
+    float cone = r.cosOuter < -1.0f ? 1.0f
+                                    : smSpotConeScaled(-(r.sw * cosT + r.sn * sinT), r.cosOuter, r.coneScale);
+    float path = max(r.tc + E, 0.0f);  // = d + t >= 0
+    return exp(-m.sigmaT * path) * (phase * cone);
+}
+
+// Exact angle psi(Eb) - psi(Ea) in [0, pi/2), from atan(Eb/h) - atan(Ea/h) = atan(h (Eb - Ea), h^2 + Ea Eb),
+// computed on quantities normalised by max(Eb, h) (no overflow, x >= (h/Eb)^2 > 0 so atan(y, x) is defined).
+SM_FN float smSpotDeltaPsi(float h, float Ea, float Eb) {
+    float mx = max(Eb, h);
+    float hh = h / mx;
+    return atan(hh * ((Eb - Ea) / mx), hh * hh + (Ea / mx) * (Eb / mx));
+}
+
+// E at local angle delta past Ea: h tan(psi(Ea) + delta) by the tan addition theorem (see header).
+SM_FN float smSpotEAdvance(float h, float Ea, float delta) {
+    float c = cos(delta);
+    float s = sin(delta);
+    float den = h * c - Ea * s;
+    return den > 0.0f ? h * (Ea * c + h * s) / den : 3.0e38f;
+}
+
+SM_FN vec3 smSpotPanelNode(SmSpotRay r, SmMedium m, float Ea, float Eb, float delta) {
+    return smSpotNode(r, m, clamp(smSpotEAdvance(r.h, Ea, delta), Ea, Eb));
+}
+
+// 4-point Gauss-Legendre over one panel [Ea, Eb], in the local angle.
+SM_FN vec3 smSpotPanel(SmSpotRay r, SmMedium m, float Ea, float Eb) {
+    float hw = 0.5f * smSpotDeltaPsi(r.h, Ea, Eb);
+    vec3 s = SM_GL4_W1 * (smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f - SM_GL4_X1)) +
+                          smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f + SM_GL4_X1))) +
+             SM_GL4_W2 * (smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f - SM_GL4_X2)) +
+                          smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f + SM_GL4_X2)));
+    return s * hw;
+}
+
+// Next point of the HG grid above E (see header, grid (c)); 3e38 if none.
+SM_FN float smSpotHgNext(float h, float g, float E) {
+    float ag = abs(g);
+    if (ag <= 0.1f) return 3.0e38f;
+    float width = (1.0f - min(ag, 0.999f)) / sqrt(ag);  // HG peak half-width in theta
+    int jmax = clamp(int(ceil(log2(2.0f / width))), 1, 14);
+    if (g > 0.0f) {  // points h 2^-j, j = jmax..0, ascending
+        float lowest = h * exp2(-float(jmax));
+        if (E < lowest) return lowest;
+        if (E >= h) return 3.0e38f;
+        float p = h * exp2(-float(clamp(int(ceil(log2(h / E))) - 1, 0, jmax)));
+        return p > E ? p : 2.0f * p;
+    }
+    // points h 2^j, j = 0..jmax, ascending
+    if (E < h) return h;
+    float highest = h * exp2(float(jmax));
+    if (E >= highest) return 3.0e38f;
+    float p = h * exp2(float(clamp(int(floor(log2(E / h))) + 1, 0, jmax)));
+    return p > E ? p : min(2.0f * p, highest);
+}
+
+// Integral over one smooth piece [Ea, Eb] of E (no cone kink inside), without the factor sigma_s I color 2/h.
+SM_FN vec3 smSpotPiece(SmSpotRay r, SmMedium m, float Ea, float Eb) {
+    vec3 sum = vec3(0.0f);
+    if (!(Eb > Ea)) return sum;
+    float h = r.h;
+    float dpsi = smSpotDeltaPsi(h, Ea, Eb);
+    int nUni = clamp(int(ceil(dpsi / SM_PANEL_PSI)), 1, 16);
+    float stepPsi = dpsi / float(nUni);
+    float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
+    float sigMin = min(m.sigmaT.x, min(m.sigmaT.y, m.sigmaT.z));
+    bool optGrid = sigMax * (Eb - Ea) > SM_PANEL_TAU;
+    float optStep = optGrid ? SM_PANEL_TAU / sigMax : 0.0f;  // guarded: sigMax > 0 here
+    float minStep = 1e-6f * (Eb - Ea);
+    int kUni = 1;
+    int kOpt = 1;
+    float nextUni = nUni > 1 ? smSpotEAdvance(h, Ea, stepPsi) : 3.0e38f;
+    float Ecur = Ea;
+    for (int it = 0; it < SM_MAX_PANELS; ++it) {
+        float limit = Ecur + minStep;
+        while (kUni < nUni && nextUni <= limit) {
+            ++kUni;
+            nextUni = kUni < nUni ? smSpotEAdvance(h, Ea, stepPsi * float(kUni)) : 3.0e38f;
+        }
+        float nextOpt = 3.0e38f;
+        if (optGrid && sigMax * (Ecur - Ea) < SM_TAU_CUTOFF) {  // quotient below < 30: no int overflow
+            kOpt = max(kOpt, int(floor((Ecur - Ea) / optStep)) + 1);
+            nextOpt = Ea + optStep * float(kOpt);
+            if (nextOpt <= limit) nextOpt += optStep;
+        }
+        float nextHg = smSpotHgNext(h, m.g, limit);
+        float Enext = min(Eb, min(nextUni, min(nextOpt, nextHg)));
+        if (it == SM_MAX_PANELS - 1) Enext = Eb;
+        sum += smSpotPanel(r, m, Ecur, Enext);
+        if (Enext >= Eb) break;
+        // Every channel has decayed by e^-60 relative to the start of the piece: the rest is negligible.
+        if (sigMin * (Enext - Ea) > SM_TAU_CUTOFF) break;
+        Ecur = Enext;
+    }
+    return sum;
+}
+
+// THE UNSHADOWED (lit) SPOT INTEGRAL over [t0, t1] (inside [0, tMax] of the setup), RGB radiance. Clips to
+// the outer cone, splits at the inner-cone kink, integrates each piece. Also the per-step primitive of
+// the marcher: sum over steps of smSpotSegment(r, ..., t_i, t_i+1) * V(x_mid) (DESIGN.md point 4); the
+// steps then equal the whole to the quadrature accuracy.
+SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
+    float a = max(t0, r.tOut0);
+    float b = min(t1, r.tOut1);
+    if (!(b > a)) return vec3(0.0f);
+    float ia = b;
+    float ib = b;
+    if (r.tIn1 > r.tIn0) {
+        ia = clamp(r.tIn0, a, b);
+        ib = clamp(r.tIn1, a, b);
+    }
+    float Ea = smSpotE(r.h, a - r.tc);
+    float Eia = max(smSpotE(r.h, ia - r.tc), Ea);
+    float Eib = max(smSpotE(r.h, ib - r.tc), Eia);
+    float Eb = max(smSpotE(r.h, b - r.tc), Eib);
+    vec3 s = smSpotPiece(r, m, Ea, Eia) + smSpotPiece(r, m, Eia, Eib) + smSpotPiece(r, m, Eib, Eb);
+    return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
+}
+
+// Convenience: setup + segment for one call.
+SM_FN vec3 smSpotLitSegment(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t0, float t1) {
+    return smSpotSegment(smSpotRaySetup(o, w, light, t1), light, m, t0, t1);
+}
+
+// The integrand itself at t (radiance per unit length), straight from the definition, for a naive
+// midpoint-rule marcher (sample * dt) and for tests. d is clamped to the light's radius.
+SM_FN vec3 smSpotIntegrand(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t) {
+    vec3 v = o + t * w - light.position;
+    float d = max(length(v), max(light.radius, 1e-30f));
+    vec3 l = v / d;
+    float cone = light.cosOuter < 0.0f ? 1.0f : smSpotCone(dot(light.direction, l), light.cosInner, light.cosOuter);
+    float phase = smHgPhase(-dot(l, w), m.g);
+    return m.sigmaS * light.color * exp(-m.sigmaT * max(d + t, 0.0f)) *
+           (light.intensity * phase * cone / (d * d));
+}
+
+// ------------------------------------------------------------------------------------- directional
+// DIRECTIONAL CLOSED FORM. l = travel direction, k = dot(w, l), d(t) = max(0, d0 + k t) with
+// d0 = dot(o - planePoint, l) (distance past the bounding plane). Phase and A are constant
+// (cos theta = dot(l, -w) = -k, A = 1), there is no 1/d^2, so on a piece where d is linear or zero the
+// exponent sigma_t (d + t) = alpha + beta t is linear with beta = sigma_t (1 + k) or sigma_t, both >= 0:
+//
+//   int_ta^tb exp(-(alpha + beta t)) dt = exp(-(alpha + beta ta)) (tb - ta) phi(beta (tb - ta)),
+//   phi(x) = (1 - e^-x) / x  (smOneMinusExpOverX; phi(0) = 1 is the no-extinction limit),
+//
+// so only exp of a non-positive argument appears and nothing is divided by sigma_t. The piece boundary
+// is where the ray crosses the plane (d0 + k t = 0), found by interpolation of the signed distances at
+// the ends (no division by k).
+SM_FN vec3 smExpLinearIntegral(vec3 startExponent, vec3 slope, float len) {
+    vec3 x = slope * len;
+    return exp(-max(startExponent, vec3(0.0f))) * len *
+           vec3(smOneMinusExpOverX(x.x), smOneMinusExpOverX(x.y), smOneMinusExpOverX(x.z));
+}
+
+SM_FN vec3 smDirSegment(vec3 o, vec3 w, SmDirLight light, SmMedium m, float t0, float t1) {
+    if (!(t1 > t0)) return vec3(0.0f);
+    float k = clamp(dot(w, light.direction), -1.0f, 1.0f);
+    float onePlusK = max(1.0f + k, 0.0f);
+    float d0 = dot(o - light.planePoint, light.direction);
+    float dA = d0 + k * t0;
+    float dB = d0 + k * t1;
+    // Two pieces [t0, tp] and [tp, t1] (either may be empty); zeroFirst: d = 0 on the first, linear on the
+    // second (the ray enters the lit region through the plane), else the other way round.
+    float tp = t0;
+    bool zeroFirst = true;
+    if (dA <= 0.0f && dB <= 0.0f) {
+        tp = t1;
+    } else if ((dA < 0.0f) != (dB < 0.0f)) {
+        tp = clamp(t0 + (t1 - t0) * (dA / (dA - dB)), t0, t1);  // opposite signs: dA / (dA - dB) in [0, 1]
+        zeroFirst = dA < 0.0f;
+    }
+    vec3 sigLin = m.sigmaT * onePlusK;
+    vec3 sum = vec3(0.0f);
+    if (zeroFirst) {
+        sum += smExpLinearIntegral(m.sigmaT * t0, m.sigmaT, tp - t0);
+        sum += smExpLinearIntegral(m.sigmaT * (max(d0 + k * tp, 0.0f) + tp), sigLin, t1 - tp);
+    } else {
+        sum += smExpLinearIntegral(m.sigmaT * (max(dA, 0.0f) + t0), sigLin, tp - t0);
+        sum += smExpLinearIntegral(m.sigmaT * tp, m.sigmaT, t1 - tp);
+    }
+    float phase = smHgPhase(-k, m.g);
+    return sum * m.sigmaS * light.color * (light.intensity * phase);
+}
+
+// The directional integrand at t (radiance per unit length), for midpoint marching and tests.
+SM_FN vec3 smDirIntegrand(vec3 o, vec3 w, SmDirLight light, SmMedium m, float t) {
+    float k = dot(w, light.direction);
+    float d = max(dot(o + t * w - light.planePoint, light.direction), 0.0f);
+    return m.sigmaS * light.color * exp(-m.sigmaT * max(d + t, 0.0f)) * (light.intensity * smHgPhase(-k, m.g));
+}
+
+#endif  // TAVS_SCATTER_MATH_GLSL

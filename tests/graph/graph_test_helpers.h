@@ -1,0 +1,50 @@
+// Small helpers shared by the graph tests.
+#pragma once
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "graph/frame_graph.h"
+
+// gmock is not linked; a substring check with the whole message on failure.
+#define EXPECT_CONTAINS(text, part)                                                \
+    EXPECT_NE(std::string(text).find(part), std::string::npos)                     \
+        << "message \"" << (text) << "\" does not contain \"" << (part) << "\""
+
+namespace tavs::graph::test {
+
+inline const ImageDesc kColorDesc{VK_FORMAT_R16G16B16A16_SFLOAT, 64, 32};
+inline const ImageDesc kDepthDesc{VK_FORMAT_D32_SFLOAT_S8_UINT, 64, 32};
+inline const BufferDesc kBufferDesc{256};
+
+struct NoData {};
+struct OneImage {
+    ImageHandle h;
+};
+struct OneBuffer {
+    BufferHandle h;
+};
+inline constexpr auto noExec = [](PassContext&, const auto&) {};
+
+inline const CompiledPass& passNamed(const CompiledPlan& plan, const std::string& name) {
+    for (const CompiledPass& p : plan.passes)
+        if (p.name == name) return p;
+    throw std::runtime_error("no compiled pass " + name);
+}
+
+// Runs f and returns the GraphError message (fails the test if nothing or something else is thrown).
+template <class F>
+std::string graphErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const GraphError& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "unexpected exception: " << e.what();
+        return {};
+    }
+    ADD_FAILURE() << "no GraphError thrown";
+    return {};
+}
+
+}  // namespace tavs::graph::test

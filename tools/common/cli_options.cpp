@@ -1,0 +1,109 @@
+#include "tools/common/cli_options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "core/error.h"
+#include "scene/defaults.h"
+#include "scene/gltf_loader.h"
+
+#ifndef TAVS_SOURCE_DIR
+#define TAVS_SOURCE_DIR "."
+#endif
+
+namespace tavs::tools {
+
+void addSceneOptions(CLI::App& app, SceneOptions& o) {
+    app.add_option("scene", o.scenePath, "glTF 2.0 scene (.gltf or .glb); default: the bundled box room with the bunny");
+    app.add_option("--size", o.size, "image size WxH")->capture_default_str();
+    app.add_option("--sigma-a", o.sigmaA, "absorption coefficient per scene unit: x or r,g,b (overrides the scene)");
+    app.add_option("--sigma-s", o.sigmaS, "scattering coefficient per scene unit: x or r,g,b (overrides the scene)");
+    app.add_option("--g", o.g, "Henyey-Greenstein asymmetry in (-1, 1) (overrides the scene)");
+    app.add_option("--shadow-map", o.shadowMapSize, "shadow map resolution (texels per side, 16..16384)")->capture_default_str();
+    app.add_option("--pcf", o.pcfRadius, "PCF kernel radius in texels (0..4): (2r+1)^2 comparison taps")->capture_default_str();
+    app.add_option("--bias", o.biasConstant, "shadow map constant depth bias (depth-format units)")->capture_default_str();
+    app.add_option("--slope-bias", o.biasSlope, "shadow map slope-scaled depth bias")->capture_default_str();
+    app.add_option("--ambient", o.ambient, "ambient radiance on surfaces")->capture_default_str();
+}
+
+std::string defaultScenePath() {
+    namespace fs = std::filesystem;
+    const fs::path candidates[] = {fs::path(TAVS_SOURCE_DIR) / "assets" / "default_scene.glb",
+                                   fs::path("/usr/local/share/tavs/default_scene.glb"), fs::path("/usr/share/tavs/default_scene.glb")};
+    for (const auto& c : candidates)
+        if (fs::exists(c)) return c.string();
+    return candidates[0].string();
+}
+
+void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
+    unsigned long a = 0, b = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%lu%c%lu%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') || a == 0 || b == 0 || a > 16384 ||
+        b > 16384)
+        throwBadInput("--size: expected WxH with 1 <= W, H <= 16384, got '" + text + "'");
+    w = uint32_t(a);
+    h = uint32_t(b);
+}
+
+glm::vec3 parseRgb(const std::string& text, const char* option) {
+    std::vector<float> v;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        try {
+            size_t used = 0;
+            float f = std::stof(item, &used);
+            if (used != item.size()) throw std::invalid_argument(item);
+            v.push_back(f);
+        } catch (const std::exception&) {
+            throwBadInput(std::string(option) + ": '" + text + "' is not a number or r,g,b");
+        }
+    }
+    if (v.size() != 1 && v.size() != 3) throwBadInput(std::string(option) + ": expected x or r,g,b, got '" + text + "'");
+    glm::vec3 c = v.size() == 1 ? glm::vec3(v[0]) : glm::vec3(v[0], v[1], v[2]);
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(c[i]) || c[i] < 0.0f) throwBadInput(std::string(option) + ": must be finite and >= 0, got '" + text + "'");
+    return c;
+}
+
+scene::Scene loadSceneWithOverrides(const SceneOptions& o) {
+    scene::Scene s = scene::loadScene(o.scenePath.empty() ? defaultScenePath() : o.scenePath);
+    scene::applyDefaults(s);
+    if (!o.sigmaA.empty()) s.medium.sigmaA = parseRgb(o.sigmaA, "--sigma-a");
+    if (!o.sigmaS.empty()) s.medium.sigmaS = parseRgb(o.sigmaS, "--sigma-s");
+    if (o.g) {
+        if (!std::isfinite(*o.g) || *o.g <= -1.0f || *o.g >= 1.0f) throwBadInput("--g: must be in (-1, 1)");
+        s.medium.g = *o.g;
+    }
+    return s;
+}
+
+render::RendererSettings rendererSettings(const SceneOptions& o) {
+    render::RendererSettings r;
+    parseSize(o.size, r.width, r.height);
+    if (o.shadowMapSize < 16 || o.shadowMapSize > 16384) throwBadInput("--shadow-map: must be between 16 and 16384");
+    if (o.pcfRadius < 0 || o.pcfRadius > 4) throwBadInput("--pcf: must be between 0 and 4");
+    if (!std::isfinite(o.biasConstant) || !std::isfinite(o.biasSlope) || o.biasConstant < 0 || o.biasSlope < 0)
+        throwBadInput("--bias/--slope-bias: must be finite and >= 0");
+    if (!std::isfinite(o.ambient) || o.ambient < 0) throwBadInput("--ambient: must be finite and >= 0");
+    r.shadow.size = o.shadowMapSize;
+    r.shadow.biasConstant = o.biasConstant;
+    r.shadow.biasSlope = o.biasSlope;
+    r.surface.pcfRadius = o.pcfRadius;
+    r.surface.ambient = glm::vec3(o.ambient);
+    return r;
+}
+
+int reportError(const char* tool, const std::exception& e) {
+    int code = 1;
+    if (const auto* te = dynamic_cast<const tavs::Error*>(&e)) code = te->kind() == ErrorKind::BadInput ? 2 : 1;
+    std::string msg = e.what();
+    for (char& c : msg)
+        if (c == '\n' || c == '\r') c = ' ';
+    std::fprintf(stderr, "%s: error: %s\n", tool, msg.c_str());
+    return code;
+}
+
+}  // namespace tavs::tools

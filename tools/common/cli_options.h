@@ -1,0 +1,38 @@
+// Options shared by tavs-render and tavs-profile: scene, size, medium overrides, shadow settings.
+// Parsing is CLI11's; the values are validated here so both tools reject the same bad input the same way.
+#pragma once
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <glm/glm.hpp>
+
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace tavs::tools {
+
+struct SceneOptions {
+    std::string scenePath;  // empty = the bundled default scene
+    std::string size = "512x512";
+    std::string sigmaA, sigmaS;  // "x" or "r,g,b"
+    std::optional<float> g;
+    uint32_t shadowMapSize = 1024;
+    int pcfRadius = 1;
+    float biasConstant = 1.25f, biasSlope = 1.75f;
+    float ambient = 0.02f;
+};
+
+void addSceneOptions(CLI::App& app, SceneOptions& o);
+std::string defaultScenePath();
+// Loads the scene (or the default), applies defaults and the medium overrides. Throws tavs::Error.
+scene::Scene loadSceneWithOverrides(const SceneOptions& o);
+render::RendererSettings rendererSettings(const SceneOptions& o);
+// "512x384" -> (512, 384); throws BadInput naming the option.
+void parseSize(const std::string& text, uint32_t& w, uint32_t& h);
+glm::vec3 parseRgb(const std::string& text, const char* option);
+
+// Maps an exception to the tools' exit codes: 2 bad input, 1 runtime/Vulkan failure. Prints one line.
+int reportError(const char* tool, const std::exception& e);
+
+}  // namespace tavs::tools

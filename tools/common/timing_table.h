@@ -1,0 +1,35 @@
+// Collects per-pass GPU times over frames and prints them as a table (frames, mean, median, p95,
+// min, max in ms, share of the frame). Shared by tavs-render and tavs-profile.
+#pragma once
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vk/gpu_timer.h"
+
+namespace tavs::tools {
+
+struct PassStats {
+    std::string name;
+    size_t frames = 0;
+    double mean = 0, median = 0, p95 = 0, min = 0, max = 0, share = 0;
+};
+
+class TimingTable {
+public:
+    void add(const vk::FrameTimings& t, double cpuMs);
+    size_t frames() const { return frames_; }
+    std::vector<PassStats> stats() const;  // in first-seen order, plus a final "frame (GPU)" row
+    void print(std::FILE* out) const;
+
+private:
+    std::vector<std::string> order_;
+    std::map<std::string, std::vector<double>> samples_;
+    std::vector<double> gpuFrame_, cpuFrame_;
+    size_t frames_ = 0;
+};
+
+PassStats summarize(const std::string& name, std::vector<double> v);
+
+}  // namespace tavs::tools
