@@ -38,7 +38,8 @@ void main() {
         }
         float ndl = max(0.0, dot(n, l));
         if (ndl > 0.0 && falloff > 0.0) {
-            float v = shadowVisibility(shadowMap, worldPos);
+            // lightPlane.w == 2: no caster can shadow the view, so the shadow map was not rendered.
+            float v = frame.lightPlane.w > 1.5 ? 1.0 : shadowVisibility(shadowMap, worldPos);
             direct = albedo * (1.0 / 3.14159265358979) * frame.lightRadiance.rgb * ndl * falloff * v * exp(-sigmaT * lightPath);
         }
     }

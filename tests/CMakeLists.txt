@@ -31,10 +31,25 @@ function(tavs_test_dir dir)
 endfunction()
 
 tavs_test_dir(graph tavs_graph)
-tavs_test_dir(math tavs_core)
-tavs_test_dir(scene tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-if(TARGET tavs_render_support)
-  tavs_test_dir(render tavs_render_support)
-  tavs_test_dir(stress tavs_render_support)
-  tavs_test_dir(badinput tavs_render_support)
+# Double-precision reference integrator (tests/support), the truth the maths and render tests compare to.
+add_library(tavs_reference STATIC support/reference_integrator.cpp)
+target_include_directories(tavs_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tavs_reference PUBLIC tavs_core)
+target_compile_options(tavs_reference PRIVATE ${TAVS_WARNINGS})
+
+tavs_test_dir(math tavs_core tavs_reference)
+if(TARGET tavs_math_tests)  # the GLSL-compiles test runs glslangValidator on a shader including common/
+  target_compile_definitions(tavs_math_tests PRIVATE TAVS_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}"
+                             TAVS_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()
+tavs_test_dir(scene tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+# Support for tests that render on lavapipe.
+add_library(tavs_gpu_test_support STATIC support/gpu_test.cpp)
+target_link_libraries(tavs_gpu_test_support PUBLIC tavs_engine tavs_io GTest::gtest)
+target_include_directories(tavs_gpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tavs_gpu_test_support PRIVATE TAVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(tavs_gpu_test_support PRIVATE ${TAVS_WARNINGS})
+
+tavs_test_dir(render tavs_gpu_test_support)
+tavs_test_dir(stress tavs_gpu_test_support)
+tavs_test_dir(badinput tavs_gpu_test_support)

@@ -49,8 +49,10 @@
 //   (a) a uniform grid in psi, spacing <= SM_PANEL_PSI (pi/16)           -- the smooth geometry/cone part;
 //   (b) a uniform grid in optical path sigma_t,max * (t_c + E), spacing SM_PANEL_TAU optical units, up to
 //       SM_TAU_CUTOFF                                                    -- extinction (dense media);
-//   (c) for |g| > 0.1 a geometric grid E = h 2^(-+j) towards the HG peak (theta -> 0 is E -> 0 for g > 0,
-//       theta -> pi is E -> inf for g < 0), down to the peak width (1 - |g|) / sqrt(|g|).
+//   (c) for |g| > 0.1 a geometric grid E = h 2^(-+j/2) towards the HG peak (theta -> 0 is E -> 0 for g > 0,
+//       theta -> pi is E -> inf for g < 0), down to the peak width (1 - |g|) / sqrt(|g|);
+//   (d) when the extinction varies over the piece, Eb <= 2 max(Ea, h): psi -> pi/2 is a pole of E(psi),
+//       so exp(-sigma_t E) is far from polynomial in psi on a panel reaching towards it (log2(E/h) panels).
 // Each panel [Ea, Eb] is integrated in its own local angle delta = psi - psi(Ea) in [0, dpsi]:
 //   dpsi = atan(h (Eb - Ea), h^2 + Ea Eb)           (exact angle difference, no global angle),
 //   E(delta) = h (Ea cos delta + h sin delta) / (h cos delta - Ea sin delta)   (tan addition theorem),
@@ -224,18 +226,26 @@ SM_FN float smConeF(vec3 p, vec3 w, vec3 axis, float cosA, float t) {
 // rays parallel to the surface (a = 0: the far root goes to +-inf, or the linear case), grazing rays
 // (disc < 0: no candidates) and the camera inside or outside. Roots use the cancellation-free form
 // qq = -(b + sign(b) sqrt(disc)), r = qq / a, c / qq.
+// The quadric is written around the line's closest point to the apex, t = tp + s with tp = dot(apex - o, w)
+// and p' = w x ((o - apex) x w) (accurate cross products): its coefficients are then O(|p'|), O(|p'|^2),
+// so a ray passing close to the apex from far away does not lose the discriminant to cancellation (with
+// p itself, b^2 and a c are ~|p|^2 and their difference ~|p'|^2: all digits gone for |p'| / |p| < 1e-3).
 SM_FN bool smClipRayToCone(vec3 o, vec3 w, vec3 apex, vec3 axis, float cosA, SM_INOUT(float) t0,
                            SM_INOUT(float) t1) {
     if (!(t1 > t0)) return false;
-    vec3 p = o - apex;
+    vec3 p0 = o - apex;
+    float tp = -dot(p0, w);
+    vec3 p = cross(w, smCrossAccurate(p0, w));  // o + tp w - apex, the perpendicular from the apex
+    float s0 = t0 - tp;
+    float s1 = t1 - tp;
     float ws = dot(w, axis);
     float ps = dot(p, axis);
     float c2 = cosA * cosA;
     float qa = ws * ws - c2;
     float qb = ws * ps - c2 * dot(w, p);
     float qc = ps * ps - c2 * dot(p, p);
-    float ra = t1;
-    float rb = t1;
+    float ra = s1;
+    float rb = s1;
     if (qa != 0.0f) {
         float disc = qb * qb - qa * qc;
         if (disc >= 0.0f) {
@@ -248,25 +258,28 @@ SM_FN bool smClipRayToCone(vec3 o, vec3 w, vec3 apex, vec3 axis, float cosA, SM_
         ra = -0.5f * qc / qb;
         rb = ra;
     }
-    float b1 = clamp(min(ra, rb), t0, t1);
-    float b2 = clamp(max(ra, rb), t0, t1);
-    float lo = t1;
-    float hi = t0;
-    if (b1 > t0 && smConeF(p, w, axis, cosA, 0.5f * (t0 + b1)) >= 0.0f) {
-        lo = min(lo, t0);
+    float b1 = clamp(min(ra, rb), s0, s1);
+    float b2 = clamp(max(ra, rb), s0, s1);
+    float lo = s1;
+    float hi = s0;
+    if (b1 > s0 && smConeF(p, w, axis, cosA, 0.5f * (s0 + b1)) >= 0.0f) {
+        lo = min(lo, s0);
         hi = max(hi, b1);
     }
     if (b2 > b1 && smConeF(p, w, axis, cosA, 0.5f * (b1 + b2)) >= 0.0f) {
         lo = min(lo, b1);
         hi = max(hi, b2);
     }
-    if (t1 > b2 && smConeF(p, w, axis, cosA, 0.5f * (b2 + t1)) >= 0.0f) {
+    if (s1 > b2 && smConeF(p, w, axis, cosA, 0.5f * (b2 + s1)) >= 0.0f) {
         lo = min(lo, b2);
-        hi = max(hi, t1);
+        hi = max(hi, s1);
     }
     if (!(hi > lo)) return false;
-    t0 = lo;
-    t1 = hi;
+    float n0 = lo == s0 ? t0 : clamp(tp + lo, t0, t1);  // untouched ends stay bit-exact
+    float n1 = hi == s1 ? t1 : clamp(tp + hi, t0, t1);
+    if (!(n1 > n0)) return false;
+    t0 = n0;
+    t1 = n1;
     return true;
 }
 
@@ -373,25 +386,27 @@ SM_FN vec3 smSpotPanel(SmSpotRay r, SmMedium m, float Ea, float Eb) {
     return s * hw;
 }
 
-// Next point of the HG grid above E (see header, grid (c)); 3e38 if none.
+// Next point of the HG grid above E (see header, grid (c)); 3e38 if none. Ratio sqrt(2) between points:
+// on [x, sqrt(2) x] the HG tail ~ theta^-3 has its pole 5.8 panel half-widths away, so 4-point GL is
+// good to ~1e-8 (ratio 2 measured 4e-5 against the reference).
 SM_FN float smSpotHgNext(float h, float g, float E) {
     float ag = abs(g);
     if (ag <= 0.1f) return 3.0e38f;
     float width = (1.0f - min(ag, 0.999f)) / sqrt(ag);  // HG peak half-width in theta
-    int jmax = clamp(int(ceil(log2(2.0f / width))), 1, 14);
-    if (g > 0.0f) {  // points h 2^-j, j = jmax..0, ascending
-        float lowest = h * exp2(-float(jmax));
+    int jmax = clamp(int(ceil(2.0f * log2(2.0f / width))), 1, 28);
+    if (g > 0.0f) {  // points h 2^(-j/2), j = jmax..0, ascending
+        float lowest = h * exp2(-0.5f * float(jmax));
         if (E < lowest) return lowest;
         if (E >= h) return 3.0e38f;
-        float p = h * exp2(-float(clamp(int(ceil(log2(h / E))) - 1, 0, jmax)));
-        return p > E ? p : 2.0f * p;
+        float p = h * exp2(-0.5f * float(clamp(int(ceil(2.0f * log2(h / E))) - 1, 0, jmax)));
+        return p > E ? p : 1.41421356f * p;
     }
-    // points h 2^j, j = 0..jmax, ascending
+    // points h 2^(j/2), j = 0..jmax, ascending
     if (E < h) return h;
-    float highest = h * exp2(float(jmax));
+    float highest = h * exp2(0.5f * float(jmax));
     if (E >= highest) return 3.0e38f;
-    float p = h * exp2(float(clamp(int(floor(log2(E / h))) + 1, 0, jmax)));
-    return p > E ? p : min(2.0f * p, highest);
+    float p = h * exp2(0.5f * float(clamp(int(floor(2.0f * log2(E / h))) + 1, 0, jmax)));
+    return p > E ? p : min(1.41421356f * p, highest);
 }
 
 // Integral over one smooth piece [Ea, Eb] of E (no cone kink inside), without the factor sigma_s I color 2/h.
@@ -406,13 +421,15 @@ SM_FN vec3 smSpotPiece(SmSpotRay r, SmMedium m, float Ea, float Eb) {
     float sigMin = min(m.sigmaT.x, min(m.sigmaT.y, m.sigmaT.z));
     bool optGrid = sigMax * (Eb - Ea) > SM_PANEL_TAU;
     float optStep = optGrid ? SM_PANEL_TAU / sigMax : 0.0f;  // guarded: sigMax > 0 here
-    float minStep = 1e-6f * (Eb - Ea);
+    // E = h tan(psi) has a pole at psi = pi/2: a function of E that varies there (the extinction) is not
+    // polynomial-like in psi on a panel reaching towards the pole, so panels past E = h keep Eb <= 2 Ea.
+    bool geoGrid = sigMax * (Eb - Ea) > 1e-6f;
     int kUni = 1;
     int kOpt = 1;
     float nextUni = nUni > 1 ? smSpotEAdvance(h, Ea, stepPsi) : 3.0e38f;
     float Ecur = Ea;
     for (int it = 0; it < SM_MAX_PANELS; ++it) {
-        float limit = Ecur + minStep;
+        float limit = Ecur * 1.000001f;  // grid points closer than this are skipped (relative: E spans decades)
         while (kUni < nUni && nextUni <= limit) {
             ++kUni;
             nextUni = kUni < nUni ? smSpotEAdvance(h, Ea, stepPsi * float(kUni)) : 3.0e38f;
@@ -424,7 +441,8 @@ SM_FN vec3 smSpotPiece(SmSpotRay r, SmMedium m, float Ea, float Eb) {
             if (nextOpt <= limit) nextOpt += optStep;
         }
         float nextHg = smSpotHgNext(h, m.g, limit);
-        float Enext = min(Eb, min(nextUni, min(nextOpt, nextHg)));
+        float nextGeo = geoGrid ? 2.0f * max(Ecur, h) : 3.0e38f;
+        float Enext = min(min(Eb, nextGeo), min(nextUni, min(nextOpt, nextHg)));
         if (it == SM_MAX_PANELS - 1) Enext = Eb;
         sum += smSpotPanel(r, m, Ecur, Enext);
         if (Enext >= Eb) break;

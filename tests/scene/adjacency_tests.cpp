@@ -152,7 +152,13 @@ TEST(SceneAdjacency, OneMillionTrianglesInAFewSeconds) {
     const auto start = std::chrono::steady_clock::now();
     buildAdjacency(m);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 3.0);
+    // The brief's budget is "a couple of seconds" for an optimised build; sanitizer/debug builds are
+    // ~10x slower, so they only get a hang guard.
+#if defined(__SANITIZE_ADDRESS__) || !defined(NDEBUG)
+    EXPECT_LT(seconds, 60.0);
+#else
+    EXPECT_LT(seconds, 2.0);
+#endif
     EXPECT_FALSE(m.closed);
     // An interior quad's diagonal: triangle 0 of quad (1,1), edge 2 (i+n+2 -> i) borders triangle 1.
     const uint32_t q = 1 * n + 1, i = 1 * (n + 1) + 1;

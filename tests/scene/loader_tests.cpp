@@ -99,8 +99,8 @@ TEST(SceneLoader, StripAndFanBecomeTriangleLists) {
     b.addNode({{"mesh", 1}});
     b.setScene({0, 1});
     const Scene s = loadScene(b.write(testDir(), "strip.gltf"));
-    // Strip: odd triangles swap their first two successors to keep the winding (spec 3.7.2.1).
-    EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2, 2, 1, 3, 2, 3, 4}));
+    // Strip triangle i = (p_i, p_{i+1+i%2}, p_{i+2-i%2}): odd ones swap to keep the winding (spec 3.7.2.1).
+    EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2, 1, 3, 2, 2, 3, 4}));
     EXPECT_EQ(s.meshes[1].indices, (std::vector<uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
 }
 
@@ -253,6 +253,27 @@ TEST(SceneLoader, SecondSceneSelectedBySceneProperty) {
     expectVec3(s.boundsMin, {10, 0, 0});
     ASSERT_EQ(drawItems(s).size(), 1u);
     EXPECT_EQ(drawItems(s)[0].node, 1u);
+}
+
+}  // namespace
+}  // namespace tavs::scene::test
+
+namespace tavs::scene::test {
+namespace {
+
+// The repository's own default scene must load (and be closed where it is meant to be solid).
+TEST(SceneLoader, RepositoryDefaultSceneLoads) {
+    const std::filesystem::path asset =
+        std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "assets" / "default_scene.glb";
+    if (!std::filesystem::exists(asset)) GTEST_SKIP() << "no " << asset;
+    const Scene s = loadScene(asset.string());
+    EXPECT_FALSE(s.meshes.empty());
+    EXPECT_FALSE(drawItems(s).empty());
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(std::isfinite(s.boundsMin[c]));
+        EXPECT_LT(s.boundsMin[c], s.boundsMax[c] + 1e-6f);
+    }
+    for (const Mesh& m : s.meshes) EXPECT_EQ(m.adjacency.size(), 2 * m.indices.size());
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--bias", o.biasConstant, "shadow map constant depth bias (depth-format units)")->capture_default_str();
     app.add_option("--slope-bias", o.biasSlope, "shadow map slope-scaled depth bias")->capture_default_str();
     app.add_option("--ambient", o.ambient, "ambient radiance on surfaces")->capture_default_str();
+    app.add_option("--method", o.method, "in-scatter method: full (march every pixel) or hybrid (shadow volumes bound the marching)")
+        ->capture_default_str();
+    app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
 }
 
 std::string defaultScenePath() {
@@ -88,6 +91,11 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     if (!std::isfinite(o.biasConstant) || !std::isfinite(o.biasSlope) || o.biasConstant < 0 || o.biasSlope < 0)
         throwBadInput("--bias/--slope-bias: must be finite and >= 0");
     if (!std::isfinite(o.ambient) || o.ambient < 0) throwBadInput("--ambient: must be finite and >= 0");
+    if (o.method == "full") r.method = passes::ScatterMethod::Full;
+    else if (o.method == "hybrid") r.method = passes::ScatterMethod::Hybrid;
+    else throwBadInput("--method: expected full or hybrid, got '" + o.method + "'");
+    if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
+    r.steps = o.steps;
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;
     r.shadow.biasSlope = o.biasSlope;

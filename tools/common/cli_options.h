@@ -21,6 +21,8 @@ struct SceneOptions {
     int pcfRadius = 1;
     float biasConstant = 1.25f, biasSlope = 1.75f;
     float ambient = 0.02f;
+    std::string method = "hybrid";
+    uint32_t steps = 64;
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& o);

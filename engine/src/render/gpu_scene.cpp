@@ -8,6 +8,7 @@ GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : it
     for (const auto& m : scene.meshes) {
         GpuMesh g;
         g.baseColor = m.baseColor;
+        g.closed = m.closed;
         if (m.positions.empty() || m.indices.empty()) {
             meshes_.push_back(std::move(g));
             continue;

@@ -16,6 +16,7 @@ struct GpuMesh {
     uint32_t indexCount = 0;
     uint32_t adjacencyCount = 0;
     glm::vec4 baseColor{1.0f};
+    bool closed = false;  // closed 2-manifold: only its light-facing side needs silhouettes
 };
 
 class GpuScene {

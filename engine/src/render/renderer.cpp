@@ -20,6 +20,8 @@ void expand(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::
 
 uint32_t bytesPerPixel(Aov a) { return a == Aov::Depth ? 4 : 16; }
 
+constexpr float kNoShadowCasters = 2.0f;  // FrameUniforms::lightPlane.w: lit, but nothing can shadow
+
 }  // namespace
 
 const char* aovName(Aov a) {
@@ -27,6 +29,7 @@ const char* aovName(Aov a) {
         case Aov::Beauty: return "beauty";
         case Aov::Surface: return "surface";
         case Aov::Depth: return "depth";
+        case Aov::Scatter: return "scatter";
         default: return "?";
     }
 }
@@ -45,11 +48,14 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       backend_(ctx, resources_, settings.framesInFlight),
       shadowMapPass_(ctx),
       surfacePass_(ctx),
-      combinePass_(ctx) {
+      combinePass_(ctx),
+      shadowVolumePass_(ctx),
+      scatterPass_(ctx) {
     if (settings.width == 0 || settings.height == 0 || settings.width > 16384 || settings.height > 16384)
         throwBadInput("image size must be between 1x1 and 16384x16384");
     if (settings.shadow.size < 16 || settings.shadow.size > 16384) throwBadInput("shadow map size must be between 16 and 16384");
     if (settings.framesInFlight == 0 || settings.framesInFlight > 8) throwBadInput("frames in flight must be 1..8");
+    if (settings.steps == 0 || settings.steps > 4096) throwBadInput("steps must be between 1 and 4096");
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
     samplers_.nearestClamp = vk::Sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     samplers_.linearClamp = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
@@ -114,7 +120,15 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     light_.present = scene_.light.intensity > 0.0f && glm::any(glm::greaterThan(scene_.light.color, glm::vec3(0.0f)));
     SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
+    const auto items = gpuScene_->items();
+    casters_ = analyzeCasters(scene_, items, world_, light_, camera_.position,
+                              2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar);
+    scatterActive_ = light_.present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
+    const bool hybrid = settings_.method == passes::ScatterMethod::Hybrid;
+    // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
+    const bool needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !hybrid));
     gpu::FrameUniforms u = frameUniforms(camera_, light_, scene_.medium, surface, w, h);
+    if (light_.present && casters_.casters.empty()) u.lightPlane.w = kNoShadowCasters;
     uniforms_[slot].upload(&u, sizeof(u));
 
     passes::PassFrame pf;
@@ -129,16 +143,28 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     pf.samplers = &samplers_;
 
     graph::FrameGraph g;
-    graph::ImageHandle shadow = light_.present ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
+    graph::ImageHandle shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
     passes::SurfaceOutputs surf = surfacePass_.add(g, pf, shadow);
-    graph::ImageHandle beauty = combinePass_.add(g, pf, surf.radiance, graph::ImageHandle{});
+    graph::ImageHandle scatter;
+    if (scatterActive_) {
+        passes::ScatterInputs in;
+        in.shadowMap = shadow;
+        in.distance = surf.distance;
+        in.method = settings_.method;
+        in.steps = settings_.steps;
+        in.cameraVolumeCount = casters_.cameraVolumeCount;
+        if (hybrid && !casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, surf.distance, casters_.casters);
+        scatter = scatterPass_.add(g, pf, in);
+    }
+    graph::ImageHandle beauty = combinePass_.add(g, pf, surf.radiance, scatter);
     for (Aov a : request.readback) {
         auto& target = readback_[slot][size_t(a)];
         if (!target)
             target = std::make_unique<graph::PersistentBuffer>(std::string("readback_") + aovName(a), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
         target->ensure(resources_, {VkDeviceSize(w) * h * bytesPerPixel(a)});
-        graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : surf.distance;
-        passes::addReadbackPass(g, pf, aovName(a), src, *target);
+        graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : a == Aov::Depth ? surf.distance : scatter;
+        if (src.valid()) passes::addReadbackPass(g, pf, aovName(a), src, *target);
+        else std::memset(target->physical().mapped, 0, size_t(target->physical().size));  // culled scatter: exactly zero
     }
     if (request.readback.empty()) g.markOutput(beauty);
     g.compile();

@@ -12,8 +12,11 @@
 #include "graph/persistent.h"
 #include "passes/combine_pass.h"
 #include "passes/pass_frame.h"
+#include "passes/scatter_pass.h"
+#include "passes/shadow_volume_pass.h"
 #include "passes/shadow_map_pass.h"
 #include "passes/surface_pass.h"
+#include "render/casters.h"
 #include "render/frame_setup.h"
 #include "render/gpu_scene.h"
 #include "scene/scene.h"
@@ -24,7 +27,7 @@
 
 namespace tavs::render {
 
-enum class Aov { Beauty, Surface, Depth, Count };
+enum class Aov { Beauty, Surface, Depth, Scatter, Count };
 const char* aovName(Aov a);
 std::optional<Aov> aovFromName(const std::string& name);
 
@@ -32,6 +35,8 @@ struct RendererSettings {
     uint32_t width = 512, height = 512;
     passes::ShadowMapSettings shadow;
     SurfaceSettings surface;
+    passes::ScatterMethod method = passes::ScatterMethod::Hybrid;
+    uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
     uint32_t framesInFlight = 1;
 };
 
@@ -66,6 +71,9 @@ public:
     const vk::Context& context() const { return ctx_; }
     const LightState& light() const { return light_; }
     const CameraState& camera() const { return camera_; }
+    const CasterAnalysis& casters() const { return casters_; }
+    // Whether this frame computed in-scatter (false: no light or sigma_s = 0, the scatter passes are culled).
+    bool scatterActive() const { return scatterActive_; }
 
 private:
     void ensurePersistent();
@@ -79,6 +87,8 @@ private:
     passes::ShadowMapPass shadowMapPass_;
     passes::SurfacePass surfacePass_;
     passes::CombinePass combinePass_;
+    passes::ShadowVolumePass shadowVolumePass_;
+    passes::ScatterPass scatterPass_;
 
     scene::Scene scene_;
     std::unique_ptr<GpuScene> gpuScene_;
@@ -90,6 +100,8 @@ private:
     std::vector<glm::mat4> world_, previousWorld_;
     CameraState camera_;
     LightState light_;
+    CasterAnalysis casters_;
+    bool scatterActive_ = false;
     graph::CompiledPlan lastPlan_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -36,6 +37,11 @@ void computeBounds(Scene& scene) {
             const glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
                               (c & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
             const glm::vec3 w = glm::vec3(m * glm::vec4(p, 1.0f));
+            // Checked per corner: glm::min/max would silently skip a NaN (inf * 0 in the product).
+            if (!finite(w))
+                throwBadInput((scene.sourcePath.empty() ? std::string("scene") : scene.sourcePath) +
+                              fmt::format(": nodes[{}]: scene bounds: not finite at t=0 (the world transform overflows)",
+                                          item.node));
             lo = glm::min(lo, w);
             hi = glm::max(hi, w);
         }
@@ -45,9 +51,6 @@ void computeBounds(Scene& scene) {
         lo = glm::vec3(-0.5f);
         hi = glm::vec3(0.5f);
     }
-    if (!finite(lo) || !finite(hi))
-        throwBadInput((scene.sourcePath.empty() ? std::string("scene") : scene.sourcePath) +
-                      ": scene bounds: not finite at t=0 (a transform overflows)");
     scene.boundsMin = lo;
     scene.boundsMax = hi;
 }

@@ -291,7 +291,10 @@ Scene loadScene(const std::string& path) {
                                : gltf.LoadASCIIFromString(&model, &err, &warn, src.json.data(),
                                                           static_cast<unsigned int>(src.json.size()), src.baseDir);
     // Warnings (e.g. a missing texture image) do not matter to us; errors do, even with ok == true.
-    if (!ok || !err.empty()) failInput(path, "tinygltf", err.empty() ? "failed to parse" : err);
+    if (!ok || !err.empty()) failInput(path, "tinygltf",
+                  err.empty() ? "failed to parse, without detail (the failing part is one tavs does not "
+                                "interpret: skins, images, textures or samplers)"
+                              : err);
 
     const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);
     validateModel(model, src, sceneIndex);

@@ -156,10 +156,10 @@ private:
             if (node.scale.size() != 0 && node.scale.size() != 3) fail(name, "scale needs 3 numbers");
             if (node.rotation.size() != 0 && node.rotation.size() != 4) fail(name, "rotation needs 4 numbers");
             if (node.matrix.size() != 0 && node.matrix.size() != 16) fail(name, "matrix needs 16 numbers");
-            if (!allFinite(node.translation)) fail(name + ".translation", "not finite");
-            if (!allFinite(node.rotation)) fail(name + ".rotation", "not finite");
-            if (!allFinite(node.scale)) fail(name + ".scale", "not finite");
-            if (!allFinite(node.matrix)) fail(name + ".matrix", "not finite");
+            if (!allFinite(node.translation)) fail(name + ".translation", "not finite in float range");
+            if (!allFinite(node.rotation)) fail(name + ".rotation", "not finite in float range");
+            if (!allFinite(node.scale)) fail(name + ".scale", "not finite in float range");
+            if (!allFinite(node.matrix)) fail(name + ".matrix", "not finite in float range");
             if (node.rotation.size() == 4) {
                 const double len2 = node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
                                     node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3];

@@ -79,6 +79,8 @@ void Context::checkRequirements(const Dispatch& d, VkPhysicalDevice pd, std::str
     if (props.apiVersion >= VK_API_VERSION_1_3) {
         d.vkGetPhysicalDeviceFeatures2(pd, &f2);
         need(f2.features.geometryShader, "geometryShader");
+        need(f2.features.depthClamp, "depthClamp");
+        need(f2.features.independentBlend, "independentBlend");
         need(f12.hostQueryReset, "hostQueryReset");
         need(f13.dynamicRendering, "dynamicRendering");
         need(f13.synchronization2, "synchronization2");
@@ -182,7 +184,8 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
         d.vkGetPhysicalDeviceFeatures2(ctx->physical_, &q);
         supported = q.features;
     }
-    f2.features.depthClamp = supported.depthClamp;
+    f2.features.depthClamp = VK_TRUE;        // shadow volumes: no near-plane clipping of quads
+    f2.features.independentBlend = VK_TRUE;  // shadow volumes: MAX bounds and ADD counts in one pass
     f2.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     f2.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
     const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};

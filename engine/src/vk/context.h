@@ -68,8 +68,8 @@ public:
     uint32_t validationErrorCount() const { return validationErrors_.load(); }
     std::vector<std::string> validationMessages() const;
 
-    // Checks the device meets tavs's requirements (Vulkan 1.3, geometry shaders, dynamic rendering,
-    // synchronization2, host query reset, push descriptors); throws naming what is missing.
+    // Checks the device meets tavs's requirements (Vulkan 1.3, geometry shaders, depth clamp, independent
+    // blend, dynamic rendering, synchronization2, host query reset, push descriptors); reports what is missing.
     static void checkRequirements(const Dispatch& d, VkPhysicalDevice pd, std::string* whyNot);
 
 private:

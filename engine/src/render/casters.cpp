@@ -1,0 +1,106 @@
+#include "render/casters.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace tavs::render {
+namespace {
+
+// Segment p + s d, s in [0, 1], against triangle (a, b, c), Moller-Trumbore with a small inflation.
+bool segmentHitsTriangle(glm::dvec3 p, glm::dvec3 d, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const double eps = 1e-6;
+    glm::dvec3 e1 = b - a, e2 = c - a;
+    glm::dvec3 pv = glm::cross(d, e2);
+    double det = glm::dot(e1, pv);
+    if (std::abs(det) < 1e-300) return false;
+    double inv = 1.0 / det;
+    glm::dvec3 tv = p - a;
+    double u = glm::dot(tv, pv) * inv;
+    if (u < -eps || u > 1.0 + eps) return false;
+    glm::dvec3 qv = glm::cross(tv, e1);
+    double v = glm::dot(d, qv) * inv;
+    if (v < -eps || u + v > 1.0 + eps) return false;
+    double s = glm::dot(e2, qv) * inv;
+    return s >= -eps && s <= 1.0 + eps;
+}
+
+bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
+    float t0 = 0.0f, t1 = 1.0f;
+    glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;
+    mn -= pad;
+    mx += pad;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-30f) {
+            if (p[i] < mn[i] || p[i] > mx[i]) return false;
+            continue;
+        }
+        float a = (mn[i] - p[i]) / d[i], b = (mx[i] - p[i]) / d[i];
+        t0 = std::max(t0, std::min(a, b));
+        t1 = std::min(t1, std::max(a, b));
+        if (t1 < t0) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
+    // Gribb-Hartmann planes of clip space -w <= x, y <= w, 0 <= z <= w.
+    const glm::vec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]);
+    const glm::vec4 r1(m[0][1], m[1][1], m[2][1], m[3][1]);
+    const glm::vec4 r2(m[0][2], m[1][2], m[2][2], m[3][2]);
+    const glm::vec4 r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+    const std::array<glm::vec4, 6> planes = {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r2, r3 - r2};
+    for (const auto& pl : planes) {
+        // The box corner farthest along the plane normal.
+        glm::vec3 c(pl.x >= 0 ? mx.x : mn.x, pl.y >= 0 ? mx.y : mn.y, pl.z >= 0 ? mx.z : mn.z);
+        if (glm::dot(glm::vec3(pl), c) + pl.w < 0.0f) return false;
+    }
+    return true;
+}
+
+CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,
+                              const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
+                              float rayLength) {
+    CasterAnalysis out;
+    const bool directional = light.type == scene::LightType::Directional;
+    const glm::dvec3 segStart(cameraPos);
+    const glm::dvec3 segDir = directional ? glm::dvec3(-light.direction) * double(rayLength) : glm::dvec3(light.position) - segStart;
+    for (uint32_t i = 0; i < items.size(); ++i) {
+        const auto& mesh = scene.meshes[items[i].mesh];
+        if (mesh.indices.empty()) continue;
+        const glm::mat4& m = world[items[i].node];
+        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+        for (int c = 0; c < 8; ++c) {
+            glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
+                        (c & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
+            glm::vec3 wp(m * glm::vec4(p, 1.0f));
+            mn = glm::min(mn, wp);
+            mx = glm::max(mx, wp);
+        }
+        if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) continue;
+        // Per triangle (world space): facing the light, and whether the camera segment crosses it.
+        const bool testCamera = segmentMayHitBox(glm::vec3(segStart), glm::vec3(segDir), mn, mx);
+        bool allFacing = true;
+        uint32_t crossings = 0;
+        const size_t triangles = mesh.indices.size() / 3;
+        for (size_t t = 0; t < triangles; ++t) {
+            glm::dvec3 a(m * glm::vec4(mesh.positions[mesh.indices[3 * t]], 1.0f));
+            glm::dvec3 b(m * glm::vec4(mesh.positions[mesh.indices[3 * t + 1]], 1.0f));
+            glm::dvec3 c(m * glm::vec4(mesh.positions[mesh.indices[3 * t + 2]], 1.0f));
+            glm::dvec3 n = glm::cross(b - a, c - a);
+            glm::dvec3 toLight = directional ? -glm::dvec3(light.direction) : glm::dvec3(light.position) - a;
+            const bool facing = glm::dot(n, toLight) > 0.0;
+            if (!facing) allFacing = false;
+            if (!testCamera && !allFacing) break;  // classification is all we still need
+            if (testCamera && (facing || !mesh.closed) && segmentHitsTriangle(segStart, segDir, a, b, c)) ++crossings;
+        }
+        if (mesh.closed && allFacing) continue;  // no silhouette: its volume is empty
+        out.casters.push_back(i);
+        out.cameraVolumeCount += crossings;
+    }
+    return out;
+}
+
+}  // namespace tavs::render

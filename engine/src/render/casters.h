@@ -1,0 +1,31 @@
+// Which draw items can cast a shadow the camera can see, and how many shadow volumes the camera starts
+// in: CPU-side decisions that let a frame skip the shadow-volume and marching work (issue: "skip what a
+// scene does not need") and make the hybrid bounds exact when the camera sits inside a shadow.
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/frame_setup.h"
+#include "scene/scene.h"
+
+namespace tavs::render {
+
+struct CasterAnalysis {
+    std::vector<uint32_t> casters;   // indices into the draw items
+    uint32_t cameraVolumeCount = 0;  // shadow volumes (as the geometry shader builds them) containing the camera
+};
+
+// An item casts unless (a) its world bounds miss the light's frustum (light rays inside the cone or
+// box never meet it) or (b) it is a closed mesh whose every triangle faces the light (its geometry-shader
+// volume has no silhouette, e.g. a closed room around the light). The camera count follows the geometry
+// shader's rules (closed meshes: light-facing triangles, open meshes: all) with a slightly inflated
+// triangle test, so it can over-count (more marching) but never under-count.
+CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,
+                              const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
+                              float rayLength);
+
+// Whether a world-space box may intersect the frustum of clip matrix m (Vulkan depth 0..1).
+bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx);
+
+}  // namespace tavs::render

@@ -1,0 +1,111 @@
+#include "passes/shadow_volume_pass.h"
+
+#include "shaders/embedded.h"
+#include "vk/check.h"
+
+namespace tavs::passes {
+namespace {
+
+void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
+    VkFormatProperties fp{};
+    ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &fp);
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
+        throw Error(ErrorKind::Vulkan, std::string("the device cannot blend ") + what + ", needed by the shadow-volume pass");
+}
+
+}  // namespace
+
+ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx) {
+    requireBlendable(ctx, kVolumeBoundsFormat, "R32G32_SFLOAT");
+    requireBlendable(ctx, kVolumeCountFormat, "R32_SFLOAT");
+    vk::GraphicsPipelineDesc d;
+    d.name = "shadow_volumes";
+    d.vert = shaders::shadow_volume_vert();
+    d.geom = shaders::shadow_volume_geom();
+    d.frag = shaders::shadow_volume_frag();
+    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+    d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
+    d.cull = VK_CULL_MODE_NONE;
+    d.depthClamp = true;  // no near/far clipping: a quad between the camera and the near plane still counts
+    d.colorFormats = {kVolumeBoundsFormat, kVolumeCountFormat};
+    VkPipelineColorBlendAttachmentState maxBlend{};
+    maxBlend.blendEnable = VK_TRUE;
+    maxBlend.srcColorBlendFactor = maxBlend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    maxBlend.colorBlendOp = VK_BLEND_OP_MAX;
+    maxBlend.srcAlphaBlendFactor = maxBlend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    maxBlend.alphaBlendOp = VK_BLEND_OP_MAX;
+    maxBlend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT;
+    VkPipelineColorBlendAttachmentState addBlend = maxBlend;
+    addBlend.colorBlendOp = VK_BLEND_OP_ADD;
+    addBlend.alphaBlendOp = VK_BLEND_OP_ADD;
+    addBlend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
+    d.blend = {maxBlend, addBlend};
+    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                  {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.pushConstantSize = sizeof(gpu::DrawPush);
+    d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
+    pipeline_ = vk::Pipeline(ctx, d);
+}
+
+ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
+                                          const std::vector<uint32_t>& casters) const {
+    struct Data {
+        ShadowVolumeOutputs out;
+        graph::ImageHandle distance;
+    };
+    const auto& data = graph.addPass<Data>(
+        "shadow_volumes",
+        [&](graph::PassBuilder& b, Data& d) {
+            d.out.bounds = b.write(b.createImage("volume_bounds", {kVolumeBoundsFormat, frame.width, frame.height}), graph::Access::ColorWrite);
+            d.out.count = b.write(b.createImage("volume_count", {kVolumeCountFormat, frame.width, frame.height}), graph::Access::ColorWrite);
+            d.distance = b.read(distance, graph::Access::FragmentSampled);
+        },
+        [this, frame, casters](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            VkRenderingAttachmentInfo colors[2]{};
+            const graph::ImageHandle targets[2] = {d.out.bounds, d.out.count};
+            for (int i = 0; i < 2; ++i) {
+                colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+                colors[i].imageView = pc.image(targets[i]).view;
+                colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+                colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+                colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            }
+            colors[0].clearValue.color = {{-3.0e38f, -3.0e38f, 0.0f, 0.0f}};
+            colors[1].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+            ri.layerCount = 1;
+            ri.colorAttachmentCount = 2;
+            ri.pColorAttachments = colors;
+            fn.vkCmdBeginRendering(cmd, &ri);
+            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vk::DescriptorWriter()
+                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
+                .push(*frame.ctx, cmd, pipeline_);
+            for (uint32_t index : casters) {
+                const auto& item = frame.scene->items()[index];
+                const auto& mesh = frame.scene->meshes()[item.mesh];
+                if (!mesh.adjacencyCount) continue;
+                gpu::DrawPush push{};
+                push.model = (*frame.world)[item.node];
+                push.baseColor = mesh.baseColor;
+                push.flags = glm::uvec4(mesh.closed ? 1u : 0u, 0u, 0u, 0u);
+                fn.vkCmdPushConstants(cmd, pipeline_.layout(), pipeline_.pushStages(), 0, sizeof(push), &push);
+                VkDeviceSize offset = 0;
+                VkBuffer vb = mesh.vertices.handle();
+                fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                fn.vkCmdBindIndexBuffer(cmd, mesh.adjacency.handle(), 0, VK_INDEX_TYPE_UINT32);
+                fn.vkCmdDrawIndexed(cmd, mesh.adjacencyCount, 1, 0, 0, 0);
+            }
+            fn.vkCmdEndRendering(cmd);
+        });
+    return data.out;
+}
+
+}  // namespace tavs::passes

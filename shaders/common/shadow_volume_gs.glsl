@@ -1,0 +1,76 @@
+// Silhouette extrusion shared by the shadow-volume bounds pass and the motion-mask pass.
+//
+// Input: a triangle with adjacency (GL_TRIANGLES_ADJACENCY: 0, 2, 4 are the triangle, 1, 3, 5 the
+// vertices opposite edges 0-2, 2-4, 4-0; scene/adjacency.cpp stores the triangle's own third vertex for a
+// boundary edge, which makes the neighbour the reversed triangle, so boundary edges always count as
+// silhouettes). For every edge where this triangle and its neighbour face the light differently, the
+// edge is extruded away from the light to infinity (w = 0: point light (v - L, 0); directional (dir, 0)),
+// which the camera's far plane clips. Triangles facing away from the light are processed too for open
+// meshes (a single plane casts a shadow from either side); for closed meshes (flags.x & 1) the lit side's
+// silhouettes already bound the volume. No caps are needed: every caster is also a rendered surface, so a
+// view ray reaches the inside of a volume only through its side quads (or starts inside: handled by the
+// marcher). Each quad carries its plane (flat), so fragments compute the exact ray/plane distance.
+// Orientation: every processed triangle is taken in the winding that faces the light, so each quad's
+// plane normal points out of its volume; a view ray entering a volume has dot(n, w) < 0. Counting
+// entries minus exits in front of the surface (plus the volumes the camera starts in) tells exactly
+// whether the visible surface point lies in shadow (z-pass counting with depth clamp, so the near plane
+// never clips a quad away).
+#ifndef TAVS_SHADOW_VOLUME_GS_GLSL
+#define TAVS_SHADOW_VOLUME_GS_GLSL
+
+bool facesLight(vec3 a, vec3 b, vec3 c) {
+    vec3 n = cross(b - a, c - a);
+    vec3 toLight = frame.lightPos.w == float(kLightDirectional) ? -frame.lightDir.xyz : frame.lightPos.xyz - a;
+    return dot(n, toLight) > 0.0;
+}
+
+// Emits the extruded quad of edge a -> b (in the light-facing winding) with its outward plane.
+void emitSilhouetteQuad(vec3 a, vec3 b, uint tag) {
+    bool directional = frame.lightPos.w == float(kLightDirectional);
+    vec3 L = frame.lightPos.xyz;
+    vec3 da = directional ? frame.lightDir.xyz : a - L;
+    vec3 db = directional ? frame.lightDir.xyz : b - L;
+    vec3 n = directional ? cross(b - a, frame.lightDir.xyz) : cross(a - L, b - L);
+    float len = length(n);
+    if (!(len > 0.0)) return;
+    vec4 plane = vec4(n / len, dot(n / len, a));
+    svPlane = plane;
+    svTag = tag;
+    gl_Position = frame.viewProj * vec4(a, 1.0);
+    EmitVertex();
+    svPlane = plane;
+    svTag = tag;
+    gl_Position = frame.viewProj * vec4(b, 1.0);
+    EmitVertex();
+    svPlane = plane;
+    svTag = tag;
+    gl_Position = frame.viewProj * vec4(da, 0.0);
+    EmitVertex();
+    svPlane = plane;
+    svTag = tag;
+    gl_Position = frame.viewProj * vec4(db, 0.0);
+    EmitVertex();
+    EndPrimitive();
+}
+
+void emitShadowVolume(vec3 v0, vec3 v1, vec3 v2, vec3 v3, vec3 v4, vec3 v5, bool closedMesh, uint tag) {
+    if (length(cross(v2 - v0, v4 - v0)) == 0.0) return;  // degenerate triangle: no volume
+    bool lit = facesLight(v0, v2, v4);
+    if (!lit && closedMesh) return;
+    // Neighbour across edge 0-2 is (0, 1, 2), across 2-4 is (2, 3, 4), across 4-0 is (4, 5, 0) -- in the
+    // winding consistent with ours. A degenerate neighbour (collinear) counts as not facing.
+    bool n0 = facesLight(v0, v1, v2);
+    bool n1 = facesLight(v2, v3, v4);
+    bool n2 = facesLight(v4, v5, v0);
+    // A triangle facing away (open meshes only) is processed in the reversed, light-facing winding.
+    if (n0 != lit) {
+        if (lit) emitSilhouetteQuad(v0, v2, tag); else emitSilhouetteQuad(v2, v0, tag);
+    }
+    if (n1 != lit) {
+        if (lit) emitSilhouetteQuad(v2, v4, tag); else emitSilhouetteQuad(v4, v2, tag);
+    }
+    if (n2 != lit) {
+        if (lit) emitSilhouetteQuad(v4, v0, tag); else emitSilhouetteQuad(v0, v4, tag);
+    }
+}
+#endif

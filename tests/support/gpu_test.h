@@ -1,0 +1,43 @@
+// Shared set-up for tests that render on lavapipe: one headless context per test binary with the
+// validation layer (synchronization validation included) and a messenger counting errors. Every test
+// checks at its end that no validation error was reported while it ran.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "render/renderer.h"
+#include "scene/scene.h"
+#include "vk/command_runner.h"
+#include "vk/context.h"
+
+namespace tavs::test {
+
+// The process-wide context (created on first use; validation on unless TAVS_VALIDATION=0).
+vk::Context& gpuContext();
+
+// Fails the current test if validation errors were reported since the last call.
+void expectNoNewValidationErrors();
+
+// A test fixture that checks validation after every test.
+class GpuTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+};
+
+struct RenderResult {
+    std::vector<float> beauty, surface, depth;  // RGBA float per pixel, row 0 at the top
+    uint32_t width = 0, height = 0;
+    std::vector<std::string> passes;  // names of passes that ran in the last frame
+};
+
+// Renders `frames` frames of `scene` (t = k / fps) and reads back the last frame's AOVs.
+RenderResult renderScene(const scene::Scene& scene, const render::RendererSettings& settings, int frames = 1, double fps = 30.0);
+
+// Path of a file under the source tree (TAVS_SOURCE_DIR from ctest's environment, or the compile-time one).
+std::string sourcePath(const std::string& relative);
+
+}  // namespace tavs::test

@@ -1,0 +1,95 @@
+// Scenes built in code for render tests: axis-aligned rectangles and boxes with flat per-face normals,
+// each mesh placed by its own identity-transform root node, so world space == mesh space and a CPU
+// reference can intersect the same geometry analytically. Header-only (tests/CMakeLists.txt compiles
+// only gpu_test.cpp into the support library).
+#pragma once
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "scene/adjacency.h"
+#include "scene/defaults.h"
+#include "scene/scene.h"
+
+namespace tavs::test {
+
+// Appends the quad (a, b, c, d) (counter-clockwise seen from the side `normal` points to) to `m`.
+inline void appendQuad(scene::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal) {
+    const auto base = uint32_t(m.positions.size());
+    for (glm::vec3 p : {a, b, c, d}) {
+        m.positions.push_back(p);
+        m.normals.push_back(normal);
+    }
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+}
+
+// Horizontal rectangle at height y, x in [x0, x1], z in [z0, z1], normal +Y.
+inline scene::Mesh floorMesh(const std::string& name, float x0, float x1, float z0, float z1, float y, glm::vec3 color) {
+    scene::Mesh m;
+    m.name = name;
+    m.baseColor = glm::vec4(color, 1.0f);
+    appendQuad(m, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}, {x0, y, z0}, {0, 1, 0});
+    scene::buildAdjacency(m);
+    return m;
+}
+
+// Vertical rectangle in the plane z = z, x in [x0, x1], y in [y0, y1], normal +Z.
+inline scene::Mesh wallMesh(const std::string& name, float x0, float x1, float y0, float y1, float z, glm::vec3 color) {
+    scene::Mesh m;
+    m.name = name;
+    m.baseColor = glm::vec4(color, 1.0f);
+    appendQuad(m, {x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, {0, 0, 1});
+    scene::buildAdjacency(m);
+    return m;
+}
+
+// Closed axis-aligned box [lo, hi], 24 vertices (flat faces), outward normals, welded by buildAdjacency.
+inline scene::Mesh boxMesh(const std::string& name, glm::vec3 lo, glm::vec3 hi, glm::vec3 color) {
+    scene::Mesh m;
+    m.name = name;
+    m.baseColor = glm::vec4(color, 1.0f);
+    const float x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
+    appendQuad(m, {x1, y0, z1}, {x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {1, 0, 0});   // +X
+    appendQuad(m, {x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, {-1, 0, 0});  // -X
+    appendQuad(m, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}, {x0, y1, z0}, {0, 1, 0});   // +Y
+    appendQuad(m, {x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, {0, -1, 0});  // -Y
+    appendQuad(m, {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, {0, 0, 1});   // +Z
+    appendQuad(m, {x1, y0, z0}, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {0, 0, -1});  // -Z
+    scene::buildAdjacency(m);
+    return m;
+}
+
+// Adds `mesh` under a new identity root node; returns the mesh index.
+inline uint32_t addMesh(scene::Scene& s, scene::Mesh mesh) {
+    const auto mi = uint32_t(s.meshes.size());
+    s.meshes.push_back(std::move(mesh));
+    scene::Node node;
+    node.name = s.meshes.back().name;
+    node.meshes = {mi};
+    s.roots.push_back(uint32_t(s.nodes.size()));
+    s.nodes.push_back(std::move(node));
+    return mi;
+}
+
+// cameraToWorld of a camera at `eye` looking at `target` (glTF convention: looks down local -Z, +Y up).
+inline glm::mat4 lookAtCameraToWorld(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0, 1, 0}) {
+    const glm::vec3 back = glm::normalize(eye - target);
+    const glm::vec3 right = glm::normalize(glm::cross(up, back));
+    const glm::vec3 trueUp = glm::cross(back, right);
+    glm::mat4 m(1.0f);
+    m[0] = glm::vec4(right, 0.0f);
+    m[1] = glm::vec4(trueUp, 0.0f);
+    m[2] = glm::vec4(back, 0.0f);
+    m[3] = glm::vec4(eye, 1.0f);
+    return m;
+}
+
+// Marks camera, light and medium as given (so nothing replaces them) and computes the bounds.
+inline void finishScene(scene::Scene& s) {
+    s.camera.fromFile = true;
+    s.light.fromFile = true;
+    s.medium.fromFile = true;
+    scene::computeBounds(s);
+}
+
+}  // namespace tavs::test
