@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/frame_setup.h"
 #include "render/gpu_scene.h"
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
@@ -28,6 +29,7 @@ struct PassFrame {
     uint32_t width = 0, height = 0;
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
     const Samplers* samplers = nullptr;
+    const render::LightState* light = nullptr;
 };
 
 // Viewport and scissor covering w x h.

@@ -19,9 +19,12 @@ void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std
             const auto& fn = frame.ctx->fn();
             const auto& img = pc.image(d.image);
             VkBufferImageCopy region{};
-            region.imageSubresource = {graph::aspectOf(img.desc.format) & VK_IMAGE_ASPECT_COLOR_BIT ? VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT)
-                                                                                                   : VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT),
-                                       0, 0, 1};
+            // Colour images copy their colour; a stencil mask its stencil (1 byte per pixel); depth its depth.
+            const VkImageAspectFlags all = graph::aspectOf(img.desc.format);
+            const VkImageAspectFlags aspect = (all & VK_IMAGE_ASPECT_COLOR_BIT)     ? VK_IMAGE_ASPECT_COLOR_BIT
+                                              : (all & VK_IMAGE_ASPECT_STENCIL_BIT) ? VK_IMAGE_ASPECT_STENCIL_BIT
+                                                                                    : VK_IMAGE_ASPECT_DEPTH_BIT;
+            region.imageSubresource = {aspect, 0, 0, 1};
             region.imageExtent = {img.desc.width, img.desc.height, 1};
             fn.vkCmdCopyImageToBuffer(pc.cmd(), img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.buffer(d.buffer).buffer, 1, &region);
             // The host reads the buffer after the frame's fence: make the copy visible to host reads.

@@ -4,7 +4,7 @@
 
 namespace tavs::passes {
 
-ScatterPass::ScatterPass(const vk::Context& ctx) {
+ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
     vk::GraphicsPipelineDesc d;
     d.name = "scatter";
     d.vert = shaders::fullscreen_vert();
@@ -18,14 +18,29 @@ ScatterPass::ScatterPass(const vk::Context& ctx) {
     d.pushConstantSize = sizeof(glm::uvec4);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
+    // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
+    // pixels never run it.
+    d.name = "scatter_masked";
+    d.stencilTest = true;
+    VkStencilOpState test{};
+    test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
+    test.compareOp = VK_COMPARE_OP_EQUAL;
+    test.compareMask = 0x1;
+    test.writeMask = 0;
+    test.reference = 1;
+    d.stencilFront = d.stencilBack = test;
+    d.stencilFormat = stencilFormat;
+    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
+    maskedPipeline_ = vk::Pipeline(ctx, d);
 }
 
 graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const {
     struct Data {
-        graph::ImageHandle shadowMap, distance, bounds, count, scatter;
+        graph::ImageHandle shadowMap, distance, bounds, count, mask, scatter;
     };
-    const bool volumes = in.method == ScatterMethod::Hybrid && in.volumes.bounds.valid();
-    const char* name = in.method == ScatterMethod::Full ? "scatter_full" : "scatter_hybrid";
+    const bool volumes = in.method != ScatterMethod::Full && in.volumes.bounds.valid();
+    const bool masked = in.mask.valid();
+    const char* name = in.method == ScatterMethod::Full ? "scatter_full" : masked ? "scatter_masked" : "scatter_hybrid";
     const auto& data = graph.addPass<Data>(
         name,
         [&](graph::PassBuilder& b, Data& d) {
@@ -35,24 +50,40 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 d.bounds = b.read(in.volumes.bounds, graph::Access::FragmentSampled);
                 d.count = b.read(in.volumes.count, graph::Access::FragmentSampled);
             }
-            d.scatter = b.write(b.createImage("scatter", {kHdrFormat, frame.width, frame.height}), graph::Access::ColorWrite);
+            if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
+            graph::ImageHandle target = in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
+            // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
+            d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             color.imageView = pc.image(d.scatter).view;
             color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-            color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // every pixel is written
+            // Unmasked: every pixel is written. Masked: the rest is the history, loaded.
+            color.loadOp = masked ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            VkRenderingAttachmentInfo stencil{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            if (masked) {
+                stencil.imageView = pc.image(d.mask).view;
+                stencil.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+                stencil.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                stencil.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+            }
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
             ri.colorAttachmentCount = 1;
             ri.pColorAttachments = &color;
+            if (masked) {
+                ri.pStencilAttachment = &stencil;
+                if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &stencil;
+            }
+            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             VkSampler nearest = frame.samplers->nearestClamp.handle();
             // Without volumes the shader never reads bindings A/B; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;
@@ -63,10 +94,14 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
                 .sampled(gpu::kBindingInputA, boundsView, nearest)
                 .sampled(gpu::kBindingInputB, countView, nearest)
-                .push(*frame.ctx, cmd, pipeline_);
-            glm::uvec4 params(uint32_t(in.method), in.steps, volumes ? 1u : 0u, in.cameraVolumeCount);
-            fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
+                .push(*frame.ctx, cmd, pipeline);
+            // The shader has two modes: full marching, or hybrid (also what the temporal method marches).
+            const uint32_t mode = in.method == ScatterMethod::Full ? 0u : 1u;
+            glm::uvec4 params(mode, in.steps, volumes ? 1u : 0u, in.cameraVolumeCount);
+            fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
+            if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);
+            if (masked && in.coverage) in.coverage->end(cmd);
             fn.vkCmdEndRendering(cmd);
         });
     return data.scatter;

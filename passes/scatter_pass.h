@@ -5,10 +5,13 @@
 #include "graph/frame_graph.h"
 #include "passes/pass_frame.h"
 #include "passes/shadow_volume_pass.h"
+#include "vk/occlusion_counter.h"
 
 namespace tavs::passes {
 
-enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1 };
+// full: march every pixel; hybrid: shadow-volume bounded marching every frame; temporal: hybrid on the
+// first frame, then only the pixels of the motion mask (Lin et al. 2013), the rest reused exactly.
+enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
 
 struct ScatterInputs {
     graph::ImageHandle shadowMap;
@@ -17,15 +20,22 @@ struct ScatterInputs {
     ScatterMethod method = ScatterMethod::Hybrid;
     uint32_t steps = 64;
     uint32_t cameraVolumeCount = 0;  // shadow volumes the camera starts in
+    // Temporal: write into this (persistent) image instead of a new one; with `mask`, only pixels whose
+    // stencil is 1 are shaded (early stencil test) and the rest keep their contents.
+    graph::ImageHandle target;
+    graph::ImageHandle mask;
+    vk::OcclusionCounter* coverage = nullptr;  // counts the shaded pixels of a masked pass
 };
 
 class ScatterPass {
 public:
-    explicit ScatterPass(const vk::Context& ctx);
+    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat);
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const;
 
 private:
-    vk::Pipeline pipeline_;
+    VkFormat stencilFormat_;
+    vk::Pipeline pipeline_;        // every pixel
+    vk::Pipeline maskedPipeline_;  // stencil == 1 only
 };
 
 }  // namespace tavs::passes

@@ -9,6 +9,7 @@ struct ShadowMapSettings {
     uint32_t size = 1024;
     float biasConstant = 1.25f;  // in units of the depth format's minimum resolvable difference
     float biasSlope = 1.75f;
+    friend bool operator==(const ShadowMapSettings&, const ShadowMapSettings&) = default;
 };
 
 class ShadowMapPass {

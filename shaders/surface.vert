@@ -9,8 +9,11 @@ layout(location = 0) out vec3 worldPos;
 layout(location = 1) out vec3 worldNormal;
 
 void main() {
-    vec4 wp = draw.model * vec4(inPosition, 1.0);
+    // precise (no contraction into FMAs), with the identical expression in surface.vert and
+    // motion_mask.vert: both produce bit-identical positions, so the mask's footprint is this coverage.
+    precise vec4 wp = draw.model * vec4(inPosition, 1.0);
+    precise vec4 clip = frame.viewProj * wp;
     worldPos = wp.xyz;
     worldNormal = transpose(inverse(mat3(draw.model))) * inNormal;
-    gl_Position = frame.viewProj * wp;
+    gl_Position = clip;
 }

@@ -64,7 +64,9 @@
 //
 // GUARDS. h is clamped below by the light's physical radius (SmSpotLight.radius, e.g. 1e-4 x scene size):
 // for a light on the ray the integral of 1/d^2 diverges, so the light is treated as never closer than
-// its radius to the line (the camera at the light is the same case). A tiny relative floor keeps the
+// its radius to the line (the camera at the light is the same case). The clamp applies to d (1/d^2,
+// extinction) and to the phase angle; the spot cone factor keeps the true light position, so the cone's
+// boundaries stay where the ray really crosses them (for a ray through the light: at the light). A tiny relative floor keeps the
 // normalised quantities clear of fp32 denormals for a radius of 0. sigma_t is never divided by (the
 // optical grid divides only when sigma_t,max * span exceeds SM_PANEL_TAU); sigma_t = 0 and sigma_s = 0
 // are exact. No exp() of a positive argument is ever formed.
@@ -119,6 +121,7 @@ struct SmSpotRay {
     float h;          // max(|(Lpos - o) x w|, radius)
     float sw;         // dot(spotDir, w)
     float sn;         // dot(spotDir, n)
+    float hRatio;     // |(Lpos - o) x w| / h in [0, 1]: < 1 only when the light is within its radius of the line
     float cosOuter;   // cone factor parameters (copied from the light)
     float coneScale;  // 1 / max(0.001, cosInner - cosOuter)
     float tOut0;      // [tOut0, tOut1]: the part of [0, tMax] inside the outer cone (empty: tOut1 <= tOut0)
@@ -313,6 +316,7 @@ SM_FN SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax) {
     // The relative floor only matters for radius <= 0: it keeps h / max(E, h) >= ~5e-18 (no denormals).
     float hFloor = max(light.radius, 1e-17f * (length(q) + abs(tMax)));
     r.h = max(max(hTrue, hFloor), 1e-30f);
+    r.hRatio = min(hTrue / r.h, 1.0f);
     r.sw = dot(light.direction, w);
     r.sn = dot(light.direction, n);
     bool isSpot = light.cosOuter >= 0.0f;
@@ -350,8 +354,16 @@ SM_FN vec3 smSpotNode(SmSpotRay r, SmMedium m, float E) {
     float cosT = (h2 - e2) * inv;
     float sinT = 2.0f * eh * hh * inv;
     float phase = smHgPhaseSplit(2.0f * e2 * inv, 2.0f * h2 * inv, m.g);
-    float cone = r.cosOuter < -1.0f ? 1.0f
-                                    : smSpotConeScaled(-(r.sw * cosT + r.sn * sinT), r.cosOuter, r.coneScale);
+    // cd = dot(spotDir, x - Lpos) / |x - Lpos| with the TRUE light position (distance hRatio h from the line),
+    // so the cone's boundaries are exactly where smClipRayToCone puts them even when h is clamped:
+    // x - Lpos = u w - hRatio h n, u / d = -cos theta, h / d = sin theta (d with the clamped h).
+    float cone = 1.0f;
+    if (r.cosOuter >= -1.0f) {
+        float hs = r.hRatio * sinT;
+        float len = r.hRatio < 1.0f ? sqrt(cosT * cosT + hs * hs) : 1.0f;
+        float cd = len > 0.0f ? -(r.sw * cosT + r.sn * hs) / len : 0.0f;
+        cone = smSpotConeScaled(cd, r.cosOuter, r.coneScale);
+    }
     float path = max(r.tc + E, 0.0f);  // = d + t >= 0
     return exp(-m.sigmaT * path) * (phase * cone);
 }

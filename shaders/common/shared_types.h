@@ -43,7 +43,8 @@ struct FrameUniforms {
     vec4 sigmaT;          // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
     vec4 shadowParams;    // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = light far
     vec4 screen;          // x = width, y = height, z = 1/width, w = 1/height
-    vec4 ambient;         // rgb ambient radiance on surfaces; w unused
+    vec4 ambient;         // rgb ambient radiance on surfaces; w = motion-mask slab half-width (radians for spot,
+                          //   scene units for directional)
     vec4 lightPlane;      // directional: xyz point on the light's bounding plane; w = 1 when the light is present
 };
 

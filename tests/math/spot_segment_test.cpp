@@ -44,9 +44,10 @@ const ConeCase kCones[] = {{"point", -1.0f, -1.0f}, {"spot30", 20.0f, 30.0f}, {"
 const float kG[] = {-0.99f, -0.5f, 0.0f, 0.5f, 0.9f, 0.99f};
 const float kSigma[] = {0.0f, 1e-3f, 0.1f, 1.0f, 10.0f};
 
-// MEASURED (RelWithDebInfo, x86-64, this grid of 990 cases): max relative error 2.2e-6 per channel.
-// Bound: fp32 evaluation (~1e-6 from the exp of optical depths up to ~100 and the substitution) plus
-// the Gauss-Legendre error of the graded panels (< 1e-6 with SM_PANEL_PSI = pi/16). Tolerance 2e-5.
+// MEASURED (RelWithDebInfo, x86-64 gcc 12, this grid of 990 cases): max relative error 6.7e-6 per
+// channel (spot30/inside_cone_sideways, g = 0.99, sigma_t = 10: optical depths ~100, where fp32 rounding
+// of the path length, ~eps * sigma_t (d + t), dominates). Elsewhere ~1e-6: the Gauss-Legendre error of
+// the graded panels is below fp32 rounding. Sum of steps vs the whole: 2.6e-6. Tolerance 2e-5 (3x).
 constexpr double kSpotTolerance = 2e-5;
 
 TEST(SpotSegment, MatchesDoubleReferenceOnGrid) {

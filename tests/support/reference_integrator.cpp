@@ -123,7 +123,8 @@ bool blocked(const Scene& scene, const dvec3& org, const dvec3& dir, double sMin
 // Spot geometry of a ray: closest approach, distance (clamped to the radius), unit n towards the light.
 struct SpotGeom {
     double tc;
-    double h;
+    double h;      // max(|q x w|, radius)
+    double hTrue;  // |q x w|
     dvec3 n;
 };
 
@@ -143,6 +144,7 @@ SpotGeom spotGeom(const Scene& scene, const Ray& ray) {
         g.n = dvec3(1.0 + s * w.x * w.x * a, s * b, -s * w.x);
     }
     g.h = std::max(hTrue, scene.light.radius);
+    g.hTrue = hTrue;
     return g;
 }
 
@@ -478,13 +480,17 @@ dvec3 integrand(const Scene& scene, const Ray& ray, double t) {
         return m.sigmaS * L.color * L.intensity * phase * glm::exp(-m.sigmaT * (d + t));
     }
     SpotGeom g = spotGeom(scene, ray);
-    dvec3 v = (t - g.tc) * ray.dir - g.h * g.n;  // x - Lpos (light moved to distance h from the line)
+    // x - Lpos for 1/d^2, extinction and phase: the light at distance h = max(|q x w|, radius) from the line.
+    dvec3 v = (t - g.tc) * ray.dir - g.h * g.n;
     double d = glm::length(v);
     dvec3 l = v / d;
     double A = 1.0;
-    if (L.cosOuter >= 0.0) {
+    if (L.cosOuter >= 0.0) {  // the cone uses the true light position (same model as scatter_math.glsl)
+        dvec3 vTrue = (t - g.tc) * ray.dir - g.hTrue * g.n;
+        double dTrue = glm::length(vTrue);
+        double cd = dTrue > 0.0 ? glm::dot(L.direction, vTrue) / dTrue : 0.0;
         double scale = 1.0 / std::max(0.001, L.cosInner - L.cosOuter);
-        double a = std::clamp(glm::dot(L.direction, l) * scale - L.cosOuter * scale, 0.0, 1.0);
+        double a = std::clamp(cd * scale - L.cosOuter * scale, 0.0, 1.0);
         A = a * a;
     }
     double phase = hgPhase(glm::dot(l, -ray.dir), m.g);

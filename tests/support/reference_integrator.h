@@ -8,7 +8,8 @@
 //   * cos theta = dot((x - Lpos) / d, -w): forward scattering (g > 0) brightens a view towards the light;
 //   * A = KHR_lights_punctual falloff a^2, a = clamp((cd - cosOuter) / max(0.001, cosInner - cosOuter), 0, 1),
 //     cd = dot(spotDir, (x - Lpos) / d); cosOuter < 0 means a point light (A = 1);
-//   * the light is never closer than Light::radius to a view ray's line (h = max(|q x w|, radius));
+//   * the light is never closer than Light::radius to a view ray's line (h = max(|q x w|, radius)) for
+//     1/d^2, extinction and the phase angle; the cone factor A uses the true light position;
 //   * directional lights: no 1/d^2, A = 1, d(x) = max(0, dot(x - planePoint, direction)).
 //
 // Method. The ray is split at every point where V can change (found analytically: the shadow cone of a
@@ -94,8 +95,8 @@ struct Ray {
 };
 
 struct Options {
-    double relTol = 1e-10;      // per channel, on the GK error estimate (itself pessimistic)
-    int maxIntervals = 200000;  // safety cap of the adaptive subdivision
+    double relTol = 1e-9;      // per channel, on the GK error estimate (itself pessimistic)
+    int maxIntervals = 20000;  // safety cap of the adaptive subdivision (per smooth piece)
 };
 
 // The six inward-facing walls of a room, as one-sided rectangles.

@@ -14,6 +14,16 @@
 #endif
 
 namespace tavs::tools {
+namespace {
+
+// Detects ScatterMethod::Temporal at compile time (kept so the tools build against any engine revision).
+template <class M>
+constexpr std::optional<M> temporalOf() {
+    if constexpr (requires { M::Temporal; }) return M::Temporal;
+    else return std::nullopt;
+}
+
+}  // namespace
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("scene", o.scenePath, "glTF 2.0 scene (.gltf or .glb); default: the bundled box room with the bunny");
@@ -26,8 +36,11 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--bias", o.biasConstant, "shadow map constant depth bias (depth-format units)")->capture_default_str();
     app.add_option("--slope-bias", o.biasSlope, "shadow map slope-scaled depth bias")->capture_default_str();
     app.add_option("--ambient", o.ambient, "ambient radiance on surfaces")->capture_default_str();
-    app.add_option("--method", o.method, "in-scatter method: full (march every pixel) or hybrid (shadow volumes bound the marching)")
+    app.add_option("--method", o.method,
+                   "in-scatter method: full (march every pixel), hybrid (shadow volumes bound the marching) or temporal "
+                   "(hybrid, re-marching only pixels motion touched; where this build has it)")
         ->capture_default_str();
+    app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
 }
 
@@ -91,9 +104,13 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     if (!std::isfinite(o.biasConstant) || !std::isfinite(o.biasSlope) || o.biasConstant < 0 || o.biasSlope < 0)
         throwBadInput("--bias/--slope-bias: must be finite and >= 0");
     if (!std::isfinite(o.ambient) || o.ambient < 0) throwBadInput("--ambient: must be finite and >= 0");
-    if (o.method == "full") r.method = passes::ScatterMethod::Full;
-    else if (o.method == "hybrid") r.method = passes::ScatterMethod::Hybrid;
-    else throwBadInput("--method: expected full or hybrid, got '" + o.method + "'");
+    checkMethodName(o.method, "--method");
+    r.method = *scatterMethodFromName(o.method);
+    if (o.refresh) {
+        if (o.method != "temporal") throwBadInput("--refresh: applies to --method temporal only");
+        if (*o.refresh > 100000) throwBadInput("--refresh: must be between 0 and 100000");
+        r.temporal.refresh = *o.refresh;
+    }
     if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
     r.steps = o.steps;
     r.shadow.size = o.shadowMapSize;
@@ -102,6 +119,22 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     r.surface.pcfRadius = o.pcfRadius;
     r.surface.ambient = glm::vec3(o.ambient);
     return r;
+}
+
+std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name) {
+    if (name == "full") return passes::ScatterMethod::Full;
+    if (name == "hybrid") return passes::ScatterMethod::Hybrid;
+    if (name == "temporal") return temporalOf<passes::ScatterMethod>();
+    return std::nullopt;
+}
+
+bool temporalAvailable() { return temporalOf<passes::ScatterMethod>().has_value(); }
+
+void checkMethodName(const std::string& name, const char* option) {
+    if (name == "temporal" && !temporalAvailable())
+        throwBadInput(std::string(option) + ": method 'temporal' is not available in this build");
+    if (!scatterMethodFromName(name))
+        throwBadInput(std::string(option) + ": expected full, hybrid or temporal, got '" + name + "'");
 }
 
 int reportError(const char* tool, const std::exception& e) {

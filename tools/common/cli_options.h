@@ -23,13 +23,20 @@ struct SceneOptions {
     float ambient = 0.02f;
     std::string method = "hybrid";
     uint32_t steps = 64;
+    std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& o);
 std::string defaultScenePath();
 // Loads the scene (or the default), applies defaults and the medium overrides. Throws tavs::Error.
 scene::Scene loadSceneWithOverrides(const SceneOptions& o);
+// The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);
+// "full" | "hybrid" | "temporal" (when this build's renderer has it); nullopt for anything else.
+std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name);
+bool temporalAvailable();
+// Throws BadInput naming `option` for unknown names and for "temporal" in a build without it.
+void checkMethodName(const std::string& name, const char* option);
 // "512x384" -> (512, 384); throws BadInput naming the option.
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h);
 glm::vec3 parseRgb(const std::string& text, const char* option);

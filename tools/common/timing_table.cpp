@@ -21,9 +21,22 @@ PassStats summarize(const std::string& name, std::vector<double> v) {
 }
 
 void TimingTable::add(const vk::FrameTimings& t, double cpuMs) {
+    std::vector<std::string> plan;
+    for (const auto& p : t.passes) plan.push_back(p.name);
+    add(t, cpuMs, plan);
+}
+
+void TimingTable::add(const vk::FrameTimings& t, double cpuMs, const std::vector<std::string>& plan) {
     ++frames_;
+    for (const auto& name : plan) {
+        if (!ran_.count(name)) order_.push_back(name);
+        ++ran_[name];
+    }
     for (const auto& p : t.passes) {
-        if (!samples_.count(p.name)) order_.push_back(p.name);
+        if (!ran_.count(p.name)) {  // timed but not in the plan: still report it
+            order_.push_back(p.name);
+            ran_[p.name] = 1;
+        }
         samples_[p.name].push_back(p.ms());
     }
     gpuFrame_.push_back(t.gpuMs);
@@ -34,7 +47,9 @@ std::vector<PassStats> TimingTable::stats() const {
     std::vector<PassStats> out;
     PassStats frame = summarize("frame (GPU)", gpuFrame_);
     for (const auto& name : order_) {
-        PassStats s = summarize(name, samples_.at(name));
+        auto it = samples_.find(name);
+        PassStats s = summarize(name, it == samples_.end() ? std::vector<double>{} : it->second);
+        s.skipped = frames_ - std::min(frames_, ran_.at(name));
         s.share = frame.mean > 0 ? s.mean * double(s.frames) / double(frames_) / frame.mean : 0.0;
         out.push_back(s);
     }
@@ -48,7 +63,7 @@ std::vector<PassStats> TimingTable::stats() const {
 void TimingTable::print(std::FILE* out) const {
     std::fprintf(out, "%-24s %7s %9s %9s %9s %9s %9s %7s\n", "pass", "frames", "mean ms", "median", "p95", "min", "max", "share");
     for (const auto& s : stats()) {
-        std::string mark = s.frames < frames_ ? " (skipped in " + std::to_string(frames_ - s.frames) + ")" : "";
+        std::string mark = s.skipped ? " (skipped in " + std::to_string(s.skipped) + ")" : "";
         if (s.name == "frame (CPU)")
             std::fprintf(out, "%-24s %7zu %9.3f %9.3f %9.3f %9.3f %9.3f %7s\n", s.name.c_str(), s.frames, s.mean, s.median, s.p95, s.min,
                          s.max, "");

@@ -55,6 +55,7 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
         // A square frustum containing the outer cone (fov = 2 * outer), with a little margin for PCF.
         float fov = std::min(2.0f * light.outerConeAngle * 1.05f + 0.02f, glm::radians(170.0f));
         s.viewProj = vulkanPerspective(fov, 1.0f, s.znear, s.zfar) * view;
+        s.fov = fov;
         s.planePoint = s.position;
     } else {
         glm::vec3 eye = centre - s.direction * (radius * 2.0f);
@@ -62,6 +63,7 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
         glm::mat4 ortho = glm::orthoRH_ZO(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
         ortho[1][1] *= -1.0f;
         s.viewProj = ortho * view;
+        s.orthoHalfWidth = radius;
         s.znear = radius * 0.5f;
         s.zfar = radius * 3.5f;
         s.planePoint = centre - s.direction * radius;  // light enters the scene's bounding sphere here

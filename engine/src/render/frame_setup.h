@@ -28,6 +28,8 @@ struct LightState {
     float znear = 0.05f, zfar = 100.0f;
     glm::vec3 planePoint{0.0f};  // directional: where light enters the scene bounds
     float radius = 1e-4f;        // clamps 1/d^2 near the light
+    float fov = 0.0f;            // spot: the shadow map's square field of view (radians)
+    float orthoHalfWidth = 0.0f; // directional: half the shadow map's width in scene units
     friend bool operator==(const LightState&, const LightState&) = default;
 };
 

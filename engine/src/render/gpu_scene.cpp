@@ -9,6 +9,8 @@ GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : it
         GpuMesh g;
         g.baseColor = m.baseColor;
         g.closed = m.closed;
+        g.boundsMin = m.boundsMin;
+        g.boundsMax = m.boundsMax;
         if (m.positions.empty() || m.indices.empty()) {
             meshes_.push_back(std::move(g));
             continue;

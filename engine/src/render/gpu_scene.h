@@ -17,6 +17,7 @@ struct GpuMesh {
     uint32_t adjacencyCount = 0;
     glm::vec4 baseColor{1.0f};
     bool closed = false;  // closed 2-manifold: only its light-facing side needs silhouettes
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
 };
 
 class GpuScene {

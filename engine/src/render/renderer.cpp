@@ -18,7 +18,33 @@ void expand(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::
     }
 }
 
-uint32_t bytesPerPixel(Aov a) { return a == Aov::Depth ? 4 : 16; }
+uint32_t bytesPerPixel(Aov a) { return a == Aov::Depth ? 4 : a == Aov::Mask ? 1 : 16; }
+
+// A stencil-only format if the device renders to one, else a combined depth/stencil format.
+VkFormat chooseStencilFormat(const vk::Context& ctx) {
+    for (VkFormat f : {VK_FORMAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
+        VkFormatProperties fp{};
+        ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &fp);
+        const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+        if ((fp.optimalTilingFeatures & need) == need) return f;
+    }
+    throw Error(ErrorKind::Vulkan, "the device offers no stencil attachment format");
+}
+
+bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
+    float t0 = 0.0f, t1 = 1.0f;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-30f) {
+            if (p[i] < mn[i] || p[i] > mx[i]) return false;
+            continue;
+        }
+        float a = (mn[i] - p[i]) / d[i], b = (mx[i] - p[i]) / d[i];
+        t0 = std::max(t0, std::min(a, b));
+        t1 = std::min(t1, std::max(a, b));
+        if (t1 < t0) return false;
+    }
+    return true;
+}
 
 constexpr float kNoShadowCasters = 2.0f;  // FrameUniforms::lightPlane.w: lit, but nothing can shadow
 
@@ -30,6 +56,7 @@ const char* aovName(Aov a) {
         case Aov::Surface: return "surface";
         case Aov::Depth: return "depth";
         case Aov::Scatter: return "scatter";
+        case Aov::Mask: return "mask";
         default: return "?";
     }
 }
@@ -50,7 +77,11 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       surfacePass_(ctx),
       combinePass_(ctx),
       shadowVolumePass_(ctx),
-      scatterPass_(ctx) {
+      stencilFormat_(chooseStencilFormat(ctx)),
+      scatterPass_(ctx, stencilFormat_),
+      maskPass_(ctx, stencilFormat_),
+      coverage_(ctx, settings.framesInFlight),
+      temporal_(settings.temporal) {
     if (settings.width == 0 || settings.height == 0 || settings.width > 16384 || settings.height > 16384)
         throwBadInput("image size must be between 1x1 and 16384x16384");
     if (settings.shadow.size < 16 || settings.shadow.size > 16384) throwBadInput("shadow map size must be between 16 and 16384");
@@ -69,6 +100,8 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
 Renderer::~Renderer() {
     // Persistent resources go first, while the allocators they came from still exist.
     noShadow_.release();
+    scatterHistory_.release();
+    motionMask_.release();
     readback_.clear();
     gpuScene_.reset();
     uniforms_.clear();
@@ -100,6 +133,80 @@ void Renderer::setScene(const scene::Scene& scene) {
     }
 }
 
+float Renderer::maskDilation() const {
+    // Spot: the largest angle one shadow-map texel subtends (at the map's centre, d atan = dx), so the
+    // slab covers every medium point a bilinear lookup could connect to a texel the object covers.
+    // Directional: a texel's width in scene units.
+    const float n = float(settings_.shadow.size);
+    const float texel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n : 2.0f * light_.orthoHalfWidth / n;
+    return settings_.maskDilationTexels * texel;
+}
+
+bool Renderer::cameraNearMovers(const std::vector<uint32_t>& movers) const {
+    // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
+    // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
+    const auto& items = gpuScene_->items();
+    const bool directional = light_.type == scene::LightType::Directional;
+    const float reach = 2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar;
+    const glm::vec3 seg = directional ? -light_.direction * reach : light_.position - camera_.position;
+    const float delta = 2.0f * maskDilation();
+    for (const auto* pose : {&historyWorld_, &world_}) {
+        for (uint32_t i : movers) {
+            const auto& mesh = scene_.meshes[items[i].mesh];
+            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+            expand(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
+            float pad = directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light_.position) + glm::length(mx - mn));
+            pad += 1e-4f * glm::length(mx - mn);
+            if (segmentMayHitBox(camera_.position, seg, mn - pad, mx + pad)) return true;
+        }
+    }
+    return false;
+}
+
+graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in, bool reset) {
+    const uint32_t w = settings_.width, h = settings_.height;
+    scatterHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+    motionMask_.ensure(resources_, {stencilFormat_, w, h});
+    const auto& items = gpuScene_->items();
+    std::vector<uint32_t> movers;
+    for (uint32_t i = 0; i < items.size(); ++i)
+        if (items[i].moving && !scene_.meshes[items[i].mesh].indices.empty()) movers.push_back(i);
+    if (historyWorld_.size() != world_.size()) historyWorld_ = world_;
+    bool moved = false;
+    for (uint32_t i : movers) moved = moved || historyWorld_[items[i].node] != world_[items[i].node];
+
+    HistoryKey key;
+    key.camera = camera_;
+    key.light = light_;
+    key.sigmaA = scene_.medium.sigmaA;
+    key.sigmaS = scene_.medium.sigmaS;
+    key.g = scene_.medium.g;
+    key.steps = settings_.steps;
+    key.shadow = settings_.shadow;
+    key.width = w;
+    key.height = h;
+    key.cameraVolumeCount = casters_.cameraVolumeCount;
+    std::optional<double> coverage = lastMaskCoverage();
+    lastTemporal_ = temporal_.decide(key, scatterHistory_.valid(), reset, moved, moved && cameraNearMovers(movers), coverage);
+    pendingKey_ = key;
+    commitHistory_ = true;
+
+    in.target = g.usePersistent(scatterHistory_);
+    if (lastTemporal_.mode == TemporalMode::Reused) return in.target;
+    if (lastTemporal_.mode == TemporalMode::Masked)
+        in.mask = maskPass_.add(g, pf, g.usePersistent(motionMask_), movers, {&historyWorld_, &world_});
+    in.coverage = &coverage_;
+    if (!casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, in.distance, casters_.casters);
+    return scatterPass_.add(g, pf, in);
+}
+
+std::optional<double> Renderer::lastMaskCoverage() {
+    coverage_.collect();
+    const auto& r = coverage_.lastCompleted();
+    if (!r) return std::nullopt;
+    return double(r->samples) / (double(settings_.width) * double(settings_.height));
+}
+
 void Renderer::resize(uint32_t width, uint32_t height) {
     if (width == 0 || height == 0 || width > 16384 || height > 16384) throwBadInput("image size must be between 1x1 and 16384x16384");
     settings_.width = width;
@@ -124,11 +231,12 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     casters_ = analyzeCasters(scene_, items, world_, light_, camera_.position,
                               2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar);
     scatterActive_ = light_.present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
-    const bool hybrid = settings_.method == passes::ScatterMethod::Hybrid;
+    const bool hybrid = settings_.method != passes::ScatterMethod::Full;  // temporal marches like hybrid
     // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
     const bool needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !hybrid));
     gpu::FrameUniforms u = frameUniforms(camera_, light_, scene_.medium, surface, w, h);
     if (light_.present && casters_.casters.empty()) u.lightPlane.w = kNoShadowCasters;
+    u.ambient.w = maskDilation();
     uniforms_[slot].upload(&u, sizeof(u));
 
     passes::PassFrame pf;
@@ -141,12 +249,23 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     pf.height = h;
     pf.cameraFar = camera_.zfar;
     pf.samplers = &samplers_;
+    pf.light = &light_;
 
     graph::FrameGraph g;
     graph::ImageHandle shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
     passes::SurfaceOutputs surf = surfacePass_.add(g, pf, shadow);
     graph::ImageHandle scatter;
-    if (scatterActive_) {
+    commitHistory_ = false;
+    lastTemporal_ = {TemporalMode::Full, settings_.method == passes::ScatterMethod::Temporal ? "no in-scatter" : "not temporal"};
+    if (scatterActive_ && settings_.method == passes::ScatterMethod::Temporal) {
+        passes::ScatterInputs in;
+        in.shadowMap = shadow;
+        in.distance = surf.distance;
+        in.method = settings_.method;
+        in.steps = settings_.steps;
+        in.cameraVolumeCount = casters_.cameraVolumeCount;
+        scatter = addTemporalScatter(g, pf, in, request.reset);
+    } else if (scatterActive_) {
         passes::ScatterInputs in;
         in.shadowMap = shadow;
         in.distance = surf.distance;
@@ -163,14 +282,30 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
             target = std::make_unique<graph::PersistentBuffer>(std::string("readback_") + aovName(a), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
         target->ensure(resources_, {VkDeviceSize(w) * h * bytesPerPixel(a)});
         graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : a == Aov::Depth ? surf.distance : scatter;
+        if (a == Aov::Mask) {
+            // The stencil mask only exists on masked frames; otherwise every pixel (full) or none was marched.
+            const bool masked = commitHistory_ && lastTemporal_.mode == TemporalMode::Masked;
+            if (masked) passes::addReadbackPass(g, pf, aovName(a), g.usePersistent(motionMask_), *target);
+            else std::memset(target->physical().mapped, (scatterActive_ && lastTemporal_.mode == TemporalMode::Full) ? 1 : 0,
+                             size_t(target->physical().size));
+            continue;
+        }
         if (src.valid()) passes::addReadbackPass(g, pf, aovName(a), src, *target);
         else std::memset(target->physical().mapped, 0, size_t(target->physical().size));  // culled scatter: exactly zero
     }
     if (request.readback.empty()) g.markOutput(beauty);
     g.compile();
     backend_.beginFrame(frameNumber);
+    coverage_.beginFrame(frameNumber);
     g.execute(backend_, cmd, frameNumber);
     lastPlan_ = g.plan();
+    if (commitHistory_) {
+        // The recorded frame leaves a complete result in the persistent image (masked frames keep the
+        // rest from before): it becomes the history for the poses of this frame.
+        scatterHistory_.setValid(true);
+        historyWorld_ = world_;
+        temporal_.committed(lastTemporal_, pendingKey_);
+    }
 }
 
 std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {
@@ -179,7 +314,13 @@ std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {
     const size_t n = size_t(settings_.width) * settings_.height;
     std::vector<float> out(n * 4);
     const float* src = static_cast<const float*>(target->physical().mapped);
-    if (aov == Aov::Depth) {
+    if (aov == Aov::Mask) {
+        const uint8_t* bytes = static_cast<const uint8_t*>(target->physical().mapped);
+        for (size_t i = 0; i < n; ++i) {
+            out[4 * i + 0] = out[4 * i + 1] = out[4 * i + 2] = (bytes[i] & 1u) ? 1.0f : 0.0f;
+            out[4 * i + 3] = 1.0f;
+        }
+    } else if (aov == Aov::Depth) {
         for (size_t i = 0; i < n; ++i) {
             out[4 * i + 0] = out[4 * i + 1] = out[4 * i + 2] = src[i];
             out[4 * i + 3] = 1.0f;

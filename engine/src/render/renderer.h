@@ -11,6 +11,7 @@
 #include "graph/frame_graph.h"
 #include "graph/persistent.h"
 #include "passes/combine_pass.h"
+#include "passes/motion_mask_pass.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
 #include "passes/shadow_volume_pass.h"
@@ -19,15 +20,17 @@
 #include "render/casters.h"
 #include "render/frame_setup.h"
 #include "render/gpu_scene.h"
+#include "render/temporal_state.h"
 #include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/memory.h"
+#include "vk/occlusion_counter.h"
 #include "vk/resources.h"
 #include "vk/vulkan_backend.h"
 
 namespace tavs::render {
 
-enum class Aov { Beauty, Surface, Depth, Scatter, Count };
+enum class Aov { Beauty, Surface, Depth, Scatter, Mask, Count };
 const char* aovName(Aov a);
 std::optional<Aov> aovFromName(const std::string& name);
 
@@ -37,6 +40,8 @@ struct RendererSettings {
     SurfaceSettings surface;
     passes::ScatterMethod method = passes::ScatterMethod::Hybrid;
     uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
+    TemporalSettings temporal;
+    float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
     uint32_t framesInFlight = 1;
 };
 
@@ -74,9 +79,16 @@ public:
     const CasterAnalysis& casters() const { return casters_; }
     // Whether this frame computed in-scatter (false: no light or sigma_s = 0, the scatter passes are culled).
     bool scatterActive() const { return scatterActive_; }
+    // The temporal method's decision for the last recorded frame (mode Full for the other methods).
+    const TemporalDecision& lastTemporal() const { return lastTemporal_; }
+    // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
+    std::optional<double> lastMaskCoverage();
 
 private:
-    void ensurePersistent();
+    graph::ImageHandle addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in,
+                                          bool reset);
+    bool cameraNearMovers(const std::vector<uint32_t>& movers) const;
+    float maskDilation() const;
 
     const vk::Context& ctx_;
     RendererSettings settings_;
@@ -88,7 +100,10 @@ private:
     passes::SurfacePass surfacePass_;
     passes::CombinePass combinePass_;
     passes::ShadowVolumePass shadowVolumePass_;
+    VkFormat stencilFormat_;
     passes::ScatterPass scatterPass_;
+    passes::MotionMaskPass maskPass_;
+    vk::OcclusionCounter coverage_;
 
     scene::Scene scene_;
     std::unique_ptr<GpuScene> gpuScene_;
@@ -102,6 +117,16 @@ private:
     LightState light_;
     CasterAnalysis casters_;
     bool scatterActive_ = false;
+    // Temporal method: the persistent scatter image updated in place, the stencil mask, and the node
+    // transforms the history was computed with.
+    graph::PersistentImage scatterHistory_{"scatter_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    std::vector<glm::mat4> historyWorld_;
+    TemporalState temporal_;
+    TemporalDecision lastTemporal_;
+    HistoryKey pendingKey_;
+    bool commitHistory_ = false;
     graph::CompiledPlan lastPlan_;
 };
 

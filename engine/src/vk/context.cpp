@@ -187,6 +187,7 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     f2.features.depthClamp = VK_TRUE;        // shadow volumes: no near-plane clipping of quads
     f2.features.independentBlend = VK_TRUE;  // shadow volumes: MAX bounds and ADD counts in one pass
     f2.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
+    f2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;  // mask coverage counts
     f2.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
     const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
@@ -199,6 +200,7 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     d.loadDevice(d.vkGetDeviceProcAddr, ctx->device_);
     d.vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
     ctx->finishSetup();
+    ctx->info_.preciseOcclusion = supported.occlusionQueryPrecise;
     if (!options.quiet)
         std::fprintf(stderr, "tavs: device %s, driver %s%s\n", ctx->info_.deviceName.c_str(), ctx->info_.driverInfo.c_str(),
                      ctx->validationEnabled() ? ", validation on" : "");
@@ -220,6 +222,7 @@ std::unique_ptr<Context> Context::adopt(const AdoptInfo& info) {
     if (!why.empty()) throw Error(ErrorKind::Vulkan, "host device lacks " + why);
     ctx->d_.loadDevice(info.getDeviceProcAddr, info.device);
     ctx->finishSetup();
+    ctx->info_.preciseOcclusion = info.occlusionQueryPreciseEnabled;
     return ctx;
 }
 

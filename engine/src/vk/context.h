@@ -31,6 +31,7 @@ struct AdoptInfo {
     uint32_t queueFamily = 0;
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
+    bool occlusionQueryPreciseEnabled = false;  // the host enabled VkPhysicalDeviceFeatures::occlusionQueryPrecise
 };
 
 struct DeviceInfo {
@@ -42,6 +43,7 @@ struct DeviceInfo {
     uint32_t timestampValidBits = 0;      // of the queue family we use
     VkPhysicalDeviceLimits limits{};
     VkPhysicalDeviceMemoryProperties memory{};
+    bool preciseOcclusion = false;  // occlusion queries count samples (else they only say "some")
 };
 
 class Context {

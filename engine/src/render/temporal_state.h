@@ -1,0 +1,65 @@
+// The temporal method's frame-to-frame decisions (Lin et al. 2013, Sec. 3, and what we add): recompute
+// everything when the history cannot be trusted, reuse everything when nothing moved, skip the mask and
+// march everything when the mask would cover too much, and otherwise march only the masked pixels.
+// Pure logic, unit-tested without a device.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "passes/shadow_map_pass.h"
+#include "render/frame_setup.h"
+
+namespace tavs::render {
+
+// Everything besides moving objects that the scatter image depends on. Any change invalidates the history.
+struct HistoryKey {
+    CameraState camera;
+    LightState light;
+    glm::vec3 sigmaA{0.0f}, sigmaS{0.0f};
+    float g = 0.0f;
+    uint32_t steps = 0;
+    passes::ShadowMapSettings shadow;
+    uint32_t width = 0, height = 0;
+    uint32_t cameraVolumeCount = 0;
+    friend bool operator==(const HistoryKey&, const HistoryKey&) = default;
+};
+
+struct TemporalSettings {
+    uint32_t refresh = 0;        // recompute everything every N frames (the paper's N = 3); 0 = never
+    float maskThreshold = 0.5f;  // mask coverage (fraction of the screen) above which masking is skipped
+    uint32_t probeInterval = 8;  // while skipping, build the mask again every this many frames to re-measure
+};
+
+enum class TemporalMode { Full, Masked, Reused };
+const char* temporalModeName(TemporalMode m);
+
+struct TemporalDecision {
+    TemporalMode mode = TemporalMode::Full;
+    std::string reason;  // why (for logs, tests and the profiler)
+};
+
+class TemporalState {
+public:
+    explicit TemporalState(const TemporalSettings& s = {}) : settings_(s) {}
+    // historyValid: the persistent image holds a complete earlier result; moved: some moving object's
+    // transform differs from the one the history was computed with; cameraNearMover: the camera may lie
+    // inside a moving object's (dilated) shadow volume; lastCoverage: the last measured mask coverage.
+    TemporalDecision decide(const HistoryKey& key, bool historyValid, bool resetRequested, bool moved, bool cameraNearMover,
+                            std::optional<double> lastCoverage);
+    // The frame was recorded with this decision.
+    void committed(const TemporalDecision& d, const HistoryKey& key);
+    void reset() { key_.reset(); }
+    const TemporalSettings& settings() const { return settings_; }
+
+private:
+    TemporalSettings settings_;
+    std::optional<HistoryKey> key_;
+    uint32_t framesSinceFull_ = 0;
+    uint32_t framesSinceProbe_ = 0;
+    bool skippingMask_ = false;
+};
+
+}  // namespace tavs::render

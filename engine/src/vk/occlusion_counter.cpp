@@ -1,0 +1,58 @@
+#include "vk/occlusion_counter.h"
+
+#include <algorithm>
+
+#include "vk/check.h"
+#include "vk/context.h"
+
+namespace tavs::vk {
+
+OcclusionCounter::OcclusionCounter(const Context& ctx, uint32_t framesInFlight) : ctx_(ctx) {
+    ring_.resize(std::max(1u, framesInFlight) + 1);
+    for (auto& s : ring_) {
+        VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        qi.queryType = VK_QUERY_TYPE_OCCLUSION;
+        qi.queryCount = 1;
+        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, nullptr, &s.pool));
+        ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 1);
+    }
+}
+
+OcclusionCounter::~OcclusionCounter() {
+    for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, nullptr);
+}
+
+void OcclusionCounter::collect() {
+    for (auto& s : ring_) {
+        if (!s.pending) continue;
+        uint64_t data[2] = {0, 0};
+        VkResult r = ctx_.fn().vkGetQueryPoolResults(ctx_.device(), s.pool, 0, 1, sizeof data, data, sizeof data,
+                                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
+        if (r != VK_SUCCESS && r != VK_NOT_READY) throwVulkan("vkGetQueryPoolResults", r);
+        if (data[1] == 0) continue;
+        s.pending = false;
+        if (!last_ || last_->frame <= s.frame) last_ = OcclusionResult{s.frame, data[0]};
+    }
+}
+
+void OcclusionCounter::beginFrame(uint64_t frame) {
+    collect();
+    Slot& s = ring_[frame % ring_.size()];
+    s.pending = false;
+    ctx_.fn().vkResetQueryPool(ctx_.device(), s.pool, 0, 1);
+    s.frame = frame;
+    current_ = &s;
+}
+
+void OcclusionCounter::begin(VkCommandBuffer cmd) {
+    if (!current_) return;
+    ctx_.fn().vkCmdBeginQuery(cmd, current_->pool, 0, ctx_.info().preciseOcclusion ? VK_QUERY_CONTROL_PRECISE_BIT : 0);
+}
+
+void OcclusionCounter::end(VkCommandBuffer cmd) {
+    if (!current_) return;
+    ctx_.fn().vkCmdEndQuery(cmd, current_->pool, 0);
+    current_->pending = true;
+}
+
+}  // namespace tavs::vk

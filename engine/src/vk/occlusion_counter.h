@@ -1,0 +1,45 @@
+// Counts samples that pass the stencil test of one draw per frame (an occlusion query), read back
+// without stalling from a ring of query pools, like GpuTimer. The temporal method uses it to measure
+// how much of the screen its motion mask covered.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace tavs::vk {
+
+class Context;
+
+struct OcclusionResult {
+    uint64_t frame = 0;
+    uint64_t samples = 0;
+};
+
+class OcclusionCounter {
+public:
+    OcclusionCounter(const Context& ctx, uint32_t framesInFlight);
+    ~OcclusionCounter();
+    OcclusionCounter(const OcclusionCounter&) = delete;
+    OcclusionCounter& operator=(const OcclusionCounter&) = delete;
+
+    void beginFrame(uint64_t frame);  // collects finished results, selects this frame's pool
+    void begin(VkCommandBuffer cmd);  // around one draw (inside rendering)
+    void end(VkCommandBuffer cmd);
+    void collect();
+    const std::optional<OcclusionResult>& lastCompleted() const { return last_; }
+
+private:
+    struct Slot {
+        VkQueryPool pool = VK_NULL_HANDLE;
+        uint64_t frame = 0;
+        bool pending = false;
+    };
+    const Context& ctx_;
+    std::vector<Slot> ring_;
+    Slot* current_ = nullptr;
+    std::optional<OcclusionResult> last_;
+};
+
+}  // namespace tavs::vk

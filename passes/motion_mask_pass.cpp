@@ -1,0 +1,120 @@
+#include "passes/motion_mask_pass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "shaders/embedded.h"
+
+namespace tavs::passes {
+namespace {
+
+// Where this object's slabs may start (see motion_mask.geom): no texel the object covers stores a depth
+// nearer the light than this. Spot: light-space depth z >= r cos(fov/2) for every point in the frustum,
+// and the object's radial distance is at least that of its bounding sphere's nearest point. Directional:
+// the nearest box corner's distance past the light's plane.
+float slabStart(const render::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
+    if (light.type == scene::LightType::Directional) {
+        float d = std::numeric_limits<float>::max();
+        for (int c = 0; c < 8; ++c) {
+            glm::vec3 p((c & 1) ? bmax.x : bmin.x, (c & 2) ? bmax.y : bmin.y, (c & 4) ? bmax.z : bmin.z);
+            d = std::min(d, glm::dot(glm::vec3(model * glm::vec4(p, 1.0f)) - light.planePoint, light.direction));
+        }
+        return d;
+    }
+    glm::vec3 c = glm::vec3(model * glm::vec4(0.5f * (bmin + bmax), 1.0f));
+    float radius = 0.0f;
+    for (int k = 0; k < 8; ++k) {
+        glm::vec3 p((k & 1) ? bmax.x : bmin.x, (k & 2) ? bmax.y : bmin.y, (k & 4) ? bmax.z : bmin.z);
+        radius = std::max(radius, glm::length(glm::vec3(model * glm::vec4(p, 1.0f)) - c));
+    }
+    float nearest = std::max(glm::length(c - light.position) - radius, 0.0f);
+    return std::max(nearest * std::cos(0.5f * light.fov), 0.5f * light.znear);
+}
+
+uint32_t floatBits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+}  // namespace
+
+MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
+    vk::GraphicsPipelineDesc d;
+    d.name = "motion_mask";
+    d.vert = shaders::motion_mask_vert();
+    d.geom = shaders::motion_mask_geom();
+    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+    d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
+    d.cull = VK_CULL_MODE_NONE;
+    d.depthClamp = true;
+    d.stencilTest = true;
+    VkStencilOpState mark{};
+    mark.failOp = VK_STENCIL_OP_KEEP;
+    mark.passOp = VK_STENCIL_OP_REPLACE;
+    mark.depthFailOp = VK_STENCIL_OP_REPLACE;
+    mark.compareOp = VK_COMPARE_OP_ALWAYS;
+    mark.compareMask = 0xff;
+    mark.writeMask = 0x1;
+    mark.reference = 1;
+    d.stencilFront = mark;
+    d.stencilBack = mark;
+    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
+    d.stencilFormat = stencilFormat;
+    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT}};
+    d.pushConstantSize = sizeof(gpu::DrawPush);
+    d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
+    pipeline_ = vk::Pipeline(ctx, d);
+}
+
+graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
+                                       const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses) const {
+    struct Data {
+        graph::ImageHandle stencil;
+    };
+    const auto& data = graph.addPass<Data>(
+        "motion_mask",
+        [&](graph::PassBuilder& b, Data& d) { d.stencil = b.write(stencil, graph::Access::DepthStencilWrite); },
+        [this, frame, movers, poses](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            att.imageView = pc.image(d.stencil).view;
+            att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+            att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            att.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+            ri.layerCount = 1;
+            ri.pStencilAttachment = &att;
+            if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &att;
+            fn.vkCmdBeginRendering(cmd, &ri);
+            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, pipeline_);
+            for (const auto* pose : poses) {
+                for (uint32_t index : movers) {
+                    const auto& item = frame.scene->items()[index];
+                    const auto& mesh = frame.scene->meshes()[item.mesh];
+                    if (!mesh.adjacencyCount) continue;
+                    gpu::DrawPush push{};
+                    push.model = (*pose)[item.node];
+                    push.baseColor = mesh.baseColor;
+                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
+                    fn.vkCmdPushConstants(cmd, pipeline_.layout(), pipeline_.pushStages(), 0, sizeof(push), &push);
+                    VkDeviceSize offset = 0;
+                    VkBuffer vb = mesh.vertices.handle();
+                    fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                    fn.vkCmdBindIndexBuffer(cmd, mesh.adjacency.handle(), 0, VK_INDEX_TYPE_UINT32);
+                    fn.vkCmdDrawIndexed(cmd, mesh.adjacencyCount, 1, 0, 0, 0);
+                }
+            }
+            fn.vkCmdEndRendering(cmd);
+        });
+    return data.stencil;
+}
+
+}  // namespace tavs::passes

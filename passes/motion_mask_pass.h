@@ -1,0 +1,27 @@
+// Motion mask (Lin et al. 2013, Sec. 3): the moving objects and their dilated shadow-volume slabs,
+// rasterised at the pose the history was computed with and at the current pose, depth test off, into a
+// stencil attachment (value 1 = may change). shaders/motion_mask.geom states why the mask is conservative.
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "graph/frame_graph.h"
+#include "passes/pass_frame.h"
+
+namespace tavs::passes {
+
+class MotionMaskPass {
+public:
+    MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat);
+    // movers: draw-item indices; poses: the node transforms of each pose to rasterise (e.g. history, now).
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
+                           const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses) const;
+    VkFormat stencilFormat() const { return stencilFormat_; }
+
+private:
+    VkFormat stencilFormat_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace tavs::passes

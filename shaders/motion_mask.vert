@@ -1,0 +1,17 @@
+#version 460
+// Motion mask, stage 1: a moving object's vertex at one pose (previous or current).
+#extension GL_GOOGLE_include_directive : require
+#include "common/frame.glsl"
+
+layout(location = 0) in vec3 inPosition;
+layout(push_constant) uniform Push { DrawPush draw; };
+layout(location = 0) out vec3 worldPos;
+
+void main() {
+    // precise (no contraction into FMAs), with the identical expression in surface.vert and
+    // motion_mask.vert: both produce bit-identical positions, so the mask's footprint is this coverage.
+    precise vec4 wp = draw.model * vec4(inPosition, 1.0);
+    precise vec4 clip = frame.viewProj * wp;
+    worldPos = wp.xyz;
+    gl_Position = clip;
+}
