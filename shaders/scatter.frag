@@ -77,17 +77,6 @@ bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
     return t1 > t0;
 }
 
-// 2-point Gauss-Legendre over one step in the spot substitution's local angle (exact for the 1/d^2 shape
-// up to O(step^4)); the cone factor and phase are evaluated at the nodes.
-vec3 spotStep(SmSpotRay r, SmMedium m, float ta, float tb) {
-    float a = max(ta, r.tOut0), b = min(tb, r.tOut1);
-    if (!(b > a)) return vec3(0.0);
-    float Ea = smSpotE(r.h, a - r.tc), Eb = max(smSpotE(r.h, b - r.tc), Ea);
-    float hw = 0.5 * smSpotDeltaPsi(r.h, Ea, Eb);
-    const float x = 0.5773502691896258;
-    return (smSpotPanelNode(r, m, Ea, Eb, hw * (1.0 - x)) + smSpotPanelNode(r, m, Ea, Eb, hw * (1.0 + x))) * hw;
-}
-
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     float tHit = texelFetch(sceneDistance, p, 0).r;
@@ -114,8 +103,6 @@ void main() {
             return;
         }
     }
-    // Spot constant factor of the substitution: sigma_s I color 2/h (smSpotSegment's scale).
-    vec3 spotScale = m.sigmaS * sl.color * (2.0 / sr.h);
 
     float m0 = c0, m1 = c1;  // the part to march
     vec3 lit = vec3(0.0);
@@ -150,7 +137,7 @@ void main() {
             float tb = i == steps - 1 ? m1 : ta + dt;
             float v = mediumVisibility(o + (0.5 * (ta + tb)) * w);
             if (v <= 0.0) continue;
-            vec3 seg = directional ? smDirSegment(o, w, dl, m, ta, tb) : spotStep(sr, m, ta, tb) * spotScale;
+            vec3 seg = directional ? smDirSegment(o, w, dl, m, ta, tb) : smSpotStep(sr, sl, m, ta, tb);
             marched += seg * v;
         }
     }

@@ -60,7 +60,25 @@
 // of pi/2 (a plain tan(psi) loses everything there). The cancellation in the denominator is bounded by
 // 1/0.07 (a Gauss node is never closer than 0.07 dpsi to the panel end). Panel boundaries need not be
 // accurate: the panels always tile [E(t0), E(t1)] exactly.
-// Measured against the double-precision reference (tests/math): see tests/math/scatter_math_test.cpp.
+// Measured against the double-precision reference (tests/support/reference_integrator.h) on 990 rays x
+// cones x g x sigma_t (tests/math/spot_segment_test.cpp): max relative error 6.7e-6 per channel, ~1e-6
+// typical; scenes of scale 1e-3 .. 1e4: 3.9e-6; sigma_t = 0 vs the atan closed form: 2.5e-6.
+// Cost (x86-64, -O2): ~2.4 us for a whole lit segment (~10-30 panels), ~0.16 us for a marching step.
+//
+// API (all prefixed sm; C++: tavs::sm::):
+//   float smHgPhase(float cosTheta, float g)
+//   float smSpotCone(float cosAngle, float cosInner, float cosOuter)
+//   bool  smClipRayToCone(vec3 o, vec3 w, vec3 apex, vec3 axis, float cosA, inout float t0, inout float t1)
+//   bool  smClipRayToSpotCone(vec3 o, vec3 w, vec3 lightPos, vec3 spotDir, float cosOuter, inout t0, inout t1)
+//   SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax)      once per ray, tMax finite
+//   vec3  smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1)  lit integral
+//   vec3  smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1)     cheap step
+//   vec3  smSpotLitSegment(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t0, float t1)
+//   vec3  smSpotIntegrand(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t)   per unit length
+//   vec3  smDirSegment(vec3 o, vec3 w, SmDirLight light, SmMedium m, float t0, float t1)   closed form
+//   vec3  smDirIntegrand(vec3 o, vec3 w, SmDirLight light, SmMedium m, float t)
+// Marching (both methods): L = sum_i smSpotStep(r, .., t_i, t_i+1) * V(x(mid_i)); hybrid: smSpotSegment
+// over the parts outside [front, back], steps inside.
 //
 // GUARDS. h is clamped below by the light's physical radius (SmSpotLight.radius, e.g. 1e-4 x scene size):
 // for a light on the ray the integral of 1/d^2 diverges, so the light is treated as never closer than
@@ -484,6 +502,32 @@ SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, f
     float Eib = max(smSpotE(r.h, ib - r.tc), Eia);
     float Eb = max(smSpotE(r.h, b - r.tc), Eib);
     vec3 s = smSpotPiece(r, m, Ea, Eia) + smSpotPiece(r, m, Eia, Eib) + smSpotPiece(r, m, Eib, Eb);
+    return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
+}
+
+// CHEAP PER-STEP PRIMITIVE for the marcher: 2-point Gauss-Legendre in the local angle when the step is
+// benign (no cone kink inside, dpsi <= pi/128, extinction change <= 0.25 optical units of the densest
+// channel, E changes by <= 5%), else the full smSpotSegment. Same units and
+// constant factor as smSpotSegment. 2-point GL on such a step: relative error <~ 1e-5 (measured in
+// tests/math/spot_segment_test.cpp, StepsFastSumToWhole).
+SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
+    float a = max(t0, r.tOut0);
+    float b = min(t1, r.tOut1);
+    if (!(b > a)) return vec3(0.0f);
+    bool kinkInside = r.tIn1 > r.tIn0 && ((r.tIn0 > a && r.tIn0 < b) || (r.tIn1 > a && r.tIn1 < b));
+    float Ea = smSpotE(r.h, a - r.tc);
+    float Eb = max(smSpotE(r.h, b - r.tc), Ea);
+    float dpsi = smSpotDeltaPsi(r.h, Ea, Eb);
+    float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
+    // E ratio: the pole of E(psi) at pi/2 and, for an anisotropic phase, the HG peaks at E -> 0 / E -> inf
+    // (theta ~ 2E/h, pi - theta ~ 2h/E) are both resolved when E changes by <= 5% within the step.
+    float ratioBase = abs(m.g) > 0.1f ? Ea : max(Ea, r.h);
+    bool benign = !kinkInside && dpsi <= 0.125f * SM_PANEL_PSI && sigMax * (Eb - Ea) <= 0.25f &&
+                  Eb <= 1.05f * ratioBase;
+    if (!benign) return smSpotSegment(r, light, m, t0, t1);
+    float hw = 0.5f * dpsi;
+    const float x = 0.577350269189626f;  // 2-point Gauss-Legendre node on [-1, 1], weights 1
+    vec3 s = (smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f - x)) + smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f + x))) * hw;
     return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
 }
 

@@ -24,7 +24,8 @@ void main() {
     vec3 o = vec3(f, 0.0f, -5.0f); vec3 w = normalize(vec3(0.0f, 0.2f, 1.0f));
     SmSpotRay r = smSpotRaySetup(o, w, l, 20.0f);
     vec3 a = smSpotSegment(r, l, m, 0.0f, 20.0f) + smSpotLitSegment(o, w, l, m, 1.0f, 5.0f)
-           + smSpotIntegrand(o, w, l, m, 3.0f) + smSpotPiece(r, m, 0.1f, 0.2f) + smSpotNode(r, m, 0.5f);
+           + smSpotIntegrand(o, w, l, m, 3.0f) + smSpotPiece(r, m, 0.1f, 0.2f) + smSpotNode(r, m, 0.5f)
+           + smSpotStep(r, l, m, 2.0f, 2.5f);
     SmDirLight dl; dl.direction = vec3(0.0f, -1.0f, 0.0f); dl.planePoint = vec3(0.0f, 10.0f, 0.0f);
     dl.intensity = 3.0f; dl.color = vec3(1.0f);
     a += smDirSegment(o, w, dl, m, 0.0f, 20.0f) + smDirIntegrand(o, w, dl, m, 2.0f);

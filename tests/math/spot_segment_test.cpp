@@ -133,6 +133,44 @@ TEST(SpotSegment, StepsSumToWhole) {
     std::printf("[ measured ] sum of steps vs whole segment: max relative difference %.3g\n", worst);
 }
 
+// The cheap step (2-point GL where benign, else the full segment) summed over N steps. MEASURED: max
+// relative difference 4.1e-6 against the whole segment; tolerance 2e-5 as for the segment itself.
+TEST(SpotSegment, StepsFastSumToWhole) {
+    SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
+    double worst = 0.0;
+    int fastSteps = 0;
+    int total = 0;
+    for (float g : {-0.99f, 0.0f, 0.9f}) {
+        for (float sig : {0.0f, 0.3f, 5.0f}) {
+            SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
+            for (const RayCase& rc : rayCases()) {
+                SmSpotRay r = smSpotRaySetup(rc.o, rc.w, light, rc.t1);
+                glm::vec3 whole = smSpotSegment(r, light, m, rc.t0, rc.t1);
+                for (int n : {8, 64, 512}) {
+                    glm::dvec3 sum(0.0);
+                    for (int i = 0; i < n; ++i) {
+                        float a = rc.t0 + (rc.t1 - rc.t0) * float(i) / float(n);
+                        float b = i + 1 == n ? rc.t1 : rc.t0 + (rc.t1 - rc.t0) * float(i + 1) / float(n);
+                        glm::vec3 fast = smSpotStep(r, light, m, a, b);
+                        glm::vec3 full = smSpotSegment(r, light, m, a, b);
+                        if (n == 512 && full != glm::vec3(0.0f)) {  // steps outside the cone are 0 both ways
+                            if (fast != full) ++fastSteps;
+                            ++total;
+                        }
+                        sum += dvec3(fast);
+                    }
+                    double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
+                    worst = std::max(worst, e);
+                    EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << g << " sigma=" << sig;
+                }
+            }
+        }
+    }
+    EXPECT_GT(fastSteps, total / 3);  // the cheap path is actually taken for fine steps
+    std::printf("[ measured ] fast steps vs whole segment: max relative difference %.3g (%d of %d steps fast at n=512)\n",
+                worst, fastSteps, total);
+}
+
 // Shadowed marching against the reference: a sphere occluder; the float marcher adds
 // smSpotSegment(step) * V(step midpoint) with V from the analytic test, so the only error is V's
 // quantisation: at most the step that contains each shadow boundary is misassigned, i.e. the error is

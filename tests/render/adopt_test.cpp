@@ -1,6 +1,7 @@
 // The host-device path: the test plays a host engine. It creates its own VkInstance (validation layer,
 // synchronization validation, its own debug messenger counting errors) and VkDevice with the features
-// tavs requires, adopts them with vk::Context::adopt, records tavs frames into ITS command buffer and
+// tavs requires (the list below must follow Context::checkRequirements: a feature tavs uses but the
+// host did not enable shows up here as a validation error), adopts them with vk::Context::adopt, records tavs frames into ITS command buffer and
 // submits them itself. The images must equal the owned-device render bit for bit (same lavapipe, same
 // shaders, same command stream: nothing may differ but who created the device), the messenger must
 // see no error, and the device must survive the adopted Context (the test destroys it afterwards).
@@ -41,6 +42,7 @@ struct Host {
     uint32_t family = 0;
     VkQueue queue = VK_NULL_HANDLE;
     PFN_vkGetDeviceProcAddr gdpa = nullptr;
+    bool preciseOcclusion = false;
 
     template <class F>
     F instanceFn(const char* name) const {
@@ -113,7 +115,15 @@ void createHost(Host& h) {
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
     f12.hostQueryReset = VK_TRUE;
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    // What Context::checkRequirements asks of a device (tavs's shadow volumes also need depthClamp
+    // and independentBlend), plus precise occlusion queries, which tavs uses when the host says so.
     f2.features.geometryShader = VK_TRUE;
+    f2.features.depthClamp = VK_TRUE;
+    f2.features.independentBlend = VK_TRUE;
+    VkPhysicalDeviceFeatures supported{};
+    h.instanceFn<PFN_vkGetPhysicalDeviceFeatures>("vkGetPhysicalDeviceFeatures")(h.physical, &supported);
+    f2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;
+    h.preciseOcclusion = supported.occlusionQueryPrecise;
     const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
@@ -167,6 +177,7 @@ TEST_F(Adopt, HostDeviceRendersLikeTheOwnedDevice) {
         info.queueFamily = h.family;
         info.getInstanceProcAddr = h.gipa;
         info.getDeviceProcAddr = h.gdpa;
+        info.occlusionQueryPreciseEnabled = h.preciseOcclusion;
         auto ctx = vk::Context::adopt(info);
         ASSERT_FALSE(ctx->ownsDevice());
         EXPECT_EQ(ctx->device(), h.device);

@@ -607,10 +607,10 @@ TEST(SceneHostile, AnimationSamplerIndexOutOfRange) {
 
 // A problem only tinygltf checks (a skin without its required "joints"; tinygltf 2.7 fails without
 // an error text here): still BadInput, one line, prefixed with the file name.
-TEST(SceneHostile, TinygltfOwnFailureIsOneLine) {
+TEST(SceneHostile, SkinWithoutJointsNamesTheSkin) {
     GltfBuilder b = quadScene();
     b.j["skins"] = json::array({json::object()});
-    expectBadInput(b.write(testDir(), "skin.gltf"), {"tinygltf", "skins"});
+    expectBadInput(b.write(testDir(), "skin.gltf"), {"skins[0].joints", "required"});
 }
 
 // ---- corruption sweeps ------------------------------------------------------------------------

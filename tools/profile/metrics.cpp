@@ -30,15 +30,16 @@ ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<fl
     const double peakScale = peak > 0.0 ? peak : 1.0;
 
     OIIO::ImageSpec spec(int(width), int(height), 4, OIIO::TypeDesc::FLOAT);
-    // ImageBuf wraps the caller's memory read-only here; compare() never writes to its inputs.
-    OIIO::ImageBuf a(spec, const_cast<float*>(image.data()));
-    OIIO::ImageBuf b(spec, const_cast<float*>(reference.data()));
+    OIIO::ImageBuf a(spec), b(spec);
+    a.set_pixels(OIIO::get_roi(spec), OIIO::TypeDesc::FLOAT, image.data());
+    b.set_pixels(OIIO::get_roi(spec), OIIO::TypeDesc::FLOAT, reference.data());
     OIIO::ROI roi = OIIO::get_roi(spec);
     roi.chbegin = 0;
     roi.chend = 3;
     const float fail = float(tolerance * peakScale);
     OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, fail, fail, roi, 1);
-    if (r.error) throwRuntime("image comparison failed: " + OIIO::geterror());
+    // OIIO 2.4 also sets `error` when pixels fail the threshold; only an error without failures is one.
+    if (r.error && r.nfail == 0) throwRuntime("image comparison failed: " + a.geterror() + b.geterror() + OIIO::geterror());
     m.rmseRel = r.rms_error / meanScale;
     m.maxAbsRel = r.maxerror / peakScale;
     m.psnrDb = r.rms_error > 0.0 ? 20.0 * std::log10(peakScale / r.rms_error) : std::numeric_limits<double>::infinity();

@@ -99,7 +99,7 @@ Canvas layoutPlot(const PlotData& data) {
     c.prims.push_back(line(kLeft, kTop, kLeft, kBottom, axis, 1.5));
     c.prims.push_back(text((kLeft + kRight) / 2, kBottom + 44, data.xLabel, 1));
     c.prims.push_back(text(22, (kTop + kBottom) / 2, data.yLabel, 1, 2, true));
-    c.prims.push_back(text((kLeft + kRight) / 2, 22, data.title, 1));
+    c.prims.push_back(text(kWidth / 2.0, 22, data.title, 1));
 
     // Pareto front: dashed staircase under the curves, ringed points on top.
     auto front = data.front;

@@ -476,6 +476,12 @@ void JsonChecker::run() {
     stringArray(root_, "extensionsRequired");
     // Top-level arrays we do not interpret must still be arrays of objects for tinygltf.
     for (const char* key : {"images", "textures", "samplers", "skins"}) objectArray(root_, key, "");
+    // Skins are not used, but tinygltf refuses one without joints with no detail: name it here.
+    if (const json* skins = find(root_, "skins"))
+        for (size_t i = 0; i < skins->size(); ++i) {
+            if (!find((*skins)[i], "joints")) fail(dot(idx("skins", i), "joints"), "required property is missing");
+            indexArray((*skins)[i], "joints", idx("skins", i), count("nodes"), "nodes");
+        }
     if (const json* ext = find(root_, "extensions"); ext && ext->is_object())
         if (const json* lp = find(*ext, "KHR_lights_punctual"); lp && lp->is_object())
             if (const json* lights = find(*lp, "lights"); lights && lights->is_array())

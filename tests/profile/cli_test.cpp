@@ -1,0 +1,145 @@
+// tavs-profile as a program: its files parse and hold the expected fields, bad arguments exit 2, and
+// Ctrl-C still leaves complete partial output.
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "profile/tool_runner.h"
+
+namespace tavs::test {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kSmall = {"--size", "64x64", "--shadow-map", "256", "--steps", "16"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+TEST(ProfileCli, WritesCsvJsonAndTrace) {
+    const auto dir = freshDir();
+    const auto r = runProfile(with(kSmall, {"--frames", "4", "--warmup", "1", "--csv", (dir / "f.csv").string(), "--json",
+                                            (dir / "s.json").string(), "--trace", (dir / "t.json").string()}),
+                              dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("frame (GPU)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("attribution:"), std::string::npos) << r.out;
+
+    const json s = json::parse(readFile(dir / "s.json"));
+    for (const char* k : {"device", "settings", "scene", "passes", "gpu_frame", "cpu_frame", "attribution", "frames"})
+        EXPECT_TRUE(s.contains(k)) << k;
+    EXPECT_FALSE(s["device"]["name"].get<std::string>().empty());
+    EXPECT_TRUE(s["device"].contains("driver_info"));
+    EXPECT_EQ(s["scene"]["fnv1a64"].get<std::string>().size(), 16u);
+    EXPECT_EQ(s["settings"]["width"], 64);
+    EXPECT_EQ(s["settings"]["method"], "hybrid");
+    EXPECT_EQ(s["frames_measured"], 4);
+    EXPECT_FALSE(s["interrupted"].get<bool>());
+    ASSERT_FALSE(s["passes"].empty());
+    for (const auto& p : s["passes"]) {
+        for (const char* k : {"name", "frames", "mean_ms", "median_ms", "p95_ms", "min_ms", "max_ms", "share", "skipped_frames"})
+            EXPECT_TRUE(p.contains(k)) << k;
+        EXPECT_GT(p["mean_ms"].get<double>(), 0.0);
+    }
+    const auto& a = s["attribution"];
+    EXPECT_LE(a["pass_sum_ms"]["mean_ms"].get<double>(), s["gpu_frame"]["mean_ms"].get<double>() * (1 + 1e-9) + 1e-6);
+    EXPECT_GE(a["gpu_gap_ms"]["min_ms"].get<double>(), -1e-6);
+
+    // CSV: one row per frame and pass, matching each frame's plan in the summary.
+    const auto rows = readCsv(dir / "f.csv");
+    ASSERT_GE(rows.size(), 2u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"frame", "pass", "begin_ms", "end_ms", "ms"}));
+    std::map<int, std::vector<std::string>> byFrame;
+    for (size_t i = 1; i < rows.size(); ++i) {
+        ASSERT_EQ(rows[i].size(), 5u);
+        EXPECT_LE(std::stod(rows[i][2]), std::stod(rows[i][3]));
+        EXPECT_GT(std::stod(rows[i][4]), 0.0);
+        byFrame[std::stoi(rows[i][0])].push_back(rows[i][1]);
+    }
+    ASSERT_EQ(s["frames"].size(), 4u);
+    for (const auto& f : s["frames"]) EXPECT_EQ(byFrame[f["frame"].get<int>()], f["plan"].get<std::vector<std::string>>());
+
+    // Trace: named GPU and CPU tracks, complete events with durations.
+    const json t = json::parse(readFile(dir / "t.json"));
+    ASSERT_TRUE(t["traceEvents"].is_array());
+    size_t gpuPasses = 0, cpu = 0, names = 0;
+    for (const auto& e : t["traceEvents"]) {
+        if (e["ph"] == "M") ++names;
+        if (e["ph"] != "X") continue;
+        EXPECT_GE(e["dur"].get<double>(), 0.0);
+        EXPECT_TRUE(e.contains("ts") && e.contains("pid") && e.contains("tid"));
+        if (e["cat"] == "gpu" && e["tid"].get<int>() >= 2) ++gpuPasses;
+        if (e["cat"] == "cpu") ++cpu;
+    }
+    EXPECT_EQ(gpuPasses, rows.size() - 1);
+    EXPECT_EQ(cpu, 3u * 4u);  // record, submit, wait per frame
+    EXPECT_GE(names, 4u);
+}
+
+TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
+    const auto dir = freshDir();
+    const std::vector<std::vector<std::string>> cases = {
+        {"--frames", "0"},
+        {"--method", "bogus"},
+        {"--size", "0x4"},
+        {"--no-such-flag"},
+        {"--refresh", "3", "--method", "hybrid"},
+        {"/no/such/scene.glb"},
+        {"sweep", "--steps-list", "8,x"},
+        {"sweep", "--methods", "full,nope"},
+        {"sweep", "--tolerance", "0"},
+    };
+    for (const auto& args : cases) {
+        const auto r = runProfile(args, dir);
+        EXPECT_EQ(r.exitCode, 2) << args[0] << ": " << r.err;
+        EXPECT_NE(r.err.find("tavs-profile: error: "), std::string::npos) << r.err;
+    }
+}
+
+TEST(ProfileCli, InterruptStillWritesParseablePartialOutput) {
+    const auto dir = freshDir();
+    const auto csv = dir / "f.csv", js = dir / "s.json", trace = dir / "t.json", err = dir / "stderr.txt";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        // Child: many frames, progress lines on stderr tell the parent it is rendering.
+        if (!freopen(err.c_str(), "w", stderr) || !freopen((dir / "stdout.txt").c_str(), "w", stdout)) _exit(99);
+        const std::string bin = profileBinary();
+        std::vector<std::string> args = with({bin}, with(kSmall, {"--frames", "100000", "--warmup", "0", "--progress", "--csv", csv.string(),
+                                                                  "--json", js.string(), "--trace", trace.string()}));
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(bin.c_str(), argv.data());
+        _exit(98);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (readFile(err).find(" frames, ") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(pid, SIGINT);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << readFile(err);
+    EXPECT_EQ(WEXITSTATUS(status), 130) << readFile(err);
+
+    const json s = json::parse(readFile(js));
+    EXPECT_TRUE(s["interrupted"].get<bool>());
+    EXPECT_GT(s["frames_measured"].get<int>(), 0);
+    EXPECT_LT(s["frames_measured"].get<int>(), 100000);
+    EXPECT_EQ(s["frames"].size(), s["frames_measured"].get<size_t>());
+    const json t = json::parse(readFile(trace));
+    EXPECT_TRUE(t["traceEvents"].is_array());
+    EXPECT_GT(readCsv(csv).size(), 1u);
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace tavs::test

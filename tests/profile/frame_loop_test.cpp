@@ -1,0 +1,86 @@
+// The profiler's frame loop in-process: every pass of every frame's plan is timed, durations are sane,
+// and the passes fit inside the GPU frame. Structure only: no assertion on how long anything takes.
+#include <gtest/gtest.h>
+
+#include "support/gpu_test.h"
+#include "tools/common/cli_options.h"
+#include "tools/profile/run.h"
+#include "tools/profile/stats.h"
+
+namespace tavs::test {
+namespace {
+
+class FrameLoopTest : public GpuTest {};
+
+profile::RunResult runSmall(const std::string& method, int frames, int warmup) {
+    tools::SceneOptions so;
+    so.size = "64x64";
+    so.shadowMapSize = 256;
+    so.method = method;
+    so.steps = 16;
+    profile::RunConfig c;
+    c.settings = tools::rendererSettings(so);
+    c.frames = frames;
+    c.warmup = warmup;
+    const scene::Scene scene = tools::loadSceneWithOverrides(so);
+    return profile::runFrames(gpuContext(), scene, c, {}, nullptr);
+}
+
+TEST_F(FrameLoopTest, EveryPlannedPassIsTimedInEveryFrame) {
+    for (const std::string method : {"full", "hybrid"}) {
+        SCOPED_TRACE(method);
+        const auto run = runSmall(method, 5, 2);
+        ASSERT_EQ(run.frames.size(), 5u);
+        EXPECT_FALSE(run.interrupted);
+        for (size_t i = 0; i < run.frames.size(); ++i) {
+            const auto& f = run.frames[i];
+            SCOPED_TRACE("frame " + std::to_string(f.frame));
+            EXPECT_EQ(f.frame, 2 + i) << "warm-up frames are not kept; measured frames are consecutive";
+            ASSERT_TRUE(f.timed);
+            EXPECT_EQ(f.gpu.frame, f.frame);
+            ASSERT_FALSE(f.plan.empty());
+            ASSERT_EQ(f.gpu.passes.size(), f.plan.size()) << "a planned pass is missing from the timings, or vice versa";
+            double sum = 0.0, lastEnd = 0.0;
+            for (size_t p = 0; p < f.plan.size(); ++p) {
+                const auto& t = f.gpu.passes[p];
+                EXPECT_EQ(t.name, f.plan[p]) << "timings in plan order";
+                EXPECT_LE(t.beginMs, t.endMs);
+                EXPECT_GT(t.ms(), 0.0);
+                EXPECT_GE(t.beginMs, lastEnd - profile::kAttributionEpsilonMs) << "passes on one queue run one after another here";
+                lastEnd = t.endMs;
+                sum += t.ms();
+            }
+            EXPECT_GT(f.gpu.gpuMs, 0.0);
+            EXPECT_LE(sum, f.gpu.gpuMs * (1.0 + 1e-9) + profile::kAttributionEpsilonMs) << "passes must fit in the GPU frame";
+            EXPECT_GT(f.recordMs, 0.0);
+            EXPECT_GT(f.cpuMs(), 0.0);
+        }
+        const auto s = profile::summarize(run);
+        EXPECT_EQ(s.frames, 5u);
+        EXPECT_EQ(s.attribution.untimedFrames, 0u);
+        EXPECT_FALSE(s.attribution.overlap);
+        EXPECT_GE(s.attribution.gpuGap.min, -profile::kAttributionEpsilonMs);
+        EXPECT_GT(s.attribution.coverage, 0.0);
+        EXPECT_LE(s.attribution.coverage, 1.0 + 1e-9);
+        ASSERT_GE(s.passes.size(), 3u);
+        EXPECT_EQ(s.passes[s.passes.size() - 2].name, "frame (GPU)");
+        EXPECT_EQ(s.passes.back().name, "frame (CPU)");
+    }
+}
+
+TEST_F(FrameLoopTest, ComparedFramesAreTheLastAndEveryKth) {
+    profile::RunConfig c;
+    c.frames = 6;
+    c.warmup = 2;
+    c.readback = {render::Aov::Scatter};
+    EXPECT_FALSE(profile::isComparedFrame(c, 1));
+    EXPECT_FALSE(profile::isComparedFrame(c, 4));
+    EXPECT_TRUE(profile::isComparedFrame(c, 7));
+    c.readbackEvery = 3;
+    EXPECT_TRUE(profile::isComparedFrame(c, 4));
+    EXPECT_FALSE(profile::isComparedFrame(c, 5));
+    EXPECT_TRUE(profile::isComparedFrame(c, 7));
+}
+
+}  // namespace
+}  // namespace tavs::test

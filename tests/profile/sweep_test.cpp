@@ -1,0 +1,59 @@
+// tavs-profile sweep: the error of the full method falls with steps, the front is marked, the plots
+// are written, and the reference is rendered once and then reused from the cache.
+#include <gtest/gtest.h>
+
+#include "profile/tool_runner.h"
+
+namespace tavs::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
+    const auto dir = freshDir();
+    const std::vector<std::string> args = {"sweep",     "--size",   "64x64", "--shadow-map", "256", "--methods", "full,hybrid", "--steps-list",
+                                           "4,16,64",   "--frames", "2",     "--warmup",     "1",   "--reference-steps", "512",
+                                           "--cache",   (dir / "cache").string(), "--csv", (dir / "s.csv").string(), "--svg",
+                                           (dir / "s.svg").string(), "--png", (dir / "s.png").string()};
+    const auto first = runProfile(args, dir);
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_NE(first.err.find("rendering"), std::string::npos) << first.err;
+    EXPECT_EQ(first.err.find("cached"), std::string::npos) << first.err;
+
+    const auto rows = readCsv(dir / "s.csv");
+    ASSERT_EQ(rows.size(), 1u + 6u);
+    const auto& h = rows[0];
+    auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
+    for (const char* c : {"method", "steps", "median_gpu_ms", "rmse_rel", "max_abs_rel", "psnr_db", "frac_above_tol", "pareto"})
+        ASSERT_LT(col(c), h.size()) << c;
+    std::vector<double> fullErr;
+    size_t front = 0;
+    for (size_t i = 1; i < rows.size(); ++i) {
+        ASSERT_EQ(rows[i].size(), h.size());
+        EXPECT_GT(std::stod(rows[i][col("median_gpu_ms")]), 0.0);
+        if (rows[i][col("method")] == "full") fullErr.push_back(std::stod(rows[i][col("rmse_rel")]));
+        front += rows[i][col("pareto")] == "1";
+    }
+    ASSERT_EQ(fullErr.size(), 3u);
+    EXPECT_GT(fullErr[0], fullErr[1]) << "full: 4 steps must be worse than 16";
+    EXPECT_GT(fullErr[1], fullErr[2]) << "full: 16 steps must be worse than 64";
+    EXPECT_GE(front, 1u);
+    EXPECT_NE(readFile(dir / "s.svg").find("<svg"), std::string::npos);
+    EXPECT_GT(fs::file_size(dir / "s.png"), 1000u);
+
+    std::vector<fs::path> manifests;
+    for (const auto& e : fs::directory_iterator(dir / "cache"))
+        if (e.path().extension() == ".json") manifests.push_back(e.path());
+    ASSERT_EQ(manifests.size(), 1u);
+    const auto mtime = fs::last_write_time(manifests[0]);
+
+    const auto second = runProfile(args, dir);
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_NE(second.err.find("cached"), std::string::npos) << second.err;
+    EXPECT_EQ(second.err.find("rendering"), std::string::npos) << "the reference was rendered again: " << second.err;
+    EXPECT_EQ(fs::last_write_time(manifests[0]), mtime);
+    EXPECT_EQ(readCsv(dir / "s.csv").size(), rows.size());
+}
+
+}  // namespace
+}  // namespace tavs::test
