@@ -54,6 +54,7 @@ tavs_test_dir(render tavs_gpu_test_support)
 tavs_test_dir(profile tavs_gpu_test_support tavs_profile_lib)
 tavs_test_dir(stress tavs_gpu_test_support)
 tavs_test_dir(badinput tavs_gpu_test_support)
+tavs_test_dir(temporal tavs_gpu_test_support)
 if(TARGET tavs_profile_tests AND TARGET tavs-profile)  # the CLI tests run the built binary
   add_dependencies(tavs_profile_tests tavs-profile)
 endif()

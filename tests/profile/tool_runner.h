@@ -13,8 +13,11 @@
 namespace tavs::test {
 
 inline std::string profileBinary() {
-    const char* dir = std::getenv("TAVS_BINARY_DIR");
-    return std::string(dir ? dir : ".") + "/tools/profile/tavs-profile";
+    if (const char* dir = std::getenv("TAVS_BINARY_DIR")) return std::string(dir) + "/tools/profile/tavs-profile";
+    // Without the variable: the test binary lives in <build>/tests.
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return (self.parent_path().parent_path() / "tools" / "profile" / "tavs-profile").string();
 }
 
 // A fresh folder under the gtest temp dir, named after the running test.

@@ -1,0 +1,112 @@
+// The temporal method's central claim: with refresh 0 (never a forced full frame), every frame equals
+// the per-frame hybrid result to within 1e-4 of the image's peak at every pixel, because the motion
+// mask is conservative. Each case also checks the mask directly (every pixel whose hybrid value changed
+// between two frames is masked) and reports the mask's over-estimate (masked / changed pixels).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "support/gpu_test.h"
+#include "temporal/temporal_scenes.h"
+
+namespace tavs::test {
+namespace {
+
+struct Sequence {
+    std::vector<std::vector<float>> scatter, mask;
+    std::vector<render::TemporalDecision> decisions;
+};
+
+Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size) {
+    auto& ctx = gpuContext();
+    render::RendererSettings settings;
+    settings.width = settings.height = size;
+    settings.method = method;
+    settings.steps = 24;
+    settings.shadow.size = 512;
+    vk::CommandRunner runner(ctx, 1);
+    render::Renderer renderer(ctx, settings);
+    renderer.setScene(scene);
+    Sequence out;
+    for (int k = 0; k < frames; ++k) {
+        render::FrameRequest req;
+        req.time = double(k) / 30.0;
+        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
+        req.readback = {render::Aov::Scatter, render::Aov::Mask};
+        VkCommandBuffer cmd = runner.begin(uint64_t(k));
+        renderer.record(cmd, uint64_t(k), req);
+        runner.submit();
+        runner.waitIdle();
+        out.scatter.push_back(renderer.readAov(render::Aov::Scatter, uint64_t(k)));
+        out.mask.push_back(renderer.readAov(render::Aov::Mask, uint64_t(k)));
+        out.decisions.push_back(renderer.lastTemporal());
+    }
+    return out;
+}
+
+class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
+
+TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
+    const scene::Scene scene = temporalScene(GetParam());
+    const int frames = 32;
+    const uint32_t size = 96;
+    const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, frames, size);
+    const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, frames, size);
+    size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0;
+    for (int k = 0; k < frames; ++k) {
+        const auto& h = hybrid.scatter[size_t(k)];
+        const auto& t = temporal.scatter[size_t(k)];
+        float peak = 0.0f;
+        for (size_t i = 0; i < h.size(); i += 4) peak = std::max({peak, h[i], h[i + 1], h[i + 2]});
+        ASSERT_GT(peak, 0.0f) << "frame " << k << ": the scene must scatter light";
+        float worst = 0.0f;
+        size_t worstPixel = 0;
+        for (size_t i = 0; i < h.size(); ++i) {
+            if (i % 4 == 3) continue;
+            float d = std::abs(h[i] - t[i]);
+            if (d > worst) {
+                worst = d;
+                worstPixel = i / 4;
+            }
+        }
+        EXPECT_LE(worst, 1e-4f * peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel ("
+                                       << worstPixel % size << ", " << worstPixel / size << ") differs by " << worst
+                                       << ", peak " << peak;
+        if (k == 0) {
+            EXPECT_EQ(temporal.decisions[0].mode, render::TemporalMode::Full);
+            continue;
+        }
+        // Conservativeness, directly: a pixel whose hybrid value changed must be in the mask.
+        if (temporal.decisions[size_t(k)].mode != render::TemporalMode::Masked) continue;
+        ++maskedFrames;
+        const auto& prev = hybrid.scatter[size_t(k - 1)];
+        const auto& mask = temporal.mask[size_t(k)];
+        size_t missed = 0;
+        for (size_t p = 0; p < size_t(size) * size; ++p) {
+            bool changed = false;
+            for (int c = 0; c < 3; ++c) changed = changed || std::abs(h[4 * p + c] - prev[4 * p + c]) > 1e-6f * peak;
+            const bool masked = mask[4 * p] > 0.5f;
+            changedTotal += changed;
+            maskedTotal += masked;
+            missed += changed && !masked;
+        }
+        EXPECT_EQ(missed, 0u) << "frame " << k << ": pixels changed outside the mask";
+    }
+    // Most frames must exercise the mask (frames over the coverage threshold march everything instead).
+    EXPECT_GT(maskedFrames, size_t(frames / 2)) << "most frames should be masked frames";
+    const double over = changedTotal ? double(maskedTotal) / double(changedTotal) : 0.0;
+    std::printf("[ temporal ] %s: %zu masked frames, mask covers %.1f%% of pixels, changed %.1f%%, over-estimate %.2fx\n",
+                motionName(GetParam()), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
+                100.0 * double(changedTotal) / double(maskedFrames * size * size), over);
+    RecordProperty("mask_over_estimate", std::to_string(over));
+}
+
+INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
+                         ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast, Motion::Several,
+                                           Motion::Open, Motion::EnterLeaveLight),
+                         [](const ::testing::TestParamInfo<Motion>& param) { return std::string(motionName(param.param)); });
+
+}  // namespace
+}  // namespace tavs::test

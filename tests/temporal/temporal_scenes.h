@@ -1,0 +1,165 @@
+// Animated scenes for the temporal method's tests and benchmarks: a closed room lit by a spot light
+// from above, static furniture, and one or more moving objects whose motion is a glTF-style animation.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "scene/animation.h"
+#include "support/scene_builder.h"
+
+namespace tavs::test {
+
+// A closed room [lo, hi] seen from inside (faces and normals point inward).
+inline scene::Mesh roomMesh(glm::vec3 lo, glm::vec3 hi) {
+    scene::Mesh m = boxMesh("room", lo, hi, {0.75f, 0.75f, 0.72f});
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
+    for (auto& n : m.normals) n = -n;
+    m.adjacency.clear();
+    scene::buildAdjacency(m);
+    return m;
+}
+
+// A UV sphere (closed, welded by buildAdjacency), centred at the origin.
+inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, int segments) {
+    scene::Mesh m;
+    m.name = name;
+    m.baseColor = glm::vec4(0.6f, 0.5f, 0.4f, 1.0f);
+    for (int r = 0; r <= rings; ++r) {
+        float th = 3.14159265f * float(r) / float(rings);
+        for (int s = 0; s <= segments; ++s) {
+            float ph = 2.0f * 3.14159265f * float(s) / float(segments);
+            glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+            m.positions.push_back(radius * n);
+            m.normals.push_back(n);
+        }
+    }
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            uint32_t a = uint32_t(r * (segments + 1) + s), b = a + uint32_t(segments + 1);
+            m.indices.insert(m.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+        }
+    scene::buildAdjacency(m);
+    return m;
+}
+
+enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight };
+inline const char* motionName(Motion m) {
+    switch (m) {
+        case Motion::Translation: return "Translation";
+        case Motion::Rotation: return "Rotation";
+        case Motion::Scaling: return "Scaling";
+        case Motion::Fast: return "Fast";
+        case Motion::Several: return "Several";
+        case Motion::Open: return "OpenMesh";
+        case Motion::EnterLeaveLight: return "EnterLeaveLight";
+    }
+    return "?";
+}
+
+// Adds `mesh` under a node with TRS `rest` and returns the node index.
+inline uint32_t addMovingMesh(scene::Scene& s, scene::Mesh mesh, glm::vec3 at) {
+    addMesh(s, std::move(mesh));
+    uint32_t node = uint32_t(s.nodes.size() - 1);
+    s.nodes[node].trs.translation = at;
+    return node;
+}
+
+inline scene::Channel channel(uint32_t node, scene::Path path, std::vector<float> times, std::vector<glm::vec4> values) {
+    scene::Channel c;
+    c.node = node;
+    c.path = path;
+    c.interpolation = scene::Interpolation::Linear;
+    c.times = std::move(times);
+    c.values = std::move(values);
+    return c;
+}
+
+inline glm::vec4 quatXYZW(float angle, glm::vec3 axis) {
+    glm::quat q = glm::angleAxis(angle, glm::normalize(axis));
+    return {q.x, q.y, q.z, q.w};
+}
+
+// The room (6 x 4 x 6, floor at y = 0), a spot light under the ceiling aimed down, a static box, and
+// the moving object(s) for `motion`, animated over 2 s.
+inline scene::Scene temporalScene(Motion motion) {
+    scene::Scene s;
+    addMesh(s, roomMesh({-3, 0, -3}, {3, 4, 3}));
+    addMesh(s, boxMesh("pedestal", {0.6f, 0.0f, -0.9f}, {1.4f, 0.9f, -0.1f}, {0.5f, 0.6f, 0.7f}));
+    scene::Animation anim;
+    anim.name = motionName(motion);
+    const std::vector<float> t3 = {0.0f, 1.0f, 2.0f};
+    auto addBox = [&](glm::vec3 at, float half) {
+        return addMovingMesh(s, boxMesh("mover", glm::vec3(-half), glm::vec3(half), {0.7f, 0.4f, 0.3f}), at);
+    };
+    switch (motion) {
+        case Motion::Translation: {
+            uint32_t n = addBox({-0.8f, 2.2f, 0.0f}, 0.3f);
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.8f, 2.2f, 0, 0}, {0.6f, 2.0f, 0.4f, 0}, {-0.8f, 2.2f, 0, 0}}));
+            break;
+        }
+        case Motion::Rotation: {
+            uint32_t n = addMovingMesh(s, boxMesh("slab", {-0.7f, -0.05f, -0.2f}, {0.7f, 0.05f, 0.2f}, {0.7f, 0.4f, 0.3f}), {0.0f, 2.3f, 0.0f});
+            anim.channels.push_back(channel(n, scene::Path::Rotation, {0.0f, 0.5f, 1.0f, 1.5f, 2.0f},
+                                            {quatXYZW(0.0f, {0.3f, 1, 0.2f}), quatXYZW(1.5f, {0.3f, 1, 0.2f}), quatXYZW(3.0f, {0.3f, 1, 0.2f}),
+                                             quatXYZW(4.5f, {0.3f, 1, 0.2f}), quatXYZW(6.0f, {0.3f, 1, 0.2f})}));
+            break;
+        }
+        case Motion::Scaling: {
+            uint32_t n = addMovingMesh(s, sphereMesh("ball", 0.35f, 12, 18), {-0.3f, 2.0f, 0.2f});
+            anim.channels.push_back(channel(n, scene::Path::Scale, t3, {{0.4f, 0.4f, 0.4f, 0}, {1.6f, 1.0f, 1.3f, 0}, {0.4f, 0.4f, 0.4f, 0}}));
+            break;
+        }
+        case Motion::Fast: {
+            // Crosses most of the light's cone every few frames (at 30 fps, ~0.3 units a frame).
+            uint32_t n = addBox({-1.5f, 2.4f, 0.0f}, 0.25f);
+            anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 0.3f, 0.6f, 2.0f},
+                                            {{-1.5f, 2.4f, -0.5f, 0}, {1.5f, 2.0f, 0.5f, 0}, {-1.2f, 2.6f, 0.6f, 0}, {-1.5f, 2.4f, -0.5f, 0}}));
+            break;
+        }
+        case Motion::Several: {
+            uint32_t a = addBox({-0.8f, 2.2f, 0.3f}, 0.15f);
+            uint32_t b = addMovingMesh(s, sphereMesh("ball", 0.18f, 10, 16), {0.8f, 1.6f, -0.4f});
+            uint32_t c = addMovingMesh(s, boxMesh("bar", {-0.4f, -0.03f, -0.03f}, {0.4f, 0.03f, 0.03f}, {0.3f, 0.3f, 0.3f}), {0.0f, 2.8f, 0.0f});
+            anim.channels.push_back(channel(a, scene::Path::Translation, t3, {{-0.8f, 2.2f, 0.3f, 0}, {0.2f, 2.4f, -0.3f, 0}, {-0.8f, 2.2f, 0.3f, 0}}));
+            anim.channels.push_back(channel(b, scene::Path::Translation, t3, {{0.8f, 1.6f, -0.4f, 0}, {-0.2f, 1.2f, 0.5f, 0}, {0.8f, 1.6f, -0.4f, 0}}));
+            anim.channels.push_back(channel(c, scene::Path::Rotation, t3, {quatXYZW(0.0f, {0, 1, 0}), quatXYZW(3.0f, {0, 1, 0}), quatXYZW(6.0f, {0, 1, 0})}));
+            break;
+        }
+        case Motion::Open: {
+            // A single plane (open mesh) tilting under the light.
+            scene::Mesh plane = floorMesh("plane", -0.5f, 0.5f, -0.4f, 0.4f, 0.0f, {0.6f, 0.6f, 0.3f});
+            uint32_t n = addMovingMesh(s, std::move(plane), {0.0f, 2.2f, 0.0f});
+            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(2.0f, {1, 0.2f, 0}), quatXYZW(0.0f, {1, 0, 0})}));
+            break;
+        }
+        case Motion::EnterLeaveLight: {
+            // Moves from outside the spot cone into it and out again.
+            uint32_t n = addBox({-2.6f, 2.5f, 0.0f}, 0.25f);
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-2.6f, 2.5f, 2.2f, 0}, {0.0f, 2.3f, 0.0f, 0}, {-2.6f, 2.5f, 2.2f, 0}}));
+            break;
+        }
+    }
+    for (const auto& c : anim.channels) anim.duration = std::max(anim.duration, c.times.back());
+    s.animations.push_back(anim);
+    scene::updateMotionFlags(s);
+    s.camera.cameraToWorld = lookAtCameraToWorld({2.4f, 1.6f, 2.7f}, {-0.2f, 1.4f, -0.4f});
+    s.camera.yfov = 1.1f;
+    s.camera.znear = 0.05f;
+    s.camera.zfar = 30.0f;
+    s.light.type = scene::LightType::Spot;
+    s.light.position = {-0.3f, 3.9f, -0.2f};
+    s.light.direction = glm::normalize(glm::vec3(0.1f, -1.0f, 0.05f));
+    s.light.color = {1.0f, 0.95f, 0.85f};
+    s.light.intensity = 20.0f;
+    s.light.innerConeAngle = 0.4f;
+    s.light.outerConeAngle = 0.6f;
+    s.medium.sigmaA = glm::vec3(0.02f);
+    s.medium.sigmaS = glm::vec3(0.08f);
+    s.medium.g = 0.2f;
+    finishScene(s);
+    return s;
+}
+
+}  // namespace tavs::test
