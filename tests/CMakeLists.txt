@@ -3,15 +3,11 @@ include(GoogleTest)
 
 # Every test that touches Vulkan runs on lavapipe with the Khronos validation layer and
 # synchronization validation on; the engine's debug messenger counts errors and the tests fail on any.
-set(TAVS_TEST_ENV
-  "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-  "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation"
-  "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT"
-  "TAVS_VALIDATION=1"
-  "LP_NUM_THREADS=2"
-  "TAVS_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-  "TAVS_BINARY_DIR=${PROJECT_BINARY_DIR}")
+# The shared main(): sets the lavapipe + validation environment (support/test_main.cpp).
+add_library(tavs_test_main STATIC support/test_main.cpp)
+target_link_libraries(tavs_test_main PUBLIC GTest::gtest)
+target_compile_definitions(tavs_test_main PRIVATE TAVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAVS_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # One gtest binary per test directory, linked against the modules it tests; each TEST is a ctest case.
 function(tavs_test_dir dir)
@@ -21,13 +17,13 @@ function(tavs_test_dir dir)
   endif()
   set(target tavs_${dir}_tests)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE GTest::gtest_main ${ARGN})
+  target_link_libraries(${target} PRIVATE tavs_test_main ${ARGN})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${TAVS_WARNINGS})
   gtest_discover_tests(${target}
     TEST_PREFIX "${dir}."
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${TAVS_TEST_ENV}" TIMEOUT 900)
+    PROPERTIES TIMEOUT 900)
 endfunction()
 
 tavs_test_dir(graph tavs_graph)
@@ -50,10 +46,14 @@ target_include_directories(tavs_gpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(tavs_gpu_test_support PRIVATE TAVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(tavs_gpu_test_support PRIVATE ${TAVS_WARNINGS})
 
-tavs_test_dir(render tavs_gpu_test_support)
+tavs_test_dir(render tavs_gpu_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tavs_test_dir(profile tavs_gpu_test_support tavs_profile_lib)
-tavs_test_dir(stress tavs_gpu_test_support)
+tavs_test_dir(stress tavs_gpu_test_support tavs_reference OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+tavs_test_dir(scatter tavs_gpu_test_support tavs_reference)
 tavs_test_dir(badinput tavs_gpu_test_support)
+if(TARGET tavs-render)
+  add_dependencies(tavs_badinput_tests tavs-render)  # the CLI tests run the built tool
+endif()
 tavs_test_dir(temporal tavs_gpu_test_support)
 if(TARGET tavs_profile_tests AND TARGET tavs-profile)  # the CLI tests run the built binary
   add_dependencies(tavs_profile_tests tavs-profile)

@@ -30,7 +30,9 @@ void emitSilhouetteQuad(vec3 a, vec3 b, uint tag) {
     vec3 L = frame.lightPos.xyz;
     vec3 da = directional ? frame.lightDir.xyz : a - L;
     vec3 db = directional ? frame.lightDir.xyz : b - L;
-    vec3 n = directional ? cross(b - a, frame.lightDir.xyz) : cross(a - L, b - L);
+    // Outward normal. Directional: the limit of the spot's cross(a - L, b - L) for L = a - s dir, s -> inf,
+    // which is s cross(dir, b - a) (cross(b - a, dir) would point INTO the volume and flip the counts).
+    vec3 n = directional ? cross(frame.lightDir.xyz, b - a) : cross(a - L, b - L);
     float len = length(n);
     if (!(len > 0.0)) return;
     vec4 plane = vec4(n / len, dot(n / len, a));

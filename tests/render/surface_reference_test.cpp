@@ -35,11 +35,7 @@ render::RendererSettings settings() {
     render::RendererSettings r;
     r.width = r.height = kSize;
     r.surface.ambient = {0.03f, 0.02f, 0.01f};
-    // The PCF kernel's outer taps reach (r + 1/2) texels along x AND y (bilinear 2x2 compare), so a
-    // plane's depth changes by up to 2 (r + 1/2) m there, m = max(|dz/dx|, |dz/dy|) (what Vulkan's
-    // slope factor scales): 3 m for r = 1. The default slope bias 1.75 leaves acne on grazing and
-    // diagonal-slope receivers (DISABLED_DefaultBiasIsAcneFree below); 4 covers it with margin.
-    r.shadow.biasSlope = 4.0f;
+    // The default slope bias (4) covers the PCF kernel: DefaultBiasIsAcneFree below checks it.
     return r;
 }
 
@@ -145,12 +141,11 @@ TEST_P(SurfaceReference, MatchesAnalyticSurfaceAndDepth) {
     EXPECT_GT(c.misses, size_t(kSize));
 }
 
-// Known defect (see settings()): with the default slope bias, PCF radius 1 self-shadows lit
-// receivers whose depth slope is diagonal in the shadow map. Enable once the default bias (or a
-// receiver-plane bias) covers the kernel.
-TEST_P(SurfaceReference, DISABLED_DefaultBiasIsAcneFree) {
+// PCF radius r reads (r + 1/2) texels along x and y, where a receiver's depth changes by 2 (r + 1/2)
+// slopes: a smaller default slope bias (1.75 was) self-shadows diagonal-slope receivers (acne).
+TEST_P(SurfaceReference, DefaultBiasIsAcneFree) {
     render::RendererSettings rs = settings();
-    rs.shadow.biasSlope = render::RendererSettings{}.shadow.biasSlope;
+    ASSERT_EQ(rs.shadow.biasSlope, render::RendererSettings{}.shadow.biasSlope);
     const Comparison c = compare(buildScene(GetParam()), rs, false);
     EXPECT_EQ(c.bad, 0u) << c.darker << " of " << c.compared << " pixels darker than the reference (shadow acne)";
 }

@@ -19,7 +19,7 @@ struct SceneOptions {
     std::optional<float> g;
     uint32_t shadowMapSize = 1024;
     int pcfRadius = 1;
-    float biasConstant = 1.25f, biasSlope = 1.75f;
+    float biasConstant = 1.25f, biasSlope = 4.0f;  // as passes::ShadowMapSettings
     float ambient = 0.02f;
     std::string method = "hybrid";
     uint32_t steps = 64;

@@ -111,6 +111,9 @@ Renderer::~Renderer() {
 void Renderer::setScene(const scene::Scene& scene) {
     scene_ = scene;
     gpuScene_ = std::make_unique<GpuScene>(resources_, scene_);
+    scatterHistory_.setValid(false);
+    temporal_.reset();
+    historyWorld_.clear();
     // Bounds over the whole animation: the light's frustum must contain every position a mover takes.
     motionBoundsMin_ = glm::vec3(std::numeric_limits<float>::max());
     motionBoundsMax_ = glm::vec3(-std::numeric_limits<float>::max());
@@ -204,7 +207,7 @@ std::optional<double> Renderer::lastMaskCoverage() {
     coverage_.collect();
     const auto& r = coverage_.lastCompleted();
     if (!r) return std::nullopt;
-    return double(r->samples) / (double(settings_.width) * double(settings_.height));
+    return r->pixels ? double(r->samples) / double(r->pixels) : 0.0;
 }
 
 void Renderer::resize(uint32_t width, uint32_t height) {
@@ -296,7 +299,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     if (request.readback.empty()) g.markOutput(beauty);
     g.compile();
     backend_.beginFrame(frameNumber);
-    coverage_.beginFrame(frameNumber);
+    coverage_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
     g.execute(backend_, cmd, frameNumber);
     lastPlan_ = g.plan();
     if (commitHistory_) {

@@ -59,7 +59,11 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    void setScene(const scene::Scene& scene);
+    void setScene(const scene::Scene& scene);  // new geometry: the temporal history is dropped
+    // Change one part of the scene; the temporal method notices the change and recomputes the frame.
+    void setCamera(const scene::Camera& camera) { scene_.camera = camera; }
+    void setLight(const scene::Light& light) { scene_.light = light; }
+    void setMedium(const scene::Medium& medium) { scene_.medium = medium; }
     const scene::Scene& scene() const { return scene_; }
     const RendererSettings& settings() const { return settings_; }
     void resize(uint32_t width, uint32_t height);

@@ -31,16 +31,17 @@ void OcclusionCounter::collect() {
         if (r != VK_SUCCESS && r != VK_NOT_READY) throwVulkan("vkGetQueryPoolResults", r);
         if (data[1] == 0) continue;
         s.pending = false;
-        if (!last_ || last_->frame <= s.frame) last_ = OcclusionResult{s.frame, data[0]};
+        if (!last_ || last_->frame <= s.frame) last_ = OcclusionResult{s.frame, data[0], s.pixels};
     }
 }
 
-void OcclusionCounter::beginFrame(uint64_t frame) {
+void OcclusionCounter::beginFrame(uint64_t frame, uint64_t pixels) {
     collect();
     Slot& s = ring_[frame % ring_.size()];
     s.pending = false;
     ctx_.fn().vkResetQueryPool(ctx_.device(), s.pool, 0, 1);
     s.frame = frame;
+    s.pixels = pixels;
     current_ = &s;
 }
 

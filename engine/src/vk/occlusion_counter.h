@@ -15,6 +15,7 @@ class Context;
 struct OcclusionResult {
     uint64_t frame = 0;
     uint64_t samples = 0;
+    uint64_t pixels = 0;  // the frame's pixel count, for a coverage fraction
 };
 
 class OcclusionCounter {
@@ -24,7 +25,7 @@ public:
     OcclusionCounter(const OcclusionCounter&) = delete;
     OcclusionCounter& operator=(const OcclusionCounter&) = delete;
 
-    void beginFrame(uint64_t frame);  // collects finished results, selects this frame's pool
+    void beginFrame(uint64_t frame, uint64_t pixels);  // collects finished results, selects this frame's pool
     void begin(VkCommandBuffer cmd);  // around one draw (inside rendering)
     void end(VkCommandBuffer cmd);
     void collect();
@@ -34,6 +35,7 @@ private:
     struct Slot {
         VkQueryPool pool = VK_NULL_HANDLE;
         uint64_t frame = 0;
+        uint64_t pixels = 0;
         bool pending = false;
     };
     const Context& ctx_;

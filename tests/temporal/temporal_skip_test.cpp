@@ -1,0 +1,175 @@
+// What the temporal method skips and when it recomputes everything, proven from the frame graph's plan
+// and the timing report, with the image checked against the per-frame hybrid result.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "support/gpu_test.h"
+#include "temporal/temporal_scenes.h"
+
+namespace tavs::test {
+namespace {
+
+bool ran(const render::Renderer& r, const std::string& pass) {
+    const auto& p = r.lastPlan().passes;
+    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
+}
+
+bool timed(render::Renderer& r, const std::string& pass) {
+    auto t = r.lastTimings();
+    if (!t) return false;
+    return std::any_of(t->passes.begin(), t->passes.end(), [&](const auto& p) { return p.name == pass; });
+}
+
+float maxAbsDiff(const std::vector<float>& a, const std::vector<float>& b) {
+    float m = 0.0f;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (i % 4 != 3) m = std::max(m, std::abs(a[i] - b[i]));
+    return m;
+}
+
+class TemporalRun {
+public:
+    TemporalRun(const scene::Scene& scene, passes::ScatterMethod method, render::TemporalSettings ts = {}, uint32_t size = 64)
+        : runner_(gpuContext(), 1), renderer_(gpuContext(), settings(method, ts, size)) {
+        renderer_.setScene(scene);
+    }
+    static render::RendererSettings settings(passes::ScatterMethod method, render::TemporalSettings ts, uint32_t size) {
+        render::RendererSettings s;
+        s.width = s.height = size;
+        s.method = method;
+        s.steps = 16;
+        s.shadow.size = 256;
+        s.temporal = ts;
+        return s;
+    }
+    std::vector<float> frame(double t, bool reset = false) {
+        render::FrameRequest req;
+        req.time = t;
+        req.previousTime = t;
+        req.reset = reset;
+        req.readback = {render::Aov::Scatter};
+        VkCommandBuffer cmd = runner_.begin(frame_);
+        renderer_.record(cmd, frame_, req);
+        runner_.submit();
+        runner_.waitIdle();
+        return renderer_.readAov(render::Aov::Scatter, frame_++);
+    }
+    render::Renderer& r() { return renderer_; }
+
+private:
+    vk::CommandRunner runner_;
+    render::Renderer renderer_;
+    uint64_t frame_ = 0;
+};
+
+using TemporalSkip = GpuTest;
+
+TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
+    TemporalRun run(temporalScene(Motion::Translation), passes::ScatterMethod::Temporal);
+    const auto first = run.frame(0.5);
+    EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Full);
+    for (int k = 0; k < 3; ++k) {
+        const auto again = run.frame(0.5);  // the same time: no object moved
+        EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Reused);
+        EXPECT_EQ(run.r().lastTemporal().reason, "nothing moved");
+        for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"}) {
+            EXPECT_FALSE(ran(run.r(), pass)) << pass;
+            EXPECT_FALSE(timed(run.r(), pass)) << pass;
+        }
+        EXPECT_TRUE(ran(run.r(), "readback_scatter"));
+        EXPECT_EQ(again, first) << "the history is the result, bit for bit";
+    }
+}
+
+TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
+    const scene::Scene scene = temporalScene(Motion::Translation);
+    TemporalRun run(scene, passes::ScatterMethod::Temporal);
+    TemporalRun hybrid(scene, passes::ScatterMethod::Hybrid);
+    run.frame(0.0);
+    run.frame(0.1);
+    EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Masked);
+    EXPECT_TRUE(ran(run.r(), "motion_mask"));
+    EXPECT_TRUE(ran(run.r(), "scatter_masked"));
+
+    scene::Camera cam = scene.camera;
+    cam.cameraToWorld = lookAtCameraToWorld({2.3f, 1.7f, 2.6f}, {-0.2f, 1.4f, -0.4f});
+    run.r().setCamera(cam);
+    hybrid.r().setCamera(cam);
+    auto t = run.frame(0.2);
+    EXPECT_EQ(run.r().lastTemporal().reason, "camera changed");
+    EXPECT_FALSE(ran(run.r(), "motion_mask"));
+    EXPECT_TRUE(ran(run.r(), "scatter_hybrid"));
+    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.2)), 0.0f);
+
+    scene::Light light = scene.light;
+    light.intensity *= 1.5f;
+    run.r().setLight(light);
+    hybrid.r().setLight(light);
+    t = run.frame(0.3);
+    EXPECT_EQ(run.r().lastTemporal().reason, "light changed");
+    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.3)), 0.0f);
+
+    scene::Medium medium = scene.medium;
+    medium.sigmaS *= 0.5f;
+    run.r().setMedium(medium);
+    hybrid.r().setMedium(medium);
+    t = run.frame(0.4);
+    EXPECT_EQ(run.r().lastTemporal().reason, "settings or medium changed");
+    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.4)), 0.0f);
+
+    t = run.frame(0.5, true);
+    EXPECT_EQ(run.r().lastTemporal().reason, "reset requested");
+
+    run.r().resize(48, 40);
+    run.frame(0.6);
+    EXPECT_EQ(run.r().lastTemporal().reason, "resized");
+    run.frame(0.7);
+    EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Masked);
+}
+
+TEST_F(TemporalSkip, PeriodicRefreshLikeThePaper) {
+    render::TemporalSettings ts;
+    ts.refresh = 3;
+    TemporalRun run(temporalScene(Motion::Translation), passes::ScatterMethod::Temporal, ts);
+    std::vector<render::TemporalMode> modes;
+    for (int k = 0; k < 7; ++k) {
+        run.frame(k / 30.0);
+        modes.push_back(run.r().lastTemporal().mode);
+    }
+    using M = render::TemporalMode;
+    EXPECT_EQ(modes, (std::vector<M>{M::Full, M::Masked, M::Masked, M::Full, M::Masked, M::Masked, M::Full}));
+}
+
+TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
+    // A large slab right under the light: its shadow fills most of the view.
+    scene::Scene scene = temporalScene(Motion::Translation);
+    scene.meshes.back() = boxMesh("big", {-1.4f, -0.05f, -1.4f}, {1.4f, 0.05f, 1.4f}, {0.5f, 0.5f, 0.5f});
+    scene::computeBounds(scene);
+    render::TemporalSettings ts;
+    ts.maskThreshold = 0.3f;
+    ts.probeInterval = 4;
+    TemporalRun run(scene, passes::ScatterMethod::Temporal, ts);
+    TemporalRun hybrid(scene, passes::ScatterMethod::Hybrid, ts);
+    std::vector<render::TemporalDecision> d;
+    for (int k = 0; k < 8; ++k) {
+        auto t = run.frame(k / 30.0);
+        auto h = hybrid.frame(k / 30.0);
+        float peak = *std::max_element(h.begin(), h.end());
+        EXPECT_LE(maxAbsDiff(t, h), 1e-4f * peak) << "frame " << k;
+        d.push_back(run.r().lastTemporal());
+        if (d.back().reason == "too much moved") {
+            EXPECT_FALSE(ran(run.r(), "motion_mask"));
+            EXPECT_FALSE(timed(run.r(), "motion_mask"));
+        }
+    }
+    ASSERT_TRUE(run.r().lastMaskCoverage().has_value());
+    EXPECT_GT(*run.r().lastMaskCoverage(), 0.3);
+    EXPECT_EQ(d[1].mode, render::TemporalMode::Masked);  // the first masked frame measures the coverage
+    EXPECT_EQ(d[2].reason, "too much moved");
+    EXPECT_TRUE(std::any_of(d.begin() + 3, d.end(), [](const auto& x) { return x.reason == "re-measuring mask coverage"; }));
+}
+
+}  // namespace
+}  // namespace tavs::test
