@@ -506,8 +506,8 @@ SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, f
 }
 
 // CHEAP PER-STEP PRIMITIVE for the marcher: 2-point Gauss-Legendre in the local angle when the step is
-// benign (no cone kink inside, dpsi <= pi/128, extinction change <= 0.25 optical units of the densest
-// channel, E changes by <= 5%), else the full smSpotSegment. Same units and
+// benign (no cone kink inside, dpsi <= pi/64, extinction change <= 0.5 optical units of the densest
+// channel, E changes by at most 5-50% depending on the phase lobe's width), else the full smSpotSegment. Same units and
 // constant factor as smSpotSegment. 2-point GL on such a step: relative error <~ 1e-5 (measured in
 // tests/math/spot_segment_test.cpp, StepsFastSumToWhole).
 SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
@@ -520,10 +520,13 @@ SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, floa
     float dpsi = smSpotDeltaPsi(r.h, Ea, Eb);
     float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
     // E ratio: the pole of E(psi) at pi/2 and, for an anisotropic phase, the HG peaks at E -> 0 / E -> inf
-    // (theta ~ 2E/h, pi - theta ~ 2h/E) are both resolved when E changes by <= 5% within the step.
-    float ratioBase = abs(m.g) > 0.1f ? Ea : max(Ea, r.h);
-    bool benign = !kinkInside && dpsi <= 0.125f * SM_PANEL_PSI && sigMax * (Eb - Ea) <= 0.25f &&
-                  Eb <= 1.05f * ratioBase;
+    // (theta ~ 2E/h, pi - theta ~ 2h/E) are resolved when E changes by at most a fraction of the peak's
+    // width (1 - |g|) / sqrt(|g|) within the step: 5% for g = 0.99, up to 50% for broad lobes.
+    bool aniso = abs(m.g) > 0.1f;
+    float ratioBase = aniso ? Ea : max(Ea, r.h);
+    float allow = aniso ? clamp(0.25f * (1.0f - abs(m.g)) / sqrt(abs(m.g)), 0.05f, 0.5f) : 0.5f;
+    bool benign = !kinkInside && dpsi <= 0.25f * SM_PANEL_PSI && sigMax * (Eb - Ea) <= 0.5f &&
+                  Eb <= (1.0f + allow) * ratioBase;
     if (!benign) return smSpotSegment(r, light, m, t0, t1);
     float hw = 0.5f * dpsi;
     const float x = 0.577350269189626f;  // 2-point Gauss-Legendre node on [-1, 1], weights 1
