@@ -40,7 +40,7 @@ tavs_module(tavs_io ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 target_link_libraries(tavs_io PUBLIC tavs_core PRIVATE OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 
 file(GLOB_RECURSE TAVS_ENGINE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/api/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
 if(TAVS_ENGINE_SOURCES)
   add_library(tavs_engine STATIC ${TAVS_ENGINE_SOURCES})
   target_compile_options(tavs_engine PRIVATE ${TAVS_WARNINGS})

@@ -9,6 +9,7 @@ const char* accessName(Access a) {
     case Access::GeometryShaderSampled: return "GeometryShaderSampled";
     case Access::FragmentSampled: return "FragmentSampled";
     case Access::ComputeSampled: return "ComputeSampled";
+    case Access::ShaderSampled: return "ShaderSampled";
     case Access::FragmentStorageRead: return "FragmentStorageRead";
     case Access::ComputeStorageRead: return "ComputeStorageRead";
     case Access::ComputeStorageWrite: return "ComputeStorageWrite";

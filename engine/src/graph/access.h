@@ -29,6 +29,7 @@ enum class Access : uint8_t {
     IndexBufferRead,
     UniformRead,              // uniform buffer read by any graphics or compute stage
     HostRead,                 // read back by the CPU after the frame's fence
+    ShaderSampled,            // sampled by any vertex, fragment or compute shader (an output handed to a host)
     Count
 };
 

@@ -39,6 +39,9 @@ constexpr AccessInfo accessInfo(Access a) {
     case Access::GeometryShaderSampled: return sampled(VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT);
     case Access::FragmentSampled: return sampled(VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
     case Access::ComputeSampled: return sampled(VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    case Access::ShaderSampled:
+        return sampled(VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     case Access::FragmentStorageRead:
         return storage(VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, false);
     case Access::ComputeStorageRead:

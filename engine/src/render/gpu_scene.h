@@ -25,6 +25,7 @@ public:
     GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene);
     const std::vector<GpuMesh>& meshes() const { return meshes_; }
     const std::vector<scene::DrawItem>& items() const { return items_; }
+    void setItems(std::vector<scene::DrawItem> items) { items_ = std::move(items); }  // host-supplied instances
     static constexpr uint32_t kVertexStride = 24;
 
 private:

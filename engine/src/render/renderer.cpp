@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "passes/readback_pass.h"
@@ -76,6 +77,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       shadowMapPass_(ctx),
       surfacePass_(ctx),
       combinePass_(ctx),
+      depthToDistancePass_(ctx),
       shadowVolumePass_(ctx),
       stencilFormat_(chooseStencilFormat(ctx)),
       scatterPass_(ctx, stencilFormat_),
@@ -101,6 +103,7 @@ Renderer::~Renderer() {
     // Persistent resources go first, while the allocators they came from still exist.
     noShadow_.release();
     scatterHistory_.release();
+    scatterOutput_.release();
     motionMask_.release();
     readback_.clear();
     gpuScene_.reset();
@@ -210,6 +213,47 @@ std::optional<double> Renderer::lastMaskCoverage() {
     return r->pixels ? double(r->samples) / double(r->pixels) : 0.0;
 }
 
+void Renderer::setInstances(std::vector<scene::DrawItem> items) {
+    if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::setInstances before setScene");
+    const auto& old = gpuScene_->items();
+    bool same = old.size() == items.size();
+    for (size_t i = 0; same && i < items.size(); ++i)
+        same = old[i].mesh == items[i].mesh && old[i].node == items[i].node && old[i].moving == items[i].moving;
+    if (same) return;
+    for (const auto& it : items)
+        if (it.mesh >= scene_.meshes.size()) throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
+    gpuScene_->setItems(std::move(items));
+    scatterHistory_.setValid(false);
+    temporal_.reset();
+    historyWorld_.clear();
+    hostBoundsSet_ = false;
+}
+
+const graph::PhysicalImage& Renderer::scatterResult() const {
+    if (!lastScatter_) throw Error(ErrorKind::Runtime, "no frame recorded yet");
+    return lastScatter_->physical();
+}
+
+void Renderer::growHostBounds() {
+    // The light's shadow frustum is fitted to these bounds; it must not change every frame (that would
+    // invalidate the temporal history), so the bounds only grow, by a quarter more than needed.
+    glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+    for (const auto& it : gpuScene_->items()) {
+        const auto& mesh = scene_.meshes[it.mesh];
+        if (mesh.positions.empty()) continue;
+        expand(mn, mx, world_[it.node], mesh.boundsMin, mesh.boundsMax);
+    }
+    if (mn.x > mx.x) return;
+    const bool inside = glm::all(glm::greaterThanEqual(mn, motionBoundsMin_)) && glm::all(glm::lessThanEqual(mx, motionBoundsMax_));
+    if (inside && hostBoundsSet_) return;
+    glm::vec3 nmn = hostBoundsSet_ ? glm::min(mn, motionBoundsMin_) : mn;
+    glm::vec3 nmx = hostBoundsSet_ ? glm::max(mx, motionBoundsMax_) : mx;
+    hostBoundsSet_ = true;
+    const glm::vec3 pad = 0.125f * (nmx - nmn) + 1e-3f;
+    motionBoundsMin_ = nmn - pad;
+    motionBoundsMax_ = nmx + pad;
+}
+
 void Renderer::resize(uint32_t width, uint32_t height) {
     if (width == 0 || height == 0 || width > 16384 || height > 16384) throwBadInput("image size must be between 1x1 and 16384x16384");
     settings_.width = width;
@@ -223,11 +267,21 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     const uint32_t slot = uint32_t(frameNumber % settings_.framesInFlight);
     const uint32_t w = settings_.width, h = settings_.height;
 
-    world_ = scene_.worldTransforms(request.time);
-    previousWorld_ = scene_.worldTransforms(request.previousTime);
-    camera_ = cameraState(scene_.camera, float(w) / float(h));
-    light_ = lightState(scene_.light, motionBoundsMin_, motionBoundsMax_);
-    light_.present = scene_.light.intensity > 0.0f && glm::any(glm::greaterThan(scene_.light.color, glm::vec3(0.0f)));
+    const HostFrame* host = request.host;
+    if (host) {
+        if (!host->world || host->world->size() < gpuScene_->items().size()) throwBadInput("host frame: missing instance transforms");
+        world_ = *host->world;
+        previousWorld_ = world_;
+        camera_ = host->camera;
+        growHostBounds();
+    } else {
+        world_ = scene_.worldTransforms(request.time);
+        previousWorld_ = scene_.worldTransforms(request.previousTime);
+        camera_ = cameraState(scene_.camera, float(w) / float(h));
+    }
+    const scene::Light& sceneLight = host ? host->light : scene_.light;
+    light_ = lightState(sceneLight, motionBoundsMin_, motionBoundsMax_);
+    light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
     SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
     const auto items = gpuScene_->items();
@@ -256,7 +310,13 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
 
     graph::FrameGraph g;
     graph::ImageHandle shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
-    passes::SurfaceOutputs surf = surfacePass_.add(g, pf, shadow);
+    passes::SurfaceOutputs surf;
+    if (host) {
+        graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);
+        surf.distance = depthToDistancePass_.add(g, pf, depth, host->clearDepth);
+    } else {
+        surf = surfacePass_.add(g, pf, shadow);
+    }
     graph::ImageHandle scatter;
     commitHistory_ = false;
     lastTemporal_ = {TemporalMode::Full, settings_.method == passes::ScatterMethod::Temporal ? "no in-scatter" : "not temporal"};
@@ -270,6 +330,10 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
         scatter = addTemporalScatter(g, pf, in, request.reset);
     } else if (scatterActive_) {
         passes::ScatterInputs in;
+        if (host) {
+            scatterOutput_.ensure(resources_, {passes::kHdrFormat, w, h});
+            in.target = g.usePersistent(scatterOutput_);
+        }
         in.shadowMap = shadow;
         in.distance = surf.distance;
         in.method = settings_.method;
@@ -277,6 +341,42 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
         in.cameraVolumeCount = casters_.cameraVolumeCount;
         if (hybrid && !casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, surf.distance, casters_.casters);
         scatter = scatterPass_.add(g, pf, in);
+    }
+    if (host) {
+        lastScatter_ = settings_.method == passes::ScatterMethod::Temporal && scatterActive_ ? &scatterHistory_ : &scatterOutput_;
+        if (!scatterActive_) {
+            // Nothing scatters: the output is exactly zero.
+            scatterOutput_.ensure(resources_, {passes::kHdrFormat, w, h});
+            struct Clear {
+                graph::ImageHandle image;
+            };
+            const auto& c = g.addPass<Clear>(
+                "clear_scatter", [&](graph::PassBuilder& b, Clear& d) { d.image = b.write(g.usePersistent(scatterOutput_), graph::Access::TransferDst); },
+                [this](graph::PassContext& pc, const Clear& d) {
+                    VkClearColorValue zero{};
+                    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                    ctx_.fn().vkCmdClearColorImage(pc.cmd(), pc.image(d.image).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+                });
+            scatter = c.image;
+        }
+        // Leave the result readable by the host's shaders (the barrier comes from this declaration).
+        struct Publish {
+            graph::ImageHandle image;
+        };
+        g.addPass<Publish>(
+            "publish_scatter",
+            [&](graph::PassBuilder& b, Publish& d) {
+                d.image = b.read(scatter, graph::Access::ShaderSampled);
+                b.sideEffect();
+            },
+            [](graph::PassContext&, const Publish&) {});
+        g.compile();
+        backend_.beginFrame(frameNumber);
+        coverage_.beginFrame(frameNumber, uint64_t(w) * h);
+        g.execute(backend_, cmd, frameNumber);
+        lastPlan_ = g.plan();
+        finishTemporalFrame();
+        return;
     }
     graph::ImageHandle beauty = combinePass_.add(g, pf, surf.radiance, scatter);
     for (Aov a : request.readback) {
@@ -302,6 +402,10 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     coverage_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
     g.execute(backend_, cmd, frameNumber);
     lastPlan_ = g.plan();
+    finishTemporalFrame();
+}
+
+void Renderer::finishTemporalFrame() {
     if (commitHistory_) {
         // The recorded frame leaves a complete result in the persistent image (masked frames keep the
         // rest from before): it becomes the history for the poses of this frame.

@@ -11,6 +11,7 @@
 #include "graph/frame_graph.h"
 #include "graph/persistent.h"
 #include "passes/combine_pass.h"
+#include "passes/depth_to_distance_pass.h"
 #include "passes/motion_mask_pass.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
@@ -45,11 +46,25 @@ struct RendererSettings {
     uint32_t framesInFlight = 1;
 };
 
+// A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface
+// pass, the host's camera, light and instance transforms replace the scene's, and the scatter image is
+// the output (left readable by shaders).
+struct HostFrame {
+    CameraState camera;
+    scene::Light light;
+    graph::PhysicalImage depth;      // the host's depth image (view: depth aspect)
+    graph::ImageState depthState;    // as it arrives
+    graph::ImageState depthFinal;    // as it must be left (layout UNDEFINED: leave it sampled)
+    float clearDepth = 1.0f;
+    const std::vector<glm::mat4>* world = nullptr;  // one per draw item node
+};
+
 struct FrameRequest {
     double time = 0.0;
     double previousTime = 0.0;
     bool reset = false;            // forget all history
     std::vector<Aov> readback;     // AOVs to copy to host buffers (owned-device tools)
+    const HostFrame* host = nullptr;
 };
 
 class Renderer {
@@ -64,6 +79,11 @@ public:
     void setCamera(const scene::Camera& camera) { scene_.camera = camera; }
     void setLight(const scene::Light& light) { scene_.light = light; }
     void setMedium(const scene::Medium& medium) { scene_.medium = medium; }
+    // Host path: the instances to draw (mesh, node = index into HostFrame::world). A different list drops
+    // the temporal history.
+    void setInstances(std::vector<scene::DrawItem> items);
+    // Host path: the image the last frame's scatter is in (RGBA32F, left SHADER_READ_ONLY_OPTIMAL).
+    const graph::PhysicalImage& scatterResult() const;
     const scene::Scene& scene() const { return scene_; }
     const RendererSettings& settings() const { return settings_; }
     void resize(uint32_t width, uint32_t height);
@@ -103,6 +123,7 @@ private:
     passes::ShadowMapPass shadowMapPass_;
     passes::SurfacePass surfacePass_;
     passes::CombinePass combinePass_;
+    passes::DepthToDistancePass depthToDistancePass_;
     passes::ShadowVolumePass shadowVolumePass_;
     VkFormat stencilFormat_;
     passes::ScatterPass scatterPass_;
@@ -127,6 +148,13 @@ private:
                                                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
+    graph::PersistentImage scatterOutput_{"scatter_output", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                                VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    const graph::PersistentImage* lastScatter_ = nullptr;
+    void growHostBounds();
+    bool hostBoundsSet_ = false;
+    void finishTemporalFrame();
     TemporalState temporal_;
     TemporalDecision lastTemporal_;
     HistoryKey pendingKey_;

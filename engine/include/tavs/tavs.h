@@ -1,0 +1,162 @@
+// tavs public API: volumetric shadows (single-scattering light shafts through a homogeneous medium) as a
+// render pass inside a host engine that owns the Vulkan device, the frame loop and the depth buffer.
+//
+//   1. createPass() with the host's VkInstance / VkPhysicalDevice / VkDevice, queue family and
+//      vkGetInstanceProcAddr / vkGetDeviceProcAddr (tavs loads every entry point through them).
+//   2. registerMesh() for every mesh that casts shadows (positions + triangle indices, object space).
+//   3. Each frame: record() into the host's command buffer with the host's depth image, camera, light,
+//      medium and the mesh instances with their transforms (mark the ones that move). tavs never submits,
+//      never waits on the device and never throws or exits: every call returns a Status.
+//   4. Sample the scatter image (output.scatterView, layout SHADER_READ_ONLY_OPTIMAL, RGBA32F linear
+//      radiance to add to the host's lit surface colour).
+//
+// Synchronisation contract: record() waits for the host's depth writes (the stages/access the host
+// states) and, unless restoreDepthLayout is false, leaves the depth image in the layout it came in with.
+// The scatter image is left readable by fragment and compute shaders (its writes are made available and
+// visible to FRAGMENT_SHADER | COMPUTE_SHADER sampled reads). Frames in flight: the host must not
+// record frame N + framesInFlight before frame N's submission has finished (the usual fence discipline).
+// Required device features (the host enables them): Vulkan 1.3 dynamicRendering and synchronization2,
+// Vulkan 1.2 hostQueryReset, geometryShader, depthClamp, independentBlend, and VK_KHR_push_descriptor.
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include <vulkan/vulkan.h>
+
+#include "tavs/version.h"
+
+namespace tavs {
+
+enum class Status : int32_t {
+    Ok = 0,
+    InvalidArgument,   // a null handle, an impossible parameter, an unknown mesh id, ...
+    VersionMismatch,   // the header the host compiled against is not compatible with this library
+    Unsupported,       // the device lacks a required feature / format
+    OutOfMemory,
+    DeviceLost,        // VK_ERROR_DEVICE_LOST: the pass is unusable; destroy it (no retry loop inside)
+    VulkanError,       // any other failed Vulkan call (see the log message)
+    InternalError,
+};
+const char* statusName(Status s);
+
+enum class LogLevel : int32_t { Info, Warning, Error };
+using LogCallback = void (*)(void* user, LogLevel level, const char* message);
+
+struct HostDevice {
+    uint32_t headerVersion = TAVS_VERSION;
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
+    uint32_t framesInFlight = 2;                       // 1..8
+    const VkAllocationCallbacks* allocator = nullptr;  // optional, used for every tavs-created object
+    LogCallback log = nullptr;                         // optional
+    void* logUser = nullptr;
+    bool occlusionQueryPreciseEnabled = false;         // lets the temporal method measure mask coverage exactly
+};
+
+enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
+
+struct Settings {
+    uint32_t width = 0, height = 0;  // the host's render resolution (the depth image's size)
+    Method method = Method::Temporal;
+    uint32_t steps = 64;             // marching steps per marched interval
+    uint32_t refresh = 0;            // temporal: recompute everything every N frames (0 = never)
+    float maskThreshold = 0.5f;      // temporal: mask coverage above which every pixel is marched
+    float maskDilationTexels = 2.5f; // temporal: shadow-volume slab half-width in shadow-map texels
+    uint32_t shadowMapSize = 1024;
+    float shadowBiasConstant = 1.25f;
+    float shadowBiasSlope = 4.0f;
+};
+
+using MeshId = uint32_t;
+
+struct MeshDesc {
+    const float* positions = nullptr;  // xyz per vertex, object space
+    uint32_t vertexCount = 0;
+    const uint32_t* indices = nullptr; // 3 per triangle
+    uint32_t indexCount = 0;
+};
+
+// Column-major 4x4 matrices (GLM / OpenGL / Vulkan convention), world space in the host's units.
+struct Instance {
+    MeshId mesh = 0;
+    float transform[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    bool moving = false;  // may move from frame to frame (the temporal method re-marches what it touches)
+};
+
+struct Camera {
+    float view[16];        // world -> view
+    float projection[16];  // view -> Vulkan clip space (y down, depth 0..1; reversed-Z allowed, see DepthInput)
+    float farDistance = 1000.0f;  // distance a ray that hits nothing is integrated to
+};
+
+enum class LightType : uint32_t { Spot = 0, Directional = 1 };
+
+struct Light {
+    LightType type = LightType::Spot;
+    float position[3] = {0, 0, 0};
+    float direction[3] = {0, -1, 0};  // the direction light travels
+    float color[3] = {1, 1, 1};
+    float intensity = 1.0f;           // KHR_lights_punctual units
+    float innerConeAngle = 0.0f;      // radians
+    float outerConeAngle = 0.7853982f;
+};
+
+struct Medium {
+    float sigmaA[3] = {0, 0, 0};  // absorption per unit length
+    float sigmaS[3] = {0, 0, 0};  // scattering per unit length
+    float g = 0.0f;               // Henyey-Greenstein asymmetry (-1, 1)
+};
+
+struct DepthInput {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;  // depth aspect only
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // its layout when record() runs
+    VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;  // the host's last writes
+    VkAccessFlags2 access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    float clearDepth = 1.0f;  // the value of pixels nothing was drawn to (0 for reversed-Z)
+    bool restoreLayout = true;
+};
+
+struct FrameInputs {
+    DepthInput depth;
+    Camera camera;
+    Light light;
+    Medium medium;
+    const Instance* instances = nullptr;  // every shadow caster this frame
+    uint32_t instanceCount = 0;
+    bool reset = false;  // forget all history (a cut, a teleport)
+};
+
+struct PassTiming {
+    char name[32];
+    double milliseconds;
+};
+
+struct FrameOutputs {
+    VkImage scatterImage = VK_NULL_HANDLE;  // tavs-owned, RGBA32F, valid until the next record() or resize()
+    VkImageView scatterView = VK_NULL_HANDLE;
+    VkImageLayout scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    VkImageLayout depthLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // the depth image's layout after record()
+    const char* temporalMode = "";   // "full", "masked" or "reused" (temporal method), for diagnostics
+};
+
+class VolumetricPass {
+public:
+    virtual ~VolumetricPass() = default;
+    virtual Status registerMesh(const MeshDesc& mesh, MeshId* id) = 0;
+    virtual Status record(VkCommandBuffer cmd, const FrameInputs& inputs, FrameOutputs* outputs) = 0;
+    virtual Status resize(uint32_t width, uint32_t height) = 0;
+    virtual Status setSettings(const Settings& settings) = 0;  // recreates what the change needs
+    // GPU time per pass of the newest frame whose timestamps are available (never waits).
+    virtual Status lastTimings(PassTiming* timings, uint32_t capacity, uint32_t* count) = 0;
+};
+
+// Creates the pass. On failure *pass is null and the log callback has the reason.
+Status createPass(const HostDevice& device, const Settings& settings, std::unique_ptr<VolumetricPass>* pass);
+
+}  // namespace tavs

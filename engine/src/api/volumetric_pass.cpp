@@ -1,0 +1,294 @@
+// The public API (tavs/tavs.h) over the renderer: argument checks, conversions from the host's plain
+// structs, and the boundary where internal exceptions become Status codes (nothing is thrown across it).
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "render/renderer.h"
+#include "scene/adjacency.h"
+#include "tavs/tavs.h"
+#include "vk/check.h"
+#include "vk/context.h"
+
+namespace tavs {
+namespace {
+
+class Logger {
+public:
+    Logger(LogCallback cb, void* user) : cb_(cb), user_(user) {}
+    void operator()(LogLevel level, const std::string& msg) const {
+        if (cb_) cb_(user_, level, msg.c_str());
+    }
+
+private:
+    LogCallback cb_;
+    void* user_;
+};
+
+// Runs `f`, mapping exceptions to a Status and logging the message.
+template <class F>
+Status guarded(const Logger& log, F&& f) {
+    try {
+        f();
+        return Status::Ok;
+    } catch (const Error& e) {
+        log(LogLevel::Error, e.what());
+        if (e.kind() == ErrorKind::BadInput) return Status::InvalidArgument;
+        const std::string m = e.what();
+        if (m.find("VK_ERROR_DEVICE_LOST") != std::string::npos) return Status::DeviceLost;
+        if (m.find("OUT_OF_") != std::string::npos && m.find("MEMORY") != std::string::npos) return Status::OutOfMemory;
+        if (e.kind() == ErrorKind::Vulkan) return m.find("lacks") != std::string::npos ? Status::Unsupported : Status::VulkanError;
+        return Status::InternalError;
+    } catch (const std::bad_alloc&) {
+        log(LogLevel::Error, "out of host memory");
+        return Status::OutOfMemory;
+    } catch (const std::exception& e) {
+        log(LogLevel::Error, e.what());
+        return Status::InternalError;
+    }
+}
+
+render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesInFlight) {
+    if (s.width == 0 || s.height == 0) throwBadInput("Settings: width and height must be set");
+    if (s.steps == 0 || s.steps > 4096) throwBadInput("Settings: steps must be 1..4096");
+    if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f)) throwBadInput("Settings: maskThreshold must be in [0, 1]");
+    if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))
+        throwBadInput("Settings: maskDilationTexels must be in [1.5, 64] (bilinear lookups need sqrt(2))");
+    if (!(s.shadowBiasConstant >= 0.0f) || !(s.shadowBiasSlope >= 0.0f)) throwBadInput("Settings: shadow biases must be >= 0");
+    render::RendererSettings r;
+    r.width = s.width;
+    r.height = s.height;
+    switch (s.method) {
+        case Method::Full: r.method = passes::ScatterMethod::Full; break;
+        case Method::Hybrid: r.method = passes::ScatterMethod::Hybrid; break;
+        case Method::Temporal: r.method = passes::ScatterMethod::Temporal; break;
+        default: throwBadInput("Settings: unknown method");
+    }
+    r.steps = s.steps;
+    r.temporal.refresh = s.refresh;
+    r.temporal.maskThreshold = s.maskThreshold;
+    r.maskDilationTexels = s.maskDilationTexels;
+    r.shadow.size = s.shadowMapSize;
+    r.shadow.biasConstant = s.shadowBiasConstant;
+    r.shadow.biasSlope = s.shadowBiasSlope;
+    r.framesInFlight = framesInFlight;
+    return r;
+}
+
+bool finite(const float* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+class PassImpl final : public VolumetricPass {
+public:
+    PassImpl(const HostDevice& device, const Settings& settings)
+        : log_(device.log, device.logUser), framesInFlight_(device.framesInFlight), settings_(settings) {
+        vk::AdoptInfo info;
+        info.instance = device.instance;
+        info.physicalDevice = device.physicalDevice;
+        info.device = device.device;
+        info.queueFamily = device.queueFamily;
+        info.getInstanceProcAddr = device.getInstanceProcAddr;
+        info.getDeviceProcAddr = device.getDeviceProcAddr;
+        info.occlusionQueryPreciseEnabled = device.occlusionQueryPreciseEnabled;
+        ctx_ = vk::Context::adopt(info);
+        log_(LogLevel::Info, "tavs " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR) + " on " +
+                                 ctx_->info().deviceName + " (" + ctx_->info().driverInfo + ")");
+        rebuild();
+    }
+
+    ~PassImpl() override {
+        // The host owns the queue: it must have waited for tavs's last frames before destroying the pass
+        // (documented); we still make sure nothing of ours is in use.
+        if (ctx_) ctx_->fn().vkDeviceWaitIdle(ctx_->device());
+    }
+
+    Status registerMesh(const MeshDesc& desc, MeshId* id) override {
+        return guarded(log_, [&] {
+            if (!id) throwBadInput("registerMesh: id is null");
+            if (!desc.positions || !desc.indices || desc.vertexCount == 0 || desc.indexCount == 0 || desc.indexCount % 3)
+                throwBadInput("registerMesh: positions, a vertex count and a multiple of 3 indices are required");
+            scene::Mesh m;
+            m.name = "mesh" + std::to_string(scene_.meshes.size());
+            m.positions.resize(desc.vertexCount);
+            for (uint32_t v = 0; v < desc.vertexCount; ++v) {
+                if (!finite(desc.positions + 3 * size_t(v), 3)) throwBadInput("registerMesh: positions must be finite");
+                m.positions[v] = glm::make_vec3(desc.positions + 3 * size_t(v));
+            }
+            m.indices.assign(desc.indices, desc.indices + desc.indexCount);
+            for (uint32_t i : m.indices)
+                if (i >= desc.vertexCount) throwBadInput("registerMesh: index " + std::to_string(i) + " >= vertex count");
+            m.normals.assign(m.positions.size(), glm::vec3(0, 1, 0));  // shading normals are the host's business
+            scene::buildAdjacency(m);
+            *id = MeshId(scene_.meshes.size());
+            scene_.meshes.push_back(std::move(m));
+            renderer_->setScene(scene_);
+        });
+    }
+
+    Status record(VkCommandBuffer cmd, const FrameInputs& in, FrameOutputs* out) override {
+        return guarded(log_, [&] {
+            if (!cmd) throwBadInput("record: command buffer is null");
+            if (!in.depth.image || !in.depth.view || in.depth.format == VK_FORMAT_UNDEFINED)
+                throwBadInput("record: the depth image, its view and its format are required");
+            if (in.instanceCount && !in.instances) throwBadInput("record: instances is null");
+            if (!finite(in.camera.view, 16) || !finite(in.camera.projection, 16) || !(in.camera.farDistance > 0.0f))
+                throwBadInput("record: camera matrices must be finite and farDistance > 0");
+            std::vector<scene::DrawItem> items(in.instanceCount);
+            world_.resize(in.instanceCount);
+            for (uint32_t i = 0; i < in.instanceCount; ++i) {
+                const Instance& inst = in.instances[i];
+                if (inst.mesh >= scene_.meshes.size()) throwBadInput("record: instances[" + std::to_string(i) + "] has an unknown mesh id");
+                if (!finite(inst.transform, 16)) throwBadInput("record: instances[" + std::to_string(i) + "] transform is not finite");
+                items[i] = {inst.mesh, i, inst.moving};
+                world_[i] = glm::make_mat4(inst.transform);
+            }
+            renderer_->setInstances(std::move(items));
+
+            scene::Medium medium;
+            medium.sigmaA = glm::make_vec3(in.medium.sigmaA);
+            medium.sigmaS = glm::make_vec3(in.medium.sigmaS);
+            medium.g = in.medium.g;
+            if (!finite(in.medium.sigmaA, 3) || !finite(in.medium.sigmaS, 3) || glm::any(glm::lessThan(medium.sigmaA, glm::vec3(0))) ||
+                glm::any(glm::lessThan(medium.sigmaS, glm::vec3(0))) || !(medium.g > -1.0f && medium.g < 1.0f))
+                throwBadInput("record: medium coefficients must be finite and >= 0, g in (-1, 1)");
+            renderer_->setMedium(medium);
+
+            render::HostFrame host;
+            const glm::mat4 view = glm::make_mat4(in.camera.view);
+            host.camera.view = view;
+            host.camera.proj = glm::make_mat4(in.camera.projection);
+            host.camera.position = glm::vec3(glm::inverse(view)[3]);
+            host.camera.zfar = in.camera.farDistance;
+            host.light.type = in.light.type == LightType::Directional ? scene::LightType::Directional : scene::LightType::Spot;
+            host.light.position = glm::make_vec3(in.light.position);
+            host.light.direction = glm::make_vec3(in.light.direction);
+            host.light.color = glm::make_vec3(in.light.color);
+            host.light.intensity = in.light.intensity;
+            host.light.innerConeAngle = in.light.innerConeAngle;
+            host.light.outerConeAngle = in.light.outerConeAngle;
+            if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) || glm::length(host.light.direction) == 0.0f ||
+                !(in.light.intensity >= 0.0f) || !(in.light.innerConeAngle >= 0.0f) ||
+                !(in.light.innerConeAngle < in.light.outerConeAngle) || !(in.light.outerConeAngle <= 1.5707964f))
+                throwBadInput("record: light must be finite with 0 <= inner < outer <= pi/2 and a non-zero direction");
+            host.depth.image = in.depth.image;
+            host.depth.view = in.depth.view;
+            host.depth.depthView = in.depth.view;
+            host.depth.desc = {in.depth.format, settings_.width, settings_.height};
+            host.depthState = {in.depth.layout, in.depth.stages, in.depth.access};
+            host.depthFinal = in.depth.restoreLayout ? graph::ImageState{in.depth.layout, in.depth.stages, in.depth.access}
+                                                     : graph::ImageState{};
+            host.clearDepth = in.depth.clearDepth;
+            host.world = &world_;
+            render::FrameRequest req;
+            req.reset = in.reset;
+            req.host = &host;
+            renderer_->record(cmd, frame_, req);
+            ++frame_;
+            if (out) {
+                const auto& img = renderer_->scatterResult();
+                out->scatterImage = img.image;
+                out->scatterView = img.view;
+                out->scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                out->depthLayout = in.depth.restoreLayout ? in.depth.layout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                out->temporalMode = render::temporalModeName(renderer_->lastTemporal().mode);
+            }
+        });
+    }
+
+    Status resize(uint32_t width, uint32_t height) override {
+        return guarded(log_, [&] {
+            Settings s = settings_;
+            s.width = width;
+            s.height = height;
+            toRendererSettings(s, framesInFlight_);  // validates
+            settings_ = s;
+            renderer_->resize(width, height);
+        });
+    }
+
+    Status setSettings(const Settings& settings) override {
+        return guarded(log_, [&] {
+            toRendererSettings(settings, framesInFlight_);  // validates before anything changes
+            ctx_->fn().vkDeviceWaitIdle(ctx_->device());  // the old renderer's resources may be in flight
+            settings_ = settings;
+            rebuild();
+        });
+    }
+
+    Status lastTimings(PassTiming* timings, uint32_t capacity, uint32_t* count) override {
+        return guarded(log_, [&] {
+            if (!count) throwBadInput("lastTimings: count is null");
+            *count = 0;
+            auto t = renderer_->lastTimings();
+            if (!t) return;
+            for (const auto& p : t->passes) {
+                if (timings && *count < capacity) {
+                    std::snprintf(timings[*count].name, sizeof timings[*count].name, "%s", p.name.c_str());
+                    timings[*count].milliseconds = p.ms();
+                }
+                ++*count;
+            }
+        });
+    }
+
+    const Logger& log() const { return log_; }
+
+private:
+    void rebuild() {
+        renderer_.reset();
+        renderer_ = std::make_unique<render::Renderer>(*ctx_, toRendererSettings(settings_, framesInFlight_));
+        renderer_->setScene(scene_);
+    }
+
+    Logger log_;
+    uint32_t framesInFlight_;
+    Settings settings_;
+    std::unique_ptr<vk::Context> ctx_;
+    std::unique_ptr<render::Renderer> renderer_;
+    scene::Scene scene_;
+    std::vector<glm::mat4> world_;
+    uint64_t frame_ = 0;
+};
+
+}  // namespace
+
+const char* statusName(Status s) {
+    switch (s) {
+        case Status::Ok: return "Ok";
+        case Status::InvalidArgument: return "InvalidArgument";
+        case Status::VersionMismatch: return "VersionMismatch";
+        case Status::Unsupported: return "Unsupported";
+        case Status::OutOfMemory: return "OutOfMemory";
+        case Status::DeviceLost: return "DeviceLost";
+        case Status::VulkanError: return "VulkanError";
+        case Status::InternalError: return "InternalError";
+    }
+    return "Unknown";
+}
+
+Status createPass(const HostDevice& device, const Settings& settings, std::unique_ptr<VolumetricPass>* pass) {
+    Logger log(device.log, device.logUser);
+    if (!pass) return Status::InvalidArgument;
+    pass->reset();
+    const uint32_t major = device.headerVersion >> 22, minor = (device.headerVersion >> 12) & 0x3ff;
+    if (major != TAVS_VERSION_MAJOR || minor > TAVS_VERSION_MINOR) {
+        log(LogLevel::Error, "tavs: the host was built against header version " + std::to_string(major) + "." + std::to_string(minor) +
+                                 ", this library is " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR));
+        return Status::VersionMismatch;
+    }
+    if (device.framesInFlight == 0 || device.framesInFlight > 8) {
+        log(LogLevel::Error, "tavs: framesInFlight must be 1..8");
+        return Status::InvalidArgument;
+    }
+    return guarded(log, [&] { *pass = std::make_unique<PassImpl>(device, settings); });
+}
+
+}  // namespace tavs

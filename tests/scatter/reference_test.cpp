@@ -1,0 +1,180 @@
+// The scatter AOV of the full and hybrid methods against the double-precision reference integrator
+// (tests/support/reference_integrator.h: analytic visibility, adaptive Gauss-Kronrod), on five analytic
+// scenes (issue 3). Per case:
+//   * relative RMSE over the whole image (edge band included);
+//   * max relative error |gpu - ref| / max(ref, 5% of the image mean) on pixels AWAY from shadow edges:
+//     a pixel is in the edge band when the reference with every occluder grown by delta differs by more
+//     than 5% from the one with every occluder shrunk by delta, delta = 1.5 shadow-map texels at the
+//     occluder's far side (the mask is dilated by one pixel).
+// What bounds the error:
+//   * the per-step error: each step adds the EXACT unshadowed integral of the step times V at its
+//     midpoint, so a step is only wrong when a shadow boundary falls inside it, by at most that step's
+//     share of the ray integral (~1/steps of the marched interval per boundary crossing). Hybrid marches
+//     only [front, back] (shorter interval, smaller steps) and integrates the rest exactly.
+//   * the shadow-map texel error: V is one bilinear comparison tap, so a boundary moves by up to ~1
+//     texel (plus the depth bias along the light ray), i.e. a few 1e-3 scene units here; away from edges
+//     that is a relative error of ~(texel / lit length of the ray), in the edge band it is O(1) of the
+//     local contribution (measured in ShadowMapTexelErrorAtEdges below).
+//   * the fp32 quadrature of the lit pieces: <= 7e-6 (tests/math/spot_segment_test.cpp), negligible.
+#include <map>
+#include <memory>
+
+#include "scatter/accuracy_scenes.h"
+
+namespace tavs::test::scatter {
+namespace {
+
+constexpr uint32_t kSize = 64;
+constexpr uint32_t kShadow = 1024;
+constexpr double kFloor = 0.05;  // relative errors are taken against max(ref, 5% of the image mean)
+
+struct RefData {
+    std::vector<dvec3> image;
+    std::vector<bool> edge;
+    double delta = 0.0;
+};
+
+double occluderReach(const TestScene& s, const render::LightState& l) {
+    // Farthest occluder point from the light (spot) -> the widest texel an occluder's edge projects to.
+    double far = 0.0;
+    const dvec3 lp(l.position);
+    for (const auto& b : s.ref.boxes) far = std::max(far, glm::length(0.5 * (b.min + b.max) - lp) + 0.5 * glm::length(b.max - b.min));
+    for (const auto& sp : s.ref.spheres) far = std::max(far, glm::length(sp.center - lp) + sp.radius);
+    for (const auto& r : s.ref.rects) far = std::max(far, glm::length(r.center - lp) + glm::length(r.halfU + r.halfV));
+    return far;
+}
+
+// The reference and its edge mask, computed once per scene (the Full and Hybrid cases share them).
+const RefData& referenceFor(AccScene which, const TestScene& s, const Frame& f) {
+    static std::map<AccScene, std::unique_ptr<RefData>> cache;
+    auto& slot = cache[which];
+    if (!slot) {
+        slot = std::make_unique<RefData>();
+        slot->image = reference(s, f);
+        slot->delta = 1.5 * texelWidth(f.light, kShadow, occluderReach(s, f.light));
+        slot->edge = edgeMask(s, f, slot->image, slot->delta, 0.05, kFloor);
+    }
+    return *slot;
+}
+
+struct Tolerance {
+    double rmse, maxAway;
+};
+
+// Tolerances, per scene and method, at steps = 64 and a 1024^2 shadow map (measured values in the
+// comments: lavapipe, Mesa 22.3; the margin is ~1.5-2x the measurement).
+Tolerance toleranceFor(AccScene s, passes::ScatterMethod m) {
+    const bool full = m == passes::ScatterMethod::Full;
+    switch (s) {
+        case AccScene::SpotRoom: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
+        case AccScene::DirectionalFloor: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
+        // The camera is in the box's shadow and the lit part of each ray is the thin ring between the box's
+        // shadow cone (29 deg) and the spot's outer cone (34 deg): full's 64 steps over the whole cone span
+        // put only a few steps into it (measured relRMSE 6.3e-2, ~1/steps); hybrid marches only inside
+        // [0, back] and integrates the ring exactly (measured 1.9e-5).
+        case AccScene::CameraInShadow: return full ? Tolerance{0.1, 0.06} : Tolerance{0.02, 0.06};
+        case AccScene::LightInView: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
+        case AccScene::OpenRect: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
+    }
+    return {0.0, 0.0};
+}
+
+using Param = std::tuple<AccScene, passes::ScatterMethod>;
+
+class ScatterVsReference : public GpuTest, public ::testing::WithParamInterface<Param> {};
+
+TEST_P(ScatterVsReference, WithinToleranceAwayFromShadowEdges) {
+    const auto [which, method] = GetParam();
+    const TestScene s = accScene(which);
+    const Frame f = render(s.engine, settingsFor(kSize, method, 64, kShadow));
+    ASSERT_TRUE(f.scatterActive);
+    const RefData& r = referenceFor(which, s, f);
+    const ErrorStats e = compare(f.scatter, r.image, &r.edge, kFloor);
+    std::printf("[%s/%s] relRMSE %.3e  maxRelAway %.3e (pixel %zu,%zu)  edge band %zu px (delta %.2e): RMS %.3e max %.3e of peak\n",
+                s.name.c_str(), methodName(method), e.relRmse, e.maxRelAway, e.worstPixel % kSize, e.worstPixel / kSize,
+                e.edgePixels, r.delta, e.edgeRms, e.edgeMax);
+    ASSERT_GT(e.peak, 0.0) << "the scene must scatter light";
+    EXPECT_LT(e.edgePixels, size_t(kSize) * kSize * 3 / 4) << "the edge band must leave a quarter of the image to test";
+    const Tolerance tol = toleranceFor(which, method);
+    EXPECT_LE(e.relRmse, tol.rmse);
+    EXPECT_LE(e.maxRelAway, tol.maxAway);
+    const size_t wp = e.worstPixel;
+    std::printf("    worst pixel: gpu (%.5g %.5g %.5g) ref (%.5g %.5g %.5g) edge=%d\n", f.scatter[4 * wp], f.scatter[4 * wp + 1],
+                f.scatter[4 * wp + 2], r.image[wp].x, r.image[wp].y, r.image[wp].z, int(r.edge[wp]));
+    if (::testing::Test::HasFailure()) writeFailureImages(s.name + "_" + methodName(method), f.scatter, r.image, kSize, kSize);
+    if (which == AccScene::CameraInShadow) {
+        // The scene is built so that the camera starts in the box's shadow volume.
+        render::RendererSettings st = settingsFor(kSize, method, 64, kShadow);
+        auto& ctx = gpuContext();
+        render::Renderer renderer(ctx, st);
+        renderer.setScene(s.engine);
+        vk::CommandRunner runner(ctx, 1);
+        VkCommandBuffer cmd = runner.begin(0);
+        renderer.record(cmd, 0, {});
+        runner.submit();
+        runner.waitIdle();
+        EXPECT_EQ(renderer.casters().cameraVolumeCount, 1u);
+    }
+}
+
+std::string paramName(const ::testing::TestParamInfo<Param>& info) {
+    return std::string(accSceneName(std::get<0>(info.param))) + "_" + methodName(std::get<1>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ScatterVsReference,
+                         ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                                              AccScene::LightInView, AccScene::OpenRect),
+                                            ::testing::Values(passes::ScatterMethod::Full, passes::ScatterMethod::Hybrid)),
+                         paramName);
+
+// Hybrid and full use the same shadow map and the same step integral, so at a high step count they
+// converge to the same image: what remains is the per-step error of full's longer marched interval.
+class HybridVsFull : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
+
+TEST_P(HybridVsFull, AgreeAt512Steps) {
+    const TestScene s = accScene(GetParam());
+    const Frame full = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Full, 512, kShadow));
+    const Frame hybrid = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Hybrid, 512, kShadow));
+    const double rmse = relRmse(hybrid.scatter, full.scatter);
+    double worst = 0.0;
+    const double peak = peakOf(full.scatter);
+    for (size_t i = 0; i < full.scatter.size(); ++i)
+        if (i % 4 != 3) worst = std::max(worst, std::abs(double(hybrid.scatter[i]) - full.scatter[i]) / peak);
+    std::printf("[%s] hybrid vs full @512: relRMSE %.3e, max %.3e of peak\n", s.name.c_str(), rmse, worst);
+    // Measured: relRMSE <= 3.7e-3 (CameraInShadow), max <= 1.2e-2 of peak (DirectionalFloor): full's step
+    // share at a boundary (1/512 of the cone span) against hybrid's (1/512 of [front, back]).
+    EXPECT_LE(rmse, 6e-3);
+    EXPECT_LE(worst, 2e-2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HybridVsFull,
+                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow, AccScene::LightInView,
+                                           AccScene::OpenRect),
+                         [](const ::testing::TestParamInfo<AccScene>& p) { return std::string(accSceneName(p.param)); });
+
+// The shadow-map texel error at shadow edges: hybrid at 512 steps (marching error far below the texel
+// error) vs the reference, in the edge band, for shadow maps of 512, 1024 and 2048 texels. The error
+// must shrink as the texels do; the measured values are in docs/scattering.md.
+TEST_F(GpuTest, ShadowMapTexelErrorAtEdges) {
+    const TestScene s = accScene(AccScene::SpotRoom);
+    std::vector<double> rms;
+    std::vector<dvec3> refImage;
+    std::vector<bool> edge;
+    for (uint32_t size : {512u, 1024u, 2048u}) {
+        const Frame f = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Hybrid, 512, size));
+        if (refImage.empty()) {
+            refImage = reference(s, f);
+            // The band of the coarsest map (2 texels of 512), so all three sizes are measured on the same pixels.
+            edge = edgeMask(s, f, refImage, 2.0 * texelWidth(f.light, 512, occluderReach(s, f.light)), 0.03, kFloor);
+        }
+        const ErrorStats e = compare(f.scatter, refImage, &edge, kFloor);
+        std::printf("[texel error] shadow map %u: edge band %zu px: RMS %.3e max %.3e of peak; relRMSE(all) %.3e, maxRelAway %.3e\n",
+                    size, e.edgePixels, e.edgeRms, e.edgeMax, e.relRmse, e.maxRelAway);
+        EXPECT_LE(e.edgeMax, 0.02);
+        rms.push_back(e.edgeRms);
+    }
+    EXPECT_LT(rms.back(), rms.front()) << "the edge error must shrink with the texel size (512 -> 2048)";
+}
+
+}  // namespace
+}  // namespace tavs::test::scatter

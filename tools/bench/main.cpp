@@ -1,0 +1,339 @@
+// tavs-bench-temporal: the temporal method's benchmark (issue 4, "the paper's Table 1, done properly").
+// For each scene (a box room, one spot light, ONE moving model) it renders the same frames with
+//   hybrid       every pixel marched every frame (shadow-volume bounded),
+//   temporal     refresh 0: only the motion mask is marched, the rest is the exact history,
+//   temporal-r3  the paper's configuration: a full frame every 3 frames,
+// interleaved frame by frame (each configuration has its own renderer), so load from other processes
+// hits all of them alike; the first --warmup frames are rendered but not timed (lavapipe compiles
+// pipeline variants on first use). Per-pass GPU times come from the renderer's timestamps (on lavapipe:
+// CPU time of the rasteriser threads); read-back passes are excluded. Every frame's scatter AOV of the
+// temporal configurations is compared with hybrid's. `--threshold-sweep` instead compares hybrid with a
+// temporal renderer that always masks (maskThreshold above 1), to find the coverage where masking stops
+// paying. Prints markdown.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "render/renderer.h"
+#include "tools/bench/scenes.h"
+#include "tools/common/cli_options.h"
+#include "vk/command_runner.h"
+#include "vk/context.h"
+
+namespace tavs::bench {
+namespace {
+
+struct Config {
+    std::string name;
+    passes::ScatterMethod method = passes::ScatterMethod::Hybrid;
+    uint32_t refresh = 0;
+    float threshold = 0.5f;
+};
+
+// Pass-name groups of the time split.
+enum Group { Mask, March, Volumes, Combine, Other, GroupCount };
+const char* kGroupNames[GroupCount] = {"mask", "march", "volumes", "combine", "other"};
+int groupOf(const std::string& pass) {
+    if (pass == "motion_mask") return Mask;
+    if (pass.rfind("scatter_", 0) == 0) return March;
+    if (pass == "shadow_volumes") return Volumes;
+    if (pass == "combine") return Combine;
+    return Other;  // shadow_map, surface
+}
+
+struct FrameStat {
+    double ms = 0;                       // all timed passes but read-backs
+    double group[GroupCount] = {};
+    double coverage = 0;                 // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
+    render::TemporalMode mode = render::TemporalMode::Full;
+    bool timed = false;
+};
+
+struct Run {
+    Config config;
+    std::unique_ptr<vk::CommandRunner> runner;
+    std::unique_ptr<render::Renderer> renderer;
+    std::vector<FrameStat> frames;
+    // Error against hybrid over all frames.
+    double worstRel = 0, sumSq = 0;
+    size_t count = 0;
+    int worstFrame = -1;
+};
+
+struct Options {
+    std::string size = "1024x1024";
+    int frames = 30, warmup = 2;
+    double fps = 30.0;
+    std::string scenes = "bunny,knot,fan,walker";
+    uint32_t steps = 64, shadowMap = 1024;
+    bool thresholdSweep = false, verbose = false;
+    std::string roomFile;
+};
+
+double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+}
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+struct SceneResult {
+    BenchScene scene;
+    std::vector<Run> runs;  // runs[0] is hybrid
+};
+
+SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::string& name, const std::vector<Config>& configs) {
+    SceneResult r;
+    r.scene = makeBenchScene(name, o.roomFile);
+    render::RendererSettings base;
+    tools::parseSize(o.size, base.width, base.height);
+    base.steps = o.steps;
+    base.shadow.size = o.shadowMap;
+    base.framesInFlight = 1;
+    for (const auto& c : configs) {
+        Run run;
+        run.config = c;
+        render::RendererSettings s = base;
+        s.method = c.method;
+        s.temporal.refresh = c.refresh;
+        s.temporal.maskThreshold = c.threshold;
+        run.runner = std::make_unique<vk::CommandRunner>(ctx, 1);
+        run.renderer = std::make_unique<render::Renderer>(ctx, s);
+        run.renderer->setScene(r.scene.scene);
+        r.runs.push_back(std::move(run));
+    }
+    const size_t pixels = size_t(base.width) * base.height;
+    const int total = o.warmup + o.frames;
+    std::vector<std::vector<float>> images(r.runs.size());
+    for (int k = 0; k < total; ++k) {
+        render::FrameRequest req;
+        req.time = double(k) / o.fps;
+        req.previousTime = k > 0 ? double(k - 1) / o.fps : req.time;
+        req.readback = {render::Aov::Scatter, render::Aov::Mask};
+        // Rotate the order so no configuration always runs right after another.
+        for (size_t j = 0; j < r.runs.size(); ++j) {
+            Run& run = r.runs[(j + size_t(k)) % r.runs.size()];
+            const size_t idx = size_t(&run - r.runs.data());
+            VkCommandBuffer cmd = run.runner->begin(uint64_t(k));
+            run.renderer->record(cmd, uint64_t(k), req);
+            run.runner->submit();
+            run.runner->waitIdle();
+            FrameStat f;
+            f.mode = run.renderer->lastTemporal().mode;
+            if (auto t = run.renderer->lastTimings(); t && t->frame == uint64_t(k)) {
+                f.timed = true;
+                for (const auto& p : t->passes) {
+                    if (p.name.rfind("readback_", 0) == 0) continue;
+                    f.ms += p.ms();
+                    f.group[groupOf(p.name)] += p.ms();
+                }
+            }
+            const auto mask = run.renderer->readAov(render::Aov::Mask, uint64_t(k));
+            size_t marked = 0;
+            for (size_t p = 0; p < pixels; ++p) marked += mask[4 * p] > 0.5f;
+            f.coverage = double(marked) / double(pixels);
+            images[idx] = run.renderer->readAov(render::Aov::Scatter, uint64_t(k));
+            run.frames.push_back(f);
+        }
+        // Error of every other configuration against hybrid (runs[0]) on this frame.
+        const auto& h = images[0];
+        float peak = 0.0f;
+        for (size_t i = 0; i < h.size(); ++i)
+            if (i % 4 != 3) peak = std::max(peak, h[i]);
+        for (size_t j = 1; j < r.runs.size(); ++j) {
+            Run& run = r.runs[j];
+            const auto& t = images[j];
+            double worst = 0, sq = 0;
+            for (size_t i = 0; i < h.size(); ++i) {
+                if (i % 4 == 3) continue;
+                const double d = std::abs(double(t[i]) - double(h[i]));
+                worst = std::max(worst, d);
+                sq += d * d;
+            }
+            const double rel = peak > 0 ? worst / peak : worst;
+            if (run.worstFrame < 0 || rel > run.worstRel) {
+                run.worstRel = rel;
+                run.worstFrame = k;
+            }
+            // RMSE relative to the frame's peak, accumulated over all frames.
+            run.sumSq += peak > 0 ? sq / (double(peak) * double(peak)) : sq;
+            run.count += 3 * pixels;
+        }
+        if (o.verbose) {
+            std::fprintf(stderr, "%s frame %d:", name.c_str(), k);
+            for (const auto& run : r.runs) {
+                const auto& f = run.frames.back();
+                std::fprintf(stderr, "  %s %.1f ms (%s, cov %.3f, mask %.1f, march %.1f, vol %.1f)", run.config.name.c_str(), f.ms,
+                             render::temporalModeName(f.mode), f.coverage, f.group[Mask], f.group[March], f.group[Volumes]);
+            }
+            std::fprintf(stderr, "\n");
+        }
+    }
+    return r;
+}
+
+// Means over the measured frames (k >= warmup).
+struct Summary {
+    double ms = 0, group[GroupCount] = {}, coverage = 0, covMin = 1, covMax = 0, maskedCoverage = 0;
+    int full = 0, masked = 0, reused = 0, n = 0;
+};
+
+Summary summarize(const Run& run, int warmup) {
+    Summary s;
+    std::vector<double> ms, cov, maskedCov, groups[GroupCount];
+    for (size_t k = size_t(warmup); k < run.frames.size(); ++k) {
+        const auto& f = run.frames[k];
+        if (!f.timed) continue;
+        ms.push_back(f.ms);
+        for (int g = 0; g < GroupCount; ++g) groups[g].push_back(f.group[g]);
+        cov.push_back(f.coverage);
+        if (f.mode == render::TemporalMode::Masked) {
+            maskedCov.push_back(f.coverage);
+            s.covMin = std::min(s.covMin, f.coverage);
+            s.covMax = std::max(s.covMax, f.coverage);
+        }
+        s.full += f.mode == render::TemporalMode::Full;
+        s.masked += f.mode == render::TemporalMode::Masked;
+        s.reused += f.mode == render::TemporalMode::Reused;
+    }
+    s.n = int(ms.size());
+    s.ms = mean(ms);
+    for (int g = 0; g < GroupCount; ++g) s.group[g] = mean(groups[g]);
+    s.coverage = mean(cov);
+    s.maskedCoverage = mean(maskedCov);
+    if (maskedCov.empty()) s.covMin = s.covMax = 0;
+    return s;
+}
+
+std::string modes(const Summary& s) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%dm/%df/%dr", s.masked, s.full, s.reused);
+    return b;
+}
+
+void printMain(const std::vector<SceneResult>& results, const Options& o) {
+    std::printf("\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u)\n\n", o.size.c_str(),
+                o.frames, o.warmup, o.steps, o.shadowMap);
+    std::printf("| scene | moving tris | hybrid fps | temporal fps | speedup | frames m/f/r | mask coverage mean (min..max) | max err / peak | RMSE / peak | "
+                "temporal-r3 fps | speedup r3 | r3 max err / peak |\n");
+    std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|\n");
+    for (const auto& r : results) {
+        const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup), t3 = summarize(r.runs[2], o.warmup);
+        std::printf("| %s | %zu | %.2f | %.2f | %.2fx | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.2f | %.2fx | %.1e |\n", r.scene.name.c_str(),
+                    r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms, h.ms / t.ms, modes(t).c_str(), 100 * t.maskedCoverage,
+                    100 * t.covMin, 100 * t.covMax, r.runs[1].worstRel, std::sqrt(r.runs[1].sumSq / double(r.runs[1].count)),
+                    1000.0 / t3.ms, h.ms / t3.ms, r.runs[2].worstRel);
+    }
+    std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
+    std::printf("| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine | shadow map + surface |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& r : results)
+        for (const auto& run : r.runs) {
+            const Summary s = summarize(run, o.warmup);
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.scene.name.c_str(), run.config.name.c_str(), s.ms,
+                        s.group[Mask], s.group[March], s.group[Volumes], s.group[Combine], s.group[Other]);
+        }
+    std::printf("\nScenes:\n");
+    for (const auto& r : results) std::printf("- `%s`: %s\n", r.scene.name.c_str(), r.scene.description.c_str());
+}
+
+void printSweep(const std::vector<SceneResult>& results, const Options& o) {
+    std::printf("\n### Masked vs full marching against mask coverage (%s, %d frames after %d warm-up; temporal always masks)\n\n",
+                o.size.c_str(), o.frames, o.warmup);
+    std::printf("| scene | coverage | hybrid march | masked: mask + march | (mask+march) / hybrid march | hybrid frame | masked frame | frame ratio |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& r : results) {
+        const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup);
+        std::printf("| %s | %.1f%% | %.1f | %.1f + %.1f | %.2f | %.1f | %.1f | %.2f |\n", r.scene.name.c_str(), 100 * t.maskedCoverage, h.group[March],
+                    t.group[Mask], t.group[March], (t.group[Mask] + t.group[March]) / h.group[March], h.ms, t.ms, t.ms / h.ms);
+    }
+}
+
+int run(int argc, char** argv) {
+    CLI::App app{"tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown tables.\n"
+                 "Scenes: bunny, knot (393k triangles), fan, walker, slab:<half-width>. Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
+    Options o;
+    app.add_option("--size", o.size, "image size WxH (or N for NxN)")->capture_default_str();
+    app.add_option("--frames", o.frames, "measured frames per configuration (after the warm-up)")->capture_default_str();
+    app.add_option("--warmup", o.warmup, "frames rendered first and not timed (frame 0 is always a full frame; frame 1 is the first "
+                                         "masked frame, which compiles the masked pipelines on lavapipe)")
+        ->capture_default_str();
+    app.add_option("--fps", o.fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
+    app.add_option("--scenes", o.scenes, "comma-separated scene names")->capture_default_str();
+    app.add_option("--steps", o.steps, "marching steps per marched interval")->capture_default_str();
+    app.add_option("--shadow-map", o.shadowMap, "shadow map size")->capture_default_str();
+    app.add_option("--room", o.roomFile, "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
+    app.add_flag("--threshold-sweep", o.thresholdSweep,
+                 "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
+    app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "tavs-bench-temporal: error: %s\n", e.what());
+        return 2;
+    }
+    if (o.size.find_first_of("xX") == std::string::npos) o.size += "x" + o.size;
+    uint32_t w = 0, h = 0;
+    tools::parseSize(o.size, w, h);
+    if (o.frames < 1 || o.frames > 100000 || o.warmup < 1 || o.warmup > 1000) throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
+    if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
+    if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
+    const auto names = split(o.scenes);
+    if (names.empty()) throwBadInput("--scenes: empty list");
+    for (const auto& n : names) makeBenchScene(n, o.roomFile);  // validate names before the long run
+
+    std::vector<Config> configs = {{"hybrid", passes::ScatterMethod::Hybrid, 0, 0.5f}};
+    if (o.thresholdSweep) {
+        configs.push_back({"temporal-always-masked", passes::ScatterMethod::Temporal, 0, 2.0f});
+    } else {
+        configs.push_back({"temporal", passes::ScatterMethod::Temporal, 0, render::TemporalSettings{}.maskThreshold});
+        configs.push_back({"temporal-r3", passes::ScatterMethod::Temporal, 3, render::TemporalSettings{}.maskThreshold});
+    }
+    auto ctx = vk::Context::createHeadless();
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("tavs-bench-temporal on %s (%s), LP_NUM_THREADS=%s\n", ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(),
+                threads ? threads : "(unset)");
+    std::fflush(stdout);
+    std::vector<SceneResult> results;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& n : names) {
+        results.push_back(benchScene(*ctx, o, n, configs));
+        std::fprintf(stderr, "tavs-bench-temporal: %s done (%.0f s)\n", n.c_str(),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (o.thresholdSweep) printSweep(results, o);
+    else printMain(results, o);
+    if (ctx->validationErrorCount() > 0) {
+        std::fprintf(stderr, "tavs-bench-temporal: error: %u Vulkan validation errors\n", ctx->validationErrorCount());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+}  // namespace tavs::bench
+
+int main(int argc, char** argv) {
+    try {
+        return tavs::bench::run(argc, argv);
+    } catch (const std::exception& e) {
+        return tavs::tools::reportError("tavs-bench-temporal", e);
+    }
+}
