@@ -99,17 +99,11 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                 for (uint32_t index : movers) {
                     const auto& item = frame.scene->items()[index];
                     const auto& mesh = frame.scene->meshes()[item.mesh];
-                    if (!mesh.adjacencyCount) continue;
                     gpu::DrawPush push{};
                     push.model = (*pose)[item.node];
                     push.baseColor = mesh.baseColor;
                     push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
-                    fn.vkCmdPushConstants(cmd, pipeline_.layout(), pipeline_.pushStages(), 0, sizeof(push), &push);
-                    VkDeviceSize offset = 0;
-                    VkBuffer vb = mesh.vertices.handle();
-                    fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-                    fn.vkCmdBindIndexBuffer(cmd, mesh.adjacency.handle(), 0, VK_INDEX_TYPE_UINT32);
-                    fn.vkCmdDrawIndexed(cmd, mesh.adjacencyCount, 1, 0, 0, 0);
+                    drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }
             }
             fn.vkCmdEndRendering(cmd);

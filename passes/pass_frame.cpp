@@ -9,4 +9,28 @@ void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32
     ctx.fn().vkCmdSetScissor(cmd, 0, 1, &sc);
 }
 
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const render::GpuMesh& mesh,
+              const gpu::DrawPush& push, MeshTopology topology) {
+    const bool adjacency = topology == MeshTopology::Adjacency;
+    const uint32_t count = adjacency ? mesh.adjacencyCount : mesh.indexCount;
+    if (!count) return;
+    const auto& fn = ctx.fn();
+    fn.vkCmdPushConstants(cmd, pipeline.layout(), pipeline.pushStages(), 0, sizeof(push), &push);
+    VkDeviceSize offset = 0;
+    VkBuffer vb = mesh.vertices.handle();
+    fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    fn.vkCmdBindIndexBuffer(cmd, adjacency ? mesh.adjacency.handle() : mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    fn.vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
+}
+
+VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear) {
+    VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    a.imageView = view;
+    a.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.clearValue.color = clear;
+    return a;
+}
+
 }  // namespace tavs::passes

@@ -35,6 +35,15 @@ struct PassFrame {
 // Viewport and scissor covering w x h.
 void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h);
 
+// Pushes `push` and draws `mesh`: its triangle list, or its triangles-with-adjacency list (the
+// shadow-volume and motion-mask geometry shaders). Meshes without that index data are skipped.
+enum class MeshTopology { Triangles, Adjacency };
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const render::GpuMesh& mesh,
+              const gpu::DrawPush& push, MeshTopology topology);
+
+// A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
+VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
+
 // Formats used across passes.
 constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT;

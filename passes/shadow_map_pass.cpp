@@ -52,16 +52,10 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, pipeline_);
             for (const auto& item : frame.scene->items()) {
                 const auto& mesh = frame.scene->meshes()[item.mesh];
-                if (!mesh.indexCount) continue;
                 gpu::DrawPush push{};
                 push.model = (*frame.world)[item.node];
                 push.baseColor = mesh.baseColor;
-                fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-                VkDeviceSize offset = 0;
-                VkBuffer vb = mesh.vertices.handle();
-                fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-                fn.vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-                fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Triangles);
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -65,17 +65,9 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
         [this, frame, casters](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            VkRenderingAttachmentInfo colors[2]{};
-            const graph::ImageHandle targets[2] = {d.out.bounds, d.out.count};
-            for (int i = 0; i < 2; ++i) {
-                colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-                colors[i].imageView = pc.image(targets[i]).view;
-                colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-                colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-                colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            }
-            colors[0].clearValue.color = {{-3.0e38f, -3.0e38f, 0.0f, 0.0f}};
-            colors[1].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+            VkRenderingAttachmentInfo colors[2] = {
+                clearedColorAttachment(pc.image(d.out.bounds).view, {{-3.0e38f, -3.0e38f, 0.0f, 0.0f}}),
+                clearedColorAttachment(pc.image(d.out.count).view, {{0.0f, 0.0f, 0.0f, 0.0f}})};
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
@@ -91,17 +83,11 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             for (uint32_t index : casters) {
                 const auto& item = frame.scene->items()[index];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
-                if (!mesh.adjacencyCount) continue;
                 gpu::DrawPush push{};
                 push.model = (*frame.world)[item.node];
                 push.baseColor = mesh.baseColor;
                 push.flags = glm::uvec4(mesh.closed ? 1u : 0u, 0u, 0u, 0u);
-                fn.vkCmdPushConstants(cmd, pipeline_.layout(), pipeline_.pushStages(), 0, sizeof(push), &push);
-                VkDeviceSize offset = 0;
-                VkBuffer vb = mesh.vertices.handle();
-                fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-                fn.vkCmdBindIndexBuffer(cmd, mesh.adjacency.handle(), 0, VK_INDEX_TYPE_UINT32);
-                fn.vkCmdDrawIndexed(cmd, mesh.adjacencyCount, 1, 0, 0, 0);
+                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
             }
             fn.vkCmdEndRendering(cmd);
         });

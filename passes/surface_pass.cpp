@@ -15,6 +15,11 @@ SurfacePass::SurfacePass(const vk::Context& ctx) {
     d.depthTest = true;
     d.depthWrite = true;
     d.depthCompare = VK_COMPARE_OP_LESS;
+    // Depth clamp: geometry nearer than the near plane is still the visible surface (its distance is
+    // exact in the distance target), so no view ray slips through a surface the near plane cut away
+    // (it would see the outside of a closed room, or enter a shadow volume through its missing cap).
+    // The far side is kept by the shader (fragments past the far distance are discarded).
+    d.depthClamp = true;
     d.colorFormats = {kHdrFormat, kDistanceFormat};
     d.depthFormat = kDepthFormat;
     d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
@@ -40,18 +45,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
         [this, frame](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            VkRenderingAttachmentInfo colors[2]{};
-            const graph::ImageHandle targets[2] = {d.out.radiance, d.out.distance};
-            for (int i = 0; i < 2; ++i) {
-                colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-                colors[i].imageView = pc.image(targets[i]).view;
-                colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-                colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-                colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            }
-            colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
             // Rays that hit nothing run to the camera's far distance.
-            colors[1].clearValue.color = {{frame.cameraFar, 0.0f, 0.0f, 0.0f}};
+            VkRenderingAttachmentInfo colors[2] = {clearedColorAttachment(pc.image(d.out.radiance).view, {{0.0f, 0.0f, 0.0f, 0.0f}}),
+                                                   clearedColorAttachment(pc.image(d.out.distance).view, {{frame.cameraFar, 0.0f, 0.0f, 0.0f}})};
             VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             depth.imageView = pc.image(d.out.depth).view;
             depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
@@ -73,16 +69,10 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             w.push(*frame.ctx, cmd, pipeline_);
             for (const auto& item : frame.scene->items()) {
                 const auto& mesh = frame.scene->meshes()[item.mesh];
-                if (!mesh.indexCount) continue;
                 gpu::DrawPush push{};
                 push.model = (*frame.world)[item.node];
                 push.baseColor = mesh.baseColor;
-                fn.vkCmdPushConstants(cmd, pipeline_.layout(), pipeline_.pushStages(), 0, sizeof(push), &push);
-                VkDeviceSize offset = 0;
-                VkBuffer vb = mesh.vertices.handle();
-                fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-                fn.vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-                fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Triangles);
             }
             fn.vkCmdEndRendering(cmd);
         });

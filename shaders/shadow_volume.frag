@@ -28,7 +28,11 @@ void main() {
         return;
     }
     float t = num / denom;
-    if (!(t < tHit)) {
+    // A near cap lies on the caster's own surface: where that surface is what the ray hit, t equals
+    // t_hit up to rounding, and the crossing is not in front of the surface. Only a cap clearly in front
+    // (the surface itself missing from the depth buffer) counts.
+    float limit = svTag == 1u ? tHit * (1.0 - 1e-3) : tHit;
+    if (!(t < limit)) {
         outBounds = vec2(-3.0e38);  // crossing behind the visible surface: not on this ray
         outCount = 0.0;
         return;

@@ -4,7 +4,7 @@
 #include "common/frame.glsl"
 
 layout(triangles_adjacency) in;
-layout(triangle_strip, max_vertices = 12) out;
+layout(triangle_strip, max_vertices = 15) out;
 layout(push_constant) uniform Push { DrawPush draw; };
 layout(location = 0) in vec3 worldPos[];
 layout(location = 0) flat out vec4 svPlane;

@@ -15,6 +15,7 @@ layout(location = 1) out float outDistance;
 void main() {
     vec3 toCamera = frame.cameraPos.xyz - worldPos;
     float dp = length(toCamera);
+    if (dp > frame.cameraPos.w) discard;  // past the far distance (depth clamp keeps the far plane from clipping)
     vec3 n = normalize(worldNormal);
     if (dot(n, toCamera) < 0.0) n = -n;  // two-sided: rooms are seen from inside
     vec3 albedo = draw.baseColor.rgb;

@@ -7,9 +7,11 @@
 // edge is extruded away from the light to infinity (w = 0: point light (v - L, 0); directional (dir, 0)),
 // which the camera's far plane clips. Triangles facing away from the light are processed too for open
 // meshes (a single plane casts a shadow from either side); for closed meshes (flags.x & 1) the lit side's
-// silhouettes already bound the volume. No caps are needed: every caster is also a rendered surface, so a
-// view ray reaches the inside of a volume only through its side quads (or starts inside: handled by the
-// marcher). Each quad carries its plane (flat), so fragments compute the exact ray/plane distance.
+// silhouettes already bound the volume. Each processed triangle is also emitted as its volume's near cap
+// (tag 1): normally the view ray ends on that very surface (the cap is then ignored, see
+// shadow_volume.frag), but where the surface is not in the depth buffer (clipped by the camera's near
+// plane, or the camera inside an object) the ray enters the volume through the cap. The far cap is at
+// infinity, beyond every ray. Each quad carries its plane (flat), so fragments compute the exact ray/plane distance.
 // Orientation: every processed triangle is taken in the winding that faces the light, so each quad's
 // plane normal points out of its volume; a view ray entering a volume has dot(n, w) < 0. Counting
 // entries minus exits in front of the surface (plus the volumes the camera starts in) tells exactly
@@ -74,5 +76,22 @@ void emitShadowVolume(vec3 v0, vec3 v1, vec3 v2, vec3 v3, vec3 v4, vec3 v5, bool
     if (n2 != lit) {
         if (lit) emitSilhouetteQuad(v4, v0, tag); else emitSilhouetteQuad(v0, v4, tag);
     }
+    // Near cap, in the light-facing winding: its plane's normal points towards the light, out of the volume.
+    vec3 c0 = v0, c1 = lit ? v2 : v4, c2 = lit ? v4 : v2;
+    vec3 cn = normalize(cross(c1 - c0, c2 - c0));
+    vec4 capPlane = vec4(cn, dot(cn, c0));
+    svPlane = capPlane;
+    svTag = 1u;
+    gl_Position = frame.viewProj * vec4(c0, 1.0);
+    EmitVertex();
+    svPlane = capPlane;
+    svTag = 1u;
+    gl_Position = frame.viewProj * vec4(c1, 1.0);
+    EmitVertex();
+    svPlane = capPlane;
+    svTag = 1u;
+    gl_Position = frame.viewProj * vec4(c2, 1.0);
+    EmitVertex();
+    EndPrimitive();
 }
 #endif

@@ -133,6 +133,7 @@ TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
     }
     if (e.peak > 1e-30) {
         EXPECT_LE(e.relRmse, c.rmseTol);
+        if (e.relRmse > c.rmseTol) writeFailureImages(c.name + "_" + methodName(method), f.scatter, r, f.width, f.height);
     } else {
         EXPECT_LE(peakOf(f.scatter), 1e-30) << "the reference underflows to ~0 here";
     }
