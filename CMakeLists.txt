@@ -27,6 +27,10 @@ tavs_strip_missing_include_dirs(OpenImageIO::OpenImageIO_Util)
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
+# Install / package config helpers (the rules are in engine/CMakeLists.txt: the tavs::tavs package).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 set(TAVS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
 if(TAVS_WERROR)
   list(APPEND TAVS_WARNINGS -Werror)

@@ -5,6 +5,8 @@
 #   tavs_vk     (engine/src/vk)    Vulkan device, memory, pipelines, queries, the graph's Vulkan backend
 #   tavs_io     (engine/src/io)    EXR / PNG files through OpenImageIO
 #   tavs_engine (engine/src/render + ../passes) the passes and the renderer that wires them into a frame
+#   tavs        (engine/src/api)   the public API (engine/include/tavs/*.h) as a shared library: what hosts
+#                                  link (tavs::tavs, installed with a CMake package config, see below)
 function(tavs_module name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(sources)
@@ -40,7 +42,7 @@ tavs_module(tavs_io ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 target_link_libraries(tavs_io PUBLIC tavs_core PRIVATE OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 
 file(GLOB_RECURSE TAVS_ENGINE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/api/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
 if(TAVS_ENGINE_SOURCES)
   add_library(tavs_engine STATIC ${TAVS_ENGINE_SOURCES})
   target_compile_options(tavs_engine PRIVATE ${TAVS_WARNINGS})
@@ -50,3 +52,52 @@ else()
   target_link_libraries(tavs_engine INTERFACE tavs_core tavs_graph tavs_scene tavs_vk)
 endif()
 add_library(tavs::engine ALIAS tavs_engine)
+
+# The public library: engine/src/api over the static modules, linked into one shared object whose only
+# public include directory is engine/include and whose only public dependency is Vulkan. The modules
+# (and their private dependencies: fmt, tinygltf, ...) are linked in privately, and a version script
+# exports only the tavs:: API functions, so a host's own copies of glm / fmt / ... never clash with ours
+# and the installed package needs no internal headers or libraries. tavs_io (OpenImageIO) is not part of it.
+file(GLOB TAVS_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/api/*.cpp)
+add_library(tavs SHARED ${TAVS_API_SOURCES})
+add_library(tavs::tavs ALIAS tavs)
+target_compile_options(tavs PRIVATE ${TAVS_WARNINGS})
+target_include_directories(tavs PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tavs PUBLIC Vulkan::Vulkan PRIVATE tavs_engine)
+set(TAVS_EXPORT_MAP ${CMAKE_CURRENT_BINARY_DIR}/tavs.map)
+file(WRITE ${TAVS_EXPORT_MAP} [=[{
+  global:
+    extern "C++" {
+      "tavs::statusName(tavs::Status)";
+      tavs::createPass*;
+    };
+  local: *;
+};
+]=])
+target_link_options(tavs PRIVATE "LINKER:--version-script=${TAVS_EXPORT_MAP}" "LINKER:--no-undefined")
+set_target_properties(tavs PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${TAVS_EXPORT_MAP}
+  EXPORT_NAME tavs)
+
+# Install: headers, the library and the package config (find_package(tavs CONFIG) -> tavs::tavs), all in
+# the install component `tavs` (`cmake --install build --component tavs` installs just the package).
+install(TARGETS tavs EXPORT tavsTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT tavs
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT tavs
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tavs
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/tavs DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  COMPONENT tavs FILES_MATCHING PATTERN "*.h")
+set(TAVS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tavs)
+install(EXPORT tavsTargets NAMESPACE tavs:: DESTINATION ${TAVS_CMAKE_DIR} COMPONENT tavs)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/tavsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tavsConfig.cmake INSTALL_DESTINATION ${TAVS_CMAKE_DIR})
+# 0.x: the library accepts headers of its major version and an older or equal minor (createPass checks
+# the same at run time); SameMajorVersion lets find_package(tavs 0.1) find 0.1.x and newer 0.y.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tavsConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tavsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tavsConfigVersion.cmake
+  DESTINATION ${TAVS_CMAKE_DIR} COMPONENT tavs)

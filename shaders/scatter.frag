@@ -4,7 +4,8 @@
 // (common/scatter_math.glsl defines every factor). Two methods:
 //   full   (params.x = 0): march [0, t_hit], clipped to the light's cone / frustum, in params.y steps;
 //   hybrid (params.x = 1): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray
-//           is lit and integrated in closed form / quadrature, only [front, back] is marched.
+//           is lit and integrated in closed form / quadrature, only [front, back] is marched, at the
+//           step length full would use.
 // Each step adds the exact unshadowed integral over the step times the shadow-map visibility at its
 // midpoint (DESIGN.md point 4), so steps only switch light on and off.
 // early_fragment_tests: the temporal method's stencil mask rejects unchanged pixels before shading.
@@ -129,7 +130,11 @@ void main() {
         }
     }
     vec3 marched = vec3(0.0);
+    // params.y steps span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] at the
+    // same step length (at least 2 steps), so both methods resolve shadows alike and hybrid's saving is
+    // the part of the ray it does not march.
     int steps = max(int(params.y), 1);
+    if (params.x == 1u && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), 2, steps);
     if (m1 > m0) {
         float dt = (m1 - m0) / float(steps);
         for (int i = 0; i < steps; ++i) {

@@ -58,3 +58,15 @@ tavs_test_dir(temporal tavs_gpu_test_support)
 if(TARGET tavs_profile_tests AND TARGET tavs-profile)  # the CLI tests run the built binary
   add_dependencies(tavs_profile_tests tavs-profile)
 endif()
+
+# The public API as a host engine uses it (tools/example_host: own device, own depth pre-pass, only
+# tavs/tavs.h), compared against the engine's own render; error paths; and the installed package.
+if(NOT TARGET tavs_host_kit)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tools/example_host ${PROJECT_BINARY_DIR}/tools/example_host)
+endif()
+tavs_test_dir(api tavs_host_kit tavs_gpu_test_support OpenImageIO::OpenImageIO)
+if(TARGET tavs-view)
+  add_dependencies(tavs_api_tests tavs-view)  # the viewer test runs the built binary under xvfb-run
+  target_compile_definitions(tavs_api_tests PRIVATE TAVS_VIEW_EXE="$<TARGET_FILE:tavs-view>")
+endif()
+add_subdirectory(package)

@@ -6,7 +6,7 @@ target_include_directories(tavs_tool_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tavs_tool_common PRIVATE TAVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(tavs_tool_common PRIVATE ${TAVS_WARNINGS})
 
-foreach(tool render profile view bench)
+foreach(tool render profile bench example_host view)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

@@ -39,7 +39,6 @@ struct Config {
 
 // Pass-name groups of the time split.
 enum Group { Mask, March, Volumes, Combine, Other, GroupCount };
-const char* kGroupNames[GroupCount] = {"mask", "march", "volumes", "combine", "other"};
 int groupOf(const std::string& pass) {
     if (pass == "motion_mask") return Mask;
     if (pass.rfind("scatter_", 0) == 0) return March;
@@ -53,6 +52,7 @@ struct FrameStat {
     double group[GroupCount] = {};
     double coverage = 0;                 // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
     render::TemporalMode mode = render::TemporalMode::Full;
+    std::string reason;
     bool timed = false;
 };
 
@@ -124,7 +124,8 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         render::FrameRequest req;
         req.time = double(k) / o.fps;
         req.previousTime = k > 0 ? double(k - 1) / o.fps : req.time;
-        req.readback = {render::Aov::Scatter, render::Aov::Mask};
+        // Beauty too: without a beauty read-back (or output) the frame graph culls `combine`.
+        req.readback = {render::Aov::Scatter, render::Aov::Mask, render::Aov::Beauty};
         // Rotate the order so no configuration always runs right after another.
         for (size_t j = 0; j < r.runs.size(); ++j) {
             Run& run = r.runs[(j + size_t(k)) % r.runs.size()];
@@ -135,6 +136,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             run.runner->waitIdle();
             FrameStat f;
             f.mode = run.renderer->lastTemporal().mode;
+            f.reason = run.renderer->lastTemporal().reason;
             if (auto t = run.renderer->lastTimings(); t && t->frame == uint64_t(k)) {
                 f.timed = true;
                 for (const auto& p : t->passes) {
@@ -178,8 +180,8 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             std::fprintf(stderr, "%s frame %d:", name.c_str(), k);
             for (const auto& run : r.runs) {
                 const auto& f = run.frames.back();
-                std::fprintf(stderr, "  %s %.1f ms (%s, cov %.3f, mask %.1f, march %.1f, vol %.1f)", run.config.name.c_str(), f.ms,
-                             render::temporalModeName(f.mode), f.coverage, f.group[Mask], f.group[March], f.group[Volumes]);
+                std::fprintf(stderr, "  %s %.1f ms (%s: %s, cov %.3f, mask %.1f, march %.1f, vol %.1f)", run.config.name.c_str(), f.ms,
+                             render::temporalModeName(f.mode), f.reason.c_str(), f.coverage, f.group[Mask], f.group[March], f.group[Volumes]);
             }
             std::fprintf(stderr, "\n");
         }

@@ -1,0 +1,12 @@
+# package.*: `cmake --install` of this build into a temporary prefix, then a tiny external project
+# (consumer/) configured with find_package(tavs CONFIG REQUIRED) against it, built and run. Needs the
+# tavs target built (ctest after a full build); no network, no GPU (the consumer creates nothing).
+add_test(NAME package.FindPackageConsumer
+  COMMAND ${CMAKE_COMMAND}
+    -DTAVS_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package_test.cmake)
+set_tests_properties(package.FindPackageConsumer PROPERTIES TIMEOUT 300 LABELS package)
