@@ -2,8 +2,10 @@
 // recorded), version checks, and the calls that change a live pass (resize, setSettings) followed by
 // frames that still work, all on the host's own validated device.
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -197,6 +199,72 @@ TEST_F(Api, DepthLayoutIsRestoredOrReported) {
     ASSERT_EQ(app.frame(3.0 / 30.0, &out), tavs::Status::Ok);  // the host starts from the reported layout
     EXPECT_EQ(out.depthLayout, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     app.readScatter();
+}
+
+}  // namespace
+}  // namespace tavs::test
+
+namespace tavs::test {
+namespace {
+
+// Host allocation callbacks that count and forward to malloc: every allocation tavs makes through them
+// must be freed through them by the time the pass is destroyed.
+struct CountingAllocator {
+    int allocations = 0, frees = 0, live = 0;
+    std::unordered_map<void*, size_t> sizes;
+    static void* VKAPI_PTR alloc(void* user, size_t size, size_t align, VkSystemAllocationScope) {
+        auto* self = static_cast<CountingAllocator*>(user);
+        void* p = nullptr;
+        if (posix_memalign(&p, std::max(align, sizeof(void*)), size) != 0) return nullptr;
+        ++self->allocations;
+        ++self->live;
+        self->sizes[p] = size;
+        return p;
+    }
+    static void* VKAPI_PTR realloc(void* user, void* old, size_t size, size_t align, VkSystemAllocationScope scope) {
+        if (!old) return alloc(user, size, align, scope);
+        if (size == 0) {
+            freeFn(user, old);
+            return nullptr;
+        }
+        void* p = alloc(user, size, align, scope);
+        if (!p) return nullptr;
+        auto* self = static_cast<CountingAllocator*>(user);
+        std::memcpy(p, old, std::min(size, self->sizes[old]));
+        freeFn(user, old);
+        return p;
+    }
+    static void VKAPI_PTR freeFn(void* user, void* p) {
+        if (!p) return;
+        auto* self = static_cast<CountingAllocator*>(user);
+        ++self->frees;
+        --self->live;
+        self->sizes.erase(p);
+        std::free(p);
+    }
+    VkAllocationCallbacks callbacks() {
+        VkAllocationCallbacks cb{};
+        cb.pUserData = this;
+        cb.pfnAllocation = &alloc;
+        cb.pfnReallocation = &realloc;
+        cb.pfnFree = &freeFn;
+        return cb;
+    }
+};
+
+TEST_F(Api, AllocatorCallbacksSeeEveryAllocation) {
+    CountingAllocator counter;
+    const VkAllocationCallbacks cb = counter.callbacks();
+    {
+        host::HostOptions o = hostOptions(32, 24, tavs::Method::Temporal);
+        o.allocator = &cb;
+        host::ExampleHost app(hostDevice(), hostScene(), o);
+        ASSERT_EQ(app.frame(0.0), tavs::Status::Ok);
+        ASSERT_EQ(app.frame(1.0 / 30.0), tavs::Status::Ok);
+        app.readScatter();
+    }
+    EXPECT_GT(counter.allocations, 0) << "tavs created its objects without the host's callbacks";
+    EXPECT_EQ(counter.live, 0) << counter.allocations << " allocations, " << counter.frees << " frees";
 }
 
 }  // namespace

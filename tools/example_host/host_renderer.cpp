@@ -167,6 +167,7 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
     : device_(device), scene_(scene), width_(options.width), height_(options.height) {
     // 1. The pass, from the host's handles.
     tavs::HostDevice hd = device.hostDevice(options.framesInFlight);
+    hd.allocator = options.allocator;
     hd.log = &logToStderr;
     tavs::Settings settings = options.settings;
     settings.width = width_;

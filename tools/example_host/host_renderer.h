@@ -64,6 +64,7 @@ struct HostOptions {
     uint32_t width = 256, height = 256;
     uint32_t framesInFlight = 2;
     tavs::Settings settings;  // width / height filled from the above
+    const VkAllocationCallbacks* allocator = nullptr;  // handed to tavs (HostDevice::allocator)
 };
 
 // What a windowed host adds to a frame (tavs-view): its own passes after tavs, and the semaphores of

@@ -98,6 +98,7 @@ public:
         info.getInstanceProcAddr = device.getInstanceProcAddr;
         info.getDeviceProcAddr = device.getDeviceProcAddr;
         info.occlusionQueryPreciseEnabled = device.occlusionQueryPreciseEnabled;
+        info.allocator = device.allocator;
         ctx_ = vk::Context::adopt(info);
         log_(LogLevel::Info, "tavs " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR) + " on " +
                                  ctx_->info().deviceName + " (" + ctx_->info().driverInfo + ")");

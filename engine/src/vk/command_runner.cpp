@@ -11,7 +11,7 @@ CommandRunner::CommandRunner(const Context& ctx, uint32_t framesInFlight) : ctx_
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pi.queueFamilyIndex = ctx.queueFamily();
-    TAVS_VK(d.vkCreateCommandPool(ctx.device(), &pi, nullptr, &pool_));
+    TAVS_VK(d.vkCreateCommandPool(ctx.device(), &pi, ctx.allocator(), &pool_));
     slots_.resize(framesInFlight ? framesInFlight : 1);
     for (auto& s : slots_) {
         VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -20,7 +20,7 @@ CommandRunner::CommandRunner(const Context& ctx, uint32_t framesInFlight) : ctx_
         ai.commandBufferCount = 1;
         TAVS_VK(d.vkAllocateCommandBuffers(ctx.device(), &ai, &s.cmd));
         VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        TAVS_VK(d.vkCreateFence(ctx.device(), &fi, nullptr, &s.fence));
+        TAVS_VK(d.vkCreateFence(ctx.device(), &fi, ctx.allocator(), &s.fence));
     }
 }
 
@@ -28,9 +28,9 @@ CommandRunner::~CommandRunner() {
     const auto& d = ctx_.fn();
     for (auto& s : slots_) {
         if (s.submitted) d.vkWaitForFences(ctx_.device(), 1, &s.fence, VK_TRUE, UINT64_MAX);
-        d.vkDestroyFence(ctx_.device(), s.fence, nullptr);
+        d.vkDestroyFence(ctx_.device(), s.fence, ctx_.allocator());
     }
-    d.vkDestroyCommandPool(ctx_.device(), pool_, nullptr);
+    d.vkDestroyCommandPool(ctx_.device(), pool_, ctx_.allocator());
 }
 
 VkCommandBuffer CommandRunner::begin(uint64_t frame) {

@@ -216,6 +216,7 @@ std::unique_ptr<Context> Context::adopt(const AdoptInfo& info) {
     ctx->device_ = info.device;
     ctx->queueFamily_ = info.queueFamily;
     ctx->ownsDevice_ = false;
+    ctx->allocator_ = info.allocator;
     ctx->d_.loadInstance(info.getInstanceProcAddr, info.instance);
     std::string why;
     checkRequirements(ctx->d_, info.physicalDevice, &why);

@@ -32,6 +32,7 @@ struct AdoptInfo {
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
     bool occlusionQueryPreciseEnabled = false;  // the host enabled VkPhysicalDeviceFeatures::occlusionQueryPrecise
+    const VkAllocationCallbacks* allocator = nullptr;  // used for every object tavs creates on the device
 };
 
 struct DeviceInfo {
@@ -61,6 +62,8 @@ public:
     uint32_t queueFamily() const { return queueFamily_; }
     VkQueue queue() const { return queue_; }  // owned contexts only
     bool ownsDevice() const { return ownsDevice_; }
+    // Host allocation callbacks for every object tavs creates and destroys (nullptr: the driver's).
+    const VkAllocationCallbacks* allocator() const { return allocator_; }
     const DeviceInfo& info() const { return info_; }
     bool debugLabels() const { return d_.vkCmdBeginDebugUtilsLabelEXT != nullptr; }
     void setName(VkObjectType type, uint64_t handle, const std::string& name) const;
@@ -89,6 +92,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     bool ownsDevice_ = false;
+    const VkAllocationCallbacks* allocator_ = nullptr;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     DeviceInfo info_{};
     std::atomic<uint32_t> validationErrors_{0};

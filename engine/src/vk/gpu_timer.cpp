@@ -15,7 +15,7 @@ GpuTimer::GpuTimer(const Context& ctx, uint32_t framesInFlight, uint32_t maxPass
         VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
         qi.queryCount = 2 * maxPasses_;
-        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, nullptr, &s.pool));
+        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
         // Host reset (Vulkan 1.2 hostQueryReset): no command needed before the first use.
         ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 2 * maxPasses_);
         s.names.resize(maxPasses_);
@@ -24,7 +24,7 @@ GpuTimer::GpuTimer(const Context& ctx, uint32_t framesInFlight, uint32_t maxPass
 }
 
 GpuTimer::~GpuTimer() {
-    for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, nullptr);
+    for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, ctx_.allocator());
 }
 
 bool GpuTimer::tryRead(Slot& s) {

@@ -18,7 +18,7 @@ MemoryAllocator::~MemoryAllocator() {
     if (live_ != 0) std::fprintf(stderr, "tavs: %zu device memory allocations leaked\n", live_);
     for (auto& b : blocks_) {
         if (b->mapped) ctx_.fn().vkUnmapMemory(ctx_.device(), b->memory);
-        ctx_.fn().vkFreeMemory(ctx_.device(), b->memory, nullptr);
+        ctx_.fn().vkFreeMemory(ctx_.device(), b->memory, ctx_.allocator());
     }
 }
 
@@ -34,12 +34,12 @@ VkDeviceMemory MemoryAllocator::allocateMemory(uint32_t type, VkDeviceSize size,
     ai.allocationSize = size;
     ai.memoryTypeIndex = type;
     VkDeviceMemory mem = VK_NULL_HANDLE;
-    TAVS_VK(ctx_.fn().vkAllocateMemory(ctx_.device(), &ai, nullptr, &mem));
+    TAVS_VK(ctx_.fn().vkAllocateMemory(ctx_.device(), &ai, ctx_.allocator(), &mem));
     *mapped = nullptr;
     if (ctx_.info().memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
         VkResult r = ctx_.fn().vkMapMemory(ctx_.device(), mem, 0, VK_WHOLE_SIZE, 0, mapped);
         if (r != VK_SUCCESS) {
-            ctx_.fn().vkFreeMemory(ctx_.device(), mem, nullptr);
+            ctx_.fn().vkFreeMemory(ctx_.device(), mem, ctx_.allocator());
             throwVulkan("vkMapMemory", r);
         }
     }
@@ -107,7 +107,7 @@ void MemoryAllocator::free(const Allocation& a) {
     --live_;
     if (a.block < 0) {
         if (a.mapped) ctx_.fn().vkUnmapMemory(ctx_.device(), a.memory);
-        ctx_.fn().vkFreeMemory(ctx_.device(), a.memory, nullptr);
+        ctx_.fn().vkFreeMemory(ctx_.device(), a.memory, ctx_.allocator());
         return;
     }
     Block& b = *blocks_[size_t(a.block)];

@@ -13,13 +13,13 @@ OcclusionCounter::OcclusionCounter(const Context& ctx, uint32_t framesInFlight) 
         VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         qi.queryType = VK_QUERY_TYPE_OCCLUSION;
         qi.queryCount = 1;
-        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, nullptr, &s.pool));
+        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
         ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 1);
     }
 }
 
 OcclusionCounter::~OcclusionCounter() {
-    for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, nullptr);
+    for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, ctx_.allocator());
 }
 
 void OcclusionCounter::collect() {

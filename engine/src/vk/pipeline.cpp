@@ -11,7 +11,7 @@ VkShaderModule createModule(const Context& ctx, std::span<const uint32_t> code, 
     ci.codeSize = code.size() * sizeof(uint32_t);
     ci.pCode = code.data();
     VkShaderModule m = VK_NULL_HANDLE;
-    TAVS_VK(ctx.fn().vkCreateShaderModule(ctx.device(), &ci, nullptr, &m));
+    TAVS_VK(ctx.fn().vkCreateShaderModule(ctx.device(), &ci, ctx.allocator(), &m));
     ctx.setName(VK_OBJECT_TYPE_SHADER_MODULE, uint64_t(m), name);
     return m;
 }
@@ -25,14 +25,14 @@ void Pipeline::createLayout(const std::vector<DescriptorBinding>& bindings, uint
     li.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     li.bindingCount = uint32_t(b.size());
     li.pBindings = b.data();
-    TAVS_VK(ctx_->fn().vkCreateDescriptorSetLayout(ctx_->device(), &li, nullptr, &setLayout_));
+    TAVS_VK(ctx_->fn().vkCreateDescriptorSetLayout(ctx_->device(), &li, ctx_->allocator(), &setLayout_));
     VkPushConstantRange range{pushStages, 0, pushSize};
     VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pli.setLayoutCount = 1;
     pli.pSetLayouts = &setLayout_;
     pli.pushConstantRangeCount = pushSize ? 1 : 0;
     pli.pPushConstantRanges = &range;
-    TAVS_VK(ctx_->fn().vkCreatePipelineLayout(ctx_->device(), &pli, nullptr, &layout_));
+    TAVS_VK(ctx_->fn().vkCreatePipelineLayout(ctx_->device(), &pli, ctx_->allocator(), &layout_));
     pushStages_ = pushStages;
 }
 
@@ -123,8 +123,8 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
     gi.pColorBlendState = &cb;
     gi.pDynamicState = &dy;
     gi.layout = layout_;
-    VkResult r = ctx.fn().vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &gi, nullptr, &pipeline_);
-    for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, nullptr);
+    VkResult r = ctx.fn().vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &gi, ctx.allocator(), &pipeline_);
+    for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
         throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r));
@@ -139,8 +139,8 @@ Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, m, "main", nullptr};
     ci.layout = layout_;
-    VkResult r = ctx.fn().vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_);
-    ctx.fn().vkDestroyShaderModule(ctx.device(), m, nullptr);
+    VkResult r = ctx.fn().vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, ctx.allocator(), &pipeline_);
+    ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
         throw Error(ErrorKind::Vulkan, "vkCreateComputePipelines (" + desc.name + ") failed: " + resultName(r));
@@ -151,9 +151,9 @@ Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&
 void Pipeline::destroy() {
     if (!ctx_) return;
     const auto& d = ctx_->fn();
-    if (pipeline_) d.vkDestroyPipeline(ctx_->device(), pipeline_, nullptr);
-    if (layout_) d.vkDestroyPipelineLayout(ctx_->device(), layout_, nullptr);
-    if (setLayout_) d.vkDestroyDescriptorSetLayout(ctx_->device(), setLayout_, nullptr);
+    if (pipeline_) d.vkDestroyPipeline(ctx_->device(), pipeline_, ctx_->allocator());
+    if (layout_) d.vkDestroyPipelineLayout(ctx_->device(), layout_, ctx_->allocator());
+    if (setLayout_) d.vkDestroyDescriptorSetLayout(ctx_->device(), setLayout_, ctx_->allocator());
     pipeline_ = VK_NULL_HANDLE;
     layout_ = VK_NULL_HANDLE;
     setLayout_ = VK_NULL_HANDLE;
@@ -226,16 +226,16 @@ Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode addre
     si.compareEnable = compare ? VK_TRUE : VK_FALSE;
     si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     si.maxLod = 0.0f;
-    TAVS_VK(ctx.fn().vkCreateSampler(ctx.device(), &si, nullptr, &sampler_));
+    TAVS_VK(ctx.fn().vkCreateSampler(ctx.device(), &si, ctx.allocator(), &sampler_));
 }
 
 Sampler::~Sampler() {
-    if (ctx_ && sampler_) ctx_->fn().vkDestroySampler(ctx_->device(), sampler_, nullptr);
+    if (ctx_ && sampler_) ctx_->fn().vkDestroySampler(ctx_->device(), sampler_, ctx_->allocator());
 }
 
 Sampler& Sampler::operator=(Sampler&& o) noexcept {
     if (this != &o) {
-        if (ctx_ && sampler_) ctx_->fn().vkDestroySampler(ctx_->device(), sampler_, nullptr);
+        if (ctx_ && sampler_) ctx_->fn().vkDestroySampler(ctx_->device(), sampler_, ctx_->allocator());
         ctx_ = o.ctx_;
         sampler_ = o.sampler_;
         o.ctx_ = nullptr;

@@ -14,7 +14,7 @@ VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImag
     vi.format = format;
     vi.subresourceRange = {aspect, 0, 1, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
-    TAVS_VK(ctx_.fn().vkCreateImageView(ctx_.device(), &vi, nullptr, &view));
+    TAVS_VK(ctx_.fn().vkCreateImageView(ctx_.device(), &vi, ctx_.allocator(), &view));
     ctx_.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view), name);
     return view;
 }
@@ -37,7 +37,7 @@ graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc
     graph::PhysicalImage img;
     img.desc = desc;
     img.usage = usage;
-    TAVS_VK(d.vkCreateImage(ctx_.device(), &ci, nullptr, &img.image));
+    TAVS_VK(d.vkCreateImage(ctx_.device(), &ci, ctx_.allocator(), &img.image));
     ctx_.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(img.image), name);
     VkMemoryRequirements req{};
     d.vkGetImageMemoryRequirements(ctx_.device(), img.image, &req);
@@ -57,8 +57,8 @@ void ResourceAllocator::destroyImage(graph::PhysicalImage& img) {
     if (!img.image) return;
     const auto& d = ctx_.fn();
     for (VkImageView v : {img.view, img.depthView, img.stencilView})
-        if (v) d.vkDestroyImageView(ctx_.device(), v, nullptr);
-    d.vkDestroyImage(ctx_.device(), img.image, nullptr);
+        if (v) d.vkDestroyImageView(ctx_.device(), v, ctx_.allocator());
+    d.vkDestroyImage(ctx_.device(), img.image, ctx_.allocator());
     auto* a = static_cast<Allocation*>(img.allocation);
     if (a) {
         memory_.free(*a);
@@ -79,7 +79,7 @@ graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& d
     graph::PhysicalBuffer buf;
     buf.size = desc.size;
     buf.usage = usage;
-    TAVS_VK(d.vkCreateBuffer(ctx_.device(), &ci, nullptr, &buf.buffer));
+    TAVS_VK(d.vkCreateBuffer(ctx_.device(), &ci, ctx_.allocator(), &buf.buffer));
     ctx_.setName(VK_OBJECT_TYPE_BUFFER, uint64_t(buf.buffer), name);
     VkMemoryRequirements req{};
     d.vkGetBufferMemoryRequirements(ctx_.device(), buf.buffer, &req);
@@ -95,7 +95,7 @@ graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& d
 
 void ResourceAllocator::destroyBuffer(graph::PhysicalBuffer& buf) {
     if (!buf.buffer) return;
-    ctx_.fn().vkDestroyBuffer(ctx_.device(), buf.buffer, nullptr);
+    ctx_.fn().vkDestroyBuffer(ctx_.device(), buf.buffer, ctx_.allocator());
     auto* a = static_cast<Allocation*>(buf.allocation);
     if (a) {
         memory_.free(*a);
