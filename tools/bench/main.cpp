@@ -83,6 +83,25 @@ double mean(const std::vector<double>& v) {
     return v.empty() ? 0.0 : s / double(v.size());
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Median over the measured frames of base[k] / other[k] (same frame, interleaved: load spikes from other
+// processes hit one frame of one configuration, and the median ignores them).
+double medianRatio(const std::vector<FrameStat>& base, const std::vector<FrameStat>& other, int warmup, int group = -1) {
+    std::vector<double> r;
+    for (size_t k = size_t(warmup); k < base.size() && k < other.size(); ++k) {
+        if (!base[k].timed || !other[k].timed) continue;
+        const double a = group < 0 ? base[k].ms : base[k].group[group], b = group < 0 ? other[k].ms : other[k].group[group];
+        if (b > 0) r.push_back(a / b);
+    }
+    return median(r);
+}
+
 std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> out;
     std::stringstream ss(text);
@@ -231,15 +250,18 @@ std::string modes(const Summary& s) {
 void printMain(const std::vector<SceneResult>& results, const Options& o) {
     std::printf("\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u)\n\n", o.size.c_str(),
                 o.frames, o.warmup, o.steps, o.shadowMap);
+    std::printf("fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
+                "interleaved), mean ratio in brackets.\n\n");
     std::printf("| scene | moving tris | hybrid fps | temporal fps | speedup | frames m/f/r | mask coverage mean (min..max) | max err / peak | RMSE / peak | "
                 "temporal-r3 fps | speedup r3 | r3 max err / peak |\n");
     std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results) {
         const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup), t3 = summarize(r.runs[2], o.warmup);
-        std::printf("| %s | %zu | %.2f | %.2f | %.2fx | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.2f | %.2fx | %.1e |\n", r.scene.name.c_str(),
-                    r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms, h.ms / t.ms, modes(t).c_str(), 100 * t.maskedCoverage,
+        std::printf("| %s | %zu | %.3f | %.3f | %.2fx (%.2fx) | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.3f | %.2fx (%.2fx) | %.1e |\n",
+                    r.scene.name.c_str(), r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms,
+                    medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup), h.ms / t.ms, modes(t).c_str(), 100 * t.maskedCoverage,
                     100 * t.covMin, 100 * t.covMax, r.runs[1].worstRel, std::sqrt(r.runs[1].sumSq / double(r.runs[1].count)),
-                    1000.0 / t3.ms, h.ms / t3.ms, r.runs[2].worstRel);
+                    1000.0 / t3.ms, medianRatio(r.runs[0].frames, r.runs[2].frames, o.warmup), h.ms / t3.ms, r.runs[2].worstRel);
     }
     std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
     std::printf("| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine | shadow map + surface |\n");
@@ -257,18 +279,24 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
 void printSweep(const std::vector<SceneResult>& results, const Options& o) {
     std::printf("\n### Masked vs full marching against mask coverage (%s, %d frames after %d warm-up; temporal always masks)\n\n",
                 o.size.c_str(), o.frames, o.warmup);
+    std::printf("ms are means; the ratios are medians over frames of the same-frame ratio (interleaved frames).\n\n");
     std::printf("| scene | coverage | hybrid march | masked: mask + march | (mask+march) / hybrid march | hybrid frame | masked frame | frame ratio |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results) {
         const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup);
+        std::vector<double> marchRatio;
+        for (size_t k = size_t(o.warmup); k < r.runs[0].frames.size(); ++k) {
+            const auto &a = r.runs[0].frames[k], &b = r.runs[1].frames[k];
+            if (a.timed && b.timed && a.group[March] > 0) marchRatio.push_back((b.group[Mask] + b.group[March]) / a.group[March]);
+        }
         std::printf("| %s | %.1f%% | %.1f | %.1f + %.1f | %.2f | %.1f | %.1f | %.2f |\n", r.scene.name.c_str(), 100 * t.maskedCoverage, h.group[March],
-                    t.group[Mask], t.group[March], (t.group[Mask] + t.group[March]) / h.group[March], h.ms, t.ms, t.ms / h.ms);
+                    t.group[Mask], t.group[March], median(marchRatio), h.ms, t.ms, 1.0 / medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup));
     }
 }
 
 int run(int argc, char** argv) {
     CLI::App app{"tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown tables.\n"
-                 "Scenes: bunny, knot (393k triangles), fan, walker, slab:<half-width>. Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
+                 "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>. Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
     Options o;
     app.add_option("--size", o.size, "image size WxH (or N for NxN)")->capture_default_str();
     app.add_option("--frames", o.frames, "measured frames per configuration (after the warm-up)")->capture_default_str();

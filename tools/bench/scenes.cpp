@@ -202,12 +202,21 @@ size_t triangles(const scene::Scene& s) {
 
 }  // namespace
 
-std::vector<std::string> knownSceneNames() { return {"bunny", "knot", "fan", "walker", "slab:<half-width>"}; }
+std::vector<std::string> knownSceneNames() { return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>"}; }
 
 BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) {
     BenchScene b;
     b.name = name;
     scene::Scene& s = b.scene;
+    if (name == "default") {
+        // The bundled scene as it is: a STATIC bunny (its shadow is marched by hybrid every frame and
+        // reused by temporal) and the small torus orbiting through the beam.
+        b.description = "the bundled default_scene.glb as is: static bunny, torus (2,304 triangles) orbiting in the beam";
+        s = scene::loadScene(roomFile);
+        scene::applyDefaults(s);
+        b.moverTriangles = triangles(s);
+        return b;
+    }
     scene::Mesh bunny = loadRoom(roomFile, s);
     scene::Animation anim;
     anim.name = name;
@@ -280,7 +289,7 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
         anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.3f, 0, 0), 0), glm::vec4(c, 0)}));
     } else {
-        throwBadInput("--scenes: unknown scene '" + name + "' (known: bunny, knot, fan, walker, slab:<half-width>)");
+        throwBadInput("--scenes: unknown scene '" + name + "' (known: bunny, knot, fan, walker, default, slab:<half-width>)");
     }
     for (const auto& c : anim.channels) anim.duration = std::max(anim.duration, c.times.back());
     s.animations.push_back(anim);

@@ -17,7 +17,8 @@ struct BenchScene {
     size_t moverTriangles = 0;  // triangles of the moving meshes
 };
 
-// Known names: bunny, knot, fan, walker, and slab:<half-width> (a square slab of that half-width in
+// Known names: bunny, knot, fan, walker, default (the bundled scene itself: static bunny, moving torus),
+// and slab:<half-width> (a square slab of that half-width in
 // metres drifting under the light, used to sweep the mask coverage for the threshold measurement).
 std::vector<std::string> knownSceneNames();
 // Builds the named scene on top of the room of `roomFile` (default_scene.glb). Throws BadInput.

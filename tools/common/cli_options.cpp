@@ -38,7 +38,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--ambient", o.ambient, "ambient radiance on surfaces")->capture_default_str();
     app.add_option("--method", o.method,
                    "in-scatter method: full (march every pixel), hybrid (shadow volumes bound the marching) or temporal "
-                   "(hybrid, re-marching only pixels motion touched; where this build has it)")
+                   "(hybrid, then re-marching only the pixels moving objects can change)")
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();

@@ -66,7 +66,7 @@ VkShaderModule createShader(const Device& device, const uint32_t* code, size_t w
 }
 
 DepthPrepass::DepthPrepass(const Device& device) : device_(device) {
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 2 * sizeof(glm::mat4)};
     VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     lci.pushConstantRangeCount = 1;
     lci.pPushConstantRanges = &push;
@@ -153,8 +153,10 @@ void DepthPrepass::record(VkCommandBuffer cmd, const Image& depth, const Scene& 
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     for (const Draw& d : scene.draws) {
         const GpuMesh& m = meshes[d.primitive];
-        const glm::mat4 mvp = viewProj * world[d.node];
-        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof mvp, glm::value_ptr(mvp));
+        // viewProj and model separately, multiplied in the shader exactly as tavs-view's forward pass does
+        // (precise), so a later pass testing against this depth gets bit-identical depths.
+        const glm::mat4 matrices[2] = {viewProj, world[d.node]};
+        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof matrices, matrices);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);

@@ -23,7 +23,7 @@ std::vector<tavs::render::Aov> parseAovs(const std::string& list) {
     std::string item;
     while (std::getline(ss, item, ',')) {
         auto a = tavs::render::aovFromName(item);
-        if (!a) tavs::throwBadInput("--aov: unknown AOV '" + item + "' (known: beauty, surface, depth, scatter)");
+        if (!a) tavs::throwBadInput("--aov: unknown AOV '" + item + "' (known: beauty, surface, depth, scatter, mask)");
         if (std::find(out.begin(), out.end(), *a) == out.end()) out.push_back(*a);
     }
     if (out.empty()) tavs::throwBadInput("--aov: empty list");
@@ -45,7 +45,7 @@ int run(int argc, char** argv) {
     app.add_option("--frames", frames, "number of frames to render")->capture_default_str();
     app.add_option("--fps", fps, "frames per second of the animation clock (t = k / fps)")->capture_default_str();
     app.add_option("--out", outDir, "output folder (created if missing)")->capture_default_str();
-    app.add_option("--aov", aovList, "comma-separated AOVs to write as EXR: beauty, surface, depth, scatter")->capture_default_str();
+    app.add_option("--aov", aovList, "comma-separated AOVs to write as EXR: beauty, surface, depth, scatter, mask")->capture_default_str();
     app.add_option("--exposure", exposure, "exposure multiplier for the PNG tonemap")->capture_default_str();
     app.add_flag("--quiet", quiet, "do not print the timing table");
     try {

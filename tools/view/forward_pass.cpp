@@ -36,12 +36,13 @@ ForwardPass::ForwardPass(const host::Device& device, uint32_t framesInFlight) : 
     HOST_CHECK(vkCreateSampler(d, &sci, nullptr, &sampler_));
     // The scatter image's view may change from frame to frame: push descriptors (tavs requires the
     // extension, so the host has it) avoid updating a set that a frame in flight still uses.
-    VkDescriptorSetLayoutBinding b[2] = {
+    VkDescriptorSetLayoutBinding b[3] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    dci.bindingCount = 2;
+    dci.bindingCount = 3;
     dci.pBindings = b;
     HOST_CHECK(vkCreateDescriptorSetLayout(d, &dci, nullptr, &setLayout_));
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(Push)};
@@ -134,6 +135,7 @@ ForwardPass::~ForwardPass() {
 }
 
 void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth, VkImageView scatter,
+                         VkImageView mask,
                          const host::Scene& scene, const host::MeshSet& meshes, const std::vector<glm::mat4>& world,
                          const ForwardParams& p) const {
     // The previous frame's blit / readback read this image: wait for it, discard the contents.
@@ -172,11 +174,13 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
                                 p.light.color[2] * p.light.intensity, std::cos(p.light.innerConeAngle));
     push.sigmaT = glm::vec4(p.medium.sigmaA[0] + p.medium.sigmaS[0], p.medium.sigmaA[1] + p.medium.sigmaS[1],
                             p.medium.sigmaA[2] + p.medium.sigmaS[2], p.exposure);
-    push.cameraPos = glm::vec4(p.cameraPos, p.scatterOnly ? 1.0f : 0.0f);
+    push.cameraPos = glm::vec4(p.cameraPos, p.showMask ? 2.0f : p.scatterOnly ? 1.0f : 0.0f);
     std::memcpy(uniforms_.at(slot).mapped, &push, sizeof push);
     VkDescriptorImageInfo ii{sampler_, scatter, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo mi{sampler_, mask ? mask : scatter, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo bi{uniforms_[slot].buffer, 0, sizeof(FrameUniforms)};
-    VkWriteDescriptorSet w[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    VkWriteDescriptorSet w[3] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
     w[0].dstBinding = 0;
     w[0].descriptorCount = 1;
     w[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -185,7 +189,11 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
     w[1].descriptorCount = 1;
     w[1].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     w[1].pBufferInfo = &bi;
-    pushDescriptors_(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 2, w);
+    w[2].dstBinding = 2;
+    w[2].descriptorCount = 1;
+    w[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w[2].pImageInfo = &mi;
+    pushDescriptors_(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 3, w);
     Push draw{};
     for (const host::Draw& d : scene.draws) {
         const host::GpuMesh& m = meshes[d.primitive];

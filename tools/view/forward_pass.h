@@ -17,6 +17,7 @@ struct ForwardParams {
     tavs::Medium medium;
     float exposure = 1.0f;
     bool scatterOnly = false;
+    bool showMask = false;  // tint the pixels tavs marched this frame (needs the mask view)
 };
 
 class ForwardPass {
@@ -26,7 +27,8 @@ public:
     ForwardPass(const ForwardPass&) = delete;
     ForwardPass& operator=(const ForwardPass&) = delete;
     // color: RGBA8 (any prior contents discarded), left in TRANSFER_SRC_OPTIMAL; depth in DEPTH_ATTACHMENT_OPTIMAL.
-    void record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth, VkImageView scatter,
+    // mask: tavs's mask view (FrameOutputs::maskView) or null.
+    void record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth, VkImageView scatter, VkImageView mask,
                 const host::Scene& scene, const host::MeshSet& meshes, const std::vector<glm::mat4>& world,
                 const ForwardParams& p) const;
 

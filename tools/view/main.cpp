@@ -3,10 +3,10 @@
 // viewer's forward Lambert pass adding tavs's scatter, blitted to the swapchain.
 //
 //   mouse drag: orbit   wheel: zoom   space: play / pause   1/2/3: full / hybrid / temporal
-//   M: scatter only (the API exposes no mask image; the title shows the temporal decision)   Esc: quit
+//   M: tint the pixels tavs marched this frame (the mask)   S: scatter only   Esc: quit
 //
 //   tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation]
-//             [--frames N --screenshot FILE.png]   (automation: N frames, write the image, exit)
+//             [--show-mask] [--frames N --screenshot FILE.png]   (automation: N frames, write the image, exit)
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -43,7 +43,7 @@ struct Orbit {
 
 struct State {
     Orbit orbit;
-    bool playing = true, scatterOnly = false;
+    bool playing = true, scatterOnly = false, showMask = false;
     int method = -1;  // pending method change (key 1/2/3)
 };
 
@@ -55,7 +55,8 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
     if (key == GLFW_KEY_SPACE) s->playing = !s->playing;
-    if (key == GLFW_KEY_M) s->scatterOnly = !s->scatterOnly;
+    if (key == GLFW_KEY_S) s->scatterOnly = !s->scatterOnly;
+    if (key == GLFW_KEY_M) s->showMask = !s->showMask;
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_3) s->method = key - GLFW_KEY_1;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
 }
@@ -121,7 +122,7 @@ bool writePng(const host::Device& device, const host::Image& color, const std::s
 
 int usage() {
     std::fprintf(stderr, "usage: tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation] "
-                         "[--frames N --screenshot FILE.png]\n");
+                         "[--show-mask] [--frames N --screenshot FILE.png]\n");
     return 2;
 }
 
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
     std::string scenePath = TAVS_DEFAULT_SCENE, screenshot;
     uint32_t width = 640, height = 480;
     int frames = 0;  // 0: until the window closes
-    bool validation = false;
+    bool validation = false, showMask = false;
     tavs::Method method = tavs::Method::Temporal;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -140,6 +141,7 @@ int main(int argc, char** argv) {
         else if (a == "--screenshot" && more) screenshot = argv[++i];
         else if (a == "--frames" && more) frames = std::atoi(argv[++i]);
         else if (a == "--validation") validation = true;
+        else if (a == "--show-mask") showMask = true;
         else if (a == "--size" && more) {
             if (std::sscanf(argv[++i], "%ux%u", &width, &height) != 2 || !width || !height) return usage();
         } else if (a == "--method" && more) {
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
         if (!window) throw std::runtime_error("glfwCreateWindow failed");
         State state;
         state.orbit = orbitFromCamera(scene);
+        state.showMask = showMask;
         glfwSetWindowUserPointer(window, &state);
         glfwSetKeyCallback(window, onKey);
         glfwSetMouseButtonCallback(window, onButton);
@@ -198,6 +201,7 @@ int main(int argc, char** argv) {
             options.width = swapchain.extent().width;
             options.height = swapchain.extent().height;
             options.settings.method = method;
+            options.settings.exportMask = true;  // the M key shows it
             host::ExampleHost app(device, scene, options);
             view::ForwardPass forward(device, options.framesInFlight);
             auto makeColor = [&] {
@@ -269,6 +273,7 @@ int main(int argc, char** argv) {
                 fp.light = in.light;
                 fp.medium = in.medium;
                 fp.scatterOnly = state.scatterOnly;
+                fp.showMask = state.showMask;
                 host::FrameHooks hooks;
                 hooks.wait = acquire;
                 hooks.waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
@@ -276,7 +281,7 @@ int main(int argc, char** argv) {
                 const VkImage target = swapchain.image(imageIndex);
                 const uint32_t slot = app.slot();
                 hooks.afterTavs = [&](VkCommandBuffer cmd, const tavs::FrameOutputs& out) {
-                    forward.record(cmd, slot, color, app.depth(), out.scatterView, scene, app.meshes(), app.world(), fp);
+                    forward.record(cmd, slot, color, app.depth(), out.scatterView, out.maskView, scene, app.meshes(), app.world(), fp);
                     host::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
                     VkImageBlit blit{};
@@ -310,6 +315,7 @@ int main(int argc, char** argv) {
                     if (options.settings.method == tavs::Method::Temporal) title += std::string(" (") + out.temporalMode + ")";
                     title += state.playing ? "" : " | paused";
                     title += state.scatterOnly ? " | scatter only" : "";
+                    title += state.showMask ? " | mask" : "";
                     if (app.pass().lastTimings(timings, 16, &count) == tavs::Status::Ok) {
                         double total = 0.0;
                         for (uint32_t i = 0; i < count && i < 16; ++i) {

@@ -69,6 +69,7 @@ struct Settings {
     uint32_t shadowMapSize = 1024;
     float shadowBiasConstant = 1.25f;
     float shadowBiasSlope = 4.0f;
+    bool exportMask = false;         // also output the mask view (FrameOutputs::maskView), for diagnostics
 };
 
 using MeshId = uint32_t;
@@ -143,6 +144,10 @@ struct FrameOutputs {
     VkImageLayout scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     VkImageLayout depthLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // the depth image's layout after record()
     const char* temporalMode = "";   // "full", "masked" or "reused" (temporal method), for diagnostics
+    // With Settings::exportMask: R8_UNORM, 1 where this frame marched the pixel, 0 where it reused the
+    // history; tavs-owned, SHADER_READ_ONLY_OPTIMAL, readable by vertex/fragment/compute shaders.
+    VkImage maskImage = VK_NULL_HANDLE;
+    VkImageView maskView = VK_NULL_HANDLE;
 };
 
 class VolumetricPass {

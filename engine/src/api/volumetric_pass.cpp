@@ -77,6 +77,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
     r.shadow.biasConstant = s.shadowBiasConstant;
     r.shadow.biasSlope = s.shadowBiasSlope;
     r.framesInFlight = framesInFlight;
+    r.exportMask = s.exportMask;
     return r;
 }
 
@@ -200,6 +201,8 @@ public:
                 out->scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                 out->depthLayout = in.depth.restoreLayout ? in.depth.layout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                 out->temporalMode = render::temporalModeName(renderer_->lastTemporal().mode);
+                out->maskImage = settings_.exportMask ? renderer_->maskResult().image : VK_NULL_HANDLE;
+                out->maskView = settings_.exportMask ? renderer_->maskResult().view : VK_NULL_HANDLE;
             }
         });
     }

@@ -82,6 +82,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       stencilFormat_(chooseStencilFormat(ctx)),
       scatterPass_(ctx, stencilFormat_),
       maskPass_(ctx, stencilFormat_),
+      maskViewPass_(ctx, stencilFormat_),
       coverage_(ctx, settings.framesInFlight),
       temporal_(settings.temporal) {
     if (settings.width == 0 || settings.height == 0 || settings.width > 16384 || settings.height > 16384)
@@ -104,6 +105,7 @@ Renderer::~Renderer() {
     noShadow_.release();
     scatterHistory_.release();
     scatterOutput_.release();
+    maskOutput_.release();
     motionMask_.release();
     readback_.clear();
     gpuScene_.reset();
@@ -370,6 +372,20 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
                 b.sideEffect();
             },
             [](graph::PassContext&, const Publish&) {});
+        if (settings_.exportMask) {
+            maskOutput_.ensure(resources_, {passes::kMaskViewFormat, w, h});
+            const bool masked = commitHistory_ && lastTemporal_.mode == TemporalMode::Masked;
+            const bool marchedAll = scatterActive_ && (!commitHistory_ || lastTemporal_.mode == TemporalMode::Full);
+            graph::ImageHandle view = maskViewPass_.add(g, pf, g.usePersistent(maskOutput_),
+                                                        masked ? g.usePersistent(motionMask_) : graph::ImageHandle{}, marchedAll ? 1.0f : 0.0f);
+            g.addPass<Publish>(
+                "publish_mask",
+                [&](graph::PassBuilder& b, Publish& d) {
+                    d.image = b.read(view, graph::Access::ShaderSampled);
+                    b.sideEffect();
+                },
+                [](graph::PassContext&, const Publish&) {});
+        }
         g.compile();
         backend_.beginFrame(frameNumber);
         coverage_.beginFrame(frameNumber, uint64_t(w) * h);

@@ -12,6 +12,7 @@
 #include "graph/persistent.h"
 #include "passes/combine_pass.h"
 #include "passes/depth_to_distance_pass.h"
+#include "passes/mask_view_pass.h"
 #include "passes/motion_mask_pass.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
@@ -43,6 +44,7 @@ struct RendererSettings {
     uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
     TemporalSettings temporal;
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
+    bool exportMask = false;          // host path: also publish the mask view (maskResult())
     uint32_t framesInFlight = 1;
 };
 
@@ -84,6 +86,8 @@ public:
     void setInstances(std::vector<scene::DrawItem> items);
     // Host path: the image the last frame's scatter is in (RGBA32F, left SHADER_READ_ONLY_OPTIMAL).
     const graph::PhysicalImage& scatterResult() const;
+    // Host path with exportMask: R8, 1 where this frame marched the pixel (SHADER_READ_ONLY_OPTIMAL).
+    const graph::PhysicalImage& maskResult() const { return maskOutput_.physical(); }
     const scene::Scene& scene() const { return scene_; }
     const RendererSettings& settings() const { return settings_; }
     void resize(uint32_t width, uint32_t height);
@@ -128,6 +132,7 @@ private:
     VkFormat stencilFormat_;
     passes::ScatterPass scatterPass_;
     passes::MotionMaskPass maskPass_;
+    passes::MaskViewPass maskViewPass_;
     vk::OcclusionCounter coverage_;
 
     scene::Scene scene_;
@@ -152,6 +157,8 @@ private:
                                                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT};
     const graph::PersistentImage* lastScatter_ = nullptr;
+    graph::PersistentImage maskOutput_{"mask_view", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                                        VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     void growHostBounds();
     bool hostBoundsSet_ = false;
     void finishTemporalFrame();

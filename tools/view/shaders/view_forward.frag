@@ -7,6 +7,7 @@ layout(location = 0) in vec3 vWorld;
 layout(location = 1) in vec3 vNormal;
 layout(location = 0) out vec4 outColor;
 layout(set = 0, binding = 0) uniform sampler2D scatterImage;
+layout(set = 0, binding = 2) uniform sampler2D maskImage;  // R8: 1 where tavs marched this frame
 
 void main() {
     vec3 n = normalize(vNormal);
@@ -31,7 +32,8 @@ void main() {
     float dp = length(vWorld - frame.cameraPos.xyz);
     vec3 surface = lp * exp(-frame.sigmaT.xyz * dp);
     vec3 scatter = texelFetch(scatterImage, ivec2(gl_FragCoord.xy), 0).rgb;
-    vec3 c = (frame.cameraPos.w > 0.5 ? scatter : surface + scatter) * frame.sigmaT.w;
+    vec3 c = (frame.cameraPos.w > 0.5 && frame.cameraPos.w < 1.5 ? scatter : surface + scatter) * frame.sigmaT.w;
     c = vec3(1.0) - exp(-c);          // soft tonemap
+    if (frame.cameraPos.w > 1.5) c = mix(c, vec3(1.0, 0.1, 0.1), 0.45 * texelFetch(maskImage, ivec2(gl_FragCoord.xy), 0).r);
     outColor = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
 }

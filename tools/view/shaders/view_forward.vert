@@ -6,7 +6,11 @@ layout(location = 1) in vec3 normal;
 layout(location = 0) out vec3 vWorld;
 layout(location = 1) out vec3 vNormal;
 void main() {
-    vWorld = vec3(pc.model * vec4(position, 1.0));
+    // precise and the example host's depth pre-pass expression (host_depth.vert): equal depths, so the
+    // LESS_OR_EQUAL test against the pre-pass never fights.
+    precise vec4 world = pc.model * vec4(position, 1.0);
+    precise vec4 clip = frame.viewProj * world;
+    vWorld = world.xyz;
     vNormal = mat3(pc.model) * normal;  // the scene's transforms are rigid + uniform scale
-    gl_Position = frame.viewProj * vec4(vWorld, 1.0);
+    gl_Position = clip;
 }

@@ -6,7 +6,7 @@ layout(set = 0, binding = 1, std140) uniform Frame {
     vec4 lightDir;     // the direction light travels; w: cos(outer cone)
     vec4 lightColor;   // colour * intensity; w: cos(inner cone)
     vec4 sigmaT;       // xyz: extinction per unit length; w: exposure
-    vec4 cameraPos;    // xyz; w: view mode (0 lit + scatter, 1 scatter only)
+    vec4 cameraPos;    // xyz; w: view mode (0 lit + scatter, 1 scatter only, 2 lit + scatter with the mask tinted)
 } frame;
 layout(push_constant) uniform Push {
     mat4 model;
