@@ -11,12 +11,7 @@ MaskViewPass::MaskViewPass(const vk::Context& ctx, VkFormat stencilFormat) : ste
     d.frag = shaders::mask_view_frag();
     d.colorFormats = {kMaskViewFormat};
     d.stencilTest = true;
-    VkStencilOpState test{};
-    test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
-    test.compareOp = VK_COMPARE_OP_EQUAL;
-    test.compareMask = 0x1;
-    test.reference = 1;
-    d.stencilFront = d.stencilBack = test;
+    d.stencilFront = d.stencilBack = stencilMaskedTest();
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     pipeline_ = vk::Pipeline(ctx, d);

@@ -23,6 +23,16 @@ void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& p
     fn.vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
 }
 
+VkStencilOpState stencilMaskedTest() {
+    VkStencilOpState test{};
+    test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
+    test.compareOp = VK_COMPARE_OP_EQUAL;
+    test.compareMask = 0x1;
+    test.writeMask = 0;
+    test.reference = 1;
+    return test;
+}
+
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear) {
     VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     a.imageView = view;

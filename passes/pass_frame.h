@@ -41,6 +41,9 @@ enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const render::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
+// Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
+VkStencilOpState stencilMaskedTest();
+
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
 

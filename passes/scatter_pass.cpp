@@ -22,13 +22,7 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
     // pixels never run it.
     d.name = "scatter_masked";
     d.stencilTest = true;
-    VkStencilOpState test{};
-    test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
-    test.compareOp = VK_COMPARE_OP_EQUAL;
-    test.compareMask = 0x1;
-    test.writeMask = 0;
-    test.reference = 1;
-    d.stencilFront = d.stencilBack = test;
+    d.stencilFront = d.stencilBack = stencilMaskedTest();
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     maskedPipeline_ = vk::Pipeline(ctx, d);

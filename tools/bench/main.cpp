@@ -71,7 +71,7 @@ struct Options {
     std::string size = "1024x1024";
     int frames = 30, warmup = 2;
     double fps = 30.0;
-    std::string scenes = "bunny,knot,fan,walker";
+    std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024;
     bool thresholdSweep = false, verbose = false;
     std::string roomFile;
@@ -305,7 +305,7 @@ int run(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--fps", o.fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
     app.add_option("--scenes", o.scenes, "comma-separated scene names")->capture_default_str();
-    app.add_option("--steps", o.steps, "marching steps per marched interval")->capture_default_str();
+    app.add_option("--steps", o.steps, "marching steps (RendererSettings::steps: over the lit part of the ray; hybrid marches its share)")->capture_default_str();
     app.add_option("--shadow-map", o.shadowMap, "shadow map size")->capture_default_str();
     app.add_option("--room", o.roomFile, "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
     app.add_flag("--threshold-sweep", o.thresholdSweep,

@@ -25,11 +25,10 @@ bool segmentHitsTriangle(glm::dvec3 p, glm::dvec3 d, glm::dvec3 a, glm::dvec3 b,
     return s >= -eps && s <= 1.0 + eps;
 }
 
+}  // namespace
+
 bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
     float t0 = 0.0f, t1 = 1.0f;
-    glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;
-    mn -= pad;
-    mx += pad;
     for (int i = 0; i < 3; ++i) {
         if (std::abs(d[i]) < 1e-30f) {
             if (p[i] < mn[i] || p[i] > mx[i]) return false;
@@ -43,7 +42,6 @@ bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
     return true;
 }
 
-}  // namespace
 
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
     // Gribb-Hartmann planes of clip space -w <= x, y <= w, 0 <= z <= w.
@@ -81,7 +79,8 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
         }
         if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) continue;
         // Per triangle (world space): facing the light, and whether the camera segment crosses it.
-        const bool testCamera = segmentMayHitBox(glm::vec3(segStart), glm::vec3(segDir), mn, mx);
+        const glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;
+        const bool testCamera = segmentMayHitBox(glm::vec3(segStart), glm::vec3(segDir), mn - pad, mx + pad);
         bool allFacing = true;
         uint32_t crossings = 0;
         const size_t triangles = mesh.indices.size() / 3;

@@ -25,6 +25,9 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
                               const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
                               float rayLength);
 
+// Whether the segment p + s d, s in [0, 1], meets the box [mn, mx] (slab test).
+bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx);
+
 // Whether a world-space box may intersect the frustum of clip matrix m (Vulkan depth 0..1).
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx);
 

@@ -32,20 +32,6 @@ VkFormat chooseStencilFormat(const vk::Context& ctx) {
     throw Error(ErrorKind::Vulkan, "the device offers no stencil attachment format");
 }
 
-bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
-    float t0 = 0.0f, t1 = 1.0f;
-    for (int i = 0; i < 3; ++i) {
-        if (std::abs(d[i]) < 1e-30f) {
-            if (p[i] < mn[i] || p[i] > mx[i]) return false;
-            continue;
-        }
-        float a = (mn[i] - p[i]) / d[i], b = (mx[i] - p[i]) / d[i];
-        t0 = std::max(t0, std::min(a, b));
-        t1 = std::min(t1, std::max(a, b));
-        if (t1 < t0) return false;
-    }
-    return true;
-}
 
 constexpr float kNoShadowCasters = 2.0f;  // FrameUniforms::lightPlane.w: lit, but nothing can shadow
 

@@ -123,31 +123,32 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
     return *this;
 }
 
+namespace {
+// Non-coherent memory needs an explicit flush (host writes -> device) or invalidate (device -> host).
+// The whole mapping is used: offset 0 and VK_WHOLE_SIZE are always multiples of nonCoherentAtomSize.
+template <class Fn>
+void syncNonCoherent(const Context& ctx, const Allocation& a, Fn fn, const char* call) {
+    if (ctx.info().memory.memoryTypes[a.memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) return;
+    VkMappedMemoryRange r{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    r.memory = a.memory;
+    r.offset = 0;
+    r.size = VK_WHOLE_SIZE;
+    check(fn(ctx.device(), 1, &r), call);
+}
+}  // namespace
+
 void Buffer::upload(const void* data, VkDeviceSize size, VkDeviceSize offset) {
     if (!buffer_.mapped) throw Error(ErrorKind::Runtime, "Buffer::upload on a buffer that is not host-visible");
     if (offset + size > buffer_.size) throw Error(ErrorKind::Runtime, "Buffer::upload past the end of the buffer");
     std::memcpy(static_cast<char*>(buffer_.mapped) + offset, data, size_t(size));
-    auto* a = static_cast<Allocation*>(buffer_.allocation);
     const auto& ctx = alloc_->context();
-    if (!(ctx.info().memory.memoryTypes[a->memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)) {
-        VkMappedMemoryRange r{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-        r.memory = a->memory;
-        r.offset = 0;  // whole mapping: always a multiple of nonCoherentAtomSize
-        r.size = VK_WHOLE_SIZE;
-        TAVS_VK(ctx.fn().vkFlushMappedMemoryRanges(ctx.device(), 1, &r));
-    }
+    syncNonCoherent(ctx, *static_cast<Allocation*>(buffer_.allocation), ctx.fn().vkFlushMappedMemoryRanges, "vkFlushMappedMemoryRanges");
 }
 
 void Buffer::invalidate() {
-    auto* a = static_cast<Allocation*>(buffer_.allocation);
     const auto& ctx = alloc_->context();
-    if (!(ctx.info().memory.memoryTypes[a->memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)) {
-        VkMappedMemoryRange r{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-        r.memory = a->memory;
-        r.offset = 0;  // whole mapping: always a multiple of nonCoherentAtomSize
-        r.size = VK_WHOLE_SIZE;
-        TAVS_VK(ctx.fn().vkInvalidateMappedMemoryRanges(ctx.device(), 1, &r));
-    }
+    syncNonCoherent(ctx, *static_cast<Allocation*>(buffer_.allocation), ctx.fn().vkInvalidateMappedMemoryRanges,
+                    "vkInvalidateMappedMemoryRanges");
 }
 
 }  // namespace tavs::vk
