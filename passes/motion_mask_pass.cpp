@@ -98,7 +98,8 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             for (const auto* pose : poses) {
                 for (uint32_t index : movers) {
                     const auto& item = frame.scene->items()[index];
-                    const auto& mesh = frame.scene->meshes()[item.mesh];
+                    const auto& full = frame.scene->meshes()[item.mesh];
+                    const auto& mesh = full.maskProxy ? *full.maskProxy : full;
                     gpu::DrawPush push{};
                     push.model = (*pose)[item.node];
                     push.baseColor = mesh.baseColor;

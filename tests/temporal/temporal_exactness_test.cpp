@@ -105,7 +105,7 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
 
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast, Motion::Several,
-                                           Motion::Open, Motion::EnterLeaveLight),
+                                           Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly),
                          [](const ::testing::TestParamInfo<Motion>& param) { return std::string(motionName(param.param)); });
 
 }  // namespace

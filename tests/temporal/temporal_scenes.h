@@ -44,7 +44,7 @@ inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, 
     return m;
 }
 
-enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight };
+enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight, HighPoly };
 inline const char* motionName(Motion m) {
     switch (m) {
         case Motion::Translation: return "Translation";
@@ -54,6 +54,7 @@ inline const char* motionName(Motion m) {
         case Motion::Several: return "Several";
         case Motion::Open: return "OpenMesh";
         case Motion::EnterLeaveLight: return "EnterLeaveLight";
+        case Motion::HighPoly: return "HighPoly";
     }
     return "?";
 }
@@ -132,6 +133,13 @@ inline scene::Scene temporalScene(Motion motion) {
             scene::Mesh plane = floorMesh("plane", -0.5f, 0.5f, -0.4f, 0.4f, 0.0f, {0.6f, 0.6f, 0.3f});
             uint32_t n = addMovingMesh(s, std::move(plane), {0.0f, 2.2f, 0.0f});
             anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(2.0f, {1, 0.2f, 0}), quatXYZW(0.0f, {1, 0, 0})}));
+            break;
+        }
+        case Motion::HighPoly: {
+            // 32k triangles: above GpuScene::kMaskProxyTriangles, so the mask draws its bounding box.
+            uint32_t n = addMovingMesh(s, sphereMesh("dense", 0.3f, 100, 160), {-0.6f, 2.2f, 0.1f});
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.6f, 2.2f, 0.1f, 0}, {0.5f, 1.9f, -0.3f, 0}, {-0.6f, 2.2f, 0.1f, 0}}));
+            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 1, 0}), quatXYZW(2.5f, {1, 1, 0}), quatXYZW(5.0f, {1, 1, 0})}));
             break;
         }
         case Motion::EnterLeaveLight: {

@@ -64,7 +64,7 @@ struct Settings {
     Method method = Method::Temporal;
     uint32_t steps = 64;             // marching steps per marched interval
     uint32_t refresh = 0;            // temporal: recompute everything every N frames (0 = never)
-    float maskThreshold = 0.5f;      // temporal: mask coverage above which every pixel is marched
+    float maskThreshold = 0.8f;      // temporal: mask coverage above which every pixel is marched (measured)
     float maskDilationTexels = 2.5f; // temporal: shadow-volume slab half-width in shadow-map texels
     uint32_t shadowMapSize = 1024;
     float shadowBiasConstant = 1.25f;

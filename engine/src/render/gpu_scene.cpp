@@ -2,7 +2,45 @@
 
 #include <vector>
 
+#include "scene/adjacency.h"
+
 namespace tavs::render {
+namespace {
+
+void upload(vk::ResourceAllocator& alloc, const scene::Mesh& m, GpuMesh& g) {
+    std::vector<float> interleaved;
+    interleaved.reserve(m.positions.size() * 6);
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+        const glm::vec3& p = m.positions[i];
+        const glm::vec3 n = i < m.normals.size() ? m.normals[i] : glm::vec3(0, 1, 0);
+        interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    const std::string name = m.name.empty() ? "mesh" : m.name;
+    g.vertices = vk::Buffer(alloc, interleaved.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, name + ".vertices");
+    g.vertices.upload(interleaved.data(), interleaved.size() * sizeof(float));
+    g.indices = vk::Buffer(alloc, m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true, name + ".indices");
+    g.indices.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t));
+    g.indexCount = uint32_t(m.indices.size());
+    if (!m.adjacency.empty()) {
+        g.adjacency =
+            vk::Buffer(alloc, m.adjacency.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true, name + ".adjacency");
+        g.adjacency.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t));
+        g.adjacencyCount = uint32_t(m.adjacency.size());
+    }
+}
+
+// The closed box [lo, hi] (outward winding), with adjacency.
+scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
+    scene::Mesh m;
+    m.name = name + ".mask_proxy";
+    for (int c = 0; c < 8; ++c) m.positions.push_back({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
+    // Two triangles per face, counter-clockwise seen from outside (corner index bits: x = 1, y = 2, z = 4).
+    m.indices = {0, 4, 6, 0, 6, 2,  1, 3, 7, 1, 7, 5,  0, 1, 5, 0, 5, 4,  2, 6, 7, 2, 7, 3,  0, 2, 3, 0, 3, 1,  4, 5, 7, 4, 7, 6};
+    scene::buildAdjacency(m);
+    return m;
+}
+
+}  // namespace
 
 GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : items_(scene::drawItems(scene)) {
     for (const auto& m : scene.meshes) {
@@ -15,24 +53,15 @@ GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : it
             meshes_.push_back(std::move(g));
             continue;
         }
-        std::vector<float> interleaved;
-        interleaved.reserve(m.positions.size() * 6);
-        for (size_t i = 0; i < m.positions.size(); ++i) {
-            const glm::vec3& p = m.positions[i];
-            const glm::vec3 n = i < m.normals.size() ? m.normals[i] : glm::vec3(0, 1, 0);
-            interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-        }
-        const std::string name = m.name.empty() ? "mesh" : m.name;
-        g.vertices = vk::Buffer(alloc, interleaved.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, name + ".vertices");
-        g.vertices.upload(interleaved.data(), interleaved.size() * sizeof(float));
-        g.indices = vk::Buffer(alloc, m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true, name + ".indices");
-        g.indices.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t));
-        g.indexCount = uint32_t(m.indices.size());
-        if (!m.adjacency.empty()) {
-            g.adjacency = vk::Buffer(alloc, m.adjacency.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true,
-                                     name + ".adjacency");
-            g.adjacency.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t));
-            g.adjacencyCount = uint32_t(m.adjacency.size());
+        upload(alloc, m, g);
+        if (m.indices.size() / 3 > kMaskProxyTriangles && m.boundsMin.x <= m.boundsMax.x) {
+            // Pad by a relative epsilon: the box must contain every vertex after rounding.
+            const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
+            g.maskProxy = std::make_unique<GpuMesh>();
+            upload(alloc, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
+            g.maskProxy->closed = true;
+            g.maskProxy->boundsMin = m.boundsMin - pad;
+            g.maskProxy->boundsMax = m.boundsMax + pad;
         }
         meshes_.push_back(std::move(g));
     }

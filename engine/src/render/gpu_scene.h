@@ -2,6 +2,7 @@
 // buffer and a triangles-with-adjacency index buffer (for the shadow-volume geometry shader) per mesh.
 // Buffers are host-visible so the same code serves the owned and the host-device paths without staging.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "scene/scene.h"
@@ -18,6 +19,10 @@ struct GpuMesh {
     glm::vec4 baseColor{1.0f};
     bool closed = false;  // closed 2-manifold: only its light-facing side needs silhouettes
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
+    // Meshes with many triangles also get their bounding box as a closed 12-triangle mesh: the motion
+    // mask rasterises it instead (still conservative: it contains the mesh, its footprint and its
+    // shadow), trading a larger mask for not running the mask's geometry shader on every triangle.
+    std::unique_ptr<GpuMesh> maskProxy;
 };
 
 class GpuScene {
@@ -27,6 +32,7 @@ public:
     const std::vector<scene::DrawItem>& items() const { return items_; }
     void setItems(std::vector<scene::DrawItem> items) { items_ = std::move(items); }  // host-supplied instances
     static constexpr uint32_t kVertexStride = 24;
+    static constexpr size_t kMaskProxyTriangles = 20000;  // above this the mask uses the bounding box
 
 private:
     std::vector<GpuMesh> meshes_;

@@ -29,7 +29,9 @@ struct HistoryKey {
 
 struct TemporalSettings {
     uint32_t refresh = 0;        // recompute everything every N frames (the paper's N = 3); 0 = never
-    float maskThreshold = 0.5f;  // mask coverage (fraction of the screen) above which masking is skipped
+    // Mask coverage (fraction of the screen) above which masking is skipped. Measured (docs/temporal.md):
+    // masked marching costs 0.16 of full marching at 8% coverage, 0.6 at 27%, 0.92 at 60%, 0.99 at 75%.
+    float maskThreshold = 0.8f;
     uint32_t probeInterval = 8;  // while skipping, build the mask again every this many frames to re-measure
 };
 
