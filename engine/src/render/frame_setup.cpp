@@ -51,7 +51,10 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
         glm::mat4 view = glm::lookAtRH(s.position, s.position + s.direction, anyPerpendicular(s.direction));
         float farthest = glm::length(centre - s.position) + radius;
         s.zfar = std::max(farthest * 1.01f, 1e-5f);
-        s.znear = std::max(s.zfar * 1e-4f, 1e-6f);
+        // The near plane sets the shadow map's depth precision far from the light: with 1e-4 * far a floor
+        // 4 m away resolved only ~1 mm and showed acne speckles; 2e-3 * far resolves ~0.1 mm there.
+        // Geometry nearer the light than that (2 cm for a 10 m far distance) casts no shadow.
+        s.znear = std::max(s.zfar * 2e-3f, 1e-6f);
         // A square frustum containing the outer cone (fov = 2 * outer), with a little margin for PCF.
         float fov = std::min(2.0f * light.outerConeAngle * 1.05f + 0.02f, glm::radians(170.0f));
         s.viewProj = vulkanPerspective(fov, 1.0f, s.znear, s.zfar) * view;
