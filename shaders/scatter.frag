@@ -134,7 +134,7 @@ void main() {
     // same step length (at least 2 steps), so both methods resolve shadows alike and hybrid's saving is
     // the part of the ray it does not march.
     int steps = max(int(params.y), 1);
-    if (params.x == 1u && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), 2, steps);
+    if (params.x == 1u && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
     if (m1 > m0) {
         float dt = (m1 - m0) / float(steps);
         for (int i = 0; i < steps; ++i) {
