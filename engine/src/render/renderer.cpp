@@ -372,12 +372,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
                 },
                 [](graph::PassContext&, const Publish&) {});
         }
-        g.compile();
-        backend_.beginFrame(frameNumber);
-        coverage_.beginFrame(frameNumber, uint64_t(w) * h);
-        g.execute(backend_, cmd, frameNumber);
-        lastPlan_ = g.plan();
-        finishTemporalFrame();
+        executeFrame(g, cmd, frameNumber);
         return;
     }
     graph::ImageHandle beauty = combinePass_.add(g, pf, surf.radiance, scatter);
@@ -399,6 +394,10 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
         else std::memset(target->physical().mapped, 0, size_t(target->physical().size));  // culled scatter: exactly zero
     }
     if (request.readback.empty()) g.markOutput(beauty);
+    executeFrame(g, cmd, frameNumber);
+}
+
+void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber) {
     g.compile();
     backend_.beginFrame(frameNumber);
     coverage_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);

@@ -162,6 +162,8 @@ private:
     void growHostBounds();
     bool hostBoundsSet_ = false;
     void finishTemporalFrame();
+    // Compiles and records the frame's graph, then commits the temporal history.
+    void executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber);
     TemporalState temporal_;
     TemporalDecision lastTemporal_;
     HistoryKey pendingKey_;
