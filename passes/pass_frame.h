@@ -16,6 +16,7 @@ namespace tavs::passes {
 
 struct Samplers {
     vk::Sampler shadowCompare;  // linear + LESS_OR_EQUAL comparison: hardware 2x2 PCF per tap
+    vk::Sampler shadowCompareReversedZ;  // the same for reversed-Z host shadow maps (GREATER_OR_EQUAL)
     vk::Sampler nearestClamp;
     vk::Sampler linearClamp;
 };
@@ -30,6 +31,10 @@ struct PassFrame {
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
     const Samplers* samplers = nullptr;
     const render::LightState* light = nullptr;
+    // The comparison sampler for this frame's shadow map (its depth convention).
+    VkSampler shadowSampler() const {
+        return light && light->shadowReversedZ ? samplers->shadowCompareReversedZ.handle() : samplers->shadowCompare.handle();
+    }
 };
 
 // Viewport and scissor covering w x h.

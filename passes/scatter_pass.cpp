@@ -84,7 +84,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             VkImageView countView = volumes ? pc.image(d.count).view : pc.image(d.distance).view;
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
-                .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.samplers->shadowCompare.handle())
+                .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
                 .sampled(gpu::kBindingInputA, boundsView, nearest)
                 .sampled(gpu::kBindingInputB, countView, nearest)

@@ -65,7 +65,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorWriter w;
             w.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
-            w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.samplers->shadowCompare.handle());
+            w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler());
             w.push(*frame.ctx, cmd, pipeline_);
             for (const auto& item : frame.scene->items()) {
                 const auto& mesh = frame.scene->meshes()[item.mesh];

@@ -34,7 +34,7 @@ float shadowVisibility(sampler2DShadow shadowMap, vec3 p) {
     if (c.w <= 0.0) return 1.0;
     vec3 ndc = c.xyz / c.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
-    if (ndc.z >= 1.0) return 1.0;
+    if (frame.shadowParams.w > 0.5 ? ndc.z <= 0.0 : ndc.z >= 1.0) return 1.0;  // beyond the far plane
     int r = int(frame.shadowParams.y);
     float texel = frame.shadowParams.x;
     float sum = 0.0;

@@ -41,7 +41,7 @@ struct FrameUniforms {
     vec4 lightRadiance;   // rgb = colour * intensity; w = cos(inner cone)
     vec4 sigmaS;          // rgb scattering per unit length; w = HG g
     vec4 sigmaT;          // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
-    vec4 shadowParams;    // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = light far
+    vec4 shadowParams;    // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = 1: reversed-Z map
     vec4 screen;          // x = width, y = height, z = 1/width, w = 1/height
     vec4 ambient;         // rgb ambient radiance on surfaces; w = motion-mask slab half-width (radians for spot,
                           //   scene units for directional)

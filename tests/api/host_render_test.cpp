@@ -28,7 +28,9 @@ bool nearEdge(const std::vector<float>& dist, uint32_t w, uint32_t h, uint32_t x
 void expectMatchesEngine(tavs::Method method, passes::ScatterMethod engineMethod) {
     const uint32_t w = 96, h = 72;
     const int frames = 3;
-    host::ExampleHost app(hostDevice(), hostScene(), hostOptions(w, h, method));
+    host::HostOptions options = hostOptions(w, h, method);
+    options.shadow = host::ShadowSource::Tavs;  // tavs's own shadow map, as the engine renders it
+    host::ExampleHost app(hostDevice(), hostScene(), options);
     for (int k = 0; k < frames; ++k) ASSERT_EQ(app.frame(double(k) / 30.0), tavs::Status::Ok);
     const std::vector<float> got = app.readScatter();
     const Reference ref = engineReference(w, h, engineMethod, frames);

@@ -31,7 +31,9 @@ struct Chain {
         }, noExec).h;
         int i = 0;
         for (Access a : reads) {
-            g.addPass<NoData>("r" + std::to_string(i++), [&](PassBuilder& b, NoData&) {
+            std::string name = "r";
+            name += std::to_string(i++);  // (not "r" + to_string: GCC 12's -Wrestrict misfires on it)
+            g.addPass<NoData>(name, [&](PassBuilder& b, NoData&) {
                 b.read(h, a);
                 b.sideEffect();
             }, noExec);

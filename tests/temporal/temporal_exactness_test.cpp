@@ -10,41 +10,10 @@
 
 #include "support/gpu_test.h"
 #include "temporal/temporal_scenes.h"
+#include "temporal/temporal_sequence.h"
 
 namespace tavs::test {
 namespace {
-
-struct Sequence {
-    std::vector<std::vector<float>> scatter, mask;
-    std::vector<render::TemporalDecision> decisions;
-};
-
-Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size) {
-    auto& ctx = gpuContext();
-    render::RendererSettings settings;
-    settings.width = settings.height = size;
-    settings.method = method;
-    settings.steps = 24;
-    settings.shadow.size = 512;
-    vk::CommandRunner runner(ctx, 1);
-    render::Renderer renderer(ctx, settings);
-    renderer.setScene(scene);
-    Sequence out;
-    for (int k = 0; k < frames; ++k) {
-        render::FrameRequest req;
-        req.time = double(k) / 30.0;
-        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
-        req.readback = {render::Aov::Scatter, render::Aov::Mask};
-        VkCommandBuffer cmd = runner.begin(uint64_t(k));
-        renderer.record(cmd, uint64_t(k), req);
-        runner.submit();
-        runner.waitIdle();
-        out.scatter.push_back(renderer.readAov(render::Aov::Scatter, uint64_t(k)));
-        out.mask.push_back(renderer.readAov(render::Aov::Mask, uint64_t(k)));
-        out.decisions.push_back(renderer.lastTemporal());
-    }
-    return out;
-}
 
 class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
 
@@ -52,8 +21,8 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     const scene::Scene scene = temporalScene(GetParam());
     const int frames = 32;
     const uint32_t size = 96;
-    const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, frames, size);
-    const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, frames, size);
+    const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
+    const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
     size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0;
     for (int k = 0; k < frames; ++k) {
         const auto& h = hybrid.scatter[size_t(k)];

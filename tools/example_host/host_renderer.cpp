@@ -65,7 +65,7 @@ VkShaderModule createShader(const Device& device, const uint32_t* code, size_t w
     return m;
 }
 
-DepthPrepass::DepthPrepass(const Device& device) : device_(device) {
+DepthPrepass::DepthPrepass(const Device& device, const DepthPassOptions& options) : device_(device), options_(options) {
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 2 * sizeof(glm::mat4)};
     VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     lci.pushConstantRangeCount = 1;
@@ -94,11 +94,14 @@ DepthPrepass::DepthPrepass(const Device& device) : device_(device) {
         rs.polygonMode = VK_POLYGON_MODE_FILL;
         rs.cullMode = VK_CULL_MODE_NONE;  // the room's walls are seen from inside; surfaces are two-sided
         rs.lineWidth = 1.0f;
+        rs.depthBiasEnable = options.biasConstant != 0.0f || options.biasSlope != 0.0f;
+        rs.depthBiasConstantFactor = options.biasConstant;
+        rs.depthBiasSlopeFactor = options.biasSlope;
         VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
         ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
         VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
         ds.depthTestEnable = ds.depthWriteEnable = VK_TRUE;
-        ds.depthCompareOp = VK_COMPARE_OP_LESS;
+        ds.depthCompareOp = options.reversedZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
         VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
         VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
         VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -140,7 +143,7 @@ void DepthPrepass::record(VkCommandBuffer cmd, const Image& depth, const Scene& 
     da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    da.clearValue.depthStencil = {1.0f, 0};
+    da.clearValue.depthStencil = {options_.reversedZ ? 0.0f : 1.0f, 0};
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, {depth.width, depth.height}};
     ri.layerCount = 1;
@@ -170,6 +173,7 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
     // 1. The pass, from the host's handles.
     tavs::HostDevice hd = device.hostDevice(options.framesInFlight);
     hd.allocator = options.allocator;
+    if (options.getDeviceProcAddr) hd.getDeviceProcAddr = options.getDeviceProcAddr;
     hd.log = &logToStderr;
     tavs::Settings settings = options.settings;
     settings.width = width_;
@@ -180,8 +184,11 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
         // 2. Every mesh, once.
         meshes_ = std::make_unique<MeshSet>(device, scene, pass_.get());
         prepass_ = std::make_unique<DepthPrepass>(device);
+        if (options.shadow != ShadowSource::Tavs)
+            shadowMapper_ = std::make_unique<ShadowMapper>(device, scene, options.shadowMapSize, options.shadow == ShadowSource::HostReversedZ);
+        restoreShadowLayout_ = options.restoreShadowLayout;
         depth_ = device.createImage(kDepthFormat, width_, height_,
-                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
         VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
         pci.queueFamilyIndex = device.family();
@@ -216,6 +223,7 @@ void ExampleHost::release() {
     pool_ = VK_NULL_HANDLE;
     device_.destroy(depth_);
     prepass_.reset();
+    shadowMapper_.reset();
     meshes_.reset();
 }
 
@@ -274,6 +282,13 @@ tavs::Status ExampleHost::frame(const tavs::FrameInputs& given, tavs::FrameOutpu
     // The pre-pass draws the host's own scene at the transforms inputs() gave tavs.
     if (world_.size() != scene_.nodes.size()) world_ = scene_.worldTransforms(0.0);
     prepass_->record(cmd, depth_, scene_, *meshes_, world_, viewProj);
+    // The host's own shadow map of the same transforms (unless the caller brings one).
+    tavs::ShadowMapInput shadowMap;
+    const bool ownShadowMap = shadowMapper_ && !given.shadowMap;
+    if (ownShadowMap) {
+        shadowMap = shadowMapper_->record(cmd, *meshes_, world_, given.light);
+        shadowMap.restoreLayout = restoreShadowLayout_;
+    }
 
     // tavs, into the same command buffer: it waits for the depth writes stated here and restores the layout.
     tavs::FrameInputs in = given;
@@ -287,10 +302,12 @@ tavs::Status ExampleHost::frame(const tavs::FrameInputs& given, tavs::FrameOutpu
     in.depth.access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     in.depth.clearDepth = 1.0f;
     in.depth.restoreLayout = given.depth.restoreLayout;
+    if (ownShadowMap) in.shadowMap = &shadowMap;
     tavs::FrameOutputs o;
     const tavs::Status s = pass_->record(cmd, in, &o);
     if (s == tavs::Status::Ok) {
         depthLayout_ = o.depthLayout;
+        if (ownShadowMap) shadowMapper_->setLayout(o.shadowMapLayout);
         last_ = o;
         if (out) *out = o;
         if (hooks && hooks->afterTavs) hooks->afterTavs(cmd, o);
@@ -326,7 +343,7 @@ tavs::Status ExampleHost::resize(uint32_t width, uint32_t height) {
     const tavs::Status s = pass_->resize(width, height);
     if (s != tavs::Status::Ok) return s;
     device_.destroy(depth_);
-    depth_ = device_.createImage(kDepthFormat, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+    depth_ = device_.createImage(kDepthFormat, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                  VK_IMAGE_ASPECT_DEPTH_BIT);
     depthLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;
     width_ = width;

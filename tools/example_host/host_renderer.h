@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "host_scene.h"
+#include "host_shadow_map.h"
 #include "host_vulkan.h"
 #include "tavs/tavs.h"
 
@@ -44,27 +45,44 @@ private:
 // Graphics pipeline helpers shared with tavs-view.
 VkShaderModule createShader(const Device& device, const uint32_t* code, size_t words);
 
+// How a depth-only pass rasterises: the camera's pre-pass (no bias), or a shadow map (a depth bias that
+// pushes depths away from the light; reversed-Z: cleared to 0, GREATER test, negative bias).
+struct DepthPassOptions {
+    float biasConstant = 0.0f;
+    float biasSlope = 0.0f;
+    bool reversedZ = false;
+};
+
 class DepthPrepass {
 public:
-    explicit DepthPrepass(const Device& device);
+    explicit DepthPrepass(const Device& device, const DepthPassOptions& options = {});
     ~DepthPrepass();
     DepthPrepass(const DepthPrepass&) = delete;
     DepthPrepass& operator=(const DepthPrepass&) = delete;
-    // Clears `depth` (already in DEPTH_ATTACHMENT_OPTIMAL) to 1 and draws every draw item.
+    // Clears `depth` (already in DEPTH_ATTACHMENT_OPTIMAL) to 1 (reversed-Z: 0) and draws every draw item.
     void record(VkCommandBuffer cmd, const Image& depth, const Scene& scene, const MeshSet& meshes,
                 const std::vector<glm::mat4>& world, const glm::mat4& viewProj) const;
 
 private:
     const Device& device_;
+    DepthPassOptions options_;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
+
+// Which shadow map tavs integrates against: the one tavs renders from the registered meshes, or the
+// host's own (FrameInputs::shadowMap), rendered by ShadowMapper with standard or reversed depth.
+enum class ShadowSource { Tavs, Host, HostReversedZ };
 
 struct HostOptions {
     uint32_t width = 256, height = 256;
     uint32_t framesInFlight = 2;
     tavs::Settings settings;  // width / height filled from the above
     const VkAllocationCallbacks* allocator = nullptr;  // handed to tavs (HostDevice::allocator)
+    ShadowSource shadow = ShadowSource::Host;
+    uint32_t shadowMapSize = 1024;
+    bool restoreShadowLayout = true;  // ShadowMapInput::restoreLayout (false: tavs leaves it sampled)
+    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;  // tests: wrap tavs's device entry points
 };
 
 // What a windowed host adds to a frame (tavs-view): its own passes after tavs, and the semaphores of
@@ -104,6 +122,7 @@ public:
     const MeshSet& meshes() const { return *meshes_; }
     const std::vector<glm::mat4>& world() const { return world_; }  // of the last inputs()
     const Image& depth() const { return depth_; }
+    const ShadowMapper* shadowMapper() const { return shadowMapper_.get(); }
     VkImageLayout depthLayout() const { return depthLayout_; }
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
@@ -118,6 +137,8 @@ private:
     std::unique_ptr<tavs::VolumetricPass> pass_;
     std::unique_ptr<MeshSet> meshes_;
     std::unique_ptr<DepthPrepass> prepass_;
+    std::unique_ptr<ShadowMapper> shadowMapper_;  // null with ShadowSource::Tavs
+    bool restoreShadowLayout_ = true;
     Image depth_;
     VkImageLayout depthLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;  // what the host knows its depth image is in
     VkCommandPool pool_ = VK_NULL_HANDLE;

@@ -33,7 +33,8 @@ enum class Status : int32_t {
     VersionMismatch,   // the header the host compiled against is not compatible with this library
     Unsupported,       // the device lacks a required feature / format
     OutOfMemory,
-    DeviceLost,        // VK_ERROR_DEVICE_LOST: the pass is unusable; destroy it (no retry loop inside)
+    DeviceLost,        // VK_ERROR_DEVICE_LOST: the pass is unusable; every later call returns DeviceLost
+                       // at once without touching the device (no retry loop inside): destroy it
     VulkanError,       // any other failed Vulkan call (see the log message)
     InternalError,
 };
@@ -123,8 +124,29 @@ struct DepthInput {
     bool restoreLayout = true;
 };
 
+// Optional: the host's own shadow map for the light, instead of the one tavs renders from the registered
+// instances. It must hold exactly the registered instances' depths at this frame's transforms (the
+// shadow volumes and the temporal mask are built from those instances; the mask's exactness assumes the
+// map shows no other caster), rendered from the light: for a spot light a perspective projection whose
+// centre is light.position, for a directional light an orthographic projection along light.direction.
+// Medium points outside the map's frustum count as lit; for a directional light the medium is lit only
+// inside the map's frustum. Depth bias is the host's (it must push depths away from the light).
+struct ShadowMapInput {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;  // depth aspect only, 2D, one mip level
+    VkFormat format = VK_FORMAT_UNDEFINED;  // a depth format the device can sample
+    uint32_t width = 0, height = 0;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // its layout when record() runs (not UNDEFINED)
+    VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;  // the host's last writes
+    VkAccessFlags2 access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    float lightViewProj[16];  // world -> the map's clip space (Vulkan: depth 0..1), column-major
+    bool reversedZ = false;   // depth 1 nearest the light, 0 farthest (compared with GREATER_OR_EQUAL)
+    bool restoreLayout = true;  // leave it in `layout` (else SHADER_READ_ONLY_OPTIMAL when tavs read it)
+};
+
 struct FrameInputs {
     DepthInput depth;
+    const ShadowMapInput* shadowMap = nullptr;  // null: tavs renders its own (Settings::shadowMapSize)
     Camera camera;
     Light light;
     Medium medium;
@@ -143,6 +165,9 @@ struct FrameOutputs {
     VkImageView scatterView = VK_NULL_HANDLE;
     VkImageLayout scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     VkImageLayout depthLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // the depth image's layout after record()
+    // The host shadow map's layout after record() (tavs leaves it untouched when the frame needs no
+    // shadow map: no caster inside the light's frustum, or nothing scatters).
+    VkImageLayout shadowMapLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     const char* temporalMode = "";   // "full", "masked" or "reused" (temporal method), for diagnostics
     // With Settings::exportMask: R8_UNORM, 1 where this frame marched the pixel, 0 where it reused the
     // history; tavs-owned, SHADER_READ_ONLY_OPTIMAL, readable by vertex/fragment/compute shaders.

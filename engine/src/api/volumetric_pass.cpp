@@ -87,6 +87,45 @@ bool finite(const float* v, int n) {
     return true;
 }
 
+bool isDepthFormat(VkFormat f) {
+    switch (f) {
+        case VK_FORMAT_D16_UNORM:
+        case VK_FORMAT_X8_D24_UNORM_PACK32:
+        case VK_FORMAT_D32_SFLOAT:
+        case VK_FORMAT_D16_UNORM_S8_UINT:
+        case VK_FORMAT_D24_UNORM_S8_UINT:
+        case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
+        default: return false;
+    }
+}
+
+// The host's shadow map as the renderer takes it; throws BadInput / Unsupported naming the problem.
+render::HostShadowMap hostShadowMap(const vk::Context& ctx, const ShadowMapInput& sm) {
+    if (!sm.image || !sm.view) throwBadInput("record: shadowMap needs its image and view");
+    if (!isDepthFormat(sm.format)) throwBadInput("record: shadowMap.format must be a depth format");
+    if (sm.width == 0 || sm.height == 0 || sm.width > 16384 || sm.height > 16384)
+        throwBadInput("record: shadowMap width and height must be 1..16384");
+    if (sm.layout == VK_IMAGE_LAYOUT_UNDEFINED || sm.layout == VK_IMAGE_LAYOUT_PREINITIALIZED)
+        throwBadInput("record: shadowMap.layout must be the layout its depths are in (not UNDEFINED)");
+    if (!finite(sm.lightViewProj, 16)) throwBadInput("record: shadowMap.lightViewProj must be finite");
+    VkFormatProperties fp{};
+    ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), sm.format, &fp);
+    // Depth comparison with a linear filter needs only SAMPLED_IMAGE (VUID-vkCmdDraw-magFilter-04553
+    // concerns samplers without comparison), as tavs's own D32_SFLOAT map relies on.
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+        throw Error(ErrorKind::Vulkan, "record: the device lacks sampling of shadowMap.format");
+    render::HostShadowMap m;
+    m.image.image = sm.image;
+    m.image.view = sm.view;
+    m.image.depthView = sm.view;
+    m.image.desc = {sm.format, sm.width, sm.height};
+    m.state = {sm.layout, sm.stages, sm.access};
+    m.final = sm.restoreLayout ? graph::ImageState{sm.layout, sm.stages, sm.access} : graph::ImageState{};
+    m.viewProj = glm::make_mat4(sm.lightViewProj);
+    m.reversedZ = sm.reversedZ;
+    return m;
+}
+
 class PassImpl final : public VolumetricPass {
 public:
     PassImpl(const HostDevice& device, const Settings& settings)
@@ -109,11 +148,11 @@ public:
     ~PassImpl() override {
         // The host owns the queue: it must have waited for tavs's last frames before destroying the pass
         // (documented); we still make sure nothing of ours is in use.
-        if (ctx_) ctx_->fn().vkDeviceWaitIdle(ctx_->device());
+        if (ctx_ && !lost_) ctx_->fn().vkDeviceWaitIdle(ctx_->device());
     }
 
     Status registerMesh(const MeshDesc& desc, MeshId* id) override {
-        return guarded(log_, [&] {
+        return call([&] {
             if (!id) throwBadInput("registerMesh: id is null");
             if (!desc.positions || !desc.indices || desc.vertexCount == 0 || desc.indexCount == 0 || desc.indexCount % 3)
                 throwBadInput("registerMesh: positions, a vertex count and a multiple of 3 indices are required");
@@ -136,7 +175,7 @@ public:
     }
 
     Status record(VkCommandBuffer cmd, const FrameInputs& in, FrameOutputs* out) override {
-        return guarded(log_, [&] {
+        return call([&] {
             if (!cmd) throwBadInput("record: command buffer is null");
             if (!in.depth.image || !in.depth.view || in.depth.format == VK_FORMAT_UNDEFINED)
                 throwBadInput("record: the depth image, its view and its format are required");
@@ -189,6 +228,11 @@ public:
                                                      : graph::ImageState{};
             host.clearDepth = in.depth.clearDepth;
             host.world = &world_;
+            render::HostShadowMap shadowMap;
+            if (in.shadowMap) {
+                shadowMap = hostShadowMap(*ctx_, *in.shadowMap);
+                host.shadowMap = &shadowMap;
+            }
             render::FrameRequest req;
             req.reset = in.reset;
             req.host = &host;
@@ -200,6 +244,10 @@ public:
                 out->scatterView = img.view;
                 out->scatterLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                 out->depthLayout = in.depth.restoreLayout ? in.depth.layout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                out->shadowMapLayout = !in.shadowMap ? VK_IMAGE_LAYOUT_UNDEFINED
+                                       : (in.shadowMap->restoreLayout || !renderer_->hostShadowMapUsed())
+                                           ? in.shadowMap->layout
+                                           : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                 out->temporalMode = render::temporalModeName(renderer_->lastTemporal().mode);
                 out->maskImage = settings_.exportMask ? renderer_->maskResult().image : VK_NULL_HANDLE;
                 out->maskView = settings_.exportMask ? renderer_->maskResult().view : VK_NULL_HANDLE;
@@ -208,7 +256,7 @@ public:
     }
 
     Status resize(uint32_t width, uint32_t height) override {
-        return guarded(log_, [&] {
+        return call([&] {
             Settings s = settings_;
             s.width = width;
             s.height = height;
@@ -219,16 +267,16 @@ public:
     }
 
     Status setSettings(const Settings& settings) override {
-        return guarded(log_, [&] {
+        return call([&] {
             toRendererSettings(settings, framesInFlight_);  // validates before anything changes
-            ctx_->fn().vkDeviceWaitIdle(ctx_->device());  // the old renderer's resources may be in flight
+            TAVS_VK(ctx_->fn().vkDeviceWaitIdle(ctx_->device()));  // the old renderer's resources may be in flight
             settings_ = settings;
             rebuild();
         });
     }
 
     Status lastTimings(PassTiming* timings, uint32_t capacity, uint32_t* count) override {
-        return guarded(log_, [&] {
+        return call([&] {
             if (!count) throwBadInput("lastTimings: count is null");
             *count = 0;
             auto t = renderer_->lastTimings();
@@ -246,6 +294,16 @@ public:
     const Logger& log() const { return log_; }
 
 private:
+    // Every entry point: a lost device is reported once by the call that met it, then every later call
+    // returns DeviceLost without touching the device (the host destroys the pass; nothing retries).
+    template <class F>
+    Status call(F&& f) {
+        if (lost_) return Status::DeviceLost;
+        const Status s = guarded(log_, std::forward<F>(f));
+        if (s == Status::DeviceLost) lost_ = true;
+        return s;
+    }
+
     void rebuild() {
         renderer_.reset();
         renderer_ = std::make_unique<render::Renderer>(*ctx_, toRendererSettings(settings_, framesInFlight_));
@@ -260,6 +318,7 @@ private:
     scene::Scene scene_;
     std::vector<glm::mat4> world_;
     uint64_t frame_ = 0;
+    bool lost_ = false;
 };
 
 }  // namespace

@@ -18,7 +18,12 @@ namespace {
 std::string tempPathFor(const std::string& path) {
     fs::path p(path);
     // Keep the extension last: OIIO picks the writer from it.
-    return (p.parent_path() / ("." + p.stem().string() + ".tmp" + p.extension().string())).string();
+    // (Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
+    std::string name = ".";
+    name += p.stem().string();
+    name += ".tmp";
+    name += p.extension().string();
+    return (p.parent_path() / name).string();
 }
 
 void commit(const std::string& tmp, const std::string& path) {

@@ -88,7 +88,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.lightRadiance = glm::vec4(light.present ? light.radiance : glm::vec3(0.0f), light.cosInner);
     u.sigmaS = glm::vec4(medium.sigmaS, medium.g);
     u.sigmaT = glm::vec4(medium.sigmaT(), light.radius);
-    u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear, light.zfar);
+    u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear, light.shadowReversedZ ? 1.0f : 0.0f);
     u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
     u.ambient = glm::vec4(surface.ambient, 0.0f);
     u.lightPlane = glm::vec4(light.planePoint, light.present ? 1.0f : 0.0f);

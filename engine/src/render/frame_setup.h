@@ -30,6 +30,11 @@ struct LightState {
     float radius = 1e-4f;        // clamps 1/d^2 near the light
     float fov = 0.0f;            // spot: the shadow map's square field of view (radians)
     float orthoHalfWidth = 0.0f; // directional: half the shadow map's width in scene units
+    // The shadow map's texel (spot: the largest angle one subtends; directional: its width), set by the
+    // renderer for the map in use (its own or the host's), and the map's depth convention.
+    float shadowTexel = 0.0f;
+    bool shadowReversedZ = false;
+    glm::uvec2 shadowExtent{0, 0};
     friend bool operator==(const LightState&, const LightState&) = default;
 };
 

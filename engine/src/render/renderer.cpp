@@ -77,6 +77,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
     if (settings.framesInFlight == 0 || settings.framesInFlight > 8) throwBadInput("frames in flight must be 1..8");
     if (settings.steps == 0 || settings.steps > 4096) throwBadInput("steps must be between 1 and 4096");
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
+    samplers_.shadowCompareReversedZ = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true, true);
     samplers_.nearestClamp = vk::Sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     samplers_.linearClamp = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     for (uint32_t i = 0; i < settings.framesInFlight; ++i)
@@ -128,12 +129,31 @@ void Renderer::setScene(const scene::Scene& scene) {
 }
 
 float Renderer::maskDilation() const {
-    // Spot: the largest angle one shadow-map texel subtends (at the map's centre, d atan = dx), so the
-    // slab covers every medium point a bilinear lookup could connect to a texel the object covers.
-    // Directional: a texel's width in scene units.
-    const float n = float(settings_.shadow.size);
-    const float texel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n : 2.0f * light_.orthoHalfWidth / n;
-    return settings_.maskDilationTexels * texel;
+    // Slab half-width: maskDilationTexels shadow-map texels (spot: the largest angle a texel subtends,
+    // so the slab covers every medium point a bilinear lookup could connect to a texel the object
+    // covers; directional: a texel's width in scene units). See setShadowProjection.
+    return settings_.maskDilationTexels * light_.shadowTexel;
+}
+
+void Renderer::setShadowProjection(const HostShadowMap* hostMap) {
+    if (!hostMap) {
+        // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
+        // largest angle, 2 tan(fov / 2) / n (d atan(u) <= du).
+        const float n = float(settings_.shadow.size);
+        light_.shadowTexel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n : 2.0f * light_.orthoHalfWidth / n;
+        light_.shadowExtent = glm::uvec2(settings_.shadow.size);
+        return;
+    }
+    const auto& desc = hostMap->image.desc;
+    const ShadowProjection p = analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
+    light_.viewProj = hostMap->viewProj;
+    light_.shadowTexel = p.texel;
+    light_.shadowReversedZ = hostMap->reversedZ;
+    light_.shadowExtent = glm::uvec2(desc.width, desc.height);
+    if (light_.type == scene::LightType::Spot) {
+        light_.fov = 2.0f * p.halfFov;  // the widest ray of the map, for where mask slabs may start
+        light_.znear = 0.0f;            // the host's near plane is unknown: assume geometry at any distance
+    }
 }
 
 bool Renderer::cameraNearMovers(const std::vector<uint32_t>& movers) const {
@@ -176,7 +196,7 @@ graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const pass
     key.sigmaS = scene_.medium.sigmaS;
     key.g = scene_.medium.g;
     key.steps = settings_.steps;
-    key.shadow = settings_.shadow;
+    key.shadow = settings_.shadow;  // with a host map its extent and projection are in key.light
     key.width = w;
     key.height = h;
     key.cameraVolumeCount = casters_.cameraVolumeCount;
@@ -270,6 +290,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     const scene::Light& sceneLight = host ? host->light : scene_.light;
     light_ = lightState(sceneLight, motionBoundsMin_, motionBoundsMax_);
     light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
+    setShadowProjection(host ? host->shadowMap : nullptr);
     SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
     const auto items = gpuScene_->items();
@@ -297,7 +318,12 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     pf.light = &light_;
 
     graph::FrameGraph g;
-    graph::ImageHandle shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
+    hostShadowMapUsed_ = needShadowMap && host && host->shadowMap;
+    graph::ImageHandle shadow;
+    if (hostShadowMapUsed_)
+        shadow = g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
+    else
+        shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
     passes::SurfaceOutputs surf;
     if (host) {
         graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);

@@ -22,6 +22,7 @@
 #include "render/casters.h"
 #include "render/frame_setup.h"
 #include "render/gpu_scene.h"
+#include "render/host_shadow_map.h"
 #include "render/temporal_state.h"
 #include "scene/scene.h"
 #include "vk/context.h"
@@ -59,6 +60,7 @@ struct HostFrame {
     graph::ImageState depthFinal;    // as it must be left (layout UNDEFINED: leave it sampled)
     float clearDepth = 1.0f;
     const std::vector<glm::mat4>* world = nullptr;  // one per draw item node
+    const HostShadowMap* shadowMap = nullptr;       // the host's own shadow map, else tavs renders one
 };
 
 struct FrameRequest {
@@ -107,6 +109,8 @@ public:
     const CasterAnalysis& casters() const { return casters_; }
     // Whether this frame computed in-scatter (false: no light or sigma_s = 0, the scatter passes are culled).
     bool scatterActive() const { return scatterActive_; }
+    // Whether the last frame read the host's shadow map (false when it needed no shadow map).
+    bool hostShadowMapUsed() const { return hostShadowMapUsed_; }
     // The temporal method's decision for the last recorded frame (mode Full for the other methods).
     const TemporalDecision& lastTemporal() const { return lastTemporal_; }
     // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
@@ -117,6 +121,9 @@ private:
                                           bool reset);
     bool cameraNearMovers(const std::vector<uint32_t>& movers) const;
     float maskDilation() const;
+    // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
+    // map or the host's (whose projection replaces light_.viewProj).
+    void setShadowProjection(const HostShadowMap* hostMap);
 
     const vk::Context& ctx_;
     RendererSettings settings_;
@@ -147,6 +154,7 @@ private:
     LightState light_;
     CasterAnalysis casters_;
     bool scatterActive_ = false;
+    bool hostShadowMapUsed_ = false;
     // Temporal method: the persistent scatter image updated in place, the stencil mask, and the node
     // transforms the history was computed with.
     graph::PersistentImage scatterHistory_{"scatter_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |

@@ -216,15 +216,15 @@ void DescriptorWriter::push(const Context& ctx, VkCommandBuffer cmd, const Pipel
         ctx.fn().vkCmdPushDescriptorSetKHR(cmd, pipeline.bindPoint(), pipeline.layout(), 0, uint32_t(writes.size()), writes.data());
 }
 
-Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare) : ctx_(&ctx) {
+Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare, bool reversedZ) : ctx_(&ctx) {
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     si.magFilter = filter;
     si.minFilter = filter;
     si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     si.addressModeU = si.addressModeV = si.addressModeW = address;
-    si.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    si.borderColor = reversedZ ? VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK : VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
     si.compareEnable = compare ? VK_TRUE : VK_FALSE;
-    si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    si.compareOp = reversedZ ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
     si.maxLod = 0.0f;
     TAVS_VK(ctx.fn().vkCreateSampler(ctx.device(), &si, ctx.allocator(), &sampler_));
 }

@@ -1,0 +1,45 @@
+// Renders an animated scene's frames t = k / 30 with one renderer (history carried from frame to frame)
+// and keeps each frame's scatter and mask AOVs and the temporal decision. Shared by the temporal tests.
+#pragma once
+#include <vector>
+
+#include "render/renderer.h"
+#include "support/gpu_test.h"
+#include "vk/command_runner.h"
+
+namespace tavs::test {
+
+struct Sequence {
+    std::vector<std::vector<float>> scatter, mask;
+    std::vector<render::TemporalDecision> decisions;
+};
+
+inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
+                               uint32_t shadowMapSize) {
+    auto& ctx = gpuContext();
+    render::RendererSettings settings;
+    settings.width = settings.height = size;
+    settings.method = method;
+    settings.steps = steps;
+    settings.shadow.size = shadowMapSize;
+    vk::CommandRunner runner(ctx, 1);
+    render::Renderer renderer(ctx, settings);
+    renderer.setScene(scene);
+    Sequence out;
+    for (int k = 0; k < frames; ++k) {
+        render::FrameRequest req;
+        req.time = double(k) / 30.0;
+        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
+        req.readback = {render::Aov::Scatter, render::Aov::Mask};
+        VkCommandBuffer cmd = runner.begin(uint64_t(k));
+        renderer.record(cmd, uint64_t(k), req);
+        runner.submit();
+        runner.waitIdle();
+        out.scatter.push_back(renderer.readAov(render::Aov::Scatter, uint64_t(k)));
+        out.mask.push_back(renderer.readAov(render::Aov::Mask, uint64_t(k)));
+        out.decisions.push_back(renderer.lastTemporal());
+    }
+    return out;
+}
+
+}  // namespace tavs::test
