@@ -70,14 +70,17 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
 }
 
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
-                                       const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses) const {
+                                       const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
+                                       bool keepDepth) const {
     struct Data {
         graph::ImageHandle stencil;
     };
     const auto& data = graph.addPass<Data>(
         "motion_mask",
-        [&](graph::PassBuilder& b, Data& d) { d.stencil = b.write(stencil, graph::Access::DepthStencilWrite); },
-        [this, frame, movers, poses](graph::PassContext& pc, const Data& d) {
+        [&](graph::PassBuilder& b, Data& d) {
+            d.stencil = b.write(stencil, keepDepth ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+        },
+        [this, frame, movers, poses, keepDepth](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -86,11 +89,13 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
             att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             att.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingAttachmentInfo depth = att;
+            if (keepDepth) depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the camera's depth, for the masked surface pass
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
             ri.pStencilAttachment = &att;
-            if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &att;
+            if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &depth;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());

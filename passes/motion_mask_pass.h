@@ -16,8 +16,11 @@ class MotionMaskPass {
 public:
     MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat);
     // movers: draw-item indices; poses: the node transforms of each pose to rasterise (e.g. history, now).
+    // keepDepth: the stencil is that of the camera's persistent depth/stencil image (the masked surface
+    // pass), whose depth aspect is kept; otherwise the image holds only the mask.
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
-                           const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses) const;
+                           const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
+                           bool keepDepth = false) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:

@@ -1,10 +1,12 @@
 #include "passes/surface_pass.h"
 
+#include "core/error.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
+namespace {
 
-SurfacePass::SurfacePass(const vk::Context& ctx) {
+vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     vk::GraphicsPipelineDesc d;
     d.name = "surface";
     d.vert = shaders::surface_vert();
@@ -21,28 +23,65 @@ SurfacePass::SurfacePass(const vk::Context& ctx) {
     // The far side is kept by the shader (fragments past the far distance are discarded).
     d.depthClamp = true;
     d.colorFormats = {kHdrFormat, kDistanceFormat};
-    d.depthFormat = kDepthFormat;
+    d.depthFormat = depthFormat;
     d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    pipeline_ = vk::Pipeline(ctx, d);
+    return d;
 }
 
-SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap) const {
+}  // namespace
+
+SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFormat_(depthFormat) {
+    pipeline_ = vk::Pipeline(ctx, surfaceDesc(depthFormat));
+    if (!(graph::aspectOf(depthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT)) return;
+    vk::GraphicsPipelineDesc m = surfaceDesc(depthFormat);
+    m.name = "surface_masked";
+    m.stencilFormat = depthFormat;
+    m.stencilTest = true;
+    m.stencilFront = m.stencilBack = stencilMaskedTest();
+    maskedPipeline_ = vk::Pipeline(ctx, m);
+    vk::GraphicsPipelineDesc c;
+    c.name = "surface_clear";
+    c.vert = shaders::surface_clear_vert();
+    c.frag = shaders::surface_clear_frag();
+    c.depthTest = true;
+    c.depthWrite = true;
+    c.depthCompare = VK_COMPARE_OP_ALWAYS;
+    c.stencilTest = true;
+    c.stencilFront = c.stencilBack = stencilMaskedTest();
+    c.colorFormats = {kHdrFormat, kDistanceFormat};
+    c.depthFormat = c.stencilFormat = depthFormat;
+    c.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    clearPipeline_ = vk::Pipeline(ctx, c);
+}
+
+SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
+                                const SurfaceTargets* targets) const {
     struct Data {
         SurfaceOutputs out;
         graph::ImageHandle shadowMap;
     };
+    const bool masked = targets && targets->masked;
+    if (masked && !canMask()) throw Error(ErrorKind::Runtime, "surface pass: masked drawing needs a depth/stencil format");
     const auto& data = graph.addPass<Data>(
-        "surface",
+        masked ? "surface_masked" : "surface",
         [&](graph::PassBuilder& b, Data& d) {
-            d.out.radiance = b.write(b.createImage("surface", {kHdrFormat, frame.width, frame.height}), graph::Access::ColorWrite);
-            d.out.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}), graph::Access::ColorWrite);
-            d.out.depth = b.write(b.createImage("camera_depth", {kDepthFormat, frame.width, frame.height}), graph::Access::DepthStencilWrite);
+            if (targets) {
+                // Masked: the pixels outside the mask keep their contents, so they are read (kept) too.
+                const graph::Access color = masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite;
+                d.out.radiance = b.write(targets->images.radiance, color);
+                d.out.distance = b.write(targets->images.distance, color);
+                d.out.depth = b.write(targets->images.depth, masked ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+            } else {
+                d.out.radiance = b.write(b.createImage("surface", {kHdrFormat, frame.width, frame.height}), graph::Access::ColorWrite);
+                d.out.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}), graph::Access::ColorWrite);
+                d.out.depth = b.write(b.createImage("camera_depth", {depthFormat_, frame.width, frame.height}), graph::Access::DepthStencilWrite);
+            }
             d.shadowMap = b.read(shadowMap, graph::Access::FragmentSampled);
         },
-        [this, frame](graph::PassContext& pc, const Data& d) {
+        [this, frame, masked](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             // Rays that hit nothing run to the camera's far distance.
@@ -54,25 +93,40 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
             depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             depth.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingAttachmentInfo stencil = depth;
+            if (masked) {
+                // Everything is kept; the clear draw below resets the masked pixels.
+                for (auto& c : colors) c.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                stencil.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                stencil.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            }
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
             ri.colorAttachmentCount = 2;
             ri.pColorAttachments = colors;
             ri.pDepthAttachment = &depth;
+            if (masked) ri.pStencilAttachment = &stencil;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            if (masked) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline_.handle());
+                vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, clearPipeline_);
+                fn.vkCmdDraw(cmd, 3, 1, 0, 0);
+            }
+            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             vk::DescriptorWriter w;
             w.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
             w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler());
-            w.push(*frame.ctx, cmd, pipeline_);
+            w.push(*frame.ctx, cmd, pipeline);
             for (const auto& item : frame.scene->items()) {
                 const auto& mesh = frame.scene->meshes()[item.mesh];
                 gpu::DrawPush push{};
                 push.model = (*frame.world)[item.node];
                 push.baseColor = mesh.baseColor;
-                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Triangles);
+                drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -1,7 +1,9 @@
 // The temporal method's central claim: with refresh 0 (never a forced full frame), every frame equals
 // the per-frame hybrid result to within 1e-4 of the image's peak at every pixel, because the motion
 // mask is conservative. Each case also checks the mask directly (every pixel whose hybrid value changed
-// between two frames is masked) and reports the mask's over-estimate (masked / changed pixels).
+// between two frames is masked) and reports the mask's over-estimate (masked / changed pixels). The
+// surface and distance AOVs, which the temporal method also keeps and redraws under the mask, must equal
+// hybrid's exactly.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,15 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
         EXPECT_LE(worst, 1e-4f * peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel ("
                                        << worstPixel % size << ", " << worstPixel / size << ") differs by " << worst
                                        << ", peak " << peak;
+        // The surface pass is redrawn under the same mask (persistent surface and distance images): the
+        // surface term and the ray lengths must equal hybrid's bit for bit.
+        size_t surfaceDiffs = 0, distanceDiffs = 0;
+        for (size_t i = 0; i < h.size(); ++i) {
+            surfaceDiffs += temporal.surface[size_t(k)][i] != hybrid.surface[size_t(k)][i];
+            distanceDiffs += temporal.distance[size_t(k)][i] != hybrid.distance[size_t(k)][i];
+        }
+        EXPECT_EQ(surfaceDiffs, 0u) << "frame " << k << ": surface values differ from hybrid's";
+        EXPECT_EQ(distanceDiffs, 0u) << "frame " << k << ": ray distances differ from hybrid's";
         if (k == 0) {
             EXPECT_EQ(temporal.decisions[0].mode, render::TemporalMode::Full);
             continue;

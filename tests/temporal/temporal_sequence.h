@@ -1,5 +1,5 @@
 // Renders an animated scene's frames t = k / 30 with one renderer (history carried from frame to frame)
-// and keeps each frame's scatter and mask AOVs and the temporal decision. Shared by the temporal tests.
+// and keeps each frame's scatter, mask, surface and distance AOVs and the temporal decision. Shared by the temporal tests.
 #pragma once
 #include <vector>
 
@@ -10,7 +10,7 @@
 namespace tavs::test {
 
 struct Sequence {
-    std::vector<std::vector<float>> scatter, mask;
+    std::vector<std::vector<float>> scatter, mask, surface, distance;
     std::vector<render::TemporalDecision> decisions;
 };
 
@@ -30,13 +30,15 @@ inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod 
         render::FrameRequest req;
         req.time = double(k) / 30.0;
         req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
-        req.readback = {render::Aov::Scatter, render::Aov::Mask};
+        req.readback = {render::Aov::Scatter, render::Aov::Mask, render::Aov::Surface, render::Aov::Depth};
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);
         runner.submit();
         runner.waitIdle();
         out.scatter.push_back(renderer.readAov(render::Aov::Scatter, uint64_t(k)));
         out.mask.push_back(renderer.readAov(render::Aov::Mask, uint64_t(k)));
+        out.surface.push_back(renderer.readAov(render::Aov::Surface, uint64_t(k)));
+        out.distance.push_back(renderer.readAov(render::Aov::Depth, uint64_t(k)));
         out.decisions.push_back(renderer.lastTemporal());
     }
     return out;

@@ -74,7 +74,8 @@ TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
         const auto again = run.frame(0.5);  // the same time: no object moved
         EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Reused);
         EXPECT_EQ(run.r().lastTemporal().reason, "nothing moved");
-        for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"}) {
+        // The surface images are kept too: no surface pass, and so no shadow map either.
+        for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes", "surface", "surface_masked", "shadow_map"}) {
             EXPECT_FALSE(ran(run.r(), pass)) << pass;
             EXPECT_FALSE(timed(run.r(), pass)) << pass;
         }
@@ -92,6 +93,8 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
     EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Masked);
     EXPECT_TRUE(ran(run.r(), "motion_mask"));
     EXPECT_TRUE(ran(run.r(), "scatter_masked"));
+    EXPECT_TRUE(ran(run.r(), "surface_masked")) << "masked frames redraw only the masked surface pixels";
+    EXPECT_FALSE(ran(run.r(), "surface"));
 
     scene::Camera cam = scene.camera;
     cam.cameraToWorld = lookAtCameraToWorld({2.3f, 1.7f, 2.6f}, {-0.2f, 1.4f, -0.4f});
@@ -101,6 +104,7 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
     EXPECT_EQ(run.r().lastTemporal().reason, "camera changed");
     EXPECT_FALSE(ran(run.r(), "motion_mask"));
     EXPECT_TRUE(ran(run.r(), "scatter_hybrid"));
+    EXPECT_TRUE(ran(run.r(), "surface"));
     EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.2)), 0.0f);
 
     scene::Light light = scene.light;

@@ -21,15 +21,22 @@ void expand(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::
 
 uint32_t bytesPerPixel(Aov a) { return a == Aov::Depth ? 4 : a == Aov::Mask ? 1 : 16; }
 
-// A stencil-only format if the device renders to one, else a combined depth/stencil format.
+// The motion mask's format. D32_SFLOAT_S8_UINT first: the mask is then the stencil aspect of the
+// camera's depth image, whose depth is the same 32-bit float the surface pass always uses, so the
+// surface pass can run masked (and be exact). Otherwise a stencil-only or 24-bit depth format for the
+// mask alone, and the surface pass is redrawn every frame.
 VkFormat chooseStencilFormat(const vk::Context& ctx) {
-    for (VkFormat f : {VK_FORMAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
+    for (VkFormat f : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
         VkFormatProperties fp{};
         ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &fp);
         const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
         if ((fp.optimalTilingFeatures & need) == need) return f;
     }
     throw Error(ErrorKind::Vulkan, "the device offers no stencil attachment format");
+}
+
+VkFormat surfaceDepthFormat(VkFormat stencilFormat) {
+    return stencilFormat == VK_FORMAT_D32_SFLOAT_S8_UINT ? stencilFormat : passes::kDepthFormat;
 }
 
 
@@ -60,12 +67,12 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       memory_(ctx),
       resources_(ctx, memory_),
       backend_(ctx, resources_, settings.framesInFlight),
+      stencilFormat_(chooseStencilFormat(ctx)),
       shadowMapPass_(ctx),
-      surfacePass_(ctx),
+      surfacePass_(ctx, surfaceDepthFormat(stencilFormat_)),
       combinePass_(ctx),
       depthToDistancePass_(ctx),
       shadowVolumePass_(ctx),
-      stencilFormat_(chooseStencilFormat(ctx)),
       scatterPass_(ctx, stencilFormat_),
       maskPass_(ctx, stencilFormat_),
       maskViewPass_(ctx, stencilFormat_),
@@ -91,6 +98,8 @@ Renderer::~Renderer() {
     // Persistent resources go first, while the allocators they came from still exist.
     noShadow_.release();
     scatterHistory_.release();
+    surfaceHistory_.release();
+    distanceHistory_.release();
     scatterOutput_.release();
     maskOutput_.release();
     motionMask_.release();
@@ -132,7 +141,11 @@ float Renderer::maskDilation() const {
     // Slab half-width: maskDilationTexels shadow-map texels (spot: the largest angle a texel subtends,
     // so the slab covers every medium point a bilinear lookup could connect to a texel the object
     // covers; directional: a texel's width in scene units). See setShadowProjection.
-    return settings_.maskDilationTexels * light_.shadowTexel;
+    // A masked surface pass also needs the surface's PCF taps covered: (2r+1)^2 bilinear lookups read
+    // texels up to r + 1 texels away per axis, (r + 1) sqrt(2) in all (+ margin for rounding).
+    float texels = settings_.maskDilationTexels;
+    if (maskSurface_) texels = std::max(texels, float(settings_.surface.pcfRadius + 1) * 1.41421356f + 0.25f);
+    return texels * light_.shadowTexel;
 }
 
 void Renderer::setShadowProjection(const HostShadowMap* hostMap) {
@@ -177,17 +190,21 @@ bool Renderer::cameraNearMovers(const std::vector<uint32_t>& movers) const {
     return false;
 }
 
-graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in, bool reset) {
+void Renderer::decideTemporal(bool reset) {
     const uint32_t w = settings_.width, h = settings_.height;
     scatterHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
     motionMask_.ensure(resources_, {stencilFormat_, w, h});
+    if (maskSurface_) {
+        surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+        distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
+    }
     const auto& items = gpuScene_->items();
-    std::vector<uint32_t> movers;
+    movers_.clear();
     for (uint32_t i = 0; i < items.size(); ++i)
-        if (items[i].moving && !scene_.meshes[items[i].mesh].indices.empty()) movers.push_back(i);
+        if (items[i].moving && !scene_.meshes[items[i].mesh].indices.empty()) movers_.push_back(i);
     if (historyWorld_.size() != world_.size()) historyWorld_ = world_;
     bool moved = false;
-    for (uint32_t i : movers) moved = moved || historyWorld_[items[i].node] != world_[items[i].node];
+    for (uint32_t i : movers_) moved = moved || historyWorld_[items[i].node] != world_[items[i].node];
 
     HistoryKey key;
     key.camera = camera_;
@@ -201,14 +218,33 @@ graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const pass
     key.height = h;
     key.cameraVolumeCount = casters_.cameraVolumeCount;
     std::optional<double> coverage = lastMaskCoverage();
-    lastTemporal_ = temporal_.decide(key, scatterHistory_.valid(), reset, moved, moved && cameraNearMovers(movers), coverage);
+    lastTemporal_ = temporal_.decide(key, scatterHistory_.valid(), reset, moved, moved && cameraNearMovers(movers_), coverage);
     pendingKey_ = key;
     commitHistory_ = true;
+}
 
+passes::SurfaceOutputs Renderer::addTemporalSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow,
+                                                    graph::ImageHandle* mask) {
+    passes::SurfaceTargets t;
+    t.images = {g.usePersistent(surfaceHistory_), g.usePersistent(distanceHistory_), g.usePersistent(motionMask_)};
+    if (lastTemporal_.mode == TemporalMode::Reused) return t.images;  // nothing moved: the history is the surface too
+    if (lastTemporal_.mode == TemporalMode::Masked) {
+        // The mask goes into the stencil of the camera's depth image; the surface pass then redraws
+        // only those pixels, and the scatter pass tests the same stencil.
+        t.images.depth = maskPass_.add(g, pf, t.images.depth, movers_, {&historyWorld_, &world_}, /*keepDepth*/ true);
+        t.masked = true;
+    }
+    passes::SurfaceOutputs out = surfacePass_.add(g, pf, shadow, &t);
+    if (t.masked) *mask = out.depth;
+    return out;
+}
+
+graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in,
+                                                graph::ImageHandle mask) {
     in.target = g.usePersistent(scatterHistory_);
     if (lastTemporal_.mode == TemporalMode::Reused) return in.target;
     if (lastTemporal_.mode == TemporalMode::Masked)
-        in.mask = maskPass_.add(g, pf, g.usePersistent(motionMask_), movers, {&historyWorld_, &world_});
+        in.mask = mask.valid() ? mask : maskPass_.add(g, pf, g.usePersistent(motionMask_), movers_, {&historyWorld_, &world_});
     in.coverage = &coverage_;
     if (!casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, in.distance, casters_.casters);
     return scatterPass_.add(g, pf, in);
@@ -298,6 +334,12 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
                               2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar);
     scatterActive_ = light_.present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
     const bool hybrid = settings_.method != passes::ScatterMethod::Full;  // temporal marches like hybrid
+    const bool temporal = scatterActive_ && settings_.method == passes::ScatterMethod::Temporal;
+    // The tool path's temporal method keeps the surface images too and redraws only masked pixels.
+    maskSurface_ = temporal && !host && surfacePass_.canMask();
+    commitHistory_ = false;
+    lastTemporal_ = {TemporalMode::Full, settings_.method == passes::ScatterMethod::Temporal ? "no in-scatter" : "not temporal"};
+    if (temporal) decideTemporal(request.reset);
     // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
     const bool needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !hybrid));
     gpu::FrameUniforms u = frameUniforms(camera_, light_, scene_.medium, surface, w, h);
@@ -325,23 +367,24 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     else
         shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
     passes::SurfaceOutputs surf;
+    graph::ImageHandle temporalMask;  // masked frames with a masked surface pass: the mask, in its depth image
     if (host) {
         graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);
         surf.distance = depthToDistancePass_.add(g, pf, depth, host->clearDepth);
+    } else if (maskSurface_) {
+        surf = addTemporalSurface(g, pf, shadow, &temporalMask);
     } else {
         surf = surfacePass_.add(g, pf, shadow);
     }
     graph::ImageHandle scatter;
-    commitHistory_ = false;
-    lastTemporal_ = {TemporalMode::Full, settings_.method == passes::ScatterMethod::Temporal ? "no in-scatter" : "not temporal"};
-    if (scatterActive_ && settings_.method == passes::ScatterMethod::Temporal) {
+    if (temporal) {
         passes::ScatterInputs in;
         in.shadowMap = shadow;
         in.distance = surf.distance;
         in.method = settings_.method;
         in.steps = settings_.steps;
         in.cameraVolumeCount = casters_.cameraVolumeCount;
-        scatter = addTemporalScatter(g, pf, in, request.reset);
+        scatter = addTemporalScatter(g, pf, in, temporalMask);
     } else if (scatterActive_) {
         passes::ScatterInputs in;
         if (host) {

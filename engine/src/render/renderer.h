@@ -117,8 +117,13 @@ public:
     std::optional<double> lastMaskCoverage();
 
 private:
+    // The temporal method: the frame's decision (lastTemporal_, movers_), then its surface (maskSurface_:
+    // persistent images, redrawn under the mask on masked frames; *mask = the mask it drew) and scatter.
+    void decideTemporal(bool reset);
+    passes::SurfaceOutputs addTemporalSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow,
+                                              graph::ImageHandle* mask);
     graph::ImageHandle addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in,
-                                          bool reset);
+                                          graph::ImageHandle mask);
     bool cameraNearMovers(const std::vector<uint32_t>& movers) const;
     float maskDilation() const;
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
@@ -131,12 +136,12 @@ private:
     vk::ResourceAllocator resources_;
     vk::VulkanBackend backend_;
     passes::Samplers samplers_;
+    VkFormat stencilFormat_;
     passes::ShadowMapPass shadowMapPass_;
     passes::SurfacePass surfacePass_;
     passes::CombinePass combinePass_;
     passes::DepthToDistancePass depthToDistancePass_;
     passes::ShadowVolumePass shadowVolumePass_;
-    VkFormat stencilFormat_;
     passes::ScatterPass scatterPass_;
     passes::MotionMaskPass maskPass_;
     passes::MaskViewPass maskViewPass_;
@@ -161,6 +166,12 @@ private:
                                                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
+    std::vector<uint32_t> movers_;  // this frame's moving draw items (temporal)
+    bool maskSurface_ = false;      // this frame keeps the surface images and redraws them under the mask
+    graph::PersistentImage surfaceHistory_{"surface_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage distanceHistory_{"distance_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage scatterOutput_{"scatter_output", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT};
