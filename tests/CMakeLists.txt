@@ -69,4 +69,6 @@ if(TARGET tavs-view)
   add_dependencies(tavs_api_tests tavs-view)  # the viewer test runs the built binary under xvfb-run
   target_compile_definitions(tavs_api_tests PRIVATE TAVS_VIEW_EXE="$<TARGET_FILE:tavs-view>")
 endif()
+add_dependencies(tavs_api_tests tavs-example-host)  # the CLI test runs the built binary
+target_compile_definitions(tavs_api_tests PRIVATE TAVS_EXAMPLE_HOST_EXE="$<TARGET_FILE:tavs-example-host>")
 add_subdirectory(package)

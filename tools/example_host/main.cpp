@@ -4,7 +4,9 @@
 // back as a PFM (portable float map, linear RGB). See docs/integration.md.
 //
 //   tavs-example-host [--scene FILE.glb] [--size WxH] [--frames N] [--fps F] [--method full|hybrid|temporal]
-//                     [--validation] [--out scatter.pfm]
+//                     [--shadow host|host-reversed-z|tavs] [--validation] [--out scatter.pfm]
+// --shadow: the host renders the light's shadow map itself and hands it to tavs (default; reversed-Z
+// depth with host-reversed-z), or lets tavs render its own (tavs).
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -31,7 +33,7 @@ bool writePfm(const std::string& path, const std::vector<float>& rgba, uint32_t 
 
 int usage() {
     std::fprintf(stderr, "usage: tavs-example-host [--scene FILE.glb] [--size WxH] [--frames N] [--fps F] "
-                         "[--method full|hybrid|temporal] [--validation] [--out scatter.pfm]\n");
+                         "[--method full|hybrid|temporal] [--shadow host|host-reversed-z|tavs] [--validation] [--out scatter.pfm]\n");
     return 2;
 }
 
@@ -60,11 +62,23 @@ int main(int argc, char** argv) {
             else if (m == "hybrid") options.settings.method = tavs::Method::Hybrid;
             else if (m == "temporal") options.settings.method = tavs::Method::Temporal;
             else return usage();
+        } else if (a == "--shadow" && more) {
+            const std::string m = argv[++i];
+            if (m == "host") options.shadow = host::ShadowSource::Host;
+            else if (m == "host-reversed-z") options.shadow = host::ShadowSource::HostReversedZ;
+            else if (m == "tavs") options.shadow = host::ShadowSource::Tavs;
+            else return usage();
         } else return usage();
     }
     if (frames < 1 || !(fps > 0.0)) return usage();
+    host::Scene scene;
     try {
-        const host::Scene scene = host::loadScene(scenePath);
+        scene = host::loadScene(scenePath);
+    } catch (const std::exception& e) {  // bad input: exit 2, like tavs-render
+        std::fprintf(stderr, "tavs-example-host: error: %s\n", e.what());
+        return 2;
+    }
+    try {
         host::DeviceOptions dopt;
         dopt.validation = validation;
         host::Device device(dopt);
