@@ -83,6 +83,34 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     RecordProperty("mask_over_estimate", std::to_string(over));
 }
 
+// A wider surface PCF kernel reads texels further from the point; the mask's slabs widen with it
+// (Renderer::maskDilation), so the masked surface pass stays exact.
+// The camera sits by the light looking along it: view rays run nearly parallel to the light's, so a
+// floor pixel just outside a moving shadow is masked only if the slabs are wide enough for the kernel.
+TEST(TemporalSurfacePcf, WideKernelsStayExact) {
+    scene::Scene scene = temporalScene(Motion::Translation);
+    scene.camera.cameraToWorld = lookAtCameraToWorld(scene.light.position + glm::vec3(0.05f, -0.05f, 0.0f),
+                                                     scene.light.position + scene.light.direction, {0.0f, 0.0f, -1.0f});
+    for (int pcf : {0, 3}) {
+        const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, 12, 64, 16, 256, pcf);
+        const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, 12, 64, 16, 256, pcf);
+        int masked = 0;
+        for (size_t k = 0; k < hybrid.surface.size(); ++k) {
+            EXPECT_EQ(temporal.surface[k], hybrid.surface[k]) << "PCF radius " << pcf << ", frame " << k;
+            EXPECT_EQ(temporal.distance[k], hybrid.distance[k]) << "PCF radius " << pcf << ", frame " << k;
+            float peak = 0.0f, worst = 0.0f;
+            for (size_t i = 0; i < hybrid.scatter[k].size(); ++i) {
+                if (i % 4 == 3) continue;
+                peak = std::max(peak, hybrid.scatter[k][i]);
+                worst = std::max(worst, std::abs(temporal.scatter[k][i] - hybrid.scatter[k][i]));
+            }
+            EXPECT_LE(worst, 1e-4f * peak) << "scatter, PCF radius " << pcf << ", frame " << k;
+            masked += temporal.decisions[k].mode == render::TemporalMode::Masked;
+        }
+        EXPECT_GE(masked, 6) << "PCF radius " << pcf;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast, Motion::Several,
                                            Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly),

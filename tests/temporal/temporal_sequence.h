@@ -15,13 +15,14 @@ struct Sequence {
 };
 
 inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
-                               uint32_t shadowMapSize) {
+                               uint32_t shadowMapSize, int pcfRadius = 1) {
     auto& ctx = gpuContext();
     render::RendererSettings settings;
     settings.width = settings.height = size;
     settings.method = method;
     settings.steps = steps;
     settings.shadow.size = shadowMapSize;
+    settings.surface.pcfRadius = pcfRadius;
     vk::CommandRunner runner(ctx, 1);
     render::Renderer renderer(ctx, settings);
     renderer.setScene(scene);
