@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
+#include "scene/convex_hull.h"
 #include "temporal/temporal_scenes.h"
 #include "temporal/temporal_sequence.h"
 
@@ -83,6 +84,19 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     RecordProperty("mask_over_estimate", std::to_string(over));
 }
 
+// The HullProxy mover is drawn in the mask as its convex hull (the policy of GpuScene).
+TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {
+    const scene::Mesh cross = crossMesh(0.35f, 0.06f, 10);
+    const size_t triangles = cross.indices.size() / 3;
+    ASSERT_TRUE(cross.closed);
+    ASSERT_GT(triangles, render::GpuScene::kMaskHullTriangles);
+    const auto hull = scene::convexHull(cross.positions);
+    ASSERT_TRUE(hull);
+    EXPECT_LE(hull->indices.size() / 3 * 4, triangles);
+    EXPECT_LE(hull->indices.size() / 3, render::GpuScene::kMaskHullMaxTriangles);
+    std::printf("[ temporal ] cross: %zu triangles, hull %zu\n", triangles, hull->indices.size() / 3);
+}
+
 // A wider surface PCF kernel reads texels further from the point; the mask's slabs widen with it
 // (Renderer::maskDilation), so the masked surface pass stays exact.
 // The camera sits by the light looking along it: view rays run nearly parallel to the light's, so a
@@ -113,7 +127,7 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
 
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast, Motion::Several,
-                                           Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly),
+                                           Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly, Motion::HullProxy),
                          [](const ::testing::TestParamInfo<Motion>& param) { return std::string(motionName(param.param)); });
 
 }  // namespace

@@ -44,7 +44,7 @@ inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, 
     return m;
 }
 
-enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight, HighPoly };
+enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight, HighPoly, HullProxy };
 inline const char* motionName(Motion m) {
     switch (m) {
         case Motion::Translation: return "Translation";
@@ -55,8 +55,44 @@ inline const char* motionName(Motion m) {
         case Motion::Open: return "OpenMesh";
         case Motion::EnterLeaveLight: return "EnterLeaveLight";
         case Motion::HighPoly: return "HighPoly";
+        case Motion::HullProxy: return "HullProxy";
     }
     return "?";
+}
+
+// A box whose faces are n x n grids of quads (12 n^2 triangles), outward winding, on an exact lattice so
+// the faces' shared edges weld (a closed mesh).
+inline void appendGridBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi, int n) {
+    auto coord = [&](int axis, int k) { return lo[axis] + (hi[axis] - lo[axis]) * float(k) / float(n); };
+    for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+            int b = (a + 1) % 3, c = (a + 2) % 3;  // e_b x e_c = e_a: counter-clockwise seen from +a
+            if (side == 0) std::swap(b, c);         // the -a face
+            glm::vec3 normal(0.0f);
+            normal[a] = side ? 1.0f : -1.0f;
+            auto P = [&](int u, int v) {
+                glm::vec3 p;
+                p[a] = coord(a, side ? n : 0);
+                p[b] = coord(b, u);
+                p[c] = coord(c, v);
+                return p;
+            };
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j) appendQuad(m, P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1), normal);
+        }
+}
+
+// Three finely gridded bars crossing at the origin (3 x 1200 triangles): concave, with a convex hull of
+// a few dozen triangles, so the motion mask draws the hull (GpuScene::kMaskHullTriangles).
+inline scene::Mesh crossMesh(float half, float thick, int n) {
+    scene::Mesh m;
+    m.name = "cross";
+    m.baseColor = glm::vec4(0.6f, 0.5f, 0.3f, 1.0f);
+    appendGridBox(m, {-half, -thick, -thick}, {half, thick, thick}, n);
+    appendGridBox(m, {-thick, -half, -thick}, {thick, half, thick}, n);
+    appendGridBox(m, {-thick, -thick, -half}, {thick, thick, half}, n);
+    scene::buildAdjacency(m);
+    return m;
 }
 
 // Adds `mesh` under a node with TRS `rest` and returns the node index.
@@ -140,6 +176,13 @@ inline scene::Scene temporalScene(Motion motion) {
             uint32_t n = addMovingMesh(s, sphereMesh("dense", 0.3f, 100, 160), {-0.6f, 2.2f, 0.1f});
             anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.6f, 2.2f, 0.1f, 0}, {0.5f, 1.9f, -0.3f, 0}, {-0.6f, 2.2f, 0.1f, 0}}));
             anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 1, 0}), quatXYZW(2.5f, {1, 1, 0}), quatXYZW(5.0f, {1, 1, 0})}));
+            break;
+        }
+        case Motion::HullProxy: {
+            // Tumbling and drifting under the light: its shadow's notches are inside the hull's shadow.
+            uint32_t n = addMovingMesh(s, crossMesh(0.35f, 0.06f, 10), {-0.5f, 2.2f, 0.1f});
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.5f, 2.2f, 0.1f, 0}, {0.5f, 2.0f, -0.2f, 0}, {-0.5f, 2.2f, 0.1f, 0}}));
+            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 2, 0}), quatXYZW(2.0f, {1, 2, 0}), quatXYZW(4.0f, {1, 2, 0})}));
             break;
         }
         case Motion::EnterLeaveLight: {

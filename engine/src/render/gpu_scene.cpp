@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "scene/adjacency.h"
+#include "scene/convex_hull.h"
 
 namespace tavs::render {
 namespace {
@@ -54,14 +55,27 @@ GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : it
             continue;
         }
         upload(alloc, m, g);
-        if (m.indices.size() / 3 > kMaskProxyTriangles && m.boundsMin.x <= m.boundsMax.x) {
-            // Pad by a relative epsilon: the box must contain every vertex after rounding.
-            const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
-            g.maskProxy = std::make_unique<GpuMesh>();
-            upload(alloc, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
-            g.maskProxy->closed = true;
-            g.maskProxy->boundsMin = m.boundsMin - pad;
-            g.maskProxy->boundsMax = m.boundsMax + pad;
+        const size_t triangles = m.indices.size() / 3;
+        if (triangles > kMaskHullTriangles && m.boundsMin.x <= m.boundsMax.x) {
+            // The mask draws a conservative proxy with far fewer silhouette edges: the convex hull when
+            // it is small (at most a quarter of the mesh and kMaskHullMaxTriangles), else (very large
+            // meshes) the bounding box.
+            std::optional<scene::Mesh> hull = scene::convexHull(m.positions);
+            if (hull && hull->indices.size() / 3 * 4 <= triangles && hull->indices.size() / 3 <= kMaskHullMaxTriangles) {
+                g.maskProxy = std::make_unique<GpuMesh>();
+                upload(alloc, *hull, *g.maskProxy);
+                g.maskProxy->closed = true;
+                g.maskProxy->boundsMin = hull->boundsMin;
+                g.maskProxy->boundsMax = hull->boundsMax;
+            } else if (triangles > kMaskProxyTriangles) {
+                // Pad by a relative epsilon: the box must contain every vertex after rounding.
+                const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
+                g.maskProxy = std::make_unique<GpuMesh>();
+                upload(alloc, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
+                g.maskProxy->closed = true;
+                g.maskProxy->boundsMin = m.boundsMin - pad;
+                g.maskProxy->boundsMax = m.boundsMax + pad;
+            }
         }
         meshes_.push_back(std::move(g));
     }
