@@ -50,9 +50,16 @@ struct ToolRun {
 // Runs the tool with args (each quoted), capturing stdout and stderr into files under dir.
 inline ToolRun runProfile(const std::vector<std::string>& args, const std::filesystem::path& dir) {
     std::string cmd = quote(profileBinary());
-    for (const auto& a : args) cmd += " " + quote(a);
+    // (Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
+    for (const auto& a : args) {
+        cmd += ' ';
+        cmd += quote(a);
+    }
     const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-    cmd += " >" + quote(out.string()) + " 2>" + quote(err.string());
+    cmd += " >";
+    cmd += quote(out.string());
+    cmd += " 2>";
+    cmd += quote(err.string());
     const int status = std::system(cmd.c_str());
     ToolRun r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -117,7 +117,12 @@ void writePng(const std::string& path, const Canvas& c) {
     const std::vector<uint8_t> px = rasterize(c);
     const fs::path p(path);
     // Temp name keeps the extension last: OIIO picks the writer from it.
-    const std::string tmp = (p.parent_path() / ("." + p.stem().string() + ".tmp" + p.extension().string())).string();
+    // (Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
+    std::string name = ".";
+    name += p.stem().string();
+    name += ".tmp";
+    name += p.extension().string();
+    const std::string tmp = (p.parent_path() / name).string();
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throwRuntime("cannot write " + path + ": " + OIIO::geterror());
     OIIO::ImageSpec spec(c.width, c.height, 4, OIIO::TypeDesc::UINT8);

@@ -64,8 +64,17 @@ std::string sweepCsv(const std::vector<SweepPoint>& points) {
 
 std::string seriesLabel(const SweepConfig& c, bool withSize) {
     std::string s = c.method;
-    if (c.refresh) s += " r=" + std::to_string(*c.refresh);
-    if (withSize) s += " " + std::to_string(c.width) + "x" + std::to_string(c.height);
+    // (Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
+    if (c.refresh) {
+        s += " r=";
+        s += std::to_string(*c.refresh);
+    }
+    if (withSize) {
+        s += ' ';
+        s += std::to_string(c.width);
+        s += 'x';
+        s += std::to_string(c.height);
+    }
     return s;
 }
 
