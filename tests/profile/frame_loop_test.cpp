@@ -1,5 +1,8 @@
 // The profiler's frame loop in-process: every pass of every frame's plan is timed, durations are sane,
 // and the passes fit inside the GPU frame. Structure only: no assertion on how long anything takes.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
@@ -27,7 +30,7 @@ profile::RunResult runSmall(const std::string& method, int frames, int warmup) {
 }
 
 TEST_F(FrameLoopTest, EveryPlannedPassIsTimedInEveryFrame) {
-    for (const std::string method : {"full", "hybrid"}) {
+    for (const std::string method : {"full", "hybrid", "temporal"}) {
         SCOPED_TRACE(method);
         const auto run = runSmall(method, 5, 2);
         ASSERT_EQ(run.frames.size(), 5u);
@@ -66,6 +69,41 @@ TEST_F(FrameLoopTest, EveryPlannedPassIsTimedInEveryFrame) {
         EXPECT_EQ(s.passes[s.passes.size() - 2].name, "frame (GPU)");
         EXPECT_EQ(s.passes.back().name, "frame (CPU)");
     }
+}
+
+// Two frames in flight with the temporal method's persistent images (scatter, surface, distance, the
+// depth/stencil mask) under synchronization validation, and its result equal to hybrid's.
+TEST_F(FrameLoopTest, TemporalInFlightEqualsHybrid) {
+    std::vector<float> last[2];
+    size_t masked = 0;
+    for (int m = 0; m < 2; ++m) {
+        tools::SceneOptions so;
+        so.size = "64x64";
+        so.shadowMapSize = 256;
+        so.method = m == 0 ? "hybrid" : "temporal";
+        so.steps = 16;
+        profile::RunConfig c;
+        c.settings = tools::rendererSettings(so);
+        c.frames = 8;
+        c.warmup = 1;
+        c.readback = {render::Aov::Beauty};
+        const scene::Scene scene = tools::loadSceneWithOverrides(so);
+        const auto run = profile::runFrames(gpuContext(), scene, c,
+                                            [&](uint64_t, render::Aov, std::vector<float>&& rgba) { last[m] = std::move(rgba); }, nullptr);
+        ASSERT_EQ(run.frames.size(), 8u);
+        if (m == 1)
+            for (const auto& f : run.frames) masked += std::find(f.plan.begin(), f.plan.end(), "surface_masked") != f.plan.end();
+    }
+    EXPECT_GE(masked, 6u) << "the default scene's animation should give masked frames";
+    ASSERT_EQ(last[0].size(), last[1].size());
+    ASSERT_FALSE(last[0].empty());
+    float peak = 0.0f, worst = 0.0f;
+    for (size_t i = 0; i < last[0].size(); ++i) {
+        if (i % 4 == 3) continue;
+        peak = std::max(peak, last[0][i]);
+        worst = std::max(worst, std::abs(last[0][i] - last[1][i]));
+    }
+    EXPECT_LE(worst, 1e-4f * peak) << "beauty of the last frame, temporal vs hybrid";
 }
 
 TEST_F(FrameLoopTest, ComparedFramesAreTheLastAndEveryKth) {
