@@ -43,41 +43,52 @@ scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
 
 }  // namespace
 
-GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : items_(scene::drawItems(scene)) {
+GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : alloc_(alloc), items_(scene::drawItems(scene)) {
     for (const auto& m : scene.meshes) {
         GpuMesh g;
         g.baseColor = m.baseColor;
         g.closed = m.closed;
         g.boundsMin = m.boundsMin;
         g.boundsMax = m.boundsMax;
-        if (m.positions.empty() || m.indices.empty()) {
-            meshes_.push_back(std::move(g));
-            continue;
-        }
-        upload(alloc, m, g);
-        const size_t triangles = m.indices.size() / 3;
-        if (triangles > kMaskHullTriangles && m.boundsMin.x <= m.boundsMax.x) {
-            // The mask draws a conservative proxy with far fewer silhouette edges: the convex hull when
-            // it is small (at most a quarter of the mesh and kMaskHullMaxTriangles), else (very large
-            // meshes) the bounding box.
-            std::optional<scene::Mesh> hull = scene::convexHull(m.positions);
-            if (hull && hull->indices.size() / 3 * 4 <= triangles && hull->indices.size() / 3 <= kMaskHullMaxTriangles) {
-                g.maskProxy = std::make_unique<GpuMesh>();
-                upload(alloc, *hull, *g.maskProxy);
-                g.maskProxy->closed = true;
-                g.maskProxy->boundsMin = hull->boundsMin;
-                g.maskProxy->boundsMax = hull->boundsMax;
-            } else if (triangles > kMaskProxyTriangles) {
-                // Pad by a relative epsilon: the box must contain every vertex after rounding.
-                const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
-                g.maskProxy = std::make_unique<GpuMesh>();
-                upload(alloc, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
-                g.maskProxy->closed = true;
-                g.maskProxy->boundsMin = m.boundsMin - pad;
-                g.maskProxy->boundsMax = m.boundsMax + pad;
-            }
-        }
+        if (!m.positions.empty() && !m.indices.empty()) upload(alloc, m, g);
         meshes_.push_back(std::move(g));
+    }
+    proxyConsidered_.assign(meshes_.size(), false);
+    buildMaskProxies(scene);
+}
+
+void GpuScene::setItems(std::vector<scene::DrawItem> items, const scene::Scene& scene) {
+    items_ = std::move(items);
+    buildMaskProxies(scene);
+}
+
+void GpuScene::buildMaskProxies(const scene::Scene& scene) {
+    for (const auto& item : items_) {
+        if (!item.moving || item.mesh >= meshes_.size() || proxyConsidered_[item.mesh]) continue;
+        proxyConsidered_[item.mesh] = true;
+        const scene::Mesh& m = scene.meshes[item.mesh];
+        GpuMesh& g = meshes_[item.mesh];
+        const size_t triangles = m.indices.size() / 3;
+        if (triangles <= kMaskHullTriangles || m.positions.empty() || !(m.boundsMin.x <= m.boundsMax.x)) continue;
+        // The mask draws a conservative proxy with far fewer silhouette edges: the convex hull when it
+        // is small (at most a quarter of the mesh and kMaskHullMaxTriangles), else (very large meshes)
+        // the bounding box.
+        std::optional<scene::Mesh> hull = scene::convexHull(m.positions);
+        if (hull && hull->indices.size() / 3 * 4 <= triangles && hull->indices.size() / 3 <= kMaskHullMaxTriangles) {
+            g.maskProxy = std::make_unique<GpuMesh>();
+            upload(alloc_, *hull, *g.maskProxy);
+            g.maskProxy->closed = true;
+            g.maskProxy->boundsMin = hull->boundsMin;
+            g.maskProxy->boundsMax = hull->boundsMax;
+        } else if (triangles > kMaskProxyTriangles) {
+            // Pad by a relative epsilon: the box must contain every vertex after rounding.
+            const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
+            g.maskProxy = std::make_unique<GpuMesh>();
+            upload(alloc_, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
+            g.maskProxy->closed = true;
+            g.maskProxy->boundsMin = m.boundsMin - pad;
+            g.maskProxy->boundsMax = m.boundsMax + pad;
+        }
     }
 }
 

@@ -31,14 +31,21 @@ public:
     GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene);
     const std::vector<GpuMesh>& meshes() const { return meshes_; }
     const std::vector<scene::DrawItem>& items() const { return items_; }
-    void setItems(std::vector<scene::DrawItem> items) { items_ = std::move(items); }  // host-supplied instances
+    // Host-supplied instances (scene: the one the GpuScene was built from); builds mask proxies for
+    // meshes that become moving.
+    void setItems(std::vector<scene::DrawItem> items, const scene::Scene& scene);
     static constexpr uint32_t kVertexStride = 24;
     static constexpr size_t kMaskHullTriangles = 1024;    // above this the mask may use the convex hull
     static constexpr size_t kMaskHullMaxTriangles = 2048; // ... if the hull has at most this many
     static constexpr size_t kMaskProxyTriangles = 20000;  // above this, without a small hull, the bounding box
 
 private:
+    // Mask proxies (convex hull or box) are built only for meshes that some moving item draws: the
+    // hull costs ~1 ms per 1,000 vertices, wasted on static geometry.
+    void buildMaskProxies(const scene::Scene& scene);
+    vk::ResourceAllocator& alloc_;
     std::vector<GpuMesh> meshes_;
+    std::vector<bool> proxyConsidered_;
     std::vector<scene::DrawItem> items_;
 };
 

@@ -266,7 +266,7 @@ void Renderer::setInstances(std::vector<scene::DrawItem> items) {
     if (same) return;
     for (const auto& it : items)
         if (it.mesh >= scene_.meshes.size()) throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
-    gpuScene_->setItems(std::move(items));
+    gpuScene_->setItems(std::move(items), scene_);
     scatterHistory_.setValid(false);
     temporal_.reset();
     historyWorld_.clear();
