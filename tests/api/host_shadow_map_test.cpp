@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "host_support.h"
+#include "temporal/temporal_scenes.h"
 
 namespace tavs::test {
 namespace {
@@ -177,6 +178,47 @@ TEST_F(HostShadowMap, TemporalEqualsHybridSpotReversedZ) {
 }
 TEST_F(HostShadowMap, TemporalEqualsHybridDirectional) {
     expectTemporalExact(directionalScene(), host::ShadowSource::Host, "directional");
+}
+
+// The default scene plus a concave 3,600-triangle cross (tests/temporal) registered through the API and
+// animated beside the scene's moving torus: tavs builds its convex-hull mask proxy when the instance
+// first arrives as moving, and reuse must stay exact through it.
+host::Scene withMovingCross() {
+    host::Scene s = hostScene();
+    const scene::Mesh cross = crossMesh(0.3f, 0.05f, 10);
+    host::Primitive prim;
+    for (size_t i = 0; i < cross.positions.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            prim.positions.push_back(cross.positions[i][c]);
+            prim.normals.push_back(cross.normals[i][c]);
+        }
+    prim.indices = cross.indices;
+    s.primitives.push_back(prim);
+    const auto world = s.worldTransforms(0.0);
+    glm::vec3 at(0.0f);
+    for (const auto& d : s.draws)
+        if (s.nodes[d.node].moving) {
+            at = glm::vec3(world[d.node][3]);
+            break;
+        }
+    host::Node node;
+    node.translation = at + glm::vec3(0.5f, 0.0f, 0.0f);
+    node.moving = true;
+    s.nodes.push_back(node);
+    const auto id = uint32_t(s.nodes.size() - 1);
+    s.draws.push_back({uint32_t(s.primitives.size() - 1), id});
+    host::Channel ch;
+    ch.node = id;
+    ch.times = {0.0f, 0.5f * s.duration, s.duration};
+    ch.values = {glm::vec4(node.translation, 0.0f), glm::vec4(at + glm::vec3(0.2f, -0.3f, 0.4f), 0.0f), glm::vec4(node.translation, 0.0f)};
+    s.channels.push_back(ch);
+    return s;
+}
+
+TEST_F(HostShadowMap, TemporalEqualsHybridWithAHullProxiedMover) {
+    ASSERT_GT(hostScene().duration, 0.0f);
+    const host::Scene scene = withMovingCross();
+    expectTemporalExact(scene, host::ShadowSource::Host, "cross (convex-hull mask proxy)");
 }
 
 // A host depth image cleared to `depth`, left in TRANSFER_DST_OPTIMAL.
