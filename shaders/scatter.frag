@@ -57,8 +57,7 @@ float mediumVisibility(vec3 x) {
     vec4 c = frame.lightViewProj * vec4(x, 1.0);
     if (c.w <= 0.0) return 1.0;
     vec3 ndc = c.xyz / c.w;
-    // Beyond the map's far plane nothing was rasterised: lit (reversed-Z maps store far as 0).
-    if (frame.shadowParams.w > 0.5 ? ndc.z <= 0.0 : ndc.z >= 1.0) return 1.0;
+    if (beyondShadowFar(ndc.z)) return 1.0;
     return texture(shadowMap, vec3(ndc.xy * 0.5 + 0.5, ndc.z));
 }
 

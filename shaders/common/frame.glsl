@@ -28,13 +28,17 @@ float spotConeFactor(vec3 toPoint) {
     return a * a;
 }
 
+// Whether light-clip depth z lies beyond the shadow map's far plane, where nothing was rasterised
+// (shadowParams.w = 1: a reversed-Z map, whose far plane is depth 0).
+bool beyondShadowFar(float z) { return frame.shadowParams.w > 0.5 ? z <= 0.0 : z >= 1.0; }
+
 // PCF visibility of world point p from the light: (2r+1)^2 hardware comparisons. Outside the map = lit.
 float shadowVisibility(sampler2DShadow shadowMap, vec3 p) {
     vec4 c = frame.lightViewProj * vec4(p, 1.0);
     if (c.w <= 0.0) return 1.0;
     vec3 ndc = c.xyz / c.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
-    if (frame.shadowParams.w > 0.5 ? ndc.z <= 0.0 : ndc.z >= 1.0) return 1.0;  // beyond the far plane
+    if (beyondShadowFar(ndc.z)) return 1.0;
     int r = int(frame.shadowParams.y);
     float texel = frame.shadowParams.x;
     float sum = 0.0;

@@ -112,13 +112,8 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
         for (size_t k = 0; k < hybrid.surface.size(); ++k) {
             EXPECT_EQ(temporal.surface[k], hybrid.surface[k]) << "PCF radius " << pcf << ", frame " << k;
             EXPECT_EQ(temporal.distance[k], hybrid.distance[k]) << "PCF radius " << pcf << ", frame " << k;
-            float peak = 0.0f, worst = 0.0f;
-            for (size_t i = 0; i < hybrid.scatter[k].size(); ++i) {
-                if (i % 4 == 3) continue;
-                peak = std::max(peak, hybrid.scatter[k][i]);
-                worst = std::max(worst, std::abs(temporal.scatter[k][i] - hybrid.scatter[k][i]));
-            }
-            EXPECT_LE(worst, 1e-4f * peak) << "scatter, PCF radius " << pcf << ", frame " << k;
+            const ImageDiff d = diffAgainst(temporal.scatter[k], hybrid.scatter[k]);
+            EXPECT_LE(d.worst, 1e-4f * d.peak) << "scatter, PCF radius " << pcf << ", frame " << k;
             masked += temporal.decisions[k].mode == render::TemporalMode::Masked;
         }
         EXPECT_GE(masked, 6) << "PCF radius " << pcf;

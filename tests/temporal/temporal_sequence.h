@@ -1,6 +1,8 @@
 // Renders an animated scene's frames t = k / 30 with one renderer (history carried from frame to frame)
 // and keeps each frame's scatter, mask, surface and distance AOVs and the temporal decision. Shared by the temporal tests.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "render/renderer.h"
@@ -13,6 +15,20 @@ struct Sequence {
     std::vector<std::vector<float>> scatter, mask, surface, distance;
     std::vector<render::TemporalDecision> decisions;
 };
+
+// The largest RGB difference between two RGBA images and the reference's RGB peak.
+struct ImageDiff {
+    float worst = 0.0f, peak = 0.0f;
+};
+inline ImageDiff diffAgainst(const std::vector<float>& got, const std::vector<float>& reference) {
+    ImageDiff d;
+    for (size_t i = 0; i < reference.size(); ++i) {
+        if (i % 4 == 3) continue;
+        d.peak = std::max(d.peak, reference[i]);
+        d.worst = std::max(d.worst, std::abs(got[i] - reference[i]));
+    }
+    return d;
+}
 
 inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
                                uint32_t shadowMapSize, int pcfRadius = 1) {

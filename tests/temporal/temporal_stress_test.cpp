@@ -52,15 +52,11 @@ TEST_P(TemporalStress, HistoryStaysFiniteAndExact) {
         const auto& t = temporal.scatter[size_t(k)];
         const auto& h = hybrid.scatter[size_t(k)];
         size_t bad = 0;
-        float peak = 0.0f, worst = 0.0f;
-        for (size_t i = 0; i < t.size(); ++i) {
-            if (i % 4 == 3) continue;
-            bad += !std::isfinite(t[i]) || t[i] < 0.0f;
-            peak = std::max(peak, h[i]);
-            worst = std::max(worst, std::abs(t[i] - h[i]));
-        }
+        for (size_t i = 0; i < t.size(); ++i)
+            if (i % 4 != 3) bad += !std::isfinite(t[i]) || t[i] < 0.0f;
         EXPECT_EQ(bad, 0u) << c.name << " frame " << k << ": non-finite or negative history pixels";
-        EXPECT_LE(worst, 1e-4f * peak) << c.name << " frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+        const ImageDiff d = diffAgainst(t, h);
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << c.name << " frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
         masked += temporal.decisions[size_t(k)].mode == render::TemporalMode::Masked;
     }
     std::printf("[ temporal stress ] %s: %d masked frames of %d\n", c.name, masked, frames);

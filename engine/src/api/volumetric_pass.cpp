@@ -87,33 +87,25 @@ bool finite(const float* v, int n) {
     return true;
 }
 
-bool isDepthFormat(VkFormat f) {
-    switch (f) {
-        case VK_FORMAT_D16_UNORM:
-        case VK_FORMAT_X8_D24_UNORM_PACK32:
-        case VK_FORMAT_D32_SFLOAT:
-        case VK_FORMAT_D16_UNORM_S8_UINT:
-        case VK_FORMAT_D24_UNORM_S8_UINT:
-        case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
-        default: return false;
-    }
+// Throws Unsupported unless the device can sample `format`.
+void checkSampledShadowFormat(const vk::Context& ctx, VkFormat format) {
+    VkFormatProperties fp{};
+    ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
+    // Depth comparison with a linear filter needs only SAMPLED_IMAGE (VUID-vkCmdDraw-magFilter-04553
+    // concerns samplers without comparison), as tavs's own D32_SFLOAT map relies on.
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+        throw Error(ErrorKind::Vulkan, "record: the device lacks sampling of shadowMap.format");
 }
 
-// The host's shadow map as the renderer takes it; throws BadInput / Unsupported naming the problem.
-render::HostShadowMap hostShadowMap(const vk::Context& ctx, const ShadowMapInput& sm) {
+// The host's shadow map as the renderer takes it; throws BadInput naming the problem.
+render::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     if (!sm.image || !sm.view) throwBadInput("record: shadowMap needs its image and view");
-    if (!isDepthFormat(sm.format)) throwBadInput("record: shadowMap.format must be a depth format");
+    if (!(graph::aspectOf(sm.format) & VK_IMAGE_ASPECT_DEPTH_BIT)) throwBadInput("record: shadowMap.format must be a depth format");
     if (sm.width == 0 || sm.height == 0 || sm.width > 16384 || sm.height > 16384)
         throwBadInput("record: shadowMap width and height must be 1..16384");
     if (sm.layout == VK_IMAGE_LAYOUT_UNDEFINED || sm.layout == VK_IMAGE_LAYOUT_PREINITIALIZED)
         throwBadInput("record: shadowMap.layout must be the layout its depths are in (not UNDEFINED)");
     if (!finite(sm.lightViewProj, 16)) throwBadInput("record: shadowMap.lightViewProj must be finite");
-    VkFormatProperties fp{};
-    ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), sm.format, &fp);
-    // Depth comparison with a linear filter needs only SAMPLED_IMAGE (VUID-vkCmdDraw-magFilter-04553
-    // concerns samplers without comparison), as tavs's own D32_SFLOAT map relies on.
-    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
-        throw Error(ErrorKind::Vulkan, "record: the device lacks sampling of shadowMap.format");
     render::HostShadowMap m;
     m.image.image = sm.image;
     m.image.view = sm.view;
@@ -230,7 +222,11 @@ public:
             host.world = &world_;
             render::HostShadowMap shadowMap;
             if (in.shadowMap) {
-                shadowMap = hostShadowMap(*ctx_, *in.shadowMap);
+                shadowMap = hostShadowMap(*in.shadowMap);
+                if (in.shadowMap->format != sampledShadowFormat_) {  // queried once per format, not per frame
+                    checkSampledShadowFormat(*ctx_, in.shadowMap->format);
+                    sampledShadowFormat_ = in.shadowMap->format;
+                }
                 host.shadowMap = &shadowMap;
             }
             render::FrameRequest req;
@@ -319,6 +315,7 @@ private:
     std::vector<glm::mat4> world_;
     uint64_t frame_ = 0;
     bool lost_ = false;
+    VkFormat sampledShadowFormat_ = VK_FORMAT_UNDEFINED;  // the last host shadow-map format found samplable
 };
 
 }  // namespace
