@@ -168,6 +168,17 @@ void DepthPrepass::record(VkCommandBuffer cmd, const Image& depth, const Scene& 
     vkCmdEndRendering(cmd);
 }
 
+namespace {
+
+// The camera depth image: rendered by the pre-pass, sampled by tavs, copied out by tests.
+Image createDepthImage(const Device& device, uint32_t width, uint32_t height) {
+    return device.createImage(kDepthFormat, width, height,
+                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_DEPTH_BIT);
+}
+
+}  // namespace
+
 ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& options)
     : device_(device), scene_(scene), width_(options.width), height_(options.height) {
     // 1. The pass, from the host's handles.
@@ -187,8 +198,7 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
         if (options.shadow != ShadowSource::Tavs)
             shadowMapper_ = std::make_unique<ShadowMapper>(device, scene, options.shadowMapSize, options.shadow == ShadowSource::HostReversedZ);
         restoreShadowLayout_ = options.restoreShadowLayout;
-        depth_ = device.createImage(kDepthFormat, width_, height_,
-                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+        depth_ = createDepthImage(device, width_, height_);
         VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
         pci.queueFamilyIndex = device.family();
@@ -343,8 +353,7 @@ tavs::Status ExampleHost::resize(uint32_t width, uint32_t height) {
     const tavs::Status s = pass_->resize(width, height);
     if (s != tavs::Status::Ok) return s;
     device_.destroy(depth_);
-    depth_ = device_.createImage(kDepthFormat, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                 VK_IMAGE_ASPECT_DEPTH_BIT);
+    depth_ = createDepthImage(device_, width, height);
     depthLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;
     width_ = width;
     height_ = height;
