@@ -1,12 +1,17 @@
-# The engine is built as one static library per module so each can be tested on its own:
-#   tavs_core   (engine/src/core)  errors, maths shared with the shaders
-#   tavs_graph  (engine/src/graph) frame graph, no device needed
-#   tavs_scene  (engine/src/scene) glTF loading, validation, animation, adjacency
-#   tavs_vk     (engine/src/vk)    Vulkan device, memory, pipelines, queries, the graph's Vulkan backend
-#   tavs_io     (engine/src/io)    EXR / PNG files through OpenImageIO
-#   tavs_engine (engine/src/render + ../passes) the passes and the renderer that wires them into a frame
-#   tavs        (engine/src/api)   the public API (engine/include/tavs/*.h) as a shared library: what hosts
-#                                  link (tavs::tavs, installed with a CMake package config, see below)
+# The engine is built as one static library per layer, lowest first; a layer links only the layers below
+# it, and tools/cmake/CheckLayers.cmake (run by the build) fails on an include that points up a layer:
+#   tavs_core   (engine/src/core)   errors, maths shared with the shaders
+#   tavs_graph  (engine/src/graph)  frame graph, no device needed
+#   tavs_vk     (engine/src/vk)     Vulkan device, memory, pipelines, queries, the graph's Vulkan backend
+#   tavs_scene  (engine/src/scene)  glTF loading, validation, animation, adjacency
+#   tavs_io     (engine/src/io)     EXR / PNG files through OpenImageIO (tools and tests only)
+#   tavs_frame  (engine/src/frame)  per-frame data the passes consume: camera/light state, uniforms, the
+#                                   GPU scene, caster analysis, the host shadow map, the shared settings
+#   tavs_passes (passes/)           one file pair per pass
+#   tavs_render (engine/src/render) orchestration: the renderer and the temporal method
+#   tavs        (engine/src/api)    the public API (engine/include/tavs/*.h) as a shared library: what hosts
+#                                   link (tavs::tavs, installed with a CMake package config, see below)
+# tavs_engine is everything below the API, for the tools and tests.
 function(tavs_module name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(sources)
@@ -41,17 +46,32 @@ target_link_libraries(tavs_vk PUBLIC tavs_core tavs_graph PRIVATE fmt::fmt)
 tavs_module(tavs_io ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 target_link_libraries(tavs_io PUBLIC tavs_core PRIVATE OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 
-file(GLOB_RECURSE TAVS_ENGINE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/passes/*.cpp)
-if(TAVS_ENGINE_SOURCES)
-  add_library(tavs_engine STATIC ${TAVS_ENGINE_SOURCES})
-  target_compile_options(tavs_engine PRIVATE ${TAVS_WARNINGS})
-  target_link_libraries(tavs_engine PUBLIC tavs_core tavs_graph tavs_scene tavs_vk PRIVATE tavs_shaders fmt::fmt)
-else()
-  add_library(tavs_engine INTERFACE)
-  target_link_libraries(tavs_engine INTERFACE tavs_core tavs_graph tavs_scene tavs_vk)
-endif()
+tavs_module(tavs_frame ${CMAKE_CURRENT_SOURCE_DIR}/src/frame)
+target_link_libraries(tavs_frame PUBLIC tavs_core tavs_graph tavs_vk tavs_scene)
+tavs_module(tavs_passes ${PROJECT_SOURCE_DIR}/passes)
+target_link_libraries(tavs_passes PUBLIC tavs_frame PRIVATE tavs_shaders)
+tavs_module(tavs_render ${CMAKE_CURRENT_SOURCE_DIR}/src/render)
+target_link_libraries(tavs_render PUBLIC tavs_passes PRIVATE fmt::fmt)
+
+add_library(tavs_engine INTERFACE)
+target_link_libraries(tavs_engine INTERFACE tavs_render)
 add_library(tavs::engine ALIAS tavs_engine)
+
+# The layering rule, checked on every build (a stamp that depends on every engine source and header).
+file(GLOB_RECURSE TAVS_LAYERED_FILES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.inl
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/passes/*.h ${PROJECT_SOURCE_DIR}/passes/*.cpp
+  ${PROJECT_SOURCE_DIR}/shaders/common/*.h)
+set(TAVS_LAYERS_STAMP ${CMAKE_CURRENT_BINARY_DIR}/layers.checked)
+add_custom_command(OUTPUT ${TAVS_LAYERS_STAMP}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DSTAMP=${TAVS_LAYERS_STAMP}
+          -P ${PROJECT_SOURCE_DIR}/tools/cmake/CheckLayers.cmake
+  DEPENDS ${TAVS_LAYERED_FILES} ${PROJECT_SOURCE_DIR}/tools/cmake/CheckLayers.cmake
+  COMMENT "Checking the engine's layering" VERBATIM)
+add_custom_target(tavs_check_layers ALL DEPENDS ${TAVS_LAYERS_STAMP})
+foreach(layer tavs_graph tavs_vk tavs_scene tavs_io tavs_frame tavs_passes tavs_render)
+  add_dependencies(${layer} tavs_check_layers)
+endforeach()
 
 # The public library: engine/src/api over the static modules, linked into one shared object whose only
 # public include directory is engine/include and whose only public dependency is Vulkan. The modules

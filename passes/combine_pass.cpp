@@ -8,8 +8,8 @@ CombinePass::CombinePass(const vk::Context& ctx) {
     vk::ComputePipelineDesc d;
     d.name = "combine";
     d.comp = shaders::combine_comp();
-    d.bindings = {{gpu::kBindingInputA, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {gpu::kBindingInputB, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+    d.bindings = {{gpu::kBindingSurfaceImage, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {gpu::kBindingScatterImage, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {gpu::kBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
     d.pushConstantSize = sizeof(glm::uvec4);
     pipeline_ = vk::Pipeline(ctx, d);
@@ -33,8 +33,8 @@ graph::ImageHandle CombinePass::add(graph::FrameGraph& graph, const PassFrame& f
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             const bool hasScatter = d.scatter.valid();
             vk::DescriptorWriter()
-                .storageImage(gpu::kBindingInputA, pc.image(d.surface).view)
-                .storageImage(gpu::kBindingInputB, pc.image(hasScatter ? d.scatter : d.surface).view)
+                .storageImage(gpu::kBindingSurfaceImage, pc.image(d.surface).view)
+                .storageImage(gpu::kBindingScatterImage, pc.image(hasScatter ? d.scatter : d.surface).view)
                 .storageImage(gpu::kBindingOutput, pc.image(d.beauty).view)
                 .push(*frame.ctx, cmd, pipeline_);
             glm::uvec4 params(frame.width, frame.height, hasScatter ? 1u : 0u, 0u);

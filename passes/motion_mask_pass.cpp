@@ -13,7 +13,7 @@ namespace {
 // nearer the light than this. Spot: light-space depth z >= r cos(fov/2) for every point in the frustum,
 // and the object's radial distance is at least that of its bounding sphere's nearest point. Directional:
 // the nearest box corner's distance past the light's plane.
-float slabStart(const render::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
+float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
     if (light.type == scene::LightType::Directional) {
         float d = std::numeric_limits<float>::max();
         for (int c = 0; c < 8; ++c) {
@@ -45,7 +45,7 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     d.name = "motion_mask";
     d.vert = shaders::motion_mask_vert();
     d.geom = shaders::motion_mask_geom();
-    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.stride = frame::GpuScene::kVertexStride;
     d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
     d.cull = VK_CULL_MODE_NONE;

@@ -9,7 +9,7 @@ void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32
     ctx.fn().vkCmdSetScissor(cmd, 0, 1, &sc);
 }
 
-void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const render::GpuMesh& mesh,
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology) {
     const bool adjacency = topology == MeshTopology::Adjacency;
     const uint32_t count = adjacency ? mesh.adjacencyCount : mesh.indexCount;

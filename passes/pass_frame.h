@@ -1,13 +1,13 @@
 // What every pass's record function may use besides graph resources: the device, the scene's GPU
-// buffers, this frame's node transforms (now and at the previous frame), the frame's uniform block and
-// shared samplers. Owned by the renderer; valid for the duration of one FrameGraph::execute().
+// buffers, this frame's node transforms, the frame's uniform block and shared samplers. Owned by the
+// renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "render/frame_setup.h"
-#include "render/gpu_scene.h"
+#include "frame/frame_setup.h"
+#include "frame/gpu_scene.h"
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
@@ -18,19 +18,17 @@ struct Samplers {
     vk::Sampler shadowCompare;  // linear + LESS_OR_EQUAL comparison: hardware 2x2 PCF per tap
     vk::Sampler shadowCompareReversedZ;  // the same for reversed-Z host shadow maps (GREATER_OR_EQUAL)
     vk::Sampler nearestClamp;
-    vk::Sampler linearClamp;
 };
 
 struct PassFrame {
     const vk::Context* ctx = nullptr;
-    const render::GpuScene* scene = nullptr;
-    const std::vector<glm::mat4>* world = nullptr;          // per node, this frame
-    const std::vector<glm::mat4>* previousWorld = nullptr;  // per node, previous frame
+    const frame::GpuScene* scene = nullptr;
+    const std::vector<glm::mat4>* world = nullptr;  // per node, this frame
     VkBuffer uniforms = VK_NULL_HANDLE;                     // FrameUniforms for this frame
     uint32_t width = 0, height = 0;
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
     const Samplers* samplers = nullptr;
-    const render::LightState* light = nullptr;
+    const frame::LightState* light = nullptr;
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
         return light && light->shadowReversedZ ? samplers->shadowCompareReversedZ.handle() : samplers->shadowCompare.handle();
@@ -43,7 +41,7 @@ void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32
 // Pushes `push` and draws `mesh`: its triangle list, or its triangles-with-adjacency list (the
 // shadow-volume and motion-mask geometry shaders). Meshes without that index data are skipped.
 enum class MeshTopology { Triangles, Adjacency };
-void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const render::GpuMesh& mesh,
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
 // Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.

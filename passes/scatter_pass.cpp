@@ -13,9 +13,9 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
     d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                  {gpu::kBindingInputA, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                  {gpu::kBindingInputB, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-    d.pushConstantSize = sizeof(glm::uvec4);
+                  {gpu::kBindingVolumeBounds, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                  {gpu::kBindingVolumeCount, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.pushConstantSize = sizeof(gpu::ScatterPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
@@ -32,9 +32,9 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     struct Data {
         graph::ImageHandle shadowMap, distance, bounds, count, mask, scatter;
     };
-    const bool volumes = in.method != ScatterMethod::Full && in.volumes.bounds.valid();
+    const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
-    const char* name = in.method == ScatterMethod::Full ? "scatter_full" : masked ? "scatter_masked" : "scatter_hybrid";
+    const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full" : masked ? "scatter_masked" : "scatter_hybrid";
     const auto& data = graph.addPass<Data>(
         name,
         [&](graph::PassBuilder& b, Data& d) {
@@ -79,20 +79,23 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             VkSampler nearest = frame.samplers->nearestClamp.handle();
-            // Without volumes the shader never reads bindings A/B; the distance image keeps them valid.
+            // Without volumes the shader never reads the volume bindings; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;
             VkImageView countView = volumes ? pc.image(d.count).view : pc.image(d.distance).view;
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
-                .sampled(gpu::kBindingInputA, boundsView, nearest)
-                .sampled(gpu::kBindingInputB, countView, nearest)
+                .sampled(gpu::kBindingVolumeBounds, boundsView, nearest)
+                .sampled(gpu::kBindingVolumeCount, countView, nearest)
                 .push(*frame.ctx, cmd, pipeline);
             // The shader has two modes: full marching, or hybrid (also what the temporal method marches).
-            const uint32_t mode = in.method == ScatterMethod::Full ? 0u : 1u;
-            glm::uvec4 params(mode, in.steps, volumes ? 1u : 0u, in.cameraVolumeCount);
-            fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(params), &params);
+            gpu::ScatterPush push;
+            push.method = in.method == frame::ScatterMethod::Full ? gpu::kScatterFull : gpu::kScatterBounded;
+            push.steps = in.steps;
+            push.hasVolumes = volumes ? 1u : 0u;
+            push.cameraVolumeCount = in.cameraVolumeCount;
+            fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             if (masked && in.coverage) in.coverage->end(cmd);

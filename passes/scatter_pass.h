@@ -3,21 +3,18 @@
 // marches only between the front-most and back-most volume polygons (`hybrid`). See shaders/scatter.frag.
 #pragma once
 #include "graph/frame_graph.h"
+#include "frame/settings.h"
 #include "passes/pass_frame.h"
 #include "passes/shadow_volume_pass.h"
 #include "vk/occlusion_counter.h"
 
 namespace tavs::passes {
 
-// full: march every pixel; hybrid: shadow-volume bounded marching every frame; temporal: hybrid on the
-// first frame, then only the pixels of the motion mask (Lin et al. 2013), the rest reused exactly.
-enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
-
 struct ScatterInputs {
     graph::ImageHandle shadowMap;
     graph::ImageHandle distance;
     ShadowVolumeOutputs volumes;  // hybrid with casters; invalid handles when no caster can shadow the view
-    ScatterMethod method = ScatterMethod::Hybrid;
+    frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t steps = 64;
     uint32_t cameraVolumeCount = 0;  // shadow volumes the camera starts in
     // Temporal: write into this (persistent) image instead of a new one; with `mask`, only pixels whose

@@ -8,7 +8,7 @@ ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
     vk::GraphicsPipelineDesc d;
     d.name = "shadow_map";
     d.vert = shaders::shadow_map_vert();
-    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.stride = frame::GpuScene::kVertexStride;
     d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
     d.cull = VK_CULL_MODE_NONE;  // open meshes (a single plane) must cast too
     d.depthBias = true;
@@ -22,7 +22,7 @@ ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
     pipeline_ = vk::Pipeline(ctx, d);
 }
 
-graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ShadowMapSettings& settings) const {
+graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame, const frame::ShadowMapSettings& settings) const {
     struct Data {
         graph::ImageHandle depth;
     };

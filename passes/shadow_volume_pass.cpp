@@ -23,7 +23,7 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx) {
     d.vert = shaders::shadow_volume_vert();
     d.geom = shaders::shadow_volume_geom();
     d.frag = shaders::shadow_volume_frag();
-    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.stride = frame::GpuScene::kVertexStride;
     d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
     d.cull = VK_CULL_MODE_NONE;

@@ -11,7 +11,7 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     d.name = "surface";
     d.vert = shaders::surface_vert();
     d.frag = shaders::surface_frag();
-    d.vertexInput.stride = render::GpuScene::kVertexStride;
+    d.vertexInput.stride = frame::GpuScene::kVertexStride;
     d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
     d.cull = VK_CULL_MODE_NONE;
     d.depthTest = true;

@@ -4,8 +4,8 @@
 #include "common/shared_types.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = kBindingInputA, rgba32f) uniform readonly image2D surfaceImage;
-layout(set = 0, binding = kBindingInputB, rgba32f) uniform readonly image2D scatterImage;
+layout(set = 0, binding = kBindingSurfaceImage, rgba32f) uniform readonly image2D surfaceImage;
+layout(set = 0, binding = kBindingScatterImage, rgba32f) uniform readonly image2D scatterImage;
 layout(set = 0, binding = kBindingOutput, rgba32f) uniform writeonly image2D beautyImage;
 layout(push_constant) uniform Push { uvec4 params; };  // x = width, y = height, z = has scatter
 

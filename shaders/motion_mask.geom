@@ -46,7 +46,7 @@ void slab(vec3 a, vec3 b) {
     float len = length(n);
     if (!(len > 0.0)) return;
     n /= len;
-    float delta = frame.ambient.w;  // half-width: radians (spot) or scene units (directional)
+    float delta = frame.mask.x;  // slab half-width: radians (spot) or scene units (directional)
     vec3 ua = directional ? ld : normalize(a - L);
     vec3 ub = directional ? ld : normalize(b - L);
     vec3 ea = normalize(cross(n, ua));
@@ -85,7 +85,7 @@ void main() {
     gl_Position = gl_in[4].gl_Position;
     EmitVertex();
     EndPrimitive();
-    if (frame.lightPlane.w <= 0.0) return;  // no light: only the footprint matters
+    if (frame.lightMode.x == kLightAbsent) return;  // no light: only the footprint matters
     if (length(cross(v2 - v0, v4 - v0)) == 0.0) return;
     bool closedMesh = (draw.flags.x & 1u) != 0u;
     bool lit = facesLight(v0, v2, v4);

@@ -2,12 +2,12 @@
 // The in-scatter term of the paper's Eq. 1 for the view ray through this pixel (the `scatter` AOV):
 //   L = integral_0^t_hit sigma_s p(theta) I color A(x) V(x) exp(-sigma_t (d(x) + t)) / d(x)^2 dt
 // (common/scatter_math.glsl defines every factor). Two methods:
-//   full   (params.x = 0): march [0, t_hit], clipped to the light's cone / frustum, in params.y steps;
-//   hybrid (params.x = 1): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray
+//   full   (push.method = kScatterFull): march [0, t_hit], clipped to the light's cone / frustum, in push.steps steps;
+//   hybrid (push.method = kScatterBounded): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray
 //           is lit and integrated in closed form / quadrature, only [front, back] is marched, at the
 //           step length full would use.
 // Each step adds the exact unshadowed integral over the step times the shadow-map visibility at its
-// midpoint (DESIGN.md point 4), so steps only switch light on and off.
+// midpoint (docs/design.md, "The method", step 4), so steps only switch light on and off.
 // early_fragment_tests: the temporal method's stencil mask rejects unchanged pixels before shading.
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
@@ -16,11 +16,11 @@
 layout(early_fragment_tests) in;
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
-layout(set = 0, binding = kBindingInputA) uniform sampler2D volumeBounds;  // RG: (-front, back)
-layout(set = 0, binding = kBindingInputB) uniform sampler2D volumeCount;   // R: entries - exits before t_hit
+layout(set = 0, binding = kBindingVolumeBounds) uniform sampler2D volumeBounds;  // RG: (-front, back)
+layout(set = 0, binding = kBindingVolumeCount) uniform sampler2D volumeCount;   // R: entries - exits before t_hit
 // x = method, y = steps, z = 1 when shadow volumes were rasterised (else no caster: all lit),
 // w = number of shadow volumes containing the camera (computed on the CPU).
-layout(push_constant) uniform Push { uvec4 params; };
+layout(push_constant) uniform Push { ScatterPush push; };
 layout(location = 0) out vec4 outScatter;
 
 SmMedium medium() {
@@ -107,14 +107,14 @@ void main() {
 
     float m0 = c0, m1 = c1;  // the part to march
     vec3 lit = vec3(0.0);
-    if (params.x == 1u) {
+    if (push.method == kScatterBounded) {
         float front = 3.0e38, back = -3.0e38;
-        if (params.z != 0u) {
+        if (push.hasVolumes != 0u) {
             vec2 b = texelFetch(volumeBounds, p, 0).rg;
             front = -b.r;
             back = b.g;
-            if (params.w > 0u) front = 0.0;                                                    // camera starts in shadow
-            if (float(params.w) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;          // surface point in shadow
+            if (push.cameraVolumeCount > 0u) front = 0.0;                                                   // camera starts in shadow
+            if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;          // surface point in shadow
         }
         m0 = clamp(front, c0, c1);
         m1 = clamp(back, c0, c1);
@@ -130,11 +130,11 @@ void main() {
         }
     }
     vec3 marched = vec3(0.0);
-    // params.y steps span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] at the
+    // push.steps steps span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] at the
     // same step length (at least 2 steps), so both methods resolve shadows alike and hybrid's saving is
     // the part of the ray it does not march.
-    int steps = max(int(params.y), 1);
-    if (params.x == 1u && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
+    int steps = max(int(push.steps), 1);
+    if (push.method == kScatterBounded && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
     if (m1 > m0) {
         float dt = (m1 - m0) / float(steps);
         for (int i = 0; i < steps; ++i) {

@@ -22,7 +22,7 @@ void main() {
     vec3 sigmaT = frame.sigmaT.xyz;
 
     vec3 direct = vec3(0.0);
-    if (frame.lightPlane.w > 0.0) {
+    if (frame.lightMode.x != kLightAbsent) {
         vec3 l;
         float falloff;
         float lightPath;
@@ -39,8 +39,8 @@ void main() {
         }
         float ndl = max(0.0, dot(n, l));
         if (ndl > 0.0 && falloff > 0.0) {
-            // lightPlane.w == 2: no caster can shadow the view, so the shadow map was not rendered.
-            float v = frame.lightPlane.w > 1.5 ? 1.0 : shadowVisibility(shadowMap, worldPos);
+            // No caster can shadow the view: the shadow map was not rendered.
+            float v = frame.lightMode.x == kLightUnshadowed ? 1.0 : shadowVisibility(shadowMap, worldPos);
             direct = albedo * (1.0 / 3.14159265358979) * frame.lightRadiance.rgb * ndl * falloff * v * exp(-sigmaT * lightPath);
         }
     }

@@ -485,7 +485,7 @@ SM_FN vec3 smSpotPiece(SmSpotRay r, SmMedium m, float Ea, float Eb) {
 
 // THE UNSHADOWED (lit) SPOT INTEGRAL over [t0, t1] (inside [0, tMax] of the setup), RGB radiance. Clips to
 // the outer cone, splits at the inner-cone kink, integrates each piece. Also the per-step primitive of
-// the marcher: sum over steps of smSpotSegment(r, ..., t_i, t_i+1) * V(x_mid) (DESIGN.md point 4); the
+// the marcher: sum over steps of smSpotSegment(r, ..., t_i, t_i+1) * V(x_mid) (docs/design.md, "The method", step 4); the
 // steps then equal the whole to the quadrature accuracy.
 SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
     float a = max(t0, r.tOut0);

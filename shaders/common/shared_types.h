@@ -1,6 +1,7 @@
 // Declarations shared by the C++ engine and the GLSL shaders: binding numbers, the per-frame uniform
-// block and push-constant blocks. Only vec4/mat4/uvec4 members, so std140 / std430 layouts equal the
-// C++ layout (checked with static_asserts in engine/src/render/frame_uniforms.h).
+// block and push-constant blocks. Uniform members are vec4/mat4/uvec4 only and push blocks add plain
+// 32-bit scalars in groups of four, so std140 / std430 layouts equal the C++ layout (checked with
+// static_asserts in engine/src/frame/frame_setup.cpp).
 #ifndef TAVS_SHARED_TYPES_H
 #define TAVS_SHARED_TYPES_H
 
@@ -11,6 +12,7 @@ namespace tavs::gpu {
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
 using uvec4 = glm::uvec4;
+using uint = uint32_t;
 #define TAVS_CONST constexpr uint32_t
 #else
 #define TAVS_CONST const uint
@@ -21,13 +23,20 @@ TAVS_CONST kBindingFrame = 0;         // FrameUniforms
 TAVS_CONST kBindingShadowMap = 1;     // sampler2DShadow (comparison) of the light's depth
 TAVS_CONST kBindingShadowDepth = 2;   // sampler2D of the same depth (raw values)
 TAVS_CONST kBindingSceneDepth = 3;    // the camera's distance-to-hit image
-TAVS_CONST kBindingInputA = 4;        // pass-specific inputs / outputs
-TAVS_CONST kBindingInputB = 5;
-TAVS_CONST kBindingInputC = 6;
-TAVS_CONST kBindingOutput = 7;
+// Pass-specific bindings (4 and up), named for what they hold.
+TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
+TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
+TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
+TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
+TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
 
 TAVS_CONST kLightSpot = 0;
 TAVS_CONST kLightDirectional = 1;
+
+// FrameUniforms::lightMode.x: whether the light is there, and whether anything can shadow the view.
+TAVS_CONST kLightAbsent = 0;       // no light (zero intensity or colour): surfaces get ambient only
+TAVS_CONST kLightShadowed = 1;     // lit through the shadow map
+TAVS_CONST kLightUnshadowed = 2;   // lit, but no caster can shadow the view: the shadow map was not rendered
 
 // std140 uniform block, one per frame in flight.
 struct FrameUniforms {
@@ -43,9 +52,10 @@ struct FrameUniforms {
     vec4 sigmaT;          // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
     vec4 shadowParams;    // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = 1: reversed-Z map
     vec4 screen;          // x = width, y = height, z = 1/width, w = 1/height
-    vec4 ambient;         // rgb ambient radiance on surfaces; w = motion-mask slab half-width (radians for spot,
-                          //   scene units for directional)
-    vec4 lightPlane;      // directional: xyz point on the light's bounding plane; w = 1 when the light is present
+    vec4 ambient;         // rgb ambient radiance on surfaces
+    vec4 lightPlane;      // directional: xyz point on the light's bounding plane
+    vec4 mask;            // x = motion-mask slab half-width (radians for spot, scene units for directional)
+    uvec4 lightMode;      // x = kLightAbsent / kLightShadowed / kLightUnshadowed
 };
 
 // Per-draw push constants for mesh passes (96 bytes: within the 128 every device guarantees).
@@ -54,6 +64,18 @@ struct DrawPush {
     mat4 model;
     vec4 baseColor;
     uvec4 flags;          // x: pass-specific mode
+};
+
+// ScatterPush::method: the scatter shader's two modes.
+TAVS_CONST kScatterFull = 0;     // march the whole lit part of the ray
+TAVS_CONST kScatterBounded = 1;  // march only between the shadow-volume bounds (hybrid and temporal)
+
+// Push constants of the scatter pass (16 bytes, four scalars: std430 packs them as C++ does).
+struct ScatterPush {
+    uint method;             // kScatterFull / kScatterBounded
+    uint steps;              // cells over the lit part of the ray
+    uint hasVolumes;         // 1: the volume bindings hold this frame's bounds; 0: no caster can shadow the view
+    uint cameraVolumeCount;  // shadow volumes the camera starts in
 };
 
 #ifdef __cplusplus

@@ -25,7 +25,7 @@ bool nearEdge(const std::vector<float>& dist, uint32_t w, uint32_t h, uint32_t x
     return false;
 }
 
-void expectMatchesEngine(tavs::Method method, passes::ScatterMethod engineMethod) {
+void expectMatchesEngine(tavs::Method method, frame::ScatterMethod engineMethod) {
     const uint32_t w = 96, h = 72;
     const int frames = 3;
     host::HostOptions options = hostOptions(w, h, method);
@@ -61,10 +61,10 @@ void expectMatchesEngine(tavs::Method method, passes::ScatterMethod engineMethod
 
 class HostRender : public HostTest {};
 
-TEST_F(HostRender, HybridScatterMatchesTheEngine) { expectMatchesEngine(tavs::Method::Hybrid, passes::ScatterMethod::Hybrid); }
+TEST_F(HostRender, HybridScatterMatchesTheEngine) { expectMatchesEngine(tavs::Method::Hybrid, frame::ScatterMethod::Hybrid); }
 
 TEST_F(HostRender, TemporalScatterMatchesTheEngine) {
-    expectMatchesEngine(tavs::Method::Temporal, passes::ScatterMethod::Temporal);
+    expectMatchesEngine(tavs::Method::Temporal, frame::ScatterMethod::Temporal);
 }
 
 }  // namespace

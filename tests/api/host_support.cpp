@@ -39,7 +39,7 @@ host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method meth
     return o;
 }
 
-Reference engineReference(uint32_t width, uint32_t height, passes::ScatterMethod method, int frames) {
+Reference engineReference(uint32_t width, uint32_t height, frame::ScatterMethod method, int frames) {
     scene::Scene s = scene::loadScene(sourcePath("assets/default_scene.glb"));
     scene::applyDefaults(s);
     // The same settings tavs::Settings' defaults give the API's renderer.
@@ -60,7 +60,6 @@ Reference engineReference(uint32_t width, uint32_t height, passes::ScatterMethod
     for (int k = 0; k < frames; ++k) {
         render::FrameRequest req;
         req.time = double(k) / 30.0;
-        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
         if (k == frames - 1) req.readback = {render::Aov::Scatter, render::Aov::Depth};
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);

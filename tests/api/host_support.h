@@ -32,6 +32,6 @@ host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method meth
 struct Reference {
     std::vector<float> scatter, distance;
 };
-Reference engineReference(uint32_t width, uint32_t height, passes::ScatterMethod method, int frames);
+Reference engineReference(uint32_t width, uint32_t height, frame::ScatterMethod method, int frames);
 
 }  // namespace tavs::test

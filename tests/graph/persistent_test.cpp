@@ -1,4 +1,4 @@
-// Persistent resources and history images: lifecycle, recreation, and sync state across frames.
+// Persistent resources: lifecycle, recreation, and sync state across frames.
 #include <gtest/gtest.h>
 
 #include "graph_test_helpers.h"
@@ -9,74 +9,6 @@ namespace {
 
 constexpr VkImageUsageFlags kHistoryUsage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-
-TEST(HistoryImage, FirstFrameHasNoHistory) {
-    NullBackend backend;
-    HistoryImage h("scatter", kHistoryUsage);
-    h.ensure(backend, kColorDesc);
-    EXPECT_EQ(backend.imagesCreated, 2);
-    EXPECT_EQ(backend.createdNames, (std::vector<std::string>{"scatter.0", "scatter.1"}));
-    EXPECT_FALSE(h.hasHistory());
-    EXPECT_NE(h.current().physical().image, h.previous().physical().image);
-    EXPECT_EQ(h.current().physical().desc, kColorDesc);
-    EXPECT_EQ(h.current().physical().usage, kHistoryUsage);
-}
-
-TEST(HistoryImage, CommitSwapsAndMakesPreviousValid) {
-    NullBackend backend;
-    HistoryImage h("scatter", kHistoryUsage);
-    h.ensure(backend, kColorDesc);
-    VkImage written = h.current().physical().image;
-    VkImage other = h.previous().physical().image;
-    h.commit();
-    EXPECT_TRUE(h.hasHistory());
-    EXPECT_EQ(h.previous().physical().image, written);
-    EXPECT_EQ(h.current().physical().image, other);
-    EXPECT_TRUE(h.previous().valid());
-    h.commit();
-    EXPECT_EQ(h.previous().physical().image, other);
-    EXPECT_EQ(h.current().physical().image, written);
-    EXPECT_TRUE(h.hasHistory());
-    // Ensuring with the same desc keeps everything.
-    h.ensure(backend, kColorDesc);
-    EXPECT_TRUE(h.hasHistory());
-    EXPECT_EQ(backend.imagesCreated, 2);
-}
-
-TEST(HistoryImage, ResetForgetsHistoryWithoutRecreating) {
-    NullBackend backend;
-    HistoryImage h("scatter", kHistoryUsage);
-    h.ensure(backend, kColorDesc);
-    h.commit();
-    ASSERT_TRUE(h.hasHistory());
-    h.reset();
-    EXPECT_FALSE(h.hasHistory());
-    EXPECT_FALSE(h.current().valid());
-    EXPECT_EQ(backend.imagesCreated, 2);
-    EXPECT_EQ(backend.imagesDestroyed, 0);
-}
-
-TEST(HistoryImage, ResizeLosesHistoryAndRecreates) {
-    NullBackend backend;
-    HistoryImage h("scatter", kHistoryUsage);
-    h.ensure(backend, kColorDesc);
-    h.commit();
-    h.previous().state() = {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
-    const ImageDesc bigger{kColorDesc.format, 128, 64};
-    h.ensure(backend, bigger);
-    EXPECT_FALSE(h.hasHistory());
-    EXPECT_EQ(backend.imagesCreated, 4);
-    EXPECT_EQ(backend.imagesDestroyed, 2);
-    EXPECT_EQ(h.previous().physical().desc, bigger);
-    EXPECT_EQ(h.current().physical().desc, bigger);
-    EXPECT_EQ(h.previous().state().layout, VK_IMAGE_LAYOUT_UNDEFINED);
-    EXPECT_EQ(h.previous().state().stages, VK_PIPELINE_STAGE_2_NONE);
-    EXPECT_EQ(h.previous().state().access, VK_ACCESS_2_NONE);
-    h.release();
-    EXPECT_EQ(backend.imagesDestroyed, 4);
-    EXPECT_FALSE(h.current().exists());
-}
 
 TEST(PersistentImage, DestructorReleasesThroughTheAllocator) {
     NullBackend backend;
@@ -156,47 +88,44 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
     EXPECT_EQ(img.state().access, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
-// The temporal loop: frame 1 writes current and commits; frame 2 samples previous (frame 1's image,
-// in GENERAL after a storage write) and writes the other image, fresh from UNDEFINED.
+// A history across two frames (two persistent images used in turn, as a ping-pong history would):
+// frame 1 writes the first; frame 2 samples it (in GENERAL after a storage write) and writes the
+// second, fresh from UNDEFINED.
 TEST(PersistentSync, HistoryAcrossTwoFrames) {
     NullBackend backend;
-    HistoryImage hist("scatter", kHistoryUsage);
-    hist.ensure(backend, kColorDesc);
-    VkImage first = hist.current().physical().image;
+    PersistentImage first("scatter.0", kHistoryUsage), second("scatter.1", kHistoryUsage);
+    first.ensure(backend, kColorDesc);
+    second.ensure(backend, kColorDesc);
     {
         FrameGraph g;
-        ASSERT_FALSE(hist.hasHistory());
-        ImageHandle cur = g.usePersistent(hist.current());
+        ImageHandle cur = g.usePersistent(first);
         g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) { b.write(cur, Access::ComputeStorageWrite); }, noExec);
         g.execute(backend, VK_NULL_HANDLE, 1);
-        hist.commit();
     }
     backend.calls.clear();
     {
         FrameGraph g;
-        ASSERT_TRUE(hist.hasHistory());
-        ImageHandle prev = g.usePersistent(hist.previous());
-        ImageHandle cur = g.usePersistent(hist.current());
+        ImageHandle prev = g.usePersistent(first);
+        ImageHandle cur = g.usePersistent(second);
         g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) {
             b.read(prev, Access::ComputeSampled);
             b.write(cur, Access::ComputeStorageWrite);
         }, noExec);
         g.execute(backend, VK_NULL_HANDLE, 2);
-        hist.commit();
     }
     auto barriers = backend.barriers();
     ASSERT_EQ(barriers.size(), 1u);
     ASSERT_EQ(barriers[0]->images.size(), 2u);
     const VkImageMemoryBarrier2& prevB = barriers[0]->images[0];
     const VkImageMemoryBarrier2& curB = barriers[0]->images[1];
-    EXPECT_EQ(prevB.image, first);
+    EXPECT_EQ(prevB.image, first.physical().image);
     EXPECT_EQ(prevB.oldLayout, VK_IMAGE_LAYOUT_GENERAL);
     EXPECT_EQ(prevB.newLayout, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     EXPECT_EQ(prevB.srcStageMask, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     EXPECT_EQ(prevB.srcAccessMask, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    EXPECT_EQ(curB.image, second.physical().image);
     EXPECT_EQ(curB.oldLayout, VK_IMAGE_LAYOUT_UNDEFINED);
     EXPECT_EQ(curB.newLayout, VK_IMAGE_LAYOUT_GENERAL);
-    EXPECT_EQ(hist.previous().physical().image, curB.image);
 }
 
 TEST(PersistentSync, UseOnlyInACulledPassLeavesTheStateAlone) {

@@ -211,7 +211,6 @@ TEST_F(Adopt, HostDeviceRendersLikeTheOwnedDevice) {
             for (int k = 0; k < frames; ++k) {
                 render::FrameRequest req;
                 req.time = double(k) / 30.0;
-                req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
                 if (k == frames - 1) req.readback = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Depth};
                 HOST_VK(resetCmd(cmd, 0));
                 VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -31,7 +31,6 @@ render::RendererSettings smallSettings(uint32_t w, uint32_t h) {
 render::FrameRequest request(int k, double fps, std::vector<render::Aov> readback = {}) {
     render::FrameRequest req;
     req.time = double(k) / fps;
-    req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
     req.readback = std::move(readback);
     return req;
 }

@@ -34,7 +34,7 @@ struct RefData {
     double delta = 0.0;
 };
 
-double occluderReach(const TestScene& s, const render::LightState& l) {
+double occluderReach(const TestScene& s, const frame::LightState& l) {
     // Farthest occluder point from the light (spot) -> the widest texel an occluder's edge projects to.
     double far = 0.0;
     const dvec3 lp(l.position);
@@ -63,8 +63,8 @@ struct Tolerance {
 
 // Tolerances, per scene and method, at steps = 64 and a 1024^2 shadow map (measured values in the
 // comments: lavapipe, Mesa 22.3; the margin is ~1.5-2x the measurement).
-Tolerance toleranceFor(AccScene s, passes::ScatterMethod m) {
-    const bool full = m == passes::ScatterMethod::Full;
+Tolerance toleranceFor(AccScene s, frame::ScatterMethod m) {
+    const bool full = m == frame::ScatterMethod::Full;
     switch (s) {
         case AccScene::SpotRoom: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
         case AccScene::DirectionalFloor: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
@@ -79,7 +79,7 @@ Tolerance toleranceFor(AccScene s, passes::ScatterMethod m) {
     return {0.0, 0.0};
 }
 
-using Param = std::tuple<AccScene, passes::ScatterMethod>;
+using Param = std::tuple<AccScene, frame::ScatterMethod>;
 
 class ScatterVsReference : public GpuTest, public ::testing::WithParamInterface<Param> {};
 
@@ -124,7 +124,7 @@ std::string paramName(const ::testing::TestParamInfo<Param>& info) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ScatterVsReference,
                          ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
                                                               AccScene::LightInView, AccScene::OpenRect),
-                                            ::testing::Values(passes::ScatterMethod::Full, passes::ScatterMethod::Hybrid)),
+                                            ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
                          paramName);
 
 // Hybrid and full use the same shadow map and the same step integral, so at a high step count they
@@ -133,8 +133,8 @@ class HybridVsFull : public GpuTest, public ::testing::WithParamInterface<AccSce
 
 TEST_P(HybridVsFull, AgreeAt512Steps) {
     const TestScene s = accScene(GetParam());
-    const Frame full = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Full, 512, kShadow));
-    const Frame hybrid = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Hybrid, 512, kShadow));
+    const Frame full = render(s.engine, settingsFor(kSize, frame::ScatterMethod::Full, 512, kShadow));
+    const Frame hybrid = render(s.engine, settingsFor(kSize, frame::ScatterMethod::Hybrid, 512, kShadow));
     const double rmse = relRmse(hybrid.scatter, full.scatter);
     double worst = 0.0;
     const double peak = peakOf(full.scatter);
@@ -161,7 +161,7 @@ TEST_F(GpuTest, ShadowMapTexelErrorAtEdges) {
     std::vector<dvec3> refImage;
     std::vector<bool> edge;
     for (uint32_t size : {512u, 1024u, 2048u}) {
-        const Frame f = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Hybrid, 512, size));
+        const Frame f = render(s.engine, settingsFor(kSize, frame::ScatterMethod::Hybrid, 512, size));
         if (refImage.empty()) {
             refImage = reference(s, f);
             // The band of the coarsest map (2 texels of 512), so all three sizes are measured on the same pixels.

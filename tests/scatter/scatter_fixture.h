@@ -96,7 +96,7 @@ inline void setDirectional(TestScene& s, glm::vec3 dir, float intensity) {
 }
 
 // The reference scene for what the renderer drew: the light and medium exactly as the GPU saw them.
-inline ref::Scene refScene(const TestScene& s, const render::LightState& light, const render::CameraState& cam) {
+inline ref::Scene refScene(const TestScene& s, const frame::LightState& light, const frame::CameraState& cam) {
     ref::Scene r = s.ref;
     const auto& m = s.engine.medium;
     r.medium.sigmaS = dvec3(m.sigmaS);
@@ -131,8 +131,8 @@ struct Frame {
     std::vector<std::string> plan;     // passes that ran (Renderer::lastPlan)
     std::vector<std::string> timed;    // passes in the timing report of the last frame
     std::vector<double> scatterMs;     // per frame (from frame 1 on): GPU time of the scatter pass(es)
-    render::LightState light;
-    render::CameraState camera;
+    frame::LightState light;
+    frame::CameraState camera;
     bool scatterActive = false;
 };
 
@@ -179,7 +179,7 @@ inline Frame render(const scene::Scene& sc, render::RendererSettings settings, i
     return f;
 }
 
-inline render::RendererSettings settingsFor(uint32_t size, passes::ScatterMethod method, uint32_t steps, uint32_t shadowSize = 1024) {
+inline render::RendererSettings settingsFor(uint32_t size, frame::ScatterMethod method, uint32_t steps, uint32_t shadowSize = 1024) {
     render::RendererSettings s;
     s.width = s.height = size;
     s.method = method;
@@ -188,8 +188,8 @@ inline render::RendererSettings settingsFor(uint32_t size, passes::ScatterMethod
     return s;
 }
 
-inline const char* methodName(passes::ScatterMethod m) {
-    return m == passes::ScatterMethod::Full ? "Full" : m == passes::ScatterMethod::Hybrid ? "Hybrid" : "Temporal";
+inline const char* methodName(frame::ScatterMethod m) {
+    return m == frame::ScatterMethod::Full ? "Full" : m == frame::ScatterMethod::Hybrid ? "Hybrid" : "Temporal";
 }
 
 // Reference image (luminance-free: per channel, RGB) for the renderer's frame.
@@ -334,7 +334,7 @@ inline void writeFailureImages(const std::string& name, const std::vector<float>
 
 // World-space width of one shadow-map texel at distance `dist` from the light (spot) or anywhere
 // (directional), from the renderer's light state.
-inline double texelWidth(const render::LightState& l, uint32_t shadowSize, double dist) {
+inline double texelWidth(const frame::LightState& l, uint32_t shadowSize, double dist) {
     if (l.type == scene::LightType::Spot) return 2.0 * std::tan(0.5 * l.fov) / double(shadowSize) * dist;
     return 2.0 * l.orthoHalfWidth / double(shadowSize);
 }

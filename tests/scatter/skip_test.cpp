@@ -30,7 +30,7 @@ void expectBeautyEqualsSurface(const Frame& f) {
     EXPECT_EQ(diff, 0u) << "beauty must equal the surface AOV bit for bit";
 }
 
-class SkipTest : public GpuTest, public ::testing::WithParamInterface<passes::ScatterMethod> {};
+class SkipTest : public GpuTest, public ::testing::WithParamInterface<frame::ScatterMethod> {};
 
 // sigma_s = 0 (absorbing medium only): L_scatter = 0 exactly; the surface is unchanged vs the same scene
 // with scattering (the surface term does not depend on sigma_s when sigma_t is kept).
@@ -62,8 +62,8 @@ TEST_P(SkipTest, NoLight) {
     expectBeautyEqualsSurface(f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, SkipTest, ::testing::Values(passes::ScatterMethod::Full, passes::ScatterMethod::Hybrid),
-                         [](const ::testing::TestParamInfo<passes::ScatterMethod>& p) { return std::string(methodName(p.param)); });
+INSTANTIATE_TEST_SUITE_P(Methods, SkipTest, ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid),
+                         [](const ::testing::TestParamInfo<frame::ScatterMethod>& p) { return std::string(methodName(p.param)); });
 
 // A closed room around the light (no silhouette) and an occluder outside the light's frustum: nothing
 // can shadow the medium. Hybrid then runs no shadow_volumes pass, no shadow_map pass and marches nothing:
@@ -74,7 +74,7 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     setCamera(s, {2.4f, 1.6f, 2.7f}, {-0.5f, 2.0f, -0.4f}, 1.3f);
     finishScene(s.engine);
     const uint32_t size = 48;
-    const Frame hybrid = render(s.engine, settingsFor(size, passes::ScatterMethod::Hybrid, 1), 2);
+    const Frame hybrid = render(s.engine, settingsFor(size, frame::ScatterMethod::Hybrid, 1), 2);
     ASSERT_TRUE(hybrid.scatterActive);
     for (const char* name : {"shadow_volumes", "shadow_map"}) {
         EXPECT_FALSE(contains(hybrid.plan, name)) << name << " is in the plan";
@@ -82,7 +82,7 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     }
     EXPECT_TRUE(contains(hybrid.timed, "scatter_hybrid"));
     // No marching: 1 and 4096 steps give bit-identical images (any marched step would change the rounding).
-    const Frame hybrid4096 = render(s.engine, settingsFor(size, passes::ScatterMethod::Hybrid, 4096), 2);
+    const Frame hybrid4096 = render(s.engine, settingsFor(size, frame::ScatterMethod::Hybrid, 4096), 2);
     EXPECT_EQ(hybrid.scatter, hybrid4096.scatter) << "hybrid marched although no caster can shadow the view";
     // The image is the lit integral: vs the reference (quadrature, <= 7e-6 per ray) and vs full at 512
     // steps (which does use a shadow map, of the room only: texel acne-free since nothing occludes).
@@ -94,7 +94,7 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     // ~7e-6 per-ray accuracy of tests/math -- an unexplained residual, reported in docs/scattering.md.
     EXPECT_LE(e.relRmse, 1e-3);
     EXPECT_LE(e.maxRelAway, 1e-2);
-    const Frame full = render(s.engine, settingsFor(size, passes::ScatterMethod::Full, 512), 2);
+    const Frame full = render(s.engine, settingsFor(size, frame::ScatterMethod::Full, 512), 2);
     EXPECT_TRUE(contains(full.timed, "shadow_map")) << "full marches against the shadow map";
     const double vsFull = relRmse(hybrid.scatter, full.scatter);
     std::printf("[NoOccluder] hybrid vs full@512: relRMSE %.3e\n", vsFull);

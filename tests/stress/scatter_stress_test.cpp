@@ -109,7 +109,7 @@ std::vector<Case> cases() {
     return out;
 }
 
-class ScatterStress : public GpuTest, public ::testing::WithParamInterface<std::tuple<int, passes::ScatterMethod>> {};
+class ScatterStress : public GpuTest, public ::testing::WithParamInterface<std::tuple<int, frame::ScatterMethod>> {};
 
 TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
     static const std::vector<Case> all = cases();
@@ -139,20 +139,20 @@ TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
     }
 }
 
-std::string stressName(const ::testing::TestParamInfo<std::tuple<int, passes::ScatterMethod>>& p) {
+std::string stressName(const ::testing::TestParamInfo<std::tuple<int, frame::ScatterMethod>>& p) {
     static const std::vector<Case> all = cases();
     return all[size_t(std::get<0>(p.param))].name + "_" + methodName(std::get<1>(p.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ScatterStress,
-                         ::testing::Combine(::testing::Range(0, 16), ::testing::Values(passes::ScatterMethod::Full, passes::ScatterMethod::Hybrid)),
+                         ::testing::Combine(::testing::Range(0, 16), ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
                          stressName);
 
 TEST(ScatterStressCases, CountMatchesInstantiation) { EXPECT_EQ(cases().size(), 16u); }
 
 // Scaled scenes: every length x k, sigma x 1/k, intensity x k^2 (1/d^2 and dt scale as 1/k^2 and k):
 // the scatter AOV is the same image. Bounded by fp32 and the shadow map (same texels in angle).
-class ScaledScene : public GpuTest, public ::testing::WithParamInterface<std::tuple<double, passes::ScatterMethod>> {};
+class ScaledScene : public GpuTest, public ::testing::WithParamInterface<std::tuple<double, frame::ScatterMethod>> {};
 
 TEST_P(ScaledScene, EqualsUnscaled) {
     const auto [k, method] = GetParam();
@@ -182,8 +182,8 @@ TEST_P(ScaledScene, EqualsUnscaled) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, ScaledScene,
-                         ::testing::Combine(::testing::Values(1e-3, 1e4), ::testing::Values(passes::ScatterMethod::Full, passes::ScatterMethod::Hybrid)),
-                         [](const ::testing::TestParamInfo<std::tuple<double, passes::ScatterMethod>>& p) {
+                         ::testing::Combine(::testing::Values(1e-3, 1e4), ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
+                         [](const ::testing::TestParamInfo<std::tuple<double, frame::ScatterMethod>>& p) {
                              return std::string(std::get<0>(p.param) < 1.0 ? "Scale1em3" : "Scale1e4") + "_" + methodName(std::get<1>(p.param));
                          });
 

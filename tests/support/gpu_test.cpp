@@ -44,7 +44,6 @@ RenderResult renderScene(const scene::Scene& scene, const render::RendererSettin
     for (int k = 0; k < frames; ++k) {
         render::FrameRequest req;
         req.time = double(k) / fps;
-        req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
         if (k == frames - 1) req.readback = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Depth};
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);

@@ -24,8 +24,8 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     const scene::Scene scene = temporalScene(GetParam());
     const int frames = 32;
     const uint32_t size = 96;
-    const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
-    const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
+    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
+    const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
     size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0;
     for (int k = 0; k < frames; ++k) {
         const auto& h = hybrid.scatter[size_t(k)];
@@ -89,11 +89,11 @@ TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {
     const scene::Mesh cross = crossMesh(0.35f, 0.06f, 10);
     const size_t triangles = cross.indices.size() / 3;
     ASSERT_TRUE(cross.closed);
-    ASSERT_GT(triangles, render::GpuScene::kMaskHullTriangles);
+    ASSERT_GT(triangles, frame::GpuScene::kMaskHullTriangles);
     const auto hull = scene::convexHull(cross.positions);
     ASSERT_TRUE(hull);
     EXPECT_LE(hull->indices.size() / 3 * 4, triangles);
-    EXPECT_LE(hull->indices.size() / 3, render::GpuScene::kMaskHullMaxTriangles);
+    EXPECT_LE(hull->indices.size() / 3, frame::GpuScene::kMaskHullMaxTriangles);
     std::printf("[ temporal ] cross: %zu triangles, hull %zu\n", triangles, hull->indices.size() / 3);
 }
 
@@ -106,8 +106,8 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
     scene.camera.cameraToWorld = lookAtCameraToWorld(scene.light.position + glm::vec3(0.05f, -0.05f, 0.0f),
                                                      scene.light.position + scene.light.direction, {0.0f, 0.0f, -1.0f});
     for (int pcf : {0, 3}) {
-        const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, 12, 64, 16, 256, pcf);
-        const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, 12, 64, 16, 256, pcf);
+        const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, 12, 64, 16, 256, pcf);
+        const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, 12, 64, 16, 256, pcf);
         int masked = 0;
         for (size_t k = 0; k < hybrid.surface.size(); ++k) {
             EXPECT_EQ(temporal.surface[k], hybrid.surface[k]) << "PCF radius " << pcf << ", frame " << k;

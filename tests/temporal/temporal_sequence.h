@@ -30,7 +30,7 @@ inline ImageDiff diffAgainst(const std::vector<float>& got, const std::vector<fl
     return d;
 }
 
-inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
+inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
                                uint32_t shadowMapSize, int pcfRadius = 1) {
     auto& ctx = gpuContext();
     render::RendererSettings settings;
@@ -46,7 +46,6 @@ inline Sequence renderSequence(const scene::Scene& scene, passes::ScatterMethod 
     for (int k = 0; k < frames; ++k) {
         render::FrameRequest req;
         req.time = double(k) / 30.0;
-        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
         req.readback = {render::Aov::Scatter, render::Aov::Mask, render::Aov::Surface, render::Aov::Depth};
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);

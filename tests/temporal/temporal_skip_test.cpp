@@ -31,11 +31,11 @@ float maxAbsDiff(const std::vector<float>& a, const std::vector<float>& b) {
 
 class TemporalRun {
 public:
-    TemporalRun(const scene::Scene& scene, passes::ScatterMethod method, render::TemporalSettings ts = {}, uint32_t size = 64)
+    TemporalRun(const scene::Scene& scene, frame::ScatterMethod method, render::TemporalSettings ts = {}, uint32_t size = 64)
         : runner_(gpuContext(), 1), renderer_(gpuContext(), settings(method, ts, size)) {
         renderer_.setScene(scene);
     }
-    static render::RendererSettings settings(passes::ScatterMethod method, render::TemporalSettings ts, uint32_t size) {
+    static render::RendererSettings settings(frame::ScatterMethod method, render::TemporalSettings ts, uint32_t size) {
         render::RendererSettings s;
         s.width = s.height = size;
         s.method = method;
@@ -47,7 +47,6 @@ public:
     std::vector<float> frame(double t, bool reset = false) {
         render::FrameRequest req;
         req.time = t;
-        req.previousTime = t;
         req.reset = reset;
         req.readback = {render::Aov::Scatter};
         VkCommandBuffer cmd = runner_.begin(frame_);
@@ -67,7 +66,7 @@ private:
 using TemporalSkip = GpuTest;
 
 TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
-    TemporalRun run(temporalScene(Motion::Translation), passes::ScatterMethod::Temporal);
+    TemporalRun run(temporalScene(Motion::Translation), frame::ScatterMethod::Temporal);
     const auto first = run.frame(0.5);
     EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Full);
     for (int k = 0; k < 3; ++k) {
@@ -86,8 +85,8 @@ TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
 
 TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
     const scene::Scene scene = temporalScene(Motion::Translation);
-    TemporalRun run(scene, passes::ScatterMethod::Temporal);
-    TemporalRun hybrid(scene, passes::ScatterMethod::Hybrid);
+    TemporalRun run(scene, frame::ScatterMethod::Temporal);
+    TemporalRun hybrid(scene, frame::ScatterMethod::Hybrid);
     run.frame(0.0);
     run.frame(0.1);
     EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Masked);
@@ -136,7 +135,7 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
 TEST_F(TemporalSkip, PeriodicRefreshLikeThePaper) {
     render::TemporalSettings ts;
     ts.refresh = 3;
-    TemporalRun run(temporalScene(Motion::Translation), passes::ScatterMethod::Temporal, ts);
+    TemporalRun run(temporalScene(Motion::Translation), frame::ScatterMethod::Temporal, ts);
     std::vector<render::TemporalMode> modes;
     for (int k = 0; k < 7; ++k) {
         run.frame(k / 30.0);
@@ -154,8 +153,8 @@ TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
     render::TemporalSettings ts;
     ts.maskThreshold = 0.3f;
     ts.probeInterval = 4;
-    TemporalRun run(scene, passes::ScatterMethod::Temporal, ts);
-    TemporalRun hybrid(scene, passes::ScatterMethod::Hybrid, ts);
+    TemporalRun run(scene, frame::ScatterMethod::Temporal, ts);
+    TemporalRun hybrid(scene, frame::ScatterMethod::Hybrid, ts);
     std::vector<render::TemporalDecision> d;
     for (int k = 0; k < 8; ++k) {
         auto t = run.frame(k / 30.0);

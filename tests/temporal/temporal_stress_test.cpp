@@ -45,8 +45,8 @@ TEST_P(TemporalStress, HistoryStaysFiniteAndExact) {
     c.apply(scene);
     const int frames = 10;
     const uint32_t size = 48;
-    const Sequence temporal = renderSequence(scene, passes::ScatterMethod::Temporal, frames, size, 16, 256);
-    const Sequence hybrid = renderSequence(scene, passes::ScatterMethod::Hybrid, frames, size, 16, 256);
+    const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, 16, 256);
+    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, 16, 256);
     int masked = 0;
     for (int k = 0; k < frames; ++k) {
         const auto& t = temporal.scatter[size_t(k)];

@@ -32,7 +32,7 @@ namespace {
 
 struct Config {
     std::string name;
-    passes::ScatterMethod method = passes::ScatterMethod::Hybrid;
+    frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t refresh = 0;
     float threshold = 0.5f;
 };
@@ -142,7 +142,6 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     for (int k = 0; k < total; ++k) {
         render::FrameRequest req;
         req.time = double(k) / o.fps;
-        req.previousTime = k > 0 ? double(k - 1) / o.fps : req.time;
         // Beauty too: without a beauty read-back (or output) the frame graph culls `combine`.
         req.readback = {render::Aov::Scatter, render::Aov::Mask, render::Aov::Beauty};
         // Rotate the order so no configuration always runs right after another.
@@ -329,12 +328,12 @@ int run(int argc, char** argv) {
     if (names.empty()) throwBadInput("--scenes: empty list");
     for (const auto& n : names) makeBenchScene(n, o.roomFile);  // validate names before the long run
 
-    std::vector<Config> configs = {{"hybrid", passes::ScatterMethod::Hybrid, 0, 0.5f}};
+    std::vector<Config> configs = {{"hybrid", frame::ScatterMethod::Hybrid, 0, 0.5f}};
     if (o.thresholdSweep) {
-        configs.push_back({"temporal-always-masked", passes::ScatterMethod::Temporal, 0, 2.0f});
+        configs.push_back({"temporal-always-masked", frame::ScatterMethod::Temporal, 0, 2.0f});
     } else {
-        configs.push_back({"temporal", passes::ScatterMethod::Temporal, 0, render::TemporalSettings{}.maskThreshold});
-        configs.push_back({"temporal-r3", passes::ScatterMethod::Temporal, 3, render::TemporalSettings{}.maskThreshold});
+        configs.push_back({"temporal", frame::ScatterMethod::Temporal, 0, render::TemporalSettings{}.maskThreshold});
+        configs.push_back({"temporal-r3", frame::ScatterMethod::Temporal, 3, render::TemporalSettings{}.maskThreshold});
     }
     auto ctx = vk::Context::createHeadless();
     const char* threads = std::getenv("LP_NUM_THREADS");

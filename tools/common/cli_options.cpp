@@ -121,14 +121,14 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     return r;
 }
 
-std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name) {
-    if (name == "full") return passes::ScatterMethod::Full;
-    if (name == "hybrid") return passes::ScatterMethod::Hybrid;
-    if (name == "temporal") return temporalOf<passes::ScatterMethod>();
+std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name) {
+    if (name == "full") return frame::ScatterMethod::Full;
+    if (name == "hybrid") return frame::ScatterMethod::Hybrid;
+    if (name == "temporal") return temporalOf<frame::ScatterMethod>();
     return std::nullopt;
 }
 
-bool temporalAvailable() { return temporalOf<passes::ScatterMethod>().has_value(); }
+bool temporalAvailable() { return temporalOf<frame::ScatterMethod>().has_value(); }
 
 void checkMethodName(const std::string& name, const char* option) {
     if (name == "temporal" && !temporalAvailable())

@@ -19,7 +19,7 @@ struct SceneOptions {
     std::optional<float> g;
     uint32_t shadowMapSize = 1024;
     int pcfRadius = 1;
-    float biasConstant = 1.25f, biasSlope = 4.0f;  // as passes::ShadowMapSettings
+    float biasConstant = 1.25f, biasSlope = 4.0f;  // as frame::ShadowMapSettings
     float ambient = 0.02f;
     std::string method = "hybrid";
     uint32_t steps = 64;
@@ -33,7 +33,7 @@ scene::Scene loadSceneWithOverrides(const SceneOptions& o);
 // The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);
 // "full" | "hybrid" | "temporal" (when this build's renderer has it); nullopt for anything else.
-std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name);
+std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name);
 bool temporalAvailable();
 // Throws BadInput naming `option` for unknown names and for "temporal" in a build without it.
 void checkMethodName(const std::string& name, const char* option);

@@ -69,7 +69,6 @@ RunResult runFrames(const vk::Context& ctx, const scene::Scene& scene, const Run
         rec.time = double(k) / config.fps;
         render::FrameRequest req;
         req.time = rec.time;
-        req.previousTime = k > 0 ? double(k - 1) / config.fps : req.time;
         const bool compared = isComparedFrame(config, rec.frame);
         if (compared) req.readback = config.readback;
 

@@ -80,7 +80,6 @@ int run(int argc, char** argv) {
         auto t0 = std::chrono::steady_clock::now();
         tavs::render::FrameRequest req;
         req.time = double(k) / fps;
-        req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
         req.readback = readback;
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);

@@ -64,9 +64,9 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
     r.width = s.width;
     r.height = s.height;
     switch (s.method) {
-        case Method::Full: r.method = passes::ScatterMethod::Full; break;
-        case Method::Hybrid: r.method = passes::ScatterMethod::Hybrid; break;
-        case Method::Temporal: r.method = passes::ScatterMethod::Temporal; break;
+        case Method::Full: r.method = frame::ScatterMethod::Full; break;
+        case Method::Hybrid: r.method = frame::ScatterMethod::Hybrid; break;
+        case Method::Temporal: r.method = frame::ScatterMethod::Temporal; break;
         default: throwBadInput("Settings: unknown method");
     }
     r.steps = s.steps;
@@ -98,7 +98,7 @@ void checkSampledShadowFormat(const vk::Context& ctx, VkFormat format) {
 }
 
 // The host's shadow map as the renderer takes it; throws BadInput naming the problem.
-render::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
+frame::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     if (!sm.image || !sm.view) throwBadInput("record: shadowMap needs its image and view");
     if (!(graph::aspectOf(sm.format) & VK_IMAGE_ASPECT_DEPTH_BIT)) throwBadInput("record: shadowMap.format must be a depth format");
     if (sm.width == 0 || sm.height == 0 || sm.width > 16384 || sm.height > 16384)
@@ -106,7 +106,7 @@ render::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     if (sm.layout == VK_IMAGE_LAYOUT_UNDEFINED || sm.layout == VK_IMAGE_LAYOUT_PREINITIALIZED)
         throwBadInput("record: shadowMap.layout must be the layout its depths are in (not UNDEFINED)");
     if (!finite(sm.lightViewProj, 16)) throwBadInput("record: shadowMap.lightViewProj must be finite");
-    render::HostShadowMap m;
+    frame::HostShadowMap m;
     m.image.image = sm.image;
     m.image.view = sm.view;
     m.image.depthView = sm.view;
@@ -161,8 +161,8 @@ public:
             m.normals.assign(m.positions.size(), glm::vec3(0, 1, 0));  // shading normals are the host's business
             scene::buildAdjacency(m);
             *id = MeshId(scene_.meshes.size());
-            scene_.meshes.push_back(std::move(m));
-            renderer_->setScene(scene_);
+            scene_.meshes.push_back(m);  // kept for rebuild() (setSettings)
+            renderer_->addMesh(std::move(m));
         });
     }
 
@@ -220,7 +220,7 @@ public:
                                                      : graph::ImageState{};
             host.clearDepth = in.depth.clearDepth;
             host.world = &world_;
-            render::HostShadowMap shadowMap;
+            frame::HostShadowMap shadowMap;
             if (in.shadowMap) {
                 shadowMap = hostShadowMap(*in.shadowMap);
                 if (in.shadowMap->format != sampledShadowFormat_) {  // queried once per format, not per frame

@@ -1,5 +1,5 @@
 // The frame graph: passes declare what they read and write with typed, versioned handles; compile()
-// culls passes whose results nothing uses, orders the rest and derives every layout transition and
+// culls passes whose results nothing uses, checks that the rest run in declaration order and derives every layout transition and
 // memory barrier from the access table (access.h); execute() records into a command buffer through a
 // Backend (Vulkan, or a null backend in the unit tests). Built anew every frame (Filament-style);
 // persistent resources (persistent.h) carry images and their sync state across frames.

@@ -114,7 +114,7 @@ void FrameGraph::execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNu
     emit(g.plan.finalImageBarriers, g.plan.finalBufferBarriers);
 
     // Only sync state is written back; whether the contents are meaningful is the caller's call
-    // (HistoryImage::commit).
+    // (PersistentImage::setValid).
     for (uint32_t id = 0; id < count; ++id) {
         const Resource& r = g.resources[id];
         if (r.kind != ResourceKind::Persistent || !g.used[id]) continue;

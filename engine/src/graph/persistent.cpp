@@ -49,39 +49,4 @@ void PersistentBuffer::release() {
     valid_ = false;
 }
 
-// ---- HistoryImage ----
-
-HistoryImage::HistoryImage(const std::string& name, VkImageUsageFlags usage)
-    : images_{{name + ".0", usage}, {name + ".1", usage}} {}
-
-void HistoryImage::ensure(PersistentAllocator& alloc, const ImageDesc& desc) {
-    // PersistentImage::ensure invalidates a recreated image; a history is only as good as both halves.
-    const bool recreate = !(images_[0].exists() && images_[0].physical().desc == desc && images_[1].exists() &&
-                            images_[1].physical().desc == desc);
-    images_[0].ensure(alloc, desc);
-    images_[1].ensure(alloc, desc);
-    if (recreate) reset();
-}
-
-bool HistoryImage::hasHistory() const { return images_[1 - current_].valid(); }
-PersistentImage& HistoryImage::previous() { return images_[1 - current_]; }
-PersistentImage& HistoryImage::current() { return images_[current_]; }
-
-void HistoryImage::commit() {
-    images_[current_].setValid(true);
-    current_ = 1 - current_;
-    // The new write target holds two-frame-old data; it becomes valid again when it is committed.
-    images_[current_].setValid(false);
-}
-
-void HistoryImage::reset() {
-    images_[0].setValid(false);
-    images_[1].setValid(false);
-}
-
-void HistoryImage::release() {
-    images_[0].release();
-    images_[1].release();
-}
-
 }  // namespace tavs::graph

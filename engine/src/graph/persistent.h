@@ -1,7 +1,6 @@
 // Resources that survive across frames: history images (the previous frame's scattering), stencil
-// attachments, previous-frame data. They own their physical resource and its sync state, are recreated
-// when their description changes (resize), and are never aliased. HistoryImage keeps two images and
-// swaps them every frame (Granite-style): previous() is last frame's result, current() this frame's.
+// attachments, readback buffers. They own their physical resource and its sync state, are recreated
+// when their description changes (resize; the contents are then invalid), and are never aliased.
 #pragma once
 #include <string>
 
@@ -75,24 +74,6 @@ private:
     VkPipelineStageFlags2 stages_ = VK_PIPELINE_STAGE_2_NONE;
     VkAccessFlags2 access_ = VK_ACCESS_2_NONE;
     bool valid_ = false;
-};
-
-// Two images swapped each frame. hasHistory() is false on the first frame, after reset() and after a
-// resize; the frame that writes current() calls commit() to make it next frame's previous().
-class HistoryImage {
-public:
-    HistoryImage(const std::string& name, VkImageUsageFlags usage);
-    void ensure(PersistentAllocator& alloc, const ImageDesc& desc);  // resize -> history lost
-    bool hasHistory() const;
-    PersistentImage& previous();
-    PersistentImage& current();
-    void commit();  // current becomes previous (valid), the other becomes the next write target
-    void reset();   // forget the history (host reset, camera moved, ...)
-    void release();
-
-private:
-    PersistentImage images_[2];
-    int current_ = 0;
 };
 
 }  // namespace tavs::graph

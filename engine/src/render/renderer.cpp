@@ -4,20 +4,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "passes/publish_pass.h"
 #include "passes/readback_pass.h"
+#include "passes/upload_pass.h"
 #include "vk/check.h"
 
 namespace tavs::render {
 namespace {
-
-void expand(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b) {
-    for (int i = 0; i < 8; ++i) {
-        glm::vec3 c((i & 1) ? b.x : a.x, (i & 2) ? b.y : a.y, (i & 4) ? b.z : a.z);
-        glm::vec3 w = glm::vec3(m * glm::vec4(c, 1.0f));
-        mn = glm::min(mn, w);
-        mx = glm::max(mx, w);
-    }
-}
 
 uint32_t bytesPerPixel(Aov a) { return a == Aov::Depth ? 4 : a == Aov::Mask ? 1 : 16; }
 
@@ -39,8 +32,24 @@ VkFormat surfaceDepthFormat(VkFormat stencilFormat) {
     return stencilFormat == VK_FORMAT_D32_SFLOAT_S8_UINT ? stencilFormat : passes::kDepthFormat;
 }
 
+TemporalFrameSettings temporalSettings(const RendererSettings& s) {
+    TemporalFrameSettings t;
+    t.decisions = s.temporal;
+    t.maskDilationTexels = s.maskDilationTexels;
+    t.surfacePcfRadius = s.surface.pcfRadius;
+    t.steps = s.steps;
+    t.shadow = s.shadow;
+    return t;
+}
 
-constexpr float kNoShadowCasters = 2.0f;  // FrameUniforms::lightPlane.w: lit, but nothing can shadow
+const RendererSettings& checked(const RendererSettings& s) {
+    if (s.width == 0 || s.height == 0 || s.width > 16384 || s.height > 16384)
+        throwBadInput("image size must be between 1x1 and 16384x16384");
+    if (s.shadow.size < 16 || s.shadow.size > 16384) throwBadInput("shadow map size must be between 16 and 16384");
+    if (s.framesInFlight == 0 || s.framesInFlight > 8) throwBadInput("frames in flight must be 1..8");
+    if (s.steps == 0 || s.steps > 4096) throwBadInput("steps must be between 1 and 4096");
+    return s;
+}
 
 }  // namespace
 
@@ -61,32 +70,19 @@ std::optional<Aov> aovFromName(const std::string& name) {
     return std::nullopt;
 }
 
+
 Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
     : ctx_(ctx),
-      settings_(settings),
+      settings_(checked(settings)),
       memory_(ctx),
       resources_(ctx, memory_),
       backend_(ctx, resources_, settings.framesInFlight),
       stencilFormat_(chooseStencilFormat(ctx)),
-      shadowMapPass_(ctx),
-      surfacePass_(ctx, surfaceDepthFormat(stencilFormat_)),
-      combinePass_(ctx),
-      depthToDistancePass_(ctx),
-      shadowVolumePass_(ctx),
-      scatterPass_(ctx, stencilFormat_),
-      maskPass_(ctx, stencilFormat_),
-      maskViewPass_(ctx, stencilFormat_),
-      coverage_(ctx, settings.framesInFlight),
-      temporal_(settings.temporal) {
-    if (settings.width == 0 || settings.height == 0 || settings.width > 16384 || settings.height > 16384)
-        throwBadInput("image size must be between 1x1 and 16384x16384");
-    if (settings.shadow.size < 16 || settings.shadow.size > 16384) throwBadInput("shadow map size must be between 16 and 16384");
-    if (settings.framesInFlight == 0 || settings.framesInFlight > 8) throwBadInput("frames in flight must be 1..8");
-    if (settings.steps == 0 || settings.steps > 4096) throwBadInput("steps must be between 1 and 4096");
+      passes_(ctx, stencilFormat_, surfaceDepthFormat(stencilFormat_)),
+      temporal_(ctx, resources_, passes_, stencilFormat_, temporalSettings(settings), settings.framesInFlight) {
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
     samplers_.shadowCompareReversedZ = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true, true);
     samplers_.nearestClamp = vk::Sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
-    samplers_.linearClamp = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     for (uint32_t i = 0; i < settings.framesInFlight; ++i)
         uniforms_.emplace_back(resources_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
                                "frame_uniforms." + std::to_string(i));
@@ -95,14 +91,11 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
 }
 
 Renderer::~Renderer() {
-    // Persistent resources go first, while the allocators they came from still exist.
+    // Persistent resources go first, while the allocators they came from still exist (the temporal
+    // frame's history is a member declared after the allocators, so it goes before them too).
     noShadow_.release();
-    scatterHistory_.release();
-    surfaceHistory_.release();
-    distanceHistory_.release();
     scatterOutput_.release();
     maskOutput_.release();
-    motionMask_.release();
     readback_.clear();
     gpuScene_.reset();
     uniforms_.clear();
@@ -111,44 +104,18 @@ Renderer::~Renderer() {
 
 void Renderer::setScene(const scene::Scene& scene) {
     scene_ = scene;
-    gpuScene_ = std::make_unique<GpuScene>(resources_, scene_);
-    scatterHistory_.setValid(false);
-    temporal_.reset();
-    historyWorld_.clear();
-    // Bounds over the whole animation: the light's frustum must contain every position a mover takes.
-    motionBoundsMin_ = glm::vec3(std::numeric_limits<float>::max());
-    motionBoundsMax_ = glm::vec3(-std::numeric_limits<float>::max());
-    float duration = 0.0f;
-    for (const auto& a : scene_.animations) duration = std::max(duration, a.duration);
-    const int samples = duration > 0.0f ? 64 : 1;
-    const auto items = scene::drawItems(scene_);
-    for (int s = 0; s < samples; ++s) {
-        auto world = scene_.worldTransforms(samples > 1 ? duration * double(s) / double(samples - 1) : 0.0);
-        for (const auto& it : items) {
-            if (s > 0 && !it.moving) continue;
-            const auto& m = scene_.meshes[it.mesh];
-            if (m.positions.empty()) continue;
-            expand(motionBoundsMin_, motionBoundsMax_, world[it.node], m.boundsMin, m.boundsMax);
-        }
-    }
-    if (motionBoundsMin_.x > motionBoundsMax_.x) {
-        motionBoundsMin_ = glm::vec3(-1.0f);
-        motionBoundsMax_ = glm::vec3(1.0f);
-    }
+    gpuScene_ = std::make_unique<frame::GpuScene>(resources_, scene_);
+    temporal_.invalidate();
+    lightBounds_.fitAnimation(scene_);
 }
 
-float Renderer::maskDilation() const {
-    // Slab half-width: maskDilationTexels shadow-map texels (spot: the largest angle a texel subtends,
-    // so the slab covers every medium point a bilinear lookup could connect to a texel the object
-    // covers; directional: a texel's width in scene units). See setShadowProjection.
-    // A masked surface pass also needs the surface's PCF taps covered: (2r+1)^2 bilinear lookups read
-    // texels up to r + 1 texels away per axis, (r + 1) sqrt(2) in all (+ margin for rounding).
-    float texels = settings_.maskDilationTexels;
-    if (maskSurface_) texels = std::max(texels, float(settings_.surface.pcfRadius + 1) * 1.41421356f + 0.25f);
-    return texels * light_.shadowTexel;
+void Renderer::addMesh(scene::Mesh mesh) {
+    if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::addMesh before setScene");
+    scene_.meshes.push_back(std::move(mesh));
+    gpuScene_->addMesh(scene_.meshes.back());
 }
 
-void Renderer::setShadowProjection(const HostShadowMap* hostMap) {
+void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
     if (!hostMap) {
         // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
         // largest angle, 2 tan(fov / 2) / n (d atan(u) <= du).
@@ -158,7 +125,7 @@ void Renderer::setShadowProjection(const HostShadowMap* hostMap) {
         return;
     }
     const auto& desc = hostMap->image.desc;
-    const ShadowProjection p = analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
+    const frame::ShadowProjection p = frame::analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
     light_.viewProj = hostMap->viewProj;
     light_.shadowTexel = p.texel;
     light_.shadowReversedZ = hostMap->reversedZ;
@@ -167,94 +134,6 @@ void Renderer::setShadowProjection(const HostShadowMap* hostMap) {
         light_.fov = 2.0f * p.halfFov;  // the widest ray of the map, for where mask slabs may start
         light_.znear = 0.0f;            // the host's near plane is unknown: assume geometry at any distance
     }
-}
-
-bool Renderer::cameraNearMovers(const std::vector<uint32_t>& movers) const {
-    // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
-    // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
-    const auto& items = gpuScene_->items();
-    const bool directional = light_.type == scene::LightType::Directional;
-    const float reach = 2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar;
-    const glm::vec3 seg = directional ? -light_.direction * reach : light_.position - camera_.position;
-    const float delta = 2.0f * maskDilation();
-    for (const auto* pose : {&historyWorld_, &world_}) {
-        for (uint32_t i : movers) {
-            const auto& mesh = scene_.meshes[items[i].mesh];
-            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-            expand(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
-            float pad = directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light_.position) + glm::length(mx - mn));
-            pad += 1e-4f * glm::length(mx - mn);
-            if (segmentMayHitBox(camera_.position, seg, mn - pad, mx + pad)) return true;
-        }
-    }
-    return false;
-}
-
-void Renderer::decideTemporal(bool reset) {
-    const uint32_t w = settings_.width, h = settings_.height;
-    scatterHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
-    motionMask_.ensure(resources_, {stencilFormat_, w, h});
-    if (maskSurface_) {
-        surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
-        distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
-    }
-    const auto& items = gpuScene_->items();
-    movers_.clear();
-    for (uint32_t i = 0; i < items.size(); ++i)
-        if (items[i].moving && !scene_.meshes[items[i].mesh].indices.empty()) movers_.push_back(i);
-    if (historyWorld_.size() != world_.size()) historyWorld_ = world_;
-    bool moved = false;
-    for (uint32_t i : movers_) moved = moved || historyWorld_[items[i].node] != world_[items[i].node];
-
-    HistoryKey key;
-    key.camera = camera_;
-    key.light = light_;
-    key.sigmaA = scene_.medium.sigmaA;
-    key.sigmaS = scene_.medium.sigmaS;
-    key.g = scene_.medium.g;
-    key.steps = settings_.steps;
-    key.shadow = settings_.shadow;  // with a host map its extent and projection are in key.light
-    key.width = w;
-    key.height = h;
-    key.cameraVolumeCount = casters_.cameraVolumeCount;
-    std::optional<double> coverage = lastMaskCoverage();
-    lastTemporal_ = temporal_.decide(key, scatterHistory_.valid(), reset, moved, moved && cameraNearMovers(movers_), coverage);
-    pendingKey_ = key;
-    commitHistory_ = true;
-}
-
-passes::SurfaceOutputs Renderer::addTemporalSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow,
-                                                    graph::ImageHandle* mask) {
-    passes::SurfaceTargets t;
-    t.images = {g.usePersistent(surfaceHistory_), g.usePersistent(distanceHistory_), g.usePersistent(motionMask_)};
-    if (lastTemporal_.mode == TemporalMode::Reused) return t.images;  // nothing moved: the history is the surface too
-    if (lastTemporal_.mode == TemporalMode::Masked) {
-        // The mask goes into the stencil of the camera's depth image; the surface pass then redraws
-        // only those pixels, and the scatter pass tests the same stencil.
-        t.images.depth = maskPass_.add(g, pf, t.images.depth, movers_, {&historyWorld_, &world_}, /*keepDepth*/ true);
-        t.masked = true;
-    }
-    passes::SurfaceOutputs out = surfacePass_.add(g, pf, shadow, &t);
-    if (t.masked) *mask = out.depth;
-    return out;
-}
-
-graph::ImageHandle Renderer::addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in,
-                                                graph::ImageHandle mask) {
-    in.target = g.usePersistent(scatterHistory_);
-    if (lastTemporal_.mode == TemporalMode::Reused) return in.target;
-    if (lastTemporal_.mode == TemporalMode::Masked)
-        in.mask = mask.valid() ? mask : maskPass_.add(g, pf, g.usePersistent(motionMask_), movers_, {&historyWorld_, &world_});
-    in.coverage = &coverage_;
-    if (!casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, in.distance, casters_.casters);
-    return scatterPass_.add(g, pf, in);
-}
-
-std::optional<double> Renderer::lastMaskCoverage() {
-    coverage_.collect();
-    const auto& r = coverage_.lastCompleted();
-    if (!r) return std::nullopt;
-    return r->pixels ? double(r->samples) / double(r->pixels) : 0.0;
 }
 
 void Renderer::setInstances(std::vector<scene::DrawItem> items) {
@@ -267,35 +146,13 @@ void Renderer::setInstances(std::vector<scene::DrawItem> items) {
     for (const auto& it : items)
         if (it.mesh >= scene_.meshes.size()) throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
     gpuScene_->setItems(std::move(items), scene_);
-    scatterHistory_.setValid(false);
-    temporal_.reset();
-    historyWorld_.clear();
-    hostBoundsSet_ = false;
+    temporal_.invalidate();
+    lightBounds_.forget();
 }
 
 const graph::PhysicalImage& Renderer::scatterResult() const {
-    if (!lastScatter_) throw Error(ErrorKind::Runtime, "no frame recorded yet");
-    return lastScatter_->physical();
-}
-
-void Renderer::growHostBounds() {
-    // The light's shadow frustum is fitted to these bounds; it must not change every frame (that would
-    // invalidate the temporal history), so the bounds only grow, by a quarter more than needed.
-    glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-    for (const auto& it : gpuScene_->items()) {
-        const auto& mesh = scene_.meshes[it.mesh];
-        if (mesh.positions.empty()) continue;
-        expand(mn, mx, world_[it.node], mesh.boundsMin, mesh.boundsMax);
-    }
-    if (mn.x > mx.x) return;
-    const bool inside = glm::all(glm::greaterThanEqual(mn, motionBoundsMin_)) && glm::all(glm::lessThanEqual(mx, motionBoundsMax_));
-    if (inside && hostBoundsSet_) return;
-    glm::vec3 nmn = hostBoundsSet_ ? glm::min(mn, motionBoundsMin_) : mn;
-    glm::vec3 nmx = hostBoundsSet_ ? glm::max(mx, motionBoundsMax_) : mx;
-    hostBoundsSet_ = true;
-    const glm::vec3 pad = 0.125f * (nmx - nmn) + 1e-3f;
-    motionBoundsMin_ = nmn - pad;
-    motionBoundsMax_ = nmx + pad;
+    if (!hostFrameRecorded_) throw Error(ErrorKind::Runtime, "no frame recorded yet");
+    return hostOutputIsHistory_ ? temporal_.scatterHistory().physical() : scatterOutput_.physical();
 }
 
 void Renderer::resize(uint32_t width, uint32_t height) {
@@ -306,183 +163,172 @@ void Renderer::resize(uint32_t width, uint32_t height) {
         for (auto& b : slot) b.reset();
 }
 
-void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequest& request) {
-    if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::record before setScene");
-    const uint32_t slot = uint32_t(frameNumber % settings_.framesInFlight);
+Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequest& request) {
     const uint32_t w = settings_.width, h = settings_.height;
-
+    FramePlan plan;
+    plan.host = request.host;
     const HostFrame* host = request.host;
     if (host) {
         if (!host->world || host->world->size() < gpuScene_->items().size()) throwBadInput("host frame: missing instance transforms");
         world_ = *host->world;
-        previousWorld_ = world_;
         camera_ = host->camera;
-        growHostBounds();
+        lightBounds_.growToContain(scene_, gpuScene_->items(), world_);
     } else {
         world_ = scene_.worldTransforms(request.time);
-        previousWorld_ = scene_.worldTransforms(request.previousTime);
-        camera_ = cameraState(scene_.camera, float(w) / float(h));
+        camera_ = frame::cameraState(scene_.camera, float(w) / float(h));
     }
     const scene::Light& sceneLight = host ? host->light : scene_.light;
-    light_ = lightState(sceneLight, motionBoundsMin_, motionBoundsMax_);
+    light_ = frame::lightState(sceneLight, lightBounds_.min(), lightBounds_.max());
     light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
     setShadowProjection(host ? host->shadowMap : nullptr);
-    SurfaceSettings surface = settings_.surface;
-    surface.shadowMapSize = settings_.shadow.size;
-    const auto items = gpuScene_->items();
-    casters_ = analyzeCasters(scene_, items, world_, light_, camera_.position,
-                              2.0f * glm::length(motionBoundsMax_ - motionBoundsMin_) + camera_.zfar);
+    const float rayReach = lightBounds_.reach() + camera_.zfar;
+    casters_ = frame::analyzeCasters(scene_, gpuScene_->items(), world_, light_, camera_.position, rayReach);
     scatterActive_ = light_.present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
-    const bool hybrid = settings_.method != passes::ScatterMethod::Full;  // temporal marches like hybrid
-    const bool temporal = scatterActive_ && settings_.method == passes::ScatterMethod::Temporal;
+    plan.hybrid = settings_.method != frame::ScatterMethod::Full;  // temporal marches like hybrid
+    plan.temporal = scatterActive_ && settings_.method == frame::ScatterMethod::Temporal;
     // The tool path's temporal method keeps the surface images too and redraws only masked pixels.
-    maskSurface_ = temporal && !host && surfacePass_.canMask();
-    commitHistory_ = false;
-    lastTemporal_ = {TemporalMode::Full, settings_.method == passes::ScatterMethod::Temporal ? "no in-scatter" : "not temporal"};
-    if (temporal) decideTemporal(request.reset);
-    // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
-    const bool needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !hybrid));
-    gpu::FrameUniforms u = frameUniforms(camera_, light_, scene_.medium, surface, w, h);
-    if (light_.present && casters_.casters.empty()) u.lightPlane.w = kNoShadowCasters;
-    u.ambient.w = maskDilation();
-    uniforms_[slot].upload(&u, sizeof(u));
-
-    passes::PassFrame pf;
-    pf.ctx = &ctx_;
-    pf.scene = gpuScene_.get();
-    pf.world = &world_;
-    pf.previousWorld = &previousWorld_;
-    pf.uniforms = uniforms_[slot].handle();
-    pf.width = w;
-    pf.height = h;
-    pf.cameraFar = camera_.zfar;
-    pf.samplers = &samplers_;
-    pf.light = &light_;
-
-    graph::FrameGraph g;
-    hostShadowMapUsed_ = needShadowMap && host && host->shadowMap;
-    graph::ImageHandle shadow;
-    if (hostShadowMapUsed_)
-        shadow = g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
-    else
-        shadow = needShadowMap ? shadowMapPass_.add(g, pf, settings_.shadow) : g.usePersistent(noShadow_);
-    passes::SurfaceOutputs surf;
-    graph::ImageHandle temporalMask;  // masked frames with a masked surface pass: the mask, in its depth image
-    if (host) {
-        graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);
-        surf.distance = depthToDistancePass_.add(g, pf, depth, host->clearDepth);
-    } else if (maskSurface_) {
-        surf = addTemporalSurface(g, pf, shadow, &temporalMask);
+    const bool maskSurface = plan.temporal && !host && passes_.surface.canMask();
+    if (plan.temporal) {
+        TemporalInputs in;
+        in.scene = &scene_;
+        in.gpuScene = gpuScene_.get();
+        in.world = &world_;
+        in.camera = &camera_;
+        in.light = &light_;
+        in.casters = &casters_;
+        in.rayReach = rayReach;
+        in.width = w;
+        in.height = h;
+        in.maskSurface = maskSurface;
+        in.reset = request.reset;
+        temporal_.decide(in);
     } else {
-        surf = surfacePass_.add(g, pf, shadow);
+        temporal_.idle(settings_.method == frame::ScatterMethod::Temporal ? "no in-scatter" : "not temporal");
     }
-    graph::ImageHandle scatter;
-    if (temporal) {
-        passes::ScatterInputs in;
-        in.shadowMap = shadow;
-        in.distance = surf.distance;
-        in.method = settings_.method;
-        in.steps = settings_.steps;
-        in.cameraVolumeCount = casters_.cameraVolumeCount;
-        scatter = addTemporalScatter(g, pf, in, temporalMask);
-    } else if (scatterActive_) {
-        passes::ScatterInputs in;
-        if (host) {
-            scatterOutput_.ensure(resources_, {passes::kHdrFormat, w, h});
-            in.target = g.usePersistent(scatterOutput_);
-        }
-        in.shadowMap = shadow;
-        in.distance = surf.distance;
-        in.method = settings_.method;
-        in.steps = settings_.steps;
-        in.cameraVolumeCount = casters_.cameraVolumeCount;
-        if (hybrid && !casters_.casters.empty()) in.volumes = shadowVolumePass_.add(g, pf, surf.distance, casters_.casters);
-        scatter = scatterPass_.add(g, pf, in);
+    // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
+    plan.needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !plan.hybrid));
+
+    frame::SurfaceSettings surface = settings_.surface;
+    surface.shadowMapSize = settings_.shadow.size;
+    gpu::FrameUniforms u = frame::frameUniforms(camera_, light_, scene_.medium, surface, w, h);
+    u.lightMode.x = !light_.present ? gpu::kLightAbsent : casters_.casters.empty() ? gpu::kLightUnshadowed : gpu::kLightShadowed;
+    u.mask.x = temporal_.maskDilation(light_, maskSurface);
+    plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
+    uniforms_[plan.slot].upload(&u, sizeof(u));
+
+    plan.pf.ctx = &ctx_;
+    plan.pf.scene = gpuScene_.get();
+    plan.pf.world = &world_;
+    plan.pf.uniforms = uniforms_[plan.slot].handle();
+    plan.pf.width = w;
+    plan.pf.height = h;
+    plan.pf.cameraFar = camera_.zfar;
+    plan.pf.samplers = &samplers_;
+    plan.pf.light = &light_;
+    return plan;
+}
+
+graph::ImageHandle Renderer::addShadowMap(graph::FrameGraph& g, const FramePlan& plan) {
+    const HostFrame* host = plan.host;
+    hostShadowMapUsed_ = plan.needShadowMap && host && host->shadowMap;
+    if (hostShadowMapUsed_) return g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
+    return plan.needShadowMap ? passes_.shadowMap.add(g, plan.pf, settings_.shadow) : g.usePersistent(noShadow_);
+}
+
+passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow) {
+    if (const HostFrame* host = plan.host) {
+        passes::SurfaceOutputs surf;
+        graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);
+        surf.distance = passes_.depthToDistance.add(g, plan.pf, depth, host->clearDepth);
+        return surf;
     }
-    if (host) {
-        lastScatter_ = settings_.method == passes::ScatterMethod::Temporal && scatterActive_ ? &scatterHistory_ : &scatterOutput_;
-        if (!scatterActive_) {
-            // Nothing scatters: the output is exactly zero.
-            scatterOutput_.ensure(resources_, {passes::kHdrFormat, w, h});
-            struct Clear {
-                graph::ImageHandle image;
-            };
-            const auto& c = g.addPass<Clear>(
-                "clear_scatter", [&](graph::PassBuilder& b, Clear& d) { d.image = b.write(g.usePersistent(scatterOutput_), graph::Access::TransferDst); },
-                [this](graph::PassContext& pc, const Clear& d) {
-                    VkClearColorValue zero{};
-                    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-                    ctx_.fn().vkCmdClearColorImage(pc.cmd(), pc.image(d.image).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
-                });
-            scatter = c.image;
-        }
-        // Leave the result readable by the host's shaders (the barrier comes from this declaration).
-        struct Publish {
-            graph::ImageHandle image;
-        };
-        g.addPass<Publish>(
-            "publish_scatter",
-            [&](graph::PassBuilder& b, Publish& d) {
-                d.image = b.read(scatter, graph::Access::ShaderSampled);
-                b.sideEffect();
-            },
-            [](graph::PassContext&, const Publish&) {});
-        if (settings_.exportMask) {
-            maskOutput_.ensure(resources_, {passes::kMaskViewFormat, w, h});
-            const bool masked = commitHistory_ && lastTemporal_.mode == TemporalMode::Masked;
-            const bool marchedAll = scatterActive_ && (!commitHistory_ || lastTemporal_.mode == TemporalMode::Full);
-            graph::ImageHandle view = maskViewPass_.add(g, pf, g.usePersistent(maskOutput_),
-                                                        masked ? g.usePersistent(motionMask_) : graph::ImageHandle{}, marchedAll ? 1.0f : 0.0f);
-            g.addPass<Publish>(
-                "publish_mask",
-                [&](graph::PassBuilder& b, Publish& d) {
-                    d.image = b.read(view, graph::Access::ShaderSampled);
-                    b.sideEffect();
-                },
-                [](graph::PassContext&, const Publish&) {});
-        }
-        executeFrame(g, cmd, frameNumber);
-        return;
+    if (plan.temporal && passes_.surface.canMask()) return temporal_.addSurface(g, plan.pf, shadow);
+    return passes_.surface.add(g, plan.pf, shadow);
+}
+
+graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow, graph::ImageHandle distance) {
+    if (!scatterActive_) return {};
+    passes::ScatterInputs in;
+    in.shadowMap = shadow;
+    in.distance = distance;
+    in.method = settings_.method;
+    in.steps = settings_.steps;
+    in.cameraVolumeCount = casters_.cameraVolumeCount;
+    if (plan.temporal) return temporal_.addScatter(g, plan.pf, in);
+    if (plan.host) {
+        scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
+        in.target = g.usePersistent(scatterOutput_);
     }
-    graph::ImageHandle beauty = combinePass_.add(g, pf, surf.radiance, scatter);
-    for (Aov a : request.readback) {
-        auto& target = readback_[slot][size_t(a)];
+    if (plan.hybrid && !casters_.casters.empty()) in.volumes = passes_.shadowVolume.add(g, plan.pf, distance, casters_.casters);
+    return passes_.scatter.add(g, plan.pf, in);
+}
+
+void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter) {
+    hostOutputIsHistory_ = plan.temporal;
+    hostFrameRecorded_ = true;
+    if (!scatterActive_) {
+        // Nothing scatters: the output is exactly zero.
+        scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
+        scatter = passes::addClearPass(g, plan.pf, "clear_scatter", g.usePersistent(scatterOutput_));
+    }
+    passes::addPublishPass(g, "publish_scatter", scatter);
+    if (!settings_.exportMask) return;
+    maskOutput_.ensure(resources_, {passes::kMaskViewFormat, settings_.width, settings_.height});
+    const bool marchedAll = scatterActive_ && temporal_.marchesAll();
+    graph::ImageHandle view = passes_.maskView.add(g, plan.pf, g.usePersistent(maskOutput_),
+                                                   temporal_.masked() ? g.usePersistent(temporal_.maskImage()) : graph::ImageHandle{},
+                                                   marchedAll ? 1.0f : 0.0f);
+    passes::addPublishPass(g, "publish_mask", view);
+}
+
+void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs, const passes::SurfaceOutputs& surf,
+                            graph::ImageHandle scatter, graph::ImageHandle beauty) {
+    for (Aov a : aovs) {
+        auto& target = readback_[plan.slot][size_t(a)];
         if (!target)
             target = std::make_unique<graph::PersistentBuffer>(std::string("readback_") + aovName(a), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-        target->ensure(resources_, {VkDeviceSize(w) * h * bytesPerPixel(a)});
-        graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : a == Aov::Depth ? surf.distance : scatter;
+        // Whole 32-bit words, so a fill pass covers every byte of a 1-byte-per-pixel AOV.
+        const VkDeviceSize bytes = VkDeviceSize(settings_.width) * settings_.height * bytesPerPixel(a);
+        target->ensure(resources_, {(bytes + 3) / 4 * 4});
         if (a == Aov::Mask) {
             // The stencil mask only exists on masked frames; otherwise every pixel (full) or none was marched.
-            const bool masked = commitHistory_ && lastTemporal_.mode == TemporalMode::Masked;
-            if (masked) passes::addReadbackPass(g, pf, aovName(a), g.usePersistent(motionMask_), *target);
-            else std::memset(target->physical().mapped, (scatterActive_ && lastTemporal_.mode == TemporalMode::Full) ? 1 : 0,
-                             size_t(target->physical().size));
+            if (temporal_.masked()) passes::addReadbackPass(g, plan.pf, aovName(a), g.usePersistent(temporal_.maskImage()), *target);
+            else passes::addReadbackFillPass(g, plan.pf, aovName(a), scatterActive_ && temporal_.marchesAll() ? 0x01010101u : 0u, *target);
             continue;
         }
-        if (src.valid()) passes::addReadbackPass(g, pf, aovName(a), src, *target);
-        else std::memset(target->physical().mapped, 0, size_t(target->physical().size));  // culled scatter: exactly zero
+        graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : a == Aov::Depth ? surf.distance : scatter;
+        if (src.valid()) passes::addReadbackPass(g, plan.pf, aovName(a), src, *target);
+        else passes::addReadbackFillPass(g, plan.pf, aovName(a), 0u, *target);  // culled scatter: exactly zero
     }
-    if (request.readback.empty()) g.markOutput(beauty);
+}
+
+void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequest& request) {
+    if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::record before setScene");
+    const FramePlan plan = prepareFrame(frameNumber, request);
+    graph::FrameGraph g;
+    frame::StagedUploads& uploads = gpuScene_->uploads();
+    uploads.retire(frameNumber, settings_.framesInFlight);
+    if (uploads.pending()) passes::addUploadPass(g, plan.pf, uploads.take(frameNumber));
+    graph::ImageHandle shadow = addShadowMap(g, plan);
+    passes::SurfaceOutputs surf = addSurface(g, plan, shadow);
+    graph::ImageHandle scatter = addScatter(g, plan, shadow, surf.distance);
+    if (plan.host) {
+        addHostOutputs(g, plan, scatter);
+    } else {
+        graph::ImageHandle beauty = passes_.combine.add(g, plan.pf, surf.radiance, scatter);
+        addReadbacks(g, plan, request.readback, surf, scatter, beauty);
+        if (request.readback.empty()) g.markOutput(beauty);
+    }
     executeFrame(g, cmd, frameNumber);
 }
 
 void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber) {
     g.compile();
     backend_.beginFrame(frameNumber);
-    coverage_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
+    temporal_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
     g.execute(backend_, cmd, frameNumber);
     lastPlan_ = g.plan();
-    finishTemporalFrame();
-}
-
-void Renderer::finishTemporalFrame() {
-    if (commitHistory_) {
-        // The recorded frame leaves a complete result in the persistent image (masked frames keep the
-        // rest from before): it becomes the history for the poses of this frame.
-        scatterHistory_.setValid(true);
-        historyWorld_ = world_;
-        temporal_.committed(lastTemporal_, pendingKey_);
-    }
+    temporal_.finishFrame();
 }
 
 std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {

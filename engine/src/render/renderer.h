@@ -1,6 +1,8 @@
-// The renderer: owns the GPU scene, the pass pipelines and the persistent resources, and builds the
-// frame graph for one frame (shadow map -> surface -> [scatter] -> combine -> [readbacks]) into a
-// command buffer it is handed. It never submits; the owned-device tools use vk::CommandRunner for that.
+// The renderer: owns the GPU scene, the passes and the persistent resources, and builds the frame
+// graph for one frame into a command buffer it is handed. Tool path: shadow map -> surface ->
+// [shadow volumes -> scatter] -> combine -> [readbacks]; host path: the host's depth -> distance ->
+// [shadow volumes -> scatter] -> published scatter image. The temporal method's state lives in
+// TemporalFrame. It never submits; the owned-device tools use vk::CommandRunner for that.
 #pragma once
 #include <array>
 #include <memory>
@@ -8,26 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "frame/casters.h"
+#include "frame/frame_setup.h"
+#include "frame/gpu_scene.h"
+#include "frame/host_shadow_map.h"
+#include "frame/light_bounds.h"
+#include "frame/settings.h"
 #include "graph/frame_graph.h"
 #include "graph/persistent.h"
-#include "passes/combine_pass.h"
-#include "passes/depth_to_distance_pass.h"
-#include "passes/mask_view_pass.h"
-#include "passes/motion_mask_pass.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
-#include "passes/shadow_volume_pass.h"
-#include "passes/shadow_map_pass.h"
 #include "passes/surface_pass.h"
-#include "render/casters.h"
-#include "render/frame_setup.h"
-#include "render/gpu_scene.h"
-#include "render/host_shadow_map.h"
+#include "render/pass_set.h"
+#include "render/temporal_frame.h"
 #include "render/temporal_state.h"
 #include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/memory.h"
-#include "vk/occlusion_counter.h"
 #include "vk/resources.h"
 #include "vk/vulkan_backend.h"
 
@@ -39,9 +38,9 @@ std::optional<Aov> aovFromName(const std::string& name);
 
 struct RendererSettings {
     uint32_t width = 512, height = 512;
-    passes::ShadowMapSettings shadow;
-    SurfaceSettings surface;
-    passes::ScatterMethod method = passes::ScatterMethod::Hybrid;
+    frame::ShadowMapSettings shadow;
+    frame::SurfaceSettings surface;
+    frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
     TemporalSettings temporal;
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
@@ -53,19 +52,18 @@ struct RendererSettings {
 // pass, the host's camera, light and instance transforms replace the scene's, and the scatter image is
 // the output (left readable by shaders).
 struct HostFrame {
-    CameraState camera;
+    frame::CameraState camera;
     scene::Light light;
     graph::PhysicalImage depth;      // the host's depth image (view: depth aspect)
     graph::ImageState depthState;    // as it arrives
     graph::ImageState depthFinal;    // as it must be left (layout UNDEFINED: leave it sampled)
     float clearDepth = 1.0f;
     const std::vector<glm::mat4>* world = nullptr;  // one per draw item node
-    const HostShadowMap* shadowMap = nullptr;       // the host's own shadow map, else tavs renders one
+    const frame::HostShadowMap* shadowMap = nullptr;       // the host's own shadow map, else tavs renders one
 };
 
 struct FrameRequest {
-    double time = 0.0;
-    double previousTime = 0.0;
+    double time = 0.0;  // scene time (seconds) the tool path evaluates the animation at
     bool reset = false;            // forget all history
     std::vector<Aov> readback;     // AOVs to copy to host buffers (owned-device tools)
     const HostFrame* host = nullptr;
@@ -79,6 +77,9 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     void setScene(const scene::Scene& scene);  // new geometry: the temporal history is dropped
+    // One more mesh (index scene().meshes.size() - 1), uploaded alone; nothing draws it until an
+    // instance list names it, so the history stays.
+    void addMesh(scene::Mesh mesh);
     // Change one part of the scene; the temporal method notices the change and recomputes the frame.
     void setCamera(const scene::Camera& camera) { scene_.camera = camera; }
     void setLight(const scene::Light& light) { scene_.light = light; }
@@ -104,31 +105,42 @@ public:
     std::optional<vk::FrameTimings> lastTimings();
     const graph::CompiledPlan& lastPlan() const { return lastPlan_; }
     const vk::Context& context() const { return ctx_; }
-    const LightState& light() const { return light_; }
-    const CameraState& camera() const { return camera_; }
-    const CasterAnalysis& casters() const { return casters_; }
+    const frame::LightState& light() const { return light_; }
+    const frame::CameraState& camera() const { return camera_; }
+    const frame::CasterAnalysis& casters() const { return casters_; }
     // Whether this frame computed in-scatter (false: no light or sigma_s = 0, the scatter passes are culled).
     bool scatterActive() const { return scatterActive_; }
     // Whether the last frame read the host's shadow map (false when it needed no shadow map).
     bool hostShadowMapUsed() const { return hostShadowMapUsed_; }
     // The temporal method's decision for the last recorded frame (mode Full for the other methods).
-    const TemporalDecision& lastTemporal() const { return lastTemporal_; }
+    const TemporalDecision& lastTemporal() const { return temporal_.decision(); }
     // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
-    std::optional<double> lastMaskCoverage();
+    std::optional<double> lastMaskCoverage() { return temporal_.lastMaskCoverage(); }
 
 private:
-    // The temporal method: the frame's decision (lastTemporal_, movers_), then its surface (maskSurface_:
-    // persistent images, redrawn under the mask on masked frames; *mask = the mask it drew) and scatter.
-    void decideTemporal(bool reset);
-    passes::SurfaceOutputs addTemporalSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow,
-                                              graph::ImageHandle* mask);
-    graph::ImageHandle addTemporalScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in,
-                                          graph::ImageHandle mask);
-    bool cameraNearMovers(const std::vector<uint32_t>& movers) const;
-    float maskDilation() const;
+    // This frame's decisions, made by prepareFrame() before any pass is added.
+    struct FramePlan {
+        const HostFrame* host = nullptr;
+        uint32_t slot = 0;           // frame-in-flight slot: uniforms and readback buffers
+        bool hybrid = false;         // bounded by shadow volumes (hybrid and temporal)
+        bool temporal = false;       // the temporal method runs (it needs something to scatter)
+        bool needShadowMap = false;
+        passes::PassFrame pf;
+    };
+    FramePlan prepareFrame(uint64_t frameNumber, const FrameRequest& request);
+    graph::ImageHandle addShadowMap(graph::FrameGraph& g, const FramePlan& plan);
+    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow);
+    // The scatter image (invalid when nothing scatters and there is no host output to fill).
+    graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow, graph::ImageHandle distance);
+    // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
+    void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
+    void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs, const passes::SurfaceOutputs& surf,
+                      graph::ImageHandle scatter, graph::ImageHandle beauty);
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
     // map or the host's (whose projection replaces light_.viewProj).
-    void setShadowProjection(const HostShadowMap* hostMap);
+    void setShadowProjection(const frame::HostShadowMap* hostMap);
+    // Compiles and records the frame's graph, then commits the temporal history.
+    void executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber);
 
     const vk::Context& ctx_;
     RendererSettings settings_;
@@ -137,56 +149,32 @@ private:
     vk::VulkanBackend backend_;
     passes::Samplers samplers_;
     VkFormat stencilFormat_;
-    passes::ShadowMapPass shadowMapPass_;
-    passes::SurfacePass surfacePass_;
-    passes::CombinePass combinePass_;
-    passes::DepthToDistancePass depthToDistancePass_;
-    passes::ShadowVolumePass shadowVolumePass_;
-    passes::ScatterPass scatterPass_;
-    passes::MotionMaskPass maskPass_;
-    passes::MaskViewPass maskViewPass_;
-    vk::OcclusionCounter coverage_;
+    PassSet passes_;
+    TemporalFrame temporal_;
 
     scene::Scene scene_;
-    std::unique_ptr<GpuScene> gpuScene_;
-    glm::vec3 motionBoundsMin_{0.0f}, motionBoundsMax_{0.0f};
+    std::unique_ptr<frame::GpuScene> gpuScene_;
+    frame::LightBounds lightBounds_;
     std::vector<vk::Buffer> uniforms_;  // one per frame in flight
     graph::PersistentImage noShadow_{"no_shadow", VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
     // Readback targets per AOV and frame-in-flight slot.
     std::vector<std::array<std::unique_ptr<graph::PersistentBuffer>, size_t(Aov::Count)>> readback_;
-    std::vector<glm::mat4> world_, previousWorld_;
-    CameraState camera_;
-    LightState light_;
-    CasterAnalysis casters_;
+    // This frame's inputs (they must outlive the graph's execution).
+    std::vector<glm::mat4> world_;
+    frame::CameraState camera_;
+    frame::LightState light_;
+    frame::CasterAnalysis casters_;
     bool scatterActive_ = false;
     bool hostShadowMapUsed_ = false;
-    // Temporal method: the persistent scatter image updated in place, the stencil mask, and the node
-    // transforms the history was computed with.
-    graph::PersistentImage scatterHistory_{"scatter_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    std::vector<glm::mat4> historyWorld_;
-    std::vector<uint32_t> movers_;  // this frame's moving draw items (temporal)
-    bool maskSurface_ = false;      // this frame keeps the surface images and redraws them under the mask
-    graph::PersistentImage surfaceHistory_{"surface_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage distanceHistory_{"distance_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    // Host path outputs: the scatter image of non-temporal frames (temporal frames publish the history)
+    // and the mask view.
     graph::PersistentImage scatterOutput_{"scatter_output", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-    const graph::PersistentImage* lastScatter_ = nullptr;
+    bool hostOutputIsHistory_ = false;
+    bool hostFrameRecorded_ = false;
     graph::PersistentImage maskOutput_{"mask_view", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    void growHostBounds();
-    bool hostBoundsSet_ = false;
-    void finishTemporalFrame();
-    // Compiles and records the frame's graph, then commits the temporal history.
-    void executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber);
-    TemporalState temporal_;
-    TemporalDecision lastTemporal_;
-    HistoryKey pendingKey_;
-    bool commitHistory_ = false;
     graph::CompiledPlan lastPlan_;
 };
 

@@ -9,19 +9,19 @@
 
 #include <glm/glm.hpp>
 
-#include "passes/shadow_map_pass.h"
-#include "render/frame_setup.h"
+#include "frame/settings.h"
+#include "frame/frame_setup.h"
 
 namespace tavs::render {
 
 // Everything besides moving objects that the scatter image depends on. Any change invalidates the history.
 struct HistoryKey {
-    CameraState camera;
-    LightState light;
+    frame::CameraState camera;
+    frame::LightState light;
     glm::vec3 sigmaA{0.0f}, sigmaS{0.0f};
     float g = 0.0f;
     uint32_t steps = 0;
-    passes::ShadowMapSettings shadow;
+    frame::ShadowMapSettings shadow;
     uint32_t width = 0, height = 0;
     uint32_t cameraVolumeCount = 0;
     friend bool operator==(const HistoryKey&, const HistoryKey&) = default;

@@ -1,15 +1,15 @@
 // Which draw items can cast a shadow the camera can see, and how many shadow volumes the camera starts
-// in: CPU-side decisions that let a frame skip the shadow-volume and marching work (issue: "skip what a
-// scene does not need") and make the hybrid bounds exact when the camera sits inside a shadow.
+// in: CPU-side decisions that let a frame skip the shadow-volume and marching work a scene does not need,
+// and make the hybrid bounds exact when the camera sits inside a shadow.
 #pragma once
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "render/frame_setup.h"
+#include "frame/frame_setup.h"
 #include "scene/scene.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 
 struct CasterAnalysis {
     std::vector<uint32_t> casters;   // indices into the draw items
@@ -25,10 +25,13 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
                               const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
                               float rayLength);
 
+// Grows [mn, mx] to contain the box [a, b] transformed by m (its eight corners).
+void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b);
+
 // Whether the segment p + s d, s in [0, 1], meets the box [mn, mx] (slab test).
 bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx);
 
 // Whether a world-space box may intersect the frustum of clip matrix m (Vulkan depth 0..1).
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx);
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

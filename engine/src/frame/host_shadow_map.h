@@ -8,9 +8,9 @@
 #include <glm/glm.hpp>
 
 #include "graph/frame_graph.h"
-#include "render/frame_setup.h"
+#include "frame/frame_setup.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 
 struct HostShadowMap {
     graph::PhysicalImage image;    // view: depth aspect
@@ -32,4 +32,4 @@ struct ShadowProjection {
 ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightState& light, uint32_t width, uint32_t height,
                                              const std::string& what);
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

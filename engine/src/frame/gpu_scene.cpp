@@ -1,14 +1,14 @@
-#include "render/gpu_scene.h"
+#include "frame/gpu_scene.h"
 
 #include <vector>
 
 #include "scene/adjacency.h"
 #include "scene/convex_hull.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 namespace {
 
-void upload(vk::ResourceAllocator& alloc, const scene::Mesh& m, GpuMesh& g) {
+void upload(StagedUploads& staging, const scene::Mesh& m, GpuMesh& g) {
     std::vector<float> interleaved;
     interleaved.reserve(m.positions.size() * 6);
     for (size_t i = 0; i < m.positions.size(); ++i) {
@@ -17,15 +17,12 @@ void upload(vk::ResourceAllocator& alloc, const scene::Mesh& m, GpuMesh& g) {
         interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
     }
     const std::string name = m.name.empty() ? "mesh" : m.name;
-    g.vertices = vk::Buffer(alloc, interleaved.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, name + ".vertices");
-    g.vertices.upload(interleaved.data(), interleaved.size() * sizeof(float));
-    g.indices = vk::Buffer(alloc, m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true, name + ".indices");
-    g.indices.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t));
+    g.vertices = staging.upload(interleaved.data(), interleaved.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ".vertices");
+    g.indices = staging.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".indices");
     g.indexCount = uint32_t(m.indices.size());
     if (!m.adjacency.empty()) {
         g.adjacency =
-            vk::Buffer(alloc, m.adjacency.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true, name + ".adjacency");
-        g.adjacency.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t));
+            staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".adjacency");
         g.adjacencyCount = uint32_t(m.adjacency.size());
     }
 }
@@ -43,18 +40,20 @@ scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
 
 }  // namespace
 
-GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : alloc_(alloc), items_(scene::drawItems(scene)) {
-    for (const auto& m : scene.meshes) {
-        GpuMesh g;
-        g.baseColor = m.baseColor;
-        g.closed = m.closed;
-        g.boundsMin = m.boundsMin;
-        g.boundsMax = m.boundsMax;
-        if (!m.positions.empty() && !m.indices.empty()) upload(alloc, m, g);
-        meshes_.push_back(std::move(g));
-    }
-    proxyConsidered_.assign(meshes_.size(), false);
+GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : uploads_(alloc), items_(scene::drawItems(scene)) {
+    for (const auto& m : scene.meshes) addMesh(m);
     buildMaskProxies(scene);
+}
+
+void GpuScene::addMesh(const scene::Mesh& m) {
+    GpuMesh g;
+    g.baseColor = m.baseColor;
+    g.closed = m.closed;
+    g.boundsMin = m.boundsMin;
+    g.boundsMax = m.boundsMax;
+    if (!m.positions.empty() && !m.indices.empty()) upload(uploads_, m, g);
+    meshes_.push_back(std::move(g));
+    proxyConsidered_.push_back(false);
 }
 
 void GpuScene::setItems(std::vector<scene::DrawItem> items, const scene::Scene& scene) {
@@ -76,7 +75,7 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
         std::optional<scene::Mesh> hull = scene::convexHull(m.positions);
         if (hull && hull->indices.size() / 3 * 4 <= triangles && hull->indices.size() / 3 <= kMaskHullMaxTriangles) {
             g.maskProxy = std::make_unique<GpuMesh>();
-            upload(alloc_, *hull, *g.maskProxy);
+            upload(uploads_, *hull, *g.maskProxy);
             g.maskProxy->closed = true;
             g.maskProxy->boundsMin = hull->boundsMin;
             g.maskProxy->boundsMax = hull->boundsMax;
@@ -84,7 +83,7 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
             // Pad by a relative epsilon: the box must contain every vertex after rounding.
             const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
             g.maskProxy = std::make_unique<GpuMesh>();
-            upload(alloc_, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
+            upload(uploads_, boxProxy(m.name, m.boundsMin - pad, m.boundsMax + pad), *g.maskProxy);
             g.maskProxy->closed = true;
             g.maskProxy->boundsMin = m.boundsMin - pad;
             g.maskProxy->boundsMax = m.boundsMax + pad;
@@ -92,4 +91,4 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
     }
 }
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

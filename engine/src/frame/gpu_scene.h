@@ -1,14 +1,15 @@
 // The scene's meshes on the GPU: one interleaved vertex buffer (position, normal), a triangle index
-// buffer and a triangles-with-adjacency index buffer (for the shadow-volume geometry shader) per mesh.
-// Buffers are host-visible so the same code serves the owned and the host-device paths without staging.
+// buffer and a triangles-with-adjacency index buffer (for the shadow-volume geometry shader) per mesh,
+// in device-local memory, filled through staging buffers by the next frame's upload pass.
 #pragma once
 #include <memory>
 #include <vector>
 
+#include "frame/staged_uploads.h"
 #include "scene/scene.h"
 #include "vk/resources.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 
 struct GpuMesh {
     vk::Buffer vertices;   // 24 bytes per vertex: vec3 position, vec3 normal
@@ -31,6 +32,10 @@ public:
     GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene);
     const std::vector<GpuMesh>& meshes() const { return meshes_; }
     const std::vector<scene::DrawItem>& items() const { return items_; }
+    // One more mesh (index meshes().size()); only its buffers are uploaded. No item draws it yet.
+    void addMesh(const scene::Mesh& mesh);
+    // The staged copies the next frame must record before any pass reads a mesh.
+    StagedUploads& uploads() { return uploads_; }
     // Host-supplied instances (scene: the one the GpuScene was built from); builds mask proxies for
     // meshes that become moving.
     void setItems(std::vector<scene::DrawItem> items, const scene::Scene& scene);
@@ -43,10 +48,10 @@ private:
     // Mask proxies (convex hull or box) are built only for meshes that some moving item draws: the
     // hull costs ~1 ms per 1,000 vertices, wasted on static geometry.
     void buildMaskProxies(const scene::Scene& scene);
-    vk::ResourceAllocator& alloc_;
+    StagedUploads uploads_;
     std::vector<GpuMesh> meshes_;
     std::vector<bool> proxyConsidered_;
     std::vector<scene::DrawItem> items_;
 };
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

@@ -1,11 +1,11 @@
-#include "render/host_shadow_map.h"
+#include "frame/host_shadow_map.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 namespace {
 
 glm::vec3 rowXyz(const glm::mat4& m, int r) { return glm::vec3(m[0][r], m[1][r], m[2][r]); }
@@ -78,4 +78,4 @@ ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightStat
     return p;
 }
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

@@ -4,10 +4,11 @@
 #pragma once
 #include <glm/glm.hpp>
 
+#include "frame/settings.h"
 #include "scene/scene.h"
 #include "shaders/common/shared_types.h"
 
-namespace tavs::render {
+namespace tavs::frame {
 
 struct CameraState {
     glm::mat4 view{1.0f};
@@ -42,13 +43,7 @@ CameraState cameraState(const scene::Camera& camera, float imageAspect);
 // boundsMin/Max: world bounds of everything that can cast or receive (all frames of the animation).
 LightState lightState(const scene::Light& light, glm::vec3 boundsMin, glm::vec3 boundsMax);
 
-struct SurfaceSettings {
-    glm::vec3 ambient{0.02f};
-    int pcfRadius = 1;
-    uint32_t shadowMapSize = 1024;
-};
-
 gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height);
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

@@ -1,15 +1,16 @@
-#include "render/frame_setup.h"
+#include "frame/frame_setup.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace tavs::render {
+namespace tavs::frame {
 namespace {
 
-static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 10 * 16, "FrameUniforms must match its std140 layout");
+static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 2 * 16, "DrawPush must match its std430 layout");
+static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 
 // Vulkan clip space has y pointing down; flipping the projection keeps world +Y up on screen.
 glm::mat4 vulkanPerspective(float fovy, float aspect, float znear, float zfar) {
@@ -91,8 +92,9 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear, light.shadowReversedZ ? 1.0f : 0.0f);
     u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
     u.ambient = glm::vec4(surface.ambient, 0.0f);
-    u.lightPlane = glm::vec4(light.planePoint, light.present ? 1.0f : 0.0f);
+    u.lightPlane = glm::vec4(light.planePoint, 0.0f);
+    u.lightMode = glm::uvec4(light.present ? gpu::kLightShadowed : gpu::kLightAbsent, 0u, 0u, 0u);
     return u;
 }
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

@@ -1,10 +1,10 @@
-#include "render/casters.h"
+#include "frame/casters.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace tavs::render {
+namespace tavs::frame {
 namespace {
 
 // Segment p + s d, s in [0, 1], against triangle (a, b, c), Moller-Trumbore with a small inflation.
@@ -26,6 +26,15 @@ bool segmentHitsTriangle(glm::dvec3 p, glm::dvec3 d, glm::dvec3 a, glm::dvec3 b,
 }
 
 }  // namespace
+
+void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b) {
+    for (int i = 0; i < 8; ++i) {
+        glm::vec3 c((i & 1) ? b.x : a.x, (i & 2) ? b.y : a.y, (i & 4) ? b.z : a.z);
+        glm::vec3 w = glm::vec3(m * glm::vec4(c, 1.0f));
+        mn = glm::min(mn, w);
+        mx = glm::max(mx, w);
+    }
+}
 
 bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
     float t0 = 0.0f, t1 = 1.0f;
@@ -102,4 +111,4 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
     return out;
 }
 
-}  // namespace tavs::render
+}  // namespace tavs::frame

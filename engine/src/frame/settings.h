@@ -1,0 +1,29 @@
+// Quality settings the passes and the renderer share: the shadow map's size and bias, the surface
+// shading, and the scatter method. Plain values, compared whole by the temporal method's history key.
+#pragma once
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace tavs::frame {
+
+struct ShadowMapSettings {
+    uint32_t size = 1024;
+    float biasConstant = 1.25f;  // in units of the depth format's minimum resolvable difference
+    // PCF radius r reads (r + 1/2) texels along x and y (bilinear 2x2 compare), where a receiving plane's
+    // depth changes by up to 2 (r + 1/2) m, m the slope Vulkan's factor scales: 3 m for r = 1, plus margin.
+    float biasSlope = 4.0f;
+    friend bool operator==(const ShadowMapSettings&, const ShadowMapSettings&) = default;
+};
+
+struct SurfaceSettings {
+    glm::vec3 ambient{0.02f};
+    int pcfRadius = 1;
+    uint32_t shadowMapSize = 1024;
+};
+
+// full: march every pixel; hybrid: shadow-volume bounded marching every frame; temporal: hybrid on the
+// first frame, then only the pixels of the motion mask (Lin et al. 2013), the rest reused exactly.
+enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
+
+}  // namespace tavs::frame

@@ -1,0 +1,46 @@
+// Uploads into device-local buffers through host-visible staging buffers, recorded by the next frame
+// (passes/upload_pass.h) so the owned-device tools and a host engine, which owns the queue, take the
+// same path: on a discrete GPU the meshes the passes read every frame then live in video memory.
+// A staging buffer lives until the frame that copied from it can no longer be in flight.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vk/resources.h"
+
+namespace tavs::frame {
+
+struct BufferCopy {
+    VkBuffer src = VK_NULL_HANDLE;
+    VkBuffer dst = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+};
+
+class StagedUploads {
+public:
+    explicit StagedUploads(vk::ResourceAllocator& alloc) : alloc_(alloc) {}
+    // A device-local buffer of `usage` that will hold `data` once the next frame's upload pass ran.
+    vk::Buffer upload(const void* data, VkDeviceSize size, VkBufferUsageFlags usage, const std::string& name);
+    bool pending() const { return !pending_.empty(); }
+    // The copies for frame `frameNumber` to record; their staging buffers stay alive until retire()
+    // learns that frame is done.
+    std::vector<BufferCopy> take(uint64_t frameNumber);
+    // Frame `frameNumber` is about to be recorded, so (frames-in-flight discipline) every frame up to
+    // frameNumber - framesInFlight has finished: their staging buffers are freed.
+    void retire(uint64_t frameNumber, uint32_t framesInFlight);
+    size_t stagingBuffers() const { return pending_.size() + inFlight_.size(); }
+
+private:
+    struct Staged {
+        vk::Buffer staging;
+        VkBuffer dst = VK_NULL_HANDLE;
+        uint64_t frame = 0;  // the frame that copies it (in flight)
+    };
+    vk::ResourceAllocator& alloc_;
+    std::vector<Staged> pending_;
+    std::vector<Staged> inFlight_;
+};
+
+}  // namespace tavs::frame

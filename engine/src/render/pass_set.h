@@ -1,0 +1,37 @@
+// Every pass the renderer can put in a frame, with its pipelines built once per device: the renderer
+// owns one set and lends it to the temporal method.
+#pragma once
+#include "passes/combine_pass.h"
+#include "passes/depth_to_distance_pass.h"
+#include "passes/mask_view_pass.h"
+#include "passes/motion_mask_pass.h"
+#include "passes/scatter_pass.h"
+#include "passes/shadow_map_pass.h"
+#include "passes/shadow_volume_pass.h"
+#include "passes/surface_pass.h"
+
+namespace tavs::render {
+
+struct PassSet {
+    // stencilFormat: the motion mask's format; with a depth aspect it is also the camera's depth image
+    // (then the surface pass can run masked).
+    PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat)
+        : shadowMap(ctx),
+          surface(ctx, surfaceDepthFormat),
+          combine(ctx),
+          depthToDistance(ctx),
+          shadowVolume(ctx),
+          scatter(ctx, stencilFormat),
+          motionMask(ctx, stencilFormat),
+          maskView(ctx, stencilFormat) {}
+    passes::ShadowMapPass shadowMap;
+    passes::SurfacePass surface;
+    passes::CombinePass combine;
+    passes::DepthToDistancePass depthToDistance;
+    passes::ShadowVolumePass shadowVolume;
+    passes::ScatterPass scatter;
+    passes::MotionMaskPass motionMask;
+    passes::MaskViewPass maskView;
+};
+
+}  // namespace tavs::render

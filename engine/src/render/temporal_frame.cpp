@@ -1,0 +1,149 @@
+#include "render/temporal_frame.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace tavs::render {
+
+TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes, VkFormat stencilFormat,
+                             const TemporalFrameSettings& settings, uint32_t framesInFlight)
+    : resources_(resources),
+      passes_(passes),
+      stencilFormat_(stencilFormat),
+      settings_(settings),
+      state_(settings.decisions),
+      coverage_(ctx, framesInFlight) {}
+
+TemporalFrame::~TemporalFrame() {
+    scatterHistory_.release();
+    surfaceHistory_.release();
+    distanceHistory_.release();
+    motionMask_.release();
+}
+
+float TemporalFrame::maskDilation(const frame::LightState& light, bool maskSurface) const {
+    // Slab half-width: maskDilationTexels shadow-map texels (spot: the largest angle a texel subtends,
+    // so the slab covers every medium point a bilinear lookup could connect to a texel the object
+    // covers; directional: a texel's width in scene units; see Renderer::setShadowProjection).
+    // A masked surface pass also needs the surface's PCF taps covered: (2r+1)^2 bilinear lookups read
+    // texels up to r + 1 texels away per axis, (r + 1) sqrt(2) in all (+ margin for rounding).
+    float texels = settings_.maskDilationTexels;
+    if (maskSurface) texels = std::max(texels, float(settings_.surfacePcfRadius + 1) * 1.41421356f + 0.25f);
+    return texels * light.shadowTexel;
+}
+
+void TemporalFrame::idle(const char* reason) {
+    active_ = false;
+    decision_ = {TemporalMode::Full, reason};
+}
+
+const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
+    in_ = in;
+    const uint32_t w = in.width, h = in.height;
+    scatterHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+    motionMask_.ensure(resources_, {stencilFormat_, w, h});
+    if (in.maskSurface) {
+        surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+        distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
+    }
+    const auto& items = in.gpuScene->items();
+    const auto& world = *in.world;
+    movers_.clear();
+    for (uint32_t i = 0; i < items.size(); ++i)
+        if (items[i].moving && !in.scene->meshes[items[i].mesh].indices.empty()) movers_.push_back(i);
+    if (historyWorld_.size() != world.size()) historyWorld_ = world;
+    bool moved = false;
+    for (uint32_t i : movers_) moved = moved || historyWorld_[items[i].node] != world[items[i].node];
+
+    key_ = {};
+    key_.camera = *in.camera;
+    key_.light = *in.light;
+    key_.sigmaA = in.scene->medium.sigmaA;
+    key_.sigmaS = in.scene->medium.sigmaS;
+    key_.g = in.scene->medium.g;
+    key_.steps = settings_.steps;
+    key_.shadow = settings_.shadow;  // with a host map its extent and projection are in key_.light
+    key_.width = w;
+    key_.height = h;
+    key_.cameraVolumeCount = in.casters->cameraVolumeCount;
+    decision_ = state_.decide(key_, scatterHistory_.valid(), in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
+    active_ = true;
+    surfaceMask_ = {};
+    return decision_;
+}
+
+bool TemporalFrame::cameraNearMovers() const {
+    // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
+    // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
+    const auto& items = in_.gpuScene->items();
+    const frame::LightState& light = *in_.light;
+    const glm::vec3 camera = in_.camera->position;
+    const bool directional = light.type == scene::LightType::Directional;
+    const glm::vec3 seg = directional ? -light.direction * in_.rayReach : light.position - camera;
+    const float delta = 2.0f * maskDilation(light, in_.maskSurface);
+    for (const auto* pose : {&historyWorld_, in_.world}) {
+        for (uint32_t i : movers_) {
+            const auto& mesh = in_.scene->meshes[items[i].mesh];
+            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+            frame::expandByTransformedBox(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
+            float pad = directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
+            pad += 1e-4f * glm::length(mx - mn);
+            if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
+        }
+    }
+    return false;
+}
+
+passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow) {
+    passes::SurfaceTargets t;
+    t.images = {g.usePersistent(surfaceHistory_), g.usePersistent(distanceHistory_), g.usePersistent(motionMask_)};
+    if (decision_.mode == TemporalMode::Reused) return t.images;  // nothing moved: the history is the surface too
+    if (decision_.mode == TemporalMode::Masked) {
+        // The mask goes into the stencil of the camera's depth image; the surface pass then redraws
+        // only those pixels, and the scatter pass tests the same stencil.
+        t.images.depth = passes_.motionMask.add(g, pf, t.images.depth, movers_, {&historyWorld_, in_.world}, /*keepDepth*/ true);
+        t.masked = true;
+    }
+    passes::SurfaceOutputs out = passes_.surface.add(g, pf, shadow, &t);
+    if (t.masked) surfaceMask_ = out.depth;
+    return out;
+}
+
+graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in) {
+    in.target = g.usePersistent(scatterHistory_);
+    if (decision_.mode == TemporalMode::Reused) return in.target;
+    if (decision_.mode == TemporalMode::Masked)
+        in.mask = surfaceMask_.valid() ? surfaceMask_
+                                       : passes_.motionMask.add(g, pf, g.usePersistent(motionMask_), movers_, {&historyWorld_, in_.world});
+    in.coverage = &coverage_;
+    if (!in_.casters->casters.empty()) in.volumes = passes_.shadowVolume.add(g, pf, in.distance, in_.casters->casters);
+    return passes_.scatter.add(g, pf, in);
+}
+
+void TemporalFrame::beginFrame(uint64_t frameNumber, uint64_t pixels) {
+    coverage_.beginFrame(frameNumber, pixels);
+}
+
+void TemporalFrame::finishFrame() {
+    if (!active_) return;
+    // The recorded frame leaves a complete result in the persistent image (masked frames keep the rest
+    // from before): it becomes the history for the poses of this frame.
+    scatterHistory_.setValid(true);
+    historyWorld_ = *in_.world;
+    state_.committed(decision_, key_);
+}
+
+void TemporalFrame::invalidate() {
+    scatterHistory_.setValid(false);
+    state_.reset();
+    historyWorld_.clear();
+}
+
+std::optional<double> TemporalFrame::lastMaskCoverage() {
+    coverage_.collect();
+    const auto& r = coverage_.lastCompleted();
+    if (!r) return std::nullopt;
+    return r->pixels ? double(r->samples) / double(r->pixels) : 0.0;
+}
+
+}  // namespace tavs::render

@@ -1,0 +1,124 @@
+// The temporal method for one renderer (Lin et al. 2013, Sec. 3, made exact): the one owner of the
+// history. Per frame it decides full / masked / reused (decide()), adds the masked or kept surface and
+// scatter work to the frame's graph, and, once the graph is recorded, makes this frame's images the
+// history for its poses (finishFrame()). The history images persist across frames; everything else
+// about the frame comes in through TemporalInputs.
+//
+//   where the mask is decided:     decide() -> TemporalState::decide (temporal_state.*)
+//   where the history is swapped:  finishFrame()
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "frame/casters.h"
+#include "frame/frame_setup.h"
+#include "frame/gpu_scene.h"
+#include "graph/frame_graph.h"
+#include "graph/persistent.h"
+#include "passes/pass_frame.h"
+#include "passes/scatter_pass.h"
+#include "passes/surface_pass.h"
+#include "render/pass_set.h"
+#include "render/temporal_state.h"
+#include "scene/scene.h"
+#include "vk/occlusion_counter.h"
+
+namespace tavs::render {
+
+struct TemporalFrameSettings {
+    TemporalSettings decisions;
+    float maskDilationTexels = 2.5f;  // slab half-width in shadow-map texels
+    int surfacePcfRadius = 1;         // the surface pass's PCF kernel, which a masked surface pass must cover
+    uint32_t steps = 64;
+    frame::ShadowMapSettings shadow;
+};
+
+// This frame, as the renderer computed it.
+struct TemporalInputs {
+    const scene::Scene* scene = nullptr;  // meshes (bounds) and medium
+    const frame::GpuScene* gpuScene = nullptr;
+    const std::vector<glm::mat4>* world = nullptr;  // this frame's node transforms
+    const frame::CameraState* camera = nullptr;
+    const frame::LightState* light = nullptr;
+    const frame::CasterAnalysis* casters = nullptr;
+    float rayReach = 0.0f;  // how far a camera or light ray can run through the scene
+    uint32_t width = 0, height = 0;
+    bool maskSurface = false;  // keep the surface images too and redraw them under the mask
+    bool reset = false;        // the caller asks to forget the history
+};
+
+class TemporalFrame {
+public:
+    TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes, VkFormat stencilFormat,
+                  const TemporalFrameSettings& settings, uint32_t framesInFlight);
+    ~TemporalFrame();
+    TemporalFrame(const TemporalFrame&) = delete;
+    TemporalFrame& operator=(const TemporalFrame&) = delete;
+
+    // Decides this frame from `in` (which must outlive the frame's recording).
+    const TemporalDecision& decide(const TemporalInputs& in);
+    // A frame the temporal method does not run (another method, or nothing scatters): nothing is
+    // committed and the history stays as it was.
+    void idle(const char* reason);
+    const TemporalDecision& decision() const { return decision_; }
+    // Whether this frame draws the motion mask (a temporal frame decided masked).
+    bool masked() const { return active_ && decision_.mode == TemporalMode::Masked; }
+    // Whether this frame marches every pixel (idle frames march everything when something scatters).
+    bool marchesAll() const { return !active_ || decision_.mode == TemporalMode::Full; }
+
+    // The motion mask's slab half-width for this frame's light (radians for spot, scene units for
+    // directional), including a masked surface pass's PCF reach.
+    float maskDilation(const frame::LightState& light, bool maskSurface) const;
+
+    // Graph building, after decide(): the surface images (kept, masked or redrawn whole) and the
+    // scatter image (kept, masked or marched whole). `in` carries the shadow map and the distance.
+    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow);
+    graph::ImageHandle addScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in);
+    // The motion mask of a masked frame, for readback and the mask view.
+    graph::PersistentImage& maskImage() { return motionMask_; }
+    // The scatter history (the host path's output on temporal frames).
+    const graph::PersistentImage& scatterHistory() const { return scatterHistory_; }
+
+    // Frame boundaries: before the graph executes (selects this frame's coverage query) and after it was
+    // recorded (the frame's images become the history for its poses).
+    void beginFrame(uint64_t frameNumber, uint64_t pixels);
+    void finishFrame();
+    // New geometry or instances: the history is dropped.
+    void invalidate();
+    // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
+    std::optional<double> lastMaskCoverage();
+
+private:
+    bool cameraNearMovers() const;
+
+    vk::ResourceAllocator& resources_;
+    const PassSet& passes_;
+    VkFormat stencilFormat_;
+    TemporalFrameSettings settings_;
+    TemporalState state_;
+    vk::OcclusionCounter coverage_;
+
+    // The history: scatter (updated in place), the surface pass's images (tool path), the stencil mask,
+    // and the node transforms it was computed with.
+    graph::PersistentImage scatterHistory_{"scatter_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage surfaceHistory_{"surface_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage distanceHistory_{"distance_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    std::vector<glm::mat4> historyWorld_;
+
+    // This frame.
+    TemporalInputs in_;
+    TemporalDecision decision_;
+    HistoryKey key_;
+    std::vector<uint32_t> movers_;  // moving draw items
+    bool active_ = false;           // decide() ran: finishFrame() commits
+    graph::ImageHandle surfaceMask_;  // masked surface pass: the mask, in the camera's depth image
+};
+
+}  // namespace tavs::render
