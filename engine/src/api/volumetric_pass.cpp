@@ -8,6 +8,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "api/guarded.h"
 #include "core/error.h"
 #include "render/renderer.h"
 #include "scene/adjacency.h"
@@ -17,41 +18,6 @@
 
 namespace tavs {
 namespace {
-
-class Logger {
-public:
-    Logger(LogCallback cb, void* user) : cb_(cb), user_(user) {}
-    void operator()(LogLevel level, const std::string& msg) const {
-        if (cb_) cb_(user_, level, msg.c_str());
-    }
-
-private:
-    LogCallback cb_;
-    void* user_;
-};
-
-// Runs `f`, mapping exceptions to a Status and logging the message.
-template <class F>
-Status guarded(const Logger& log, F&& f) {
-    try {
-        f();
-        return Status::Ok;
-    } catch (const Error& e) {
-        log(LogLevel::Error, e.what());
-        if (e.kind() == ErrorKind::BadInput) return Status::InvalidArgument;
-        const std::string m = e.what();
-        if (m.find("VK_ERROR_DEVICE_LOST") != std::string::npos) return Status::DeviceLost;
-        if (m.find("OUT_OF_") != std::string::npos && m.find("MEMORY") != std::string::npos) return Status::OutOfMemory;
-        if (e.kind() == ErrorKind::Vulkan) return m.find("lacks") != std::string::npos ? Status::Unsupported : Status::VulkanError;
-        return Status::InternalError;
-    } catch (const std::bad_alloc&) {
-        log(LogLevel::Error, "out of host memory");
-        return Status::OutOfMemory;
-    } catch (const std::exception& e) {
-        log(LogLevel::Error, e.what());
-        return Status::InternalError;
-    }
-}
 
 render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesInFlight) {
     if (s.width == 0 || s.height == 0) throwBadInput("Settings: width and height must be set");
@@ -94,7 +60,7 @@ void checkSampledShadowFormat(const vk::Context& ctx, VkFormat format) {
     // Depth comparison with a linear filter needs only SAMPLED_IMAGE (VUID-vkCmdDraw-magFilter-04553
     // concerns samplers without comparison), as tavs's own D32_SFLOAT map relies on.
     if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
-        throw Error(ErrorKind::Vulkan, "record: the device lacks sampling of shadowMap.format");
+        throwUnsupported("record: the device lacks sampling of shadowMap.format");
 }
 
 // The host's shadow map as the renderer takes it; throws BadInput naming the problem.

@@ -32,7 +32,7 @@ VkFormat chooseStencilFormat(const vk::Context& ctx) {
         const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
         if ((fp.optimalTilingFeatures & need) == need) return f;
     }
-    throw Error(ErrorKind::Vulkan, "the device offers no stencil attachment format");
+    throw Error(ErrorKind::Unsupported, "the device offers no stencil attachment format");
 }
 
 VkFormat surfaceDepthFormat(VkFormat stencilFormat) {

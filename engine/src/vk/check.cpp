@@ -49,7 +49,7 @@ void throwVulkan(const char* call, VkResult r) {
     std::string head = text.substr(0, paren);
     size_t vk = head.rfind("vk");
     std::string name = vk == std::string::npos ? head : head.substr(vk);
-    throw Error(ErrorKind::Vulkan, name + " failed: " + resultName(r) + " (" + std::to_string(int(r)) + ")");
+    throw Error(ErrorKind::Vulkan, name + " failed: " + resultName(r) + " (" + std::to_string(int(r)) + ")", int32_t(r));
 }
 
 }  // namespace tavs::vk

@@ -1,4 +1,5 @@
-// Every VkResult is checked; a failure throws tavs::Error(Vulkan) naming the call and the result.
+// Every VkResult is checked; a failure throws tavs::Error(Vulkan) naming the call and the result, and
+// carrying the VkResult (Error::vkResult()) for callers that decide by it.
 #pragma once
 #include <string>
 

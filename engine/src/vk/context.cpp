@@ -162,8 +162,8 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
         break;
     }
     if (!ctx->physical_)
-        throw Error(ErrorKind::Vulkan, "no suitable Vulkan device (" + std::to_string(count) + " found" +
-                                           (preferred.empty() ? "" : ", wanted '" + preferred + "'") + ";" + reasons + ")");
+        throw Error(ErrorKind::Unsupported, "no suitable Vulkan device (" + std::to_string(count) + " found" +
+                                                (preferred.empty() ? "" : ", wanted '" + preferred + "'") + ";" + reasons + ")");
 
     ctx->queueFamily_ = pickQueueFamily(d, ctx->physical_);
     float priority = 1.0f;
@@ -220,7 +220,7 @@ std::unique_ptr<Context> Context::adopt(const AdoptInfo& info) {
     ctx->d_.loadInstance(info.getInstanceProcAddr, info.instance);
     std::string why;
     checkRequirements(ctx->d_, info.physicalDevice, &why);
-    if (!why.empty()) throw Error(ErrorKind::Vulkan, "host device lacks " + why);
+    if (!why.empty()) throw Error(ErrorKind::Unsupported, "host device lacks " + why);
     ctx->d_.loadDevice(info.getDeviceProcAddr, info.device);
     ctx->finishSetup();
     ctx->info_.preciseOcclusion = info.occlusionQueryPreciseEnabled;
