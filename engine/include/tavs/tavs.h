@@ -60,17 +60,32 @@ struct HostDevice {
 
 enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
 
+// Each field's valid range and default; createPass() and setSettings() return InvalidArgument for a
+// value outside its range, and the log message names the field.
 struct Settings {
-    uint32_t width = 0, height = 0;  // the host's render resolution (the depth image's size)
+    // 1..16384, no default (must be set): the host's render resolution (the depth image's size).
+    uint32_t width = 0, height = 0;
+    // Full, Hybrid or Temporal; default Temporal.
     Method method = Method::Temporal;
-    uint32_t steps = 64;             // marching steps per marched interval
-    uint32_t refresh = 0;            // temporal: recompute everything every N frames (0 = never)
-    float maskThreshold = 0.8f;      // temporal: mask coverage above which every pixel is marched (measured)
-    float maskDilationTexels = 2.5f; // temporal: shadow-volume slab half-width in shadow-map texels
+    // 1..4096, default 64: marching steps per marched interval.
+    uint32_t steps = 64;
+    // Any value, default 0: temporal: recompute everything every N frames (0 = never).
+    uint32_t refresh = 0;
+    // [0, 1], default 0.8: temporal: mask coverage above which every pixel is marched (measured).
+    float maskThreshold = 0.8f;
+    // [1.5, 64], default 2.5: temporal: shadow-volume slab half-width in shadow-map texels (at least
+    // sqrt(2): the bilinear lookups reach that far).
+    float maskDilationTexels = 2.5f;
+    // 16..16384, default 1024: width and height of the shadow map tavs renders (unused for frames that
+    // bring their own, FrameInputs::shadowMap).
     uint32_t shadowMapSize = 1024;
+    // Finite and >= 0, default 1.25: constant depth bias of tavs's shadow map, in units of the depth
+    // format's minimum resolvable difference.
     float shadowBiasConstant = 1.25f;
+    // Finite and >= 0, default 4.0: slope-scaled depth bias of tavs's shadow map.
     float shadowBiasSlope = 4.0f;
-    bool exportMask = false;         // also output the mask view (FrameOutputs::maskView), for diagnostics
+    // Default false: also output the mask view (FrameOutputs::maskView), for diagnostics.
+    bool exportMask = false;
 };
 
 using MeshId = uint32_t;

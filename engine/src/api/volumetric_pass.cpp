@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "api/guarded.h"
+#include "api/settings_check.h"
 #include "core/error.h"
 #include "render/renderer.h"
 #include "scene/adjacency.h"
@@ -20,12 +21,7 @@ namespace tavs {
 namespace {
 
 render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesInFlight) {
-    if (s.width == 0 || s.height == 0) throwBadInput("Settings: width and height must be set");
-    if (s.steps == 0 || s.steps > 4096) throwBadInput("Settings: steps must be 1..4096");
-    if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f)) throwBadInput("Settings: maskThreshold must be in [0, 1]");
-    if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))
-        throwBadInput("Settings: maskDilationTexels must be in [1.5, 64] (bilinear lookups need sqrt(2))");
-    if (!(s.shadowBiasConstant >= 0.0f) || !(s.shadowBiasSlope >= 0.0f)) throwBadInput("Settings: shadow biases must be >= 0");
+    validateSettings(s);
     render::RendererSettings r;
     r.width = s.width;
     r.height = s.height;
@@ -33,7 +29,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
         case Method::Full: r.method = passes::ScatterMethod::Full; break;
         case Method::Hybrid: r.method = passes::ScatterMethod::Hybrid; break;
         case Method::Temporal: r.method = passes::ScatterMethod::Temporal; break;
-        default: throwBadInput("Settings: unknown method");
+        default: break;  // validateSettings rejected it
     }
     r.steps = s.steps;
     r.temporal.refresh = s.refresh;
@@ -314,7 +310,10 @@ Status createPass(const HostDevice& device, const Settings& settings, std::uniqu
         log(LogLevel::Error, "tavs: framesInFlight must be 1..8");
         return Status::InvalidArgument;
     }
-    return guarded(log, [&] { *pass = std::make_unique<PassImpl>(device, settings); });
+    return guarded(log, [&] {
+        validateSettings(settings);  // before the device is adopted
+        *pass = std::make_unique<PassImpl>(device, settings);
+    });
 }
 
 }  // namespace tavs
