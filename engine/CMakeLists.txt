@@ -72,6 +72,8 @@ file(WRITE ${TAVS_EXPORT_MAP} [=[{
     extern "C++" {
       "tavs::statusName(tavs::Status)";
       tavs::createPass*;
+      tavs::requiredDeviceFeatures*;
+      tavs::checkDeviceSupport*;
     };
   local: *;
 };

@@ -1,7 +1,8 @@
 // The host-device path: the test plays a host engine. It creates its own VkInstance (validation layer,
 // synchronization validation, its own debug messenger counting errors) and VkDevice with the features
-// tavs requires (the list below must follow Context::checkRequirements: a feature tavs uses but the
-// host did not enable shows up here as a validation error), adopts them with vk::Context::adopt, records tavs frames into ITS command buffer and
+// tavs requires (vk::requiredFeatures, what the public tavs::requiredDeviceFeatures wraps: a feature
+// tavs uses but the list lacks shows up here as a validation error), adopts them with
+// vk::Context::adopt, records tavs frames into ITS command buffer and
 // submits them itself. The images must equal the owned-device render bit for bit (same lavapipe, same
 // shaders, same command stream: nothing may differ but who created the device), the messenger must
 // see no error, and the device must survive the adopted Context (the test destroys it afterwards).
@@ -15,6 +16,7 @@
 #include "scene/defaults.h"
 #include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
+#include "vk/context.h"
 
 namespace tavs::test {
 namespace {
@@ -109,27 +111,20 @@ void createHost(Host& h) {
     qci.queueFamilyIndex = h.family;
     qci.queueCount = 1;
     qci.pQueuePriorities = &priority;
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-    f12.hostQueryReset = VK_TRUE;
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-    // What Context::checkRequirements asks of a device (tavs's shadow volumes also need depthClamp
-    // and independentBlend), plus precise occlusion queries, which tavs uses when the host says so.
-    f2.features.geometryShader = VK_TRUE;
-    f2.features.depthClamp = VK_TRUE;
-    f2.features.independentBlend = VK_TRUE;
+    // What tavs requires of a device, plus precise occlusion queries, which tavs uses when the host says so.
+    VkPhysicalDeviceFeatures2 f2;
+    VkPhysicalDeviceVulkan12Features f12;
+    VkPhysicalDeviceVulkan13Features f13;
+    vk::requiredFeatures(f2, f12, f13);
     VkPhysicalDeviceFeatures supported{};
     h.instanceFn<PFN_vkGetPhysicalDeviceFeatures>("vkGetPhysicalDeviceFeatures")(h.physical, &supported);
     f2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;
     h.preciseOcclusion = supported.occlusionQueryPrecise;
-    const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
-    dci.enabledExtensionCount = 1;
-    dci.ppEnabledExtensionNames = deviceExtensions;
+    dci.enabledExtensionCount = vk::kRequiredDeviceExtensionCount;
+    dci.ppEnabledExtensionNames = vk::kRequiredDeviceExtensions;
     auto createDevice = h.instanceFn<PFN_vkCreateDevice>("vkCreateDevice");
     HOST_VK(createDevice(h.physical, &dci, nullptr, &h.device));
     h.gdpa = h.instanceFn<PFN_vkGetDeviceProcAddr>("vkGetDeviceProcAddr");

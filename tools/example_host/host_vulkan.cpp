@@ -63,7 +63,7 @@ Device::Device(const DeviceOptions& o) {
         for (VkPhysicalDevice pd : devices) {
             VkPhysicalDeviceProperties p{};
             vkGetPhysicalDeviceProperties(pd, &p);
-            if (p.apiVersion < VK_API_VERSION_1_3) continue;
+            if (tavs::checkDeviceSupport(instance_, pd, vkGetInstanceProcAddr) != tavs::Status::Ok) continue;
             uint32_t nf = 0;
             vkGetPhysicalDeviceQueueFamilyProperties(pd, &nf, nullptr);
             std::vector<VkQueueFamilyProperties> fam(nf);
@@ -81,30 +81,23 @@ Device::Device(const DeviceOptions& o) {
                 break;
             }
         }
-        if (!physical_) throw std::runtime_error("no Vulkan 1.3 device with a suitable graphics queue");
+        if (!physical_) throw std::runtime_error("no device tavs supports with a suitable graphics queue");
 
-        // The features tavs requires (tavs/tavs.h), and precise occlusion queries where supported.
+        // The features tavs requires, and precise occlusion queries where supported.
         VkPhysicalDeviceFeatures supported{};
         vkGetPhysicalDeviceFeatures(physical_, &supported);
-        VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-        f13.dynamicRendering = VK_TRUE;
-        f13.synchronization2 = VK_TRUE;
-        VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-        f12.hostQueryReset = VK_TRUE;
-        VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-        f2.features.geometryShader = VK_TRUE;
-        f2.features.depthClamp = VK_TRUE;
-        f2.features.independentBlend = VK_TRUE;
-        f2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;
+        tavs::RequiredDeviceFeatures required;
+        tavs::requiredDeviceFeatures(&required);
+        required.features2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;
         preciseOcclusion_ = supported.occlusionQueryPrecise;
-        std::vector<const char*> deviceExtensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+        std::vector<const char*> deviceExtensions(required.extensions, required.extensions + required.extensionCount);
         if (o.swapchain) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
         float priority = 1.0f;
         VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
         qci.queueFamilyIndex = family_;
         qci.queueCount = 1;
         qci.pQueuePriorities = &priority;
-        VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
+        VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &required.features2};
         dci.queueCreateInfoCount = 1;
         dci.pQueueCreateInfos = &qci;
         dci.enabledExtensionCount = uint32_t(deviceExtensions.size());

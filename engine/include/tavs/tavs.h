@@ -16,7 +16,8 @@
 // visible to FRAGMENT_SHADER | COMPUTE_SHADER sampled reads). Frames in flight: the host must not
 // record frame N + framesInFlight before frame N's submission has finished (the usual fence discipline).
 // Required device features (the host enables them): Vulkan 1.3 dynamicRendering and synchronization2,
-// Vulkan 1.2 hostQueryReset, geometryShader, depthClamp, independentBlend, and VK_KHR_push_descriptor.
+// Vulkan 1.2 hostQueryReset, geometryShader, depthClamp, independentBlend, and VK_KHR_push_descriptor;
+// requiredDeviceFeatures() fills them in for vkCreateDevice and checkDeviceSupport() tests a device.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -203,5 +204,38 @@ public:
 
 // Creates the pass. On failure *pass is null and the log callback has the reason.
 Status createPass(const HostDevice& device, const Settings& settings, std::unique_ptr<VolumetricPass>* pass);
+
+// What the host enables in vkCreateDevice for tavs. requiredDeviceFeatures() fills every field and
+// links the chain inside the struct: features2.pNext = &v12, v12.pNext = &v13, v13.pNext = nullptr.
+//
+//   tavs::RequiredDeviceFeatures req;
+//   tavs::requiredDeviceFeatures(&req);
+//   req.features2.features.samplerAnisotropy = VK_TRUE;  // the host's own features: set them here, and
+//   req.v13.pNext = &myOtherFeatures;                    // chain further structs after v13
+//   std::vector<const char*> exts(req.extensions, req.extensions + req.extensionCount);  // + the host's
+//   createInfo.pNext = &req.features2;  // pEnabledFeatures stays null
+//
+// Do not chain another VkPhysicalDeviceVulkan12Features / 13Features (each may appear once): set the
+// host's flags in v12 / v13. Optional: occlusionQueryPrecise where the device has it (then set
+// HostDevice::occlusionQueryPreciseEnabled). The chain points into the struct, so it cannot be copied;
+// the extension names are static strings of the library.
+struct RequiredDeviceFeatures {
+    RequiredDeviceFeatures() = default;
+    RequiredDeviceFeatures(const RequiredDeviceFeatures&) = delete;
+    RequiredDeviceFeatures& operator=(const RequiredDeviceFeatures&) = delete;
+
+    VkPhysicalDeviceFeatures2 features2{};
+    VkPhysicalDeviceVulkan12Features v12{};
+    VkPhysicalDeviceVulkan13Features v13{};
+    const char* const* extensions = nullptr;
+    uint32_t extensionCount = 0;
+};
+void requiredDeviceFeatures(RequiredDeviceFeatures* out);
+
+// Whether a physical device can run tavs (Vulkan 1.3, the features and extensions above, a graphics +
+// compute queue family with timestamps): Ok, or Unsupported with one log message listing everything it
+// lacks; InvalidArgument for null handles. Queries only the physical device.
+Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                          LogCallback log = nullptr, void* logUser = nullptr);
 
 }  // namespace tavs

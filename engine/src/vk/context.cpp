@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 
 #include "vk/check.h"
 
@@ -10,6 +11,30 @@ namespace tavs::vk {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+struct FeatureChain {
+    VkPhysicalDeviceFeatures2& f2;
+    VkPhysicalDeviceVulkan12Features& v12;
+    VkPhysicalDeviceVulkan13Features& v13;
+};
+
+// One list for what requiredFeatures() enables and checkRequirements() asks of a device. Shadow volumes
+// need geometry shaders, depth clamp (no near-plane clipping of their quads) and independent blend (MAX
+// bounds and ADD counts in one pass); the timestamp and coverage query pools are reset from the host.
+struct RequiredFeature {
+    const char* name;
+    VkBool32& (*flag)(const FeatureChain&);
+};
+#define TAVS_FEATURE(member, path) {#member, [](const FeatureChain& c) -> VkBool32& { return c.path.member; }}
+constexpr RequiredFeature kRequiredFeatures[] = {
+    TAVS_FEATURE(geometryShader, f2.features),
+    TAVS_FEATURE(depthClamp, f2.features),
+    TAVS_FEATURE(independentBlend, f2.features),
+    TAVS_FEATURE(hostQueryReset, v12),
+    TAVS_FEATURE(dynamicRendering, v13),
+    TAVS_FEATURE(synchronization2, v13),
+};
+#undef TAVS_FEATURE
 
 bool hasInstanceLayer(PFN_vkEnumerateInstanceLayerProperties enumerate, const char* name) {
     uint32_t n = 0;
@@ -55,6 +80,17 @@ uint32_t pickQueueFamily(const Dispatch& d, VkPhysicalDevice pd) {
 
 }  // namespace
 
+const char* const kRequiredDeviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+const uint32_t kRequiredDeviceExtensionCount = uint32_t(std::size(kRequiredDeviceExtensions));
+
+void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12, VkPhysicalDeviceVulkan13Features& v13) {
+    v13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    v12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
+    f2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
+    const FeatureChain chain{f2, v12, v13};
+    for (const auto& f : kRequiredFeatures) f.flag(chain) = VK_TRUE;
+}
+
 bool HeadlessOptions::defaultValidation() {
     const char* env = std::getenv("TAVS_VALIDATION");
     if (env) return std::strcmp(env, "0") != 0;
@@ -73,18 +109,14 @@ void Context::checkRequirements(const Dispatch& d, VkPhysicalDevice pd, std::str
         if (!ok) missing += (missing.empty() ? "" : ", ") + std::string(what);
     };
     need(props.apiVersion >= VK_API_VERSION_1_3, "Vulkan 1.3");
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
     if (props.apiVersion >= VK_API_VERSION_1_3) {
+        VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+        VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
+        VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
         d.vkGetPhysicalDeviceFeatures2(pd, &f2);
-        need(f2.features.geometryShader, "geometryShader");
-        need(f2.features.depthClamp, "depthClamp");
-        need(f2.features.independentBlend, "independentBlend");
-        need(f12.hostQueryReset, "hostQueryReset");
-        need(f13.dynamicRendering, "dynamicRendering");
-        need(f13.synchronization2, "synchronization2");
-        need(hasDeviceExtension(d, pd, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME), VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+        const FeatureChain supported{f2, f12, f13};
+        for (const auto& f : kRequiredFeatures) need(f.flag(supported), f.name);
+        for (const char* e : kRequiredDeviceExtensions) need(hasDeviceExtension(d, pd, e), e);
         need(pickQueueFamily(d, pd) != UINT32_MAX, "a graphics+compute queue with timestamps");
     }
     if (whyNot) *whyNot = missing;
@@ -171,30 +203,25 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     qci.queueFamilyIndex = ctx->queueFamily_;
     qci.queueCount = 1;
     qci.pQueuePriorities = &priority;
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-    f12.hostQueryReset = VK_TRUE;
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-    f2.features.geometryShader = VK_TRUE;
+    VkPhysicalDeviceFeatures2 f2;
+    VkPhysicalDeviceVulkan12Features f12;
+    VkPhysicalDeviceVulkan13Features f13;
+    requiredFeatures(f2, f12, f13);
     VkPhysicalDeviceFeatures supported{};
     {
         VkPhysicalDeviceFeatures2 q{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
         d.vkGetPhysicalDeviceFeatures2(ctx->physical_, &q);
         supported = q.features;
     }
-    f2.features.depthClamp = VK_TRUE;        // shadow volumes: no near-plane clipping of quads
-    f2.features.independentBlend = VK_TRUE;  // shadow volumes: MAX bounds and ADD counts in one pass
+    // Beyond the requirements: enabled where the device has them, never asked of a host's device.
     f2.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     f2.features.occlusionQueryPrecise = supported.occlusionQueryPrecise;  // mask coverage counts
     f2.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
-    const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
-    dci.enabledExtensionCount = 1;
-    dci.ppEnabledExtensionNames = deviceExtensions;
+    dci.enabledExtensionCount = kRequiredDeviceExtensionCount;
+    dci.ppEnabledExtensionNames = kRequiredDeviceExtensions;
     TAVS_VK(d.vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_));
     ctx->ownsDevice_ = true;
     d.loadDevice(d.vkGetDeviceProcAddr, ctx->device_);

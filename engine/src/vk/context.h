@@ -15,6 +15,12 @@
 
 namespace tavs::vk {
 
+// The features and extensions tavs requires of every device, owned or adopted (checkRequirements checks
+// the same list). Resets all three structs, links f2 -> v12 -> v13 (v13.pNext null) and sets the flags.
+void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12, VkPhysicalDeviceVulkan13Features& v13);
+extern const char* const kRequiredDeviceExtensions[];
+extern const uint32_t kRequiredDeviceExtensionCount;
+
 struct HeadlessOptions {
     // Khronos validation layer with synchronization validation and a debug messenger that counts
     // errors. Default: on when TAVS_VALIDATION=1 in the environment or in debug builds.
@@ -73,8 +79,8 @@ public:
     uint32_t validationErrorCount() const { return validationErrors_.load(); }
     std::vector<std::string> validationMessages() const;
 
-    // Checks the device meets tavs's requirements (Vulkan 1.3, geometry shaders, depth clamp, independent
-    // blend, dynamic rendering, synchronization2, host query reset, push descriptors); reports what is missing.
+    // Checks the device meets tavs's requirements (Vulkan 1.3, requiredFeatures(), the required device
+    // extensions, a graphics+compute queue with timestamps); reports what is missing.
     static void checkRequirements(const Dispatch& d, VkPhysicalDevice pd, std::string* whyNot);
 
 private:
