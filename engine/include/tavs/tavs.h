@@ -16,7 +16,8 @@
 // visible to FRAGMENT_SHADER | COMPUTE_SHADER sampled reads). Frames in flight: the host must not
 // record frame N + framesInFlight before frame N's submission has finished (the usual fence discipline).
 // Required device features (the host enables them): Vulkan 1.3 dynamicRendering and synchronization2,
-// Vulkan 1.2 hostQueryReset, geometryShader, depthClamp, independentBlend, and VK_KHR_push_descriptor.
+// Vulkan 1.2 hostQueryReset, geometryShader, depthClamp, independentBlend, and VK_KHR_push_descriptor;
+// requiredDeviceFeatures() fills them in for vkCreateDevice and checkDeviceSupport() tests a device.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -60,17 +61,32 @@ struct HostDevice {
 
 enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
 
+// Each field's valid range and default; createPass() and setSettings() return InvalidArgument for a
+// value outside its range, and the log message names the field.
 struct Settings {
-    uint32_t width = 0, height = 0;  // the host's render resolution (the depth image's size)
+    // 1..16384, no default (must be set): the host's render resolution (the depth image's size).
+    uint32_t width = 0, height = 0;
+    // Full, Hybrid or Temporal; default Temporal.
     Method method = Method::Temporal;
-    uint32_t steps = 64;             // marching steps per marched interval
-    uint32_t refresh = 0;            // temporal: recompute everything every N frames (0 = never)
-    float maskThreshold = 0.8f;      // temporal: mask coverage above which every pixel is marched (measured)
-    float maskDilationTexels = 2.5f; // temporal: shadow-volume slab half-width in shadow-map texels
+    // 1..4096, default 64: marching steps per marched interval.
+    uint32_t steps = 64;
+    // Any value, default 0: temporal: recompute everything every N frames (0 = never).
+    uint32_t refresh = 0;
+    // [0, 1], default 0.8: temporal: mask coverage above which every pixel is marched (measured).
+    float maskThreshold = 0.8f;
+    // [1.5, 64], default 2.5: temporal: shadow-volume slab half-width in shadow-map texels (at least
+    // sqrt(2): the bilinear lookups reach that far).
+    float maskDilationTexels = 2.5f;
+    // 16..16384, default 1024: width and height of the shadow map tavs renders (unused for frames that
+    // bring their own, FrameInputs::shadowMap).
     uint32_t shadowMapSize = 1024;
+    // Finite and >= 0, default 1.25: constant depth bias of tavs's shadow map, in units of the depth
+    // format's minimum resolvable difference.
     float shadowBiasConstant = 1.25f;
+    // Finite and >= 0, default 4.0: slope-scaled depth bias of tavs's shadow map.
     float shadowBiasSlope = 4.0f;
-    bool exportMask = false;         // also output the mask view (FrameOutputs::maskView), for diagnostics
+    // Default false: also output the mask view (FrameOutputs::maskView), for diagnostics.
+    bool exportMask = false;
 };
 
 using MeshId = uint32_t;
@@ -188,5 +204,38 @@ public:
 
 // Creates the pass. On failure *pass is null and the log callback has the reason.
 Status createPass(const HostDevice& device, const Settings& settings, std::unique_ptr<VolumetricPass>* pass);
+
+// What the host enables in vkCreateDevice for tavs. requiredDeviceFeatures() fills every field and
+// links the chain inside the struct: features2.pNext = &v12, v12.pNext = &v13, v13.pNext = nullptr.
+//
+//   tavs::RequiredDeviceFeatures req;
+//   tavs::requiredDeviceFeatures(&req);
+//   req.features2.features.samplerAnisotropy = VK_TRUE;  // the host's own features: set them here, and
+//   req.v13.pNext = &myOtherFeatures;                    // chain further structs after v13
+//   std::vector<const char*> exts(req.extensions, req.extensions + req.extensionCount);  // + the host's
+//   createInfo.pNext = &req.features2;  // pEnabledFeatures stays null
+//
+// Do not chain another VkPhysicalDeviceVulkan12Features / 13Features (each may appear once): set the
+// host's flags in v12 / v13. Optional: occlusionQueryPrecise where the device has it (then set
+// HostDevice::occlusionQueryPreciseEnabled). The chain points into the struct, so it cannot be copied;
+// the extension names are static strings of the library.
+struct RequiredDeviceFeatures {
+    RequiredDeviceFeatures() = default;
+    RequiredDeviceFeatures(const RequiredDeviceFeatures&) = delete;
+    RequiredDeviceFeatures& operator=(const RequiredDeviceFeatures&) = delete;
+
+    VkPhysicalDeviceFeatures2 features2{};
+    VkPhysicalDeviceVulkan12Features v12{};
+    VkPhysicalDeviceVulkan13Features v13{};
+    const char* const* extensions = nullptr;
+    uint32_t extensionCount = 0;
+};
+void requiredDeviceFeatures(RequiredDeviceFeatures* out);
+
+// Whether a physical device can run tavs (Vulkan 1.3, the features and extensions above, a graphics +
+// compute queue family with timestamps): Ok, or Unsupported with one log message listing everything it
+// lacks; InvalidArgument for null handles. Queries only the physical device.
+Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                          LogCallback log = nullptr, void* logUser = nullptr);
 
 }  // namespace tavs

@@ -8,6 +8,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "api/guarded.h"
+#include "api/settings_check.h"
 #include "core/error.h"
 #include "render/renderer.h"
 #include "scene/adjacency.h"
@@ -18,48 +20,8 @@
 namespace tavs {
 namespace {
 
-class Logger {
-public:
-    Logger(LogCallback cb, void* user) : cb_(cb), user_(user) {}
-    void operator()(LogLevel level, const std::string& msg) const {
-        if (cb_) cb_(user_, level, msg.c_str());
-    }
-
-private:
-    LogCallback cb_;
-    void* user_;
-};
-
-// Runs `f`, mapping exceptions to a Status and logging the message.
-template <class F>
-Status guarded(const Logger& log, F&& f) {
-    try {
-        f();
-        return Status::Ok;
-    } catch (const Error& e) {
-        log(LogLevel::Error, e.what());
-        if (e.kind() == ErrorKind::BadInput) return Status::InvalidArgument;
-        const std::string m = e.what();
-        if (m.find("VK_ERROR_DEVICE_LOST") != std::string::npos) return Status::DeviceLost;
-        if (m.find("OUT_OF_") != std::string::npos && m.find("MEMORY") != std::string::npos) return Status::OutOfMemory;
-        if (e.kind() == ErrorKind::Vulkan) return m.find("lacks") != std::string::npos ? Status::Unsupported : Status::VulkanError;
-        return Status::InternalError;
-    } catch (const std::bad_alloc&) {
-        log(LogLevel::Error, "out of host memory");
-        return Status::OutOfMemory;
-    } catch (const std::exception& e) {
-        log(LogLevel::Error, e.what());
-        return Status::InternalError;
-    }
-}
-
 render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesInFlight) {
-    if (s.width == 0 || s.height == 0) throwBadInput("Settings: width and height must be set");
-    if (s.steps == 0 || s.steps > 4096) throwBadInput("Settings: steps must be 1..4096");
-    if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f)) throwBadInput("Settings: maskThreshold must be in [0, 1]");
-    if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))
-        throwBadInput("Settings: maskDilationTexels must be in [1.5, 64] (bilinear lookups need sqrt(2))");
-    if (!(s.shadowBiasConstant >= 0.0f) || !(s.shadowBiasSlope >= 0.0f)) throwBadInput("Settings: shadow biases must be >= 0");
+    validateSettings(s);
     render::RendererSettings r;
     r.width = s.width;
     r.height = s.height;
@@ -67,7 +29,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
         case Method::Full: r.method = frame::ScatterMethod::Full; break;
         case Method::Hybrid: r.method = frame::ScatterMethod::Hybrid; break;
         case Method::Temporal: r.method = frame::ScatterMethod::Temporal; break;
-        default: throwBadInput("Settings: unknown method");
+        default: break;  // validateSettings rejected it
     }
     r.steps = s.steps;
     r.temporal.refresh = s.refresh;
@@ -94,7 +56,7 @@ void checkSampledShadowFormat(const vk::Context& ctx, VkFormat format) {
     // Depth comparison with a linear filter needs only SAMPLED_IMAGE (VUID-vkCmdDraw-magFilter-04553
     // concerns samplers without comparison), as tavs's own D32_SFLOAT map relies on.
     if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
-        throw Error(ErrorKind::Vulkan, "record: the device lacks sampling of shadowMap.format");
+        throwUnsupported("record: the device lacks sampling of shadowMap.format");
 }
 
 // The host's shadow map as the renderer takes it; throws BadInput naming the problem.
@@ -348,7 +310,10 @@ Status createPass(const HostDevice& device, const Settings& settings, std::uniqu
         log(LogLevel::Error, "tavs: framesInFlight must be 1..8");
         return Status::InvalidArgument;
     }
-    return guarded(log, [&] { *pass = std::make_unique<PassImpl>(device, settings); });
+    return guarded(log, [&] {
+        validateSettings(settings);  // before the device is adopted
+        *pass = std::make_unique<PassImpl>(device, settings);
+    });
 }
 
 }  // namespace tavs
