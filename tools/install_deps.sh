@@ -8,6 +8,7 @@ PACKAGES=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libopenimageio-dev openimageio-tools
+  libcairo2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev
   xvfb xauth
 )

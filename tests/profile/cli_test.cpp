@@ -95,6 +95,8 @@ TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
         {"sweep", "--steps-list", "8,x"},
         {"sweep", "--methods", "full,nope"},
         {"sweep", "--tolerance", "0"},
+        {"sweep", "--png", "plot.jpg"},
+        {"sweep", "--svg", "plot.png"},
     };
     for (const auto& args : cases) {
         const auto r = runProfile(args, dir);

@@ -2,7 +2,9 @@
 // are written, and the reference is rendered once and then reused from the cache.
 #include <gtest/gtest.h>
 
+#include "io/image_io.h"
 #include "profile/tool_runner.h"
+#include "tools/profile/plot.h"
 
 namespace tavs::test {
 namespace {
@@ -38,8 +40,12 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     EXPECT_GT(fullErr[0], fullErr[1]) << "full: 4 steps must be worse than 16";
     EXPECT_GT(fullErr[1], fullErr[2]) << "full: 16 steps must be worse than 64";
     EXPECT_GE(front, 1u);
-    EXPECT_NE(readFile(dir / "s.svg").find("<svg"), std::string::npos);
-    EXPECT_GT(fs::file_size(dir / "s.png"), 1000u);
+    const std::string svg = readFile(dir / "s.svg");
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
+    const io::ImageRgba png = io::readImage((dir / "s.png").string());
+    EXPECT_EQ(png.width, uint32_t(profile::kPlotWidth));
+    EXPECT_EQ(png.height, uint32_t(profile::kPlotHeight));
 
     std::vector<fs::path> manifests;
     for (const auto& e : fs::directory_iterator(dir / "cache"))

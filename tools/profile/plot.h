@@ -1,8 +1,7 @@
 // The sweep's plot, frame time (x, log) against relative RMSE (y, log), one curve per method, Pareto
-// front marked. Laid out once into a display list of primitives that two back ends draw: SVG text
-// (plot_svg.cpp) and an RGBA raster written as PNG (plot_png.cpp), so both show the same plot.
+// front marked. Drawn once with Cairo (plot_draw.cpp) onto an image surface for PNG or an SVG surface
+// (plot_file.cpp), so both files show the same plot, text set in a real font.
 #pragma once
-#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,34 +19,17 @@ struct PlotData {
     std::vector<std::pair<double, double>> front;   // Pareto-optimal points, any order
 };
 
-struct Rgba {
-    uint8_t r = 0, g = 0, b = 0, a = 255;
-};
+enum class PlotFormat { Png, Svg };
 
-enum class MarkerShape { Circle, Square, Triangle, Diamond, Ring };
+constexpr int kPlotWidth = 860, kPlotHeight = 520;  // PNG pixels; SVG px
 
-struct Prim {
-    enum class Kind { Line, Marker, Text } kind = Kind::Line;
-    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // line ends; marker centre / text anchor in (x0, y0)
-    Rgba color;
-    double width = 1.0;   // line width; marker radius
-    bool dashed = false;
-    MarkerShape marker = MarkerShape::Circle;
-    std::string text;
-    int anchor = 0;       // text: 0 left, 1 centre, 2 right of x0; y0 is the text's vertical middle
-    bool vertical = false;  // text rotated 90 degrees counter-clockwise
-    int scale = 2;        // text: pixels per font pixel (cap height 7 * scale)
-};
-
-struct Canvas {
-    int width = 0, height = 0;
-    std::vector<Prim> prims;
-};
-
-Canvas layoutPlot(const PlotData& data);
-std::string renderSvg(const Canvas& c);
-std::vector<uint8_t> rasterize(const Canvas& c);  // width * height * 4, row 0 at the top
-void writeSvg(const std::string& path, const Canvas& c);
-void writePng(const std::string& path, const Canvas& c);
+// The format a path's extension names (.png or .svg, any case); BadInput naming `option` otherwise.
+PlotFormat plotFormatOf(const std::string& path, const char* option);
+// BadInput naming `option` unless the path's extension names `expected`.
+void requirePlotFormat(const std::string& path, PlotFormat expected, const char* option);
+// The file's bytes.
+std::string renderPlot(const PlotData& data, PlotFormat format);
+// PNG or SVG by the extension, written atomically. Throws tavs::Error.
+void writePlot(const std::string& path, const PlotData& data);
 
 }  // namespace tavs::profile

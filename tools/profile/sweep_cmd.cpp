@@ -90,8 +90,8 @@ int sweepCommand(int argc, char** argv) {
     app.add_option("--cache", cacheDir, "reference cache folder")->capture_default_str();
     app.add_flag("--rebuild-reference", rebuild, "render the reference even if it is cached (and replace it)");
     app.add_option("--csv", csv, "sweep table, one row per configuration")->capture_default_str();
-    app.add_option("--svg", svg, "plot as SVG (empty: none)")->capture_default_str();
-    app.add_option("--png", png, "plot as PNG (empty: none)")->capture_default_str();
+    app.add_option("--svg", svg, "plot as SVG, a .svg file (empty: none)")->capture_default_str();
+    app.add_option("--png", png, "plot as PNG, a .png file (empty: none)")->capture_default_str();
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
     try {
@@ -121,8 +121,14 @@ int sweepCommand(int argc, char** argv) {
     const auto aov = render::aovFromName(aovName);
     if (!aov || (*aov != render::Aov::Scatter && *aov != render::Aov::Beauty)) throwBadInput("--aov: expected scatter or beauty");
     prepareOutputPath(csv, "--csv");
-    if (!svg.empty()) prepareOutputPath(svg, "--svg");
-    if (!png.empty()) prepareOutputPath(png, "--png");
+    if (!svg.empty()) {
+        requirePlotFormat(svg, PlotFormat::Svg, "--svg");
+        prepareOutputPath(svg, "--svg");
+    }
+    if (!png.empty()) {
+        requirePlotFormat(png, PlotFormat::Png, "--png");
+        prepareOutputPath(png, "--png");
+    }
     const auto grid = buildGrid(methodList, steps, refreshes, sizeList);
     for (const auto& c : grid) {  // every configuration's settings are valid before anything renders
         tools::SceneOptions o = so;
@@ -205,9 +211,9 @@ int sweepCommand(int argc, char** argv) {
     markPareto(points);
     io::writeTextAtomic(csv, sweepCsv(points));
     if (!points.empty()) {
-        const Canvas canvas = layoutPlot(sweepPlot(points, "tavs: frame time against error (" + ctx->info().deviceName + ")"));
-        if (!svg.empty()) writeSvg(svg, canvas);
-        if (!png.empty()) writePng(png, canvas);
+        const PlotData plot = sweepPlot(points, "tavs: frame time against error (" + ctx->info().deviceName + ")");
+        if (!svg.empty()) writePlot(svg, plot);
+        if (!png.empty()) writePlot(png, plot);
     }
     if (!quiet) {
         std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n", points.size(), frames,
