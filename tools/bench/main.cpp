@@ -24,6 +24,7 @@
 #include "render/renderer.h"
 #include "tools/bench/scenes.h"
 #include "tools/common/cli_options.h"
+#include "tools/common/cli_parse.h"
 #include "vk/command_runner.h"
 #include "vk/context.h"
 
@@ -311,14 +312,7 @@ int run(int argc, char** argv) {
     app.add_flag("--threshold-sweep", o.thresholdSweep,
                  "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "tavs-bench-temporal: error: %s\n", e.what());
-        return 2;
-    }
+    if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;
     if (o.size.find_first_of("xX") == std::string::npos) o.size += "x" + o.size;
     uint32_t w = 0, h = 0;
     tools::parseSize(o.size, w, h);

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "io/image_io.h"
 #include "tools/common/cli_options.h"
+#include "tools/common/cli_parse.h"
 #include "tools/profile/commands.h"
 #include "tools/profile/files.h"
 #include "tools/profile/outputs.h"
@@ -34,14 +35,7 @@ int profileCommand(int argc, char** argv) {
     app.add_option("--trace", trace, "write a Chrome trace-event JSON (chrome://tracing, ui.perfetto.dev)");
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "tavs-profile: error: %s\n", e.what());
-        return 2;
-    }
+    if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-profile")) return *exitCode;
     if (frames < 1 || frames > 1000000) throwBadInput("--frames: must be between 1 and 1000000");
     if (warmup < 0 || warmup > 100000) throwBadInput("--warmup: must be between 0 and 100000");
     if (!(fps > 0.0) || !std::isfinite(fps)) throwBadInput("--fps: must be > 0");

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "io/image_io.h"
 #include "tools/common/cli_options.h"
+#include "tools/common/cli_parse.h"
 #include "tools/profile/commands.h"
 #include "tools/profile/files.h"
 #include "tools/profile/outputs.h"
@@ -94,14 +95,7 @@ int sweepCommand(int argc, char** argv) {
     app.add_option("--png", png, "plot as PNG, a .png file (empty: none)")->capture_default_str();
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "tavs-profile: error: %s\n", e.what());
-        return 2;
-    }
+    if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-profile")) return *exitCode;
     const auto methodList = splitList(methods, "--methods");
     for (const auto& m : methodList) tools::checkMethodName(m, "--methods");
     const auto steps = parseUints(stepsList, "--steps-list", 1, 4096);

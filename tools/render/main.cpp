@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "tools/common/cli_options.h"
+#include "tools/common/cli_parse.h"
 #include "tools/common/timing_table.h"
 #include "vk/command_runner.h"
 #include "vk/context.h"
@@ -48,14 +49,7 @@ int run(int argc, char** argv) {
     app.add_option("--aov", aovList, "comma-separated AOVs to write as EXR: beauty, surface, depth, scatter, mask")->capture_default_str();
     app.add_option("--exposure", exposure, "exposure multiplier for the PNG tonemap")->capture_default_str();
     app.add_flag("--quiet", quiet, "do not print the timing table");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "tavs-render: error: %s\n", e.what());
-        return 2;
-    }
+    if (const auto exitCode = tavs::tools::parseOrExit(app, argc, argv, "tavs-render")) return *exitCode;
     if (frames < 1 || frames > 100000) tavs::throwBadInput("--frames: must be between 1 and 100000");
     if (!(fps > 0.0) || !std::isfinite(fps)) tavs::throwBadInput("--fps: must be > 0");
     if (!(exposure > 0.0f) || !std::isfinite(exposure)) tavs::throwBadInput("--exposure: must be > 0");
