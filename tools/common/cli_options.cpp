@@ -14,16 +14,6 @@
 #endif
 
 namespace tavs::tools {
-namespace {
-
-// Detects ScatterMethod::Temporal at compile time (kept so the tools build against any engine revision).
-template <class M>
-constexpr std::optional<M> temporalOf() {
-    if constexpr (requires { M::Temporal; }) return M::Temporal;
-    else return std::nullopt;
-}
-
-}  // namespace
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("scene", o.scenePath, "glTF 2.0 scene (.gltf or .glb); default: the bundled box room with the bunny");
@@ -124,15 +114,11 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
 std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name) {
     if (name == "full") return passes::ScatterMethod::Full;
     if (name == "hybrid") return passes::ScatterMethod::Hybrid;
-    if (name == "temporal") return temporalOf<passes::ScatterMethod>();
+    if (name == "temporal") return passes::ScatterMethod::Temporal;
     return std::nullopt;
 }
 
-bool temporalAvailable() { return temporalOf<passes::ScatterMethod>().has_value(); }
-
 void checkMethodName(const std::string& name, const char* option) {
-    if (name == "temporal" && !temporalAvailable())
-        throwBadInput(std::string(option) + ": method 'temporal' is not available in this build");
     if (!scatterMethodFromName(name))
         throwBadInput(std::string(option) + ": expected full, hybrid or temporal, got '" + name + "'");
 }

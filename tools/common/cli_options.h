@@ -32,10 +32,9 @@ std::string defaultScenePath();
 scene::Scene loadSceneWithOverrides(const SceneOptions& o);
 // The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);
-// "full" | "hybrid" | "temporal" (when this build's renderer has it); nullopt for anything else.
+// "full" | "hybrid" | "temporal"; nullopt for anything else.
 std::optional<passes::ScatterMethod> scatterMethodFromName(const std::string& name);
-bool temporalAvailable();
-// Throws BadInput naming `option` for unknown names and for "temporal" in a build without it.
+// Throws BadInput naming `option` for unknown names.
 void checkMethodName(const std::string& name, const char* option);
 // "512x384" -> (512, 384); throws BadInput naming the option.
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h);
