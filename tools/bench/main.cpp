@@ -1,4 +1,4 @@
-// tavs-bench-temporal: the temporal method's benchmark (issue 4, "the paper's Table 1, done properly").
+// tavs-bench-temporal: the temporal method's benchmark, after the paper's Table 1.
 // For each scene (a box room, one spot light, ONE moving model) it renders the same frames with
 //   hybrid       every pixel marched every frame (shadow-volume bounded),
 //   temporal     refresh 0: only the motion mask is marched, the rest is the exact history,

@@ -1,4 +1,4 @@
-// Benchmark scenes for the temporal method (issue 4, "the paper's Table 1"): the bundled box room, its
+// Benchmark scenes for the temporal method (after the paper's Table 1): the bundled box room, its
 // spot light, camera and fog (assets/default_scene.glb), with its moving torus removed and ONE moving
 // model put in instead. Everything is built in code at start-up (no extra assets): the bunny comes from
 // the bundled file, the other models are procedural. Motion is glTF-style animation channels.
