@@ -56,79 +56,24 @@ MeshSet::~MeshSet() {
     }
 }
 
-VkShaderModule createShader(const Device& device, const uint32_t* code, size_t words) {
-    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    ci.codeSize = words * sizeof(uint32_t);
-    ci.pCode = code;
-    VkShaderModule m = VK_NULL_HANDLE;
-    HOST_CHECK(vkCreateShaderModule(device.device(), &ci, nullptr, &m));
-    return m;
-}
-
 DepthPrepass::DepthPrepass(const Device& device, const DepthPassOptions& options) : device_(device), options_(options) {
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 2 * sizeof(glm::mat4)};
     VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     lci.pushConstantRangeCount = 1;
     lci.pPushConstantRanges = &push;
     HOST_CHECK(vkCreatePipelineLayout(device.device(), &lci, nullptr, &layout_));
-    const auto spv = tavs::shaders::host_depth_vert();
-    VkShaderModule vs = VK_NULL_HANDLE;
+    MeshPipelineDesc desc;
+    desc.layout = layout_;
+    desc.vertexShader = tavs::shaders::host_depth_vert();
+    desc.depthCompare = options.reversedZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
+    desc.biasConstant = options.biasConstant;
+    desc.biasSlope = options.biasSlope;
     try {
-        vs = createShader(device, spv.data(), spv.size());
-        VkPipelineShaderStageCreateInfo stage{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        stage.stage = VK_SHADER_STAGE_VERTEX_BIT;
-        stage.module = vs;
-        stage.pName = "main";
-        VkVertexInputBindingDescription binding{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
-        VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
-        VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-        vi.vertexBindingDescriptionCount = 1;
-        vi.pVertexBindingDescriptions = &binding;
-        vi.vertexAttributeDescriptionCount = 1;
-        vi.pVertexAttributeDescriptions = &attr;
-        VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-        ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-        VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-        vp.viewportCount = vp.scissorCount = 1;
-        VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-        rs.polygonMode = VK_POLYGON_MODE_FILL;
-        rs.cullMode = VK_CULL_MODE_NONE;  // the room's walls are seen from inside; surfaces are two-sided
-        rs.lineWidth = 1.0f;
-        rs.depthBiasEnable = options.biasConstant != 0.0f || options.biasSlope != 0.0f;
-        rs.depthBiasConstantFactor = options.biasConstant;
-        rs.depthBiasSlopeFactor = options.biasSlope;
-        VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-        ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-        VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-        ds.depthTestEnable = ds.depthWriteEnable = VK_TRUE;
-        ds.depthCompareOp = options.reversedZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
-        VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-        VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-        VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-        dy.dynamicStateCount = 2;
-        dy.pDynamicStates = dyn;
-        VkFormat depthFormat = kDepthFormat;
-        VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-        ri.depthAttachmentFormat = depthFormat;
-        VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-        pci.stageCount = 1;
-        pci.pStages = &stage;
-        pci.pVertexInputState = &vi;
-        pci.pInputAssemblyState = &ia;
-        pci.pViewportState = &vp;
-        pci.pRasterizationState = &rs;
-        pci.pMultisampleState = &ms;
-        pci.pDepthStencilState = &ds;
-        pci.pColorBlendState = &cb;
-        pci.pDynamicState = &dy;
-        pci.layout = layout_;
-        HOST_CHECK(vkCreateGraphicsPipelines(device.device(), VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline_));
+        pipeline_ = createMeshPipeline(device, desc);
     } catch (...) {
-        if (vs) vkDestroyShaderModule(device.device(), vs, nullptr);
         vkDestroyPipelineLayout(device.device(), layout_, nullptr);
         throw;
     }
-    vkDestroyShaderModule(device.device(), vs, nullptr);
 }
 
 DepthPrepass::~DepthPrepass() {
@@ -150,10 +95,7 @@ void DepthPrepass::record(VkCommandBuffer cmd, const Image& depth, const Scene& 
     ri.pDepthAttachment = &da;
     vkCmdBeginRendering(cmd, &ri);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    VkViewport viewport{0, 0, float(depth.width), float(depth.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {depth.width, depth.height}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setViewport(cmd, depth.width, depth.height);
     for (const Draw& d : scene.draws) {
         const GpuMesh& m = meshes[d.primitive];
         // viewProj and model separately, multiplied in the shader exactly as tavs-view's forward pass does

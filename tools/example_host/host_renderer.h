@@ -11,14 +11,13 @@
 
 #include <glm/glm.hpp>
 
+#include "host_pipeline.h"
 #include "host_scene.h"
 #include "host_shadow_map.h"
 #include "host_vulkan.h"
 #include "tavs/tavs.h"
 
 namespace host {
-
-constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 // The scene's primitives in GPU buffers (interleaved position + normal, u32 indices), each registered
 // with tavs once (registerMesh) so tavs can render its shadow map and shadow volumes from them.
@@ -41,9 +40,6 @@ private:
     const Device& device_;
     std::vector<GpuMesh> meshes_;
 };
-
-// Graphics pipeline helpers shared with tavs-view.
-VkShaderModule createShader(const Device& device, const uint32_t* code, size_t words);
 
 // How a depth-only pass rasterises: the camera's pre-pass (no bias), or a shadow map (a depth bias that
 // pushes depths away from the light; reversed-Z: cleared to 0, GREATER test, negative bias).

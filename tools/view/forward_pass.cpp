@@ -53,76 +53,15 @@ ForwardPass::ForwardPass(const host::Device& device, uint32_t framesInFlight) : 
     lci.pPushConstantRanges = &push;
     HOST_CHECK(vkCreatePipelineLayout(d, &lci, nullptr, &layout_));
 
-    const auto vspv = tavs::shaders::view_forward_vert();
-    const auto fspv = tavs::shaders::view_forward_frag();
-    VkShaderModule vs = host::createShader(device, vspv.data(), vspv.size());
-    VkShaderModule fs = VK_NULL_HANDLE;
-    try {
-        fs = host::createShader(device, fspv.data(), fspv.size());
-        VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                                     {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-        stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-        stages[0].module = vs;
-        stages[0].pName = "main";
-        stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-        stages[1].module = fs;
-        stages[1].pName = "main";
-        VkVertexInputBindingDescription binding{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
-        VkVertexInputAttributeDescription attrs[2] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                                      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
-        VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-        vi.vertexBindingDescriptionCount = 1;
-        vi.pVertexBindingDescriptions = &binding;
-        vi.vertexAttributeDescriptionCount = 2;
-        vi.pVertexAttributeDescriptions = attrs;
-        VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-        ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-        VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-        vp.viewportCount = vp.scissorCount = 1;
-        VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-        rs.polygonMode = VK_POLYGON_MODE_FILL;
-        rs.cullMode = VK_CULL_MODE_NONE;
-        rs.lineWidth = 1.0f;
-        VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-        ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-        VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-        ds.depthTestEnable = VK_TRUE;
-        ds.depthWriteEnable = VK_FALSE;  // the pre-pass wrote it; tavs read it
-        ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-        VkPipelineColorBlendAttachmentState blend{};
-        blend.colorWriteMask = 0xf;
-        VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-        cb.attachmentCount = 1;
-        cb.pAttachments = &blend;
-        VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-        VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-        dy.dynamicStateCount = 2;
-        dy.pDynamicStates = dyn;
-        VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-        VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-        ri.colorAttachmentCount = 1;
-        ri.pColorAttachmentFormats = &colorFormat;
-        ri.depthAttachmentFormat = host::kDepthFormat;
-        VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-        pci.stageCount = 2;
-        pci.pStages = stages;
-        pci.pVertexInputState = &vi;
-        pci.pInputAssemblyState = &ia;
-        pci.pViewportState = &vp;
-        pci.pRasterizationState = &rs;
-        pci.pMultisampleState = &ms;
-        pci.pDepthStencilState = &ds;
-        pci.pColorBlendState = &cb;
-        pci.pDynamicState = &dy;
-        pci.layout = layout_;
-        HOST_CHECK(vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline_));
-    } catch (...) {
-        vkDestroyShaderModule(d, vs, nullptr);
-        if (fs) vkDestroyShaderModule(d, fs, nullptr);
-        throw;
-    }
-    vkDestroyShaderModule(d, vs, nullptr);
-    vkDestroyShaderModule(d, fs, nullptr);
+    host::MeshPipelineDesc desc;
+    desc.layout = layout_;
+    desc.vertexShader = tavs::shaders::view_forward_vert();
+    desc.fragmentShader = tavs::shaders::view_forward_frag();
+    desc.normals = true;
+    desc.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    desc.depthWrite = false;  // the pre-pass wrote it; tavs read it
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    pipeline_ = host::createMeshPipeline(device, desc);
 }
 
 ForwardPass::~ForwardPass() {
@@ -161,10 +100,7 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
     ri.pDepthAttachment = &da;
     vkCmdBeginRendering(cmd, &ri);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    VkViewport viewport{0, 0, float(color.width), float(color.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {color.width, color.height}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    host::setViewport(cmd, color.width, color.height);
     FrameUniforms push{};  // this slot's buffer: the host waited for the slot's previous frame
     push.viewProj = p.viewProj;
     push.lightPos = glm::vec4(p.light.position[0], p.light.position[1], p.light.position[2],
