@@ -153,12 +153,19 @@ tavs::HostDevice Device::hostDevice(uint32_t framesInFlight) const {
     return d;
 }
 
-uint32_t Device::memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
+VkDeviceMemory Device::allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) const {
     VkPhysicalDeviceMemoryProperties mp{};
     vkGetPhysicalDeviceMemoryProperties(physical_, &mp);
-    for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
-        if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags) return i;
-    throw std::runtime_error("no suitable memory type");
+    auto suitable = [&](uint32_t i) { return (req.memoryTypeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags; };
+    uint32_t type = 0;
+    while (type < mp.memoryTypeCount && !suitable(type)) ++type;
+    if (type == mp.memoryTypeCount) throw std::runtime_error("no suitable memory type");
+    VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    mai.allocationSize = req.size;
+    mai.memoryTypeIndex = type;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    HOST_CHECK(vkAllocateMemory(device_, &mai, nullptr, &memory));
+    return memory;
 }
 
 Image Device::createImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage, VkImageAspectFlags aspect) const {
@@ -177,13 +184,10 @@ Image Device::createImage(VkFormat format, uint32_t width, uint32_t height, VkIm
     ici.usage = usage;
     ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     HOST_CHECK(vkCreateImage(device_, &ici, nullptr, &img.image));
-    VkMemoryRequirements req{};
-    vkGetImageMemoryRequirements(device_, img.image, &req);
-    VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    mai.allocationSize = req.size;
-    mai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     try {
-        HOST_CHECK(vkAllocateMemory(device_, &mai, nullptr, &img.memory));
+        VkMemoryRequirements req{};
+        vkGetImageMemoryRequirements(device_, img.image, &req);
+        img.memory = allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         HOST_CHECK(vkBindImageMemory(device_, img.image, img.memory, 0));
         VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vci.image = img.image;
@@ -212,13 +216,10 @@ Buffer Device::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage) const {
     bci.size = size;
     bci.usage = usage;
     HOST_CHECK(vkCreateBuffer(device_, &bci, nullptr, &b.buffer));
-    VkMemoryRequirements req{};
-    vkGetBufferMemoryRequirements(device_, b.buffer, &req);
-    VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    mai.allocationSize = req.size;
-    mai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     try {
-        HOST_CHECK(vkAllocateMemory(device_, &mai, nullptr, &b.memory));
+        VkMemoryRequirements req{};
+        vkGetBufferMemoryRequirements(device_, b.buffer, &req);
+        b.memory = allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
         HOST_CHECK(vkBindBufferMemory(device_, b.buffer, b.memory, 0));
         HOST_CHECK(vkMapMemory(device_, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     } catch (...) {
@@ -284,15 +285,15 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
     vkCmdPipelineBarrier2(cmd, &di);
 }
 
-std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height, VkImageLayout layout,
-                               VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
-    const VkDeviceSize bytes = VkDeviceSize(width) * height * 4 * sizeof(float);
+std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height, uint32_t bytesPerTexel,
+                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * bytesPerTexel;
     Buffer staging = device.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    std::vector<float> out(size_t(width) * height * 4);
+    std::vector<uint8_t> out(static_cast<size_t>(bytes));
     try {
         device.submitAndWait([&](VkCommandBuffer cmd) {
-            // Wait for whatever wrote the image (tavs made its writes visible to `stage` reads), copy, and
-            // leave it in its layout for the next frame.
+            // Wait for whatever wrote the image (its writes made visible to `stage` reads, as tavs does),
+            // copy, and leave it in its layout for the next frame.
             imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                          access | VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             VkBufferImageCopy region{};
@@ -317,6 +318,14 @@ std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t wid
         throw;
     }
     device.destroy(staging);
+    return out;
+}
+
+std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height, VkImageLayout layout,
+                               VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+    const std::vector<uint8_t> bytes = readImage(device, image, width, height, 4 * sizeof(float), layout, stage, access);
+    std::vector<float> out(bytes.size() / sizeof(float));
+    std::memcpy(out.data(), bytes.data(), bytes.size());
     return out;
 }
 

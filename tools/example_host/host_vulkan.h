@@ -74,7 +74,8 @@ private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL messenger(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT types,
                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
-    uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;
+    // Memory of the first type that `req` allows and that has `flags`.
+    VkDeviceMemory allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) const;
     void release();
 
     VkInstance instance_ = VK_NULL_HANDLE;
@@ -94,8 +95,11 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                   VkAccessFlags2 dstAccess);
 
-// Copies an RGBA32F image (in `layout`, readable by `stage`/`access` reads, left there) to floats,
-// row 0 at the top; waits for the device.
+// Copies a 2D colour image of `bytesPerTexel`-byte texels (in `layout`, readable by `stage`/`access`
+// reads, left there) to host memory, row 0 at the top; waits for the device.
+std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height, uint32_t bytesPerTexel,
+                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access);
+// readImage of an RGBA32F image, as floats.
 std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height, VkImageLayout layout,
                                VkPipelineStageFlags2 stage, VkAccessFlags2 access);
 

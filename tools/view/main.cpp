@@ -92,32 +92,14 @@ Orbit orbitFromCamera(const host::Scene& scene) {
     return o;
 }
 
+// color: RGBA8, in TRANSFER_SRC_OPTIMAL after the frame's blit.
 bool writePng(const host::Device& device, const host::Image& color, const std::string& path) {
-    const VkDeviceSize bytes = VkDeviceSize(color.width) * color.height * 4;
-    host::Buffer staging = device.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    device.submitAndWait([&](VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {color.width, color.height, 1};
-        vkCmdCopyImageToBuffer(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
-        VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        mb.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-        mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        di.memoryBarrierCount = 1;
-        di.pMemoryBarriers = &mb;
-        vkCmdPipelineBarrier2(cmd, &di);
-    });
+    const std::vector<uint8_t> pixels = host::readImage(device, color.image, color.width, color.height, 4, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     auto out = OIIO::ImageOutput::create(path);
-    bool ok = false;
-    if (out) {
-        OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
-        ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, staging.mapped) && out->close();
-    }
-    device.destroy(staging);
-    return ok;
+    if (!out) return false;
+    OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
+    return out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close();
 }
 
 int usage() {
