@@ -7,7 +7,8 @@ endif()
 file(GLOB TAVS_HOST_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
 tavs_embed_shaders(tavs_host_shaders INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders SOURCES ${TAVS_HOST_SHADERS})
 
-add_library(tavs_host_kit STATIC host_scene.cpp host_vulkan.cpp host_pipeline.cpp host_renderer.cpp host_shadow_map.cpp)
+add_library(tavs_host_kit STATIC host_args.cpp host_scene.cpp host_vulkan.cpp host_pipeline.cpp host_renderer.cpp
+            host_shadow_map.cpp)
 target_include_directories(tavs_host_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tavs_host_kit PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(tavs_host_kit PUBLIC tavs::tavs Vulkan::Vulkan glm::glm PRIVATE TinyGLTF::TinyGLTF tavs_host_shaders)

@@ -12,6 +12,7 @@
 #include <exception>
 #include <string>
 
+#include "host_args.h"
 #include "host_renderer.h"
 #include "host_scene.h"
 
@@ -55,13 +56,11 @@ int main(int argc, char** argv) {
         else if (a == "--fps" && more) fps = std::atof(argv[++i]);
         else if (a == "--validation") validation = true;
         else if (a == "--size" && more) {
-            if (std::sscanf(argv[++i], "%ux%u", &options.width, &options.height) != 2 || !options.width || !options.height) return usage();
+            if (!host::parseSize(argv[++i], options.width, options.height)) return usage();
         } else if (a == "--method" && more) {
-            const std::string m = argv[++i];
-            if (m == "full") options.settings.method = tavs::Method::Full;
-            else if (m == "hybrid") options.settings.method = tavs::Method::Hybrid;
-            else if (m == "temporal") options.settings.method = tavs::Method::Temporal;
-            else return usage();
+            const auto m = host::methodFromName(argv[++i]);
+            if (!m) return usage();
+            options.settings.method = *m;
         } else if (a == "--shadow" && more) {
             const std::string m = argv[++i];
             if (m == "host") options.shadow = host::ShadowSource::Host;

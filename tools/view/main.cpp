@@ -21,6 +21,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "forward_pass.h"
+#include "host_args.h"
 #include "host_renderer.h"
 #include "swapchain.h"
 
@@ -46,10 +47,6 @@ struct State {
     bool playing = true, scatterOnly = false, showMask = false;
     int method = -1;  // pending method change (key 1/2/3)
 };
-
-const char* methodName(tavs::Method m) {
-    return m == tavs::Method::Full ? "full" : m == tavs::Method::Hybrid ? "hybrid" : "temporal";
-}
 
 void onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
@@ -125,11 +122,11 @@ int main(int argc, char** argv) {
         else if (a == "--validation") validation = true;
         else if (a == "--show-mask") showMask = true;
         else if (a == "--size" && more) {
-            if (std::sscanf(argv[++i], "%ux%u", &width, &height) != 2 || !width || !height) return usage();
+            if (!host::parseSize(argv[++i], width, height)) return usage();
         } else if (a == "--method" && more) {
-            const std::string m = argv[++i];
-            method = m == "full" ? tavs::Method::Full : m == "hybrid" ? tavs::Method::Hybrid : tavs::Method::Temporal;
-            if (m != "full" && m != "hybrid" && m != "temporal") return usage();
+            const auto m = host::methodFromName(argv[++i]);
+            if (!m) return usage();
+            method = *m;
         } else return usage();
     }
     if (frames < 0 || (!screenshot.empty() && frames == 0)) return usage();
@@ -293,7 +290,7 @@ int main(int argc, char** argv) {
                 if (now - titleTime > 0.5 || frames) {  // per-pass GPU times of the newest finished frame
                     tavs::PassTiming timings[16];
                     uint32_t count = 0;
-                    std::string title = std::string("tavs-view | ") + methodName(options.settings.method);
+                    std::string title = std::string("tavs-view | ") + host::methodName(options.settings.method);
                     if (options.settings.method == tavs::Method::Temporal) title += std::string(" (") + out.temporalMode + ")";
                     title += state.playing ? "" : " | paused";
                     title += state.scatterOnly ? " | scatter only" : "";
