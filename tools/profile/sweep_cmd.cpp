@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "io/image_io.h"
 #include "tools/common/cli_options.h"
+#include "tools/common/cli_parse.h"
 #include "tools/profile/commands.h"
 #include "tools/profile/files.h"
 #include "tools/profile/outputs.h"
@@ -90,18 +91,11 @@ int sweepCommand(int argc, char** argv) {
     app.add_option("--cache", cacheDir, "reference cache folder")->capture_default_str();
     app.add_flag("--rebuild-reference", rebuild, "render the reference even if it is cached (and replace it)");
     app.add_option("--csv", csv, "sweep table, one row per configuration")->capture_default_str();
-    app.add_option("--svg", svg, "plot as SVG (empty: none)")->capture_default_str();
-    app.add_option("--png", png, "plot as PNG (empty: none)")->capture_default_str();
+    app.add_option("--svg", svg, "plot as SVG, a .svg file (empty: none)")->capture_default_str();
+    app.add_option("--png", png, "plot as PNG, a .png file (empty: none)")->capture_default_str();
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "tavs-profile: error: %s\n", e.what());
-        return 2;
-    }
+    if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-profile")) return *exitCode;
     const auto methodList = splitList(methods, "--methods");
     for (const auto& m : methodList) tools::checkMethodName(m, "--methods");
     const auto steps = parseUints(stepsList, "--steps-list", 1, 4096);
@@ -121,8 +115,14 @@ int sweepCommand(int argc, char** argv) {
     const auto aov = render::aovFromName(aovName);
     if (!aov || (*aov != render::Aov::Scatter && *aov != render::Aov::Beauty)) throwBadInput("--aov: expected scatter or beauty");
     prepareOutputPath(csv, "--csv");
-    if (!svg.empty()) prepareOutputPath(svg, "--svg");
-    if (!png.empty()) prepareOutputPath(png, "--png");
+    if (!svg.empty()) {
+        requirePlotFormat(svg, PlotFormat::Svg, "--svg");
+        prepareOutputPath(svg, "--svg");
+    }
+    if (!png.empty()) {
+        requirePlotFormat(png, PlotFormat::Png, "--png");
+        prepareOutputPath(png, "--png");
+    }
     const auto grid = buildGrid(methodList, steps, refreshes, sizeList);
     for (const auto& c : grid) {  // every configuration's settings are valid before anything renders
         tools::SceneOptions o = so;
@@ -205,9 +205,9 @@ int sweepCommand(int argc, char** argv) {
     markPareto(points);
     io::writeTextAtomic(csv, sweepCsv(points));
     if (!points.empty()) {
-        const Canvas canvas = layoutPlot(sweepPlot(points, "tavs: frame time against error (" + ctx->info().deviceName + ")"));
-        if (!svg.empty()) writeSvg(svg, canvas);
-        if (!png.empty()) writePng(png, canvas);
+        const PlotData plot = sweepPlot(points, "tavs: frame time against error (" + ctx->info().deviceName + ")");
+        if (!svg.empty()) writePlot(svg, plot);
+        if (!png.empty()) writePlot(png, plot);
     }
     if (!quiet) {
         std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n", points.size(), frames,

@@ -21,6 +21,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "forward_pass.h"
+#include "host_args.h"
 #include "host_renderer.h"
 #include "swapchain.h"
 
@@ -46,10 +47,6 @@ struct State {
     bool playing = true, scatterOnly = false, showMask = false;
     int method = -1;  // pending method change (key 1/2/3)
 };
-
-const char* methodName(tavs::Method m) {
-    return m == tavs::Method::Full ? "full" : m == tavs::Method::Hybrid ? "hybrid" : "temporal";
-}
 
 void onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
@@ -92,32 +89,14 @@ Orbit orbitFromCamera(const host::Scene& scene) {
     return o;
 }
 
+// color: RGBA8, in TRANSFER_SRC_OPTIMAL after the frame's blit.
 bool writePng(const host::Device& device, const host::Image& color, const std::string& path) {
-    const VkDeviceSize bytes = VkDeviceSize(color.width) * color.height * 4;
-    host::Buffer staging = device.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    device.submitAndWait([&](VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {color.width, color.height, 1};
-        vkCmdCopyImageToBuffer(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
-        VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        mb.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-        mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        di.memoryBarrierCount = 1;
-        di.pMemoryBarriers = &mb;
-        vkCmdPipelineBarrier2(cmd, &di);
-    });
+    const std::vector<uint8_t> pixels = host::readImage(device, color.image, color.width, color.height, 4, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     auto out = OIIO::ImageOutput::create(path);
-    bool ok = false;
-    if (out) {
-        OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
-        ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, staging.mapped) && out->close();
-    }
-    device.destroy(staging);
-    return ok;
+    if (!out) return false;
+    OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
+    return out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close();
 }
 
 int usage() {
@@ -143,11 +122,11 @@ int main(int argc, char** argv) {
         else if (a == "--validation") validation = true;
         else if (a == "--show-mask") showMask = true;
         else if (a == "--size" && more) {
-            if (std::sscanf(argv[++i], "%ux%u", &width, &height) != 2 || !width || !height) return usage();
+            if (!host::parseSize(argv[++i], width, height)) return usage();
         } else if (a == "--method" && more) {
-            const std::string m = argv[++i];
-            method = m == "full" ? tavs::Method::Full : m == "hybrid" ? tavs::Method::Hybrid : tavs::Method::Temporal;
-            if (m != "full" && m != "hybrid" && m != "temporal") return usage();
+            const auto m = host::methodFromName(argv[++i]);
+            if (!m) return usage();
+            method = *m;
         } else return usage();
     }
     if (frames < 0 || (!screenshot.empty() && frames == 0)) return usage();
@@ -311,7 +290,7 @@ int main(int argc, char** argv) {
                 if (now - titleTime > 0.5 || frames) {  // per-pass GPU times of the newest finished frame
                     tavs::PassTiming timings[16];
                     uint32_t count = 0;
-                    std::string title = std::string("tavs-view | ") + methodName(options.settings.method);
+                    std::string title = std::string("tavs-view | ") + host::methodName(options.settings.method);
                     if (options.settings.method == tavs::Method::Temporal) title += std::string(" (") + out.temporalMode + ")";
                     title += state.playing ? "" : " | paused";
                     title += state.scatterOnly ? " | scatter only" : "";
