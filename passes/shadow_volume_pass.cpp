@@ -10,7 +10,7 @@ void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
     VkFormatProperties fp{};
     ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &fp);
     if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
-        throw Error(ErrorKind::Vulkan, std::string("the device cannot blend ") + what + ", needed by the shadow-volume pass");
+        throwUnsupported(std::string("the device cannot blend ") + what + ", needed by the shadow-volume pass");
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ bool MemoryAllocator::allocateFromBlock(Block& b, VkDeviceSize size, VkDeviceSiz
 Allocation MemoryAllocator::allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) {
     uint32_t type = findType(req.memoryTypeBits, required | preferred);
     if (type == UINT32_MAX) type = findType(req.memoryTypeBits, required);
-    if (type == UINT32_MAX) throw Error(ErrorKind::Vulkan, "no Vulkan memory type with the required properties");
+    if (type == UINT32_MAX) throwUnsupported("no Vulkan memory type with the required properties");
     // Align everything to bufferImageGranularity so linear and optimal resources may share a block.
     VkDeviceSize align = std::max(req.alignment, granularity_);
     VkDeviceSize size = alignUp(req.size, align);

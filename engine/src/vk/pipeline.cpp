@@ -127,7 +127,7 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
     for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
-        throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r));
+        throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r), int32_t(r));
     }
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline_), desc.name);
 }
@@ -143,7 +143,7 @@ Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&
     ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
-        throw Error(ErrorKind::Vulkan, "vkCreateComputePipelines (" + desc.name + ") failed: " + resultName(r));
+        throw Error(ErrorKind::Vulkan, "vkCreateComputePipelines (" + desc.name + ") failed: " + resultName(r), int32_t(r));
     }
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline_), desc.name);
 }
