@@ -1,5 +1,6 @@
 // Valid glTF input: meshes, indices, normals, hierarchy, camera, lights, medium, containers.
 #include <cmath>
+#include <filesystem>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -261,11 +262,12 @@ TEST(SceneLoader, SecondSceneSelectedBySceneProperty) {
 namespace tavs::scene::test {
 namespace {
 
-// The repository's own default scene must load (and be closed where it is meant to be solid).
+// The repository's own default scene must load (and be closed where it is meant to be solid). The asset
+// is bundled with the sources, so its absence is a broken checkout: a failure, not a skip.
 TEST(SceneLoader, RepositoryDefaultSceneLoads) {
     const std::filesystem::path asset =
         std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "assets" / "default_scene.glb";
-    if (!std::filesystem::exists(asset)) GTEST_SKIP() << "no " << asset;
+    ASSERT_TRUE(std::filesystem::exists(asset)) << "the bundled asset " << asset << " is missing";
     const Scene s = loadScene(asset.string());
     EXPECT_FALSE(s.meshes.empty());
     EXPECT_FALSE(drawItems(s).empty());
