@@ -61,20 +61,28 @@ struct Tolerance {
     double rmse, maxAway;
 };
 
-// Tolerances, per scene and method, at steps = 64 and a 1024^2 shadow map (measured values in the
-// comments: lavapipe, Mesa 22.3; the margin is ~1.5-2x the measurement).
+// Tolerances per scene and method at 64 steps and a 1024^2 shadow map: the measured error x 2, rounded
+// up to 2 significant digits (measured on lavapipe: llvmpipe, LLVM 15.0.6, Mesa 22.3.6, LP_NUM_THREADS=2;
+// identical over repeated runs). Measured relRMSE / maxRelAway:
+//   SpotRoom          full 2.8745e-3 / 3.9634e-2   hybrid 3.3751e-3 / 3.9684e-2
+//   DirectionalFloor  full 9.5574e-4 / 5.7862e-3   hybrid 1.0086e-3 / 2.7518e-3
+//   CameraInShadow    full 6.3285e-2 / 0           hybrid 2.1999e-5 / 0
+//   LightInView       full 1.8994e-3 / 1.8457e-4   hybrid 1.2414e-4 / 1.9659e-4
+//   OpenRect          full 3.1805e-3 / 3.9634e-2   hybrid 1.2464e-3 / 3.9684e-2
+// CameraInShadow: the camera is in the box's shadow and the lit part of each ray is the thin ring between
+// the box's shadow cone (29 deg) and the spot's outer cone (34 deg). Full's 64 steps over the whole cone
+// span put only a few steps into it (~1/steps); hybrid marches only inside [0, back] and integrates the
+// ring exactly. Its pixels away from the edge band see no lit medium: 0 in both, so their tolerance is 0.
+// SpotRoom / OpenRect share their camera and worst pixel (27, 0), a ray passing close to the light: its
+// error is the fp32 view-ray direction's (see NoOccluderInLightFrustum in skip_test.cpp), not the march's.
 Tolerance toleranceFor(AccScene s, passes::ScatterMethod m) {
     const bool full = m == passes::ScatterMethod::Full;
     switch (s) {
-        case AccScene::SpotRoom: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
-        case AccScene::DirectionalFloor: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
-        // The camera is in the box's shadow and the lit part of each ray is the thin ring between the box's
-        // shadow cone (29 deg) and the spot's outer cone (34 deg): full's 64 steps over the whole cone span
-        // put only a few steps into it (measured relRMSE 6.3e-2, ~1/steps); hybrid marches only inside
-        // [0, back] and integrates the ring exactly (measured 1.9e-5).
-        case AccScene::CameraInShadow: return full ? Tolerance{0.1, 0.06} : Tolerance{0.02, 0.06};
-        case AccScene::LightInView: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
-        case AccScene::OpenRect: return full ? Tolerance{0.02, 0.06} : Tolerance{0.02, 0.06};
+        case AccScene::SpotRoom: return full ? Tolerance{5.8e-3, 8.0e-2} : Tolerance{6.8e-3, 8.0e-2};
+        case AccScene::DirectionalFloor: return full ? Tolerance{2.0e-3, 1.2e-2} : Tolerance{2.1e-3, 5.6e-3};
+        case AccScene::CameraInShadow: return full ? Tolerance{0.13, 0.0} : Tolerance{4.4e-5, 0.0};
+        case AccScene::LightInView: return full ? Tolerance{3.8e-3, 3.7e-4} : Tolerance{2.5e-4, 4.0e-4};
+        case AccScene::OpenRect: return full ? Tolerance{6.4e-3, 8.0e-2} : Tolerance{2.5e-3, 8.0e-2};
     }
     return {0.0, 0.0};
 }
@@ -90,7 +98,7 @@ TEST_P(ScatterVsReference, WithinToleranceAwayFromShadowEdges) {
     ASSERT_TRUE(f.scatterActive);
     const RefData& r = referenceFor(which, s, f);
     const ErrorStats e = compare(f.scatter, r.image, &r.edge, kFloor);
-    std::printf("[%s/%s] relRMSE %.3e  maxRelAway %.3e (pixel %zu,%zu)  edge band %zu px (delta %.2e): RMS %.3e max %.3e of peak\n",
+    std::printf("[%s/%s] relRMSE %.4e  maxRelAway %.4e (pixel %zu,%zu)  edge band %zu px (delta %.2e): RMS %.3e max %.3e of peak\n",
                 s.name.c_str(), methodName(method), e.relRmse, e.maxRelAway, e.worstPixel % kSize, e.worstPixel / kSize,
                 e.edgePixels, r.delta, e.edgeRms, e.edgeMax);
     ASSERT_GT(e.peak, 0.0) << "the scene must scatter light";
