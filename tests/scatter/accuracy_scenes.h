@@ -1,4 +1,4 @@
-// The five analytic scenes of the scatter-accuracy tests (issue 3): each exists as engine meshes and as
+// The five analytic scenes of the scatter-accuracy tests: each exists as engine meshes and as
 // the reference integrator's analytic shapes (boxes, rectangles, room, spheres) that coincide with them.
 #pragma once
 #include "scatter/scatter_fixture.h"

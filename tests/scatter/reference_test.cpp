@@ -1,6 +1,6 @@
 // The scatter AOV of the full and hybrid methods against the double-precision reference integrator
 // (tests/support/reference_integrator.h: analytic visibility, adaptive Gauss-Kronrod), on five analytic
-// scenes (issue 3). Per case:
+// scenes. Per case:
 //   * relative RMSE over the whole image (edge band included);
 //   * max relative error |gpu - ref| / max(ref, 5% of the image mean) on pixels AWAY from shadow edges:
 //     a pixel is in the edge band when the reference with every occluder grown by delta differs by more

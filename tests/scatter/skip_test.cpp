@@ -1,4 +1,4 @@
-// "Skip what a scene does not need" (issue 3): each case proves (a) the pass is absent from the compiled
+// "Skip what a scene does not need": each case proves (a) the pass is absent from the compiled
 // plan AND from the GPU timing report and (b) the image is unchanged against an exact limit, the
 // reference or a full render.
 #include "scatter/accuracy_scenes.h"

@@ -1,4 +1,4 @@
-// Numerical stress of the scatter AOV (issue 3): extreme media, light on / near a view ray, camera at the
+// Numerical stress of the scatter AOV: extreme media, light on / near a view ray, camera at the
 // light, grazing rays, scaled scenes, extreme phase and intensity, very long rays. Every case: no NaN, no
 // Inf, no negative radiance in the scatter and beauty AOVs (OpenImageIO pixel statistics), and an error
 // bound against the double reference, an exact limit, or the unscaled scene. 48x48 (49x49 where a pixel

@@ -1,5 +1,5 @@
-// No NaN or Inf can enter the temporal history (issue 4), under the numerical extremes of the stress
-// tests (issue 3): extreme media, phase functions, intensities and a very long far plane, on a moving
+// No NaN or Inf can enter the temporal history, under the numerical extremes of the stress
+// tests: extreme media, phase functions, intensities and a very long far plane, on a moving
 // scene. Every frame of the temporal method is the persistent history image itself; each one must be
 // finite and non-negative at every pixel, and equal the per-frame hybrid result (within 1e-4 of the
 // peak, exactly where hybrid is exactly 0) -- so nothing non-finite was written and then reused.
