@@ -90,8 +90,18 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     const ErrorStats e = compare(hybrid.scatter, r, nullptr, 0.05);
     std::printf("[NoOccluder] hybrid vs reference: relRMSE %.3e maxRel %.3e at (%zu, %zu): gpu %.6g ref %.6g\n", e.relRmse, e.maxRelAway,
                 e.worstPixel % size, e.worstPixel / size, hybrid.scatter[4 * e.worstPixel], r[e.worstPixel].x);
-    // Measured 4.0e-4 / 4.4e-3 (worst at rays ending on the ceiling just above the light): above the
-    // ~7e-6 per-ray accuracy of tests/math -- an unexplained residual, reported in docs/scattering.md.
+    // Measured 5.2e-4 / 5.3e-3, far above the ~7e-6 per-ray accuracy of tests/math. The residual is not in
+    // the integral but in the view ray: cameraRay() (shaders/common/frame.glsl) takes the direction as the
+    // difference of two points unprojected through invViewProj, which holds the camera's translation. The
+    // two points are only ~znear = 0.02 apart, and each has world coordinates ~|eye| (~4) carrying their
+    // fp32 rounding, so the direction is off by ~eps |eye| / znear: up to 3e-5 rad here (CPU emulation
+    // of the shader's arithmetic). The integral of a ray passing the light at distance h goes
+    // like 1/h, so rays grazing the light (the worst pixels, rays to the ceiling just above it) move by
+    // ~t * 3e-5 / h: the reference along the emulated fp32 rays differs from the exact one by relRMSE 5.3e-4,
+    // max 2.3e-2. With a camera-relative unprojection (inverse(proj * mat4(mat3(view))), origin = eye)
+    // the GPU's error here drops to 1.2e-5 / 6.7e-5. The tolerances are kept: they hold the fp32 ray's
+    // RMS effect with a 2x margin; its max depends on where the rounding falls (the emulated rays reach
+    // 2.3e-2, lavapipe's stay at 5.3e-3), so another driver may need the max raised, not lowered.
     EXPECT_LE(e.relRmse, 1e-3);
     EXPECT_LE(e.maxRelAway, 1e-2);
     const Frame full = render(s.engine, settingsFor(size, passes::ScatterMethod::Full, 512), 2);
