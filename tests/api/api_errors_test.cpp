@@ -11,15 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "host_support.h"
+#include "support/image_diff.h"
 
 namespace tavs::test {
 namespace {
-
-float peakOf(const std::vector<float>& rgba) {
-    float peak = 0.0f;
-    for (size_t i = 0; i < rgba.size(); i += 4) peak = std::max({peak, rgba[i], rgba[i + 1], rgba[i + 2]});
-    return peak;
-}
 
 class Api : public HostTest {};
 
@@ -102,18 +97,18 @@ TEST_F(Api, RecordRejectsBadFramesAndRecovers) {
     EXPECT_EQ(app.pass().record(VK_NULL_HANDLE, app.inputs(0.0), &out), tavs::Status::InvalidArgument);
     // Nothing was recorded by the failed calls: the next frame is a normal one.
     ASSERT_EQ(app.frame(0.0), tavs::Status::Ok);
-    EXPECT_GT(peakOf(app.readScatter()), 0.0f);
+    EXPECT_GT(rgbPeak(app.readScatter()), 0.0f);
 }
 
 TEST_F(Api, NoScatteringGivesAZeroImage) {
     host::ExampleHost app(hostDevice(), hostScene(), hostOptions(32, 24, tavs::Method::Hybrid));
     ASSERT_EQ(app.frame(0.0), tavs::Status::Ok);  // a lit frame first: the image must not keep it
-    ASSERT_GT(peakOf(app.readScatter()), 0.0f);
+    ASSERT_GT(rgbPeak(app.readScatter()), 0.0f);
     tavs::FrameInputs in = app.inputs(1.0 / 30.0);
     std::fill(std::begin(in.medium.sigmaS), std::end(in.medium.sigmaS), 0.0f);
     ASSERT_EQ(app.frame(in), tavs::Status::Ok);
     const std::vector<float> scatter = app.readScatter();
-    EXPECT_EQ(peakOf(scatter), 0.0f);
+    EXPECT_EQ(rgbPeak(scatter), 0.0f);
     EXPECT_TRUE(std::all_of(scatter.begin(), scatter.end(), [](float v) { return v == 0.0f || v == 1.0f; }))
         << "RGB must be 0 (alpha may be 1)";
 }
@@ -127,7 +122,7 @@ TEST_F(Api, ResizeThenRecord) {
     ASSERT_EQ(app.frame(2.0 / 30.0), tavs::Status::Ok);
     const std::vector<float> scatter = app.readScatter();
     EXPECT_EQ(scatter.size(), size_t(48) * 40 * 4);
-    EXPECT_GT(peakOf(scatter), 0.0f);
+    EXPECT_GT(rgbPeak(scatter), 0.0f);
 }
 
 TEST_F(Api, SetSettingsChangesTheMethod) {
@@ -144,11 +139,9 @@ TEST_F(Api, SetSettingsChangesTheMethod) {
     ASSERT_EQ(app.pass().setSettings(s), tavs::Status::Ok);
     ASSERT_EQ(app.frame(0.0), tavs::Status::Ok);  // the meshes survive the rebuild
     const std::vector<float> full = app.readScatter();
-    const float peak = peakOf(hybrid);
-    ASSERT_GT(peak, 0.0f);
-    double worst = 0.0;
-    for (size_t i = 0; i < full.size(); ++i) worst = std::max(worst, double(std::abs(full[i] - hybrid[i])));
-    EXPECT_LT(worst / peak, 0.05) << "full and hybrid marching estimate the same integral";
+    const ImageDiff d = diffAgainst(full, hybrid);
+    ASSERT_GT(d.peak, 0.0f);
+    EXPECT_LT(d.worst / d.peak, 0.05f) << "full and hybrid marching estimate the same integral";
     s.method = tavs::Method::Temporal;
     ASSERT_EQ(app.pass().setSettings(s), tavs::Status::Ok);
     tavs::FrameOutputs out;

@@ -8,6 +8,7 @@
 
 #include "host_support.h"
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 
 namespace tavs::test {
 namespace {
@@ -35,8 +36,7 @@ void expectMatchesEngine(tavs::Method method, passes::ScatterMethod engineMethod
     const std::vector<float> got = app.readScatter();
     const Reference ref = engineReference(w, h, engineMethod, frames);
     ASSERT_EQ(got.size(), ref.scatter.size());
-    float peak = 0.0f;
-    for (size_t i = 0; i < ref.scatter.size(); i += 4) peak = std::max({peak, ref.scatter[i], ref.scatter[i + 1], ref.scatter[i + 2]});
+    const float peak = rgbPeak(ref.scatter);
     ASSERT_GT(peak, 0.0f);
     double worst = 0.0;
     size_t compared = 0, bad = 0;

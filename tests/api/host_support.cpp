@@ -1,7 +1,5 @@
 #include "host_support.h"
 
-#include "scene/defaults.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
 #include "vk/command_runner.h"
 
@@ -40,8 +38,7 @@ host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method meth
 }
 
 Reference engineReference(uint32_t width, uint32_t height, passes::ScatterMethod method, int frames) {
-    scene::Scene s = scene::loadScene(sourcePath("assets/default_scene.glb"));
-    scene::applyDefaults(s);
+    const scene::Scene s = bundledScene("assets/default_scene.glb");
     // The same settings tavs::Settings' defaults give the API's renderer.
     const tavs::Settings api;
     render::RendererSettings r;
@@ -53,21 +50,14 @@ Reference engineReference(uint32_t width, uint32_t height, passes::ScatterMethod
     r.shadow.biasConstant = api.shadowBiasConstant;
     r.shadow.biasSlope = api.shadowBiasSlope;
     r.maskDilationTexels = api.maskDilationTexels;
-    auto& ctx = gpuContext();
-    vk::CommandRunner runner(ctx, 1);
-    render::Renderer renderer(ctx, r);
-    renderer.setScene(s);
+    TestRenderer run(s, r);
     for (int k = 0; k < frames; ++k) {
-        render::FrameRequest req;
-        req.time = double(k) / 30.0;
-        req.previousTime = k > 0 ? double(k - 1) / 30.0 : req.time;
-        if (k == frames - 1) req.readback = {render::Aov::Scatter, render::Aov::Depth};
-        VkCommandBuffer cmd = runner.begin(uint64_t(k));
-        renderer.record(cmd, uint64_t(k), req);
-        runner.submit();
-        runner.waitIdle();
+        std::vector<render::Aov> readback;
+        if (k == frames - 1) readback = {render::Aov::Scatter, render::Aov::Depth};
+        run.frame(uint64_t(k), animationFrame(k, 30.0, std::move(readback)));
     }
-    return {renderer.readAov(render::Aov::Scatter, uint64_t(frames - 1)), renderer.readAov(render::Aov::Depth, uint64_t(frames - 1))};
+    const uint64_t last = uint64_t(frames - 1);
+    return {run.renderer().readAov(render::Aov::Scatter, last), run.renderer().readAov(render::Aov::Depth, last)};
 }
 
 }  // namespace tavs::test

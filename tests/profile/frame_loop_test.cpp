@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 #include "tools/common/cli_options.h"
 #include "tools/profile/run.h"
 #include "tools/profile/stats.h"
@@ -97,13 +98,8 @@ TEST_F(FrameLoopTest, TemporalInFlightEqualsHybrid) {
     EXPECT_GE(masked, 6u) << "the default scene's animation should give masked frames";
     ASSERT_EQ(last[0].size(), last[1].size());
     ASSERT_FALSE(last[0].empty());
-    float peak = 0.0f, worst = 0.0f;
-    for (size_t i = 0; i < last[0].size(); ++i) {
-        if (i % 4 == 3) continue;
-        peak = std::max(peak, last[0][i]);
-        worst = std::max(worst, std::abs(last[0][i] - last[1][i]));
-    }
-    EXPECT_LE(worst, 1e-4f * peak) << "beauty of the last frame, temporal vs hybrid";
+    const ImageDiff d = diffAgainst(last[1], last[0]);
+    EXPECT_LE(d.worst, 1e-4f * d.peak) << "beauty of the last frame, temporal vs hybrid";
 }
 
 TEST_F(FrameLoopTest, ComparedFramesAreTheLastAndEveryKth) {

@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/defaults.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
 
 namespace tavs::test {
@@ -16,8 +14,7 @@ namespace {
 using Acne = GpuTest;
 
 TEST_F(Acne, LitFloorOfTheBoxRoomHasNoSpeckles) {
-    scene::Scene s = scene::loadScene(sourcePath("assets/box_room.glb"));
-    scene::applyDefaults(s);
+    const scene::Scene s = bundledScene("assets/box_room.glb");
     render::RendererSettings rs;
     rs.width = rs.height = 160;
     const RenderResult r = renderScene(s, rs);

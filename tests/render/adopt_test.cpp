@@ -7,14 +7,12 @@
 // see no error, and the device must survive the adopted Context (the test destroys it afterwards).
 #include <atomic>
 #include <cstdio>
-#include <cstring>
 
 #include <gtest/gtest.h>
 #include <vulkan/vulkan.h>
 
-#include "scene/defaults.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 
 namespace tavs::test {
 namespace {
@@ -145,20 +143,10 @@ void destroyHost(Host& h) {
     if (h.instance) h.instanceFn<PFN_vkDestroyInstance>("vkDestroyInstance")(h.instance, nullptr);
 }
 
-scene::Scene defaultScene() {
-    scene::Scene s = scene::loadScene(sourcePath("assets/default_scene.glb"));
-    scene::applyDefaults(s);
-    return s;
-}
-
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
 class Adopt : public GpuTest {};
 
 TEST_F(Adopt, HostDeviceRendersLikeTheOwnedDevice) {
-    const scene::Scene scene = defaultScene();
+    const scene::Scene scene = bundledScene("assets/default_scene.glb");
     render::RendererSettings settings;
     settings.width = 128;
     settings.height = 96;

@@ -1,24 +1,16 @@
 // Frame-level behaviour of render::Renderer on the owned device: per-pass GPU timings, determinism,
 // resize, and a scene without light.
 #include <algorithm>
-#include <cstring>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "render/box_scene.h"
-#include "scene/defaults.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 
 namespace tavs::test {
 namespace {
-
-scene::Scene defaultScene() {
-    scene::Scene s = scene::loadScene(sourcePath("assets/default_scene.glb"));
-    scene::applyDefaults(s);
-    return s;
-}
 
 render::RendererSettings smallSettings(uint32_t w, uint32_t h) {
     render::RendererSettings r;
@@ -26,18 +18,6 @@ render::RendererSettings smallSettings(uint32_t w, uint32_t h) {
     r.height = h;
     r.shadow.size = 512;
     return r;
-}
-
-render::FrameRequest request(int k, double fps, std::vector<render::Aov> readback = {}) {
-    render::FrameRequest req;
-    req.time = double(k) / fps;
-    req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
-    req.readback = std::move(readback);
-    return req;
-}
-
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
 class Frame : public GpuTest {};
@@ -51,12 +31,12 @@ TEST_F(Frame, TimingsCoverEveryPassOfThePlan) {
         settings.framesInFlight = inFlight;
         vk::CommandRunner runner(ctx, inFlight);
         render::Renderer renderer(ctx, settings);
-        renderer.setScene(defaultScene());
+        renderer.setScene(bundledScene("assets/default_scene.glb"));
         const int frames = 4;
         for (int k = 0; k < frames; ++k) {
             // Readback only on some frames: the plan (and so the timed pass list) changes between frames.
             VkCommandBuffer cmd = runner.begin(uint64_t(k));
-            renderer.record(cmd, uint64_t(k), request(k, 30.0, k % 2 ? std::vector<render::Aov>{render::Aov::Beauty} : std::vector<render::Aov>{}));
+            renderer.record(cmd, uint64_t(k), animationFrame(k, 30.0, k % 2 ? std::vector<render::Aov>{render::Aov::Beauty} : std::vector<render::Aov>{}));
             runner.submit();
             if (auto t = renderer.lastTimings()) {
                 EXPECT_LE(t->frame, uint64_t(k)) << "timings of a frame not yet recorded";
@@ -94,7 +74,7 @@ TEST_F(Frame, TimingsCoverEveryPassOfThePlan) {
 
 // Two renders of the same animated scene, each from a fresh renderer, are bit-identical.
 TEST_F(Frame, RendersAreDeterministic) {
-    const auto scene = defaultScene();
+    const auto scene = bundledScene("assets/default_scene.glb");
     const auto settings = smallSettings(96, 80);
     const RenderResult a = renderScene(scene, settings, 3);
     const RenderResult b = renderScene(scene, settings, 3);
@@ -106,22 +86,16 @@ TEST_F(Frame, RendersAreDeterministic) {
 
 // After resize() the renderer produces frames at the new size, equal to a renderer created at it.
 TEST_F(Frame, ResizeRendersAtTheNewSize) {
-    auto& ctx = gpuContext();
-    const auto scene = defaultScene();
-    vk::CommandRunner runner(ctx, 1);
-    render::Renderer renderer(ctx, smallSettings(64, 64));
-    renderer.setScene(scene);
+    const auto scene = bundledScene("assets/default_scene.glb");
+    TestRenderer run(scene, smallSettings(64, 64));
+    render::Renderer& renderer = run.renderer();
     const std::vector<render::Aov> all = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Depth};
-    renderer.record(runner.begin(0), 0, request(0, 30.0, all));
-    runner.submit();
-    runner.waitIdle();
+    run.frame(0, animationFrame(0, 30.0, all));
     EXPECT_EQ(renderer.readAov(render::Aov::Beauty, 0).size(), size_t(64 * 64 * 4));
 
     for (auto [w, h] : {std::pair{120u, 72u}, std::pair{40u, 90u}}) {
         renderer.resize(w, h);
-        renderer.record(runner.begin(1), 1, request(1, 30.0, all));
-        runner.submit();
-        runner.waitIdle();
+        run.frame(1, animationFrame(1, 30.0, all));
         const RenderResult fresh = renderScene(scene, smallSettings(w, h), 2);
         EXPECT_TRUE(sameBits(renderer.readAov(render::Aov::Beauty, 1), fresh.beauty)) << w << "x" << h;
         EXPECT_TRUE(sameBits(renderer.readAov(render::Aov::Surface, 1), fresh.surface)) << w << "x" << h;

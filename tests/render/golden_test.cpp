@@ -24,8 +24,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scene/defaults.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test.h"
 
 namespace tavs::test {
@@ -138,12 +136,6 @@ void checkGolden(const std::string& name, const std::vector<float>& rgba, uint32
                   << "). Wrote " << actualPath << " and " << diffPath << ". Tolerance: " << tol->why;
 }
 
-scene::Scene defaultScene() {
-    scene::Scene s = scene::loadScene(sourcePath("assets/default_scene.glb"));
-    scene::applyDefaults(s);
-    return s;
-}
-
 class Golden : public GpuTest, public ::testing::WithParamInterface<int> {};
 
 // Frame k of the default scene at 30 fps (t = k / 30 s; frame 10 has the torus a third of a second
@@ -152,7 +144,7 @@ TEST_P(Golden, DefaultScene) {
     const int frame = GetParam();
     render::RendererSettings settings;
     settings.width = settings.height = 256;
-    const RenderResult r = renderScene(defaultScene(), settings, frame + 1, 30.0);
+    const RenderResult r = renderScene(bundledScene("assets/default_scene.glb"), settings, frame + 1, 30.0);
     char name[32];
     std::snprintf(name, sizeof name, "default_f%04d", frame);
     checkGolden(name, r.beauty, r.width, r.height);

@@ -112,16 +112,9 @@ TEST_P(ScatterVsReference, WithinToleranceAwayFromShadowEdges) {
     if (::testing::Test::HasFailure()) writeFailureImages(s.name + "_" + methodName(method), f.scatter, r.image, kSize, kSize);
     if (which == AccScene::CameraInShadow) {
         // The scene is built so that the camera starts in the box's shadow volume.
-        render::RendererSettings st = settingsFor(kSize, method, 64, kShadow);
-        auto& ctx = gpuContext();
-        render::Renderer renderer(ctx, st);
-        renderer.setScene(s.engine);
-        vk::CommandRunner runner(ctx, 1);
-        VkCommandBuffer cmd = runner.begin(0);
-        renderer.record(cmd, 0, {});
-        runner.submit();
-        runner.waitIdle();
-        EXPECT_EQ(renderer.casters().cameraVolumeCount, 1u);
+        TestRenderer run(s.engine, settingsFor(kSize, method, 64, kShadow));
+        run.frame(0, {});
+        EXPECT_EQ(run.renderer().casters().cameraVolumeCount, 1u);
     }
 }
 
@@ -144,10 +137,8 @@ TEST_P(HybridVsFull, AgreeAt512Steps) {
     const Frame full = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Full, 512, kShadow));
     const Frame hybrid = render(s.engine, settingsFor(kSize, passes::ScatterMethod::Hybrid, 512, kShadow));
     const double rmse = relRmse(hybrid.scatter, full.scatter);
-    double worst = 0.0;
-    const double peak = peakOf(full.scatter);
-    for (size_t i = 0; i < full.scatter.size(); ++i)
-        if (i % 4 != 3) worst = std::max(worst, std::abs(double(hybrid.scatter[i]) - full.scatter[i]) / peak);
+    const ImageDiff d = diffAgainst(hybrid.scatter, full.scatter);
+    const double worst = double(d.worst) / d.peak;
     std::printf("[%s] hybrid vs full @512: relRMSE %.3e, max %.3e of peak\n", s.name.c_str(), rmse, worst);
     // Measured: relRMSE <= 3.7e-3 (CameraInShadow), max <= 1.2e-2 of peak (DirectionalFloor): full's step
     // share at a boundary (1/512 of the cone span) against hybrid's (1/512 of [front, back]).

@@ -16,6 +16,7 @@
 
 #include "io/image_io.h"
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 #include "support/reference_integrator.h"
 #include "support/scene_builder.h"
 #include "temporal/temporal_scenes.h"
@@ -142,20 +143,15 @@ inline bool contains(const std::vector<std::string>& v, const std::string& name)
 
 // Renders `frames` frames of a static scene and returns the last one's AOVs, plan and timings.
 inline Frame render(const scene::Scene& sc, render::RendererSettings settings, int frames = 1) {
-    auto& ctx = gpuContext();
-    vk::CommandRunner runner(ctx, 1);
-    render::Renderer renderer(ctx, settings);
-    renderer.setScene(sc);
+    TestRenderer run(sc, settings);
+    render::Renderer& renderer = run.renderer();
     Frame f;
     f.width = settings.width;
     f.height = settings.height;
     for (int k = 0; k < frames; ++k) {
         render::FrameRequest req;
         if (k == frames - 1) req.readback = {render::Aov::Scatter, render::Aov::Beauty, render::Aov::Surface};
-        VkCommandBuffer cmd = runner.begin(uint64_t(k));
-        renderer.record(cmd, uint64_t(k), req);
-        runner.submit();
-        runner.waitIdle();
+        run.frame(uint64_t(k), req);
         if (auto t = renderer.lastTimings()) {
             if (t->frame == uint64_t(k)) {
                 f.timed.clear();
@@ -305,13 +301,6 @@ inline double relRmse(const std::vector<float>& a, const std::vector<float>& b) 
         den += double(b[i]) * b[i];
     }
     return den > 0.0 ? std::sqrt(num / den) : std::sqrt(num);
-}
-
-inline double peakOf(const std::vector<float>& a) {
-    double p = 0.0;
-    for (size_t i = 0; i < a.size(); ++i)
-        if (i % 4 != 3) p = std::max(p, double(a[i]));
-    return p;
 }
 
 // On failure: writes actual, reference and |difference| as EXR under $TAVS_BINARY_DIR/test_output/.

@@ -127,7 +127,7 @@ TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
     }
     const auto r = reference(c.scene, f);
     const ErrorStats e = compare(f.scatter, r, nullptr, 0.05);
-    std::printf("[%s/%s] peak ref %.3e gpu %.3e relRMSE %.3e\n", c.name.c_str(), methodName(method), e.peak, peakOf(f.scatter), e.relRmse);
+    std::printf("[%s/%s] peak ref %.3e gpu %.3e relRMSE %.3e\n", c.name.c_str(), methodName(method), e.peak, rgbPeak(f.scatter), e.relRmse);
     if (c.needsSignal) {
         ASSERT_GT(e.peak, 0.0);
     }
@@ -135,7 +135,7 @@ TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
         EXPECT_LE(e.relRmse, c.rmseTol);
         if (e.relRmse > c.rmseTol) writeFailureImages(c.name + "_" + methodName(method), f.scatter, r, f.width, f.height);
     } else {
-        EXPECT_LE(peakOf(f.scatter), 1e-30) << "the reference underflows to ~0 here";
+        EXPECT_LE(rgbPeak(f.scatter), 1e-30) << "the reference underflows to ~0 here";
     }
 }
 

@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 
+#include "scene/defaults.h"
+#include "scene/gltf_loader.h"
+
 namespace tavs::test {
 namespace {
 uint32_t g_seenErrors = 0;
@@ -33,23 +36,36 @@ void GpuTest::SetUp() {
 
 void GpuTest::TearDown() { expectNoNewValidationErrors(); }
 
+render::FrameRequest animationFrame(int k, double fps, std::vector<render::Aov> readback) {
+    render::FrameRequest req;
+    req.time = double(k) / fps;
+    req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
+    req.readback = std::move(readback);
+    return req;
+}
+
+TestRenderer::TestRenderer(const scene::Scene& scene, const render::RendererSettings& settings, uint32_t framesInFlight)
+    : runner_(gpuContext(), framesInFlight), renderer_(gpuContext(), settings) {
+    renderer_.setScene(scene);
+}
+
+void TestRenderer::frame(uint64_t index, const render::FrameRequest& request) {
+    VkCommandBuffer cmd = runner_.begin(index);
+    renderer_.record(cmd, index, request);
+    runner_.submit();
+    runner_.waitIdle();
+}
+
 RenderResult renderScene(const scene::Scene& scene, const render::RendererSettings& settings, int frames, double fps) {
-    auto& ctx = gpuContext();
-    vk::CommandRunner runner(ctx, settings.framesInFlight);
-    render::Renderer renderer(ctx, settings);
-    renderer.setScene(scene);
+    TestRenderer run(scene, settings, settings.framesInFlight);
+    render::Renderer& renderer = run.renderer();
     RenderResult r;
     r.width = settings.width;
     r.height = settings.height;
     for (int k = 0; k < frames; ++k) {
-        render::FrameRequest req;
-        req.time = double(k) / fps;
-        req.previousTime = k > 0 ? double(k - 1) / fps : req.time;
-        if (k == frames - 1) req.readback = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Depth};
-        VkCommandBuffer cmd = runner.begin(uint64_t(k));
-        renderer.record(cmd, uint64_t(k), req);
-        runner.submit();
-        runner.waitIdle();
+        std::vector<render::Aov> readback;
+        if (k == frames - 1) readback = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Depth};
+        run.frame(uint64_t(k), animationFrame(k, fps, std::move(readback)));
     }
     const uint64_t last = uint64_t(frames - 1);
     r.beauty = renderer.readAov(render::Aov::Beauty, last);
@@ -63,6 +79,12 @@ std::string sourcePath(const std::string& relative) {
     const char* env = std::getenv("TAVS_SOURCE_DIR");
     std::string root = env ? env : TAVS_TEST_SOURCE_DIR;
     return root + "/" + relative;
+}
+
+scene::Scene bundledScene(const std::string& relative) {
+    scene::Scene s = scene::loadScene(sourcePath(relative));
+    scene::applyDefaults(s);
+    return s;
 }
 
 }  // namespace tavs::test

@@ -34,10 +34,29 @@ struct RenderResult {
     std::vector<std::string> passes;  // names of passes that ran in the last frame
 };
 
+// The request for frame k of an animation played at `fps`: t = k / fps, the previous frame's time before it.
+render::FrameRequest animationFrame(int k, double fps, std::vector<render::Aov> readback = {});
+
+// A renderer on the test context showing `scene`, with the command runner that renders its frames.
+class TestRenderer {
+public:
+    TestRenderer(const scene::Scene& scene, const render::RendererSettings& settings, uint32_t framesInFlight = 1);
+    // Records frame `index` with `request`, submits it and waits until the device has finished it.
+    void frame(uint64_t index, const render::FrameRequest& request);
+    render::Renderer& renderer() { return renderer_; }
+
+private:
+    vk::CommandRunner runner_;
+    render::Renderer renderer_;
+};
+
 // Renders `frames` frames of `scene` (t = k / fps) and reads back the last frame's AOVs.
 RenderResult renderScene(const scene::Scene& scene, const render::RendererSettings& settings, int frames = 1, double fps = 30.0);
 
 // Path of a file under the source tree (TAVS_SOURCE_DIR from ctest's environment, or the compile-time one).
 std::string sourcePath(const std::string& relative);
+
+// A scene bundled with the sources (path relative to the source tree), loaded with the engine's defaults.
+scene::Scene bundledScene(const std::string& relative);
 
 }  // namespace tavs::test

@@ -30,22 +30,11 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     for (int k = 0; k < frames; ++k) {
         const auto& h = hybrid.scatter[size_t(k)];
         const auto& t = temporal.scatter[size_t(k)];
-        float peak = 0.0f;
-        for (size_t i = 0; i < h.size(); i += 4) peak = std::max({peak, h[i], h[i + 1], h[i + 2]});
-        ASSERT_GT(peak, 0.0f) << "frame " << k << ": the scene must scatter light";
-        float worst = 0.0f;
-        size_t worstPixel = 0;
-        for (size_t i = 0; i < h.size(); ++i) {
-            if (i % 4 == 3) continue;
-            float d = std::abs(h[i] - t[i]);
-            if (d > worst) {
-                worst = d;
-                worstPixel = i / 4;
-            }
-        }
-        EXPECT_LE(worst, 1e-4f * peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel ("
-                                       << worstPixel % size << ", " << worstPixel / size << ") differs by " << worst
-                                       << ", peak " << peak;
+        const ImageDiff d = diffAgainst(t, h);
+        ASSERT_GT(d.peak, 0.0f) << "frame " << k << ": the scene must scatter light";
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel ("
+                                           << d.worstPixel % size << ", " << d.worstPixel / size << ") differs by " << d.worst
+                                           << ", peak " << d.peak;
         // The surface pass is redrawn under the same mask (persistent surface and distance images): the
         // surface term and the ray lengths must equal hybrid's bit for bit.
         size_t surfaceDiffs = 0, distanceDiffs = 0;
@@ -67,7 +56,7 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
         size_t missed = 0;
         for (size_t p = 0; p < size_t(size) * size; ++p) {
             bool changed = false;
-            for (int c = 0; c < 3; ++c) changed = changed || std::abs(h[4 * p + c] - prev[4 * p + c]) > 1e-6f * peak;
+            for (int c = 0; c < 3; ++c) changed = changed || std::abs(h[4 * p + c] - prev[4 * p + c]) > 1e-6f * d.peak;
             const bool masked = mask[4 * p] > 0.5f;
             changedTotal += changed;
             maskedTotal += masked;

@@ -1,11 +1,11 @@
 // What the temporal method skips and when it recomputes everything, proven from the frame graph's plan
 // and the timing report, with the image checked against the per-frame hybrid result.
 #include <algorithm>
-#include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 #include "temporal/temporal_scenes.h"
 
 namespace tavs::test {
@@ -22,19 +22,10 @@ bool timed(render::Renderer& r, const std::string& pass) {
     return std::any_of(t->passes.begin(), t->passes.end(), [&](const auto& p) { return p.name == pass; });
 }
 
-float maxAbsDiff(const std::vector<float>& a, const std::vector<float>& b) {
-    float m = 0.0f;
-    for (size_t i = 0; i < a.size(); ++i)
-        if (i % 4 != 3) m = std::max(m, std::abs(a[i] - b[i]));
-    return m;
-}
-
 class TemporalRun {
 public:
     TemporalRun(const scene::Scene& scene, passes::ScatterMethod method, render::TemporalSettings ts = {}, uint32_t size = 64)
-        : runner_(gpuContext(), 1), renderer_(gpuContext(), settings(method, ts, size)) {
-        renderer_.setScene(scene);
-    }
+        : run_(scene, settings(method, ts, size)) {}
     static render::RendererSettings settings(passes::ScatterMethod method, render::TemporalSettings ts, uint32_t size) {
         render::RendererSettings s;
         s.width = s.height = size;
@@ -50,19 +41,26 @@ public:
         req.previousTime = t;
         req.reset = reset;
         req.readback = {render::Aov::Scatter};
-        VkCommandBuffer cmd = runner_.begin(frame_);
-        renderer_.record(cmd, frame_, req);
-        runner_.submit();
-        runner_.waitIdle();
-        return renderer_.readAov(render::Aov::Scatter, frame_++);
+        run_.frame(frame_, req);
+        return r().readAov(render::Aov::Scatter, frame_++);
     }
-    render::Renderer& r() { return renderer_; }
+    render::Renderer& r() { return run_.renderer(); }
 
 private:
-    vk::CommandRunner runner_;
-    render::Renderer renderer_;
+    TestRenderer run_;
     uint64_t frame_ = 0;
 };
+
+// Applies `change` to both renderers, renders time t on each and expects the temporal one to have
+// recomputed everything for `reason`, bit-identical to hybrid.
+template <typename Change>
+void expectRecomputed(TemporalRun& temporal, TemporalRun& hybrid, double t, const char* reason, Change change) {
+    change(temporal.r());
+    change(hybrid.r());
+    const auto got = temporal.frame(t);
+    EXPECT_EQ(temporal.r().lastTemporal().reason, reason);
+    EXPECT_EQ(diffAgainst(got, hybrid.frame(t)).worst, 0.0f) << reason;
+}
 
 using TemporalSkip = GpuTest;
 
@@ -98,32 +96,20 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
 
     scene::Camera cam = scene.camera;
     cam.cameraToWorld = lookAtCameraToWorld({2.3f, 1.7f, 2.6f}, {-0.2f, 1.4f, -0.4f});
-    run.r().setCamera(cam);
-    hybrid.r().setCamera(cam);
-    auto t = run.frame(0.2);
-    EXPECT_EQ(run.r().lastTemporal().reason, "camera changed");
+    expectRecomputed(run, hybrid, 0.2, "camera changed", [&](render::Renderer& r) { r.setCamera(cam); });
     EXPECT_FALSE(ran(run.r(), "motion_mask"));
     EXPECT_TRUE(ran(run.r(), "scatter_hybrid"));
     EXPECT_TRUE(ran(run.r(), "surface"));
-    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.2)), 0.0f);
 
     scene::Light light = scene.light;
     light.intensity *= 1.5f;
-    run.r().setLight(light);
-    hybrid.r().setLight(light);
-    t = run.frame(0.3);
-    EXPECT_EQ(run.r().lastTemporal().reason, "light changed");
-    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.3)), 0.0f);
+    expectRecomputed(run, hybrid, 0.3, "light changed", [&](render::Renderer& r) { r.setLight(light); });
 
     scene::Medium medium = scene.medium;
     medium.sigmaS *= 0.5f;
-    run.r().setMedium(medium);
-    hybrid.r().setMedium(medium);
-    t = run.frame(0.4);
-    EXPECT_EQ(run.r().lastTemporal().reason, "settings or medium changed");
-    EXPECT_EQ(maxAbsDiff(t, hybrid.frame(0.4)), 0.0f);
+    expectRecomputed(run, hybrid, 0.4, "settings or medium changed", [&](render::Renderer& r) { r.setMedium(medium); });
 
-    t = run.frame(0.5, true);
+    run.frame(0.5, true);
     EXPECT_EQ(run.r().lastTemporal().reason, "reset requested");
 
     run.r().resize(48, 40);
@@ -160,8 +146,8 @@ TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
     for (int k = 0; k < 8; ++k) {
         auto t = run.frame(k / 30.0);
         auto h = hybrid.frame(k / 30.0);
-        float peak = *std::max_element(h.begin(), h.end());
-        EXPECT_LE(maxAbsDiff(t, h), 1e-4f * peak) << "frame " << k;
+        const ImageDiff diff = diffAgainst(t, h);
+        EXPECT_LE(diff.worst, 1e-4f * diff.peak) << "frame " << k;
         d.push_back(run.r().lastTemporal());
         if (d.back().reason == "too much moved") {
             EXPECT_FALSE(ran(run.r(), "motion_mask"));
