@@ -23,30 +23,31 @@ inline ref::Medium toRef(const SmMedium& m) {
     return r;
 }
 
-// The reference scene of a float spot light (no occluders). The float inputs are converted exactly, so
-// the comparison measures the float evaluation, not the rounding of the inputs.
-inline ref::Scene spotScene(const SmSpotLight& l, const SmMedium& m) {
+// A reference scene without occluders holding the medium and the fields every light type has. The float
+// inputs are converted exactly, so the comparison measures the float evaluation, not the input rounding.
+template <typename FloatLight>
+ref::Scene lightScene(ref::LightType type, const FloatLight& l, const SmMedium& m) {
     ref::Scene s;
-    s.light.type = ref::LightType::Spot;
-    s.light.position = toD(l.position);
+    s.light.type = type;
     s.light.direction = toD(l.direction);
-    s.light.cosInner = l.cosInner;
-    s.light.cosOuter = l.cosOuter;
     s.light.intensity = l.intensity;
     s.light.color = toD(l.color);
-    s.light.radius = l.radius;
     s.medium = toRef(m);
     return s;
 }
 
+inline ref::Scene spotScene(const SmSpotLight& l, const SmMedium& m) {
+    ref::Scene s = lightScene(ref::LightType::Spot, l, m);
+    s.light.position = toD(l.position);
+    s.light.cosInner = l.cosInner;
+    s.light.cosOuter = l.cosOuter;
+    s.light.radius = l.radius;
+    return s;
+}
+
 inline ref::Scene dirScene(const SmDirLight& l, const SmMedium& m) {
-    ref::Scene s;
-    s.light.type = ref::LightType::Directional;
-    s.light.direction = toD(l.direction);
+    ref::Scene s = lightScene(ref::LightType::Directional, l, m);
     s.light.planePoint = toD(l.planePoint);
-    s.light.intensity = l.intensity;
-    s.light.color = toD(l.color);
-    s.medium = toRef(m);
     return s;
 }
 

@@ -167,11 +167,12 @@ public:
     }
 };
 
-// A unit quad in the XY plane (4 vertices, 2 triangles, u16 indices) on node 0 of scene 0.
-inline GltfBuilder quadScene() {
+// A unit quad in the XY plane (4 vertices, 2 triangles, u16 indices unless given) on node 0 of scene 0.
+template <typename Index = uint16_t>
+GltfBuilder quadScene(const std::vector<Index>& indices = {0, 1, 2, 0, 2, 3}) {
     GltfBuilder b;
     const int pos = b.addVec3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-    const int idx = b.addIndices<uint16_t>({0, 1, 2, 0, 2, 3});
+    const int idx = b.addIndices<Index>(indices);
     b.addMesh(pos, idx);
     b.addNode({{"mesh", 0}});
     b.setScene({0});

@@ -36,12 +36,7 @@ TEST(SceneLoader, IndexedQuadU16) {
 
 template <typename T>
 void checkIndexType() {
-    GltfBuilder b;
-    const int pos = b.addVec3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-    const int idx = b.addIndices<T>({3, 0, 2, 2, 0, 1});
-    b.addMesh(pos, idx);
-    b.addNode({{"mesh", 0}});
-    b.setScene({0});
+    GltfBuilder b = quadScene<T>({3, 0, 2, 2, 0, 1});
     const Scene s = loadScene(b.write(testDir(), "idx.gltf"));
     EXPECT_EQ(s.meshes.at(0).indices, (std::vector<uint32_t>{3, 0, 2, 2, 0, 1}));
     EXPECT_EQ(b.j["accessors"][1]["componentType"], sizeof(T) == 1 ? 5121 : sizeof(T) == 2 ? 5123 : 5125);

@@ -23,31 +23,36 @@ inline void appendQuad(scene::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, gl
     for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
 }
 
-// Horizontal rectangle at height y, x in [x0, x1], z in [z0, z1], normal +Y.
-inline scene::Mesh floorMesh(const std::string& name, float x0, float x1, float z0, float z1, float y, glm::vec3 color) {
+// A mesh with no geometry yet, in one base colour.
+inline scene::Mesh emptyMesh(const std::string& name, glm::vec3 color) {
     scene::Mesh m;
     m.name = name;
     m.baseColor = glm::vec4(color, 1.0f);
-    appendQuad(m, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}, {x0, y, z0}, {0, 1, 0});
+    return m;
+}
+
+// The single quad (a, b, c, d), an open mesh (see appendQuad for the winding).
+inline scene::Mesh quadMesh(const std::string& name, glm::vec3 color, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d,
+                            glm::vec3 normal) {
+    scene::Mesh m = emptyMesh(name, color);
+    appendQuad(m, a, b, c, d, normal);
     scene::buildAdjacency(m);
     return m;
+}
+
+// Horizontal rectangle at height y, x in [x0, x1], z in [z0, z1], normal +Y.
+inline scene::Mesh floorMesh(const std::string& name, float x0, float x1, float z0, float z1, float y, glm::vec3 color) {
+    return quadMesh(name, color, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}, {x0, y, z0}, {0, 1, 0});
 }
 
 // Vertical rectangle in the plane z = z, x in [x0, x1], y in [y0, y1], normal +Z.
 inline scene::Mesh wallMesh(const std::string& name, float x0, float x1, float y0, float y1, float z, glm::vec3 color) {
-    scene::Mesh m;
-    m.name = name;
-    m.baseColor = glm::vec4(color, 1.0f);
-    appendQuad(m, {x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, {0, 0, 1});
-    scene::buildAdjacency(m);
-    return m;
+    return quadMesh(name, color, {x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, {0, 0, 1});
 }
 
 // Closed axis-aligned box [lo, hi], 24 vertices (flat faces), outward normals, welded by buildAdjacency.
 inline scene::Mesh boxMesh(const std::string& name, glm::vec3 lo, glm::vec3 hi, glm::vec3 color) {
-    scene::Mesh m;
-    m.name = name;
-    m.baseColor = glm::vec4(color, 1.0f);
+    scene::Mesh m = emptyMesh(name, color);
     const float x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
     appendQuad(m, {x1, y0, z1}, {x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {1, 0, 0});   // +X
     appendQuad(m, {x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, {-1, 0, 0});  // -X

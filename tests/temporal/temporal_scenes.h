@@ -23,9 +23,7 @@ inline scene::Mesh roomMesh(glm::vec3 lo, glm::vec3 hi) {
 
 // A UV sphere (closed, welded by buildAdjacency), centred at the origin.
 inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, int segments) {
-    scene::Mesh m;
-    m.name = name;
-    m.baseColor = glm::vec4(0.6f, 0.5f, 0.4f, 1.0f);
+    scene::Mesh m = emptyMesh(name, {0.6f, 0.5f, 0.4f});
     for (int r = 0; r <= rings; ++r) {
         float th = 3.14159265f * float(r) / float(rings);
         for (int s = 0; s <= segments; ++s) {
@@ -85,9 +83,7 @@ inline void appendGridBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi, int n) {
 // Three finely gridded bars crossing at the origin (3 x 1200 triangles): concave, with a convex hull of
 // a few dozen triangles, so the motion mask draws the hull (GpuScene::kMaskHullTriangles).
 inline scene::Mesh crossMesh(float half, float thick, int n) {
-    scene::Mesh m;
-    m.name = "cross";
-    m.baseColor = glm::vec4(0.6f, 0.5f, 0.3f, 1.0f);
+    scene::Mesh m = emptyMesh("cross", {0.6f, 0.5f, 0.3f});
     appendGridBox(m, {-half, -thick, -thick}, {half, thick, thick}, n);
     appendGridBox(m, {-thick, -half, -thick}, {thick, half, thick}, n);
     appendGridBox(m, {-thick, -thick, -half}, {thick, thick, half}, n);
