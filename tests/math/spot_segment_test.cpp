@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 namespace tavs::mathtest {
@@ -50,6 +52,28 @@ const float kSigma[] = {0.0f, 1e-3f, 0.1f, 1.0f, 10.0f};
 // the graded panels is below fp32 rounding. Sum of steps vs the whole: 2.6e-6. Tolerance 2e-5 (3x).
 constexpr double kSpotTolerance = 2e-5;
 
+// Step i of [t0, t1] cut into n equal steps, the marcher's way (the last step ends exactly at t1).
+std::pair<float, float> marchStep(float t0, float t1, int i, int n) {
+    const float a = t0 + (t1 - t0) * float(i) / float(n);
+    const float b = i + 1 == n ? t1 : t0 + (t1 - t0) * float(i + 1) / float(n);
+    return {a, b};
+}
+
+// Calls check(ray case, its setup, medium, the whole segment) for every ray case of `light` in the media
+// of phase asymmetry gs x extinction scale sigmas (sigma_s = 0.2, sigma_t = (s, 2 s, s / 2)).
+template <typename Check>
+void forEachRayAndMedium(const SmSpotLight& light, std::initializer_list<float> gs, std::initializer_list<float> sigmas, Check check) {
+    for (float g : gs) {
+        for (float sig : sigmas) {
+            const SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
+            for (const RayCase& rc : rayCases()) {
+                const SmSpotRay r = smSpotRaySetup(rc.o, rc.w, light, rc.t1);
+                check(rc, r, m, smSpotSegment(r, light, m, rc.t0, rc.t1));
+            }
+        }
+    }
+}
+
 TEST(SpotSegment, MatchesDoubleReferenceOnGrid) {
     double worst = 0.0;
     std::string worstName;
@@ -86,86 +110,63 @@ TEST(SpotSegment, MatchesDoubleReferenceOnGrid) {
 // Additivity: [a, c] = [a, b] + [b, c] for cuts anywhere (inside, outside the cone, at the closest
 // approach). Both sides carry quadrature error, so the same tolerance as against the reference applies.
 TEST(SpotSegment, IsAdditive) {
-    SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
-    for (float g : {-0.9f, 0.0f, 0.99f}) {
-        for (float sig : {0.0f, 0.5f, 20.0f}) {
-            SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
-            for (const RayCase& rc : rayCases()) {
-                SmSpotRay r = smSpotRaySetup(rc.o, rc.w, light, rc.t1);
-                glm::vec3 whole = smSpotSegment(r, light, m, rc.t0, rc.t1);
-                for (float frac : {0.01f, 0.25f, 0.5f, 0.77f, 0.999f}) {
-                    float b = rc.t0 + frac * (rc.t1 - rc.t0);
-                    glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, b) + smSpotSegment(r, light, m, b, rc.t1);
-                    EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut " << b;
-                }
-                float tcCut = glm::clamp(r.tc, rc.t0, rc.t1);  // cut exactly at the closest approach
-                glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, tcCut) + smSpotSegment(r, light, m, tcCut, rc.t1);
-                EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut at tc";
-            }
+    const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
+    forEachRayAndMedium(light, {-0.9f, 0.0f, 0.99f}, {0.0f, 0.5f, 20.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+        for (float frac : {0.01f, 0.25f, 0.5f, 0.77f, 0.999f}) {
+            float b = rc.t0 + frac * (rc.t1 - rc.t0);
+            glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, b) + smSpotSegment(r, light, m, b, rc.t1);
+            EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut " << b;
         }
-    }
+        float tcCut = glm::clamp(r.tc, rc.t0, rc.t1);  // cut exactly at the closest approach
+        glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, tcCut) + smSpotSegment(r, light, m, tcCut, rc.t1);
+        EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut at tc";
+    });
 }
 
 // The marcher's form: sum over N equal steps of the exact per-step integral equals the whole segment.
 TEST(SpotSegment, StepsSumToWhole) {
-    SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
+    const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
     double worst = 0.0;
-    for (float g : {-0.5f, 0.0f, 0.9f}) {
-        for (float sig : {0.0f, 0.3f, 5.0f}) {
-            SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
-            for (const RayCase& rc : rayCases()) {
-                SmSpotRay r = smSpotRaySetup(rc.o, rc.w, light, rc.t1);
-                glm::vec3 whole = smSpotSegment(r, light, m, rc.t0, rc.t1);
-                for (int n : {1, 2, 7, 64, 256}) {
-                    glm::dvec3 sum(0.0);
-                    for (int i = 0; i < n; ++i) {
-                        float a = rc.t0 + (rc.t1 - rc.t0) * float(i) / float(n);
-                        float b = i + 1 == n ? rc.t1 : rc.t0 + (rc.t1 - rc.t0) * float(i + 1) / float(n);
-                        sum += dvec3(smSpotSegment(r, light, m, a, b));
-                    }
-                    double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
-                    worst = std::max(worst, e);
-                    EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << g << " sigma=" << sig;
-                }
+    forEachRayAndMedium(light, {-0.5f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+        for (int n : {1, 2, 7, 64, 256}) {
+            glm::dvec3 sum(0.0);
+            for (int i = 0; i < n; ++i) {
+                const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
+                sum += dvec3(smSpotSegment(r, light, m, a, b));
             }
+            double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
+            worst = std::max(worst, e);
+            EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
         }
-    }
+    });
     std::printf("[ measured ] sum of steps vs whole segment: max relative difference %.3g\n", worst);
 }
 
 // The cheap step (2-point GL where benign, else the full segment) summed over N steps. MEASURED: max
 // relative difference 4.1e-6 against the whole segment; tolerance 2e-5 as for the segment itself.
 TEST(SpotSegment, StepsFastSumToWhole) {
-    SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
+    const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
     double worst = 0.0;
     int fastSteps = 0;
     int total = 0;
-    for (float g : {-0.99f, 0.0f, 0.9f}) {
-        for (float sig : {0.0f, 0.3f, 5.0f}) {
-            SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
-            for (const RayCase& rc : rayCases()) {
-                SmSpotRay r = smSpotRaySetup(rc.o, rc.w, light, rc.t1);
-                glm::vec3 whole = smSpotSegment(r, light, m, rc.t0, rc.t1);
-                for (int n : {8, 64, 512}) {
-                    glm::dvec3 sum(0.0);
-                    for (int i = 0; i < n; ++i) {
-                        float a = rc.t0 + (rc.t1 - rc.t0) * float(i) / float(n);
-                        float b = i + 1 == n ? rc.t1 : rc.t0 + (rc.t1 - rc.t0) * float(i + 1) / float(n);
-                        glm::vec3 fast = smSpotStep(r, light, m, a, b);
-                        glm::vec3 full = smSpotSegment(r, light, m, a, b);
-                        if (n == 512 && full != glm::vec3(0.0f)) {  // steps outside the cone are 0 both ways
-                            if (fast != full) ++fastSteps;
-                            ++total;
-                        }
-                        sum += dvec3(fast);
-                    }
-                    double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
-                    worst = std::max(worst, e);
-                    EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << g << " sigma=" << sig;
+    forEachRayAndMedium(light, {-0.99f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+        for (int n : {8, 64, 512}) {
+            glm::dvec3 sum(0.0);
+            for (int i = 0; i < n; ++i) {
+                const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
+                glm::vec3 fast = smSpotStep(r, light, m, a, b);
+                glm::vec3 full = smSpotSegment(r, light, m, a, b);
+                if (n == 512 && full != glm::vec3(0.0f)) {  // steps outside the cone are 0 both ways
+                    if (fast != full) ++fastSteps;
+                    ++total;
                 }
+                sum += dvec3(fast);
             }
+            double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
+            worst = std::max(worst, e);
+            EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
         }
-    }
+    });
     EXPECT_GT(fastSteps, total / 3);  // the cheap path is actually taken for fine steps
     std::printf("[ measured ] fast steps vs whole segment: max relative difference %.3g (%d of %d steps fast at n=512)\n",
                 worst, fastSteps, total);
@@ -197,8 +198,7 @@ TEST(SpotSegment, MarchingWithAnalyticVisibilityIsBoundedByBoundarySteps) {
         bound = 2.0 * bound / truth.x + kSpotTolerance;
         glm::dvec3 sum(0.0);
         for (int i = 0; i < n; ++i) {
-            float a = t1 * float(i) / float(n);
-            float b = i + 1 == n ? t1 : t1 * float(i + 1) / float(n);
+            const auto [a, b] = marchStep(0.0f, t1, i, n);
             if (ref::visible(scene, toD(o + 0.5f * (a + b) * w))) sum += dvec3(smSpotSegment(r, light, m, a, b));
         }
         EXPECT_LE(std::abs(sum.x / truth.x - 1.0), bound) << "n=" << n;
