@@ -104,14 +104,8 @@ TEST(Barriers, WriteAfterReadIsAnExecutionDependencyOnAllReaders) {
     ImageHandle v1 = g.addPass<OneImage>("w1", [](PassBuilder& b, OneImage& d) {
         d.h = b.write(b.createImage("img", kColorDesc), Access::ComputeStorageWrite);
     }, noExec).h;
-    g.addPass<NoData>("fragRead", [&](PassBuilder& b, NoData&) {
-        b.read(v1, Access::FragmentStorageRead);
-        b.sideEffect();
-    }, noExec);
-    g.addPass<NoData>("computeRead", [&](PassBuilder& b, NoData&) {
-        b.read(v1, Access::ComputeStorageRead);
-        b.sideEffect();
-    }, noExec);
+    addSideEffectReader(g, "fragRead", v1, Access::FragmentStorageRead);
+    addSideEffectReader(g, "computeRead", v1, Access::ComputeStorageRead);
     ImageHandle v2 = g.addPass<OneImage>("w2", [&](PassBuilder& b, OneImage& d) {
         d.h = b.write(v1, Access::ComputeStorageWrite);
     }, noExec).h;
@@ -175,10 +169,7 @@ TEST(Barriers, ImportedReadStateIsMergedWithLaterReaders) {
         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
         {});
-    g.addPass<NoData>("sample", [&](PassBuilder& b, NoData&) {
-        b.read(img, Access::ComputeSampled);
-        b.sideEffect();
-    }, noExec);
+    addSideEffectReader(g, "sample", img, Access::ComputeSampled);
     ImageHandle v1 = g.addPass<OneImage>("overwrite", [&](PassBuilder& b, OneImage& d) {
         d.h = b.write(img, Access::ColorWrite);
     }, noExec).h;
@@ -219,10 +210,7 @@ TEST(Barriers, BufferFirstWriteNeedsNoBarrierThenRawToIndirect) {
     BufferHandle args = g.addPass<OneBuffer>("cull", [](PassBuilder& b, OneBuffer& d) {
         d.h = b.write(b.createBuffer("drawArgs", kBufferDesc), Access::ComputeStorageWrite);
     }, noExec).h;
-    g.addPass<NoData>("draw", [&](PassBuilder& b, NoData&) {
-        b.read(args, Access::IndirectRead);
-        b.sideEffect();
-    }, noExec);
+    addSideEffectReader(g, "draw", args, Access::IndirectRead);
     g.compile();
     EXPECT_TRUE(passNamed(g.plan(), "cull").bufferBarriers.empty());
     const CompiledPass& draw = passNamed(g.plan(), "draw");

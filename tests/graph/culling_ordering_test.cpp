@@ -15,12 +15,16 @@ std::vector<std::string> keptNames(const CompiledPlan& plan) {
     return names;
 }
 
+// The plan runs exactly `kept`, in this order, and culled exactly `culled`.
+void expectPlan(const CompiledPlan& plan, const std::vector<std::string>& kept, const std::vector<std::string>& culled) {
+    EXPECT_EQ(keptNames(plan), kept);
+    EXPECT_EQ(plan.culled, culled);
+}
+
 // shadow -> surface -> combine, plus an unrelated debug pass declared in between.
 TEST(Ordering, KeptPassesRunInDeclarationOrder) {
     FrameGraph g;
-    auto& shadow = g.addPass<OneImage>("shadow", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("shadowMap", kDepthDesc), Access::DepthStencilWrite);
-    }, noExec);
+    auto& shadow = addImageWriter(g, "shadow", "shadowMap", kDepthDesc, Access::DepthStencilWrite);
     auto& surface = g.addPass<OneImage>("surface", [&](PassBuilder& b, OneImage& d) {
         b.read(shadow.h, Access::FragmentSampled);
         d.h = b.write(b.createImage("surface", kColorDesc), Access::ColorWrite);
@@ -46,38 +50,27 @@ TEST(Ordering, KeptPassesRunInDeclarationOrder) {
 
 TEST(Culling, PassWhoseOutputNobodyReadsIsCulled) {
     FrameGraph g;
-    auto& a = g.addPass<OneImage>("a", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.addPass<OneImage>("unused", [](PassBuilder& b, OneImage& d) {
         d.h = b.write(b.createImage("y", kColorDesc), Access::ColorWrite);
     }, noExec);
     g.markOutput(a.h);
     g.compile();
-    EXPECT_EQ(keptNames(g.plan()), std::vector<std::string>{"a"});
-    EXPECT_EQ(g.plan().culled, std::vector<std::string>{"unused"});
+    expectPlan(g.plan(), {"a"}, {"unused"});
 }
 
 TEST(Culling, SideEffectPassIsKeptAndKeepsItsInputs) {
     FrameGraph g;
-    auto& producer = g.addPass<OneBuffer>("producer", [](PassBuilder& b, OneBuffer& d) {
-        d.h = b.write(b.createBuffer("stats", kBufferDesc), Access::ComputeStorageWrite);
-    }, noExec);
-    g.addPass<NoData>("readback", [&](PassBuilder& b, NoData&) {
-        b.read(producer.h, Access::TransferSrc);
-        b.sideEffect();
-    }, noExec);
+    auto& producer = addBufferWriter(g, "producer", "stats", kBufferDesc, Access::ComputeStorageWrite);
+    addSideEffectReader(g, "readback", producer.h, Access::TransferSrc);
     g.addPass<NoData>("noEffect", [&](PassBuilder& b, NoData&) { b.read(producer.h, Access::TransferSrc); }, noExec);
     g.compile();
-    EXPECT_EQ(keptNames(g.plan()), (std::vector<std::string>{"producer", "readback"}));
-    EXPECT_EQ(g.plan().culled, std::vector<std::string>{"noEffect"});
+    expectPlan(g.plan(), {"producer", "readback"}, {"noEffect"});
 }
 
 TEST(Culling, ChainIsCulledTransitively) {
     FrameGraph g;
-    auto& a = g.addPass<OneImage>("a", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("a", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& a = addImageWriter(g, "a", "a", kColorDesc, Access::ColorWrite);
     auto& b1 = g.addPass<OneImage>("b", [&](PassBuilder& b, OneImage& d) {
         b.read(a.h, Access::FragmentSampled);
         d.h = b.write(b.createImage("b", kColorDesc), Access::ColorWrite);
@@ -86,20 +79,15 @@ TEST(Culling, ChainIsCulledTransitively) {
         b.read(b1.h, Access::ComputeSampled);
         d.h = b.write(b.createImage("c", kColorDesc), Access::ComputeStorageWrite);
     }, noExec);
-    auto& kept = g.addPass<OneImage>("kept", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("k", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& kept = addImageWriter(g, "kept", "k", kColorDesc, Access::ColorWrite);
     g.markOutput(kept.h);
     g.compile();
-    EXPECT_EQ(keptNames(g.plan()), std::vector<std::string>{"kept"});
-    EXPECT_EQ(g.plan().culled, (std::vector<std::string>{"a", "b", "c"}));
+    expectPlan(g.plan(), {"kept"}, {"a", "b", "c"});
 }
 
 TEST(Culling, OverwrittenVersionCullsItsWriterButReadWriteKeepsIt) {
     FrameGraph g;
-    auto& clear = g.addPass<OneImage>("clear", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& clear = addImageWriter(g, "clear", "x", kColorDesc, Access::ColorWrite);
     // ColorWrite does not keep the contents: "clear" is dead.
     auto& overwrite = g.addPass<OneImage>("overwrite", [&](PassBuilder& b, OneImage& d) {
         d.h = b.write(clear.h, Access::ColorWrite);
@@ -110,8 +98,7 @@ TEST(Culling, OverwrittenVersionCullsItsWriterButReadWriteKeepsIt) {
     }, noExec);
     g.markOutput(blend.h);
     g.compile();
-    EXPECT_EQ(keptNames(g.plan()), (std::vector<std::string>{"overwrite", "blend"}));
-    EXPECT_EQ(g.plan().culled, std::vector<std::string>{"clear"});
+    expectPlan(g.plan(), {"overwrite", "blend"}, {"clear"});
 }
 
 TEST(Culling, ImportedWithFinalStateAndPersistentWritesAreRoots) {
@@ -128,19 +115,15 @@ TEST(Culling, ImportedWithFinalStateAndPersistentWritesAreRoots) {
     g.addPass<NoData>("toScratch", [&](PassBuilder& b, NoData&) { b.write(scratch, Access::ColorWrite); }, noExec);
     g.addPass<NoData>("toHistory", [&](PassBuilder& b, NoData&) { b.write(hist, Access::ComputeStorageWrite); }, noExec);
     g.compile();
-    EXPECT_EQ(keptNames(g.plan()), (std::vector<std::string>{"toTarget", "toHistory"}));
-    EXPECT_EQ(g.plan().culled, std::vector<std::string>{"toScratch"});
+    expectPlan(g.plan(), {"toTarget", "toHistory"}, {"toScratch"});
 }
 
 TEST(Culling, ReadOnlyPassWithoutSideEffectIsCulled) {
     FrameGraph g;
-    auto& a = g.addPass<OneImage>("a", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.addPass<NoData>("look", [&](PassBuilder& b, NoData&) { b.read(a.h, Access::FragmentSampled); }, noExec);
     g.compile();
-    EXPECT_TRUE(g.plan().passes.empty());
-    EXPECT_EQ(g.plan().culled, (std::vector<std::string>{"a", "look"}));
+    expectPlan(g.plan(), {}, {"a", "look"});
 }
 
 }  // namespace

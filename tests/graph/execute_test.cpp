@@ -55,24 +55,11 @@ TEST(Execute, BeginEndOncePerKeptPassInOrderWithSlots) {
 TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
     NullBackend backend;
     FrameGraph g;
-    auto& w = g.addPass<OneImage>("w", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("img", kColorDesc), Access::ColorWrite);
-    }, noExec);
-    g.addPass<NoData>("sample", [&](PassBuilder& b, NoData&) {
-        b.read(w.h, Access::FragmentSampled);
-        b.sideEffect();
-    }, noExec);
-    g.addPass<NoData>("copy", [&](PassBuilder& b, NoData&) {
-        b.read(w.h, Access::TransferSrc);
-        b.sideEffect();
-    }, noExec);
-    auto& buf = g.addPass<OneBuffer>("fill", [](PassBuilder& b, OneBuffer& d) {
-        d.h = b.write(b.createBuffer("args", kBufferDesc), Access::TransferDst);
-    }, noExec);
-    g.addPass<NoData>("draw", [&](PassBuilder& b, NoData&) {
-        b.read(buf.h, Access::IndirectRead);
-        b.sideEffect();
-    }, noExec);
+    auto& w = addImageWriter(g, "w", "img", kColorDesc, Access::ColorWrite);
+    addSideEffectReader(g, "sample", w.h, Access::FragmentSampled);
+    addSideEffectReader(g, "copy", w.h, Access::TransferSrc);
+    auto& buf = addBufferWriter(g, "fill", "args", kBufferDesc, Access::TransferDst);
+    addSideEffectReader(g, "draw", buf.h, Access::IndirectRead);
     g.execute(backend, VK_NULL_HANDLE, 1);
     ASSERT_EQ(backend.acquired.size(), 2u);
     EXPECT_TRUE(backend.acquired[0].image);
@@ -175,9 +162,7 @@ TEST(Execute, TransientsAreReleasedWhenAPassThrows) {
 TEST(Execute, SecondExecuteIsAnError) {
     NullBackend backend;
     FrameGraph g;
-    auto& a = g.addPass<OneImage>("a", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, noExec);
+    auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.markOutput(a.h);
     g.execute(backend, VK_NULL_HANDLE, 1);
     EXPECT_CONTAINS(graphErrorOf([&] { g.execute(backend, VK_NULL_HANDLE, 2); }), "twice");

@@ -122,10 +122,7 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
         ImageHandle v1 = g.addPass<OneImage>("draw", [&](PassBuilder& b, OneImage& d) {
             d.h = b.write(h, Access::ColorWrite);
         }, noExec).h;
-        g.addPass<NoData>("sample", [&](PassBuilder& b, NoData&) {
-            b.read(v1, Access::FragmentSampled);
-            b.sideEffect();
-        }, noExec);
+        addSideEffectReader(g, "sample", v1, Access::FragmentSampled);
         g.execute(backend, VK_NULL_HANDLE, 1);
         // First use of a fresh persistent image starts from UNDEFINED.
         ASSERT_FALSE(backend.barriers().empty());
@@ -232,10 +229,7 @@ TEST(PersistentSync, BufferStateCarriedAcrossFrames) {
     {
         FrameGraph g;
         BufferHandle h = g.usePersistent(buf);
-        g.addPass<NoData>("draw", [&](PassBuilder& b, NoData&) {
-            b.read(h, Access::IndirectRead);
-            b.sideEffect();
-        }, noExec);
+        addSideEffectReader(g, "draw", h, Access::IndirectRead);
         g.execute(backend, VK_NULL_HANDLE, 2);
     }
     auto barriers = backend.barriers();
