@@ -1,5 +1,6 @@
 // Valid glTF input: meshes, indices, normals, hierarchy, camera, lights, medium, containers.
 #include <cmath>
+#include <filesystem>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -35,12 +36,7 @@ TEST(SceneLoader, IndexedQuadU16) {
 
 template <typename T>
 void checkIndexType() {
-    GltfBuilder b;
-    const int pos = b.addVec3({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-    const int idx = b.addIndices<T>({3, 0, 2, 2, 0, 1});
-    b.addMesh(pos, idx);
-    b.addNode({{"mesh", 0}});
-    b.setScene({0});
+    GltfBuilder b = quadScene<T>({3, 0, 2, 2, 0, 1});
     const Scene s = loadScene(b.write(testDir(), "idx.gltf"));
     EXPECT_EQ(s.meshes.at(0).indices, (std::vector<uint32_t>{3, 0, 2, 2, 0, 1}));
     EXPECT_EQ(b.j["accessors"][1]["componentType"], sizeof(T) == 1 ? 5121 : sizeof(T) == 2 ? 5123 : 5125);
@@ -261,11 +257,12 @@ TEST(SceneLoader, SecondSceneSelectedBySceneProperty) {
 namespace tavs::scene::test {
 namespace {
 
-// The repository's own default scene must load (and be closed where it is meant to be solid).
+// The repository's own default scene must load (and be closed where it is meant to be solid). The asset
+// is bundled with the sources, so its absence is a broken checkout: a failure, not a skip.
 TEST(SceneLoader, RepositoryDefaultSceneLoads) {
     const std::filesystem::path asset =
         std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "assets" / "default_scene.glb";
-    if (!std::filesystem::exists(asset)) GTEST_SKIP() << "no " << asset;
+    ASSERT_TRUE(std::filesystem::exists(asset)) << "the bundled asset " << asset << " is missing";
     const Scene s = loadScene(asset.string());
     EXPECT_FALSE(s.meshes.empty());
     EXPECT_FALSE(drawItems(s).empty());
