@@ -25,7 +25,8 @@ graph::ImageHandle CombinePass::add(graph::FrameGraph& graph, const PassFrame& f
         [&](graph::PassBuilder& b, Data& d) {
             d.surface = b.read(surface, graph::Access::ComputeStorageRead);
             if (scatter.valid()) d.scatter = b.read(scatter, graph::Access::ComputeStorageRead);
-            d.beauty = b.write(b.createImage("beauty", {kHdrFormat, frame.width, frame.height}), graph::Access::ComputeStorageWrite);
+            d.beauty = b.write(b.createImage("beauty", {kHdrFormat, frame.width, frame.height}),
+                               graph::Access::ComputeStorageWrite);
         },
         [this, frame](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();

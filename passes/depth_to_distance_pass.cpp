@@ -15,8 +15,8 @@ DepthToDistancePass::DepthToDistancePass(const vk::Context& ctx) {
     pipeline_ = vk::Pipeline(ctx, d);
 }
 
-graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle hostDepth,
-                                            float clearDepth) const {
+graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const PassFrame& frame,
+                                            graph::ImageHandle hostDepth, float clearDepth) const {
     struct Data {
         graph::ImageHandle depth, distance;
     };
@@ -24,7 +24,8 @@ graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const Pass
         "depth_to_distance",
         [&](graph::PassBuilder& b, Data& d) {
             d.depth = b.read(hostDepth, graph::Access::ComputeSampled);
-            d.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}), graph::Access::ComputeStorageWrite);
+            d.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}),
+                                 graph::Access::ComputeStorageWrite);
         },
         [this, frame, clearDepth](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
@@ -33,7 +34,8 @@ graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const Pass
             const auto& depth = pc.image(d.depth);
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
-                .sampled(gpu::kBindingSceneDepth, depth.depthView ? depth.depthView : depth.view, frame.samplers->nearestClamp.handle())
+                .sampled(gpu::kBindingSceneDepth, depth.depthView ? depth.depthView : depth.view,
+                         frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.distance).view)
                 .push(*frame.ctx, cmd, pipeline_);
             glm::vec4 params(clearDepth, 0.0f, 0.0f, 0.0f);

@@ -9,7 +9,8 @@ namespace tavs::passes {
 class DepthToDistancePass {
 public:
     explicit DepthToDistancePass(const vk::Context& ctx);
-    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle hostDepth, float clearDepth) const;
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle hostDepth,
+                           float clearDepth) const;
 
 private:
     vk::Pipeline pipeline_;

@@ -32,7 +32,8 @@ graph::ImageHandle MaskViewPass::add(graph::FrameGraph& graph, const PassFrame& 
         [this, frame, masked, fill](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            VkRenderingAttachmentInfo color = clearedColorAttachment(pc.image(d.target).view, {{masked ? 0.0f : fill, 0.0f, 0.0f, 0.0f}});
+            VkRenderingAttachmentInfo color =
+                clearedColorAttachment(pc.image(d.target).view, {{masked ? 0.0f : fill, 0.0f, 0.0f, 0.0f}});
             VkRenderingAttachmentInfo st{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};

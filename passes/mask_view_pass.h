@@ -13,8 +13,8 @@ class MaskViewPass {
 public:
     MaskViewPass(const vk::Context& ctx, VkFormat stencilFormat);
     // stencil invalid: no mask this frame, the image is filled with `fill` (0 or 1).
-    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle target, graph::ImageHandle stencil,
-                           float fill) const;
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle target,
+                           graph::ImageHandle stencil, float fill) const;
 
 private:
     VkFormat stencilFormat_;

@@ -63,22 +63,24 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     d.stencilBack = mark;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     d.stencilFormat = stencilFormat;
-    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT}};
+    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT}};
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
 }
 
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
-                                       const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
-                                       bool keepDepth) const {
+                                       const std::vector<uint32_t>& movers,
+                                       std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth) const {
     struct Data {
         graph::ImageHandle stencil;
     };
     const auto& data = graph.addPass<Data>(
         "motion_mask",
         [&](graph::PassBuilder& b, Data& d) {
-            d.stencil = b.write(stencil, keepDepth ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+            d.stencil =
+                b.write(stencil, keepDepth ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
         },
         [this, frame, movers, poses, keepDepth](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
@@ -90,7 +92,8 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             att.clearValue.depthStencil = {1.0f, 0};
             VkRenderingAttachmentInfo depth = att;
-            if (keepDepth) depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the camera's depth, for the masked surface pass
+            if (keepDepth)
+                depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the camera's depth, for the masked surface pass
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
@@ -99,7 +102,9 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, pipeline_);
+            vk::DescriptorWriter()
+                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .push(*frame.ctx, cmd, pipeline_);
             for (const auto* pose : poses) {
                 for (uint32_t index : movers) {
                     const auto& item = frame.scene->items()[index];
@@ -108,7 +113,9 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                     gpu::DrawPush push{};
                     push.model = (*pose)[item.node];
                     push.baseColor = mesh.baseColor;
-                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
+                    push.flags = glm::uvec4(
+                        mesh.closed ? 1u : 0u,
+                        floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }
             }

@@ -15,7 +15,7 @@
 namespace tavs::passes {
 
 struct Samplers {
-    vk::Sampler shadowCompare;  // linear + LESS_OR_EQUAL comparison: hardware 2x2 PCF per tap
+    vk::Sampler shadowCompare;           // linear + LESS_OR_EQUAL comparison: hardware 2x2 PCF per tap
     vk::Sampler shadowCompareReversedZ;  // the same for reversed-Z host shadow maps (GREATER_OR_EQUAL)
     vk::Sampler nearestClamp;
 };
@@ -24,14 +24,15 @@ struct PassFrame {
     const vk::Context* ctx = nullptr;
     const frame::GpuScene* scene = nullptr;
     const std::vector<glm::mat4>* world = nullptr;  // per node, this frame
-    VkBuffer uniforms = VK_NULL_HANDLE;                     // FrameUniforms for this frame
+    VkBuffer uniforms = VK_NULL_HANDLE;             // FrameUniforms for this frame
     uint32_t width = 0, height = 0;
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
     const Samplers* samplers = nullptr;
     const frame::LightState* light = nullptr;
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
-        return light && light->shadowReversedZ ? samplers->shadowCompareReversedZ.handle() : samplers->shadowCompare.handle();
+        return light && light->shadowReversedZ ? samplers->shadowCompareReversedZ.handle()
+                                               : samplers->shadowCompare.handle();
     }
 };
 

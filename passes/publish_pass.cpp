@@ -2,7 +2,8 @@
 
 namespace tavs::passes {
 
-graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name, graph::ImageHandle target) {
+graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name,
+                                graph::ImageHandle target) {
     struct Data {
         graph::ImageHandle image;
     };
@@ -11,7 +12,8 @@ graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame
         [frame](graph::PassContext& pc, const Data& d) {
             VkClearColorValue zero{};
             VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-            frame.ctx->fn().vkCmdClearColorImage(pc.cmd(), pc.image(d.image).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+            frame.ctx->fn().vkCmdClearColorImage(pc.cmd(), pc.image(d.image).image,
+                                                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
         });
     return data.image;
 }

@@ -10,7 +10,8 @@
 namespace tavs::passes {
 
 // Clears the colour image `target` to zero; returns its new version.
-graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name, graph::ImageHandle target);
+graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name,
+                                graph::ImageHandle target);
 
 // Leaves `image` in SHADER_READ_ONLY_OPTIMAL, its writes visible to sampled reads.
 void addPublishPass(graph::FrameGraph& graph, const std::string& name, graph::ImageHandle image);

@@ -21,8 +21,8 @@ void makeVisibleToHost(const PassFrame& frame, VkCommandBuffer cmd, VkBuffer buf
 
 }  // namespace
 
-void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name, graph::ImageHandle image,
-                     graph::PersistentBuffer& target) {
+void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name,
+                     graph::ImageHandle image, graph::PersistentBuffer& target) {
     struct Data {
         graph::ImageHandle image;
         graph::BufferHandle buffer;
@@ -45,7 +45,8 @@ void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std
                                                                                     : VK_IMAGE_ASPECT_DEPTH_BIT;
             region.imageSubresource = {aspect, 0, 0, 1};
             region.imageExtent = {img.desc.width, img.desc.height, 1};
-            fn.vkCmdCopyImageToBuffer(pc.cmd(), img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.buffer(d.buffer).buffer, 1, &region);
+            fn.vkCmdCopyImageToBuffer(pc.cmd(), img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                      pc.buffer(d.buffer).buffer, 1, &region);
             makeVisibleToHost(frame, pc.cmd(), pc.buffer(d.buffer).buffer);
         });
 }

@@ -9,8 +9,8 @@
 
 namespace tavs::passes {
 
-void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name, graph::ImageHandle image,
-                     graph::PersistentBuffer& target);
+void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std::string& name,
+                     graph::ImageHandle image, graph::PersistentBuffer& target);
 
 // For an AOV whose pass did not run this frame (a culled scatter, a frame without a mask): fills the
 // readback buffer with the 32-bit `pattern` on the GPU, in order with the frame's other readbacks.

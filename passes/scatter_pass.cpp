@@ -34,7 +34,9 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     };
     const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
-    const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full" : masked ? "scatter_masked" : "scatter_hybrid";
+    const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full"
+                       : masked                                ? "scatter_masked"
+                                                               : "scatter_hybrid";
     const auto& data = graph.addPass<Data>(
         name,
         [&](graph::PassBuilder& b, Data& d) {
@@ -45,7 +47,8 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 d.count = b.read(in.volumes.count, graph::Access::FragmentSampled);
             }
             if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
-            graph::ImageHandle target = in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
+            graph::ImageHandle target =
+                in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },

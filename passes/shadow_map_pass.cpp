@@ -22,7 +22,8 @@ ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
     pipeline_ = vk::Pipeline(ctx, d);
 }
 
-graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame, const frame::ShadowMapSettings& settings) const {
+graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame,
+                                      const frame::ShadowMapSettings& settings) const {
     struct Data {
         graph::ImageHandle depth;
     };
@@ -49,7 +50,9 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             setViewport(*frame.ctx, cmd, settings.size, settings.size);
             fn.vkCmdSetDepthBias(cmd, settings.biasConstant, 0.0f, settings.biasSlope);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, pipeline_);
+            vk::DescriptorWriter()
+                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .push(*frame.ctx, cmd, pipeline_);
             for (const auto& item : frame.scene->items()) {
                 const auto& mesh = frame.scene->meshes()[item.mesh];
                 gpu::DrawPush push{};

@@ -9,7 +9,8 @@ namespace tavs::passes {
 class ShadowMapPass {
 public:
     explicit ShadowMapPass(const vk::Context& ctx);
-    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const frame::ShadowMapSettings& settings) const;
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame,
+                           const frame::ShadowMapSettings& settings) const;
 
 private:
     vk::Pipeline pipeline_;

@@ -24,7 +24,8 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     d.depthClamp = true;
     d.colorFormats = {kHdrFormat, kDistanceFormat};
     d.depthFormat = depthFormat;
-    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -64,7 +65,8 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
         graph::ImageHandle shadowMap;
     };
     const bool masked = targets && targets->masked;
-    if (masked && !canMask()) throw Error(ErrorKind::Runtime, "surface pass: masked drawing needs a depth/stencil format");
+    if (masked && !canMask())
+        throw Error(ErrorKind::Runtime, "surface pass: masked drawing needs a depth/stencil format");
     const auto& data = graph.addPass<Data>(
         masked ? "surface_masked" : "surface",
         [&](graph::PassBuilder& b, Data& d) {
@@ -73,11 +75,15 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                 const graph::Access color = masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite;
                 d.out.radiance = b.write(targets->images.radiance, color);
                 d.out.distance = b.write(targets->images.distance, color);
-                d.out.depth = b.write(targets->images.depth, masked ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+                d.out.depth = b.write(targets->images.depth,
+                                      masked ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
             } else {
-                d.out.radiance = b.write(b.createImage("surface", {kHdrFormat, frame.width, frame.height}), graph::Access::ColorWrite);
-                d.out.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}), graph::Access::ColorWrite);
-                d.out.depth = b.write(b.createImage("camera_depth", {depthFormat_, frame.width, frame.height}), graph::Access::DepthStencilWrite);
+                d.out.radiance = b.write(b.createImage("surface", {kHdrFormat, frame.width, frame.height}),
+                                         graph::Access::ColorWrite);
+                d.out.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}),
+                                         graph::Access::ColorWrite);
+                d.out.depth = b.write(b.createImage("camera_depth", {depthFormat_, frame.width, frame.height}),
+                                      graph::Access::DepthStencilWrite);
             }
             d.shadowMap = b.read(shadowMap, graph::Access::FragmentSampled);
         },
@@ -85,8 +91,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             // Rays that hit nothing run to the camera's far distance.
-            VkRenderingAttachmentInfo colors[2] = {clearedColorAttachment(pc.image(d.out.radiance).view, {{0.0f, 0.0f, 0.0f, 0.0f}}),
-                                                   clearedColorAttachment(pc.image(d.out.distance).view, {{frame.cameraFar, 0.0f, 0.0f, 0.0f}})};
+            VkRenderingAttachmentInfo colors[2] = {
+                clearedColorAttachment(pc.image(d.out.radiance).view, {{0.0f, 0.0f, 0.0f, 0.0f}}),
+                clearedColorAttachment(pc.image(d.out.distance).view, {{frame.cameraFar, 0.0f, 0.0f, 0.0f}})};
             VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             depth.imageView = pc.image(d.out.depth).view;
             depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
@@ -112,7 +119,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             if (masked) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline_.handle());
-                vk::DescriptorWriter().uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms)).push(*frame.ctx, cmd, clearPipeline_);
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                    .push(*frame.ctx, cmd, clearPipeline_);
                 fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             }
             const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;

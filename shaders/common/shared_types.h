@@ -19,10 +19,10 @@ using uint = uint32_t;
 #endif
 
 // Descriptor bindings (set 0, push descriptors).
-TAVS_CONST kBindingFrame = 0;         // FrameUniforms
-TAVS_CONST kBindingShadowMap = 1;     // sampler2DShadow (comparison) of the light's depth
-TAVS_CONST kBindingShadowDepth = 2;   // sampler2D of the same depth (raw values)
-TAVS_CONST kBindingSceneDepth = 3;    // the camera's distance-to-hit image
+TAVS_CONST kBindingFrame = 0;        // FrameUniforms
+TAVS_CONST kBindingShadowMap = 1;    // sampler2DShadow (comparison) of the light's depth
+TAVS_CONST kBindingShadowDepth = 2;  // sampler2D of the same depth (raw values)
+TAVS_CONST kBindingSceneDepth = 3;   // the camera's distance-to-hit image
 // Pass-specific bindings (4 and up), named for what they hold.
 TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
 TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
@@ -34,28 +34,28 @@ TAVS_CONST kLightSpot = 0;
 TAVS_CONST kLightDirectional = 1;
 
 // FrameUniforms::lightMode.x: whether the light is there, and whether anything can shadow the view.
-TAVS_CONST kLightAbsent = 0;       // no light (zero intensity or colour): surfaces get ambient only
-TAVS_CONST kLightShadowed = 1;     // lit through the shadow map
-TAVS_CONST kLightUnshadowed = 2;   // lit, but no caster can shadow the view: the shadow map was not rendered
+TAVS_CONST kLightAbsent = 0;      // no light (zero intensity or colour): surfaces get ambient only
+TAVS_CONST kLightShadowed = 1;    // lit through the shadow map
+TAVS_CONST kLightUnshadowed = 2;  // lit, but no caster can shadow the view: the shadow map was not rendered
 
 // std140 uniform block, one per frame in flight.
 struct FrameUniforms {
-    mat4 viewProj;        // world -> camera clip (Vulkan clip space, y down, depth 0..1)
+    mat4 viewProj;  // world -> camera clip (Vulkan clip space, y down, depth 0..1)
     mat4 invViewProj;
-    mat4 lightViewProj;   // world -> light clip (the shadow map's projection)
+    mat4 lightViewProj;  // world -> light clip (the shadow map's projection)
     mat4 invLightViewProj;
-    vec4 cameraPos;       // xyz; w = far distance (rays that hit nothing stop there)
-    vec4 lightPos;        // xyz (spot); w = light type
-    vec4 lightDir;        // xyz: unit direction light travels; w = cos(outer cone)
-    vec4 lightRadiance;   // rgb = colour * intensity; w = cos(inner cone)
-    vec4 sigmaS;          // rgb scattering per unit length; w = HG g
-    vec4 sigmaT;          // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
-    vec4 shadowParams;    // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = 1: reversed-Z map
-    vec4 screen;          // x = width, y = height, z = 1/width, w = 1/height
-    vec4 ambient;         // rgb ambient radiance on surfaces
-    vec4 lightPlane;      // directional: xyz point on the light's bounding plane
-    vec4 mask;            // x = motion-mask slab half-width (radians for spot, scene units for directional)
-    uvec4 lightMode;      // x = kLightAbsent / kLightShadowed / kLightUnshadowed
+    vec4 cameraPos;      // xyz; w = far distance (rays that hit nothing stop there)
+    vec4 lightPos;       // xyz (spot); w = light type
+    vec4 lightDir;       // xyz: unit direction light travels; w = cos(outer cone)
+    vec4 lightRadiance;  // rgb = colour * intensity; w = cos(inner cone)
+    vec4 sigmaS;         // rgb scattering per unit length; w = HG g
+    vec4 sigmaT;         // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
+    vec4 shadowParams;   // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = 1: reversed-Z map
+    vec4 screen;         // x = width, y = height, z = 1/width, w = 1/height
+    vec4 ambient;        // rgb ambient radiance on surfaces
+    vec4 lightPlane;     // directional: xyz point on the light's bounding plane
+    vec4 mask;           // x = motion-mask slab half-width (radians for spot, scene units for directional)
+    uvec4 lightMode;     // x = kLightAbsent / kLightShadowed / kLightUnshadowed
 };
 
 // Per-draw push constants for mesh passes (96 bytes: within the 128 every device guarantees).
@@ -63,7 +63,7 @@ struct FrameUniforms {
 struct DrawPush {
     mat4 model;
     vec4 baseColor;
-    uvec4 flags;          // x: pass-specific mode
+    uvec4 flags;  // x: pass-specific mode
 };
 
 // ScatterPush::method: the scatter shader's two modes.

@@ -51,10 +51,12 @@ TEST_F(Api, CreateChecksTheHeaderVersion) {
     tavs::HostDevice hd = hostDevice().hostDevice(2);
     hd.headerVersion = TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR + 1, 0, 0);
     EXPECT_EQ(tavs::createPass(hd, settings, &pass), tavs::Status::VersionMismatch);
-    hd.headerVersion = TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR + 1, 0);  // a newer header than the library
+    hd.headerVersion =
+        TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR + 1, 0);  // a newer header than the library
     EXPECT_EQ(tavs::createPass(hd, settings, &pass), tavs::Status::VersionMismatch);
     EXPECT_FALSE(pass);
-    hd.headerVersion = TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR, TAVS_VERSION_PATCH + 7);  // patch: compatible
+    hd.headerVersion =
+        TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR, TAVS_VERSION_PATCH + 7);  // patch: compatible
     EXPECT_EQ(tavs::createPass(hd, settings, &pass), tavs::Status::Ok);
     EXPECT_TRUE(pass);
 }

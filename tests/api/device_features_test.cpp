@@ -53,7 +53,8 @@ VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getInstanceProcAddrNoGeometry(VkInstanc
 
 // The host's vkGetDeviceProcAddr, whose vkAllocateMemory fails with `allocateResult`.
 VkResult allocateResult = VK_SUCCESS;
-VKAPI_ATTR VkResult VKAPI_CALL failingAllocate(VkDevice, const VkMemoryAllocateInfo*, const VkAllocationCallbacks*, VkDeviceMemory*) {
+VKAPI_ATTR VkResult VKAPI_CALL failingAllocate(VkDevice, const VkMemoryAllocateInfo*, const VkAllocationCallbacks*,
+                                               VkDeviceMemory*) {
     return allocateResult;
 }
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddrFailingAllocate(VkDevice device, const char* name) {
@@ -73,17 +74,20 @@ class DeviceSupport : public HostTest {};
 TEST_F(DeviceSupport, TheHostDeviceIsSupported) {
     const host::Device& d = hostDevice();
     Log log;
-    EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), d.physical(), vkGetInstanceProcAddr, &Log::callback, &log), tavs::Status::Ok)
+    EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), d.physical(), vkGetInstanceProcAddr, &Log::callback, &log),
+              tavs::Status::Ok)
         << log.text;
-    EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), VK_NULL_HANDLE, vkGetInstanceProcAddr), tavs::Status::InvalidArgument);
+    EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), VK_NULL_HANDLE, vkGetInstanceProcAddr),
+              tavs::Status::InvalidArgument);
     EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), d.physical(), nullptr), tavs::Status::InvalidArgument);
 }
 
 TEST_F(DeviceSupport, AMissingFeatureIsUnsupported) {
     const host::Device& d = hostDevice();
     Log log;
-    EXPECT_EQ(tavs::checkDeviceSupport(d.instance(), d.physical(), &getInstanceProcAddrNoGeometry, &Log::callback, &log),
-              tavs::Status::Unsupported);
+    EXPECT_EQ(
+        tavs::checkDeviceSupport(d.instance(), d.physical(), &getInstanceProcAddrNoGeometry, &Log::callback, &log),
+        tavs::Status::Unsupported);
     EXPECT_NE(log.text.find("geometryShader"), std::string::npos) << log.text;
 
     tavs::HostDevice hd = d.hostDevice(2);

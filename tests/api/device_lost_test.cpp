@@ -17,8 +17,9 @@ PFN_vkGetQueryPoolResults realGetQueryPoolResults = nullptr;
 std::atomic<bool> lose{false};
 std::atomic<int> lostCalls{0};
 
-VKAPI_ATTR VkResult VKAPI_CALL getQueryPoolResults(VkDevice device, VkQueryPool pool, uint32_t first, uint32_t count, size_t size,
-                                                   void* data, VkDeviceSize stride, VkQueryResultFlags flags) {
+VKAPI_ATTR VkResult VKAPI_CALL getQueryPoolResults(VkDevice device, VkQueryPool pool, uint32_t first, uint32_t count,
+                                                   size_t size, void* data, VkDeviceSize stride,
+                                                   VkQueryResultFlags flags) {
     if (lose) {
         ++lostCalls;
         return VK_ERROR_DEVICE_LOST;

@@ -20,13 +20,16 @@ int run(const std::string& args) {
 
 TEST(ExampleHostCli, EveryShadowSourceRendersCleanly) {
     for (const char* shadow : {"host", "host-reversed-z", "tavs"}) {
-        const std::filesystem::path out =
-            std::filesystem::temp_directory_path() / ("tavs_example_host_" + std::to_string(::getpid()) + "_" + shadow + ".pfm");
+        const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                          ("tavs_example_host_" + std::to_string(::getpid()) + "_" + shadow + ".pfm");
         std::filesystem::remove(out);
-        ASSERT_EQ(run(std::string("--validation --size 48x32 --frames 2 --method temporal --shadow ") + shadow + " --out '" + out.string() + "'"), 0)
+        ASSERT_EQ(run(std::string("--validation --size 48x32 --frames 2 --method temporal --shadow ") + shadow +
+                      " --out '" + out.string() + "'"),
+                  0)
             << shadow;
         // "PF\n48 32\n-1.0\n" + 48 * 32 RGB floats.
-        EXPECT_EQ(std::filesystem::file_size(out), std::string("PF\n48 32\n-1.0\n").size() + 48u * 32u * 3u * 4u) << shadow;
+        EXPECT_EQ(std::filesystem::file_size(out), std::string("PF\n48 32\n-1.0\n").size() + 48u * 32u * 3u * 4u)
+            << shadow;
         std::filesystem::remove(out);
     }
 }

@@ -54,14 +54,17 @@ void expectMatchesEngine(tavs::Method method, frame::ScatterMethod engineMethod)
                 if (e > 5e-4) ++bad;  // measured worst: 5.7e-5 at 96x72
             }
         }
-    std::printf("host vs engine scatter: %zu interior pixels, worst |diff| / peak = %.3g, %zu over 5e-4\n", compared, worst, bad);
+    std::printf("host vs engine scatter: %zu interior pixels, worst |diff| / peak = %.3g, %zu over 5e-4\n", compared,
+                worst, bad);
     EXPECT_GT(compared, size_t(w) * h / 2) << "too many pixels excluded as edges";
     EXPECT_EQ(bad, 0u) << "worst |diff| / peak = " << worst;
 }
 
 class HostRender : public HostTest {};
 
-TEST_F(HostRender, HybridScatterMatchesTheEngine) { expectMatchesEngine(tavs::Method::Hybrid, frame::ScatterMethod::Hybrid); }
+TEST_F(HostRender, HybridScatterMatchesTheEngine) {
+    expectMatchesEngine(tavs::Method::Hybrid, frame::ScatterMethod::Hybrid);
+}
 
 TEST_F(HostRender, TemporalScatterMatchesTheEngine) {
     expectMatchesEngine(tavs::Method::Temporal, frame::ScatterMethod::Temporal);

@@ -68,17 +68,19 @@ host::Scene directionalScene() {
 // The host's depth buffer after its last frame (the device is idle): 1 where the view ray hit nothing.
 std::vector<float> readDepth(host::ExampleHost& app) {
     const host::Image& depth = app.depth();
-    host::Buffer buf = hostDevice().createBuffer(VkDeviceSize(depth.width) * depth.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    host::Buffer buf =
+        hostDevice().createBuffer(VkDeviceSize(depth.width) * depth.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     hostDevice().submitAndWait([&](VkCommandBuffer cmd) {
-        host::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, app.depthLayout(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                           VK_ACCESS_2_TRANSFER_READ_BIT);
+        host::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, app.depthLayout(),
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                           VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
         region.imageExtent = {depth.width, depth.height, 1};
         vkCmdCopyImageToBuffer(cmd, depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf.buffer, 1, &region);
-        host::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, app.depthLayout(),
-                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+        host::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           app.depthLayout(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                            VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     });
     std::vector<float> out(size_t(depth.width) * depth.height);
@@ -88,8 +90,9 @@ std::vector<float> readDepth(host::ExampleHost& app) {
 }
 
 // Renders frames t = k / 30, k = 0..frames-1, and returns every frame's scatter (and the last depth).
-std::vector<std::vector<float>> render(const host::Scene& scene, host::ShadowSource source, tavs::Method method, int frames,
-                                       std::vector<std::string>* modes = nullptr, std::vector<float>* depth = nullptr) {
+std::vector<std::vector<float>> render(const host::Scene& scene, host::ShadowSource source, tavs::Method method,
+                                       int frames, std::vector<std::string>* modes = nullptr,
+                                       std::vector<float>* depth = nullptr) {
     host::HostOptions o = hostOptions(kW, kH, method);
     o.shadow = source;
     host::ExampleHost app(hostDevice(), scene, o);
@@ -126,8 +129,8 @@ void expectCloseToTavsMap(const host::Scene& scene, const char* what) {
     const size_t escaped = keepRaysInsideTheScene(hosts, own, depth);
     EXPECT_LT(escaped, depth.size() / 4);
     const Diff d = compare(hosts, own);
-    std::printf("%s: host map vs tavs map: max |diff| / peak %.3g, RMSE / mean %.3g (%zu escaping rays left out)\n", what,
-                d.maxOverPeak, d.rmseOverMean, escaped);
+    std::printf("%s: host map vs tavs map: max |diff| / peak %.3g, RMSE / mean %.3g (%zu escaping rays left out)\n",
+                what, d.maxOverPeak, d.rmseOverMean, escaped);
     ASSERT_GT(d.peak, 0.0);
     // Both maps are 1024^2 of the same casters, on different grids (the host's frustum is fitted to the
     // scene's bounds, tavs's to its own): shadow edges move by up to a texel in both maps. Measured
@@ -146,7 +149,8 @@ TEST_F(HostShadowMap, ReversedZMatchesStandardDepth) {
         const auto standard = render(s, host::ShadowSource::Host, tavs::Method::Full, 1).back();
         const auto reversed = render(s, host::ShadowSource::HostReversedZ, tavs::Method::Full, 1).back();
         const Diff d = compare(reversed, standard);
-        std::printf("%s: reversed-Z vs standard host map: max |diff| / peak %.3g\n", scene ? "spot" : "directional", d.maxOverPeak);
+        std::printf("%s: reversed-Z vs standard host map: max |diff| / peak %.3g\n", scene ? "spot" : "directional",
+                    d.maxOverPeak);
         // Same grid and casters; only depth precision and the bias direction differ. Measured: 0 (equal
         // images); described as standard depth, the same reversed map gives max |diff| / peak = 1.
         EXPECT_LT(d.maxOverPeak, 1e-2);
@@ -167,8 +171,8 @@ void expectTemporalExact(const host::Scene& scene, host::ShadowSource source, co
         EXPECT_LE(d.maxOverPeak, 1e-4) << what << " frame " << k << " (" << modes[size_t(k)] << ")";
         masked += modes[size_t(k)] == "masked";
     }
-    std::printf("%s: temporal vs hybrid with the host's map: %d masked frames of %d, worst max |diff| / peak %.3g\n", what, masked,
-                frames, worst);
+    std::printf("%s: temporal vs hybrid with the host's map: %d masked frames of %d, worst max |diff| / peak %.3g\n",
+                what, masked, frames, worst);
     EXPECT_GE(masked, frames / 2) << "the temporal method should mask most frames of the default animation";
 }
 
@@ -210,7 +214,8 @@ host::Scene withMovingCross() {
     host::Channel ch;
     ch.node = id;
     ch.times = {0.0f, 0.5f * s.duration, s.duration};
-    ch.values = {glm::vec4(node.translation, 0.0f), glm::vec4(at + glm::vec3(0.2f, -0.3f, 0.4f), 0.0f), glm::vec4(node.translation, 0.0f)};
+    ch.values = {glm::vec4(node.translation, 0.0f), glm::vec4(at + glm::vec3(0.2f, -0.3f, 0.4f), 0.0f),
+                 glm::vec4(node.translation, 0.0f)};
     s.channels.push_back(ch);
     return s;
 }
@@ -224,10 +229,12 @@ TEST_F(HostShadowMap, TemporalEqualsHybridWithAHullProxiedMover) {
 // A host depth image cleared to `depth`, left in TRANSFER_DST_OPTIMAL.
 host::Image clearedMap(float depth, uint32_t size) {
     host::Image img = hostDevice().createImage(host::kDepthFormat, size, size,
-                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                               VK_IMAGE_ASPECT_DEPTH_BIT);
     hostDevice().submitAndWait([&](VkCommandBuffer cmd) {
-        host::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        host::imageBarrier(cmd, img.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
         VkClearDepthStencilValue v{depth, 0};
         VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
         vkCmdClearDepthStencilImage(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &v, 1, &range);
@@ -271,7 +278,8 @@ TEST_F(HostShadowMap, TheHostsDepthsAreWhatTavsReads) {
     const auto normal = render(hostScene(), host::ShadowSource::Host, tavs::Method::Full, 1).back();
     double normalTotal = 0.0;
     for (size_t k = 0; k < normal.size(); ++k) normalTotal += (k % 4 == 3) ? 0.0 : double(normal[k]);
-    std::printf("scatter sum: occluded map %.4g, empty map %.4g, the scene's map %.4g\n", total[0], total[1], normalTotal);
+    std::printf("scatter sum: occluded map %.4g, empty map %.4g, the scene's map %.4g\n", total[0], total[1],
+                normalTotal);
     ASSERT_GT(normalTotal, 0.0);
     EXPECT_LT(total[0], 1e-2 * normalTotal);
     EXPECT_GT(total[1], normalTotal * 1.01) << "without casters in the map more of the medium is lit";
@@ -322,7 +330,8 @@ TEST_F(HostShadowMap, BadMapsAreRefused) {
     expectRefused(describe(img, size, app.shadowMapper()->lightViewProj(moved)), "projection not centred on the light");
     tavs::Light backwards = base.light;
     for (float& c : backwards.direction) c = -c;
-    expectRefused(describe(img, size, app.shadowMapper()->lightViewProj(backwards)), "projection looking away from the light");
+    expectRefused(describe(img, size, app.shadowMapper()->lightViewProj(backwards)),
+                  "projection looking away from the light");
     // A perspective projection for a directional light.
     {
         tavs::FrameInputs in = base;

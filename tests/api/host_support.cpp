@@ -25,7 +25,8 @@ void HostTest::SetUp() {
 }
 
 void HostTest::TearDown() {
-    EXPECT_EQ(hostDevice().validationErrors(), errorsAtStart_) << "the host's messenger saw validation errors (see stderr)";
+    EXPECT_EQ(hostDevice().validationErrors(), errorsAtStart_)
+        << "the host's messenger saw validation errors (see stderr)";
 }
 
 host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method method) {

@@ -48,7 +48,8 @@ host::Scene cubeGrid(bool separateMeshes) {
     }
     host::Node light;
     light.hasMatrix = true;
-    light.matrix = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 6.0f, 0.0f)), -0.5f * 3.14159265f, glm::vec3(1, 0, 0));
+    light.matrix = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 6.0f, 0.0f)), -0.5f * 3.14159265f,
+                               glm::vec3(1, 0, 0));
     s.lightNode = uint32_t(s.nodes.size());
     s.nodes.push_back(light);
     host::Node camera;

@@ -76,7 +76,8 @@ TEST_F(SettingsRanges, CreatePassNamesTheField) {
         tavs::Settings s = valid();
         c.set(s);
         std::unique_ptr<tavs::VolumetricPass> pass;
-        EXPECT_EQ(tavs::createPass(hd, s, &pass), tavs::Status::InvalidArgument) << "case " << i << " (" << c.field << ")";
+        EXPECT_EQ(tavs::createPass(hd, s, &pass), tavs::Status::InvalidArgument)
+            << "case " << i << " (" << c.field << ")";
         EXPECT_FALSE(pass);
         EXPECT_TRUE(log.names(c.field)) << "case " << i << ": no message names Settings." << c.field;
         EXPECT_EQ(log.errors.size(), 1u) << "case " << i << ": one line per failure";

@@ -24,8 +24,9 @@ constexpr ByResult kByResult[] = {
 };
 
 // Any other result (VK_SUCCESS: no call failed): the kind decides.
-constexpr VkResult kOtherResults[] = {VK_SUCCESS, VK_ERROR_INITIALIZATION_FAILED, VK_ERROR_OUT_OF_POOL_MEMORY,
-                                      VK_ERROR_TOO_MANY_OBJECTS, VK_ERROR_UNKNOWN, VK_ERROR_VALIDATION_FAILED_EXT};
+constexpr VkResult kOtherResults[] = {
+    VK_SUCCESS,       VK_ERROR_INITIALIZATION_FAILED, VK_ERROR_OUT_OF_POOL_MEMORY, VK_ERROR_TOO_MANY_OBJECTS,
+    VK_ERROR_UNKNOWN, VK_ERROR_VALIDATION_FAILED_EXT};
 
 struct ByKind {
     ErrorKind kind;
@@ -41,7 +42,8 @@ constexpr ByKind kByKind[] = {
 TEST(StatusFor, ResultsThatNameTheOutcomeWinOverTheKind) {
     for (const ByKind& k : kByKind)
         for (const ByResult& r : kByResult)
-            EXPECT_EQ(statusFor(Error(k.kind, "m", r.result)), r.status) << "kind " << int(k.kind) << ", VkResult " << int(r.result);
+            EXPECT_EQ(statusFor(Error(k.kind, "m", r.result)), r.status)
+                << "kind " << int(k.kind) << ", VkResult " << int(r.result);
 }
 
 TEST(StatusFor, OtherwiseTheKindDecides) {
@@ -51,7 +53,8 @@ TEST(StatusFor, OtherwiseTheKindDecides) {
 }
 
 TEST(StatusFor, TheMessageDoesNotMatter) {
-    EXPECT_EQ(statusFor(Error(ErrorKind::Vulkan, "VK_ERROR_DEVICE_LOST: the device lacks OUT_OF_MEMORY")), Status::VulkanError);
+    EXPECT_EQ(statusFor(Error(ErrorKind::Vulkan, "VK_ERROR_DEVICE_LOST: the device lacks OUT_OF_MEMORY")),
+              Status::VulkanError);
     EXPECT_EQ(statusFor(Error(ErrorKind::Runtime, "")), Status::InternalError);
 }
 

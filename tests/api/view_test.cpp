@@ -15,11 +15,15 @@ TEST(View, ScreenshotUnderXvfb) {
 #ifndef TAVS_VIEW_EXE
     GTEST_SKIP() << "tavs-view is not built (TAVS_BUILD_TOOLS=OFF)";
 #else
-    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed (tools/install_deps.sh installs it)";
-    const std::string out = (std::filesystem::temp_directory_path() / ("tavs_view_test_" + std::to_string(::getpid()) + ".png")).string();
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "xvfb-run is not installed (tools/install_deps.sh installs it)";
+    const std::string out =
+        (std::filesystem::temp_directory_path() / ("tavs_view_test_" + std::to_string(::getpid()) + ".png")).string();
     std::filesystem::remove(out);
     // --validation: the viewer's own messenger; it exits 1 on any validation error.
-    const std::string cmd = "xvfb-run -a -s '-screen 0 640x480x24' '" TAVS_VIEW_EXE "' --validation --size 160x120 --frames 4 --screenshot '" + out + "'";
+    const std::string cmd = "xvfb-run -a -s '-screen 0 640x480x24' '" TAVS_VIEW_EXE
+                            "' --validation --size 160x120 --frames 4 --screenshot '" +
+                            out + "'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     auto in = OIIO::ImageInput::open(out);
     ASSERT_TRUE(in) << "no screenshot at " << out;

@@ -29,7 +29,8 @@ std::string base64(const std::string& bytes) {
     std::string out;
     size_t i = 0;
     for (; i + 2 < bytes.size(); i += 3) {
-        const uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
+        const uint32_t v =
+            uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
         for (int s = 18; s >= 0; s -= 6) out += table[(v >> s) & 63];
     }
     if (i < bytes.size()) {
@@ -48,16 +49,19 @@ std::string base64(const std::string& bytes) {
 std::string triangleGltf(int accessorCount, bool pointLight) {
     const float p[9] = {-1, 0, 0, 1, 0, 0, 0, 1, 0};
     const std::string data = base64(std::string(reinterpret_cast<const char*>(p), sizeof p));
-    std::string light = pointLight ? R"(,{"translation":[0,2,2],"extensions":{"KHR_lights_punctual":{"light":0}}})" : "";
+    std::string light =
+        pointLight ? R"(,{"translation":[0,2,2],"extensions":{"KHR_lights_punctual":{"light":0}}})" : "";
     std::string lights = pointLight ? R"("extensionsUsed":["KHR_lights_punctual"],
-        "extensions":{"KHR_lights_punctual":{"lights":[{"type":"point","intensity":10}]}},)" : "";
-    return R"({"asset":{"version":"2.0"},)" + lights + R"("scene":0,"scenes":[{"nodes":[0)" + std::string(pointLight ? ",1" : "") +
-           R"(]}],"nodes":[{"mesh":0})" + light + R"(],
+        "extensions":{"KHR_lights_punctual":{"lights":[{"type":"point","intensity":10}]}},)"
+                                    : "";
+    return R"({"asset":{"version":"2.0"},)" + lights + R"("scene":0,"scenes":[{"nodes":[0)" +
+           std::string(pointLight ? ",1" : "") + R"(]}],"nodes":[{"mesh":0})" + light + R"(],
         "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-        "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + data + R"("}],
+        "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" +
+           data + R"("}],
         "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],
-        "accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(accessorCount) +
-           R"(,"type":"VEC3","min":[-1,0,0],"max":[1,1,0]}]})";
+        "accessors":[{"bufferView":0,"componentType":5126,"count":)" +
+           std::to_string(accessorCount) + R"(,"type":"VEC3","min":[-1,0,0],"max":[1,1,0]}]})";
 }
 
 class Cli : public ::testing::Test {
@@ -127,15 +131,18 @@ INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, ::testing::ValuesIn(kBadCases),
 
 // The bad glTF cases differ from this valid triangle in one thing each, so they fail for that thing.
 TEST_F(Cli, ValidTriangleRenders) {
-    const ProcessResult r = runProcess(renderBinary(), {path("triangle.gltf"), "--size", "16x16", "--out", path("out"), "--quiet"});
+    const ProcessResult r =
+        runProcess(renderBinary(), {path("triangle.gltf"), "--size", "16x16", "--out", path("out"), "--quiet"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(path("out/beauty_0000.png")));
 }
 
 TEST_F(Cli, DefaultSceneWritesPngAndExr) {
-    const ProcessResult r = runProcess(renderBinary(), {"--size", "32x24", "--frames", "2", "--aov", "beauty,depth", "--out", path("out")});
+    const ProcessResult r =
+        runProcess(renderBinary(), {"--size", "32x24", "--frames", "2", "--aov", "beauty,depth", "--out", path("out")});
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    for (const char* f : {"beauty_0000.png", "beauty_0000.exr", "depth_0000.exr", "beauty_0001.png", "beauty_0001.exr", "depth_0001.exr"})
+    for (const char* f : {"beauty_0000.png", "beauty_0000.exr", "depth_0000.exr", "beauty_0001.png", "beauty_0001.exr",
+                          "depth_0001.exr"})
         EXPECT_TRUE(fs::exists(path(std::string("out/") + f))) << f;
     EXPECT_EQ(outputFiles().size(), 6u) << "only the requested files, no temporaries";
     EXPECT_NE(r.out.find("shadow_map"), std::string::npos) << "the timing table lists the passes:\n" << r.out;

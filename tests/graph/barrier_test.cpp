@@ -26,17 +26,21 @@ struct Chain {
     FrameGraph g;
     ImageHandle h;
     Chain(const ImageDesc& desc, Access writeAccess, std::initializer_list<Access> reads) {
-        h = g.addPass<OneImage>("w", [&](PassBuilder& b, OneImage& d) {
-            d.h = b.write(b.createImage("img", desc), writeAccess);
-        }, noExec).h;
+        h = g.addPass<OneImage>(
+                 "w", [&](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("img", desc), writeAccess); },
+                 noExec)
+                .h;
         int i = 0;
         for (Access a : reads) {
             std::string name = "r";
             name += std::to_string(i++);  // (not "r" + to_string: GCC 12's -Wrestrict misfires on it)
-            g.addPass<NoData>(name, [&](PassBuilder& b, NoData&) {
-                b.read(h, a);
-                b.sideEffect();
-            }, noExec);
+            g.addPass<NoData>(
+                name,
+                [&](PassBuilder& b, NoData&) {
+                    b.read(h, a);
+                    b.sideEffect();
+                },
+                noExec);
         }
         g.compile();
     }
@@ -101,14 +105,19 @@ TEST(Barriers, ReaderAtANewStageGetsAChainedBarrierWithoutTransition) {
 
 TEST(Barriers, WriteAfterReadIsAnExecutionDependencyOnAllReaders) {
     FrameGraph g;
-    ImageHandle v1 = g.addPass<OneImage>("w1", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("img", kColorDesc), Access::ComputeStorageWrite);
-    }, noExec).h;
+    ImageHandle v1 = g.addPass<OneImage>(
+                          "w1",
+                          [](PassBuilder& b, OneImage& d) {
+                              d.h = b.write(b.createImage("img", kColorDesc), Access::ComputeStorageWrite);
+                          },
+                          noExec)
+                         .h;
     addSideEffectReader(g, "fragRead", v1, Access::FragmentStorageRead);
     addSideEffectReader(g, "computeRead", v1, Access::ComputeStorageRead);
-    ImageHandle v2 = g.addPass<OneImage>("w2", [&](PassBuilder& b, OneImage& d) {
-        d.h = b.write(v1, Access::ComputeStorageWrite);
-    }, noExec).h;
+    ImageHandle v2 =
+        g.addPass<OneImage>(
+             "w2", [&](PassBuilder& b, OneImage& d) { d.h = b.write(v1, Access::ComputeStorageWrite); }, noExec)
+            .h;
     g.markOutput(v2);
     g.compile();
     const CompiledPass& w2 = passNamed(g.plan(), "w2");
@@ -120,12 +129,15 @@ TEST(Barriers, WriteAfterReadIsAnExecutionDependencyOnAllReaders) {
 
 TEST(Barriers, WriteAfterWriteMakesTheFirstWriteAvailable) {
     FrameGraph g;
-    ImageHandle v1 = g.addPass<OneImage>("w1", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("img", kColorDesc), Access::ColorWrite);
-    }, noExec).h;
-    ImageHandle v2 = g.addPass<OneImage>("w2", [&](PassBuilder& b, OneImage& d) {
-        d.h = b.write(v1, Access::ColorReadWrite);
-    }, noExec).h;
+    ImageHandle v1 =
+        g.addPass<OneImage>(
+             "w1",
+             [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("img", kColorDesc), Access::ColorWrite); },
+             noExec)
+            .h;
+    ImageHandle v2 = g.addPass<OneImage>(
+                          "w2", [&](PassBuilder& b, OneImage& d) { d.h = b.write(v1, Access::ColorReadWrite); }, noExec)
+                         .h;
     g.markOutput(v2);
     g.compile();
     const CompiledPass& w2 = passNamed(g.plan(), "w2");
@@ -144,7 +156,8 @@ TEST(Barriers, ImportedImageArrivesInItsStateAndLeavesInTheFinalOne) {
         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-    g.addPass<NoData>("draw", [&](PassBuilder& b, NoData&) { b.write(target, Access::ColorWrite); }, noExec);
+    g.addPass<NoData>(
+        "draw", [&](PassBuilder& b, NoData&) { b.write(target, Access::ColorWrite); }, noExec);
     g.compile();
     const CompiledPass& draw = passNamed(g.plan(), "draw");
     ASSERT_EQ(draw.imageBarriers.size(), 1u);
@@ -164,15 +177,15 @@ TEST(Barriers, ImportedReadStateIsMergedWithLaterReaders) {
     FrameGraph g;
     // Arrives sampled by the host's fragment shader, nothing pending: a compute read needs no barrier,
     // but the later write must wait for both readers.
-    ImageHandle img = g.importImage(
-        "hostTex", backend.makeImage(kColorDesc),
-        {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
-        {});
+    ImageHandle img = g.importImage("hostTex", backend.makeImage(kColorDesc),
+                                    {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                                    {});
     addSideEffectReader(g, "sample", img, Access::ComputeSampled);
-    ImageHandle v1 = g.addPass<OneImage>("overwrite", [&](PassBuilder& b, OneImage& d) {
-        d.h = b.write(img, Access::ColorWrite);
-    }, noExec).h;
+    ImageHandle v1 =
+        g.addPass<OneImage>(
+             "overwrite", [&](PassBuilder& b, OneImage& d) { d.h = b.write(img, Access::ColorWrite); }, noExec)
+            .h;
     g.markOutput(v1);
     g.compile();
     EXPECT_TRUE(passNamed(g.plan(), "sample").imageBarriers.empty());
@@ -187,13 +200,21 @@ TEST(Barriers, ImportedReadStateIsMergedWithLaterReaders) {
 
 TEST(Barriers, ReadAndWriteInOnePassFoldIntoOneBarrier) {
     FrameGraph g;
-    ImageHandle v1 = g.addPass<OneImage>("w", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("img", kColorDesc), Access::ComputeStorageWrite);
-    }, noExec).h;
-    ImageHandle v2 = g.addPass<OneImage>("rw", [&](PassBuilder& b, OneImage& d) {
-        b.read(v1, Access::ComputeStorageRead);
-        d.h = b.write(v1, Access::ComputeStorageWrite);
-    }, noExec).h;
+    ImageHandle v1 = g.addPass<OneImage>(
+                          "w",
+                          [](PassBuilder& b, OneImage& d) {
+                              d.h = b.write(b.createImage("img", kColorDesc), Access::ComputeStorageWrite);
+                          },
+                          noExec)
+                         .h;
+    ImageHandle v2 = g.addPass<OneImage>(
+                          "rw",
+                          [&](PassBuilder& b, OneImage& d) {
+                              b.read(v1, Access::ComputeStorageRead);
+                              d.h = b.write(v1, Access::ComputeStorageWrite);
+                          },
+                          noExec)
+                         .h;
     g.markOutput(v2);
     g.compile();
     const CompiledPass& rw = passNamed(g.plan(), "rw");
@@ -207,9 +228,13 @@ TEST(Barriers, ReadAndWriteInOnePassFoldIntoOneBarrier) {
 
 TEST(Barriers, BufferFirstWriteNeedsNoBarrierThenRawToIndirect) {
     FrameGraph g;
-    BufferHandle args = g.addPass<OneBuffer>("cull", [](PassBuilder& b, OneBuffer& d) {
-        d.h = b.write(b.createBuffer("drawArgs", kBufferDesc), Access::ComputeStorageWrite);
-    }, noExec).h;
+    BufferHandle args = g.addPass<OneBuffer>(
+                             "cull",
+                             [](PassBuilder& b, OneBuffer& d) {
+                                 d.h = b.write(b.createBuffer("drawArgs", kBufferDesc), Access::ComputeStorageWrite);
+                             },
+                             noExec)
+                            .h;
     addSideEffectReader(g, "draw", args, Access::IndirectRead);
     g.compile();
     EXPECT_TRUE(passNamed(g.plan(), "cull").bufferBarriers.empty());
@@ -227,11 +252,13 @@ TEST(Barriers, BufferFirstWriteNeedsNoBarrierThenRawToIndirect) {
 TEST(Barriers, WriteAfterHostReadsWithoutAnyEarlierWrite) {
     NullBackend backend;
     FrameGraph g;
-    BufferHandle vb = g.importBuffer("vertices", backend.makeBuffer(kBufferDesc),
-                                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
-    BufferHandle v1 = g.addPass<OneBuffer>("skin", [&](PassBuilder& b, OneBuffer& d) {
-        d.h = b.write(vb, Access::ComputeStorageWrite);
-    }, noExec).h;
+    BufferHandle vb =
+        g.importBuffer("vertices", backend.makeBuffer(kBufferDesc), VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+    BufferHandle v1 =
+        g.addPass<OneBuffer>(
+             "skin", [&](PassBuilder& b, OneBuffer& d) { d.h = b.write(vb, Access::ComputeStorageWrite); }, noExec)
+            .h;
     g.markOutput(v1);
     g.compile();
     const CompiledPass& skin = passNamed(g.plan(), "skin");
@@ -247,7 +274,8 @@ TEST(Barriers, ImportedReadbackBufferIsMadeVisibleToTheHost) {
     FrameGraph g;
     BufferHandle rb = g.importBuffer("readback", backend.makeBuffer(kBufferDesc), VK_PIPELINE_STAGE_2_NONE,
                                      VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    g.addPass<NoData>("copy", [&](PassBuilder& b, NoData&) { b.write(rb, Access::TransferDst); }, noExec);
+    g.addPass<NoData>(
+        "copy", [&](PassBuilder& b, NoData&) { b.write(rb, Access::TransferDst); }, noExec);
     g.compile();
     EXPECT_TRUE(g.plan().culled.empty()) << "a final state makes the buffer a root";
     ASSERT_EQ(g.plan().finalBufferBarriers.size(), 1u);

@@ -8,17 +8,22 @@ namespace tavs::graph::test {
 namespace {
 
 ImageHandle writeColor(FrameGraph& g, const std::string& pass, const std::string& image) {
-    return g.addPass<OneImage>(pass, [&](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage(image, kColorDesc), Access::ColorWrite);
-    }, noExec).h;
+    return g
+        .addPass<OneImage>(
+            pass,
+            [&](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage(image, kColorDesc), Access::ColorWrite); },
+            noExec)
+        .h;
 }
 
 TEST(GraphErrors, ReadingAStaleVersionNamesPassResourceAndVersions) {
     FrameGraph g;
     ImageHandle v1 = writeColor(g, "surface", "radiance");
-    g.addPass<NoData>("blend", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
+    g.addPass<NoData>(
+        "blend", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("tonemap", [&](PassBuilder& b, NoData&) { b.read(v1, Access::FragmentSampled); }, noExec);
+        g.addPass<NoData>(
+            "tonemap", [&](PassBuilder& b, NoData&) { b.read(v1, Access::FragmentSampled); }, noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'tonemap'");
     EXPECT_CONTAINS(msg, "image 'radiance'");
@@ -30,9 +35,11 @@ TEST(GraphErrors, ReadingAStaleVersionNamesPassResourceAndVersions) {
 TEST(GraphErrors, WritingAStaleVersionIsAnError) {
     FrameGraph g;
     ImageHandle v1 = writeColor(g, "a", "img");
-    g.addPass<NoData>("b", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
+    g.addPass<NoData>(
+        "b", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("c", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorWrite); }, noExec);
+        g.addPass<NoData>(
+            "c", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorWrite); }, noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'c'");
     EXPECT_CONTAINS(msg, "image 'img'");
@@ -41,12 +48,18 @@ TEST(GraphErrors, WritingAStaleVersionIsAnError) {
 
 TEST(GraphErrors, StaleBufferHandle) {
     FrameGraph g;
-    BufferHandle v1 = g.addPass<OneBuffer>("a", [](PassBuilder& b, OneBuffer& d) {
-        d.h = b.write(b.createBuffer("counts", kBufferDesc), Access::ComputeStorageWrite);
-    }, noExec).h;
-    g.addPass<NoData>("b", [&](PassBuilder& b, NoData&) { b.write(v1, Access::TransferDst); }, noExec);
+    BufferHandle v1 = g.addPass<OneBuffer>(
+                           "a",
+                           [](PassBuilder& b, OneBuffer& d) {
+                               d.h = b.write(b.createBuffer("counts", kBufferDesc), Access::ComputeStorageWrite);
+                           },
+                           noExec)
+                          .h;
+    g.addPass<NoData>(
+        "b", [&](PassBuilder& b, NoData&) { b.write(v1, Access::TransferDst); }, noExec);
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("c", [&](PassBuilder& b, NoData&) { b.read(v1, Access::IndirectRead); }, noExec);
+        g.addPass<NoData>(
+            "c", [&](PassBuilder& b, NoData&) { b.read(v1, Access::IndirectRead); }, noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'c'");
     EXPECT_CONTAINS(msg, "buffer 'counts'");
@@ -55,11 +68,14 @@ TEST(GraphErrors, StaleBufferHandle) {
 TEST(GraphErrors, WritingTwiceInOnePass) {
     FrameGraph g;
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("twice", [](PassBuilder& b, NoData&) {
-            ImageHandle h = b.createImage("img", kColorDesc);
-            b.write(h, Access::ColorWrite);
-            b.write(h, Access::ColorWrite);
-        }, noExec);
+        g.addPass<NoData>(
+            "twice",
+            [](PassBuilder& b, NoData&) {
+                ImageHandle h = b.createImage("img", kColorDesc);
+                b.write(h, Access::ColorWrite);
+                b.write(h, Access::ColorWrite);
+            },
+            noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'twice'");
     EXPECT_CONTAINS(msg, "writes image 'img' twice");
@@ -68,18 +84,20 @@ TEST(GraphErrors, WritingTwiceInOnePass) {
 TEST(GraphErrors, ReadingANeverWrittenTransient) {
     FrameGraph g;
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("early", [](PassBuilder& b, NoData&) {
-            b.read(b.createImage("nothing", kColorDesc), Access::FragmentSampled);
-        }, noExec);
+        g.addPass<NoData>(
+            "early",
+            [](PassBuilder& b, NoData&) { b.read(b.createImage("nothing", kColorDesc), Access::FragmentSampled); },
+            noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'early'");
     EXPECT_CONTAINS(msg, "image 'nothing'");
     EXPECT_CONTAINS(msg, "no earlier pass wrote it");
     // A read-write access keeps the old contents, so it is a read of nothing too.
     msg = graphErrorOf([&] {
-        g.addPass<NoData>("blend", [](PassBuilder& b, NoData&) {
-            b.write(b.createImage("fresh", kColorDesc), Access::ColorReadWrite);
-        }, noExec);
+        g.addPass<NoData>(
+            "blend",
+            [](PassBuilder& b, NoData&) { b.write(b.createImage("fresh", kColorDesc), Access::ColorReadWrite); },
+            noExec);
     });
     EXPECT_CONTAINS(msg, "image 'fresh'");
 }
@@ -87,9 +105,9 @@ TEST(GraphErrors, ReadingANeverWrittenTransient) {
 TEST(GraphErrors, AccessNotValidForTheResourceKind) {
     FrameGraph g;
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("p", [](PassBuilder& b, NoData&) {
-            b.write(b.createBuffer("buf", kBufferDesc), Access::ColorWrite);
-        }, noExec);
+        g.addPass<NoData>(
+            "p", [](PassBuilder& b, NoData&) { b.write(b.createBuffer("buf", kBufferDesc), Access::ColorWrite); },
+            noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'p'");
     EXPECT_CONTAINS(msg, "Access::ColorWrite is not valid for a");
@@ -97,11 +115,13 @@ TEST(GraphErrors, AccessNotValidForTheResourceKind) {
 
     ImageHandle img = writeColor(g, "w", "img");
     msg = graphErrorOf([&] {
-        g.addPass<NoData>("q", [&](PassBuilder& b, NoData&) { b.read(img, Access::HostRead); }, noExec);
+        g.addPass<NoData>(
+            "q", [&](PassBuilder& b, NoData&) { b.read(img, Access::HostRead); }, noExec);
     });
     EXPECT_CONTAINS(msg, "Access::HostRead is not valid for an image (image 'img')");
     msg = graphErrorOf([&] {
-        g.addPass<NoData>("r", [&](PassBuilder& b, NoData&) { b.read(img, Access::None); }, noExec);
+        g.addPass<NoData>(
+            "r", [&](PassBuilder& b, NoData&) { b.read(img, Access::None); }, noExec);
     });
     EXPECT_CONTAINS(msg, "Access::None");
 }
@@ -110,11 +130,13 @@ TEST(GraphErrors, ReadWithAWritingAccessAndViceVersa) {
     FrameGraph g;
     ImageHandle img = writeColor(g, "w", "img");
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("p", [&](PassBuilder& b, NoData&) { b.read(img, Access::ColorWrite); }, noExec);
+        g.addPass<NoData>(
+            "p", [&](PassBuilder& b, NoData&) { b.read(img, Access::ColorWrite); }, noExec);
     });
     EXPECT_CONTAINS(msg, "which writes");
     msg = graphErrorOf([&] {
-        g.addPass<NoData>("q", [&](PassBuilder& b, NoData&) { b.write(img, Access::FragmentSampled); }, noExec);
+        g.addPass<NoData>(
+            "q", [&](PassBuilder& b, NoData&) { b.write(img, Access::FragmentSampled); }, noExec);
     });
     EXPECT_CONTAINS(msg, "which only reads");
 }
@@ -123,10 +145,13 @@ TEST(GraphErrors, ConflictingLayoutsInOnePass) {
     FrameGraph g;
     ImageHandle img = writeColor(g, "w", "img");
     std::string msg = graphErrorOf([&] {
-        g.addPass<NoData>("feedback", [&](PassBuilder& b, NoData&) {
-            b.read(img, Access::FragmentSampled);
-            b.write(img, Access::ColorWrite);
-        }, noExec);
+        g.addPass<NoData>(
+            "feedback",
+            [&](PassBuilder& b, NoData&) {
+                b.read(img, Access::FragmentSampled);
+                b.write(img, Access::ColorWrite);
+            },
+            noExec);
     });
     EXPECT_CONTAINS(msg, "pass 'feedback'");
     EXPECT_CONTAINS(msg, "different layouts");
@@ -136,7 +161,8 @@ TEST(GraphErrors, SupersededOutput) {
     FrameGraph g;
     ImageHandle v1 = writeColor(g, "a", "img");
     g.markOutput(v1);
-    g.addPass<NoData>("later", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorWrite); }, noExec);
+    g.addPass<NoData>(
+        "later", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorWrite); }, noExec);
     std::string msg = graphErrorOf([&] { g.compile(); });
     EXPECT_CONTAINS(msg, "image 'img'");
     EXPECT_CONTAINS(msg, "superseded by version 2");
@@ -149,7 +175,8 @@ TEST(GraphErrors, PersistentImageWithoutTheNeededUsage) {
     img.ensure(backend, kColorDesc);
     FrameGraph g;
     ImageHandle h = g.usePersistent(img);
-    g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
+    g.addPass<NoData>(
+        "march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
     std::string msg = graphErrorOf([&] { g.compile(); });
     EXPECT_CONTAINS(msg, "pass 'march'");
     EXPECT_CONTAINS(msg, "image 'hist' lacks usage 0x8");  // VK_IMAGE_USAGE_STORAGE_BIT
@@ -172,16 +199,19 @@ TEST(GraphErrors, ContextLookupOfAnUndeclaredResource) {
     ImageHandle a = writeColor(g, "a", "imgA");
     ImageHandle b2;
     bool threw = false;
-    g.addPass<OneImage>("b", [&](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("imgB", kColorDesc), Access::ColorWrite);
-        b2 = d.h;
-    }, [&](PassContext& ctx, const OneImage& d) {
-        EXPECT_NE(ctx.image(d.h).image, VK_NULL_HANDLE);
-        std::string msg = graphErrorOf([&] { ctx.image(a); });
-        EXPECT_CONTAINS(msg, "pass 'b'");
-        EXPECT_CONTAINS(msg, "image 'imgA'");
-        threw = !msg.empty();
-    });
+    g.addPass<OneImage>(
+        "b",
+        [&](PassBuilder& b, OneImage& d) {
+            d.h = b.write(b.createImage("imgB", kColorDesc), Access::ColorWrite);
+            b2 = d.h;
+        },
+        [&](PassContext& ctx, const OneImage& d) {
+            EXPECT_NE(ctx.image(d.h).image, VK_NULL_HANDLE);
+            std::string msg = graphErrorOf([&] { ctx.image(a); });
+            EXPECT_CONTAINS(msg, "pass 'b'");
+            EXPECT_CONTAINS(msg, "image 'imgA'");
+            threw = !msg.empty();
+        });
     g.markOutput(a);
     g.markOutput(b2);
     g.execute(backend, VK_NULL_HANDLE, 1);

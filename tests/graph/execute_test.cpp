@@ -16,16 +16,20 @@ TEST(Execute, BeginEndOncePerKeptPassInOrderWithSlots) {
     NullBackend backend;
     FrameGraph g;
     std::vector<std::string> ran;
-    auto& a = g.addPass<OneImage>("a", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, [&](PassContext&, const OneImage&) { ran.push_back("a"); });
-    g.addPass<OneImage>("culled", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("unused", kColorDesc), Access::ColorWrite);
-    }, [&](PassContext&, const OneImage&) { ran.push_back("culled"); });
-    auto& c = g.addPass<OneImage>("c", [&](PassBuilder& b, OneImage& d) {
-        b.read(a.h, Access::FragmentSampled);
-        d.h = b.write(b.createImage("y", kColorDesc), Access::ColorWrite);
-    }, [&](PassContext&, const OneImage&) { ran.push_back("c"); });
+    auto& a = g.addPass<OneImage>(
+        "a", [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite); },
+        [&](PassContext&, const OneImage&) { ran.push_back("a"); });
+    g.addPass<OneImage>(
+        "culled",
+        [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("unused", kColorDesc), Access::ColorWrite); },
+        [&](PassContext&, const OneImage&) { ran.push_back("culled"); });
+    auto& c = g.addPass<OneImage>(
+        "c",
+        [&](PassBuilder& b, OneImage& d) {
+            b.read(a.h, Access::FragmentSampled);
+            d.h = b.write(b.createImage("y", kColorDesc), Access::ColorWrite);
+        },
+        [&](PassContext&, const OneImage&) { ran.push_back("c"); });
     g.markOutput(c.h);
     g.execute(backend, VK_NULL_HANDLE, 7);
 
@@ -64,9 +68,9 @@ TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
     ASSERT_EQ(backend.acquired.size(), 2u);
     EXPECT_TRUE(backend.acquired[0].image);
     EXPECT_EQ(backend.acquired[0].imageDesc, kColorDesc);
-    EXPECT_EQ(backend.acquired[0].usage, static_cast<uint64_t>(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                                VK_IMAGE_USAGE_SAMPLED_BIT |
-                                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+    EXPECT_EQ(backend.acquired[0].usage,
+              static_cast<uint64_t>(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
     EXPECT_FALSE(backend.acquired[1].image);
     EXPECT_EQ(backend.acquired[1].bufferDesc.size, kBufferDesc.size);
     EXPECT_EQ(backend.acquired[1].usage,
@@ -84,18 +88,24 @@ TEST(Execute, VulkanBarrierStructsCarryTheRightFields) {
         ImageHandle depth;
         BufferHandle args;
     };
-    auto& w = g.addPass<Data>("shadow", [](PassBuilder& b, Data& d) {
-        d.depth = b.write(b.createImage("shadowMap", kDepthDesc), Access::DepthStencilWrite);
-        d.args = b.write(b.createBuffer("args", kBufferDesc), Access::ComputeStorageWrite);
-    }, [&](PassContext& ctx, const Data& d) {
-        depthImage = ctx.image(d.depth).image;
-        argsBuffer = ctx.buffer(d.args).buffer;
-    });
-    g.addPass<NoData>("use", [&](PassBuilder& b, NoData&) {
-        b.read(w.depth, Access::FragmentSampled);
-        b.read(w.args, Access::IndirectRead);
-        b.sideEffect();
-    }, noExec);
+    auto& w = g.addPass<Data>(
+        "shadow",
+        [](PassBuilder& b, Data& d) {
+            d.depth = b.write(b.createImage("shadowMap", kDepthDesc), Access::DepthStencilWrite);
+            d.args = b.write(b.createBuffer("args", kBufferDesc), Access::ComputeStorageWrite);
+        },
+        [&](PassContext& ctx, const Data& d) {
+            depthImage = ctx.image(d.depth).image;
+            argsBuffer = ctx.buffer(d.args).buffer;
+        });
+    g.addPass<NoData>(
+        "use",
+        [&](PassBuilder& b, NoData&) {
+            b.read(w.depth, Access::FragmentSampled);
+            b.read(w.args, Access::IndirectRead);
+            b.sideEffect();
+        },
+        noExec);
     g.execute(backend, VK_NULL_HANDLE, 1);
     auto barriers = backend.barriers();
     ASSERT_EQ(barriers.size(), 2u);
@@ -129,14 +139,15 @@ TEST(Execute, FinalBarriersFollowTheLastPass) {
     NullBackend backend;
     FrameGraph g;
     PhysicalImage hostImage = backend.makeImage(kColorDesc);
-    ImageHandle target = g.importImage("target", hostImage, {},
-                                       {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                                        VK_ACCESS_2_TRANSFER_READ_BIT});
-    g.addPass<NoData>("draw", [&](PassBuilder& b, NoData&) { b.write(target, Access::ColorWrite); },
-                      [&](PassContext& ctx, const NoData&) {
-                          EXPECT_EQ(ctx.image(target).image, hostImage.image);
-                          EXPECT_EQ(ctx.frameNumber(), 42u);
-                      });
+    ImageHandle target = g.importImage(
+        "target", hostImage, {},
+        {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+    g.addPass<NoData>(
+        "draw", [&](PassBuilder& b, NoData&) { b.write(target, Access::ColorWrite); },
+        [&](PassContext& ctx, const NoData&) {
+            EXPECT_EQ(ctx.image(target).image, hostImage.image);
+            EXPECT_EQ(ctx.frameNumber(), 42u);
+        });
     g.execute(backend, VK_NULL_HANDLE, 42);
     ASSERT_EQ(backend.calls.size(), 4u);
     EXPECT_EQ(backend.calls[2].kind, Call::EndPass);
@@ -150,9 +161,9 @@ TEST(Execute, FinalBarriersFollowTheLastPass) {
 TEST(Execute, TransientsAreReleasedWhenAPassThrows) {
     NullBackend backend;
     FrameGraph g;
-    auto& a = g.addPass<OneImage>("boom", [](PassBuilder& b, OneImage& d) {
-        d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
-    }, [](PassContext&, const OneImage&) { throw std::runtime_error("record failed"); });
+    auto& a = g.addPass<OneImage>(
+        "boom", [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite); },
+        [](PassContext&, const OneImage&) { throw std::runtime_error("record failed"); });
     g.markOutput(a.h);
     EXPECT_THROW(g.execute(backend, VK_NULL_HANDLE, 1), std::runtime_error);
     EXPECT_EQ(backend.acquired.size(), 1u);

@@ -7,8 +7,8 @@
 #include "graph/frame_graph.h"
 
 // gmock is not linked; a substring check with the whole message on failure.
-#define EXPECT_CONTAINS(text, part)                                                \
-    EXPECT_NE(std::string(text).find(part), std::string::npos)                     \
+#define EXPECT_CONTAINS(text, part)                            \
+    EXPECT_NE(std::string(text).find(part), std::string::npos) \
         << "message \"" << (text) << "\" does not contain \"" << (part) << "\""
 
 namespace tavs::graph::test {
@@ -27,25 +27,29 @@ struct OneBuffer {
 inline constexpr auto noExec = [](PassContext&, const auto&) {};
 
 // Adds pass `pass`, which creates the transient image `image` and writes it with `access`.
-inline const OneImage& addImageWriter(FrameGraph& g, const std::string& pass, const std::string& image, const ImageDesc& desc,
-                                      Access access) {
-    return g.addPass<OneImage>(pass, [&](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage(image, desc), access); }, noExec);
+inline const OneImage& addImageWriter(FrameGraph& g, const std::string& pass, const std::string& image,
+                                      const ImageDesc& desc, Access access) {
+    return g.addPass<OneImage>(
+        pass, [&](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage(image, desc), access); }, noExec);
 }
 
 // Adds pass `pass`, which creates the transient buffer `buffer` and writes it with `access`.
-inline const OneBuffer& addBufferWriter(FrameGraph& g, const std::string& pass, const std::string& buffer, const BufferDesc& desc,
-                                        Access access) {
-    return g.addPass<OneBuffer>(pass, [&](PassBuilder& b, OneBuffer& d) { d.h = b.write(b.createBuffer(buffer, desc), access); },
-                                noExec);
+inline const OneBuffer& addBufferWriter(FrameGraph& g, const std::string& pass, const std::string& buffer,
+                                        const BufferDesc& desc, Access access) {
+    return g.addPass<OneBuffer>(
+        pass, [&](PassBuilder& b, OneBuffer& d) { d.h = b.write(b.createBuffer(buffer, desc), access); }, noExec);
 }
 
 // Adds pass `pass`, which reads `h` with `access` and has a side effect (so it is never culled).
 template <typename Handle>
 void addSideEffectReader(FrameGraph& g, const std::string& pass, Handle h, Access access) {
-    g.addPass<NoData>(pass, [&](PassBuilder& b, NoData&) {
-        b.read(h, access);
-        b.sideEffect();
-    }, noExec);
+    g.addPass<NoData>(
+        pass,
+        [&](PassBuilder& b, NoData&) {
+            b.read(h, access);
+            b.sideEffect();
+        },
+        noExec);
 }
 
 inline const CompiledPass& passNamed(const CompiledPlan& plan, const std::string& name) {

@@ -24,8 +24,8 @@ public:
     struct Call {
         enum Kind { Barrier, BeginPass, EndPass } kind;
         uint32_t slot = 0;
-        std::string name;                             // BeginPass
-        std::vector<VkImageMemoryBarrier2> images;   // Barrier
+        std::string name;                           // BeginPass
+        std::vector<VkImageMemoryBarrier2> images;  // Barrier
         std::vector<VkBufferMemoryBarrier2> buffers;
     };
     struct Acquire {
@@ -51,7 +51,8 @@ public:
     }
 
     // ---- Backend ----
-    PhysicalImage acquireTransientImage(const ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) override {
+    PhysicalImage acquireTransientImage(const ImageDesc& desc, VkImageUsageFlags usage,
+                                        const std::string& name) override {
         PhysicalImage p = makeImage(desc, usage);
         liveTransientImages.push_back(p.image);
         acquired.push_back({name, true, desc, {}, usage});
@@ -62,7 +63,8 @@ public:
         ASSERT_NE(it, liveTransientImages.end()) << "release of an image that was not acquired";
         liveTransientImages.erase(it);
     }
-    PhysicalBuffer acquireTransientBuffer(const BufferDesc& desc, VkBufferUsageFlags usage, const std::string& name) override {
+    PhysicalBuffer acquireTransientBuffer(const BufferDesc& desc, VkBufferUsageFlags usage,
+                                          const std::string& name) override {
         PhysicalBuffer p = makeBuffer(desc, usage);
         liveTransientBuffers.push_back(p.buffer);
         acquired.push_back({name, false, {}, desc, usage});
@@ -104,7 +106,8 @@ public:
         ++imagesDestroyed;
         image = {};
     }
-    PhysicalBuffer createBuffer(const BufferDesc& desc, VkBufferUsageFlags usage, bool, const std::string& name) override {
+    PhysicalBuffer createBuffer(const BufferDesc& desc, VkBufferUsageFlags usage, bool,
+                                const std::string& name) override {
         ++buffersCreated;
         createdNames.push_back(name);
         return makeBuffer(desc, usage);

@@ -7,8 +7,8 @@
 namespace tavs::graph::test {
 namespace {
 
-constexpr VkImageUsageFlags kHistoryUsage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+constexpr VkImageUsageFlags kHistoryUsage =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
 
 TEST(PersistentImage, DestructorReleasesThroughTheAllocator) {
     NullBackend backend;
@@ -51,9 +51,10 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
     {
         FrameGraph g;
         ImageHandle h = g.usePersistent(img);
-        ImageHandle v1 = g.addPass<OneImage>("draw", [&](PassBuilder& b, OneImage& d) {
-            d.h = b.write(h, Access::ColorWrite);
-        }, noExec).h;
+        ImageHandle v1 =
+            g.addPass<OneImage>(
+                 "draw", [&](PassBuilder& b, OneImage& d) { d.h = b.write(h, Access::ColorWrite); }, noExec)
+                .h;
         addSideEffectReader(g, "sample", v1, Access::FragmentSampled);
         g.execute(backend, VK_NULL_HANDLE, 1);
         // First use of a fresh persistent image starts from UNDEFINED.
@@ -68,7 +69,8 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
     {
         FrameGraph g;
         ImageHandle h = g.usePersistent(img);
-        g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
+        g.addPass<NoData>(
+            "march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
         g.execute(backend, VK_NULL_HANDLE, 2);
     }
     auto barriers = backend.barriers();
@@ -96,7 +98,8 @@ TEST(PersistentSync, HistoryAcrossTwoFrames) {
     {
         FrameGraph g;
         ImageHandle cur = g.usePersistent(first);
-        g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) { b.write(cur, Access::ComputeStorageWrite); }, noExec);
+        g.addPass<NoData>(
+            "march", [&](PassBuilder& b, NoData&) { b.write(cur, Access::ComputeStorageWrite); }, noExec);
         g.execute(backend, VK_NULL_HANDLE, 1);
     }
     backend.calls.clear();
@@ -104,10 +107,13 @@ TEST(PersistentSync, HistoryAcrossTwoFrames) {
         FrameGraph g;
         ImageHandle prev = g.usePersistent(first);
         ImageHandle cur = g.usePersistent(second);
-        g.addPass<NoData>("march", [&](PassBuilder& b, NoData&) {
-            b.read(prev, Access::ComputeSampled);
-            b.write(cur, Access::ComputeStorageWrite);
-        }, noExec);
+        g.addPass<NoData>(
+            "march",
+            [&](PassBuilder& b, NoData&) {
+                b.read(prev, Access::ComputeSampled);
+                b.write(cur, Access::ComputeStorageWrite);
+            },
+            noExec);
         g.execute(backend, VK_NULL_HANDLE, 2);
     }
     auto barriers = backend.barriers();
@@ -134,7 +140,8 @@ TEST(PersistentSync, UseOnlyInACulledPassLeavesTheStateAlone) {
     img.state() = before;
     FrameGraph g;
     ImageHandle h = g.usePersistent(img);
-    g.addPass<NoData>("look", [&](PassBuilder& b, NoData&) { b.read(h, Access::ComputeSampled); }, noExec);
+    g.addPass<NoData>(
+        "look", [&](PassBuilder& b, NoData&) { b.read(h, Access::ComputeSampled); }, noExec);
     g.execute(backend, VK_NULL_HANDLE, 1);
     EXPECT_EQ(g.plan().culled, std::vector<std::string>{"look"});
     EXPECT_EQ(img.state().layout, before.layout);
@@ -149,7 +156,8 @@ TEST(PersistentSync, BufferStateCarriedAcrossFrames) {
     {
         FrameGraph g;
         BufferHandle h = g.usePersistent(buf);
-        g.addPass<NoData>("count", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
+        g.addPass<NoData>(
+            "count", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
         g.execute(backend, VK_NULL_HANDLE, 1);
     }
     EXPECT_EQ(buf.stages(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);

@@ -12,8 +12,11 @@ constexpr double kDirTolerance = 1e-5;
 TEST(Directional, MatchesDoubleReferenceOnGrid) {
     double worst = 0.0;
     const glm::vec3 dirs[] = {{0.0f, -1.0f, 0.0f}, {0.3f, -1.0f, 0.2f}, {1.0f, -0.05f, 0.0f}};
-    const glm::vec3 views[] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, -1.0f, 0.0f},
-                               glm::normalize(glm::vec3(0.2f, 0.9f, -0.1f)), glm::normalize(glm::vec3(1.0f, -0.3f, 0.4f))};
+    const glm::vec3 views[] = {{1.0f, 0.0f, 0.0f},
+                               {0.0f, 1.0f, 0.0f},
+                               {0.0f, -1.0f, 0.0f},
+                               glm::normalize(glm::vec3(0.2f, 0.9f, -0.1f)),
+                               glm::normalize(glm::vec3(1.0f, -0.3f, 0.4f))};
     // plane y = 4: the camera at y = 0 is inside; at y = 6 it starts outside (before the plane).
     const glm::vec3 origins[] = {{0.0f, 0.0f, 0.0f}, {0.0f, 6.0f, 0.0f}};
     for (glm::vec3 ld : dirs)

@@ -43,8 +43,8 @@ TEST(Glsl, ScatterMathCompilesForVulkan13) {
     std::filesystem::path src = dir / "scatter_math_all.comp";
     std::ofstream(src) << kShader;
     std::string cmd = std::string("\"") + TAVS_GLSLANG_VALIDATOR + "\" -V --target-env vulkan1.3 -I\"" +
-                      TAVS_SHADER_DIR + "\" -o \"" + (dir / "out.spv").string() + "\" \"" + src.string() +
-                      "\" > \"" + (dir / "log.txt").string() + "\" 2>&1";
+                      TAVS_SHADER_DIR + "\" -o \"" + (dir / "out.spv").string() + "\" \"" + src.string() + "\" > \"" +
+                      (dir / "log.txt").string() + "\" 2>&1";
     int rc = std::system(cmd.c_str());
     std::ifstream logFile(dir / "log.txt");
     std::string log((std::istreambuf_iterator<char>(logFile)), std::istreambuf_iterator<char>());

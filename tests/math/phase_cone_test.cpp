@@ -27,7 +27,7 @@ TEST(Phase, MatchesTextbookAndIsNormalised) {
             worst = std::max(worst, std::abs(f / ref::hgPhase(double(float(c)), g) - 1.0));
             integral += f * std::sin(th) * (3.14159265358979323846 / n) * 2.0 * 3.14159265358979323846;
         }
-        EXPECT_LE(worst, 1e-6) << "g=" << g;          // measured <= 3.6e-7
+        EXPECT_LE(worst, 1e-6) << "g=" << g;            // measured <= 3.6e-7
         EXPECT_NEAR(integral, 1.0, 2e-5) << "g=" << g;  // midpoint error of the g = 0.99 peak ~1e-6
     }
 }

@@ -81,9 +81,11 @@ TEST(Reference, BoxAndRectShadowsMatchBruteForceVisibility) {
         ref::Scene scene = baseScene(type);
         scene.boxes.push_back({dvec3(-0.5, 2.0, -0.5), dvec3(0.5, 2.6, 0.5)});
         scene.rects.push_back({dvec3(2.0, 3.0, 0.0), dvec3(0.6, 0.0, 0.0), dvec3(0.0, 0.0, 0.6), true});
-        scene.rects.push_back({dvec3(-2.0, 3.0, 0.0), dvec3(0.6, 0.0, 0.0), dvec3(0.0, 0.0, -0.6), false});  // normal up
+        scene.rects.push_back(
+            {dvec3(-2.0, 3.0, 0.0), dvec3(0.6, 0.0, 0.0), dvec3(0.0, 0.0, -0.6), false});  // normal up
         for (int i = 0; i < 60; ++i) {
-            ref::Ray ray{dvec3(-6.0, 0.3 * u(rng), 0.5 * u(rng)), glm::normalize(dvec3(1.0, 0.05 * u(rng), 0.1 * u(rng)))};
+            ref::Ray ray{dvec3(-6.0, 0.3 * u(rng), 0.5 * u(rng)),
+                         glm::normalize(dvec3(1.0, 0.05 * u(rng), 0.1 * u(rng)))};
             double t1 = std::min(12.0, ref::hitDistance(scene, ray));
             checkLitIntervals(scene, ray, t1, "box+rects");
         }
@@ -95,7 +97,7 @@ TEST(Reference, OneSidedRectShadowsOnlyFromItsFront) {
     ref::Rect r{dvec3(0.0, 3.0, 0.0), dvec3(1.0, 0.0, 0.0), dvec3(0.0, 0.0, 1.0), false};  // normal cross(x, z) = -y
     scene.rects.push_back(r);
     EXPECT_TRUE(ref::visible(scene, dvec3(0.0, 0.0, 0.0)));  // light (above) sees its back: culled
-    scene.rects[0].halfV = dvec3(0.0, 0.0, -1.0);              // normal +y, towards the light
+    scene.rects[0].halfV = dvec3(0.0, 0.0, -1.0);            // normal +y, towards the light
     EXPECT_FALSE(ref::visible(scene, dvec3(0.0, 0.0, 0.0)));
     scene.rects[0].twoSided = true;
     scene.rects[0].halfV = dvec3(0.0, 0.0, 1.0);
@@ -149,7 +151,8 @@ TEST(Reference, NoExtinctionMatchesClosedForm) {
         ref::Ray ray{dvec3(-7.0, 5.0 - h, 0.0), dvec3(1.0, 0.0, 0.0)};
         double tc = 7.0;
         dvec3 r = ref::scatterUnshadowed(scene, ray, 0.5, 20.0);
-        double exact = 1.0 / (4.0 * 3.14159265358979323846 * h) * (std::atan((20.0 - tc) / h) - std::atan((0.5 - tc) / h));
+        double exact =
+            1.0 / (4.0 * 3.14159265358979323846 * h) * (std::atan((20.0 - tc) / h) - std::atan((0.5 - tc) / h));
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(r[c] / (scene.medium.sigmaS[c] * exact), 1.0, 1e-9) << "h=" << h;
     }
 }

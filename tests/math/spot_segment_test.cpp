@@ -62,7 +62,8 @@ std::pair<float, float> marchStep(float t0, float t1, int i, int n) {
 // Calls check(ray case, its setup, medium, the whole segment) for every ray case of `light` in the media
 // of phase asymmetry gs x extinction scale sigmas (sigma_s = 0.2, sigma_t = (s, 2 s, s / 2)).
 template <typename Check>
-void forEachRayAndMedium(const SmSpotLight& light, std::initializer_list<float> gs, std::initializer_list<float> sigmas, Check check) {
+void forEachRayAndMedium(const SmSpotLight& light, std::initializer_list<float> gs, std::initializer_list<float> sigmas,
+                         Check check) {
     for (float g : gs) {
         for (float sig : sigmas) {
             const SmMedium m = medium(glm::vec3(0.2f), glm::vec3(sig, 2.0f * sig, 0.5f * sig), g);
@@ -96,9 +97,9 @@ TEST(SpotSegment, MatchesDoubleReferenceOnGrid) {
                         worstName = std::string(cone.name) + "/" + rc.name + " g=" + std::to_string(g) +
                                     " sigma=" + std::to_string(sig);
                     }
-                    EXPECT_LE(e, kSpotTolerance) << cone.name << "/" << rc.name << " g=" << g << " sigma=" << sig
-                                                 << " float=" << f.x << "," << f.y << "," << f.z
-                                                 << " ref=" << ref.x << "," << ref.y << "," << ref.z;
+                    EXPECT_LE(e, kSpotTolerance)
+                        << cone.name << "/" << rc.name << " g=" << g << " sigma=" << sig << " float=" << f.x << ","
+                        << f.y << "," << f.z << " ref=" << ref.x << "," << ref.y << "," << ref.z;
                 }
             }
         }
@@ -111,34 +112,38 @@ TEST(SpotSegment, MatchesDoubleReferenceOnGrid) {
 // approach). Both sides carry quadrature error, so the same tolerance as against the reference applies.
 TEST(SpotSegment, IsAdditive) {
     const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
-    forEachRayAndMedium(light, {-0.9f, 0.0f, 0.99f}, {0.0f, 0.5f, 20.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
-        for (float frac : {0.01f, 0.25f, 0.5f, 0.77f, 0.999f}) {
-            float b = rc.t0 + frac * (rc.t1 - rc.t0);
-            glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, b) + smSpotSegment(r, light, m, b, rc.t1);
-            EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut " << b;
-        }
-        float tcCut = glm::clamp(r.tc, rc.t0, rc.t1);  // cut exactly at the closest approach
-        glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, tcCut) + smSpotSegment(r, light, m, tcCut, rc.t1);
-        EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut at tc";
-    });
+    forEachRayAndMedium(
+        light, {-0.9f, 0.0f, 0.99f}, {0.0f, 0.5f, 20.0f},
+        [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+            for (float frac : {0.01f, 0.25f, 0.5f, 0.77f, 0.999f}) {
+                float b = rc.t0 + frac * (rc.t1 - rc.t0);
+                glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, b) + smSpotSegment(r, light, m, b, rc.t1);
+                EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut " << b;
+            }
+            float tcCut = glm::clamp(r.tc, rc.t0, rc.t1);  // cut exactly at the closest approach
+            glm::vec3 parts = smSpotSegment(r, light, m, rc.t0, tcCut) + smSpotSegment(r, light, m, tcCut, rc.t1);
+            EXPECT_LE(relError(parts, dvec3(whole), 1e-30), kSpotTolerance) << rc.name << " cut at tc";
+        });
 }
 
 // The marcher's form: sum over N equal steps of the exact per-step integral equals the whole segment.
 TEST(SpotSegment, StepsSumToWhole) {
     const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
     double worst = 0.0;
-    forEachRayAndMedium(light, {-0.5f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
-        for (int n : {1, 2, 7, 64, 256}) {
-            glm::dvec3 sum(0.0);
-            for (int i = 0; i < n; ++i) {
-                const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
-                sum += dvec3(smSpotSegment(r, light, m, a, b));
-            }
-            double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
-            worst = std::max(worst, e);
-            EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
-        }
-    });
+    forEachRayAndMedium(light, {-0.5f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f},
+                        [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+                            for (int n : {1, 2, 7, 64, 256}) {
+                                glm::dvec3 sum(0.0);
+                                for (int i = 0; i < n; ++i) {
+                                    const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
+                                    sum += dvec3(smSpotSegment(r, light, m, a, b));
+                                }
+                                double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
+                                worst = std::max(worst, e);
+                                EXPECT_LE(e, kSpotTolerance)
+                                    << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
+                            }
+                        });
     std::printf("[ measured ] sum of steps vs whole segment: max relative difference %.3g\n", worst);
 }
 
@@ -149,27 +154,30 @@ TEST(SpotSegment, StepsFastSumToWhole) {
     double worst = 0.0;
     int fastSteps = 0;
     int total = 0;
-    forEachRayAndMedium(light, {-0.99f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f}, [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
-        for (int n : {8, 64, 512}) {
-            glm::dvec3 sum(0.0);
-            for (int i = 0; i < n; ++i) {
-                const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
-                glm::vec3 fast = smSpotStep(r, light, m, a, b);
-                glm::vec3 full = smSpotSegment(r, light, m, a, b);
-                if (n == 512 && full != glm::vec3(0.0f)) {  // steps outside the cone are 0 both ways
-                    if (fast != full) ++fastSteps;
-                    ++total;
+    forEachRayAndMedium(
+        light, {-0.99f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f},
+        [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+            for (int n : {8, 64, 512}) {
+                glm::dvec3 sum(0.0);
+                for (int i = 0; i < n; ++i) {
+                    const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
+                    glm::vec3 fast = smSpotStep(r, light, m, a, b);
+                    glm::vec3 full = smSpotSegment(r, light, m, a, b);
+                    if (n == 512 && full != glm::vec3(0.0f)) {  // steps outside the cone are 0 both ways
+                        if (fast != full) ++fastSteps;
+                        ++total;
+                    }
+                    sum += dvec3(fast);
                 }
-                sum += dvec3(fast);
+                double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
+                worst = std::max(worst, e);
+                EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
             }
-            double e = relError(glm::vec3(sum), dvec3(whole), 1e-30);
-            worst = std::max(worst, e);
-            EXPECT_LE(e, kSpotTolerance) << rc.name << " n=" << n << " g=" << m.g << " sigma=" << m.sigmaT.x;
-        }
-    });
+        });
     EXPECT_GT(fastSteps, total / 3);  // the cheap path is actually taken for fine steps
-    std::printf("[ measured ] fast steps vs whole segment: max relative difference %.3g (%d of %d steps fast at n=512)\n",
-                worst, fastSteps, total);
+    std::printf(
+        "[ measured ] fast steps vs whole segment: max relative difference %.3g (%d of %d steps fast at n=512)\n",
+        worst, fastSteps, total);
 }
 
 // Shadowed marching against the reference: a sphere occluder; the float marcher adds

@@ -16,7 +16,7 @@ struct StressRay {
     const char* name;
     glm::vec3 o;  // in units of the scene scale; light at (0, 5, 0) pointing down
     glm::vec3 w;
-    float t1;     // in units of the scene scale (t_hit up to 1e6 is reached with the scale 1e4)
+    float t1;  // in units of the scene scale (t_hit up to 1e6 is reached with the scale 1e4)
 };
 
 std::vector<StressRay> stressRays() {
@@ -41,20 +41,21 @@ TEST(Stress, SpotNeverNanInfOrNegative) {
                 for (float intensity : kIntensities)
                     for (const StressRay& sr : stressRays()) {
                         for (float outer : {-1.0f, 30.0f}) {
-                            SmSpotLight light = spot(glm::vec3(0.0f, 5.0f, 0.0f) * scale, {0.0f, -1.0f, 0.0f},
-                                                     outer < 0.0f ? -1.0f : 20.0f, outer, intensity * scale * scale,
-                                                     1e-4f * scale);
+                            SmSpotLight light =
+                                spot(glm::vec3(0.0f, 5.0f, 0.0f) * scale, {0.0f, -1.0f, 0.0f},
+                                     outer < 0.0f ? -1.0f : 20.0f, outer, intensity * scale * scale, 1e-4f * scale);
                             SmMedium m = medium(glm::vec3(0.5f, 0.3f, 0.1f) * (sig / scale),
                                                 glm::vec3(1.0f, 2.0f, 0.5f) * (sig / scale), g);
                             glm::vec3 o = sr.o * scale;
                             float t1 = sr.t1 * scale;
                             SmSpotRay r = smSpotRaySetup(o, sr.w, light, t1);
                             glm::vec3 whole = smSpotSegment(r, light, m, 0.0f, t1);
-                            ASSERT_TRUE(finiteNonNegative(whole)) << sr.name << " scale " << scale << " sigma " << sig
-                                                                  << " g " << g << " I " << intensity << " -> "
-                                                                  << whole.x << "," << whole.y << "," << whole.z;
+                            ASSERT_TRUE(finiteNonNegative(whole))
+                                << sr.name << " scale " << scale << " sigma " << sig << " g " << g << " I " << intensity
+                                << " -> " << whole.x << "," << whole.y << "," << whole.z;
                             for (int i = 0; i < 16; ++i) {  // steps too
-                                glm::vec3 s = smSpotSegment(r, light, m, t1 * float(i) / 16.0f, t1 * float(i + 1) / 16.0f);
+                                glm::vec3 s =
+                                    smSpotSegment(r, light, m, t1 * float(i) / 16.0f, t1 * float(i + 1) / 16.0f);
                                 ASSERT_TRUE(finiteNonNegative(s)) << sr.name << " step " << i;
                             }
                             ASSERT_TRUE(finiteNonNegative(smSpotIntegrand(o, sr.w, light, m, 0.5f * t1))) << sr.name;
@@ -71,10 +72,13 @@ TEST(Stress, DirectionalNeverNanInfOrNegative) {
                 for (float intensity : kIntensities)
                     for (glm::vec3 w : {glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, -1.0f, 0.0f),
                                         glm::normalize(glm::vec3(1.0f, 1e-7f, 0.0f)), glm::vec3(1.0f, 0.0f, 0.0f)}) {
-                        SmDirLight light = dirLight({0.0f, -1.0f, 0.0f}, glm::vec3(0.0f, 5.0f, 0.0f) * scale, intensity);
-                        SmMedium m = medium(glm::vec3(0.5f) * (sig / scale), glm::vec3(1.0f, 2.0f, 0.5f) * (sig / scale), g);
+                        SmDirLight light =
+                            dirLight({0.0f, -1.0f, 0.0f}, glm::vec3(0.0f, 5.0f, 0.0f) * scale, intensity);
+                        SmMedium m =
+                            medium(glm::vec3(0.5f) * (sig / scale), glm::vec3(1.0f, 2.0f, 0.5f) * (sig / scale), g);
                         for (float t1 : {1e-6f, 1.0f, 100.0f})
-                            for (glm::vec3 o : {glm::vec3(0.0f), glm::vec3(0.0f, 5.0f, 0.0f), glm::vec3(0.0f, 9.0f, 0.0f)}) {
+                            for (glm::vec3 o :
+                                 {glm::vec3(0.0f), glm::vec3(0.0f, 5.0f, 0.0f), glm::vec3(0.0f, 9.0f, 0.0f)}) {
                                 glm::vec3 f = smDirSegment(o * scale, w, light, m, 0.0f, t1 * scale);
                                 ASSERT_TRUE(finiteNonNegative(f)) << scale << " " << sig << " " << t1;
                             }
@@ -99,8 +103,8 @@ TEST(Stress, NoExtinctionMatchesClosedForm) {
     double worst = 0.0;
     for (float scale : kScales)
         for (const StressRay& sr : stressRays()) {
-            SmSpotLight light = spot(glm::vec3(0.0f, 5.0f, 0.0f) * scale, {0.0f, -1.0f, 0.0f}, -1.0f, -1.0f, 1.0f,
-                                     1e-4f * scale);
+            SmSpotLight light =
+                spot(glm::vec3(0.0f, 5.0f, 0.0f) * scale, {0.0f, -1.0f, 0.0f}, -1.0f, -1.0f, 1.0f, 1e-4f * scale);
             SmMedium m = medium(glm::vec3(0.7f), glm::vec3(0.0f), 0.0f);
             glm::vec3 o = sr.o * scale;
             float t0 = 0.1f * sr.t1 * scale;
@@ -109,7 +113,8 @@ TEST(Stress, NoExtinctionMatchesClosedForm) {
             glm::dvec3 w = glm::normalize(toD(sr.w));
             double tc = glm::dot(q, w);
             double h = std::max(glm::length(glm::cross(q, w)), double(light.radius));
-            double exact = 0.7 / (4.0 * 3.14159265358979323846 * h) * (std::atan((t1 - tc) / h) - std::atan((t0 - tc) / h));
+            double exact =
+                0.7 / (4.0 * 3.14159265358979323846 * h) * (std::atan((t1 - tc) / h) - std::atan((t0 - tc) / h));
             glm::vec3 f = smSpotLitSegment(o, sr.w, light, m, t0, t1);
             double e = std::abs(f.x / (exact * light.color.x) - 1.0);
             worst = std::max(worst, e);
@@ -138,8 +143,8 @@ TEST(Stress, ScaleInvariantAgainstReference) {
                     dvec3 r = ref::scatterUnshadowed(scene, toRef(o, sr.w), 0.0, t1);
                     double e = relError(f, r, 1e-10);  // results are O(1) at every scale: 1e-10 is "zero"
                     worst = std::max(worst, e);
-                    EXPECT_LE(e, 2e-5) << sr.name << " scale " << scale << " g " << g << " sigma " << sig << " "
-                                       << f.x << " vs " << r.x;
+                    EXPECT_LE(e, 2e-5) << sr.name << " scale " << scale << " g " << g << " sigma " << sig << " " << f.x
+                                       << " vs " << r.x;
                 }
             }
     std::printf("[ measured ] scaled scenes vs reference: max relative error %.3g\n", worst);

@@ -25,8 +25,8 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 TEST(ProfileCli, WritesCsvJsonAndTrace) {
     const auto dir = freshDir();
-    const auto r = runProfile(with(kSmall, {"--frames", "4", "--warmup", "1", "--csv", (dir / "f.csv").string(), "--json",
-                                            (dir / "s.json").string(), "--trace", (dir / "t.json").string()}),
+    const auto r = runProfile(with(kSmall, {"--frames", "4", "--warmup", "1", "--csv", (dir / "f.csv").string(),
+                                            "--json", (dir / "s.json").string(), "--trace", (dir / "t.json").string()}),
                               dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("frame (GPU)"), std::string::npos) << r.out;
@@ -44,7 +44,8 @@ TEST(ProfileCli, WritesCsvJsonAndTrace) {
     EXPECT_FALSE(s["interrupted"].get<bool>());
     ASSERT_FALSE(s["passes"].empty());
     for (const auto& p : s["passes"]) {
-        for (const char* k : {"name", "frames", "mean_ms", "median_ms", "p95_ms", "min_ms", "max_ms", "share", "skipped_frames"})
+        for (const char* k :
+             {"name", "frames", "mean_ms", "median_ms", "p95_ms", "min_ms", "max_ms", "share", "skipped_frames"})
             EXPECT_TRUE(p.contains(k)) << k;
         EXPECT_GT(p["mean_ms"].get<double>(), 0.0);
     }
@@ -64,7 +65,8 @@ TEST(ProfileCli, WritesCsvJsonAndTrace) {
         byFrame[std::stoi(rows[i][0])].push_back(rows[i][1]);
     }
     ASSERT_EQ(s["frames"].size(), 4u);
-    for (const auto& f : s["frames"]) EXPECT_EQ(byFrame[f["frame"].get<int>()], f["plan"].get<std::vector<std::string>>());
+    for (const auto& f : s["frames"])
+        EXPECT_EQ(byFrame[f["frame"].get<int>()], f["plan"].get<std::vector<std::string>>());
 
     // Trace: named GPU and CPU tracks, complete events with durations.
     const json t = json::parse(readFile(dir / "t.json"));
@@ -114,8 +116,9 @@ TEST(ProfileCli, InterruptStillWritesParseablePartialOutput) {
         // Child: many frames, progress lines on stderr tell the parent it is rendering.
         if (!freopen(err.c_str(), "w", stderr) || !freopen((dir / "stdout.txt").c_str(), "w", stdout)) _exit(99);
         const std::string bin = profileBinary();
-        std::vector<std::string> args = with({bin}, with(kSmall, {"--frames", "100000", "--warmup", "0", "--progress", "--csv", csv.string(),
-                                                                  "--json", js.string(), "--trace", trace.string()}));
+        std::vector<std::string> args =
+            with({bin}, with(kSmall, {"--frames", "100000", "--warmup", "0", "--progress", "--csv", csv.string(),
+                                      "--json", js.string(), "--trace", trace.string()}));
         std::vector<char*> argv;
         for (auto& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
@@ -140,7 +143,8 @@ TEST(ProfileCli, InterruptStillWritesParseablePartialOutput) {
     const json t = json::parse(readFile(trace));
     EXPECT_TRUE(t["traceEvents"].is_array());
     EXPECT_GT(readCsv(csv).size(), 1u);
-    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
 }  // namespace

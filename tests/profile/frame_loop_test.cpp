@@ -43,19 +43,22 @@ TEST_F(FrameLoopTest, EveryPlannedPassIsTimedInEveryFrame) {
             ASSERT_TRUE(f.timed);
             EXPECT_EQ(f.gpu.frame, f.frame);
             ASSERT_FALSE(f.plan.empty());
-            ASSERT_EQ(f.gpu.passes.size(), f.plan.size()) << "a planned pass is missing from the timings, or vice versa";
+            ASSERT_EQ(f.gpu.passes.size(), f.plan.size())
+                << "a planned pass is missing from the timings, or vice versa";
             double sum = 0.0, lastEnd = 0.0;
             for (size_t p = 0; p < f.plan.size(); ++p) {
                 const auto& t = f.gpu.passes[p];
                 EXPECT_EQ(t.name, f.plan[p]) << "timings in plan order";
                 EXPECT_LE(t.beginMs, t.endMs);
                 EXPECT_GT(t.ms(), 0.0);
-                EXPECT_GE(t.beginMs, lastEnd - profile::kAttributionEpsilonMs) << "passes on one queue run one after another here";
+                EXPECT_GE(t.beginMs, lastEnd - profile::kAttributionEpsilonMs)
+                    << "passes on one queue run one after another here";
                 lastEnd = t.endMs;
                 sum += t.ms();
             }
             EXPECT_GT(f.gpu.gpuMs, 0.0);
-            EXPECT_LE(sum, f.gpu.gpuMs * (1.0 + 1e-9) + profile::kAttributionEpsilonMs) << "passes must fit in the GPU frame";
+            EXPECT_LE(sum, f.gpu.gpuMs * (1.0 + 1e-9) + profile::kAttributionEpsilonMs)
+                << "passes must fit in the GPU frame";
             EXPECT_GT(f.recordMs, 0.0);
             EXPECT_GT(f.cpuMs(), 0.0);
         }
@@ -89,11 +92,13 @@ TEST_F(FrameLoopTest, TemporalInFlightEqualsHybrid) {
         c.warmup = 1;
         c.readback = {render::Aov::Beauty};
         const scene::Scene scene = tools::loadSceneWithOverrides(so);
-        const auto run = profile::runFrames(gpuContext(), scene, c,
-                                            [&](uint64_t, render::Aov, std::vector<float>&& rgba) { last[m] = std::move(rgba); }, nullptr);
+        const auto run = profile::runFrames(
+            gpuContext(), scene, c,
+            [&](uint64_t, render::Aov, std::vector<float>&& rgba) { last[m] = std::move(rgba); }, nullptr);
         ASSERT_EQ(run.frames.size(), 8u);
         if (m == 1)
-            for (const auto& f : run.frames) masked += std::find(f.plan.begin(), f.plan.end(), "surface_masked") != f.plan.end();
+            for (const auto& f : run.frames)
+                masked += std::find(f.plan.begin(), f.plan.end(), "surface_masked") != f.plan.end();
     }
     EXPECT_GE(masked, 6u) << "the default scene's animation should give masked frames";
     ASSERT_EQ(last[0].size(), last[1].size());

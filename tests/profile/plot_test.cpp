@@ -35,13 +35,16 @@ PlotData samplePlot(const std::string& prefix = "series ") {
 
 struct Pixels {
     io::ImageRgba image;
-    int at(uint32_t x, uint32_t y, int c) const { return int(std::lround(image.pixels[(size_t(y) * image.width + x) * 4 + c] * 255.0f)); }
+    int at(uint32_t x, uint32_t y, int c) const {
+        return int(std::lround(image.pixels[(size_t(y) * image.width + x) * 4 + c] * 255.0f));
+    }
     // Pixels in [x0, x1) x [y0, y1) within `tol` of (r, g, b) in every channel.
     size_t count(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, int r, int g, int b, int tol) const {
         size_t n = 0;
         for (uint32_t y = y0; y < y1; ++y)
             for (uint32_t x = x0; x < x1; ++x)
-                n += std::abs(at(x, y, 0) - r) <= tol && std::abs(at(x, y, 1) - g) <= tol && std::abs(at(x, y, 2) - b) <= tol;
+                n += std::abs(at(x, y, 0) - r) <= tol && std::abs(at(x, y, 1) - g) <= tol &&
+                     std::abs(at(x, y, 2) - b) <= tol;
         return n;
     }
 };
@@ -64,14 +67,16 @@ TEST(ProfilePlot, PngHasThePlotSizeEverySeriesAndText) {
     ASSERT_EQ(png.image.height, uint32_t(profile::kPlotHeight));
     const uint32_t w = png.image.width, h = png.image.height;
     EXPECT_GT(png.count(0, 0, w, h, 255, 255, 255, 0), size_t(w) * h / 2) << "the background is white";
-    for (const auto& c : kSeriesColors) EXPECT_GT(png.count(0, 0, w, h, c[0], c[1], c[2], 8), 50u) << c[0] << "," << c[1] << "," << c[2];
+    for (const auto& c : kSeriesColors)
+        EXPECT_GT(png.count(0, 0, w, h, c[0], c[1], c[2], 8), 50u) << c[0] << "," << c[1] << "," << c[2];
     // Dark text: the title across the top, the tick labels under the x axis.
     EXPECT_GT(png.count(200, 5, 660, 40, 20, 20, 20, 60), 100u);
     EXPECT_GT(png.count(60, 455, 680, 475, 20, 20, 20, 60), 50u);
 
     // The legend's labels: the same plot without them has far less dark ink right of the plot area.
     const Pixels bare = pngOf(samplePlot(""), "unlabelled");
-    const size_t withLabels = png.count(712, 50, w, 140, 20, 20, 20, 60), without = bare.count(712, 50, w, 140, 20, 20, 20, 60);
+    const size_t withLabels = png.count(712, 50, w, 140, 20, 20, 20, 60),
+                 without = bare.count(712, 50, w, 140, 20, 20, 20, 60);
     EXPECT_GT(withLabels, without + 100) << withLabels << " vs " << without;
 }
 
@@ -86,10 +91,12 @@ TEST(ProfilePlot, SvgIsACompleteDocumentWithEverySeriesAndLabel) {
     // Cairo sets text as glyph outlines placed by <use>: at least one per visible character of the
     // title, the axis labels, the series labels and "Pareto front".
     size_t chars = 0;
-    for (const std::string& s : {data.title, data.xLabel, data.yLabel, std::string("Pareto front")}) chars += s.size() - occurrences(s, " ");
+    for (const std::string& s : {data.title, data.xLabel, data.yLabel, std::string("Pareto front")})
+        chars += s.size() - occurrences(s, " ");
     for (const auto& s : data.series) chars += s.label.size() - occurrences(s.label, " ");
     EXPECT_GE(occurrences(svg, "<use xlink:href=\"#glyph"), chars);
-    EXPECT_LT(profile::renderPlot(samplePlot(""), PlotFormat::Svg).size(), svg.size()) << "the series labels are not drawn";
+    EXPECT_LT(profile::renderPlot(samplePlot(""), PlotFormat::Svg).size(), svg.size())
+        << "the series labels are not drawn";
 }
 
 TEST(ProfilePlot, FormatFollowsTheExtension) {

@@ -13,10 +13,29 @@ namespace fs = std::filesystem;
 
 TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     const auto dir = freshDir();
-    const std::vector<std::string> args = {"sweep",     "--size",   "64x64", "--shadow-map", "256", "--methods", "full,hybrid", "--steps-list",
-                                           "4,16,64",   "--frames", "2",     "--warmup",     "1",   "--reference-steps", "512",
-                                           "--cache",   (dir / "cache").string(), "--csv", (dir / "s.csv").string(), "--svg",
-                                           (dir / "s.svg").string(), "--png", (dir / "s.png").string()};
+    const std::vector<std::string> args = {"sweep",
+                                           "--size",
+                                           "64x64",
+                                           "--shadow-map",
+                                           "256",
+                                           "--methods",
+                                           "full,hybrid",
+                                           "--steps-list",
+                                           "4,16,64",
+                                           "--frames",
+                                           "2",
+                                           "--warmup",
+                                           "1",
+                                           "--reference-steps",
+                                           "512",
+                                           "--cache",
+                                           (dir / "cache").string(),
+                                           "--csv",
+                                           (dir / "s.csv").string(),
+                                           "--svg",
+                                           (dir / "s.svg").string(),
+                                           "--png",
+                                           (dir / "s.png").string()};
     const auto first = runProfile(args, dir);
     ASSERT_EQ(first.exitCode, 0) << first.err;
     EXPECT_NE(first.err.find("rendering"), std::string::npos) << first.err;
@@ -26,7 +45,8 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     ASSERT_EQ(rows.size(), 1u + 6u);
     const auto& h = rows[0];
     auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
-    for (const char* c : {"method", "steps", "median_gpu_ms", "rmse_rel", "max_abs_rel", "psnr_db", "frac_above_tol", "pareto"})
+    for (const char* c :
+         {"method", "steps", "median_gpu_ms", "rmse_rel", "max_abs_rel", "psnr_db", "frac_above_tol", "pareto"})
         ASSERT_LT(col(c), h.size()) << c;
     std::vector<double> fullErr;
     size_t front = 0;

@@ -23,7 +23,8 @@ namespace {
 
 std::atomic<uint32_t> g_hostErrors{0};
 
-VKAPI_ATTR VkBool32 VKAPI_CALL hostMessenger(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+VKAPI_ATTR VkBool32 VKAPI_CALL hostMessenger(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                             VkDebugUtilsMessageTypeFlagsEXT,
                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
         g_hostErrors.fetch_add(1);
@@ -64,7 +65,8 @@ void createHost(Host& h) {
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = enables;
     VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT, &features};
-    mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mci.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
     mci.pfnUserCallback = &hostMessenger;
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -84,7 +86,8 @@ void createHost(Host& h) {
 
     auto enumerate = h.instanceFn<PFN_vkEnumeratePhysicalDevices>("vkEnumeratePhysicalDevices");
     auto props = h.instanceFn<PFN_vkGetPhysicalDeviceProperties>("vkGetPhysicalDeviceProperties");
-    auto families = h.instanceFn<PFN_vkGetPhysicalDeviceQueueFamilyProperties>("vkGetPhysicalDeviceQueueFamilyProperties");
+    auto families =
+        h.instanceFn<PFN_vkGetPhysicalDeviceQueueFamilyProperties>("vkGetPhysicalDeviceQueueFamilyProperties");
     uint32_t n = 0;
     HOST_VK(enumerate(h.instance, &n, nullptr));
     std::vector<VkPhysicalDevice> devices(n);
@@ -134,7 +137,9 @@ void destroyHost(Host& h) {
         EXPECT_EQ(h.deviceFn<PFN_vkDeviceWaitIdle>("vkDeviceWaitIdle")(h.device), VK_SUCCESS);
         h.deviceFn<PFN_vkDestroyDevice>("vkDestroyDevice")(h.device, nullptr);
     }
-    if (h.messenger) h.instanceFn<PFN_vkDestroyDebugUtilsMessengerEXT>("vkDestroyDebugUtilsMessengerEXT")(h.instance, h.messenger, nullptr);
+    if (h.messenger)
+        h.instanceFn<PFN_vkDestroyDebugUtilsMessengerEXT>("vkDestroyDebugUtilsMessengerEXT")(h.instance, h.messenger,
+                                                                                             nullptr);
     if (h.instance) h.instanceFn<PFN_vkDestroyInstance>("vkDestroyInstance")(h.instance, nullptr);
 }
 

@@ -63,7 +63,7 @@ struct Scene {
     scene::LightType lightType = scene::LightType::Spot;
     dvec3 lightPos{0.0}, lightDir{0.0, -1.0, 0.0}, radiance{1.0};
     double cosInner = 1.0, cosOuter = 0.7;
-    dvec3 planePoint{0.0};  // directional
+    dvec3 planePoint{0.0};               // directional
     dvec3 boundsLo{0.0}, boundsHi{0.0};  // the scene's world AABB (the directional shadow map covers its sphere)
     dvec3 sigmaT{0.0}, ambient{0.0};
     double cameraFar = 100.0;
@@ -198,7 +198,8 @@ struct Scene {
 // (looks down local -Z, +Y up; yfov vertical; the image's aspect, as render/frame_setup.cpp uses).
 inline void cameraRay(const scene::Camera& cam, int px, int py, int width, int height, dvec3& origin, dvec3& dir) {
     const glm::dmat4 m(cam.cameraToWorld);
-    const dvec3 right = glm::normalize(dvec3(m[0])), up = glm::normalize(dvec3(m[1])), back = glm::normalize(dvec3(m[2]));
+    const dvec3 right = glm::normalize(dvec3(m[0])), up = glm::normalize(dvec3(m[1])),
+                back = glm::normalize(dvec3(m[2]));
     origin = dvec3(m[3]);
     const double th = std::tan(0.5 * double(cam.yfov)), aspect = double(width) / double(height);
     const double nx = (px + 0.5) / width * 2.0 - 1.0, ny = 1.0 - (py + 0.5) / height * 2.0;

@@ -36,7 +36,10 @@ TEST_F(Frame, TimingsCoverEveryPassOfThePlan) {
         for (int k = 0; k < frames; ++k) {
             // Readback only on some frames: the plan (and so the timed pass list) changes between frames.
             VkCommandBuffer cmd = runner.begin(uint64_t(k));
-            renderer.record(cmd, uint64_t(k), animationFrame(k, 30.0, k % 2 ? std::vector<render::Aov>{render::Aov::Beauty} : std::vector<render::Aov>{}));
+            renderer.record(
+                cmd, uint64_t(k),
+                animationFrame(k, 30.0,
+                               k % 2 ? std::vector<render::Aov>{render::Aov::Beauty} : std::vector<render::Aov>{}));
             runner.submit();
             if (auto t = renderer.lastTimings()) {
                 EXPECT_LE(t->frame, uint64_t(k)) << "timings of a frame not yet recorded";
@@ -54,7 +57,8 @@ TEST_F(Frame, TimingsCoverEveryPassOfThePlan) {
                     EXPECT_EQ(p.name, plan[i].name);
                     EXPECT_GE(p.beginMs, 0.0) << p.name;
                     EXPECT_LE(p.beginMs, p.endMs) << p.name;
-                    EXPECT_GT(p.ms(), 0.0) << p.name << ": lavapipe's timestamps are 1 ns CPU ticks, a pass takes longer";
+                    EXPECT_GT(p.ms(), 0.0)
+                        << p.name << ": lavapipe's timestamps are 1 ns CPU ticks, a pass takes longer";
                     EXPECT_LE(p.endMs, t->gpuMs + 1e-9) << p.name;
                     if (i > 0) {
                         EXPECT_GE(p.beginMs, t->passes[i - 1].endMs) << p.name << " overlaps the pass before it";
@@ -130,7 +134,8 @@ TEST_F(Frame, NoLightMeansNoShadowPassAndAmbientOnly) {
             for (int dy = -1; dy <= 1 && interior; ++dy)
                 for (int dx = -1; dx <= 1 && interior; ++dx) {
                     glm::dvec3 o2, d2;
-                    analytic::cameraRay(b.scene.camera, std::clamp(x + dx, 0, 63), std::clamp(y + dy, 0, 63), 64, 64, o2, d2);
+                    analytic::cameraRay(b.scene.camera, std::clamp(x + dx, 0, 63), std::clamp(y + dy, 0, 63), 64, 64,
+                                        o2, d2);
                     const auto h2 = ref.trace(o2, d2);
                     interior = h2 && h2->box == h->box;
                 }
@@ -139,7 +144,8 @@ TEST_F(Frame, NoLightMeansNoShadowPassAndAmbientOnly) {
             const glm::dvec3 e = glm::dvec3(b.boxes[size_t(h->box)].albedo) * glm::dvec3(settings.surface.ambient) *
                                  glm::exp(-ref.sigmaT * h->t);
             for (int c = 0; c < 3; ++c) {
-                EXPECT_NEAR(r.surface[4 * i + size_t(c)], e[c], 1e-4 * e[c] + 1e-7) << "(" << x << "," << y << ") channel " << c;
+                EXPECT_NEAR(r.surface[4 * i + size_t(c)], e[c], 1e-4 * e[c] + 1e-7)
+                    << "(" << x << "," << y << ") channel " << c;
                 // No light, so no scattered light either: beauty is the surface term.
                 EXPECT_EQ(r.beauty[4 * i + size_t(c)], r.surface[4 * i + size_t(c)]);
             }

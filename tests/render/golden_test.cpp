@@ -93,15 +93,17 @@ fs::path failureDir() {
 }
 
 void checkGolden(const std::string& name, const std::vector<float>& rgba, uint32_t w, uint32_t h) {
-    const fs::path golden = sourcePath("tests/golden/" + name + ".exr"), tolPath = sourcePath("tests/golden/" + name + ".json");
+    const fs::path golden = sourcePath("tests/golden/" + name + ".exr"),
+                   tolPath = sourcePath("tests/golden/" + name + ".json");
     const bool update = std::getenv("TAVS_UPDATE_GOLDENS") && std::string(std::getenv("TAVS_UPDATE_GOLDENS")) == "1";
     const OIIO::ImageBuf actual = toImage(rgba, w, h);
     auto writeGolden = [&](const char* reason) {
         fs::create_directories(golden.parent_path());
         ASSERT_TRUE(writeExr(actual, golden, OIIO::TypeDesc::HALF)) << "cannot write " << golden;
         if (!fs::exists(tolPath)) writeTolerance(tolPath, {1e-5, 2e-3, 0.1, 1e-5, 6e-4, kDefaultWhy});
-        ADD_FAILURE() << name << ": " << reason << "; TAVS_UPDATE_GOLDENS=1 wrote " << golden
-                      << ". Check the image, commit it and rerun without TAVS_UPDATE_GOLDENS (this run fails on purpose).";
+        ADD_FAILURE()
+            << name << ": " << reason << "; TAVS_UPDATE_GOLDENS=1 wrote " << golden
+            << ". Check the image, commit it and rerun without TAVS_UPDATE_GOLDENS (this run fails on purpose).";
     };
 
     if (!fs::exists(golden)) {
@@ -121,19 +123,21 @@ void checkGolden(const std::string& name, const std::vector<float>& rgba, uint32
     // r.error is also set when pixels merely fail; a real error leaves nothing counted.
     ASSERT_FALSE(r.error && r.nfail == 0 && r.nwarn == 0) << "compare failed: " << OIIO::geterror();
     const double pixels = double(w) * h, failPct = 100.0 * double(r.nfail) / pixels;
-    std::printf("golden %s: mean error %.3g, max %.3g at (%d,%d) channel %d; %llu pixels warn, %llu (%.4f%%) fail "
-                "(> %.g and > %.g relative; allowed %.4f%%)\n",
-                name.c_str(), r.meanerror, r.maxerror, r.maxx, r.maxy, r.maxc, (unsigned long long)r.nwarn,
-                (unsigned long long)r.nfail, failPct, tol->failthresh, tol->failrelative, tol->failpercent);
+    std::printf(
+        "golden %s: mean error %.3g, max %.3g at (%d,%d) channel %d; %llu pixels warn, %llu (%.4f%%) fail "
+        "(> %.g and > %.g relative; allowed %.4f%%)\n",
+        name.c_str(), r.meanerror, r.maxerror, r.maxx, r.maxy, r.maxc, (unsigned long long)r.nwarn,
+        (unsigned long long)r.nfail, failPct, tol->failthresh, tol->failrelative, tol->failpercent);
     if (failPct <= tol->failpercent) return;
     if (update) return writeGolden("differs from the golden");
     const fs::path dir = failureDir();
     const fs::path actualPath = dir / (name + "_actual.exr"), diffPath = dir / (name + "_diff.exr");
     writeExr(actual, actualPath, OIIO::TypeDesc::FLOAT);
     writeExr(OIIO::ImageBufAlgo::absdiff(actual, expected), diffPath, OIIO::TypeDesc::FLOAT);
-    ADD_FAILURE() << name << ": " << r.nfail << " pixels (" << failPct << "%) differ by more than " << tol->failthresh << " and "
-                  << tol->failrelative << " relative (allowed " << tol->failpercent << "%); max error " << r.maxerror << " at (" << r.maxx << "," << r.maxy
-                  << "). Wrote " << actualPath << " and " << diffPath << ". Tolerance: " << tol->why;
+    ADD_FAILURE() << name << ": " << r.nfail << " pixels (" << failPct << "%) differ by more than " << tol->failthresh
+                  << " and " << tol->failrelative << " relative (allowed " << tol->failpercent << "%); max error "
+                  << r.maxerror << " at (" << r.maxx << "," << r.maxy << "). Wrote " << actualPath << " and "
+                  << diffPath << ". Tolerance: " << tol->why;
 }
 
 class Golden : public GpuTest, public ::testing::WithParamInterface<int> {};

@@ -73,7 +73,8 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
             expected[i] = ref.surface(*hits[i], &state[i]);
             key[i] = hits[i]->face * 2 + (ref.visible(hits[i]->p) ? 1 : 0);
             if (state[i] != 0)
-                uniformFootprint[i] = ref.shadowFootprintUniform(*hits[i], footprintTexels, double(rs.shadow.size), spotFov);
+                uniformFootprint[i] =
+                    ref.shadowFootprintUniform(*hits[i], footprintTexels, double(rs.shadow.size), spotFov);
         }
     auto comparable = [&](int x, int y) {
         if (x < 1 || y < 1 || x >= W - 1 || y >= H - 1 || !uniformFootprint[size_t(y * W + x)]) return false;
@@ -95,8 +96,10 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
             if (!hits[i]) {
                 // A miss: exactly the camera's far distance (the clear value) and no surface radiance.
                 ++c.misses;
-                if ((depth != b.scene.camera.zfar || s[0] != 0.0f || s[1] != 0.0f || s[2] != 0.0f) && int(++c.bad) <= maxReports)
-                    ADD_FAILURE() << "miss at (" << x << "," << y << "): depth " << depth << ", surface " << s[0] << " " << s[1] << " " << s[2];
+                if ((depth != b.scene.camera.zfar || s[0] != 0.0f || s[1] != 0.0f || s[2] != 0.0f) &&
+                    int(++c.bad) <= maxReports)
+                    ADD_FAILURE() << "miss at (" << x << "," << y << "): depth " << depth << ", surface " << s[0] << " "
+                                  << s[1] << " " << s[2];
                 continue;
             }
             ++c.compared;
@@ -109,8 +112,9 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
                     pixelBad = true;
                     pixelDarker = pixelDarker || double(s[ch]) < e;
                     if (int(c.bad) < maxReports)
-                        ADD_FAILURE() << "surface at (" << x << "," << y << ") channel " << ch << ": got " << s[ch] << ", expected " << e
-                                      << " (face " << hits[i]->face << ", state " << state[i] << ")";
+                        ADD_FAILURE() << "surface at (" << x << "," << y << ") channel " << ch << ": got " << s[ch]
+                                      << ", expected " << e << " (face " << hits[i]->face << ", state " << state[i]
+                                      << ")";
                 }
             }
             c.bad += pixelBad ? 1 : 0;
@@ -120,10 +124,12 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
             if (derr > kDepthRelTol && int(++c.badDepth) <= maxReports)
                 ADD_FAILURE() << "depth at (" << x << "," << y << "): got " << depth << ", expected " << t;
         }
-    std::printf("surface reference (%s, slope bias %.2f): %zu hit pixels compared (%zu lit, %zu in a shadow, %zu unlit), "
-                "%zu misses; %zu outside tolerance (%zu darker); worst relative error %.3g (tol %.g), depth %.3g (tol %.g)\n",
-                b.scene.light.type == scene::LightType::Spot ? "spot" : "directional", double(rs.shadow.biasSlope), c.compared,
-                c.byState[1], c.byState[2], c.byState[0], c.misses, c.bad, c.darker, c.worstRel, kRelTol, c.worstDepthRel, kDepthRelTol);
+    std::printf(
+        "surface reference (%s, slope bias %.2f): %zu hit pixels compared (%zu lit, %zu in a shadow, %zu unlit), "
+        "%zu misses; %zu outside tolerance (%zu darker); worst relative error %.3g (tol %.g), depth %.3g (tol %.g)\n",
+        b.scene.light.type == scene::LightType::Spot ? "spot" : "directional", double(rs.shadow.biasSlope), c.compared,
+        c.byState[1], c.byState[2], c.byState[0], c.misses, c.bad, c.darker, c.worstRel, kRelTol, c.worstDepthRel,
+        kDepthRelTol);
     return c;
 }
 
@@ -150,7 +156,8 @@ TEST_P(SurfaceReference, DefaultBiasIsAcneFree) {
     EXPECT_EQ(c.bad, 0u) << c.darker << " of " << c.compared << " pixels darker than the reference (shadow acne)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Lights, SurfaceReference, ::testing::Values(scene::LightType::Spot, scene::LightType::Directional),
+INSTANTIATE_TEST_SUITE_P(Lights, SurfaceReference,
+                         ::testing::Values(scene::LightType::Spot, scene::LightType::Directional),
                          [](const ::testing::TestParamInfo<scene::LightType>& p) {
                              return p.param == scene::LightType::Spot ? "Spot" : "Directional";
                          });

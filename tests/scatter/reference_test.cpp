@@ -38,7 +38,8 @@ double occluderReach(const TestScene& s, const frame::LightState& l) {
     // Farthest occluder point from the light (spot) -> the widest texel an occluder's edge projects to.
     double far = 0.0;
     const dvec3 lp(l.position);
-    for (const auto& b : s.ref.boxes) far = std::max(far, glm::length(0.5 * (b.min + b.max) - lp) + 0.5 * glm::length(b.max - b.min));
+    for (const auto& b : s.ref.boxes)
+        far = std::max(far, glm::length(0.5 * (b.min + b.max) - lp) + 0.5 * glm::length(b.max - b.min));
     for (const auto& sp : s.ref.spheres) far = std::max(far, glm::length(sp.center - lp) + sp.radius);
     for (const auto& r : s.ref.rects) far = std::max(far, glm::length(r.center - lp) + glm::length(r.halfU + r.halfV));
     return far;
@@ -98,18 +99,22 @@ TEST_P(ScatterVsReference, WithinToleranceAwayFromShadowEdges) {
     ASSERT_TRUE(f.scatterActive);
     const RefData& r = referenceFor(which, s, f);
     const ErrorStats e = compare(f.scatter, r.image, &r.edge, kFloor);
-    std::printf("[%s/%s] relRMSE %.4e  maxRelAway %.4e (pixel %zu,%zu)  edge band %zu px (delta %.2e): RMS %.3e max %.3e of peak\n",
-                s.name.c_str(), methodName(method), e.relRmse, e.maxRelAway, e.worstPixel % kSize, e.worstPixel / kSize,
-                e.edgePixels, r.delta, e.edgeRms, e.edgeMax);
+    std::printf(
+        "[%s/%s] relRMSE %.4e  maxRelAway %.4e (pixel %zu,%zu)  edge band %zu px (delta %.2e): RMS %.3e max %.3e of "
+        "peak\n",
+        s.name.c_str(), methodName(method), e.relRmse, e.maxRelAway, e.worstPixel % kSize, e.worstPixel / kSize,
+        e.edgePixels, r.delta, e.edgeRms, e.edgeMax);
     ASSERT_GT(e.peak, 0.0) << "the scene must scatter light";
     EXPECT_LT(e.edgePixels, size_t(kSize) * kSize * 3 / 4) << "the edge band must leave a quarter of the image to test";
     const Tolerance tol = toleranceFor(which, method);
     EXPECT_LE(e.relRmse, tol.rmse);
     EXPECT_LE(e.maxRelAway, tol.maxAway);
     const size_t wp = e.worstPixel;
-    std::printf("    worst pixel: gpu (%.5g %.5g %.5g) ref (%.5g %.5g %.5g) edge=%d\n", f.scatter[4 * wp], f.scatter[4 * wp + 1],
-                f.scatter[4 * wp + 2], r.image[wp].x, r.image[wp].y, r.image[wp].z, int(r.edge[wp]));
-    if (::testing::Test::HasFailure()) writeFailureImages(s.name + "_" + methodName(method), f.scatter, r.image, kSize, kSize);
+    std::printf("    worst pixel: gpu (%.5g %.5g %.5g) ref (%.5g %.5g %.5g) edge=%d\n", f.scatter[4 * wp],
+                f.scatter[4 * wp + 1], f.scatter[4 * wp + 2], r.image[wp].x, r.image[wp].y, r.image[wp].z,
+                int(r.edge[wp]));
+    if (::testing::Test::HasFailure())
+        writeFailureImages(s.name + "_" + methodName(method), f.scatter, r.image, kSize, kSize);
     if (which == AccScene::CameraInShadow) {
         // The scene is built so that the camera starts in the box's shadow volume.
         TestRenderer run(s.engine, settingsFor(kSize, method, 64, kShadow));
@@ -122,11 +127,12 @@ std::string paramName(const ::testing::TestParamInfo<Param>& info) {
     return std::string(accSceneName(std::get<0>(info.param))) + "_" + methodName(std::get<1>(info.param));
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ScatterVsReference,
-                         ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
-                                                              AccScene::LightInView, AccScene::OpenRect),
-                                            ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
-                         paramName);
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, ScatterVsReference,
+    ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                         AccScene::LightInView, AccScene::OpenRect),
+                       ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
+    paramName);
 
 // Hybrid and full use the same shadow map and the same step integral, so at a high step count they
 // converge to the same image: what remains is the per-step error of full's longer marched interval.
@@ -147,9 +153,11 @@ TEST_P(HybridVsFull, AgreeAt512Steps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HybridVsFull,
-                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow, AccScene::LightInView,
-                                           AccScene::OpenRect),
-                         [](const ::testing::TestParamInfo<AccScene>& p) { return std::string(accSceneName(p.param)); });
+                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                           AccScene::LightInView, AccScene::OpenRect),
+                         [](const ::testing::TestParamInfo<AccScene>& p) {
+                             return std::string(accSceneName(p.param));
+                         });
 
 // The shadow-map texel error at shadow edges: hybrid at 512 steps (marching error far below the texel
 // error) vs the reference, in the edge band, for shadow maps of 512, 1024 and 2048 texels. The error
@@ -167,8 +175,10 @@ TEST_F(GpuTest, ShadowMapTexelErrorAtEdges) {
             edge = edgeMask(s, f, refImage, 2.0 * texelWidth(f.light, 512, occluderReach(s, f.light)), 0.03, kFloor);
         }
         const ErrorStats e = compare(f.scatter, refImage, &edge, kFloor);
-        std::printf("[texel error] shadow map %u: edge band %zu px: RMS %.3e max %.3e of peak; relRMSE(all) %.3e, maxRelAway %.3e\n",
-                    size, e.edgePixels, e.edgeRms, e.edgeMax, e.relRmse, e.maxRelAway);
+        std::printf(
+            "[texel error] shadow map %u: edge band %zu px: RMS %.3e max %.3e of peak; relRMSE(all) %.3e, maxRelAway "
+            "%.3e\n",
+            size, e.edgePixels, e.edgeRms, e.edgeMax, e.relRmse, e.maxRelAway);
         EXPECT_LE(e.edgeMax, 0.02);
         rms.push_back(e.edgeRms);
     }

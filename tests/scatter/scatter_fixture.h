@@ -129,9 +129,9 @@ inline ref::Camera refCamera(const scene::Camera& c) {
 struct Frame {
     std::vector<float> scatter, beauty, surface;  // RGBA, row 0 at the top
     uint32_t width = 0, height = 0;
-    std::vector<std::string> plan;     // passes that ran (Renderer::lastPlan)
-    std::vector<std::string> timed;    // passes in the timing report of the last frame
-    std::vector<double> scatterMs;     // per frame (from frame 1 on): GPU time of the scatter pass(es)
+    std::vector<std::string> plan;   // passes that ran (Renderer::lastPlan)
+    std::vector<std::string> timed;  // passes in the timing report of the last frame
+    std::vector<double> scatterMs;   // per frame (from frame 1 on): GPU time of the scatter pass(es)
     frame::LightState light;
     frame::CameraState camera;
     bool scatterActive = false;
@@ -175,7 +175,8 @@ inline Frame render(const scene::Scene& sc, render::RendererSettings settings, i
     return f;
 }
 
-inline render::RendererSettings settingsFor(uint32_t size, frame::ScatterMethod method, uint32_t steps, uint32_t shadowSize = 1024) {
+inline render::RendererSettings settingsFor(uint32_t size, frame::ScatterMethod method, uint32_t steps,
+                                            uint32_t shadowSize = 1024) {
     render::RendererSettings s;
     s.width = s.height = size;
     s.method = method;
@@ -192,7 +193,8 @@ inline const char* methodName(frame::ScatterMethod m) {
 inline std::vector<dvec3> reference(const TestScene& s, const Frame& f, double relTol = 1e-6) {
     ref::Options o;
     o.relTol = relTol;
-    return ref::renderReference(refCamera(s.engine.camera), int(f.width), int(f.height), refScene(s, f.light, f.camera), o);
+    return ref::renderReference(refCamera(s.engine.camera), int(f.width), int(f.height), refScene(s, f.light, f.camera),
+                                o);
 }
 
 // The same reference with every occluder grown (+delta) or shrunk (-delta): pixels where the two differ
@@ -216,8 +218,8 @@ inline ref::Scene perturbed(ref::Scene r, double delta) {
 // Shading rays (visibility along the view ray) use the same perturbed occluders, so a pixel whose
 // visible surface changes between the two is also an edge pixel.
 // floorFraction: differences are relative to max(value, floorFraction x the base image's mean).
-inline std::vector<bool> edgeMask(const TestScene& s, const Frame& f, const std::vector<dvec3>& baseImage, double delta, double rel,
-                                  double floorFraction) {
+inline std::vector<bool> edgeMask(const TestScene& s, const Frame& f, const std::vector<dvec3>& baseImage, double delta,
+                                  double rel, double floorFraction) {
     double mean = 0.0;
     for (const auto& v : baseImage) mean += (v.x + v.y + v.z) / (3.0 * double(baseImage.size()));
     const double floor = floorFraction * mean;
@@ -249,10 +251,10 @@ inline std::vector<bool> edgeMask(const TestScene& s, const Frame& f, const std:
 }
 
 struct ErrorStats {
-    double relRmse = 0.0;      // sqrt(sum (a - r)^2 / sum r^2) over all pixels and channels
-    double maxRelAway = 0.0;   // max |a - r| / max(r, floorFraction * mean) over pixels not in the edge mask
-    double edgeRms = 0.0;      // RMS of (a - r) / peak over the edge-band pixels
-    double edgeMax = 0.0;      // max |a - r| / peak over the edge band
+    double relRmse = 0.0;     // sqrt(sum (a - r)^2 / sum r^2) over all pixels and channels
+    double maxRelAway = 0.0;  // max |a - r| / max(r, floorFraction * mean) over pixels not in the edge mask
+    double edgeRms = 0.0;     // RMS of (a - r) / peak over the edge-band pixels
+    double edgeMax = 0.0;     // max |a - r| / peak over the edge band
     size_t edgePixels = 0, worstPixel = 0;
     double peak = 0.0, mean = 0.0;
 };
@@ -304,8 +306,8 @@ inline double relRmse(const std::vector<float>& a, const std::vector<float>& b) 
 }
 
 // On failure: writes actual, reference and |difference| as EXR under $TAVS_BINARY_DIR/test_output/.
-inline void writeFailureImages(const std::string& name, const std::vector<float>& img, const std::vector<dvec3>& r, uint32_t w,
-                               uint32_t h) {
+inline void writeFailureImages(const std::string& name, const std::vector<float>& img, const std::vector<dvec3>& r,
+                               uint32_t w, uint32_t h) {
     const char* bin = std::getenv("TAVS_BINARY_DIR");
     const std::string dir = std::string(bin ? bin : ".") + "/test_output";
     std::filesystem::create_directories(dir);

@@ -63,7 +63,9 @@ TEST_P(SkipTest, NoLight) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, SkipTest, ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid),
-                         [](const ::testing::TestParamInfo<frame::ScatterMethod>& p) { return std::string(methodName(p.param)); });
+                         [](const ::testing::TestParamInfo<frame::ScatterMethod>& p) {
+                             return std::string(methodName(p.param));
+                         });
 
 // A closed room around the light (no silhouette) and an occluder outside the light's frustum: nothing
 // can shadow the medium. Hybrid then runs no shadow_volumes pass, no shadow_map pass and marches nothing:
@@ -88,8 +90,9 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     // steps (which does use a shadow map, of the room only: texel acne-free since nothing occludes).
     const auto r = reference(s, hybrid);
     const ErrorStats e = compare(hybrid.scatter, r, nullptr, 0.05);
-    std::printf("[NoOccluder] hybrid vs reference: relRMSE %.3e maxRel %.3e at (%zu, %zu): gpu %.6g ref %.6g\n", e.relRmse, e.maxRelAway,
-                e.worstPixel % size, e.worstPixel / size, hybrid.scatter[4 * e.worstPixel], r[e.worstPixel].x);
+    std::printf("[NoOccluder] hybrid vs reference: relRMSE %.3e maxRel %.3e at (%zu, %zu): gpu %.6g ref %.6g\n",
+                e.relRmse, e.maxRelAway, e.worstPixel % size, e.worstPixel / size, hybrid.scatter[4 * e.worstPixel],
+                r[e.worstPixel].x);
     // Measured 5.2e-4 / 5.3e-3, far above the ~7e-6 per-ray accuracy of tests/math. The residual is not in
     // the integral but in the view ray: cameraRay() (shaders/common/frame.glsl) takes the direction as the
     // difference of two points unprojected through invViewProj, which holds the camera's translation. The
@@ -117,7 +120,9 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
         for (uint32_t x = 0; x < size; ++x) {
             const ref::Ray ray = cam.pixelRay(int(x), int(y), int(size), int(size));
             const double tHit = ref::hitDistance(rs, ray);
-            if (ref::clipToCone(ray, rs.light.position, rs.light.direction, std::max(0.0, rs.light.cosOuter - 1e-3), 0.0, tHit)) continue;
+            if (ref::clipToCone(ray, rs.light.position, rs.light.direction, std::max(0.0, rs.light.cosOuter - 1e-3),
+                                0.0, tHit))
+                continue;
             ++outside;
             const size_t i = 4 * (size_t(y) * size + x);
             if (hybrid.scatter[i] != 0.0f || hybrid.scatter[i + 1] != 0.0f || hybrid.scatter[i + 2] != 0.0f) ++nonZero;

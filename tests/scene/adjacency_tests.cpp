@@ -44,8 +44,10 @@ void checkAdjacencyByBruteForce(const Mesh& m, bool expectBoundary) {
                 uint32_t third = 0;
                 for (int k = 0; k < 3; ++k) {
                     const glm::vec3 p = m.positions[m.indices[3 * u + k]];
-                    if (p == pa || p == pb) ++hits;
-                    else third = m.indices[3 * u + k];
+                    if (p == pa || p == pb)
+                        ++hits;
+                    else
+                        third = m.indices[3 * u + k];
                 }
                 if (hits == 2) thirds.push_back(third);
             }
@@ -125,9 +127,9 @@ TEST(SceneAdjacency, NonManifoldEdgePairsFirstTwo) {
     m.indices = {0, 1, 2, 1, 0, 3, 0, 1, 4};
     buildAdjacency(m);
     EXPECT_FALSE(m.closed);
-    EXPECT_EQ(m.adjacency[1], 3u);      // triangle 0, edge 01 -> triangle 1's opposite
-    EXPECT_EQ(m.adjacency[6 + 1], 2u);  // triangle 1, edge 10 -> triangle 0's opposite
-    EXPECT_EQ(m.adjacency[12 + 1], 4u); // triangle 2 stays boundary (own opposite vertex)
+    EXPECT_EQ(m.adjacency[1], 3u);       // triangle 0, edge 01 -> triangle 1's opposite
+    EXPECT_EQ(m.adjacency[6 + 1], 2u);   // triangle 1, edge 10 -> triangle 0's opposite
+    EXPECT_EQ(m.adjacency[12 + 1], 4u);  // triangle 2 stays boundary (own opposite vertex)
 }
 
 TEST(SceneAdjacency, EmptyMeshIsSafe) {

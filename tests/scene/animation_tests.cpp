@@ -28,17 +28,17 @@ GltfBuilder animated(const char* path, const char* interpolation, const std::vec
         for (const glm::vec4& v : values) v3.emplace_back(v);
         out = b.addVec3(v3);
     }
-    b.j["animations"] = json::array(
-        {{{"samplers", json::array({{{"input", in}, {"output", out}, {"interpolation", interpolation}}})},
-          {"channels", json::array({{{"sampler", 0}, {"target", {{"node", target}, {"path", path}}}}})}}});
+    b.j["animations"] =
+        json::array({{{"samplers", json::array({{{"input", in}, {"output", out}, {"interpolation", interpolation}}})},
+                      {"channels", json::array({{{"sampler", 0}, {"target", {{"node", target}, {"path", path}}}}})}}});
     return b;
 }
 
 glm::vec3 originAt(const Scene& s, double t, uint32_t node = 0) { return glm::vec3(s.worldTransforms(t)[node][3]); }
 
 TEST(SceneAnimation, LinearTranslation) {
-    const Scene s = loadScene(animated("translation", "LINEAR", {0, 2}, {{0, 0, 0, 0}, {2, 4, 6, 0}})
-                                  .write(testDir(), "lin.gltf"));
+    const Scene s =
+        loadScene(animated("translation", "LINEAR", {0, 2}, {{0, 0, 0, 0}, {2, 4, 6, 0}}).write(testDir(), "lin.gltf"));
     ASSERT_EQ(s.animations.size(), 1u);
     EXPECT_FLOAT_EQ(s.animations[0].duration, 2.0f);
     const glm::vec3 p = originAt(s, 0.5);
@@ -52,8 +52,8 @@ TEST(SceneAnimation, LinearTranslation) {
 }
 
 TEST(SceneAnimation, StepTranslation) {
-    const Scene s = loadScene(
-        animated("translation", "STEP", {0, 1, 2}, {{1, 0, 0, 0}, {2, 0, 0, 0}, {3, 0, 0, 0}}).write(testDir(), "s.gltf"));
+    const Scene s = loadScene(animated("translation", "STEP", {0, 1, 2}, {{1, 0, 0, 0}, {2, 0, 0, 0}, {3, 0, 0, 0}})
+                                  .write(testDir(), "s.gltf"));
     EXPECT_NEAR(originAt(s, 0.0).x, 1.0f, kEps);
     EXPECT_NEAR(originAt(s, 0.99).x, 1.0f, kEps);
     EXPECT_NEAR(originAt(s, 1.0).x, 2.0f, kEps);
@@ -65,9 +65,10 @@ TEST(SceneAnimation, CubicSplineHermite) {
     // At s = 0.5: h00 = 0.5, h10 = 0.125, h01 = 0.5, h11 = -0.125, tangents scaled by td:
     //   p = 0.5*0 + 2*0.125*1 + 0.5*1 + 2*(-0.125)*0 = 0.75.
     // At s = 0.25: h10 = 0.140625, h01 = 0.15625 -> p = 2*0.140625 + 0.15625 = 0.4375.
-    const Scene s = loadScene(animated("translation", "CUBICSPLINE", {0, 2},
-                                       {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}})
-                                  .write(testDir(), "c.gltf"));
+    const Scene s =
+        loadScene(animated("translation", "CUBICSPLINE", {0, 2},
+                           {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}})
+                      .write(testDir(), "c.gltf"));
     EXPECT_NEAR(originAt(s, 1.0).x, 0.75f, kEps);
     EXPECT_NEAR(originAt(s, 0.5).x, 0.4375f, kEps);
     EXPECT_NEAR(originAt(s, 0.0).x, 0.0f, kEps);  // the in-tangent (9) of key 0 is not a value
@@ -77,8 +78,8 @@ TEST(SceneAnimation, LinearRotationSlerpsShortestPath) {
     // Identity to 90 degrees about Z, but the second key is given as -q (same rotation): shortest path
     // means t = 0.5 is +45 degrees, not -135.
     const float h = std::sqrt(0.5f);
-    const Scene s = loadScene(
-        animated("rotation", "LINEAR", {0, 1}, {{0, 0, 0, 1}, {0, 0, -h, -h}}).write(testDir(), "r.gltf"));
+    const Scene s =
+        loadScene(animated("rotation", "LINEAR", {0, 1}, {{0, 0, 0, 1}, {0, 0, -h, -h}}).write(testDir(), "r.gltf"));
     const glm::mat4 w = s.worldTransforms(0.5)[0];
     const float c = std::cos(float(M_PI) / 4);
     EXPECT_NEAR(w[0][0], c, kEps);
@@ -87,9 +88,10 @@ TEST(SceneAnimation, LinearRotationSlerpsShortestPath) {
 
 TEST(SceneAnimation, CubicSplineRotationIsNormalized) {
     // Values (in, value, out) with non-unit values: the result must be a pure rotation (unit columns).
-    const Scene s = loadScene(animated("rotation", "CUBICSPLINE", {0, 1},
-                                       {{0, 0, 0, 0}, {0, 0, 0, 2}, {0, 0, 1, 0}, {0, 0, 1, 0}, {0, 0, 3, 3}, {0, 0, 0, 0}})
-                                  .write(testDir(), "cr.gltf"));
+    const Scene s =
+        loadScene(animated("rotation", "CUBICSPLINE", {0, 1},
+                           {{0, 0, 0, 0}, {0, 0, 0, 2}, {0, 0, 1, 0}, {0, 0, 1, 0}, {0, 0, 3, 3}, {0, 0, 0, 0}})
+                      .write(testDir(), "cr.gltf"));
     const glm::mat4 w = s.worldTransforms(0.5)[0];
     EXPECT_NEAR(glm::length(glm::vec3(w[0])), 1.0f, kEps);
     EXPECT_NEAR(glm::length(glm::vec3(w[1])), 1.0f, kEps);
@@ -107,8 +109,8 @@ TEST(SceneAnimation, SampleChannelDirect) {
 }
 
 TEST(SceneAnimation, MovingFlagsPropagateToChildren) {
-    const Scene s = loadScene(animated("translation", "LINEAR", {0, 1}, {{0, 0, 0, 0}, {1, 0, 0, 0}})
-                                  .write(testDir(), "m.gltf"));
+    const Scene s =
+        loadScene(animated("translation", "LINEAR", {0, 1}, {{0, 0, 0, 0}, {1, 0, 0, 0}}).write(testDir(), "m.gltf"));
     ASSERT_EQ(s.nodes.size(), 3u);
     EXPECT_TRUE(s.nodes[0].animated);
     EXPECT_TRUE(s.nodes[0].moving);

@@ -36,9 +36,9 @@ TEST(ConvexHull, CubeWithInteriorAndFacePointsIsItsCorners) {
     for (int c = 0; c < 8; ++c) pts.push_back({(c & 1) ? 1.0f : -1.0f, (c & 2) ? 2.0f : -2.0f, (c & 4) ? 0.5f : -0.5f});
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    for (int i = 0; i < 500; ++i) pts.push_back({u(rng), 2.0f * u(rng), 0.5f * u(rng)});   // inside
-    for (int i = 0; i < 200; ++i) pts.push_back({1.0f, 2.0f * u(rng), 0.5f * u(rng)});     // on a face
-    for (int i = 0; i < 8; ++i) pts.push_back(pts[size_t(i)]);                             // duplicates
+    for (int i = 0; i < 500; ++i) pts.push_back({u(rng), 2.0f * u(rng), 0.5f * u(rng)});  // inside
+    for (int i = 0; i < 200; ++i) pts.push_back({1.0f, 2.0f * u(rng), 0.5f * u(rng)});    // on a face
+    for (int i = 0; i < 8; ++i) pts.push_back(pts[size_t(i)]);                            // duplicates
     const auto hull = convexHull(pts);
     ASSERT_TRUE(hull);
     EXPECT_EQ(hull->positions.size(), 8u);
@@ -50,7 +50,8 @@ TEST(ConvexHull, PointsOnASphereAreAllHullVertices) {
     std::vector<glm::vec3> pts;
     const int n = 400;
     for (int i = 0; i < n; ++i) {  // Fibonacci sphere
-        const float y = 1.0f - 2.0f * (float(i) + 0.5f) / float(n), r = std::sqrt(1.0f - y * y), phi = 2.39996323f * float(i);
+        const float y = 1.0f - 2.0f * (float(i) + 0.5f) / float(n), r = std::sqrt(1.0f - y * y),
+                    phi = 2.39996323f * float(i);
         pts.push_back(glm::vec3(r * std::cos(phi), y, r * std::sin(phi)) * 3.0f + glm::vec3(10.0f, -4.0f, 2.0f));
     }
     const auto hull = convexHull(pts);

@@ -20,7 +20,9 @@ TEST(SceneHostile, MissingFile) { expectBadInput(testDir() + "/nope.gltf", {"not
 
 TEST(SceneHostile, EmptyFile) { expectBadInput(writeText("empty.gltf", ""), {"empty"}); }
 
-TEST(SceneHostile, MalformedJson) { expectBadInput(writeText("bad.gltf", "{\"asset\": {\"version\": \"2.0\"},"), {"JSON"}); }
+TEST(SceneHostile, MalformedJson) {
+    expectBadInput(writeText("bad.gltf", "{\"asset\": {\"version\": \"2.0\"},"), {"JSON"});
+}
 
 TEST(SceneHostile, JsonTopLevelNotObject) { expectBadInput(writeText("arr.gltf", "[1, 2, 3]"), {"JSON object"}); }
 
@@ -172,8 +174,8 @@ TEST(SceneHostile, StrideTooLarge) {
 
 TEST(SceneHostile, SparseAccessorRejected) {
     GltfBuilder b = quadScene();
-    b.j["accessors"][0]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
-                                     {"values", {{"bufferView", 0}}}};
+    b.j["accessors"][0]["sparse"] = {
+        {"count", 1}, {"indices", {{"bufferView", 1}, {"componentType", 5123}}}, {"values", {{"bufferView", 0}}}};
     expectBadInput(b.write(testDir(), "sparse.gltf"), {"accessors[0].sparse", "not supported"});
 }
 

@@ -146,8 +146,9 @@ TEST(SceneLoader, MatrixParentTrsChild) {
 
 TEST(SceneLoader, PerspectiveCamera) {
     GltfBuilder b = quadScene();
-    b.j["cameras"] = json::array(
-        {{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"aspectRatio", 1.5}, {"znear", 0.1}, {"zfar", 100}}}}});
+    b.j["cameras"] =
+        json::array({{{"type", "perspective"},
+                      {"perspective", {{"yfov", 0.7}, {"aspectRatio", 1.5}, {"znear", 0.1}, {"zfar", 100}}}}});
     b.addNode({{"camera", 0}, {"translation", {0, 1, 5}}, {"scale", {2, 2, 2}}});
     b.setScene({0, 1});
     const Scene s = loadScene(b.write(testDir(), "cam.gltf"));
@@ -173,7 +174,10 @@ TEST(SceneLoader, InfiniteCameraGetsFarPlaneFromBounds) {
 }
 
 json spotLight() {
-    return {{"type", "spot"}, {"color", {1, 0.5, 0.25}}, {"intensity", 40}, {"range", 30},
+    return {{"type", "spot"},
+            {"color", {1, 0.5, 0.25}},
+            {"intensity", 40},
+            {"range", 30},
             {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.6}}}};
 }
 
@@ -215,7 +219,8 @@ TEST(SceneLoader, DirectionalLightFromNode) {
 
 TEST(SceneLoader, MediumFromSceneExtrasScalarAndArray) {
     GltfBuilder b = quadScene();
-    b.j["scenes"][0]["extras"] = {{"tavs", {{"medium", {{"sigma_a", 0.02}, {"sigma_s", {0.1, 0.2, 0.3}}, {"g", -0.4}}}}}};
+    b.j["scenes"][0]["extras"] = {
+        {"tavs", {{"medium", {{"sigma_a", 0.02}, {"sigma_s", {0.1, 0.2, 0.3}}, {"g", -0.4}}}}}};
     const Scene s = loadScene(b.write(testDir(), "medium.gltf"));
     EXPECT_TRUE(s.medium.fromFile);
     expectVec3(s.medium.sigmaA, {0.02f, 0.02f, 0.02f});

@@ -43,9 +43,12 @@ std::vector<Case> cases() {
     std::vector<Case> out;
     // sigma_t per scene unit. sigma_t = 0 (so sigma_s = 0): exactly 0 everywhere. Dense media: the lit
     // cone is >= 1 unit from the camera, so everything underflows (e^-50 per unit) -- compared absolutely.
-    for (auto [name, sigma, tol] : std::vector<std::tuple<const char*, float, double>>{
-             {"Sigma0", 0.0f, 0.0}, {"Sigma1em7", 1e-7f, 0.02}, {"Sigma1em3", 1e-3f, 0.02}, {"Sigma1", 1.0f, 0.05}, {"Sigma50", 50.0f, 0.05},
-             {"Sigma1e3", 1e3f, 0.05}}) {
+    for (auto [name, sigma, tol] : std::vector<std::tuple<const char*, float, double>>{{"Sigma0", 0.0f, 0.0},
+                                                                                       {"Sigma1em7", 1e-7f, 0.02},
+                                                                                       {"Sigma1em3", 1e-3f, 0.02},
+                                                                                       {"Sigma1", 1.0f, 0.05},
+                                                                                       {"Sigma50", 50.0f, 0.05},
+                                                                                       {"Sigma1e3", 1e3f, 0.05}}) {
         Case c{name, baseScene()};
         setSigma(c.scene, sigma);
         c.expect = sigma == 0.0f ? Case::Expect::Zero : Case::Expect::Reference;
@@ -55,7 +58,8 @@ std::vector<Case> cases() {
     }
     // Light exactly on the centre pixel's ray (49x49: pixel 24 is the optical axis) and 1e-6 off it: the
     // h -> radius clamp. The camera is in the cone, looking up its axis at the light.
-    for (auto [name, offset] : std::vector<std::pair<const char*, float>>{{"LightOnRay", 0.0f}, {"LightNearRay1em6", 1e-6f}}) {
+    for (auto [name, offset] :
+         std::vector<std::pair<const char*, float>>{{"LightOnRay", 0.0f}, {"LightNearRay1em6", 1e-6f}}) {
         Case c{name, spotRoom(name)};
         const glm::vec3 L(0.0f, 3.5f, 0.0f);
         setSpot(c.scene, L + glm::vec3(offset, 0.0f, 0.0f), {0.0f, -1.0f, 0.0f}, 0.4f, 0.6f, 20.0f);
@@ -68,7 +72,8 @@ std::vector<Case> cases() {
     {
         Case c{"CameraAtLight", baseScene()};
         const auto& l = c.scene.engine.light;
-        c.scene.engine.camera.cameraToWorld = lookAtCameraToWorld(l.position, l.position + l.direction, {0.0f, 0.0f, -1.0f});
+        c.scene.engine.camera.cameraToWorld =
+            lookAtCameraToWorld(l.position, l.position + l.direction, {0.0f, 0.0f, -1.0f});
         c.rmseTol = 0.02;
         out.push_back(std::move(c));
     }
@@ -79,13 +84,15 @@ std::vector<Case> cases() {
         c.rmseTol = 0.03;
         out.push_back(std::move(c));
     }
-    for (auto [name, g] : std::vector<std::pair<const char*, float>>{{"GMinus099", -0.99f}, {"G0", 0.0f}, {"G099", 0.99f}}) {
+    for (auto [name, g] :
+         std::vector<std::pair<const char*, float>>{{"GMinus099", -0.99f}, {"G0", 0.0f}, {"G099", 0.99f}}) {
         Case c{name, accScene(AccScene::LightInView)};
         c.scene.engine.medium.g = g;
         c.rmseTol = 0.02;
         out.push_back(std::move(c));
     }
-    for (auto [name, intensity] : std::vector<std::pair<const char*, float>>{{"Intensity1em6", 1e-6f}, {"Intensity1e6", 1e6f}}) {
+    for (auto [name, intensity] :
+         std::vector<std::pair<const char*, float>>{{"Intensity1em6", 1e-6f}, {"Intensity1e6", 1e6f}}) {
         Case c{name, baseScene()};
         c.scene.engine.light.intensity = intensity;
         c.rmseTol = 0.02;
@@ -127,13 +134,15 @@ TEST_P(ScatterStress, FiniteNonNegativeAndBounded) {
     }
     const auto r = reference(c.scene, f);
     const ErrorStats e = compare(f.scatter, r, nullptr, 0.05);
-    std::printf("[%s/%s] peak ref %.3e gpu %.3e relRMSE %.3e\n", c.name.c_str(), methodName(method), e.peak, rgbPeak(f.scatter), e.relRmse);
+    std::printf("[%s/%s] peak ref %.3e gpu %.3e relRMSE %.3e\n", c.name.c_str(), methodName(method), e.peak,
+                rgbPeak(f.scatter), e.relRmse);
     if (c.needsSignal) {
         ASSERT_GT(e.peak, 0.0);
     }
     if (e.peak > 1e-30) {
         EXPECT_LE(e.relRmse, c.rmseTol);
-        if (e.relRmse > c.rmseTol) writeFailureImages(c.name + "_" + methodName(method), f.scatter, r, f.width, f.height);
+        if (e.relRmse > c.rmseTol)
+            writeFailureImages(c.name + "_" + methodName(method), f.scatter, r, f.width, f.height);
     } else {
         EXPECT_LE(rgbPeak(f.scatter), 1e-30) << "the reference underflows to ~0 here";
     }
@@ -145,7 +154,8 @@ std::string stressName(const ::testing::TestParamInfo<std::tuple<int, frame::Sca
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ScatterStress,
-                         ::testing::Combine(::testing::Range(0, 16), ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
+                         ::testing::Combine(::testing::Range(0, 16), ::testing::Values(frame::ScatterMethod::Full,
+                                                                                       frame::ScatterMethod::Hybrid)),
                          stressName);
 
 TEST(ScatterStressCases, CountMatchesInstantiation) { EXPECT_EQ(cases().size(), 16u); }
@@ -182,9 +192,12 @@ TEST_P(ScaledScene, EqualsUnscaled) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, ScaledScene,
-                         ::testing::Combine(::testing::Values(1e-3, 1e4), ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
+                         ::testing::Combine(::testing::Values(1e-3, 1e4),
+                                            ::testing::Values(frame::ScatterMethod::Full,
+                                                              frame::ScatterMethod::Hybrid)),
                          [](const ::testing::TestParamInfo<std::tuple<double, frame::ScatterMethod>>& p) {
-                             return std::string(std::get<0>(p.param) < 1.0 ? "Scale1em3" : "Scale1e4") + "_" + methodName(std::get<1>(p.param));
+                             return std::string(std::get<0>(p.param) < 1.0 ? "Scale1em3" : "Scale1e4") + "_" +
+                                    methodName(std::get<1>(p.param));
                          });
 
 }  // namespace

@@ -51,7 +51,8 @@ private:
 };
 
 // Renders `frames` frames of `scene` (t = k / fps) and reads back the last frame's AOVs.
-RenderResult renderScene(const scene::Scene& scene, const render::RendererSettings& settings, int frames = 1, double fps = 30.0);
+RenderResult renderScene(const scene::Scene& scene, const render::RendererSettings& settings, int frames = 1,
+                         double fps = 30.0);
 
 // Path of a file under the source tree (TAVS_SOURCE_DIR from ctest's environment, or the compile-time one).
 std::string sourcePath(const std::string& relative);

@@ -416,7 +416,10 @@ std::vector<std::pair<double, double>> litIntervals(const Scene& scene, const Ra
                 double hi = t;
                 while (hi - lo > 1e-13 * std::max(1.0, std::abs(hi))) {
                     double mid = 0.5 * (lo + hi);
-                    if (V(mid) == prevV) lo = mid; else hi = mid;
+                    if (V(mid) == prevV)
+                        lo = mid;
+                    else
+                        hi = mid;
                 }
                 refined.push_back(0.5 * (lo + hi));
             }
@@ -429,14 +432,16 @@ std::vector<std::pair<double, double>> litIntervals(const Scene& scene, const Ra
         double a = refined[i];
         double b = refined[i + 1];
         if (!(b > a) || !V(0.5 * (a + b))) continue;
-        if (!lit.empty() && lit.back().second >= a) lit.back().second = b;
-        else lit.emplace_back(a, b);
+        if (!lit.empty() && lit.back().second >= a)
+            lit.back().second = b;
+        else
+            lit.emplace_back(a, b);
     }
     return lit;
 }
 
-std::optional<std::pair<double, double>> clipToCone(const Ray& ray, const dvec3& apex, const dvec3& axis,
-                                                     double cosA, double t0, double t1) {
+std::optional<std::pair<double, double>> clipToCone(const Ray& ray, const dvec3& apex, const dvec3& axis, double cosA,
+                                                    double t0, double t1) {
     if (!(t1 > t0)) return std::nullopt;
     // Around the line's closest point to the apex (t = tp + s), so the quadric's coefficients are O(|p|).
     const dvec3& w = ray.dir;
@@ -561,7 +566,8 @@ std::vector<dvec3> renderReference(const Camera& camera, int width, int height, 
     std::vector<dvec3> image(static_cast<size_t>(width) * static_cast<size_t>(height), dvec3(0.0));
     for (int py = 0; py < height; ++py)
         for (int px = 0; px < width; ++px)
-            image[static_cast<size_t>(py) * width + px] = scatter(scene, camera.pixelRay(px, py, width, height), options);
+            image[static_cast<size_t>(py) * width + px] =
+                scatter(scene, camera.pixelRay(px, py, width, height), options);
     return image;
 }
 

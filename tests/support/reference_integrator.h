@@ -50,8 +50,9 @@ struct Light {
     double cosOuter = -1.0;           // spot: cos(outer angle) in [0, 1); < 0: point light (no cone)
     double intensity = 1.0;
     dvec3 color{1.0};
-    double radius = 0.0;              // spot: the light's physical radius (the 1/d^2 clamp); > 0 if a ray may pass through the light
-    dvec3 planePoint{0.0};            // directional: a point of the bounding plane where the light enters
+    double radius =
+        0.0;  // spot: the light's physical radius (the 1/d^2 clamp); > 0 if a ray may pass through the light
+    dvec3 planePoint{0.0};  // directional: a point of the bounding plane where the light enters
 };
 
 struct Sphere {  // solid
@@ -116,8 +117,8 @@ std::vector<double> shadowCandidates(const Scene& scene, const Ray& ray, double 
 std::vector<std::pair<double, double>> litIntervals(const Scene& scene, const Ray& ray, double t0, double t1);
 
 // Spot: the part of [t0, t1] inside the cone {x : dot(x - apex, axis) >= cosA |x - apex|}, cosA >= 0.
-std::optional<std::pair<double, double>> clipToCone(const Ray& ray, const dvec3& apex, const dvec3& axis,
-                                                     double cosA, double t0, double t1);
+std::optional<std::pair<double, double>> clipToCone(const Ray& ray, const dvec3& apex, const dvec3& axis, double cosA,
+                                                    double t0, double t1);
 
 // The integrand at t without V (radiance per unit length), from the definition.
 dvec3 integrand(const Scene& scene, const Ray& ray, double t);

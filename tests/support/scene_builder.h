@@ -32,8 +32,8 @@ inline scene::Mesh emptyMesh(const std::string& name, glm::vec3 color) {
 }
 
 // The single quad (a, b, c, d), an open mesh (see appendQuad for the winding).
-inline scene::Mesh quadMesh(const std::string& name, glm::vec3 color, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d,
-                            glm::vec3 normal) {
+inline scene::Mesh quadMesh(const std::string& name, glm::vec3 color, glm::vec3 a, glm::vec3 b, glm::vec3 c,
+                            glm::vec3 d, glm::vec3 normal) {
     scene::Mesh m = emptyMesh(name, color);
     appendQuad(m, a, b, c, d, normal);
     scene::buildAdjacency(m);
@@ -41,7 +41,8 @@ inline scene::Mesh quadMesh(const std::string& name, glm::vec3 color, glm::vec3 
 }
 
 // Horizontal rectangle at height y, x in [x0, x1], z in [z0, z1], normal +Y.
-inline scene::Mesh floorMesh(const std::string& name, float x0, float x1, float z0, float z1, float y, glm::vec3 color) {
+inline scene::Mesh floorMesh(const std::string& name, float x0, float x1, float z0, float z1, float y,
+                             glm::vec3 color) {
     return quadMesh(name, color, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}, {x0, y, z0}, {0, 1, 0});
 }
 

@@ -24,17 +24,19 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     const scene::Scene scene = temporalScene(GetParam());
     const int frames = 32;
     const uint32_t size = 96;
-    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
-    const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
+    const Sequence hybrid =
+        renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
+    const Sequence temporal =
+        renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
     size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0;
     for (int k = 0; k < frames; ++k) {
         const auto& h = hybrid.scatter[size_t(k)];
         const auto& t = temporal.scatter[size_t(k)];
         const ImageDiff d = diffAgainst(t, h);
         ASSERT_GT(d.peak, 0.0f) << "frame " << k << ": the scene must scatter light";
-        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel ("
-                                           << d.worstPixel % size << ", " << d.worstPixel / size << ") differs by " << d.worst
-                                           << ", peak " << d.peak;
+        EXPECT_LE(d.worst, 1e-4f * d.peak)
+            << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel (" << d.worstPixel % size
+            << ", " << d.worstPixel / size << ") differs by " << d.worst << ", peak " << d.peak;
         // The surface pass is redrawn under the same mask (persistent surface and distance images): the
         // surface term and the ray lengths must equal hybrid's bit for bit.
         size_t surfaceDiffs = 0, distanceDiffs = 0;
@@ -67,9 +69,10 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     // Most frames must exercise the mask (frames over the coverage threshold march everything instead).
     EXPECT_GT(maskedFrames, size_t(frames / 2)) << "most frames should be masked frames";
     const double over = changedTotal ? double(maskedTotal) / double(changedTotal) : 0.0;
-    std::printf("[ temporal ] %s: %zu masked frames, mask covers %.1f%% of pixels, changed %.1f%%, over-estimate %.2fx\n",
-                motionName(GetParam()), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
-                100.0 * double(changedTotal) / double(maskedFrames * size * size), over);
+    std::printf(
+        "[ temporal ] %s: %zu masked frames, mask covers %.1f%% of pixels, changed %.1f%%, over-estimate %.2fx\n",
+        motionName(GetParam()), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
+        100.0 * double(changedTotal) / double(maskedFrames * size * size), over);
     RecordProperty("mask_over_estimate", std::to_string(over));
 }
 
@@ -110,9 +113,12 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
-                         ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast, Motion::Several,
-                                           Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly, Motion::HullProxy),
-                         [](const ::testing::TestParamInfo<Motion>& param) { return std::string(motionName(param.param)); });
+                         ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast,
+                                           Motion::Several, Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly,
+                                           Motion::HullProxy),
+                         [](const ::testing::TestParamInfo<Motion>& param) {
+                             return std::string(motionName(param.param));
+                         });
 
 }  // namespace
 }  // namespace tavs::test

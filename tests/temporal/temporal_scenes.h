@@ -65,7 +65,7 @@ inline void appendGridBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi, int n) {
     for (int a = 0; a < 3; ++a)
         for (int side = 0; side < 2; ++side) {
             int b = (a + 1) % 3, c = (a + 2) % 3;  // e_b x e_c = e_a: counter-clockwise seen from +a
-            if (side == 0) std::swap(b, c);         // the -a face
+            if (side == 0) std::swap(b, c);        // the -a face
             glm::vec3 normal(0.0f);
             normal[a] = side ? 1.0f : -1.0f;
             auto P = [&](int u, int v) {
@@ -99,7 +99,8 @@ inline uint32_t addMovingMesh(scene::Scene& s, scene::Mesh mesh, glm::vec3 at) {
     return node;
 }
 
-inline scene::Channel channel(uint32_t node, scene::Path path, std::vector<float> times, std::vector<glm::vec4> values) {
+inline scene::Channel channel(uint32_t node, scene::Path path, std::vector<float> times,
+                              std::vector<glm::vec4> values) {
     scene::Channel c;
     c.node = node;
     c.path = path;
@@ -129,62 +130,83 @@ inline scene::Scene temporalScene(Motion motion) {
     switch (motion) {
         case Motion::Translation: {
             uint32_t n = addBox({-0.8f, 2.2f, 0.0f}, 0.3f);
-            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.8f, 2.2f, 0, 0}, {0.6f, 2.0f, 0.4f, 0}, {-0.8f, 2.2f, 0, 0}}));
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.8f, 2.2f, 0, 0}, {0.6f, 2.0f, 0.4f, 0}, {-0.8f, 2.2f, 0, 0}}));
             break;
         }
         case Motion::Rotation: {
-            uint32_t n = addMovingMesh(s, boxMesh("slab", {-0.7f, -0.05f, -0.2f}, {0.7f, 0.05f, 0.2f}, {0.7f, 0.4f, 0.3f}), {0.0f, 2.3f, 0.0f});
-            anim.channels.push_back(channel(n, scene::Path::Rotation, {0.0f, 0.5f, 1.0f, 1.5f, 2.0f},
-                                            {quatXYZW(0.0f, {0.3f, 1, 0.2f}), quatXYZW(1.5f, {0.3f, 1, 0.2f}), quatXYZW(3.0f, {0.3f, 1, 0.2f}),
-                                             quatXYZW(4.5f, {0.3f, 1, 0.2f}), quatXYZW(6.0f, {0.3f, 1, 0.2f})}));
+            uint32_t n =
+                addMovingMesh(s, boxMesh("slab", {-0.7f, -0.05f, -0.2f}, {0.7f, 0.05f, 0.2f}, {0.7f, 0.4f, 0.3f}),
+                              {0.0f, 2.3f, 0.0f});
+            anim.channels.push_back(channel(
+                n, scene::Path::Rotation, {0.0f, 0.5f, 1.0f, 1.5f, 2.0f},
+                {quatXYZW(0.0f, {0.3f, 1, 0.2f}), quatXYZW(1.5f, {0.3f, 1, 0.2f}), quatXYZW(3.0f, {0.3f, 1, 0.2f}),
+                 quatXYZW(4.5f, {0.3f, 1, 0.2f}), quatXYZW(6.0f, {0.3f, 1, 0.2f})}));
             break;
         }
         case Motion::Scaling: {
             uint32_t n = addMovingMesh(s, sphereMesh("ball", 0.35f, 12, 18), {-0.3f, 2.0f, 0.2f});
-            anim.channels.push_back(channel(n, scene::Path::Scale, t3, {{0.4f, 0.4f, 0.4f, 0}, {1.6f, 1.0f, 1.3f, 0}, {0.4f, 0.4f, 0.4f, 0}}));
+            anim.channels.push_back(channel(n, scene::Path::Scale, t3,
+                                            {{0.4f, 0.4f, 0.4f, 0}, {1.6f, 1.0f, 1.3f, 0}, {0.4f, 0.4f, 0.4f, 0}}));
             break;
         }
         case Motion::Fast: {
             // Crosses most of the light's cone every few frames (at 30 fps, ~0.3 units a frame).
             uint32_t n = addBox({-1.5f, 2.4f, 0.0f}, 0.25f);
-            anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 0.3f, 0.6f, 2.0f},
-                                            {{-1.5f, 2.4f, -0.5f, 0}, {1.5f, 2.0f, 0.5f, 0}, {-1.2f, 2.6f, 0.6f, 0}, {-1.5f, 2.4f, -0.5f, 0}}));
+            anim.channels.push_back(channel(
+                n, scene::Path::Translation, {0.0f, 0.3f, 0.6f, 2.0f},
+                {{-1.5f, 2.4f, -0.5f, 0}, {1.5f, 2.0f, 0.5f, 0}, {-1.2f, 2.6f, 0.6f, 0}, {-1.5f, 2.4f, -0.5f, 0}}));
             break;
         }
         case Motion::Several: {
             uint32_t a = addBox({-0.8f, 2.2f, 0.3f}, 0.15f);
             uint32_t b = addMovingMesh(s, sphereMesh("ball", 0.18f, 10, 16), {0.8f, 1.6f, -0.4f});
-            uint32_t c = addMovingMesh(s, boxMesh("bar", {-0.4f, -0.03f, -0.03f}, {0.4f, 0.03f, 0.03f}, {0.3f, 0.3f, 0.3f}), {0.0f, 2.8f, 0.0f});
-            anim.channels.push_back(channel(a, scene::Path::Translation, t3, {{-0.8f, 2.2f, 0.3f, 0}, {0.2f, 2.4f, -0.3f, 0}, {-0.8f, 2.2f, 0.3f, 0}}));
-            anim.channels.push_back(channel(b, scene::Path::Translation, t3, {{0.8f, 1.6f, -0.4f, 0}, {-0.2f, 1.2f, 0.5f, 0}, {0.8f, 1.6f, -0.4f, 0}}));
-            anim.channels.push_back(channel(c, scene::Path::Rotation, t3, {quatXYZW(0.0f, {0, 1, 0}), quatXYZW(3.0f, {0, 1, 0}), quatXYZW(6.0f, {0, 1, 0})}));
+            uint32_t c =
+                addMovingMesh(s, boxMesh("bar", {-0.4f, -0.03f, -0.03f}, {0.4f, 0.03f, 0.03f}, {0.3f, 0.3f, 0.3f}),
+                              {0.0f, 2.8f, 0.0f});
+            anim.channels.push_back(channel(a, scene::Path::Translation, t3,
+                                            {{-0.8f, 2.2f, 0.3f, 0}, {0.2f, 2.4f, -0.3f, 0}, {-0.8f, 2.2f, 0.3f, 0}}));
+            anim.channels.push_back(channel(b, scene::Path::Translation, t3,
+                                            {{0.8f, 1.6f, -0.4f, 0}, {-0.2f, 1.2f, 0.5f, 0}, {0.8f, 1.6f, -0.4f, 0}}));
+            anim.channels.push_back(
+                channel(c, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {0, 1, 0}), quatXYZW(3.0f, {0, 1, 0}), quatXYZW(6.0f, {0, 1, 0})}));
             break;
         }
         case Motion::Open: {
             // A single plane (open mesh) tilting under the light.
             scene::Mesh plane = floorMesh("plane", -0.5f, 0.5f, -0.4f, 0.4f, 0.0f, {0.6f, 0.6f, 0.3f});
             uint32_t n = addMovingMesh(s, std::move(plane), {0.0f, 2.2f, 0.0f});
-            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(2.0f, {1, 0.2f, 0}), quatXYZW(0.0f, {1, 0, 0})}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(2.0f, {1, 0.2f, 0}), quatXYZW(0.0f, {1, 0, 0})}));
             break;
         }
         case Motion::HighPoly: {
             // 32k triangles: above GpuScene::kMaskProxyTriangles, so the mask draws its bounding box.
             uint32_t n = addMovingMesh(s, sphereMesh("dense", 0.3f, 100, 160), {-0.6f, 2.2f, 0.1f});
-            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.6f, 2.2f, 0.1f, 0}, {0.5f, 1.9f, -0.3f, 0}, {-0.6f, 2.2f, 0.1f, 0}}));
-            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 1, 0}), quatXYZW(2.5f, {1, 1, 0}), quatXYZW(5.0f, {1, 1, 0})}));
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.6f, 2.2f, 0.1f, 0}, {0.5f, 1.9f, -0.3f, 0}, {-0.6f, 2.2f, 0.1f, 0}}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {1, 1, 0}), quatXYZW(2.5f, {1, 1, 0}), quatXYZW(5.0f, {1, 1, 0})}));
             break;
         }
         case Motion::HullProxy: {
             // Tumbling and drifting under the light: its shadow's notches are inside the hull's shadow.
             uint32_t n = addMovingMesh(s, crossMesh(0.35f, 0.06f, 10), {-0.5f, 2.2f, 0.1f});
-            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-0.5f, 2.2f, 0.1f, 0}, {0.5f, 2.0f, -0.2f, 0}, {-0.5f, 2.2f, 0.1f, 0}}));
-            anim.channels.push_back(channel(n, scene::Path::Rotation, t3, {quatXYZW(0.0f, {1, 2, 0}), quatXYZW(2.0f, {1, 2, 0}), quatXYZW(4.0f, {1, 2, 0})}));
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.5f, 2.2f, 0.1f, 0}, {0.5f, 2.0f, -0.2f, 0}, {-0.5f, 2.2f, 0.1f, 0}}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {1, 2, 0}), quatXYZW(2.0f, {1, 2, 0}), quatXYZW(4.0f, {1, 2, 0})}));
             break;
         }
         case Motion::EnterLeaveLight: {
             // Moves from outside the spot cone into it and out again.
             uint32_t n = addBox({-2.6f, 2.5f, 0.0f}, 0.25f);
-            anim.channels.push_back(channel(n, scene::Path::Translation, t3, {{-2.6f, 2.5f, 2.2f, 0}, {0.0f, 2.3f, 0.0f, 0}, {-2.6f, 2.5f, 2.2f, 0}}));
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-2.6f, 2.5f, 2.2f, 0}, {0.0f, 2.3f, 0.0f, 0}, {-2.6f, 2.5f, 2.2f, 0}}));
             break;
         }
     }

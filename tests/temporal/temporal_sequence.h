@@ -1,5 +1,6 @@
 // Renders an animated scene's frames t = k / 30 with one renderer (history carried from frame to frame)
-// and keeps each frame's scatter, mask, surface and distance AOVs and the temporal decision. Shared by the temporal tests.
+// and keeps each frame's scatter, mask, surface and distance AOVs and the temporal decision. Shared by
+// the temporal tests.
 #pragma once
 #include <vector>
 
@@ -15,8 +16,8 @@ struct Sequence {
     std::vector<render::TemporalDecision> decisions;
 };
 
-inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size, uint32_t steps,
-                               uint32_t shadowMapSize, int pcfRadius = 1) {
+inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size,
+                               uint32_t steps, uint32_t shadowMapSize, int pcfRadius = 1) {
     render::RendererSettings settings;
     settings.width = settings.height = size;
     settings.method = method;
@@ -27,7 +28,9 @@ inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod m
     render::Renderer& renderer = run.renderer();
     Sequence out;
     for (int k = 0; k < frames; ++k) {
-        run.frame(uint64_t(k), animationFrame(k, 30.0, {render::Aov::Scatter, render::Aov::Mask, render::Aov::Surface, render::Aov::Depth}));
+        run.frame(uint64_t(k),
+                  animationFrame(k, 30.0,
+                                 {render::Aov::Scatter, render::Aov::Mask, render::Aov::Surface, render::Aov::Depth}));
         out.scatter.push_back(renderer.readAov(render::Aov::Scatter, uint64_t(k)));
         out.mask.push_back(renderer.readAov(render::Aov::Mask, uint64_t(k)));
         out.surface.push_back(renderer.readAov(render::Aov::Surface, uint64_t(k)));

@@ -24,7 +24,8 @@ bool timed(render::Renderer& r, const std::string& pass) {
 
 class TemporalRun {
 public:
-    TemporalRun(const scene::Scene& scene, frame::ScatterMethod method, render::TemporalSettings ts = {}, uint32_t size = 64)
+    TemporalRun(const scene::Scene& scene, frame::ScatterMethod method, render::TemporalSettings ts = {},
+                uint32_t size = 64)
         : run_(scene, settings(method, ts, size)) {}
     static render::RendererSettings settings(frame::ScatterMethod method, render::TemporalSettings ts, uint32_t size) {
         render::RendererSettings s;
@@ -72,7 +73,8 @@ TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
         EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Reused);
         EXPECT_EQ(run.r().lastTemporal().reason, "nothing moved");
         // The surface images are kept too: no surface pass, and so no shadow map either.
-        for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes", "surface", "surface_masked", "shadow_map"}) {
+        for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes", "surface",
+                                 "surface_masked", "shadow_map"}) {
             EXPECT_FALSE(ran(run.r(), pass)) << pass;
             EXPECT_FALSE(timed(run.r(), pass)) << pass;
         }
@@ -157,7 +159,8 @@ TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
     EXPECT_GT(*run.r().lastMaskCoverage(), 0.3);
     EXPECT_EQ(d[1].mode, render::TemporalMode::Masked);  // the first masked frame measures the coverage
     EXPECT_EQ(d[2].reason, "too much moved");
-    EXPECT_TRUE(std::any_of(d.begin() + 3, d.end(), [](const auto& x) { return x.reason == "re-measuring mask coverage"; }));
+    EXPECT_TRUE(
+        std::any_of(d.begin() + 3, d.end(), [](const auto& x) { return x.reason == "re-measuring mask coverage"; }));
 }
 
 }  // namespace

@@ -82,7 +82,8 @@ TEST(TemporalState, TooMuchMovedSkipsTheMaskAndProbesAgain) {
         s.committed(d, key());
     }
     using M = TemporalMode;
-    EXPECT_EQ(modes, (std::vector<M>{M::Full, M::Full, M::Full, M::Masked, M::Full, M::Full, M::Full, M::Masked, M::Full}));
+    EXPECT_EQ(modes,
+              (std::vector<M>{M::Full, M::Full, M::Full, M::Masked, M::Full, M::Full, M::Full, M::Masked, M::Full}));
     // The next probe measures coverage below the threshold: masking resumes and stays on.
     int untilProbe = 0;
     for (TemporalDecision d; d.mode != M::Masked; ++untilProbe) {

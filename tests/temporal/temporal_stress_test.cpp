@@ -56,7 +56,8 @@ TEST_P(TemporalStress, HistoryStaysFiniteAndExact) {
             if (i % 4 != 3) bad += !std::isfinite(t[i]) || t[i] < 0.0f;
         EXPECT_EQ(bad, 0u) << c.name << " frame " << k << ": non-finite or negative history pixels";
         const ImageDiff d = diffAgainst(t, h);
-        EXPECT_LE(d.worst, 1e-4f * d.peak) << c.name << " frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+        EXPECT_LE(d.worst, 1e-4f * d.peak)
+            << c.name << " frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
         masked += temporal.decisions[size_t(k)].mode == render::TemporalMode::Masked;
     }
     std::printf("[ temporal stress ] %s: %d masked frames of %d\n", c.name, masked, frames);

@@ -49,9 +49,9 @@ int groupOf(const std::string& pass) {
 }
 
 struct FrameStat {
-    double ms = 0;                       // all timed passes but read-backs
+    double ms = 0;  // all timed passes but read-backs
     double group[GroupCount] = {};
-    double coverage = 0;                 // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
+    double coverage = 0;  // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
     render::TemporalMode mode = render::TemporalMode::Full;
     std::string reason;
     bool timed = false;
@@ -93,11 +93,13 @@ double median(std::vector<double> v) {
 
 // Median over the measured frames of base[k] / other[k] (same frame, interleaved: load spikes from other
 // processes hit one frame of one configuration, and the median ignores them).
-double medianRatio(const std::vector<FrameStat>& base, const std::vector<FrameStat>& other, int warmup, int group = -1) {
+double medianRatio(const std::vector<FrameStat>& base, const std::vector<FrameStat>& other, int warmup,
+                   int group = -1) {
     std::vector<double> r;
     for (size_t k = size_t(warmup); k < base.size() && k < other.size(); ++k) {
         if (!base[k].timed || !other[k].timed) continue;
-        const double a = group < 0 ? base[k].ms : base[k].group[group], b = group < 0 ? other[k].ms : other[k].group[group];
+        const double a = group < 0 ? base[k].ms : base[k].group[group],
+                     b = group < 0 ? other[k].ms : other[k].group[group];
         if (b > 0) r.push_back(a / b);
     }
     return median(r);
@@ -117,7 +119,8 @@ struct SceneResult {
     std::vector<Run> runs;  // runs[0] is hybrid
 };
 
-SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::string& name, const std::vector<Config>& configs) {
+SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::string& name,
+                       const std::vector<Config>& configs) {
     SceneResult r;
     r.scene = makeBenchScene(name, o.roomFile);
     render::RendererSettings base;
@@ -199,8 +202,9 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             std::fprintf(stderr, "%s frame %d:", name.c_str(), k);
             for (const auto& run : r.runs) {
                 const auto& f = run.frames.back();
-                std::fprintf(stderr, "  %s %.1f ms (%s: %s, cov %.3f, mask %.1f, march %.1f, vol %.1f)", run.config.name.c_str(), f.ms,
-                             render::temporalModeName(f.mode), f.reason.c_str(), f.coverage, f.group[Mask], f.group[March], f.group[Volumes]);
+                std::fprintf(stderr, "  %s %.1f ms (%s: %s, cov %.3f, mask %.1f, march %.1f, vol %.1f)",
+                             run.config.name.c_str(), f.ms, render::temporalModeName(f.mode), f.reason.c_str(),
+                             f.coverage, f.group[Mask], f.group[March], f.group[Volumes]);
             }
             std::fprintf(stderr, "\n");
         }
@@ -248,66 +252,91 @@ std::string modes(const Summary& s) {
 }
 
 void printMain(const std::vector<SceneResult>& results, const Options& o) {
-    std::printf("\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u)\n\n", o.size.c_str(),
-                o.frames, o.warmup, o.steps, o.shadowMap);
-    std::printf("fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
-                "interleaved), mean ratio in brackets.\n\n");
-    std::printf("| scene | moving tris | hybrid fps | temporal fps | speedup | frames m/f/r | mask coverage mean (min..max) | max err / peak | RMSE / peak | "
-                "temporal-r3 fps | speedup r3 | r3 max err / peak |\n");
+    std::printf(
+        "\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u)\n\n",
+        o.size.c_str(), o.frames, o.warmup, o.steps, o.shadowMap);
+    std::printf(
+        "fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
+        "interleaved), mean ratio in brackets.\n\n");
+    std::printf(
+        "| scene | moving tris | hybrid fps | temporal fps | speedup | frames m/f/r | mask coverage mean (min..max) | "
+        "max err / peak | RMSE / peak | "
+        "temporal-r3 fps | speedup r3 | r3 max err / peak |\n");
     std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results) {
-        const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup), t3 = summarize(r.runs[2], o.warmup);
-        std::printf("| %s | %zu | %.3f | %.3f | %.2fx (%.2fx) | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.3f | %.2fx (%.2fx) | %.1e |\n",
-                    r.scene.name.c_str(), r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms,
-                    medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup), h.ms / t.ms, modes(t).c_str(), 100 * t.maskedCoverage,
-                    100 * t.covMin, 100 * t.covMax, r.runs[1].worstRel, std::sqrt(r.runs[1].sumSq / double(r.runs[1].count)),
-                    1000.0 / t3.ms, medianRatio(r.runs[0].frames, r.runs[2].frames, o.warmup), h.ms / t3.ms, r.runs[2].worstRel);
+        const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup),
+                      t3 = summarize(r.runs[2], o.warmup);
+        std::printf(
+            "| %s | %zu | %.3f | %.3f | %.2fx (%.2fx) | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.3f | %.2fx "
+            "(%.2fx) | %.1e |\n",
+            r.scene.name.c_str(), r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms,
+            medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup), h.ms / t.ms, modes(t).c_str(),
+            100 * t.maskedCoverage, 100 * t.covMin, 100 * t.covMax, r.runs[1].worstRel,
+            std::sqrt(r.runs[1].sumSq / double(r.runs[1].count)), 1000.0 / t3.ms,
+            medianRatio(r.runs[0].frames, r.runs[2].frames, o.warmup), h.ms / t3.ms, r.runs[2].worstRel);
     }
     std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
-    std::printf("| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine | shadow map + surface |\n");
+    std::printf(
+        "| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine | shadow map + "
+        "surface |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results)
         for (const auto& run : r.runs) {
             const Summary s = summarize(run, o.warmup);
-            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.scene.name.c_str(), run.config.name.c_str(), s.ms,
-                        s.group[Mask], s.group[March], s.group[Volumes], s.group[Combine], s.group[Other]);
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.scene.name.c_str(),
+                        run.config.name.c_str(), s.ms, s.group[Mask], s.group[March], s.group[Volumes],
+                        s.group[Combine], s.group[Other]);
         }
     std::printf("\nScenes:\n");
     for (const auto& r : results) std::printf("- `%s`: %s\n", r.scene.name.c_str(), r.scene.description.c_str());
 }
 
 void printSweep(const std::vector<SceneResult>& results, const Options& o) {
-    std::printf("\n### Masked vs full marching against mask coverage (%s, %d frames after %d warm-up; temporal always masks)\n\n",
-                o.size.c_str(), o.frames, o.warmup);
+    std::printf(
+        "\n### Masked vs full marching against mask coverage (%s, %d frames after %d warm-up; temporal always "
+        "masks)\n\n",
+        o.size.c_str(), o.frames, o.warmup);
     std::printf("ms are means; the ratios are medians over frames of the same-frame ratio (interleaved frames).\n\n");
-    std::printf("| scene | coverage | hybrid march | masked: mask + march | (mask+march) / hybrid march | hybrid frame | masked frame | frame ratio |\n");
+    std::printf(
+        "| scene | coverage | hybrid march | masked: mask + march | (mask+march) / hybrid march | hybrid frame | "
+        "masked frame | frame ratio |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results) {
         const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup);
         std::vector<double> marchRatio;
         for (size_t k = size_t(o.warmup); k < r.runs[0].frames.size(); ++k) {
             const auto &a = r.runs[0].frames[k], &b = r.runs[1].frames[k];
-            if (a.timed && b.timed && a.group[March] > 0) marchRatio.push_back((b.group[Mask] + b.group[March]) / a.group[March]);
+            if (a.timed && b.timed && a.group[March] > 0)
+                marchRatio.push_back((b.group[Mask] + b.group[March]) / a.group[March]);
         }
-        std::printf("| %s | %.1f%% | %.1f | %.1f + %.1f | %.2f | %.1f | %.1f | %.2f |\n", r.scene.name.c_str(), 100 * t.maskedCoverage, h.group[March],
-                    t.group[Mask], t.group[March], median(marchRatio), h.ms, t.ms, 1.0 / medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup));
+        std::printf("| %s | %.1f%% | %.1f | %.1f + %.1f | %.2f | %.1f | %.1f | %.2f |\n", r.scene.name.c_str(),
+                    100 * t.maskedCoverage, h.group[March], t.group[Mask], t.group[March], median(marchRatio), h.ms,
+                    t.ms, 1.0 / medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup));
     }
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{"tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown tables.\n"
-                 "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>. Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
+    CLI::App app{
+        "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
+        "tables.\n"
+        "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>. "
+        "Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
     Options o;
     app.add_option("--size", o.size, "image size WxH (or N for NxN)")->capture_default_str();
-    app.add_option("--frames", o.frames, "measured frames per configuration (after the warm-up)")->capture_default_str();
-    app.add_option("--warmup", o.warmup, "frames rendered first and not timed (frame 0 is always a full frame; frame 1 is the first "
-                                         "masked frame, which compiles the masked pipelines on lavapipe)")
+    app.add_option("--frames", o.frames, "measured frames per configuration (after the warm-up)")
+        ->capture_default_str();
+    app.add_option("--warmup", o.warmup,
+                   "frames rendered first and not timed (frame 0 is always a full frame; frame 1 is the first "
+                   "masked frame, which compiles the masked pipelines on lavapipe)")
         ->capture_default_str();
     app.add_option("--fps", o.fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
     app.add_option("--scenes", o.scenes, "comma-separated scene names")->capture_default_str();
-    app.add_option("--steps", o.steps, "marching steps (RendererSettings::steps: over the lit part of the ray; hybrid marches its share)")->capture_default_str();
+    app.add_option("--steps", o.steps,
+                   "marching steps (RendererSettings::steps: over the lit part of the ray; hybrid marches its share)")
+        ->capture_default_str();
     app.add_option("--shadow-map", o.shadowMap, "shadow map size")->capture_default_str();
-    app.add_option("--room", o.roomFile, "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
+    app.add_option("--room", o.roomFile,
+                   "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
     app.add_flag("--threshold-sweep", o.thresholdSweep,
                  "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
@@ -315,7 +344,8 @@ int run(int argc, char** argv) {
     if (o.size.find_first_of("xX") == std::string::npos) o.size += "x" + o.size;
     uint32_t w = 0, h = 0;
     tools::parseSize(o.size, w, h);
-    if (o.frames < 1 || o.frames > 100000 || o.warmup < 1 || o.warmup > 1000) throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
+    if (o.frames < 1 || o.frames > 100000 || o.warmup < 1 || o.warmup > 1000)
+        throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
     if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
@@ -331,8 +361,8 @@ int run(int argc, char** argv) {
     }
     auto ctx = vk::Context::createHeadless();
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("tavs-bench-temporal on %s (%s), LP_NUM_THREADS=%s\n", ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(),
-                threads ? threads : "(unset)");
+    std::printf("tavs-bench-temporal on %s (%s), LP_NUM_THREADS=%s\n", ctx->info().deviceName.c_str(),
+                ctx->info().driverInfo.c_str(), threads ? threads : "(unset)");
     std::fflush(stdout);
     std::vector<SceneResult> results;
     const auto t0 = std::chrono::steady_clock::now();
@@ -341,8 +371,10 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "tavs-bench-temporal: %s done (%.0f s)\n", n.c_str(),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    if (o.thresholdSweep) printSweep(results, o);
-    else printMain(results, o);
+    if (o.thresholdSweep)
+        printSweep(results, o);
+    else
+        printMain(results, o);
     if (ctx->validationErrorCount() > 0) {
         std::fprintf(stderr, "tavs-bench-temporal: error: %u Vulkan validation errors\n", ctx->validationErrorCount());
         return 1;

@@ -86,21 +86,25 @@ scene::Mesh torusKnot(int p, int q, float R, float r, float tube, int U, int V) 
             m.indices.insert(m.indices.end(), {a, b, a1, a1, b, b1});
         }
     // Outward winding: flip if the first triangle's normal disagrees with the vertex normal.
-    const glm::vec3 n0 = glm::cross(m.positions[m.indices[1]] - m.positions[m.indices[0]], m.positions[m.indices[2]] - m.positions[m.indices[0]]);
+    const glm::vec3 n0 = glm::cross(m.positions[m.indices[1]] - m.positions[m.indices[0]],
+                                    m.positions[m.indices[2]] - m.positions[m.indices[0]]);
     if (glm::dot(n0, m.normals[m.indices[0]]) < 0.0f)
         for (size_t i = 0; i + 2 < m.indices.size(); i += 3) std::swap(m.indices[i + 1], m.indices[i + 2]);
     return m;
 }
 
-uint32_t addNode(scene::Scene& s, const std::string& name, int parent, const scene::Trs& trs, std::vector<uint32_t> meshes = {}) {
+uint32_t addNode(scene::Scene& s, const std::string& name, int parent, const scene::Trs& trs,
+                 std::vector<uint32_t> meshes = {}) {
     scene::Node n;
     n.name = name;
     n.parent = parent;
     n.trs = trs;
     n.meshes = std::move(meshes);
     const auto index = uint32_t(s.nodes.size());
-    if (parent < 0) s.roots.push_back(index);
-    else s.nodes[size_t(parent)].children.push_back(index);
+    if (parent < 0)
+        s.roots.push_back(index);
+    else
+        s.nodes[size_t(parent)].children.push_back(index);
     s.nodes.push_back(std::move(n));
     return index;
 }
@@ -202,7 +206,9 @@ size_t triangles(const scene::Scene& s) {
 
 }  // namespace
 
-std::vector<std::string> knownSceneNames() { return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>"}; }
+std::vector<std::string> knownSceneNames() {
+    return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>"};
+}
 
 BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) {
     BenchScene b;
@@ -211,7 +217,8 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
     if (name == "default") {
         // The bundled scene as it is: a STATIC bunny (its shadow is marched by hybrid every frame and
         // reused by temporal) and the small torus orbiting through the beam.
-        b.description = "the bundled default_scene.glb as is: static bunny, torus (2,304 triangles) orbiting in the beam";
+        b.description =
+            "the bundled default_scene.glb as is: static bunny, torus (2,304 triangles) orbiting in the beam";
         s = scene::loadScene(roomFile);
         scene::applyDefaults(s);
         b.moverTriangles = triangles(s);
@@ -226,16 +233,19 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
         b.description = "Stanford bunny turning (90 deg/s) and sliding (0.4 m/s) through the light";
         uint32_t m = addMeshTo(s, std::move(bunny));
         uint32_t n = addNode(s, "Bunny", -1, at({-0.4f, 0.0f, 0.0f}), {m});
-        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f}, {{-0.4f, 0, 0, 0}, {0.4f, 0, 0.3f, 0}, {-0.4f, 0, 0, 0}}));
+        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                                        {{-0.4f, 0, 0, 0}, {0.4f, 0, 0.3f, 0}, {-0.4f, 0, 0, 0}}));
         anim.channels.push_back(spin(n, Y, 4.0f));
     } else if (name == "knot") {
         // High polygon count: a (2,3) torus knot, 2048 x 96 segments (393,216 triangles), tumbling in the beam.
         b.description = "(2,3) torus knot, 393k triangles, tumbling (90 deg/s) and bobbing in the beam";
-        uint32_t m = addMeshTo(s, finishMesh(torusKnot(2, 3, 0.3f, 0.12f, 0.045f, 2048, 96), "knot", {0.55f, 0.45f, 0.35f}));
+        uint32_t m =
+            addMeshTo(s, finishMesh(torusKnot(2, 3, 0.3f, 0.12f, 0.045f, 2048, 96), "knot", {0.55f, 0.45f, 0.35f}));
         const glm::vec3 c = onAxis(s, 2.3f);
         uint32_t n = addNode(s, "Knot", -1, at(c), {m});
-        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
-                                        {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.25f, -0.15f, 0.1f), 0), glm::vec4(c, 0)}));
+        anim.channels.push_back(
+            channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                    {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.25f, -0.15f, 0.1f), 0), glm::vec4(c, 0)}));
         anim.channels.push_back(spin(n, {0.4f, 1.0f, 0.25f}, 4.0f));
     } else if (name == "fan") {
         // Thin parts sweeping the whole cone: a four-blade ceiling fan (pitched blades) at half a turn a second.
@@ -263,10 +273,14 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
         uint32_t root = addNode(s, "Walker", -1, at({x0, 0.0f, z}));
         addNode(s, "Torso", int(root), at({0, 0.75f, 0}), {box({-0.1f, 0.0f, -0.18f}, {0.1f, 0.6f, 0.18f})});
         addNode(s, "Head", int(root), at({0, 1.45f, 0}), {box({-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f})});
-        uint32_t legL = addNode(s, "LegL", int(root), at({0, 0.75f, -0.09f}), {box({-0.06f, -0.72f, -0.06f}, {0.06f, 0.0f, 0.06f})});
-        uint32_t legR = addNode(s, "LegR", int(root), at({0, 0.75f, 0.09f}), {box({-0.06f, -0.72f, -0.06f}, {0.06f, 0.0f, 0.06f})});
-        uint32_t armL = addNode(s, "ArmL", int(root), at({0, 1.32f, -0.24f}), {box({-0.045f, -0.6f, -0.045f}, {0.045f, 0.0f, 0.045f})});
-        uint32_t armR = addNode(s, "ArmR", int(root), at({0, 1.32f, 0.24f}), {box({-0.045f, -0.6f, -0.045f}, {0.045f, 0.0f, 0.045f})});
+        uint32_t legL = addNode(s, "LegL", int(root), at({0, 0.75f, -0.09f}),
+                                {box({-0.06f, -0.72f, -0.06f}, {0.06f, 0.0f, 0.06f})});
+        uint32_t legR =
+            addNode(s, "LegR", int(root), at({0, 0.75f, 0.09f}), {box({-0.06f, -0.72f, -0.06f}, {0.06f, 0.0f, 0.06f})});
+        uint32_t armL = addNode(s, "ArmL", int(root), at({0, 1.32f, -0.24f}),
+                                {box({-0.045f, -0.6f, -0.045f}, {0.045f, 0.0f, 0.045f})});
+        uint32_t armR = addNode(s, "ArmR", int(root), at({0, 1.32f, 0.24f}),
+                                {box({-0.045f, -0.6f, -0.045f}, {0.045f, 0.0f, 0.045f})});
         const float dur = 4.0f;
         anim.channels.push_back(channel(root, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
                                         {{x0, 0, z, 0}, {x0 + 2.4f, 0, z, 0}, {x0, 0, z, 0}}));
@@ -289,7 +303,8 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
         anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.3f, 0, 0), 0), glm::vec4(c, 0)}));
     } else {
-        throwBadInput("--scenes: unknown scene '" + name + "' (known: bunny, knot, fan, walker, default, slab:<half-width>)");
+        throwBadInput("--scenes: unknown scene '" + name +
+                      "' (known: bunny, knot, fan, walker, default, slab:<half-width>)");
     }
     for (const auto& c : anim.channels) anim.duration = std::max(anim.duration, c.times.back());
     s.animations.push_back(anim);

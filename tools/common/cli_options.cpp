@@ -16,19 +16,24 @@
 namespace tavs::tools {
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
-    app.add_option("scene", o.scenePath, "glTF 2.0 scene (.gltf or .glb); default: the bundled box room with the bunny");
+    app.add_option("scene", o.scenePath,
+                   "glTF 2.0 scene (.gltf or .glb); default: the bundled box room with the bunny");
     app.add_option("--size", o.size, "image size WxH")->capture_default_str();
     app.add_option("--sigma-a", o.sigmaA, "absorption coefficient per scene unit: x or r,g,b (overrides the scene)");
     app.add_option("--sigma-s", o.sigmaS, "scattering coefficient per scene unit: x or r,g,b (overrides the scene)");
     app.add_option("--g", o.g, "Henyey-Greenstein asymmetry in (-1, 1) (overrides the scene)");
-    app.add_option("--shadow-map", o.shadowMapSize, "shadow map resolution (texels per side, 16..16384)")->capture_default_str();
-    app.add_option("--pcf", o.pcfRadius, "PCF kernel radius in texels (0..4): (2r+1)^2 comparison taps")->capture_default_str();
-    app.add_option("--bias", o.biasConstant, "shadow map constant depth bias (depth-format units)")->capture_default_str();
+    app.add_option("--shadow-map", o.shadowMapSize, "shadow map resolution (texels per side, 16..16384)")
+        ->capture_default_str();
+    app.add_option("--pcf", o.pcfRadius, "PCF kernel radius in texels (0..4): (2r+1)^2 comparison taps")
+        ->capture_default_str();
+    app.add_option("--bias", o.biasConstant, "shadow map constant depth bias (depth-format units)")
+        ->capture_default_str();
     app.add_option("--slope-bias", o.biasSlope, "shadow map slope-scaled depth bias")->capture_default_str();
     app.add_option("--ambient", o.ambient, "ambient radiance on surfaces")->capture_default_str();
-    app.add_option("--method", o.method,
-                   "in-scatter method: full (march every pixel), hybrid (shadow volumes bound the marching) or temporal "
-                   "(hybrid, then re-marching only the pixels moving objects can change)")
+    app.add_option(
+           "--method", o.method,
+           "in-scatter method: full (march every pixel), hybrid (shadow volumes bound the marching) or temporal "
+           "(hybrid, then re-marching only the pixels moving objects can change)")
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
@@ -37,7 +42,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
 std::string defaultScenePath() {
     namespace fs = std::filesystem;
     const fs::path candidates[] = {fs::path(TAVS_SOURCE_DIR) / "assets" / "default_scene.glb",
-                                   fs::path("/usr/local/share/tavs/default_scene.glb"), fs::path("/usr/share/tavs/default_scene.glb")};
+                                   fs::path("/usr/local/share/tavs/default_scene.glb"),
+                                   fs::path("/usr/share/tavs/default_scene.glb")};
     for (const auto& c : candidates)
         if (fs::exists(c)) return c.string();
     return candidates[0].string();
@@ -46,8 +52,8 @@ std::string defaultScenePath() {
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
     unsigned long a = 0, b = 0;
     char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%lu%c%lu%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') || a == 0 || b == 0 || a > 16384 ||
-        b > 16384)
+    if (std::sscanf(text.c_str(), "%lu%c%lu%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') || a == 0 ||
+        b == 0 || a > 16384 || b > 16384)
         throwBadInput("--size: expected WxH with 1 <= W, H <= 16384, got '" + text + "'");
     w = uint32_t(a);
     h = uint32_t(b);
@@ -67,10 +73,12 @@ glm::vec3 parseRgb(const std::string& text, const char* option) {
             throwBadInput(std::string(option) + ": '" + text + "' is not a number or r,g,b");
         }
     }
-    if (v.size() != 1 && v.size() != 3) throwBadInput(std::string(option) + ": expected x or r,g,b, got '" + text + "'");
+    if (v.size() != 1 && v.size() != 3)
+        throwBadInput(std::string(option) + ": expected x or r,g,b, got '" + text + "'");
     glm::vec3 c = v.size() == 1 ? glm::vec3(v[0]) : glm::vec3(v[0], v[1], v[2]);
     for (int i = 0; i < 3; ++i)
-        if (!std::isfinite(c[i]) || c[i] < 0.0f) throwBadInput(std::string(option) + ": must be finite and >= 0, got '" + text + "'");
+        if (!std::isfinite(c[i]) || c[i] < 0.0f)
+            throwBadInput(std::string(option) + ": must be finite and >= 0, got '" + text + "'");
     return c;
 }
 

@@ -61,15 +61,16 @@ std::vector<PassStats> TimingTable::stats() const {
 }
 
 void TimingTable::print(std::FILE* out) const {
-    std::fprintf(out, "%-24s %7s %9s %9s %9s %9s %9s %7s\n", "pass", "frames", "mean ms", "median", "p95", "min", "max", "share");
+    std::fprintf(out, "%-24s %7s %9s %9s %9s %9s %9s %7s\n", "pass", "frames", "mean ms", "median", "p95", "min", "max",
+                 "share");
     for (const auto& s : stats()) {
         std::string mark = s.skipped ? " (skipped in " + std::to_string(s.skipped) + ")" : "";
         if (s.name == "frame (CPU)")
-            std::fprintf(out, "%-24s %7zu %9.3f %9.3f %9.3f %9.3f %9.3f %7s\n", s.name.c_str(), s.frames, s.mean, s.median, s.p95, s.min,
-                         s.max, "");
+            std::fprintf(out, "%-24s %7zu %9.3f %9.3f %9.3f %9.3f %9.3f %7s\n", s.name.c_str(), s.frames, s.mean,
+                         s.median, s.p95, s.min, s.max, "");
         else
-            std::fprintf(out, "%-24s %7zu %9.3f %9.3f %9.3f %9.3f %9.3f %6.1f%%%s\n", s.name.c_str(), s.frames, s.mean, s.median, s.p95,
-                         s.min, s.max, 100.0 * s.share, mark.c_str());
+            std::fprintf(out, "%-24s %7zu %9.3f %9.3f %9.3f %9.3f %9.3f %6.1f%%%s\n", s.name.c_str(), s.frames, s.mean,
+                         s.median, s.p95, s.min, s.max, 100.0 * s.share, mark.c_str());
     }
 }
 

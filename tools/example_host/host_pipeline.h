@@ -14,9 +14,9 @@ constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;  // every host depth ima
 struct MeshPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::span<const uint32_t> vertexShader;
-    std::span<const uint32_t> fragmentShader;     // empty: depth only
-    bool normals = false;                         // also feed the normal, at location 1
-    VkFormat colorFormat = VK_FORMAT_UNDEFINED;   // UNDEFINED: no colour attachment
+    std::span<const uint32_t> fragmentShader;    // empty: depth only
+    bool normals = false;                        // also feed the normal, at location 1
+    VkFormat colorFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no colour attachment
     bool depthWrite = true;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     float biasConstant = 0.0f, biasSlope = 0.0f;  // depth bias, on when either is non-zero

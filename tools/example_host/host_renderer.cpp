@@ -26,7 +26,8 @@ MeshSet::MeshSet(const Device& device, const Scene& scene, tavs::VolumetricPass*
                 std::memcpy(v + 6 * i, &p.positions[3 * i], 3 * sizeof(float));
                 std::memcpy(v + 6 * i + 3, &p.normals[3 * i], 3 * sizeof(float));
             }
-            meshes_.back().indices = device.createBuffer(p.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+            meshes_.back().indices =
+                device.createBuffer(p.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
             std::memcpy(meshes_.back().indices.mapped, p.indices.data(), p.indices.size() * sizeof(uint32_t));
             meshes_.back().indexCount = uint32_t(p.indices.size());
             if (pass) {
@@ -37,7 +38,8 @@ MeshSet::MeshSet(const Device& device, const Scene& scene, tavs::VolumetricPass*
                 desc.indices = p.indices.data();
                 desc.indexCount = uint32_t(p.indices.size());
                 const tavs::Status s = pass->registerMesh(desc, &meshes_.back().id);
-                if (s != tavs::Status::Ok) throw std::runtime_error(std::string("tavs registerMesh: ") + tavs::statusName(s));
+                if (s != tavs::Status::Ok)
+                    throw std::runtime_error(std::string("tavs registerMesh: ") + tavs::statusName(s));
             }
         }
     } catch (...) {
@@ -114,9 +116,10 @@ namespace {
 
 // The camera depth image: rendered by the pre-pass, sampled by tavs, copied out by tests.
 Image createDepthImage(const Device& device, uint32_t width, uint32_t height) {
-    return device.createImage(kDepthFormat, width, height,
-                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                              VK_IMAGE_ASPECT_DEPTH_BIT);
+    return device.createImage(
+        kDepthFormat, width, height,
+        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+        VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 }  // namespace
@@ -138,7 +141,8 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
         meshes_ = std::make_unique<MeshSet>(device, scene, pass_.get());
         prepass_ = std::make_unique<DepthPrepass>(device);
         if (options.shadow != ShadowSource::Tavs)
-            shadowMapper_ = std::make_unique<ShadowMapper>(device, scene, options.shadowMapSize, options.shadow == ShadowSource::HostReversedZ);
+            shadowMapper_ = std::make_unique<ShadowMapper>(device, scene, options.shadowMapSize,
+                                                           options.shadow == ShadowSource::HostReversedZ);
         restoreShadowLayout_ = options.restoreShadowLayout;
         depth_ = createDepthImage(device, width_, height_);
         VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

@@ -73,7 +73,7 @@ enum class ShadowSource { Tavs, Host, HostReversedZ };
 struct HostOptions {
     uint32_t width = 256, height = 256;
     uint32_t framesInFlight = 2;
-    tavs::Settings settings;  // width / height filled from the above
+    tavs::Settings settings;                           // width / height filled from the above
     const VkAllocationCallbacks* allocator = nullptr;  // handed to tavs (HostDevice::allocator)
     ShadowSource shadow = ShadowSource::Host;
     uint32_t shadowMapSize = 1024;
@@ -104,7 +104,8 @@ public:
     tavs::FrameInputs inputs(double t);
     // Records depth pre-pass + tavs (with `in`) into this slot's command buffer and submits it. Returns
     // tavs's status (the frame is still submitted, without tavs, when record() fails).
-    tavs::Status frame(const tavs::FrameInputs& in, tavs::FrameOutputs* out = nullptr, const FrameHooks* hooks = nullptr);
+    tavs::Status frame(const tavs::FrameInputs& in, tavs::FrameOutputs* out = nullptr,
+                       const FrameHooks* hooks = nullptr);
     // Waits until the next frame's slot is free (its previous submission finished): a windowed host
     // calls it before acquiring a swapchain image with that slot's semaphore.
     void waitForSlot() const;

@@ -48,11 +48,12 @@ View accessorView(const tinygltf::Model& m, int index, int wantType) {
     const std::vector<unsigned char>& buf = m.buffers[size_t(bv.buffer)].data;
     const size_t elem = componentSize(a.componentType) * size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
     const size_t stride = bv.byteStride ? bv.byteStride : elem;
-    if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset) fail("buffer view outside its buffer");
+    if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset)
+        fail("buffer view outside its buffer");
     if (a.count == 0) return {nullptr, 0, stride, a.componentType};
     // Last element's end = byteOffset + (count - 1) * stride + elem, checked without overflow.
-    if (stride < elem || a.byteOffset > bv.byteLength || (a.count - 1) > (bv.byteLength - a.byteOffset - elem) / stride ||
-        bv.byteLength - a.byteOffset < elem)
+    if (stride < elem || a.byteOffset > bv.byteLength ||
+        (a.count - 1) > (bv.byteLength - a.byteOffset - elem) / stride || bv.byteLength - a.byteOffset < elem)
         fail("accessor " + std::to_string(index) + " outside its buffer view");
     return {buf.data() + bv.byteOffset + a.byteOffset, a.count, stride, a.componentType};
 }
@@ -61,7 +62,8 @@ std::vector<float> readFloats(const tinygltf::Model& m, int index, int type, int
     const View v = accessorView(m, index, type);
     if (v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("expected float accessor");
     std::vector<float> out(v.count * size_t(n));
-    for (size_t i = 0; i < v.count; ++i) std::memcpy(&out[i * size_t(n)], v.data + i * v.stride, sizeof(float) * size_t(n));
+    for (size_t i = 0; i < v.count; ++i)
+        std::memcpy(&out[i * size_t(n)], v.data + i * v.stride, sizeof(float) * size_t(n));
     for (float f : out)
         if (!std::isfinite(f)) fail("non-finite value in accessor " + std::to_string(index));
     return out;
@@ -74,7 +76,12 @@ std::vector<uint32_t> readIndices(const tinygltf::Model& m, int index, size_t ve
         const unsigned char* p = v.data + i * v.stride;
         switch (v.componentType) {
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = *p; break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p, 2); out[i] = s; break; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                uint16_t s;
+                std::memcpy(&s, p, 2);
+                out[i] = s;
+                break;
+            }
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&out[i], p, 4); break;
             default: fail("index accessor must be unsigned");
         }
@@ -108,7 +115,8 @@ Primitive loadPrimitive(const tinygltf::Model& m, const tinygltf::Primitive& p) 
 glm::vec3 coefficient(const tinygltf::Value& v) {
     if (v.IsNumber()) return glm::vec3(float(v.GetNumberAsDouble()));
     if (v.IsArray() && v.ArrayLen() == 3)
-        return glm::vec3(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()), float(v.Get(2).GetNumberAsDouble()));
+        return glm::vec3(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()),
+                         float(v.Get(2).GetNumberAsDouble()));
     fail("medium coefficients must be a number or 3 numbers");
 }
 
@@ -117,8 +125,14 @@ void loadMedium(const tinygltf::Value& extras, tavs::Medium& medium) {
     const tinygltf::Value& t = extras.Get("tavs");
     if (!t.IsObject() || !t.Has("medium")) return;
     const tinygltf::Value& med = t.Get("medium");
-    if (med.Has("sigma_a")) { const glm::vec3 a = coefficient(med.Get("sigma_a")); std::memcpy(medium.sigmaA, &a, sizeof a); }
-    if (med.Has("sigma_s")) { const glm::vec3 s = coefficient(med.Get("sigma_s")); std::memcpy(medium.sigmaS, &s, sizeof s); }
+    if (med.Has("sigma_a")) {
+        const glm::vec3 a = coefficient(med.Get("sigma_a"));
+        std::memcpy(medium.sigmaA, &a, sizeof a);
+    }
+    if (med.Has("sigma_s")) {
+        const glm::vec3 s = coefficient(med.Get("sigma_s"));
+        std::memcpy(medium.sigmaS, &s, sizeof s);
+    }
     if (med.Has("g")) medium.g = float(med.Get("g").GetNumberAsDouble());
 }
 
@@ -149,7 +163,8 @@ Scene loadScene(const std::string& path) {
     tinygltf::Model m;
     std::string err, warn;
     const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-    const bool ok = binary ? loader.LoadBinaryFromFile(&m, &err, &warn, path) : loader.LoadASCIIFromFile(&m, &err, &warn, path);
+    const bool ok =
+        binary ? loader.LoadBinaryFromFile(&m, &err, &warn, path) : loader.LoadASCIIFromFile(&m, &err, &warn, path);
     if (!ok) fail(path + ": " + err);
 
     Scene s;
@@ -167,10 +182,12 @@ Scene loadScene(const std::string& path) {
             n.hasMatrix = true;
             for (int k = 0; k < 16; ++k) glm::value_ptr(n.matrix)[k] = float(gn.matrix[size_t(k)]);
         }
-        if (gn.translation.size() == 3) n.translation = glm::vec3(float(gn.translation[0]), float(gn.translation[1]), float(gn.translation[2]));
+        if (gn.translation.size() == 3)
+            n.translation = glm::vec3(float(gn.translation[0]), float(gn.translation[1]), float(gn.translation[2]));
         if (gn.scale.size() == 3) n.scale = glm::vec3(float(gn.scale[0]), float(gn.scale[1]), float(gn.scale[2]));
         if (gn.rotation.size() == 4)
-            n.rotation = glm::quat(float(gn.rotation[3]), float(gn.rotation[0]), float(gn.rotation[1]), float(gn.rotation[2]));
+            n.rotation =
+                glm::quat(float(gn.rotation[3]), float(gn.rotation[0]), float(gn.rotation[1]), float(gn.rotation[2]));
         for (int c : gn.children) {
             if (c < 0 || size_t(c) >= m.nodes.size() || s.nodes[size_t(c)].parent >= 0) fail("bad node hierarchy");
             s.nodes[size_t(c)].parent = int(i);
@@ -180,7 +197,8 @@ Scene loadScene(const std::string& path) {
             for (size_t p = 0; p < m.meshes[size_t(gn.mesh)].primitives.size(); ++p)
                 s.draws.push_back({uint32_t(primitiveBase[size_t(gn.mesh)] + int(p)), uint32_t(i)});
         }
-        if (gn.camera >= 0 && !haveCamera && size_t(gn.camera) < m.cameras.size() && m.cameras[size_t(gn.camera)].type == "perspective") {
+        if (gn.camera >= 0 && !haveCamera && size_t(gn.camera) < m.cameras.size() &&
+            m.cameras[size_t(gn.camera)].type == "perspective") {
             const auto& pc = m.cameras[size_t(gn.camera)].perspective;
             s.cameraNode = uint32_t(i);
             s.yfov = float(pc.yfov);
@@ -205,7 +223,8 @@ Scene loadScene(const std::string& path) {
             haveLight = true;
         }
     }
-    if (!haveCamera || !haveLight) fail(path + ": the example host needs a perspective camera and a spot or directional light");
+    if (!haveCamera || !haveLight)
+        fail(path + ": the example host needs a perspective camera and a spot or directional light");
     const int sceneIndex = m.defaultScene >= 0 ? m.defaultScene : 0;
     if (size_t(sceneIndex) < m.scenes.size()) loadMedium(m.scenes[size_t(sceneIndex)].extras, s.medium);
 
@@ -217,16 +236,24 @@ Scene loadScene(const std::string& path) {
             const auto& smp = anim.samplers[size_t(gc.sampler)];
             Channel ch;
             ch.node = uint32_t(gc.target_node);
-            if (gc.target_path == "translation") ch.path = Channel::Path::Translation;
-            else if (gc.target_path == "rotation") ch.path = Channel::Path::Rotation;
-            else if (gc.target_path == "scale") ch.path = Channel::Path::Scale;
-            else continue;  // weights: no morph targets here
-            if (smp.interpolation == "STEP") ch.step = true;
-            else if (smp.interpolation != "LINEAR" && !smp.interpolation.empty()) fail("only LINEAR and STEP animation is supported");
+            if (gc.target_path == "translation")
+                ch.path = Channel::Path::Translation;
+            else if (gc.target_path == "rotation")
+                ch.path = Channel::Path::Rotation;
+            else if (gc.target_path == "scale")
+                ch.path = Channel::Path::Scale;
+            else
+                continue;  // weights: no morph targets here
+            if (smp.interpolation == "STEP")
+                ch.step = true;
+            else if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
+                fail("only LINEAR and STEP animation is supported");
             ch.times = readFloats(m, smp.input, TINYGLTF_TYPE_SCALAR, 1);
             const bool rot = ch.path == Channel::Path::Rotation;
-            const std::vector<float> v = readFloats(m, smp.output, rot ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, rot ? 4 : 3);
-            if (ch.times.empty() || v.size() != ch.times.size() * (rot ? 4u : 3u)) fail("animation keys and values differ");
+            const std::vector<float> v =
+                readFloats(m, smp.output, rot ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, rot ? 4 : 3);
+            if (ch.times.empty() || v.size() != ch.times.size() * (rot ? 4u : 3u))
+                fail("animation keys and values differ");
             for (size_t k = 0; k < ch.times.size(); ++k)
                 ch.values.push_back(rot ? glm::make_vec4(&v[4 * k]) : glm::vec4(glm::make_vec3(&v[3 * k]), 0.0f));
             s.duration = std::max(s.duration, ch.times.back());

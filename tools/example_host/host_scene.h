@@ -17,9 +17,9 @@
 namespace host {
 
 struct Primitive {
-    std::vector<float> positions;  // xyz per vertex, node-local
-    std::vector<float> normals;    // xyz per vertex
-    std::vector<uint32_t> indices; // triangle list
+    std::vector<float> positions;             // xyz per vertex, node-local
+    std::vector<float> normals;               // xyz per vertex
+    std::vector<uint32_t> indices;            // triangle list
     glm::vec4 color{0.8f, 0.8f, 0.8f, 1.0f};  // baseColorFactor
 };
 
@@ -40,7 +40,7 @@ struct Node {
 struct Channel {
     uint32_t node = 0;
     enum class Path { Translation, Rotation, Scale } path = Path::Translation;
-    bool step = false;            // STEP, else LINEAR
+    bool step = false;  // STEP, else LINEAR
     std::vector<float> times;
     std::vector<glm::vec4> values;  // xyz or quaternion xyzw
 };
@@ -55,7 +55,7 @@ struct Scene {
     uint32_t cameraNode = 0;
     float yfov = 0.8f, znear = 0.05f, zfar = 100.0f;
     uint32_t lightNode = 0;
-    tavs::Light light;    // position / direction filled in by worldLight()
+    tavs::Light light;  // position / direction filled in by worldLight()
     tavs::Medium medium;
 
     std::vector<glm::mat4> worldTransforms(double t) const;

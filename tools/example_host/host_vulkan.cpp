@@ -8,11 +8,12 @@ namespace host {
 
 void check(VkResult r, const char* call, const char* file, int line) {
     if (r != VK_SUCCESS)
-        throw std::runtime_error(std::string(call) + " failed with VkResult " + std::to_string(int(r)) + " at " + file + ":" +
-                                 std::to_string(line));
+        throw std::runtime_error(std::string(call) + " failed with VkResult " + std::to_string(int(r)) + " at " + file +
+                                 ":" + std::to_string(line));
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL Device::messenger(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+VKAPI_ATTR VkBool32 VKAPI_CALL Device::messenger(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                 VkDebugUtilsMessageTypeFlagsEXT,
                                                  const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
         static_cast<Device*>(user)->errors_.fetch_add(1);
@@ -28,7 +29,8 @@ Device::Device(const DeviceOptions& o) {
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = enables;
     VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT, &features};
-    mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mci.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
     mci.pfnUserCallback = &Device::messenger;
     mci.pUserData = this;
@@ -71,7 +73,8 @@ Device::Device(const DeviceOptions& o) {
             for (uint32_t i = 0; i < nf; ++i) {
                 if (!(fam[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) || fam[i].timestampValidBits == 0) continue;
                 if (o.familyOk && !o.familyOk(instance_, pd, i)) continue;
-                const uint32_t score = 1 + (!o.preferredDevice.empty() && std::strstr(p.deviceName, o.preferredDevice.c_str()) ? 1 : 0);
+                const uint32_t score =
+                    1 + (!o.preferredDevice.empty() && std::strstr(p.deviceName, o.preferredDevice.c_str()) ? 1 : 0);
                 if (score > bestScore) {
                     bestScore = score;
                     physical_ = pd;
@@ -149,7 +152,9 @@ tavs::HostDevice Device::hostDevice(uint32_t framesInFlight) const {
 VkDeviceMemory Device::allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) const {
     VkPhysicalDeviceMemoryProperties mp{};
     vkGetPhysicalDeviceMemoryProperties(physical_, &mp);
-    auto suitable = [&](uint32_t i) { return (req.memoryTypeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags; };
+    auto suitable = [&](uint32_t i) {
+        return (req.memoryTypeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & flags) == flags;
+    };
     uint32_t type = 0;
     while (type < mp.memoryTypeCount && !suitable(type)) ++type;
     if (type == mp.memoryTypeCount) throw std::runtime_error("no suitable memory type");
@@ -161,7 +166,8 @@ VkDeviceMemory Device::allocate(const VkMemoryRequirements& req, VkMemoryPropert
     return memory;
 }
 
-Image Device::createImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage, VkImageAspectFlags aspect) const {
+Image Device::createImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
+                          VkImageAspectFlags aspect) const {
     Image img;
     img.format = format;
     img.width = width;
@@ -278,8 +284,9 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
     vkCmdPipelineBarrier2(cmd, &di);
 }
 
-std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height, uint32_t bytesPerTexel,
-                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height,
+                               uint32_t bytesPerTexel, VkImageLayout layout, VkPipelineStageFlags2 stage,
+                               VkAccessFlags2 access) {
     const VkDeviceSize bytes = VkDeviceSize(width) * height * bytesPerTexel;
     Buffer staging = device.createBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     std::vector<uint8_t> out(static_cast<size_t>(bytes));
@@ -287,14 +294,15 @@ std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t wid
         device.submitAndWait([&](VkCommandBuffer cmd) {
             // Wait for whatever wrote the image (its writes made visible to `stage` reads, as tavs does),
             // copy, and leave it in its layout for the next frame.
-            imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                         access | VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         stage | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, access | VK_ACCESS_2_MEMORY_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.imageExtent = {width, height, 1};
             vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
-            imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         0, stage, access);
+            imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+                         VK_PIPELINE_STAGE_2_COPY_BIT, 0, stage, access);
             VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
             mb.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
             mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -314,9 +322,10 @@ std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t wid
     return out;
 }
 
-std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height, VkImageLayout layout,
-                               VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
-    const std::vector<uint8_t> bytes = readImage(device, image, width, height, 4 * sizeof(float), layout, stage, access);
+std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height,
+                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+    const std::vector<uint8_t> bytes =
+        readImage(device, image, width, height, 4 * sizeof(float), layout, stage, access);
     std::vector<float> out(bytes.size() / sizeof(float));
     std::memcpy(out.data(), bytes.data(), bytes.size());
     return out;

@@ -24,7 +24,7 @@ struct DeviceOptions {
     bool swapchain = false;                       // enable VK_KHR_swapchain
     // Queue family filter (presentation support, for a windowed host); null = any graphics family.
     std::function<bool(VkInstance, VkPhysicalDevice, uint32_t)> familyOk;
-    std::string preferredDevice = "llvmpipe";     // substring of deviceName, preferred when present
+    std::string preferredDevice = "llvmpipe";  // substring of deviceName, preferred when present
 };
 
 struct Image {
@@ -62,7 +62,8 @@ public:
     // What tavs::createPass needs from this device.
     tavs::HostDevice hostDevice(uint32_t framesInFlight) const;
 
-    Image createImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage, VkImageAspectFlags aspect) const;
+    Image createImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
+                      VkImageAspectFlags aspect) const;
     void destroy(Image& image) const;
     Buffer createBuffer(VkDeviceSize size, VkBufferUsageFlags usage) const;  // host-visible (an example: no staging)
     void destroy(Buffer& buffer) const;
@@ -97,10 +98,11 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 
 // Copies a 2D colour image of `bytesPerTexel`-byte texels (in `layout`, readable by `stage`/`access`
 // reads, left there) to host memory, row 0 at the top; waits for the device.
-std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height, uint32_t bytesPerTexel,
-                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access);
+std::vector<uint8_t> readImage(const Device& device, VkImage image, uint32_t width, uint32_t height,
+                               uint32_t bytesPerTexel, VkImageLayout layout, VkPipelineStageFlags2 stage,
+                               VkAccessFlags2 access);
 // readImage of an RGBA32F image, as floats.
-std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height, VkImageLayout layout,
-                               VkPipelineStageFlags2 stage, VkAccessFlags2 access);
+std::vector<float> readRgba32f(const Device& device, VkImage image, uint32_t width, uint32_t height,
+                               VkImageLayout layout, VkPipelineStageFlags2 stage, VkAccessFlags2 access);
 
 }  // namespace host

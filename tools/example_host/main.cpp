@@ -28,13 +28,16 @@ bool writePfm(const std::string& path, const std::vector<float>& rgba, uint32_t 
     std::fprintf(f, "PF\n%u %u\n-1.0\n", w, h);  // little-endian; PFM rows run bottom to top
     bool ok = true;
     for (uint32_t y = h; y-- > 0;)
-        for (uint32_t x = 0; x < w; ++x) ok = ok && std::fwrite(&rgba[(size_t(y) * w + x) * 4], sizeof(float), 3, f) == 3;
+        for (uint32_t x = 0; x < w; ++x)
+            ok = ok && std::fwrite(&rgba[(size_t(y) * w + x) * 4], sizeof(float), 3, f) == 3;
     return std::fclose(f) == 0 && ok;
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: tavs-example-host [--scene FILE.glb] [--size WxH] [--frames N] [--fps F] "
-                         "[--method full|hybrid|temporal] [--shadow host|host-reversed-z|tavs] [--validation] [--out scatter.pfm]\n");
+    std::fprintf(
+        stderr,
+        "usage: tavs-example-host [--scene FILE.glb] [--size WxH] [--frames N] [--fps F] "
+        "[--method full|hybrid|temporal] [--shadow host|host-reversed-z|tavs] [--validation] [--out scatter.pfm]\n");
     return 2;
 }
 
@@ -50,11 +53,16 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool more = i + 1 < argc;
-        if (a == "--scene" && more) scenePath = argv[++i];
-        else if (a == "--out" && more) out = argv[++i];
-        else if (a == "--frames" && more) frames = std::atoi(argv[++i]);
-        else if (a == "--fps" && more) fps = std::atof(argv[++i]);
-        else if (a == "--validation") validation = true;
+        if (a == "--scene" && more)
+            scenePath = argv[++i];
+        else if (a == "--out" && more)
+            out = argv[++i];
+        else if (a == "--frames" && more)
+            frames = std::atoi(argv[++i]);
+        else if (a == "--fps" && more)
+            fps = std::atof(argv[++i]);
+        else if (a == "--validation")
+            validation = true;
         else if (a == "--size" && more) {
             if (!host::parseSize(argv[++i], options.width, options.height)) return usage();
         } else if (a == "--method" && more) {
@@ -63,11 +71,16 @@ int main(int argc, char** argv) {
             options.settings.method = *m;
         } else if (a == "--shadow" && more) {
             const std::string m = argv[++i];
-            if (m == "host") options.shadow = host::ShadowSource::Host;
-            else if (m == "host-reversed-z") options.shadow = host::ShadowSource::HostReversedZ;
-            else if (m == "tavs") options.shadow = host::ShadowSource::Tavs;
-            else return usage();
-        } else return usage();
+            if (m == "host")
+                options.shadow = host::ShadowSource::Host;
+            else if (m == "host-reversed-z")
+                options.shadow = host::ShadowSource::HostReversedZ;
+            else if (m == "tavs")
+                options.shadow = host::ShadowSource::Tavs;
+            else
+                return usage();
+        } else
+            return usage();
     }
     if (frames < 1 || !(fps > 0.0)) return usage();
     host::Scene scene;
@@ -99,11 +112,12 @@ int main(int argc, char** argv) {
             tavs::PassTiming t[32];
             uint32_t n = 0;
             if (app.pass().lastTimings(t, 32, &n) == tavs::Status::Ok)
-                for (uint32_t i = 0; i < n && i < 32; ++i) std::printf("%-24s %8.3f ms\n", t[i].name, t[i].milliseconds);
+                for (uint32_t i = 0; i < n && i < 32; ++i)
+                    std::printf("%-24s %8.3f ms\n", t[i].name, t[i].milliseconds);
         }
         errors = device.validationErrors();
-        std::printf("%s: %d frames %ux%u on %s, scatter written to %s\n", argv[0], frames, options.width, options.height,
-                    device.deviceName().c_str(), out.c_str());
+        std::printf("%s: %d frames %ux%u on %s, scatter written to %s\n", argv[0], frames, options.width,
+                    options.height, device.deviceName().c_str(), out.c_str());
         if (errors) {
             std::fprintf(stderr, "tavs-example-host: error: %u validation errors\n", errors);
             return 1;

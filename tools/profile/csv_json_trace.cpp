@@ -19,8 +19,10 @@ using nlohmann::json;
 json rgb(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 json statsJson(const tools::PassStats& s) {
-    return {{"frames", s.frames}, {"skipped_frames", s.skipped}, {"mean_ms", s.mean}, {"median_ms", s.median}, {"p95_ms", s.p95},
-            {"min_ms", s.min},    {"max_ms", s.max},             {"share", s.share}};
+    return {{"frames", s.frames}, {"skipped_frames", s.skipped},
+            {"mean_ms", s.mean},  {"median_ms", s.median},
+            {"p95_ms", s.p95},    {"min_ms", s.min},
+            {"max_ms", s.max},    {"share", s.share}};
 }
 
 std::string fmt(double v) {
@@ -43,8 +45,9 @@ json deviceJson(const vk::DeviceInfo& d) {
     return {{"name", d.deviceName},
             {"driver_name", d.driverName},
             {"driver_info", d.driverInfo},
-            {"api_version", std::to_string(VK_API_VERSION_MAJOR(d.apiVersion)) + "." + std::to_string(VK_API_VERSION_MINOR(d.apiVersion)) +
-                                "." + std::to_string(VK_API_VERSION_PATCH(d.apiVersion))},
+            {"api_version", std::to_string(VK_API_VERSION_MAJOR(d.apiVersion)) + "." +
+                                std::to_string(VK_API_VERSION_MINOR(d.apiVersion)) + "." +
+                                std::to_string(VK_API_VERSION_PATCH(d.apiVersion))},
             {"timestamp_period_ns", d.timestampPeriod},
             {"timestamp_valid_bits", d.timestampValidBits}};
 }
@@ -71,7 +74,8 @@ std::string framesCsv(const RunResult& run) {
     std::string out = "frame,pass,begin_ms,end_ms,ms\n";
     for (const auto& f : run.frames)
         for (const auto& p : f.gpu.passes)
-            out += std::to_string(f.frame) + "," + csvField(p.name) + "," + fmt(p.beginMs) + "," + fmt(p.endMs) + "," + fmt(p.ms()) + "\n";
+            out += std::to_string(f.frame) + "," + csvField(p.name) + "," + fmt(p.beginMs) + "," + fmt(p.endMs) + "," +
+                   fmt(p.ms()) + "\n";
     return out;
 }
 
@@ -94,26 +98,27 @@ json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summa
     for (const auto& s : summary.passes) {
         json p = statsJson(s);
         p["name"] = s.name;
-        if (s.name == "frame (GPU)") j["gpu_frame"] = p;
-        else if (s.name == "frame (CPU)") j["cpu_frame"] = p;
-        else passes.push_back(p);
+        if (s.name == "frame (GPU)")
+            j["gpu_frame"] = p;
+        else if (s.name == "frame (CPU)")
+            j["cpu_frame"] = p;
+        else
+            passes.push_back(p);
     }
     j["passes"] = passes;
     const auto& a = summary.attribution;
-    j["attribution"] = {{"timed_frames", a.frames},
-                        {"untimed_frames", a.untimedFrames},
-                        {"pass_sum_ms", statsJson(a.passSum)},
-                        {"gpu_gap_ms", statsJson(a.gpuGap)},
-                        {"cpu_gap_ms", statsJson(a.cpuGap)},
-                        {"coverage", a.coverage},
-                        {"passes_overlap", a.overlap}};
+    j["attribution"] = {
+        {"timed_frames", a.frames},          {"untimed_frames", a.untimedFrames}, {"pass_sum_ms", statsJson(a.passSum)},
+        {"gpu_gap_ms", statsJson(a.gpuGap)}, {"cpu_gap_ms", statsJson(a.cpuGap)}, {"coverage", a.coverage},
+        {"passes_overlap", a.overlap}};
     json frames = json::array();
     for (const auto& f : run.frames) {
         double sum = 0.0;
         for (const auto& p : f.gpu.passes) sum += p.ms();
         json skipped = json::array();
         for (const auto& s : summary.passes)
-            if (s.name.rfind("frame (", 0) != 0 && std::find(f.plan.begin(), f.plan.end(), s.name) == f.plan.end()) skipped.push_back(s.name);
+            if (s.name.rfind("frame (", 0) != 0 && std::find(f.plan.begin(), f.plan.end(), s.name) == f.plan.end())
+                skipped.push_back(s.name);
         frames.push_back({{"frame", f.frame},
                           {"time", f.time},
                           {"timed", f.timed},
@@ -145,7 +150,8 @@ json traceJson(const RunInfo& info, const RunResult& run) {
     meta("process_name", kCpuPid, -1, "CPU: tavs-profile");
     meta("thread_name", kGpuPid, kGpuFrameTid, "GPU frames");
     meta("thread_name", kCpuPid, kCpuTid, "record / submit / wait");
-    auto complete = [&](const std::string& name, const char* cat, int pid, int tid, double startMs, double durMs, json args) {
+    auto complete = [&](const std::string& name, const char* cat, int pid, int tid, double startMs, double durMs,
+                        json args) {
         ev.push_back({{"ph", "X"},
                       {"name", name},
                       {"cat", cat},
@@ -161,7 +167,8 @@ json traceJson(const RunInfo& info, const RunResult& run) {
         const std::string fn = "frame " + std::to_string(f.frame);
         complete(fn + " record", "cpu", kCpuPid, kCpuTid, f.recordStartMs, f.recordMs, {{"frame", f.frame}});
         complete(fn + " submit", "cpu", kCpuPid, kCpuTid, f.submitStartMs, f.submitMs, {{"frame", f.frame}});
-        complete(fn + " wait", "cpu", kCpuPid, kCpuTid, f.waitStartMs, f.waitMs, {{"frame", f.frame}, {"cpu_ms", f.cpuMs()}});
+        complete(fn + " wait", "cpu", kCpuPid, kCpuTid, f.waitStartMs, f.waitMs,
+                 {{"frame", f.frame}, {"cpu_ms", f.cpuMs()}});
         if (!f.timed) continue;
         const double base = std::max(f.submitStartMs + f.submitMs, gpuCursor);
         complete(fn, "gpu", kGpuPid, kGpuFrameTid, base, f.gpu.gpuMs, {{"frame", f.frame}, {"gpu_ms", f.gpu.gpuMs}});
@@ -171,14 +178,17 @@ json traceJson(const RunInfo& info, const RunResult& run) {
             while (lane < laneEnd.size() && laneEnd[lane] > b + kAttributionEpsilonMs) ++lane;
             if (lane == laneEnd.size()) {
                 laneEnd.push_back(0.0);
-                meta("thread_name", kGpuPid, int(2 + lane), lane == 0 ? "GPU passes" : "GPU passes (overlap " + std::to_string(lane) + ")");
+                meta("thread_name", kGpuPid, int(2 + lane),
+                     lane == 0 ? "GPU passes" : "GPU passes (overlap " + std::to_string(lane) + ")");
             }
             laneEnd[lane] = base + p.endMs;
             complete(p.name, "gpu", kGpuPid, int(2 + lane), b, p.ms(), {{"frame", f.frame}, {"ms", p.ms()}});
         }
         gpuCursor = base + f.gpu.gpuMs;
     }
-    return {{"traceEvents", ev}, {"displayTimeUnit", "ms"}, {"otherData", {{"device", info.device->deviceName}, {"scene", info.scenePath}}}};
+    return {{"traceEvents", ev},
+            {"displayTimeUnit", "ms"},
+            {"otherData", {{"device", info.device->deviceName}, {"scene", info.scenePath}}}};
 }
 
 void writeJsonAtomic(const std::string& path, const nlohmann::json& j) { io::writeTextAtomic(path, j.dump(2) + "\n"); }

@@ -14,7 +14,8 @@ void prepareOutputPath(const std::string& path, const char* option) {
     if (fs::is_directory(p, ec)) throwBadInput(std::string(option) + ": " + path + " is a folder");
     if (p.has_parent_path()) {
         fs::create_directories(p.parent_path(), ec);
-        if (ec) throwBadInput(std::string(option) + ": cannot create " + p.parent_path().string() + ": " + ec.message());
+        if (ec)
+            throwBadInput(std::string(option) + ": cannot create " + p.parent_path().string() + ": " + ec.message());
     }
 }
 

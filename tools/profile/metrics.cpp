@@ -11,8 +11,8 @@
 
 namespace tavs::profile {
 
-ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<float>& reference, uint32_t width, uint32_t height,
-                           double tolerance) {
+ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<float>& reference, uint32_t width,
+                           uint32_t height, double tolerance) {
     const size_t n = size_t(width) * height;
     if (image.size() != n * 4 || reference.size() != n * 4) throwRuntime("compareImages: image sizes differ");
     ErrorMetrics m;
@@ -39,7 +39,8 @@ ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<fl
     const float fail = float(tolerance * peakScale);
     OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, fail, fail, roi, 1);
     // OIIO 2.4 also sets `error` when pixels fail the threshold; only an error without failures is one.
-    if (r.error && r.nfail == 0) throwRuntime("image comparison failed: " + a.geterror() + b.geterror() + OIIO::geterror());
+    if (r.error && r.nfail == 0)
+        throwRuntime("image comparison failed: " + a.geterror() + b.geterror() + OIIO::geterror());
     m.rmseRel = r.rms_error / meanScale;
     m.maxAbsRel = r.maxerror / peakScale;
     m.psnrDb = r.rms_error > 0.0 ? 20.0 * std::log10(peakScale / r.rms_error) : std::numeric_limits<double>::infinity();

@@ -10,13 +10,13 @@ namespace tavs::profile {
 struct ErrorMetrics {
     double rmseRel = 0.0;
     double maxAbsRel = 0.0;
-    double psnrDb = 0.0;      // +inf when identical
+    double psnrDb = 0.0;  // +inf when identical
     double fracAboveTol = 0.0;
     double referenceMean = 0.0, referencePeak = 0.0;
 };
 
-ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<float>& reference, uint32_t width, uint32_t height,
-                           double tolerance);
+ErrorMetrics compareImages(const std::vector<float>& image, const std::vector<float>& reference, uint32_t width,
+                           uint32_t height, double tolerance);
 
 // Several compared frames: mean relative RMSE and fraction, worst max error, PSNR of the pooled RMSE.
 ErrorMetrics combine(const std::vector<ErrorMetrics>& perFrame);

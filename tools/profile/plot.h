@@ -10,13 +10,14 @@ namespace tavs::profile {
 
 struct PlotSeries {
     std::string label;
-    std::vector<std::pair<double, double>> points;  // (x, y); non-positive values cannot go on a log axis and are left out
+    std::vector<std::pair<double, double>>
+        points;  // (x, y); non-positive values cannot go on a log axis and are left out
 };
 
 struct PlotData {
     std::string title, xLabel, yLabel;
     std::vector<PlotSeries> series;
-    std::vector<std::pair<double, double>> front;   // Pareto-optimal points, any order
+    std::vector<std::pair<double, double>> front;  // Pareto-optimal points, any order
 };
 
 enum class PlotFormat { Png, Svg };

@@ -17,8 +17,10 @@ struct Color {
 };
 constexpr Color rgb(int r, int g, int b) { return {r / 255.0, g / 255.0, b / 255.0}; }
 
-constexpr Color kPalette[] = {rgb(31, 119, 180), rgb(214, 39, 40), rgb(44, 160, 44), rgb(148, 103, 189), rgb(255, 127, 14), rgb(23, 190, 207)};
-constexpr Color kGrid = rgb(225, 225, 225), kAxis = rgb(40, 40, 40), kText = rgb(20, 20, 20), kFront = rgb(90, 90, 90), kRing = rgb(0, 0, 0);
+constexpr Color kPalette[] = {rgb(31, 119, 180),  rgb(214, 39, 40),  rgb(44, 160, 44),
+                              rgb(148, 103, 189), rgb(255, 127, 14), rgb(23, 190, 207)};
+constexpr Color kGrid = rgb(225, 225, 225), kAxis = rgb(40, 40, 40), kText = rgb(20, 20, 20), kFront = rgb(90, 90, 90),
+                kRing = rgb(0, 0, 0);
 
 enum class Marker { Circle, Square, Triangle, Diamond, Ring };
 constexpr Marker kMarkers[] = {Marker::Circle, Marker::Square, Marker::Triangle, Marker::Diamond};
@@ -53,8 +55,10 @@ LogAxis makeAxis(double mn, double mx) {
 std::string tickLabel(double v) {
     const int e = int(std::floor(std::log10(v) + 1e-9));
     char buf[32];
-    if (e >= -2 && e <= 3) std::snprintf(buf, sizeof buf, "%g", v);
-    else std::snprintf(buf, sizeof buf, "%ge%d", std::round(v / std::pow(10.0, e)), e);
+    if (e >= -2 && e <= 3)
+        std::snprintf(buf, sizeof buf, "%g", v);
+    else
+        std::snprintf(buf, sizeof buf, "%ge%d", std::round(v / std::pow(10.0, e)), e);
     return buf;
 }
 
@@ -106,9 +110,11 @@ public:
     }
 
     // (x, y) is the anchor point at the text's vertical middle; vertical text reads bottom to top.
-    void text(double x, double y, const std::string& s, Anchor anchor, double size, bool bold = false, bool vertical = false) {
+    void text(double x, double y, const std::string& s, Anchor anchor, double size, bool bold = false,
+              bool vertical = false) {
         cairo_save(cr_);
-        cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+        cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                               bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
         cairo_set_font_size(cr_, size);
         cairo_text_extents_t te;
         cairo_text_extents(cr_, s.c_str(), &te);
@@ -172,7 +178,8 @@ void drawPlot(cairo_t* cr, const PlotData& data) {
     std::erase_if(front, [](auto p) { return !plottable(p); });
     std::sort(front.begin(), front.end());
     for (size_t i = 1; i < front.size(); ++i) {
-        const double x0 = px(front[i - 1].first), y0 = py(front[i - 1].second), x1 = px(front[i].first), y1 = py(front[i].second);
+        const double x0 = px(front[i - 1].first), y0 = py(front[i - 1].second), x1 = px(front[i].first),
+                     y1 = py(front[i].second);
         pen.line(x0, y0, x1, y0, kFront, 1.5, true);
         pen.line(x1, y0, x1, y1, kFront, 1.5, true);
     }
@@ -184,7 +191,8 @@ void drawPlot(cairo_t* cr, const PlotData& data) {
         std::vector<std::pair<double, double>> pts;
         for (auto p : s.points)
             if (plottable(p)) pts.push_back(p);
-        for (size_t k = 1; k < pts.size(); ++k) pen.line(px(pts[k - 1].first), py(pts[k - 1].second), px(pts[k].first), py(pts[k].second), col, 2);
+        for (size_t k = 1; k < pts.size(); ++k)
+            pen.line(px(pts[k - 1].first), py(pts[k - 1].second), px(pts[k].first), py(pts[k].second), col, 2);
         for (auto p : pts) pen.marker(px(p.first), py(p.second), shape, col, kMarkerRadius);
         pen.line(kLegendX, legendY, kLegendX + 24, legendY, col, 2);
         pen.marker(kLegendX + 12, legendY, shape, col, kMarkerRadius);

@@ -30,7 +30,8 @@ cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned in
 }
 
 void check(cairo_status_t status, const char* what) {
-    if (status != CAIRO_STATUS_SUCCESS) throwRuntime(std::string("plot: ") + what + ": " + cairo_status_to_string(status));
+    if (status != CAIRO_STATUS_SUCCESS)
+        throwRuntime(std::string("plot: ") + what + ": " + cairo_status_to_string(status));
 }
 
 void draw(cairo_surface_t* surface, const PlotData& data) {
@@ -52,7 +53,8 @@ PlotFormat plotFormatOf(const std::string& path, const char* option) {
 
 void requirePlotFormat(const std::string& path, PlotFormat expected, const char* option) {
     if (plotFormatOf(path, option) != expected)
-        throwBadInput(std::string(option) + ": expected a " + (expected == PlotFormat::Png ? ".png" : ".svg") + " file, got '" + path + "'");
+        throwBadInput(std::string(option) + ": expected a " + (expected == PlotFormat::Png ? ".png" : ".svg") +
+                      " file, got '" + path + "'");
 }
 
 std::string renderPlot(const PlotData& data, PlotFormat format) {
@@ -71,6 +73,8 @@ std::string renderPlot(const PlotData& data, PlotFormat format) {
     return bytes;
 }
 
-void writePlot(const std::string& path, const PlotData& data) { io::writeTextAtomic(path, renderPlot(data, plotFormatOf(path, "plot"))); }
+void writePlot(const std::string& path, const PlotData& data) {
+    io::writeTextAtomic(path, renderPlot(data, plotFormatOf(path, "plot")));
+}
 
 }  // namespace tavs::profile

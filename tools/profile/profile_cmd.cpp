@@ -16,11 +16,12 @@
 namespace tavs::profile {
 
 int profileCommand(int argc, char** argv) {
-    CLI::App app{"tavs-profile: per-pass GPU timing of tavs frames (two frames in flight).\n"
-                 "Renders frames k = 0..warmup+N-1 at t = k/fps, measures the last N, prints a table per pass.\n"
-                 "`tavs-profile sweep --help`: run time against error over a grid of settings.\n"
-                 "Exit codes: 0 success, 2 bad arguments or input, 1 runtime failure, 130 interrupted (Ctrl-C;\n"
-                 "everything measured so far is still written)."};
+    CLI::App app{
+        "tavs-profile: per-pass GPU timing of tavs frames (two frames in flight).\n"
+        "Renders frames k = 0..warmup+N-1 at t = k/fps, measures the last N, prints a table per pass.\n"
+        "`tavs-profile sweep --help`: run time against error over a grid of settings.\n"
+        "Exit codes: 0 success, 2 bad arguments or input, 1 runtime failure, 130 interrupted (Ctrl-C;\n"
+        "everything measured so far is still written)."};
     tools::SceneOptions so;
     tools::addSceneOptions(app, so);
     int frames = 100, warmup = 5;
@@ -28,10 +29,12 @@ int profileCommand(int argc, char** argv) {
     std::string csv, json, trace;
     bool progressFlag = false, quiet = false;
     app.add_option("--frames", frames, "measured frames N")->capture_default_str();
-    app.add_option("--warmup", warmup, "frames rendered before measuring (pipelines, caches, history)")->capture_default_str();
+    app.add_option("--warmup", warmup, "frames rendered before measuring (pipelines, caches, history)")
+        ->capture_default_str();
     app.add_option("--fps", fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
     app.add_option("--csv", csv, "write one row per frame and pass: frame,pass,begin_ms,end_ms,ms");
-    app.add_option("--json", json, "write the summary (device, settings, scene hash, per-pass statistics, attribution)");
+    app.add_option("--json", json,
+                   "write the summary (device, settings, scene hash, per-pass statistics, attribution)");
     app.add_option("--trace", trace, "write a Chrome trace-event JSON (chrome://tracing, ui.perfetto.dev)");
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
@@ -72,9 +75,10 @@ int profileCommand(int argc, char** argv) {
     if (!json.empty()) writeJsonAtomic(json, summaryJson(info, run, summary));
     if (!trace.empty()) writeJsonAtomic(trace, traceJson(info, run));
     if (!quiet) {
-        std::printf("tavs-profile: %zu/%d frame(s) (+%d warm-up) %ux%u, method %s, %u steps on %s (%s)%s\n", run.frames.size(), frames,
-                    warmup, info.settings.width, info.settings.height, so.method.c_str(), info.settings.steps,
-                    ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(), interrupted ? ", interrupted" : "");
+        std::printf("tavs-profile: %zu/%d frame(s) (+%d warm-up) %ux%u, method %s, %u steps on %s (%s)%s\n",
+                    run.frames.size(), frames, warmup, info.settings.width, info.settings.height, so.method.c_str(),
+                    info.settings.steps, ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(),
+                    interrupted ? ", interrupted" : "");
         printSummary(stdout, summary, run);
     }
     if (ctx->validationErrorCount() > 0) {
@@ -82,7 +86,8 @@ int profileCommand(int argc, char** argv) {
         return 1;
     }
     if (interrupted) {
-        std::fprintf(stderr, "tavs-profile: interrupted after %zu measured frame(s); partial results written\n", run.frames.size());
+        std::fprintf(stderr, "tavs-profile: interrupted after %zu measured frame(s); partial results written\n",
+                     run.frames.size());
         return kInterruptedExitCode;
     }
     return 0;

@@ -22,14 +22,16 @@ ReferenceKey referenceKey(const nlohmann::json& description) {
     return k;
 }
 
-std::string ReferenceCache::manifestPath(const ReferenceKey& key) const { return (fs::path(dir_) / ("ref-" + key.hash + ".json")).string(); }
+std::string ReferenceCache::manifestPath(const ReferenceKey& key) const {
+    return (fs::path(dir_) / ("ref-" + key.hash + ".json")).string();
+}
 
 std::string ReferenceCache::imagePath(const ReferenceKey& key, uint64_t frame) const {
     return (fs::path(dir_) / ("ref-" + key.hash + "-" + std::to_string(frame) + ".exr")).string();
 }
 
-std::optional<FrameImages> ReferenceCache::load(const ReferenceKey& key, const std::vector<uint64_t>& frames, uint32_t width,
-                                                uint32_t height) const {
+std::optional<FrameImages> ReferenceCache::load(const ReferenceKey& key, const std::vector<uint64_t>& frames,
+                                                uint32_t width, uint32_t height) const {
     std::ifstream f(manifestPath(key));
     if (!f) return std::nullopt;
     // A damaged or foreign entry is a cache miss, not an error: it is rendered again and replaced.

@@ -15,8 +15,8 @@ namespace tavs::profile {
 using FrameImages = std::map<uint64_t, std::vector<float>>;  // frame number -> RGBA float
 
 struct ReferenceKey {
-    std::string hash;      // hex FNV-1a 64 of the description
-    nlohmann::json what;   // the description: scene hash, image settings, AOV, frames, fps
+    std::string hash;     // hex FNV-1a 64 of the description
+    nlohmann::json what;  // the description: scene hash, image settings, AOV, frames, fps
 };
 ReferenceKey referenceKey(const nlohmann::json& description);
 
@@ -24,7 +24,8 @@ class ReferenceCache {
 public:
     explicit ReferenceCache(std::string dir) : dir_(std::move(dir)) {}
     // The cached images of those frames, if a complete entry for the key exists.
-    std::optional<FrameImages> load(const ReferenceKey& key, const std::vector<uint64_t>& frames, uint32_t width, uint32_t height) const;
+    std::optional<FrameImages> load(const ReferenceKey& key, const std::vector<uint64_t>& frames, uint32_t width,
+                                    uint32_t height) const;
     // Writes the images, then the manifest (last, atomically: its presence marks a complete entry).
     void store(const ReferenceKey& key, const FrameImages& images, uint32_t width, uint32_t height) const;
     std::string manifestPath(const ReferenceKey& key) const;

@@ -16,9 +16,9 @@ namespace tavs::profile {
 
 struct FrameRecord {
     uint64_t frame = 0;
-    double time = 0.0;               // animation time t = k / fps
-    std::vector<std::string> plan;   // passes that ran (the compiled plan), in execution order
-    vk::FrameTimings gpu;            // their GPU times; gpu.passes is empty when timed == false
+    double time = 0.0;              // animation time t = k / fps
+    std::vector<std::string> plan;  // passes that ran (the compiled plan), in execution order
+    vk::FrameTimings gpu;           // their GPU times; gpu.passes is empty when timed == false
     bool timed = false;
     double recordMs = 0, submitMs = 0, waitMs = 0;
     double cpuMs() const { return recordMs + submitMs + waitMs; }
@@ -35,7 +35,7 @@ struct RunConfig {
 };
 
 struct RunResult {
-    std::vector<FrameRecord> frames;    // measured frames only (warm-up frames are rendered, not kept)
+    std::vector<FrameRecord> frames;  // measured frames only (warm-up frames are rendered, not kept)
     int framesRequested = 0;
     bool interrupted = false;
     double wallMs = 0.0;

@@ -6,7 +6,7 @@ namespace tavs::profile {
 
 void installInterruptHandler();
 bool interruptRequested();
-void requestInterrupt();  // what the handler does (tests, or a caller that wants to stop early)
+void requestInterrupt();                   // what the handler does (tests, or a caller that wants to stop early)
 constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells report it
 
 }  // namespace tavs::profile

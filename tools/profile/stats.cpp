@@ -45,12 +45,15 @@ void printSummary(std::FILE* out, const Summary& s, const RunResult& run) {
         std::fprintf(out, "attribution: no timed frames\n");
         return;
     }
-    std::fprintf(out, "attribution: passes sum to %.3f ms of a %.3f ms GPU frame (%.1f%%); gap %.3f ms mean, %.3f ms max%s\n",
-                 a.passSum.mean, a.passSum.mean + a.gpuGap.mean, 100.0 * a.coverage, a.gpuGap.mean, a.gpuGap.max,
-                 a.overlap ? " (passes overlapped in some frames)" : "");
-    std::fprintf(out, "             CPU frame exceeds the GPU frame by %.3f ms mean (%.3f ms max): record + submit + wake-up\n",
-                 a.cpuGap.mean, a.cpuGap.max);
-    if (a.untimedFrames) std::fprintf(out, "             %zu frame(s) had no timestamps and are left out\n", a.untimedFrames);
+    std::fprintf(
+        out, "attribution: passes sum to %.3f ms of a %.3f ms GPU frame (%.1f%%); gap %.3f ms mean, %.3f ms max%s\n",
+        a.passSum.mean, a.passSum.mean + a.gpuGap.mean, 100.0 * a.coverage, a.gpuGap.mean, a.gpuGap.max,
+        a.overlap ? " (passes overlapped in some frames)" : "");
+    std::fprintf(
+        out, "             CPU frame exceeds the GPU frame by %.3f ms mean (%.3f ms max): record + submit + wake-up\n",
+        a.cpuGap.mean, a.cpuGap.max);
+    if (a.untimedFrames)
+        std::fprintf(out, "             %zu frame(s) had no timestamps and are left out\n", a.untimedFrames);
 }
 
 }  // namespace tavs::profile

@@ -11,7 +11,7 @@
 namespace tavs::profile {
 
 struct Attribution {
-    size_t frames = 0;        // timed frames
+    size_t frames = 0;         // timed frames
     tools::PassStats passSum;  // per frame: sum of the pass times
     tools::PassStats gpuGap;   // per frame: GPU frame - sum of passes (idle, barriers between passes)
     tools::PassStats cpuGap;   // per frame: CPU frame - GPU frame (recording, submission, driver, waking up)

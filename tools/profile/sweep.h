@@ -30,7 +30,8 @@ struct SweepPoint {
 
 // method x steps x refresh x size; refresh applies to temporal only (other methods get one point).
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
-                                   const std::vector<uint32_t>& refreshes, const std::vector<std::pair<uint32_t, uint32_t>>& sizes);
+                                   const std::vector<uint32_t>& refreshes,
+                                   const std::vector<std::pair<uint32_t, uint32_t>>& sizes);
 // Marks points no other point of the same size beats in both time and error.
 void markPareto(std::vector<SweepPoint>& points);
 double renderMs(const vk::FrameTimings& t);

@@ -37,7 +37,8 @@ std::vector<uint32_t> parseUints(const std::string& text, const char* option, ui
         char* end = nullptr;
         const unsigned long v = std::strtoul(s.c_str(), &end, 10);
         if (s[0] == '-' || *end != '\0' || v < lo || v > hi)
-            throwBadInput(std::string(option) + ": '" + s + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+            throwBadInput(std::string(option) + ": '" + s + "' is not an integer in " + std::to_string(lo) + ".." +
+                          std::to_string(hi));
         if (std::find(out.begin(), out.end(), uint32_t(v)) == out.end()) out.push_back(uint32_t(v));
     }
     std::sort(out.begin(), out.end());
@@ -49,21 +50,25 @@ struct Measured {
     FrameImages images;
 };
 
-Measured measure(const vk::Context& ctx, const scene::Scene& scene, RunConfig config, render::Aov aov, Progress& progress) {
+Measured measure(const vk::Context& ctx, const scene::Scene& scene, RunConfig config, render::Aov aov,
+                 Progress& progress) {
     Measured m;
     config.readback = {aov};
-    m.run = runFrames(ctx, scene, config, [&](uint64_t k, render::Aov, std::vector<float>&& px) { m.images[k] = std::move(px); }, &progress);
+    m.run = runFrames(
+        ctx, scene, config, [&](uint64_t k, render::Aov, std::vector<float>&& px) { m.images[k] = std::move(px); },
+        &progress);
     return m;
 }
 
 }  // namespace
 
 int sweepCommand(int argc, char** argv) {
-    CLI::App app{"tavs-profile sweep: run time against error. For every configuration of the grid method x steps x\n"
-                 "refresh (x size), renders warmup+N frames, takes the median GPU frame time and the error of the\n"
-                 "compared frames against a reference (method full, --reference-steps), cached in --cache.\n"
-                 "Writes --csv (one row per configuration), --svg and --png (the plot, Pareto front marked).\n"
-                 "Exit codes: 0 success, 2 bad arguments or input, 1 runtime failure, 130 interrupted."};
+    CLI::App app{
+        "tavs-profile sweep: run time against error. For every configuration of the grid method x steps x\n"
+        "refresh (x size), renders warmup+N frames, takes the median GPU frame time and the error of the\n"
+        "compared frames against a reference (method full, --reference-steps), cached in --cache.\n"
+        "Writes --csv (one row per configuration), --svg and --png (the plot, Pareto front marked).\n"
+        "Exit codes: 0 success, 2 bad arguments or input, 1 runtime failure, 130 interrupted."};
     tools::SceneOptions so;
     tools::addSceneOptions(app, so);
     // The grid replaces the single-configuration options.
@@ -74,20 +79,25 @@ int sweepCommand(int argc, char** argv) {
     int frames = 3, warmup = 1, every = 0;
     double fps = 30.0, tolerance = 1e-3;
     uint32_t referenceSteps = 1024;
-    std::string cacheDir = "out/cache", csv = "out/sweep.csv", svg = "out/sweep.svg", png = "out/sweep.png", aovName = "scatter";
+    std::string cacheDir = "out/cache", csv = "out/sweep.csv", svg = "out/sweep.svg", png = "out/sweep.png",
+                aovName = "scatter";
     bool rebuild = false, progressFlag = false, quiet = false;
     app.add_option("--methods", methods, "comma-separated methods: full, hybrid, temporal")->capture_default_str();
     app.add_option("--steps-list", stepsList, "comma-separated marching steps")->capture_default_str();
-    app.add_option("--refresh-list", refreshList, "comma-separated full-frame intervals (temporal only)")->capture_default_str();
+    app.add_option("--refresh-list", refreshList, "comma-separated full-frame intervals (temporal only)")
+        ->capture_default_str();
     app.add_option("--sizes", sizes, "comma-separated WxH sizes (default: --size)");
     app.add_option("--frames", frames, "measured frames per configuration")->capture_default_str();
     app.add_option("--warmup", warmup, "frames rendered before measuring")->capture_default_str();
     app.add_option("--fps", fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
-    app.add_option("--every", every, "compare every Kth measured frame too (0: the last frame only)")->capture_default_str();
-    app.add_option("--aov", aovName, "image compared: scatter or beauty")->capture_default_str();
-    app.add_option("--tolerance", tolerance, "per-channel tolerance, relative to the reference's peak, for frac_above_tol")
+    app.add_option("--every", every, "compare every Kth measured frame too (0: the last frame only)")
         ->capture_default_str();
-    app.add_option("--reference-steps", referenceSteps, "steps of the reference render (method full)")->capture_default_str();
+    app.add_option("--aov", aovName, "image compared: scatter or beauty")->capture_default_str();
+    app.add_option("--tolerance", tolerance,
+                   "per-channel tolerance, relative to the reference's peak, for frac_above_tol")
+        ->capture_default_str();
+    app.add_option("--reference-steps", referenceSteps, "steps of the reference render (method full)")
+        ->capture_default_str();
     app.add_option("--cache", cacheDir, "reference cache folder")->capture_default_str();
     app.add_flag("--rebuild-reference", rebuild, "render the reference even if it is cached (and replace it)");
     app.add_option("--csv", csv, "sweep table, one row per configuration")->capture_default_str();
@@ -113,7 +123,8 @@ int sweepCommand(int argc, char** argv) {
     if (!(tolerance > 0.0) || !std::isfinite(tolerance)) throwBadInput("--tolerance: must be > 0");
     if (referenceSteps < 1 || referenceSteps > 4096) throwBadInput("--reference-steps: must be between 1 and 4096");
     const auto aov = render::aovFromName(aovName);
-    if (!aov || (*aov != render::Aov::Scatter && *aov != render::Aov::Beauty)) throwBadInput("--aov: expected scatter or beauty");
+    if (!aov || (*aov != render::Aov::Scatter && *aov != render::Aov::Beauty))
+        throwBadInput("--aov: expected scatter or beauty");
     prepareOutputPath(csv, "--csv");
     if (!svg.empty()) {
         requirePlotFormat(svg, PlotFormat::Svg, "--svg");
@@ -126,7 +137,8 @@ int sweepCommand(int argc, char** argv) {
     const auto grid = buildGrid(methodList, steps, refreshes, sizeList);
     for (const auto& c : grid) {  // every configuration's settings are valid before anything renders
         tools::SceneOptions o = so;
-        o.method = c.method, o.steps = c.steps, o.refresh = c.refresh, o.size = std::to_string(c.width) + "x" + std::to_string(c.height);
+        o.method = c.method, o.steps = c.steps, o.refresh = c.refresh,
+        o.size = std::to_string(c.width) + "x" + std::to_string(c.height);
         (void)tools::rendererSettings(o);
     }
 
@@ -143,7 +155,8 @@ int sweepCommand(int argc, char** argv) {
     for (auto [w, h] : sizeList) {
         if (interruptRequested()) break;
         tools::SceneOptions ro = so;
-        ro.method = "full", ro.steps = referenceSteps, ro.refresh.reset(), ro.size = std::to_string(w) + "x" + std::to_string(h);
+        ro.method = "full", ro.steps = referenceSteps, ro.refresh.reset(),
+        ro.size = std::to_string(w) + "x" + std::to_string(h);
         RunConfig rc;
         rc.settings = tools::rendererSettings(ro);
         rc.frames = frames, rc.warmup = warmup, rc.fps = fps, rc.readbackEvery = every, rc.readback = {*aov};
@@ -152,8 +165,12 @@ int sweepCommand(int argc, char** argv) {
             if (isComparedFrame(rc, uint64_t(k))) compared.push_back(uint64_t(k));
         RunInfo ri;
         ri.method = "full", ri.settings = rc.settings, ri.medium = scene.medium;
-        nlohmann::json what = {{"scene_fnv1a64", digest.hex}, {"image", imageSettingsJson(ri)}, {"aov", aovName},
-                               {"frames", compared},          {"fps", fps},                    {"version", TAVS_VERSION}};
+        nlohmann::json what = {{"scene_fnv1a64", digest.hex},
+                               {"image", imageSettingsJson(ri)},
+                               {"aov", aovName},
+                               {"frames", compared},
+                               {"fps", fps},
+                               {"version", TAVS_VERSION}};
         const ReferenceKey key = referenceKey(what);
         std::optional<FrameImages> reference = rebuild ? std::nullopt : cache.load(key, compared, w, h);
         if (reference) {
@@ -195,7 +212,8 @@ int sweepCommand(int argc, char** argv) {
             p.medianGpuMs = median(gpu);
             p.medianCpuMs = median(cpu);
             std::vector<ErrorMetrics> errs;
-            for (uint64_t k : compared) errs.push_back(compareImages(m.images.at(k), reference->at(k), w, h, tolerance));
+            for (uint64_t k : compared)
+                errs.push_back(compareImages(m.images.at(k), reference->at(k), w, h, tolerance));
             p.error = combine(errs);
             points.push_back(p);
         }
@@ -210,22 +228,24 @@ int sweepCommand(int argc, char** argv) {
         if (!png.empty()) writePlot(png, plot);
     }
     if (!quiet) {
-        std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n", points.size(), frames,
-                    warmup, aovName.c_str(), ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str());
-        std::printf("%-10s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "steps", "refresh", "size", "gpu ms", "cpu ms", "rmse rel",
-                    "max rel", "psnr dB", "pareto");
+        std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n",
+                    points.size(), frames, warmup, aovName.c_str(), ctx->info().deviceName.c_str(),
+                    ctx->info().driverInfo.c_str());
+        std::printf("%-10s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "steps", "refresh", "size", "gpu ms",
+                    "cpu ms", "rmse rel", "max rel", "psnr dB", "pareto");
         for (const auto& p : points)
-            std::printf("%-10s %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(), p.config.steps,
-                        p.config.refresh ? std::to_string(*p.config.refresh).c_str() : "-",
-                        (std::to_string(p.config.width) + "x" + std::to_string(p.config.height)).c_str(), p.medianGpuMs, p.medianCpuMs,
-                        p.error.rmseRel, p.error.maxAbsRel, p.error.psnrDb, p.pareto ? "*" : "");
+            std::printf("%-10s %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(),
+                        p.config.steps, p.config.refresh ? std::to_string(*p.config.refresh).c_str() : "-",
+                        (std::to_string(p.config.width) + "x" + std::to_string(p.config.height)).c_str(), p.medianGpuMs,
+                        p.medianCpuMs, p.error.rmseRel, p.error.maxAbsRel, p.error.psnrDb, p.pareto ? "*" : "");
     }
     if (ctx->validationErrorCount() > 0) {
         std::fprintf(stderr, "tavs-profile: error: %u Vulkan validation errors\n", ctx->validationErrorCount());
         return 1;
     }
     if (interrupted) {
-        std::fprintf(stderr, "tavs-profile: interrupted after %zu configuration(s); partial results written\n", points.size());
+        std::fprintf(stderr, "tavs-profile: interrupted after %zu configuration(s); partial results written\n",
+                     points.size());
         return kInterruptedExitCode;
     }
     return 0;

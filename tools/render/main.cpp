@@ -32,10 +32,11 @@ std::vector<tavs::render::Aov> parseAovs(const std::string& list) {
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{"tavs-render: volumetric shadows (single scattering through a participating medium), rendered headless.\n"
-                 "Writes DIR/<aov>_<kkkk>.exr (linear RGB float, row 0 at the top) per requested AOV and\n"
-                 "DIR/beauty_<kkkk>.png (tonemapped), for frames k = 0..N-1 at times t = k/F.\n"
-                 "Exit codes: 0 success, 2 bad input or arguments, 1 runtime failure (e.g. a Vulkan error)."};
+    CLI::App app{
+        "tavs-render: volumetric shadows (single scattering through a participating medium), rendered headless.\n"
+        "Writes DIR/<aov>_<kkkk>.exr (linear RGB float, row 0 at the top) per requested AOV and\n"
+        "DIR/beauty_<kkkk>.png (tonemapped), for frames k = 0..N-1 at times t = k/F.\n"
+        "Exit codes: 0 success, 2 bad input or arguments, 1 runtime failure (e.g. a Vulkan error)."};
     tavs::tools::SceneOptions so;
     tavs::tools::addSceneOptions(app, so);
     int frames = 1;
@@ -46,7 +47,8 @@ int run(int argc, char** argv) {
     app.add_option("--frames", frames, "number of frames to render")->capture_default_str();
     app.add_option("--fps", fps, "frames per second of the animation clock (t = k / fps)")->capture_default_str();
     app.add_option("--out", outDir, "output folder (created if missing)")->capture_default_str();
-    app.add_option("--aov", aovList, "comma-separated AOVs to write as EXR: beauty, surface, depth, scatter, mask")->capture_default_str();
+    app.add_option("--aov", aovList, "comma-separated AOVs to write as EXR: beauty, surface, depth, scatter, mask")
+        ->capture_default_str();
     app.add_option("--exposure", exposure, "exposure multiplier for the PNG tonemap")->capture_default_str();
     app.add_flag("--quiet", quiet, "do not print the timing table");
     if (const auto exitCode = tavs::tools::parseOrExit(app, argc, argv, "tavs-render")) return *exitCode;
@@ -88,7 +90,8 @@ int run(int argc, char** argv) {
             tavs::io::ImageRgba img{settings.width, settings.height, renderer.readAov(a, uint64_t(k))};
             tavs::io::writeExr(outDir + "/" + tavs::render::aovName(a) + "_" + index + ".exr", img);
         }
-        tavs::io::ImageRgba beauty{settings.width, settings.height, renderer.readAov(tavs::render::Aov::Beauty, uint64_t(k))};
+        tavs::io::ImageRgba beauty{settings.width, settings.height,
+                                   renderer.readAov(tavs::render::Aov::Beauty, uint64_t(k))};
         tavs::io::writePng(outDir + "/beauty_" + index + ".png", beauty, exposure);
     }
     if (ctx->validationErrorCount() > 0) {

@@ -27,7 +27,8 @@ static_assert(sizeof(Push) == 80, "Push must match view_push.glsl");
 ForwardPass::ForwardPass(const host::Device& device, uint32_t framesInFlight) : device_(device) {
     for (uint32_t i = 0; i < framesInFlight; ++i)
         uniforms_.push_back(device.createBuffer(sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
-    pushDescriptors_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device.device(), "vkCmdPushDescriptorSetKHR"));
+    pushDescriptors_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device.device(), "vkCmdPushDescriptorSetKHR"));
     if (!pushDescriptors_) throw std::runtime_error("vkCmdPushDescriptorSetKHR is missing");
     const VkDevice d = device.device();
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -73,14 +74,13 @@ ForwardPass::~ForwardPass() {
     for (host::Buffer& b : uniforms_) device_.destroy(b);
 }
 
-void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth, VkImageView scatter,
-                         VkImageView mask,
-                         const host::Scene& scene, const host::MeshSet& meshes, const std::vector<glm::mat4>& world,
-                         const ForwardParams& p) const {
+void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth,
+                         VkImageView scatter, VkImageView mask, const host::Scene& scene, const host::MeshSet& meshes,
+                         const std::vector<glm::mat4>& world, const ForwardParams& p) const {
     // The previous frame's blit / readback read this image: wait for it, discard the contents.
-    host::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    host::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     ca.imageView = color.view;
     ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -105,7 +105,8 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
     push.viewProj = p.viewProj;
     push.lightPos = glm::vec4(p.light.position[0], p.light.position[1], p.light.position[2],
                               p.light.type == tavs::LightType::Directional ? 1.0f : 0.0f);
-    push.lightDir = glm::vec4(p.light.direction[0], p.light.direction[1], p.light.direction[2], std::cos(p.light.outerConeAngle));
+    push.lightDir =
+        glm::vec4(p.light.direction[0], p.light.direction[1], p.light.direction[2], std::cos(p.light.outerConeAngle));
     push.lightColor = glm::vec4(p.light.color[0] * p.light.intensity, p.light.color[1] * p.light.intensity,
                                 p.light.color[2] * p.light.intensity, std::cos(p.light.innerConeAngle));
     push.sigmaT = glm::vec4(p.medium.sigmaA[0] + p.medium.sigmaS[0], p.medium.sigmaA[1] + p.medium.sigmaS[1],
@@ -115,7 +116,8 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
     VkDescriptorImageInfo ii{sampler_, scatter, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo mi{sampler_, mask ? mask : scatter, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo bi{uniforms_[slot].buffer, 0, sizeof(FrameUniforms)};
-    VkWriteDescriptorSet w[3] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+    VkWriteDescriptorSet w[3] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
                                  {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
     w[0].dstBinding = 0;
     w[0].descriptorCount = 1;
@@ -135,7 +137,8 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
         const host::GpuMesh& m = meshes[d.primitive];
         draw.model = world[d.node];
         draw.baseColor = scene.primitives[d.primitive].color;
-        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof draw, &draw);
+        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof draw,
+                           &draw);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -144,7 +147,8 @@ void ForwardPass::record(VkCommandBuffer cmd, uint32_t slot, const host::Image& 
     vkCmdEndRendering(cmd);
     host::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 }  // namespace view

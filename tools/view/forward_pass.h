@@ -28,9 +28,9 @@ public:
     ForwardPass& operator=(const ForwardPass&) = delete;
     // color: RGBA8 (any prior contents discarded), left in TRANSFER_SRC_OPTIMAL; depth in DEPTH_ATTACHMENT_OPTIMAL.
     // mask: tavs's mask view (FrameOutputs::maskView) or null.
-    void record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth, VkImageView scatter, VkImageView mask,
-                const host::Scene& scene, const host::MeshSet& meshes, const std::vector<glm::mat4>& world,
-                const ForwardParams& p) const;
+    void record(VkCommandBuffer cmd, uint32_t slot, const host::Image& color, const host::Image& depth,
+                VkImageView scatter, VkImageView mask, const host::Scene& scene, const host::MeshSet& meshes,
+                const std::vector<glm::mat4>& world, const ForwardParams& p) const;
 
 private:
     const host::Device& device_;

@@ -37,7 +37,8 @@ struct Orbit {
     bool dragging = false;
     double lastX = 0, lastY = 0;
     glm::vec3 eye() const {
-        return target - radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
+        return target -
+               radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
     }
     glm::mat4 view() const { return glm::lookAtRH(eye(), target, glm::vec3(0, 1, 0)); }
 };
@@ -91,8 +92,9 @@ Orbit orbitFromCamera(const host::Scene& scene) {
 
 // color: RGBA8, in TRANSFER_SRC_OPTIMAL after the frame's blit.
 bool writePng(const host::Device& device, const host::Image& color, const std::string& path) {
-    const std::vector<uint8_t> pixels = host::readImage(device, color.image, color.width, color.height, 4, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    const std::vector<uint8_t> pixels =
+        host::readImage(device, color.image, color.width, color.height, 4, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return false;
     OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
@@ -100,8 +102,9 @@ bool writePng(const host::Device& device, const host::Image& color, const std::s
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation] "
-                         "[--show-mask] [--frames N --screenshot FILE.png]\n");
+    std::fprintf(stderr,
+                 "usage: tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation] "
+                 "[--show-mask] [--frames N --screenshot FILE.png]\n");
     return 2;
 }
 
@@ -116,18 +119,24 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool more = i + 1 < argc;
-        if (a == "--scene" && more) scenePath = argv[++i];
-        else if (a == "--screenshot" && more) screenshot = argv[++i];
-        else if (a == "--frames" && more) frames = std::atoi(argv[++i]);
-        else if (a == "--validation") validation = true;
-        else if (a == "--show-mask") showMask = true;
+        if (a == "--scene" && more)
+            scenePath = argv[++i];
+        else if (a == "--screenshot" && more)
+            screenshot = argv[++i];
+        else if (a == "--frames" && more)
+            frames = std::atoi(argv[++i]);
+        else if (a == "--validation")
+            validation = true;
+        else if (a == "--show-mask")
+            showMask = true;
         else if (a == "--size" && more) {
             if (!host::parseSize(argv[++i], width, height)) return usage();
         } else if (a == "--method" && more) {
             const auto m = host::methodFromName(argv[++i]);
             if (!m) return usage();
             method = *m;
-        } else return usage();
+        } else
+            return usage();
     }
     if (frames < 0 || (!screenshot.empty() && frames == 0)) return usage();
     if (!glfwInit()) {
@@ -185,7 +194,8 @@ int main(int argc, char** argv) {
             view::ForwardPass forward(device, options.framesInFlight);
             auto makeColor = [&] {
                 return device.createImage(VK_FORMAT_R8G8B8A8_UNORM, app.width(), app.height(),
-                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                          VK_IMAGE_ASPECT_COLOR_BIT);
             };
             host::Image color = makeColor();
             std::vector<VkSemaphore> acquired(options.framesInFlight);
@@ -223,20 +233,23 @@ int main(int argc, char** argv) {
                     s.width = app.width();
                     s.height = app.height();
                     const tavs::Status st = app.pass().setSettings(s);
-                    if (st != tavs::Status::Ok) throw std::runtime_error(std::string("tavs setSettings: ") + tavs::statusName(st));
+                    if (st != tavs::Status::Ok)
+                        throw std::runtime_error(std::string("tavs setSettings: ") + tavs::statusName(st));
                     options.settings.method = s.method;
                     state.method = -1;
                 }
                 int cw = 0, ch = 0;
                 glfwGetFramebufferSize(window, &cw, &ch);
-                if (cw == 0 || ch == 0 || uint32_t(cw) != swapchain.extent().width || uint32_t(ch) != swapchain.extent().height) {
+                if (cw == 0 || ch == 0 || uint32_t(cw) != swapchain.extent().width ||
+                    uint32_t(ch) != swapchain.extent().height) {
                     recreate();
                     continue;
                 }
                 app.waitForSlot();
                 const VkSemaphore acquire = acquired[app.slot()];
                 uint32_t imageIndex = 0;
-                const VkResult ar = vkAcquireNextImageKHR(device.device(), swapchain.handle(), UINT64_MAX, acquire, VK_NULL_HANDLE, &imageIndex);
+                const VkResult ar = vkAcquireNextImageKHR(device.device(), swapchain.handle(), UINT64_MAX, acquire,
+                                                          VK_NULL_HANDLE, &imageIndex);
                 if (ar == VK_ERROR_OUT_OF_DATE_KHR) {
                     recreate();
                     continue;
@@ -260,21 +273,24 @@ int main(int argc, char** argv) {
                 const VkImage target = swapchain.image(imageIndex);
                 const uint32_t slot = app.slot();
                 hooks.afterTavs = [&](VkCommandBuffer cmd, const tavs::FrameOutputs& out) {
-                    forward.record(cmd, slot, color, app.depth(), out.scatterView, out.maskView, scene, app.meshes(), app.world(), fp);
-                    host::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                    forward.record(cmd, slot, color, app.depth(), out.scatterView, out.maskView, scene, app.meshes(),
+                                   app.world(), fp);
+                    host::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0,
+                                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
                     VkImageBlit blit{};
                     blit.srcSubresource = blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
                     blit.srcOffsets[1] = blit.dstOffsets[1] = {int32_t(color.width), int32_t(color.height), 1};
-                    vkCmdBlitImage(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                                   &blit, VK_FILTER_NEAREST);
+                    vkCmdBlitImage(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
                     host::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                       VK_PIPELINE_STAGE_2_NONE, 0);
+                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                                       VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
                 };
                 tavs::FrameOutputs out;
                 const tavs::Status st = app.frame(in, &out, &hooks);
-                if (st != tavs::Status::Ok) throw std::runtime_error(std::string("tavs record: ") + tavs::statusName(st));
+                if (st != tavs::Status::Ok)
+                    throw std::runtime_error(std::string("tavs record: ") + tavs::statusName(st));
                 VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
                 pi.waitSemaphoreCount = 1;
                 pi.pWaitSemaphores = &hooks.signal;
@@ -283,15 +299,18 @@ int main(int argc, char** argv) {
                 pi.pSwapchains = &sc;
                 pi.pImageIndices = &imageIndex;
                 const VkResult pr = vkQueuePresentKHR(device.queue(), &pi);
-                if (pr == VK_ERROR_OUT_OF_DATE_KHR || pr == VK_SUBOPTIMAL_KHR) recreate();
-                else HOST_CHECK(pr);
+                if (pr == VK_ERROR_OUT_OF_DATE_KHR || pr == VK_SUBOPTIMAL_KHR)
+                    recreate();
+                else
+                    HOST_CHECK(pr);
                 ++frame;
                 ++framesSinceTitle;
                 if (now - titleTime > 0.5 || frames) {  // per-pass GPU times of the newest finished frame
                     tavs::PassTiming timings[16];
                     uint32_t count = 0;
                     std::string title = std::string("tavs-view | ") + host::methodName(options.settings.method);
-                    if (options.settings.method == tavs::Method::Temporal) title += std::string(" (") + out.temporalMode + ")";
+                    if (options.settings.method == tavs::Method::Temporal)
+                        title += std::string(" (") + out.temporalMode + ")";
                     title += state.playing ? "" : " | paused";
                     title += state.scatterOnly ? " | scatter only" : "";
                     title += state.showMask ? " | mask" : "";
@@ -317,7 +336,8 @@ int main(int argc, char** argv) {
             HOST_CHECK(vkDeviceWaitIdle(device.device()));
             if (!screenshot.empty()) {
                 if (!writePng(device, color, screenshot)) throw std::runtime_error("cannot write " + screenshot);
-                std::printf("tavs-view: %d frames, %ux%u screenshot written to %s\n", frame, color.width, color.height, screenshot.c_str());
+                std::printf("tavs-view: %d frames, %ux%u screenshot written to %s\n", frame, color.width, color.height,
+                            screenshot.c_str());
             }
             for (VkSemaphore s : acquired) vkDestroySemaphore(device.device(), s, nullptr);
             device.destroy(color);

@@ -30,13 +30,13 @@ namespace tavs {
 
 enum class Status : int32_t {
     Ok = 0,
-    InvalidArgument,   // a null handle, an impossible parameter, an unknown mesh id, ...
-    VersionMismatch,   // the header the host compiled against is not compatible with this library
-    Unsupported,       // the device lacks a required feature / format
+    InvalidArgument,  // a null handle, an impossible parameter, an unknown mesh id, ...
+    VersionMismatch,  // the header the host compiled against is not compatible with this library
+    Unsupported,      // the device lacks a required feature / format
     OutOfMemory,
-    DeviceLost,        // VK_ERROR_DEVICE_LOST: the pass is unusable; every later call returns DeviceLost
-                       // at once without touching the device (no retry loop inside): destroy it
-    VulkanError,       // any other failed Vulkan call (see the log message)
+    DeviceLost,   // VK_ERROR_DEVICE_LOST: the pass is unusable; every later call returns DeviceLost
+                  // at once without touching the device (no retry loop inside): destroy it
+    VulkanError,  // any other failed Vulkan call (see the log message)
     InternalError,
 };
 const char* statusName(Status s);
@@ -56,7 +56,7 @@ struct HostDevice {
     const VkAllocationCallbacks* allocator = nullptr;  // optional, used for every tavs-created object
     LogCallback log = nullptr;                         // optional
     void* logUser = nullptr;
-    bool occlusionQueryPreciseEnabled = false;         // lets the temporal method measure mask coverage exactly
+    bool occlusionQueryPreciseEnabled = false;  // lets the temporal method measure mask coverage exactly
 };
 
 enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
@@ -94,7 +94,7 @@ using MeshId = uint32_t;
 struct MeshDesc {
     const float* positions = nullptr;  // xyz per vertex, object space
     uint32_t vertexCount = 0;
-    const uint32_t* indices = nullptr; // 3 per triangle
+    const uint32_t* indices = nullptr;  // 3 per triangle
     uint32_t indexCount = 0;
 };
 
@@ -106,8 +106,8 @@ struct Instance {
 };
 
 struct Camera {
-    float view[16];        // world -> view
-    float projection[16];  // view -> Vulkan clip space (y down, depth 0..1; reversed-Z allowed, see DepthInput)
+    float view[16];               // world -> view
+    float projection[16];         // view -> Vulkan clip space (y down, depth 0..1; reversed-Z allowed, see DepthInput)
     float farDistance = 1000.0f;  // distance a ray that hits nothing is integrated to
 };
 
@@ -118,8 +118,8 @@ struct Light {
     float position[3] = {0, 0, 0};
     float direction[3] = {0, -1, 0};  // the direction light travels
     float color[3] = {1, 1, 1};
-    float intensity = 1.0f;           // KHR_lights_punctual units
-    float innerConeAngle = 0.0f;      // radians
+    float intensity = 1.0f;       // KHR_lights_punctual units
+    float innerConeAngle = 0.0f;  // radians
     float outerConeAngle = 0.7853982f;
 };
 
@@ -133,7 +133,7 @@ struct DepthInput {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;  // depth aspect only
     VkFormat format = VK_FORMAT_UNDEFINED;
-    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // its layout when record() runs
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;                            // its layout when record() runs
     VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;  // the host's last writes
     VkAccessFlags2 access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     float clearDepth = 1.0f;  // the value of pixels nothing was drawn to (0 for reversed-Z)
@@ -149,14 +149,14 @@ struct DepthInput {
 // inside the map's frustum. Depth bias is the host's (it must push depths away from the light).
 struct ShadowMapInput {
     VkImage image = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;  // depth aspect only, 2D, one mip level
+    VkImageView view = VK_NULL_HANDLE;      // depth aspect only, 2D, one mip level
     VkFormat format = VK_FORMAT_UNDEFINED;  // a depth format the device can sample
     uint32_t width = 0, height = 0;
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // its layout when record() runs (not UNDEFINED)
     VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;  // the host's last writes
     VkAccessFlags2 access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    float lightViewProj[16];  // world -> the map's clip space (Vulkan: depth 0..1), column-major
-    bool reversedZ = false;   // depth 1 nearest the light, 0 farthest (compared with GREATER_OR_EQUAL)
+    float lightViewProj[16];    // world -> the map's clip space (Vulkan: depth 0..1), column-major
+    bool reversedZ = false;     // depth 1 nearest the light, 0 farthest (compared with GREATER_OR_EQUAL)
     bool restoreLayout = true;  // leave it in `layout` (else SHADER_READ_ONLY_OPTIMAL when tavs read it)
 };
 
@@ -184,7 +184,7 @@ struct FrameOutputs {
     // The host shadow map's layout after record() (tavs leaves it untouched when the frame needs no
     // shadow map: no caster inside the light's frustum, or nothing scatters).
     VkImageLayout shadowMapLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    const char* temporalMode = "";   // "full", "masked" or "reused" (temporal method), for diagnostics
+    const char* temporalMode = "";  // "full", "masked" or "reused" (temporal method), for diagnostics
     // With Settings::exportMask: R8_UNORM, 1 where this frame marched the pixel, 0 where it reused the
     // history; tavs-owned, SHADER_READ_ONLY_OPTIMAL, readable by vertex/fragment/compute shaders.
     VkImage maskImage = VK_NULL_HANDLE;
@@ -235,7 +235,8 @@ void requiredDeviceFeatures(RequiredDeviceFeatures* out);
 // Whether a physical device can run tavs (Vulkan 1.3, the features and extensions above, a graphics +
 // compute queue family with timestamps): Ok, or Unsupported with one log message listing everything it
 // lacks; InvalidArgument for null handles. Queries only the physical device.
-Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
-                          LogCallback log = nullptr, void* logUser = nullptr);
+Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice,
+                          PFN_vkGetInstanceProcAddr getInstanceProcAddr, LogCallback log = nullptr,
+                          void* logUser = nullptr);
 
 }  // namespace tavs

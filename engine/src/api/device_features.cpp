@@ -16,8 +16,8 @@ void requiredDeviceFeatures(RequiredDeviceFeatures* out) {
     out->extensionCount = vk::kRequiredDeviceExtensionCount;
 }
 
-Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
-                          LogCallback log, void* logUser) {
+Status checkDeviceSupport(VkInstance instance, VkPhysicalDevice physicalDevice,
+                          PFN_vkGetInstanceProcAddr getInstanceProcAddr, LogCallback log, void* logUser) {
     const Logger logger(log, logUser);
     return guarded(logger, [&] {
         if (!instance || !physicalDevice || !getInstanceProcAddr)

@@ -10,8 +10,8 @@ namespace {
 
 void checkRange(const char* field, uint32_t v, uint32_t lo, uint32_t hi) {
     if (v < lo || v > hi)
-        throwBadInput(std::string("Settings.") + field + " must be " + std::to_string(lo) + ".." + std::to_string(hi) + " (got " +
-                      std::to_string(v) + ")");
+        throwBadInput(std::string("Settings.") + field + " must be " + std::to_string(lo) + ".." + std::to_string(hi) +
+                      " (got " + std::to_string(v) + ")");
 }
 
 }  // namespace
@@ -22,13 +22,15 @@ void validateSettings(const Settings& s) {
     if (s.method != Method::Full && s.method != Method::Hybrid && s.method != Method::Temporal)
         throwBadInput("Settings.method must be Full, Hybrid or Temporal");
     checkRange("steps", s.steps, 1, 4096);
-    if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f)) throwBadInput("Settings.maskThreshold must be in [0, 1]");
+    if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f))
+        throwBadInput("Settings.maskThreshold must be in [0, 1]");
     if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))
         throwBadInput("Settings.maskDilationTexels must be in [1.5, 64] (bilinear lookups need sqrt(2))");
     checkRange("shadowMapSize", s.shadowMapSize, 16, 16384);
     if (!(s.shadowBiasConstant >= 0.0f) || !std::isfinite(s.shadowBiasConstant))
         throwBadInput("Settings.shadowBiasConstant must be finite and >= 0");
-    if (!(s.shadowBiasSlope >= 0.0f) || !std::isfinite(s.shadowBiasSlope)) throwBadInput("Settings.shadowBiasSlope must be finite and >= 0");
+    if (!(s.shadowBiasSlope >= 0.0f) || !std::isfinite(s.shadowBiasSlope))
+        throwBadInput("Settings.shadowBiasSlope must be finite and >= 0");
 }
 
 }  // namespace tavs

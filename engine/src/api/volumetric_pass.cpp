@@ -62,7 +62,8 @@ void checkSampledShadowFormat(const vk::Context& ctx, VkFormat format) {
 // The host's shadow map as the renderer takes it; throws BadInput naming the problem.
 frame::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     if (!sm.image || !sm.view) throwBadInput("record: shadowMap needs its image and view");
-    if (!(graph::aspectOf(sm.format) & VK_IMAGE_ASPECT_DEPTH_BIT)) throwBadInput("record: shadowMap.format must be a depth format");
+    if (!(graph::aspectOf(sm.format) & VK_IMAGE_ASPECT_DEPTH_BIT))
+        throwBadInput("record: shadowMap.format must be a depth format");
     if (sm.width == 0 || sm.height == 0 || sm.width > 16384 || sm.height > 16384)
         throwBadInput("record: shadowMap width and height must be 1..16384");
     if (sm.layout == VK_IMAGE_LAYOUT_UNDEFINED || sm.layout == VK_IMAGE_LAYOUT_PREINITIALIZED)
@@ -94,8 +95,8 @@ public:
         info.occlusionQueryPreciseEnabled = device.occlusionQueryPreciseEnabled;
         info.allocator = device.allocator;
         ctx_ = vk::Context::adopt(info);
-        log_(LogLevel::Info, "tavs " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR) + " on " +
-                                 ctx_->info().deviceName + " (" + ctx_->info().driverInfo + ")");
+        log_(LogLevel::Info, "tavs " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR) +
+                                 " on " + ctx_->info().deviceName + " (" + ctx_->info().driverInfo + ")");
         rebuild();
     }
 
@@ -108,7 +109,8 @@ public:
     Status registerMesh(const MeshDesc& desc, MeshId* id) override {
         return call([&] {
             if (!id) throwBadInput("registerMesh: id is null");
-            if (!desc.positions || !desc.indices || desc.vertexCount == 0 || desc.indexCount == 0 || desc.indexCount % 3)
+            if (!desc.positions || !desc.indices || desc.vertexCount == 0 || desc.indexCount == 0 ||
+                desc.indexCount % 3)
                 throwBadInput("registerMesh: positions, a vertex count and a multiple of 3 indices are required");
             scene::Mesh m;
             m.name = "mesh" + std::to_string(scene_.meshes.size());
@@ -119,7 +121,8 @@ public:
             }
             m.indices.assign(desc.indices, desc.indices + desc.indexCount);
             for (uint32_t i : m.indices)
-                if (i >= desc.vertexCount) throwBadInput("registerMesh: index " + std::to_string(i) + " >= vertex count");
+                if (i >= desc.vertexCount)
+                    throwBadInput("registerMesh: index " + std::to_string(i) + " >= vertex count");
             m.normals.assign(m.positions.size(), glm::vec3(0, 1, 0));  // shading normals are the host's business
             scene::buildAdjacency(m);
             *id = MeshId(scene_.meshes.size());
@@ -140,8 +143,10 @@ public:
             world_.resize(in.instanceCount);
             for (uint32_t i = 0; i < in.instanceCount; ++i) {
                 const Instance& inst = in.instances[i];
-                if (inst.mesh >= scene_.meshes.size()) throwBadInput("record: instances[" + std::to_string(i) + "] has an unknown mesh id");
-                if (!finite(inst.transform, 16)) throwBadInput("record: instances[" + std::to_string(i) + "] transform is not finite");
+                if (inst.mesh >= scene_.meshes.size())
+                    throwBadInput("record: instances[" + std::to_string(i) + "] has an unknown mesh id");
+                if (!finite(inst.transform, 16))
+                    throwBadInput("record: instances[" + std::to_string(i) + "] transform is not finite");
                 items[i] = {inst.mesh, i, inst.moving};
                 world_[i] = glm::make_mat4(inst.transform);
             }
@@ -151,7 +156,8 @@ public:
             medium.sigmaA = glm::make_vec3(in.medium.sigmaA);
             medium.sigmaS = glm::make_vec3(in.medium.sigmaS);
             medium.g = in.medium.g;
-            if (!finite(in.medium.sigmaA, 3) || !finite(in.medium.sigmaS, 3) || glm::any(glm::lessThan(medium.sigmaA, glm::vec3(0))) ||
+            if (!finite(in.medium.sigmaA, 3) || !finite(in.medium.sigmaS, 3) ||
+                glm::any(glm::lessThan(medium.sigmaA, glm::vec3(0))) ||
                 glm::any(glm::lessThan(medium.sigmaS, glm::vec3(0))) || !(medium.g > -1.0f && medium.g < 1.0f))
                 throwBadInput("record: medium coefficients must be finite and >= 0, g in (-1, 1)");
             renderer_->setMedium(medium);
@@ -162,24 +168,27 @@ public:
             host.camera.proj = glm::make_mat4(in.camera.projection);
             host.camera.position = glm::vec3(glm::inverse(view)[3]);
             host.camera.zfar = in.camera.farDistance;
-            host.light.type = in.light.type == LightType::Directional ? scene::LightType::Directional : scene::LightType::Spot;
+            host.light.type =
+                in.light.type == LightType::Directional ? scene::LightType::Directional : scene::LightType::Spot;
             host.light.position = glm::make_vec3(in.light.position);
             host.light.direction = glm::make_vec3(in.light.direction);
             host.light.color = glm::make_vec3(in.light.color);
             host.light.intensity = in.light.intensity;
             host.light.innerConeAngle = in.light.innerConeAngle;
             host.light.outerConeAngle = in.light.outerConeAngle;
-            if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) || glm::length(host.light.direction) == 0.0f ||
-                !(in.light.intensity >= 0.0f) || !(in.light.innerConeAngle >= 0.0f) ||
-                !(in.light.innerConeAngle < in.light.outerConeAngle) || !(in.light.outerConeAngle <= 1.5707964f))
+            if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) ||
+                glm::length(host.light.direction) == 0.0f || !(in.light.intensity >= 0.0f) ||
+                !(in.light.innerConeAngle >= 0.0f) || !(in.light.innerConeAngle < in.light.outerConeAngle) ||
+                !(in.light.outerConeAngle <= 1.5707964f))
                 throwBadInput("record: light must be finite with 0 <= inner < outer <= pi/2 and a non-zero direction");
             host.depth.image = in.depth.image;
             host.depth.view = in.depth.view;
             host.depth.depthView = in.depth.view;
             host.depth.desc = {in.depth.format, settings_.width, settings_.height};
             host.depthState = {in.depth.layout, in.depth.stages, in.depth.access};
-            host.depthFinal = in.depth.restoreLayout ? graph::ImageState{in.depth.layout, in.depth.stages, in.depth.access}
-                                                     : graph::ImageState{};
+            host.depthFinal = in.depth.restoreLayout
+                                  ? graph::ImageState{in.depth.layout, in.depth.stages, in.depth.access}
+                                  : graph::ImageState{};
             host.clearDepth = in.depth.clearDepth;
             host.world = &world_;
             frame::HostShadowMap shadowMap;
@@ -226,7 +235,7 @@ public:
 
     Status setSettings(const Settings& settings) override {
         return call([&] {
-            toRendererSettings(settings, framesInFlight_);  // validates before anything changes
+            toRendererSettings(settings, framesInFlight_);         // validates before anything changes
             TAVS_VK(ctx_->fn().vkDeviceWaitIdle(ctx_->device()));  // the old renderer's resources may be in flight
             settings_ = settings;
             rebuild();
@@ -302,8 +311,9 @@ Status createPass(const HostDevice& device, const Settings& settings, std::uniqu
     pass->reset();
     const uint32_t major = device.headerVersion >> 22, minor = (device.headerVersion >> 12) & 0x3ff;
     if (major != TAVS_VERSION_MAJOR || minor > TAVS_VERSION_MINOR) {
-        log(LogLevel::Error, "tavs: the host was built against header version " + std::to_string(major) + "." + std::to_string(minor) +
-                                 ", this library is " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR));
+        log(LogLevel::Error, "tavs: the host was built against header version " + std::to_string(major) + "." +
+                                 std::to_string(minor) + ", this library is " + std::to_string(TAVS_VERSION_MAJOR) +
+                                 "." + std::to_string(TAVS_VERSION_MINOR));
         return Status::VersionMismatch;
     }
     if (device.framesInFlight == 0 || device.framesInFlight > 8) {

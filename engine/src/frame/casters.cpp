@@ -51,7 +51,6 @@ bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {
     return true;
 }
 
-
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
     // Gribb-Hartmann planes of clip space -w <= x, y <= w, 0 <= z <= w.
     const glm::vec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]);
@@ -73,7 +72,8 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
     CasterAnalysis out;
     const bool directional = light.type == scene::LightType::Directional;
     const glm::dvec3 segStart(cameraPos);
-    const glm::dvec3 segDir = directional ? glm::dvec3(-light.direction) * double(rayLength) : glm::dvec3(light.position) - segStart;
+    const glm::dvec3 segDir =
+        directional ? glm::dvec3(-light.direction) * double(rayLength) : glm::dvec3(light.position) - segStart;
     for (uint32_t i = 0; i < items.size(); ++i) {
         const auto& mesh = scene.meshes[items[i].mesh];
         if (mesh.indices.empty()) continue;

@@ -19,9 +19,7 @@ glm::mat4 vulkanPerspective(float fovy, float aspect, float znear, float zfar) {
     return p;
 }
 
-glm::vec3 anyPerpendicular(glm::vec3 d) {
-    return std::abs(d.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-}
+glm::vec3 anyPerpendicular(glm::vec3 d) { return std::abs(d.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0); }
 
 }  // namespace
 
@@ -84,12 +82,14 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.lightViewProj = light.viewProj;
     u.invLightViewProj = glm::inverse(light.viewProj);
     u.cameraPos = glm::vec4(cam.position, cam.zfar);
-    u.lightPos = glm::vec4(light.position, light.type == scene::LightType::Directional ? float(gpu::kLightDirectional) : float(gpu::kLightSpot));
+    u.lightPos = glm::vec4(light.position, light.type == scene::LightType::Directional ? float(gpu::kLightDirectional)
+                                                                                       : float(gpu::kLightSpot));
     u.lightDir = glm::vec4(light.direction, light.cosOuter);
     u.lightRadiance = glm::vec4(light.present ? light.radiance : glm::vec3(0.0f), light.cosInner);
     u.sigmaS = glm::vec4(medium.sigmaS, medium.g);
     u.sigmaT = glm::vec4(medium.sigmaT(), light.radius);
-    u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear, light.shadowReversedZ ? 1.0f : 0.0f);
+    u.shadowParams = glm::vec4(1.0f / float(surface.shadowMapSize), float(surface.pcfRadius), light.znear,
+                               light.shadowReversedZ ? 1.0f : 0.0f);
     u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
     u.ambient = glm::vec4(surface.ambient, 0.0f);
     u.lightPlane = glm::vec4(light.planePoint, 0.0f);

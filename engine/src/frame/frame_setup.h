@@ -27,10 +27,10 @@ struct LightState {
     float cosInner = 1.0f, cosOuter = 0.7f;
     glm::mat4 viewProj{1.0f};  // world -> light clip
     float znear = 0.05f, zfar = 100.0f;
-    glm::vec3 planePoint{0.0f};  // directional: where light enters the scene bounds
-    float radius = 1e-4f;        // clamps 1/d^2 near the light
-    float fov = 0.0f;            // spot: the shadow map's square field of view (radians)
-    float orthoHalfWidth = 0.0f; // directional: half the shadow map's width in scene units
+    glm::vec3 planePoint{0.0f};   // directional: where light enters the scene bounds
+    float radius = 1e-4f;         // clamps 1/d^2 near the light
+    float fov = 0.0f;             // spot: the shadow map's square field of view (radians)
+    float orthoHalfWidth = 0.0f;  // directional: half the shadow map's width in scene units
     // The shadow map's texel (spot: the largest angle one subtends; directional: its width), set by the
     // renderer for the map in use (its own or the host's), and the map's depth convention.
     float shadowTexel = 0.0f;

@@ -17,12 +17,14 @@ void upload(StagedUploads& staging, const scene::Mesh& m, GpuMesh& g) {
         interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
     }
     const std::string name = m.name.empty() ? "mesh" : m.name;
-    g.vertices = staging.upload(interleaved.data(), interleaved.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ".vertices");
-    g.indices = staging.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".indices");
+    g.vertices = staging.upload(interleaved.data(), interleaved.size() * sizeof(float),
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ".vertices");
+    g.indices = staging.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                               name + ".indices");
     g.indexCount = uint32_t(m.indices.size());
     if (!m.adjacency.empty()) {
-        g.adjacency =
-            staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".adjacency");
+        g.adjacency = staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t),
+                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".adjacency");
         g.adjacencyCount = uint32_t(m.adjacency.size());
     }
 }
@@ -31,16 +33,19 @@ void upload(StagedUploads& staging, const scene::Mesh& m, GpuMesh& g) {
 scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
     scene::Mesh m;
     m.name = name + ".mask_proxy";
-    for (int c = 0; c < 8; ++c) m.positions.push_back({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
+    for (int c = 0; c < 8; ++c)
+        m.positions.push_back({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
     // Two triangles per face, counter-clockwise seen from outside (corner index bits: x = 1, y = 2, z = 4).
-    m.indices = {0, 4, 6, 0, 6, 2,  1, 3, 7, 1, 7, 5,  0, 1, 5, 0, 5, 4,  2, 6, 7, 2, 7, 3,  0, 2, 3, 0, 3, 1,  4, 5, 7, 4, 7, 6};
+    m.indices = {0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5, 0, 1, 5, 0, 5, 4,
+                 2, 6, 7, 2, 7, 3, 0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6};
     scene::buildAdjacency(m);
     return m;
 }
 
 }  // namespace
 
-GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene) : uploads_(alloc), items_(scene::drawItems(scene)) {
+GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene)
+    : uploads_(alloc), items_(scene::drawItems(scene)) {
     for (const auto& m : scene.meshes) addMesh(m);
     buildMaskProxies(scene);
 }

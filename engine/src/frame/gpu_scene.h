@@ -18,12 +18,13 @@ struct GpuMesh {
     uint32_t indexCount = 0;
     uint32_t adjacencyCount = 0;
     glm::vec4 baseColor{1.0f};
-    bool closed = false;  // closed 2-manifold: only its light-facing side needs silhouettes
+    bool closed = false;                         // closed 2-manifold: only its light-facing side needs silhouettes
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
     // Meshes with many triangles also get a closed proxy that contains them: their convex hull when it
-    // has at most a quarter of the triangles and kMaskHullMaxTriangles, else (above kMaskProxyTriangles) their bounding box. The
-    // motion mask rasterises the proxy instead (still conservative: it contains the mesh, its footprint
-    // and its shadow), trading a larger mask for far fewer silhouette edges in the mask's geometry shader.
+    // has at most a quarter of the triangles and kMaskHullMaxTriangles, else (above kMaskProxyTriangles)
+    // their bounding box. The motion mask rasterises the proxy instead (still conservative: it contains
+    // the mesh, its footprint and its shadow), trading a larger mask for far fewer silhouette edges in
+    // the mask's geometry shader.
     std::unique_ptr<GpuMesh> maskProxy;
 };
 
@@ -40,9 +41,9 @@ public:
     // meshes that become moving.
     void setItems(std::vector<scene::DrawItem> items, const scene::Scene& scene);
     static constexpr uint32_t kVertexStride = 24;
-    static constexpr size_t kMaskHullTriangles = 1024;    // above this the mask may use the convex hull
-    static constexpr size_t kMaskHullMaxTriangles = 2048; // ... if the hull has at most this many
-    static constexpr size_t kMaskProxyTriangles = 20000;  // above this, without a small hull, the bounding box
+    static constexpr size_t kMaskHullTriangles = 1024;     // above this the mask may use the convex hull
+    static constexpr size_t kMaskHullMaxTriangles = 2048;  // ... if the hull has at most this many
+    static constexpr size_t kMaskProxyTriangles = 20000;   // above this, without a small hull, the bounding box
 
 private:
     // Mask proxies (convex hull or box) are built only for meshes that some moving item draws: the

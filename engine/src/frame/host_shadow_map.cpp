@@ -24,8 +24,8 @@ bool finiteMatrix(const glm::mat3& m) {
 
 }  // namespace
 
-ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightState& light, uint32_t width, uint32_t height,
-                                             const std::string& what) {
+ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightState& light, uint32_t width,
+                                             uint32_t height, const std::string& what) {
     ShadowProjection p;
     const float tol = 1e-3f;
     if (light.type == scene::LightType::Spot) {
@@ -36,7 +36,8 @@ ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightStat
         for (int r : {0, 1, 3}) {
             const float rowScale = glm::length(rowXyz(m, r)) * scale + std::abs(m[3][r]);
             if (!(std::abs(c[r]) <= tol * rowScale))
-                throwBadInput(what + ": lightViewProj is not a perspective projection centred on the spot light's position");
+                throwBadInput(what +
+                              ": lightViewProj is not a perspective projection centred on the spot light's position");
         }
         const glm::vec3 aw = rowXyz(m, 3);
         if (!(glm::dot(aw, light.direction) > 0.0f))
@@ -56,13 +57,16 @@ ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightStat
                 const glm::vec3 d = glm::normalize(inv * glm::vec3(sx, sy, 1.0f));
                 p.halfFov = std::max(p.halfFov, std::acos(std::clamp(glm::dot(d, axis), -1.0f, 1.0f)));
             }
-        if (!(p.halfFov < glm::radians(89.5f))) throwBadInput(what + ": lightViewProj's field of view must be under 179 degrees");
+        if (!(p.halfFov < glm::radians(89.5f)))
+            throwBadInput(what + ": lightViewProj's field of view must be under 179 degrees");
     } else {
         // Orthographic along the light: moving along the light's direction changes neither ndc.xy nor w.
         const glm::vec4 c = m * glm::vec4(light.direction, 0.0f);
-        const bool alongLight = std::abs(c.x) <= tol * glm::length(rowXyz(m, 0)) && std::abs(c.y) <= tol * glm::length(rowXyz(m, 1)) &&
+        const bool alongLight = std::abs(c.x) <= tol * glm::length(rowXyz(m, 0)) &&
+                                std::abs(c.y) <= tol * glm::length(rowXyz(m, 1)) &&
                                 glm::length(rowXyz(m, 3)) <= tol * glm::length(rowXyz(m, 0));
-        if (!alongLight) throwBadInput(what + ": lightViewProj is not an orthographic projection along the directional light");
+        if (!alongLight)
+            throwBadInput(what + ": lightViewProj is not an orthographic projection along the directional light");
         if (!(std::abs(c.z) > 0.0f)) throwBadInput(what + ": lightViewProj has no depth along the light's direction");
         const float tw = m[3][3];
         if (!(std::abs(tw) > 0.0f)) throwBadInput(what + ": lightViewProj has w = 0");
@@ -72,9 +76,11 @@ ShadowProjection analyzeHostShadowProjection(const glm::mat4& m, const LightStat
         if (!finiteMatrix(inv)) throwBadInput(what + ": lightViewProj is singular");
         // One texel across: (a_x . e, a_y . e, a_z . e) = (2 |w| / width, 0, 0); its component across the
         // light's direction is at most |e|.
-        p.texel = std::max(2.0f * std::abs(tw) / float(width) * glm::length(inv[0]), 2.0f * std::abs(tw) / float(height) * glm::length(inv[1]));
+        p.texel = std::max(2.0f * std::abs(tw) / float(width) * glm::length(inv[0]),
+                           2.0f * std::abs(tw) / float(height) * glm::length(inv[1]));
     }
-    if (!(p.texel > 0.0f) || !std::isfinite(p.texel)) throwBadInput(what + ": lightViewProj gives no finite texel size");
+    if (!(p.texel > 0.0f) || !std::isfinite(p.texel))
+        throwBadInput(what + ": lightViewProj gives no finite texel size");
     return p;
 }
 

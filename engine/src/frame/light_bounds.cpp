@@ -29,7 +29,8 @@ void LightBounds::fitAnimation(const scene::Scene& scene) {
     }
 }
 
-void LightBounds::growToContain(const scene::Scene& scene, const std::vector<scene::DrawItem>& items, const std::vector<glm::mat4>& world) {
+void LightBounds::growToContain(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,
+                                const std::vector<glm::mat4>& world) {
     glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
     for (const auto& it : items) {
         const auto& mesh = scene.meshes[it.mesh];

@@ -16,7 +16,8 @@ public:
     // Bounds over the scene's whole animation (64 samples of the movers; static items at time 0).
     void fitAnimation(const scene::Scene& scene);
     // Host instances: grows the bounds to contain `items` at `world`; a no-op when they already do.
-    void growToContain(const scene::Scene& scene, const std::vector<scene::DrawItem>& items, const std::vector<glm::mat4>& world);
+    void growToContain(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,
+                       const std::vector<glm::mat4>& world);
     // The host's instance list changed: the next growToContain starts afresh.
     void forget() { grown_ = false; }
     glm::vec3 min() const { return min_; }

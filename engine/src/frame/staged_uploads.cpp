@@ -4,7 +4,8 @@
 
 namespace tavs::frame {
 
-vk::Buffer StagedUploads::upload(const void* data, VkDeviceSize size, VkBufferUsageFlags usage, const std::string& name) {
+vk::Buffer StagedUploads::upload(const void* data, VkDeviceSize size, VkBufferUsageFlags usage,
+                                 const std::string& name) {
     vk::Buffer dst(alloc_, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, name);
     Staged s;
     s.staging = vk::Buffer(alloc_, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, name + ".staging");

@@ -7,12 +7,12 @@
 namespace tavs::graph {
 
 enum class Access : uint8_t {
-    None,                     // not accessed yet / contents undefined
+    None,  // not accessed yet / contents undefined
     VertexShaderSampled,
     GeometryShaderSampled,
-    FragmentSampled,          // texture read in a fragment shader
+    FragmentSampled,  // texture read in a fragment shader
     ComputeSampled,
-    FragmentStorageRead,      // storage image / buffer read in a fragment shader
+    FragmentStorageRead,  // storage image / buffer read in a fragment shader
     ComputeStorageRead,
     ComputeStorageWrite,
     ComputeStorageReadWrite,
@@ -27,9 +27,9 @@ enum class Access : uint8_t {
     IndirectRead,
     VertexBufferRead,
     IndexBufferRead,
-    UniformRead,              // uniform buffer read by any graphics or compute stage
-    HostRead,                 // read back by the CPU after the frame's fence
-    ShaderSampled,            // sampled by any vertex, fragment or compute shader (an output handed to a host)
+    UniformRead,    // uniform buffer read by any graphics or compute stage
+    HostRead,       // read back by the CPU after the frame's fence
+    ShaderSampled,  // sampled by any vertex, fragment or compute shader (an output handed to a host)
     Count
 };
 
@@ -38,8 +38,8 @@ struct AccessInfo {
     VkAccessFlags2 access;
     VkImageLayout layout;  // for images; VK_IMAGE_LAYOUT_UNDEFINED for buffer-only accesses
     bool writes;
-    bool image;            // meaningful for images
-    bool buffer;           // meaningful for buffers
+    bool image;   // meaningful for images
+    bool buffer;  // meaningful for buffers
     VkImageUsageFlags imageUsage;
     VkBufferUsageFlags bufferUsage;
 };

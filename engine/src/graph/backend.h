@@ -23,8 +23,8 @@ VkImageAspectFlags aspectOf(VkFormat format);  // colour, depth, stencil or dept
 
 struct PhysicalImage {
     VkImage image = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;       // all aspects (attachment use)
-    VkImageView depthView = VK_NULL_HANDLE;  // depth aspect only, for sampling a depth/stencil image
+    VkImageView view = VK_NULL_HANDLE;         // all aspects (attachment use)
+    VkImageView depthView = VK_NULL_HANDLE;    // depth aspect only, for sampling a depth/stencil image
     VkImageView stencilView = VK_NULL_HANDLE;  // stencil aspect only
     ImageDesc desc;
     VkImageUsageFlags usage = 0;
@@ -43,9 +43,11 @@ public:
     virtual ~Backend() = default;
     // Transient resources: the backend may hand back a pooled resource of the same desc and a
     // superset of the usage (contents undefined). Released at the end of the frame's execute().
-    virtual PhysicalImage acquireTransientImage(const ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) = 0;
+    virtual PhysicalImage acquireTransientImage(const ImageDesc& desc, VkImageUsageFlags usage,
+                                                const std::string& name) = 0;
     virtual void releaseTransientImage(const PhysicalImage& image) = 0;
-    virtual PhysicalBuffer acquireTransientBuffer(const BufferDesc& desc, VkBufferUsageFlags usage, const std::string& name) = 0;
+    virtual PhysicalBuffer acquireTransientBuffer(const BufferDesc& desc, VkBufferUsageFlags usage,
+                                                  const std::string& name) = 0;
     virtual void releaseTransientBuffer(const PhysicalBuffer& buffer) = 0;
 
     virtual void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> images,

@@ -1,8 +1,9 @@
 // The frame graph: passes declare what they read and write with typed, versioned handles; compile()
-// culls passes whose results nothing uses, checks that the rest run in declaration order and derives every layout transition and
-// memory barrier from the access table (access.h); execute() records into a command buffer through a
-// Backend (Vulkan, or a null backend in the unit tests). Built anew every frame (Filament-style);
-// persistent resources (persistent.h) carry images and their sync state across frames.
+// culls passes whose results nothing uses, checks that the rest run in declaration order and derives
+// every layout transition and memory barrier from the access table (access.h); execute() records into
+// a command buffer through a Backend (Vulkan, or a null backend in the unit tests). Built anew every
+// frame (Filament-style); persistent resources (persistent.h) carry images and their sync state across
+// frames.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -43,7 +44,7 @@ class PersistentBuffer;
 
 class PassBuilder {
 public:
-    ImageHandle createImage(const std::string& name, const ImageDesc& desc);   // transient, one frame
+    ImageHandle createImage(const std::string& name, const ImageDesc& desc);  // transient, one frame
     BufferHandle createBuffer(const std::string& name, const BufferDesc& desc);
     ImageHandle read(ImageHandle h, Access a);
     ImageHandle write(ImageHandle h, Access a);  // returns the new version; read-write accesses too
@@ -78,7 +79,7 @@ private:
 
 // One barrier batch emitted before a pass (or at the end of the frame for exported resources).
 struct ImageBarrier {
-    uint32_t resource;           // graph resource id
+    uint32_t resource;  // graph resource id
     VkPipelineStageFlags2 srcStages, dstStages;
     VkAccessFlags2 srcAccess, dstAccess;
     VkImageLayout oldLayout, newLayout;
@@ -89,15 +90,15 @@ struct BufferBarrier {
     VkAccessFlags2 srcAccess, dstAccess;
 };
 struct CompiledPass {
-    uint32_t pass;                       // index into the declared passes
+    uint32_t pass;  // index into the declared passes
     std::string name;
     std::vector<ImageBarrier> imageBarriers;
     std::vector<BufferBarrier> bufferBarriers;
 };
 struct CompiledPlan {
-    std::vector<CompiledPass> passes;     // execution order, culled passes absent
-    std::vector<std::string> culled;      // names of culled passes
-    std::vector<ImageBarrier> finalImageBarriers;   // bring imported images into their requested final state
+    std::vector<CompiledPass> passes;              // execution order, culled passes absent
+    std::vector<std::string> culled;               // names of culled passes
+    std::vector<ImageBarrier> finalImageBarriers;  // bring imported images into their requested final state
     std::vector<BufferBarrier> finalBufferBarriers;
 };
 
@@ -144,8 +145,8 @@ public:
     void markOutput(ImageHandle h);
     void markOutput(BufferHandle h);
 
-    void compile();                       // throws GraphError
-    const CompiledPlan& plan() const;     // valid after compile()
+    void compile();                    // throws GraphError
+    const CompiledPlan& plan() const;  // valid after compile()
     // Creates transient physical resources (from the backend's pool), records every kept pass with its
     // barriers, timestamps and debug label, and updates persistent and imported resource states.
     void execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNumber);

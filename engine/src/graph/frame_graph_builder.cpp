@@ -27,8 +27,10 @@ uint32_t declare(FrameGraph::Impl& g, uint32_t passIndex, uint32_t id, uint32_t 
     const AccessInfo info = accessInfo(a);
     if (a >= Access::Count || !(isImage ? info.image : info.buffer))
         fail(accessStr(a) + " is not valid for an " + (isImage ? "image" : "buffer") + " (" + what + ")");
-    if (write && !info.writes) fail(std::string(call) + " of " + what + " with " + accessStr(a) + ", which only reads (use read())");
-    if (!write && info.writes) fail(std::string(call) + " of " + what + " with " + accessStr(a) + ", which writes (use write())");
+    if (write && !info.writes)
+        fail(std::string(call) + " of " + what + " with " + accessStr(a) + ", which only reads (use read())");
+    if (!write && info.writes)
+        fail(std::string(call) + " of " + what + " with " + accessStr(a) + ", which writes (use write())");
 
     ResourceUse* existing = nullptr;
     for (ResourceUse& u : pass.uses)
@@ -186,7 +188,8 @@ ImageHandle FrameGraph::usePersistent(PersistentImage& image) {
 
 BufferHandle FrameGraph::usePersistent(PersistentBuffer& buffer) {
     if (buffer.physical().buffer == VK_NULL_HANDLE)
-        throw GraphError("usePersistent: persistent buffer '" + buffer.name() + "' does not exist (call ensure() first)");
+        throw GraphError("usePersistent: persistent buffer '" + buffer.name() +
+                         "' does not exist (call ensure() first)");
     if (auto it = impl_->persistentIds.find(&buffer); it != impl_->persistentIds.end())
         return {it->second, impl_->resources[it->second].version()};
     Resource r;

@@ -31,7 +31,8 @@ std::vector<bool> cull(const FrameGraph::Impl& g) {
     auto node = [&](uint32_t resource, uint32_t version) { return base[resource] + version; };
     std::vector<uint32_t> nodeRefs(nodes, 0), nodeWriter(nodes, kNoPass), passRefs(passCount, 0);
     for (size_t r = 0; r < g.resources.size(); ++r)
-        for (uint32_t v = 0; v <= g.resources[r].version(); ++v) nodeWriter[node(uint32_t(r), v)] = g.resources[r].writerOf[v];
+        for (uint32_t v = 0; v <= g.resources[r].version(); ++v)
+            nodeWriter[node(uint32_t(r), v)] = g.resources[r].writerOf[v];
     for (size_t p = 0; p < passCount; ++p)
         for (const ResourceUse& u : g.passes[p].uses) {
             if (u.dependsOnInput) ++nodeRefs[node(u.resource, u.inVersion)];
@@ -117,10 +118,11 @@ void FrameGraph::Impl::compile() {
             bufferUsage[u.resource] |= u.bufferUsage;
             if (r.kind != ResourceKind::Transient) {
                 // Persistent and imported resources were created with fixed usage (0 = not stated).
-                const uint64_t have = r.isImage ? (r.kind == ResourceKind::Persistent ? r.persistentImage->physical().usage
-                                                                                       : r.importedImage.usage)
-                                                : (r.kind == ResourceKind::Persistent ? r.persistentBuffer->physical().usage
-                                                                                       : r.importedBuffer.usage);
+                const uint64_t have = r.isImage
+                                          ? (r.kind == ResourceKind::Persistent ? r.persistentImage->physical().usage
+                                                                                : r.importedImage.usage)
+                                          : (r.kind == ResourceKind::Persistent ? r.persistentBuffer->physical().usage
+                                                                                : r.importedBuffer.usage);
                 const uint64_t need = r.isImage ? u.imageUsage : u.bufferUsage;
                 if (have != 0 && (need & ~have) != 0)
                     throw GraphError("pass '" + pass.name + "': " + describe(u.resource) + " lacks usage " +
@@ -140,7 +142,8 @@ void FrameGraph::Impl::compile() {
     for (uint32_t id = 0; id < resources.size(); ++id) {
         const Resource& r = resources[id];
         if (!r.hasFinal) continue;
-        SyncUse use{r.final.stages, r.final.access, r.final.layout, (r.final.access & kWriteAccessMask) != 0, r.isImage};
+        SyncUse use{r.final.stages, r.final.access, r.final.layout, (r.final.access & kWriteAccessMask) != 0,
+                    r.isImage};
         if (auto b = applyUse(endState[id], use)) {
             if (r.isImage)
                 plan.finalImageBarriers.push_back(toImageBarrier(id, *b));

@@ -64,31 +64,32 @@ void FrameGraph::execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNu
         const Resource& r = g.resources[id];
         if (r.isImage) {
             switch (r.kind) {
-            case ResourceKind::Transient:
-                if (!g.used[id]) break;
-                g.images[id] = backend.acquireTransientImage(r.imageDesc, g.imageUsage[id], r.name);
-                transients.images.push_back(g.images[id]);
-                break;
-            case ResourceKind::Imported: g.images[id] = r.importedImage; break;
-            case ResourceKind::Persistent:
-                if (!r.persistentImage->exists() || !(r.persistentImage->physical().desc == r.imageDesc))
-                    throw GraphError("execute: persistent image '" + r.name + "' was released or recreated after use");
-                g.images[id] = r.persistentImage->physical();
-                break;
+                case ResourceKind::Transient:
+                    if (!g.used[id]) break;
+                    g.images[id] = backend.acquireTransientImage(r.imageDesc, g.imageUsage[id], r.name);
+                    transients.images.push_back(g.images[id]);
+                    break;
+                case ResourceKind::Imported: g.images[id] = r.importedImage; break;
+                case ResourceKind::Persistent:
+                    if (!r.persistentImage->exists() || !(r.persistentImage->physical().desc == r.imageDesc))
+                        throw GraphError("execute: persistent image '" + r.name +
+                                         "' was released or recreated after use");
+                    g.images[id] = r.persistentImage->physical();
+                    break;
             }
         } else {
             switch (r.kind) {
-            case ResourceKind::Transient:
-                if (!g.used[id]) break;
-                g.buffers[id] = backend.acquireTransientBuffer(r.bufferDesc, g.bufferUsage[id], r.name);
-                transients.buffers.push_back(g.buffers[id]);
-                break;
-            case ResourceKind::Imported: g.buffers[id] = r.importedBuffer; break;
-            case ResourceKind::Persistent:
-                if (r.persistentBuffer->physical().buffer == VK_NULL_HANDLE)
-                    throw GraphError("execute: persistent buffer '" + r.name + "' was released after use");
-                g.buffers[id] = r.persistentBuffer->physical();
-                break;
+                case ResourceKind::Transient:
+                    if (!g.used[id]) break;
+                    g.buffers[id] = backend.acquireTransientBuffer(r.bufferDesc, g.bufferUsage[id], r.name);
+                    transients.buffers.push_back(g.buffers[id]);
+                    break;
+                case ResourceKind::Imported: g.buffers[id] = r.importedBuffer; break;
+                case ResourceKind::Persistent:
+                    if (r.persistentBuffer->physical().buffer == VK_NULL_HANDLE)
+                        throw GraphError("execute: persistent buffer '" + r.name + "' was released after use");
+                    g.buffers[id] = r.persistentBuffer->physical();
+                    break;
             }
         }
     }
@@ -100,7 +101,8 @@ void FrameGraph::execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNu
         bufferBarriers.clear();
         for (const ImageBarrier& b : ib) imageBarriers.push_back(toVk(b, g.images[b.resource]));
         for (const BufferBarrier& b : bb) bufferBarriers.push_back(toVk(b, g.buffers[b.resource]));
-        if (!imageBarriers.empty() || !bufferBarriers.empty()) backend.pipelineBarrier(cmd, imageBarriers, bufferBarriers);
+        if (!imageBarriers.empty() || !bufferBarriers.empty())
+            backend.pipelineBarrier(cmd, imageBarriers, bufferBarriers);
     };
 
     for (uint32_t slot = 0; slot < g.plan.passes.size(); ++slot) {
@@ -135,7 +137,9 @@ const PhysicalImage& PassContext::image(ImageHandle h) const {
     const Pass& pass = g.passes[pass_];
     if (h.id >= g.resources.size() || !g.resources[h.id].isImage)
         throw GraphError("pass '" + pass.name + "': image() with an invalid handle");
-    if (!pass.find(h.id)) throw GraphError("pass '" + pass.name + "': image() of " + g.describe(h.id) + ", which the pass did not declare");
+    if (!pass.find(h.id))
+        throw GraphError("pass '" + pass.name + "': image() of " + g.describe(h.id) +
+                         ", which the pass did not declare");
     return g.images[h.id];
 }
 
@@ -144,7 +148,9 @@ const PhysicalBuffer& PassContext::buffer(BufferHandle h) const {
     const Pass& pass = g.passes[pass_];
     if (h.id >= g.resources.size() || g.resources[h.id].isImage)
         throw GraphError("pass '" + pass.name + "': buffer() with an invalid handle");
-    if (!pass.find(h.id)) throw GraphError("pass '" + pass.name + "': buffer() of " + g.describe(h.id) + ", which the pass did not declare");
+    if (!pass.find(h.id))
+        throw GraphError("pass '" + pass.name + "': buffer() of " + g.describe(h.id) +
+                         ", which the pass did not declare");
     return g.buffers[h.id];
 }
 

@@ -27,9 +27,9 @@ struct Resource {
     PhysicalBuffer importedBuffer;
     PersistentImage* persistentImage = nullptr;
     PersistentBuffer* persistentBuffer = nullptr;
-    SyncState initial;            // state at the start of the frame
-    bool hasFinal = false;        // imported with a requested final state
-    ImageState final;             // layout unused for buffers
+    SyncState initial;                        // state at the start of the frame
+    bool hasFinal = false;                    // imported with a requested final state
+    ImageState final;                         // layout unused for buffers
     std::vector<uint32_t> writerOf{kNoPass};  // writerOf[v]: pass that produced version v (none for v = 0)
     uint32_t version() const { return static_cast<uint32_t>(writerOf.size() - 1); }
 };
@@ -38,7 +38,7 @@ struct Resource {
 // pass are folded into one entry; their layouts must agree).
 struct ResourceUse {
     uint32_t resource = 0;
-    uint32_t inVersion = 0;  // version read, or overwritten by the write
+    uint32_t inVersion = 0;       // version read, or overwritten by the write
     bool dependsOnInput = false;  // reads inVersion (read(), or a read-write access) -> keeps its writer
     bool writes = false;          // produced inVersion + 1
     VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_NONE;

@@ -10,7 +10,8 @@ void PersistentImage::ensure(PersistentAllocator& alloc, const ImageDesc& desc) 
     if (exists() && alloc_ == &alloc && image_.desc == desc) return;
     release();
     image_ = alloc.createImage(desc, usage_, name_);
-    if (image_.image == VK_NULL_HANDLE) throw GraphError("persistent image '" + name_ + "': allocator returned no image");
+    if (image_.image == VK_NULL_HANDLE)
+        throw GraphError("persistent image '" + name_ + "': allocator returned no image");
     alloc_ = &alloc;
     // The graph relies on desc/usage to derive aspects and check accesses; do not trust the allocator to fill them.
     image_.desc = desc;

@@ -34,9 +34,9 @@ struct SyncState {
     bool hasWrite = false;   // a write (or layout transition) that later accesses must be ordered after
     bool available = false;  // a barrier has already made that write available
     VkPipelineStageFlags2 writeStages = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;    // write bits only
+    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;                 // write bits only
     VkPipelineStageFlags2 chainStages = VK_PIPELINE_STAGE_2_NONE;  // dst stages of barriers since the write
-    VkAccessFlags2 visibleAccess = VK_ACCESS_2_NONE;  // accesses the write is visible to
+    VkAccessFlags2 visibleAccess = VK_ACCESS_2_NONE;               // accesses the write is visible to
     VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE;   // readers since the last write
 
     // A state handed in from outside (imported or persistent): access with write bits = a pending write.

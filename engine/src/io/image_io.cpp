@@ -71,7 +71,8 @@ float tonemapChannel(float linear, float exposure) {
 void writePng(const std::string& path, const ImageRgba& image, float exposure) {
     std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
     for (size_t i = 0; i < size_t(image.width) * image.height; ++i)
-        for (int c = 0; c < 3; ++c) rgb[3 * i + c] = uint8_t(std::lround(tonemapChannel(image.pixels[4 * i + c], exposure) * 255.0f));
+        for (int c = 0; c < 3; ++c)
+            rgb[3 * i + c] = uint8_t(std::lround(tonemapChannel(image.pixels[4 * i + c], exposure) * 255.0f));
     OIIO::ImageSpec spec(int(image.width), int(image.height), 3, OIIO::TypeDesc::UINT8);
     writeWith(path, spec, rgb.data());
 }
@@ -84,7 +85,8 @@ ImageRgba readImage(const std::string& path) {
     img.width = uint32_t(spec.width);
     img.height = uint32_t(spec.height);
     std::vector<float> data(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data())) throwBadInput("cannot read image " + path + ": " + in->geterror());
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+        throwBadInput("cannot read image " + path + ": " + in->geterror());
     img.pixels.assign(size_t(img.width) * img.height * 4, 1.0f);
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
         for (int c = 0; c < 4; ++c) {

@@ -22,7 +22,8 @@ VkFormat chooseStencilFormat(const vk::Context& ctx) {
     for (VkFormat f : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
         VkFormatProperties fp{};
         ctx.fn().vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), f, &fp);
-        const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+        const VkFormatFeatureFlags need =
+            VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
         if ((fp.optimalTilingFeatures & need) == need) return f;
     }
     throw Error(ErrorKind::Unsupported, "the device offers no stencil attachment format");
@@ -70,7 +71,6 @@ std::optional<Aov> aovFromName(const std::string& name) {
     return std::nullopt;
 }
 
-
 Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
     : ctx_(ctx),
       settings_(checked(settings)),
@@ -81,7 +81,8 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       passes_(ctx, stencilFormat_, surfaceDepthFormat(stencilFormat_)),
       temporal_(ctx, resources_, passes_, stencilFormat_, temporalSettings(settings), settings.framesInFlight) {
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
-    samplers_.shadowCompareReversedZ = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true, true);
+    samplers_.shadowCompareReversedZ =
+        vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true, true);
     samplers_.nearestClamp = vk::Sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     for (uint32_t i = 0; i < settings.framesInFlight; ++i)
         uniforms_.emplace_back(resources_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
@@ -120,12 +121,14 @@ void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
         // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
         // largest angle, 2 tan(fov / 2) / n (d atan(u) <= du).
         const float n = float(settings_.shadow.size);
-        light_.shadowTexel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n : 2.0f * light_.orthoHalfWidth / n;
+        light_.shadowTexel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n
+                                                                   : 2.0f * light_.orthoHalfWidth / n;
         light_.shadowExtent = glm::uvec2(settings_.shadow.size);
         return;
     }
     const auto& desc = hostMap->image.desc;
-    const frame::ShadowProjection p = frame::analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
+    const frame::ShadowProjection p =
+        frame::analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
     light_.viewProj = hostMap->viewProj;
     light_.shadowTexel = p.texel;
     light_.shadowReversedZ = hostMap->reversedZ;
@@ -144,7 +147,8 @@ void Renderer::setInstances(std::vector<scene::DrawItem> items) {
         same = old[i].mesh == items[i].mesh && old[i].node == items[i].node && old[i].moving == items[i].moving;
     if (same) return;
     for (const auto& it : items)
-        if (it.mesh >= scene_.meshes.size()) throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
+        if (it.mesh >= scene_.meshes.size())
+            throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
     gpuScene_->setItems(std::move(items), scene_);
     temporal_.invalidate();
     lightBounds_.forget();
@@ -156,7 +160,8 @@ const graph::PhysicalImage& Renderer::scatterResult() const {
 }
 
 void Renderer::resize(uint32_t width, uint32_t height) {
-    if (width == 0 || height == 0 || width > 16384 || height > 16384) throwBadInput("image size must be between 1x1 and 16384x16384");
+    if (width == 0 || height == 0 || width > 16384 || height > 16384)
+        throwBadInput("image size must be between 1x1 and 16384x16384");
     settings_.width = width;
     settings_.height = height;
     for (auto& slot : readback_)
@@ -169,7 +174,8 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     plan.host = request.host;
     const HostFrame* host = request.host;
     if (host) {
-        if (!host->world || host->world->size() < gpuScene_->items().size()) throwBadInput("host frame: missing instance transforms");
+        if (!host->world || host->world->size() < gpuScene_->items().size())
+            throwBadInput("host frame: missing instance transforms");
         world_ = *host->world;
         camera_ = host->camera;
         lightBounds_.growToContain(scene_, gpuScene_->items(), world_);
@@ -211,7 +217,9 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     frame::SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
     gpu::FrameUniforms u = frame::frameUniforms(camera_, light_, scene_.medium, surface, w, h);
-    u.lightMode.x = !light_.present ? gpu::kLightAbsent : casters_.casters.empty() ? gpu::kLightUnshadowed : gpu::kLightShadowed;
+    u.lightMode.x = !light_.present            ? gpu::kLightAbsent
+                    : casters_.casters.empty() ? gpu::kLightUnshadowed
+                                               : gpu::kLightShadowed;
     u.mask.x = temporal_.maskDilation(light_, maskSurface);
     plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
     uniforms_[plan.slot].upload(&u, sizeof(u));
@@ -231,7 +239,8 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
 graph::ImageHandle Renderer::addShadowMap(graph::FrameGraph& g, const FramePlan& plan) {
     const HostFrame* host = plan.host;
     hostShadowMapUsed_ = plan.needShadowMap && host && host->shadowMap;
-    if (hostShadowMapUsed_) return g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
+    if (hostShadowMapUsed_)
+        return g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
     return plan.needShadowMap ? passes_.shadowMap.add(g, plan.pf, settings_.shadow) : g.usePersistent(noShadow_);
 }
 
@@ -246,7 +255,8 @@ passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePla
     return passes_.surface.add(g, plan.pf, shadow);
 }
 
-graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow, graph::ImageHandle distance) {
+graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow,
+                                        graph::ImageHandle distance) {
     if (!scatterActive_) return {};
     passes::ScatterInputs in;
     in.shadowMap = shadow;
@@ -259,7 +269,8 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
         in.target = g.usePersistent(scatterOutput_);
     }
-    if (plan.hybrid && !casters_.casters.empty()) in.volumes = passes_.shadowVolume.add(g, plan.pf, distance, casters_.casters);
+    if (plan.hybrid && !casters_.casters.empty())
+        in.volumes = passes_.shadowVolume.add(g, plan.pf, distance, casters_.casters);
     return passes_.scatter.add(g, plan.pf, in);
 }
 
@@ -275,30 +286,39 @@ void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph
     if (!settings_.exportMask) return;
     maskOutput_.ensure(resources_, {passes::kMaskViewFormat, settings_.width, settings_.height});
     const bool marchedAll = scatterActive_ && temporal_.marchesAll();
-    graph::ImageHandle view = passes_.maskView.add(g, plan.pf, g.usePersistent(maskOutput_),
-                                                   temporal_.masked() ? g.usePersistent(temporal_.maskImage()) : graph::ImageHandle{},
-                                                   marchedAll ? 1.0f : 0.0f);
+    graph::ImageHandle view = passes_.maskView.add(
+        g, plan.pf, g.usePersistent(maskOutput_),
+        temporal_.masked() ? g.usePersistent(temporal_.maskImage()) : graph::ImageHandle{}, marchedAll ? 1.0f : 0.0f);
     passes::addPublishPass(g, "publish_mask", view);
 }
 
-void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs, const passes::SurfaceOutputs& surf,
-                            graph::ImageHandle scatter, graph::ImageHandle beauty) {
+void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
+                            const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty) {
     for (Aov a : aovs) {
         auto& target = readback_[plan.slot][size_t(a)];
         if (!target)
-            target = std::make_unique<graph::PersistentBuffer>(std::string("readback_") + aovName(a), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+            target = std::make_unique<graph::PersistentBuffer>(std::string("readback_") + aovName(a),
+                                                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
         // Whole 32-bit words, so a fill pass covers every byte of a 1-byte-per-pixel AOV.
         const VkDeviceSize bytes = VkDeviceSize(settings_.width) * settings_.height * bytesPerPixel(a);
         target->ensure(resources_, {(bytes + 3) / 4 * 4});
         if (a == Aov::Mask) {
             // The stencil mask only exists on masked frames; otherwise every pixel (full) or none was marched.
-            if (temporal_.masked()) passes::addReadbackPass(g, plan.pf, aovName(a), g.usePersistent(temporal_.maskImage()), *target);
-            else passes::addReadbackFillPass(g, plan.pf, aovName(a), scatterActive_ && temporal_.marchesAll() ? 0x01010101u : 0u, *target);
+            if (temporal_.masked())
+                passes::addReadbackPass(g, plan.pf, aovName(a), g.usePersistent(temporal_.maskImage()), *target);
+            else
+                passes::addReadbackFillPass(g, plan.pf, aovName(a),
+                                            scatterActive_ && temporal_.marchesAll() ? 0x01010101u : 0u, *target);
             continue;
         }
-        graph::ImageHandle src = a == Aov::Beauty ? beauty : a == Aov::Surface ? surf.radiance : a == Aov::Depth ? surf.distance : scatter;
-        if (src.valid()) passes::addReadbackPass(g, plan.pf, aovName(a), src, *target);
-        else passes::addReadbackFillPass(g, plan.pf, aovName(a), 0u, *target);  // culled scatter: exactly zero
+        graph::ImageHandle src = a == Aov::Beauty    ? beauty
+                                 : a == Aov::Surface ? surf.radiance
+                                 : a == Aov::Depth   ? surf.distance
+                                                     : scatter;
+        if (src.valid())
+            passes::addReadbackPass(g, plan.pf, aovName(a), src, *target);
+        else
+            passes::addReadbackFillPass(g, plan.pf, aovName(a), 0u, *target);  // culled scatter: exactly zero
     }
 }
 
@@ -333,7 +353,8 @@ void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t 
 
 std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {
     const auto& target = readback_[frameNumber % settings_.framesInFlight][size_t(aov)];
-    if (!target) throw Error(ErrorKind::Runtime, std::string("AOV '") + aovName(aov) + "' was not read back this frame");
+    if (!target)
+        throw Error(ErrorKind::Runtime, std::string("AOV '") + aovName(aov) + "' was not read back this frame");
     const size_t n = size_t(settings_.width) * settings_.height;
     std::vector<float> out(n * 4);
     const float* src = static_cast<const float*>(target->physical().mapped);

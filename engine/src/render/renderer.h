@@ -54,18 +54,18 @@ struct RendererSettings {
 struct HostFrame {
     frame::CameraState camera;
     scene::Light light;
-    graph::PhysicalImage depth;      // the host's depth image (view: depth aspect)
-    graph::ImageState depthState;    // as it arrives
-    graph::ImageState depthFinal;    // as it must be left (layout UNDEFINED: leave it sampled)
+    graph::PhysicalImage depth;    // the host's depth image (view: depth aspect)
+    graph::ImageState depthState;  // as it arrives
+    graph::ImageState depthFinal;  // as it must be left (layout UNDEFINED: leave it sampled)
     float clearDepth = 1.0f;
-    const std::vector<glm::mat4>* world = nullptr;  // one per draw item node
-    const frame::HostShadowMap* shadowMap = nullptr;       // the host's own shadow map, else tavs renders one
+    const std::vector<glm::mat4>* world = nullptr;    // one per draw item node
+    const frame::HostShadowMap* shadowMap = nullptr;  // the host's own shadow map, else tavs renders one
 };
 
 struct FrameRequest {
-    double time = 0.0;  // scene time (seconds) the tool path evaluates the animation at
-    bool reset = false;            // forget all history
-    std::vector<Aov> readback;     // AOVs to copy to host buffers (owned-device tools)
+    double time = 0.0;          // scene time (seconds) the tool path evaluates the animation at
+    bool reset = false;         // forget all history
+    std::vector<Aov> readback;  // AOVs to copy to host buffers (owned-device tools)
     const HostFrame* host = nullptr;
 };
 
@@ -121,9 +121,9 @@ private:
     // This frame's decisions, made by prepareFrame() before any pass is added.
     struct FramePlan {
         const HostFrame* host = nullptr;
-        uint32_t slot = 0;           // frame-in-flight slot: uniforms and readback buffers
-        bool hybrid = false;         // bounded by shadow volumes (hybrid and temporal)
-        bool temporal = false;       // the temporal method runs (it needs something to scatter)
+        uint32_t slot = 0;      // frame-in-flight slot: uniforms and readback buffers
+        bool hybrid = false;    // bounded by shadow volumes (hybrid and temporal)
+        bool temporal = false;  // the temporal method runs (it needs something to scatter)
         bool needShadowMap = false;
         passes::PassFrame pf;
     };
@@ -131,11 +131,12 @@ private:
     graph::ImageHandle addShadowMap(graph::FrameGraph& g, const FramePlan& plan);
     passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow);
     // The scatter image (invalid when nothing scatters and there is no host output to fill).
-    graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow, graph::ImageHandle distance);
+    graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow,
+                                  graph::ImageHandle distance);
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
-    void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs, const passes::SurfaceOutputs& surf,
-                      graph::ImageHandle scatter, graph::ImageHandle beauty);
+    void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
+                      const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty);
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
     // map or the host's (whose projection replaces light_.viewProj).
     void setShadowProjection(const frame::HostShadowMap* hostMap);
@@ -156,7 +157,8 @@ private:
     std::unique_ptr<frame::GpuScene> gpuScene_;
     frame::LightBounds lightBounds_;
     std::vector<vk::Buffer> uniforms_;  // one per frame in flight
-    graph::PersistentImage noShadow_{"no_shadow", VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
+    graph::PersistentImage noShadow_{"no_shadow",
+                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
     // Readback targets per AOV and frame-in-flight slot.
     std::vector<std::array<std::unique_ptr<graph::PersistentBuffer>, size_t(Aov::Count)>> readback_;
     // This frame's inputs (they must outlive the graph's execution).
@@ -168,9 +170,10 @@ private:
     bool hostShadowMapUsed_ = false;
     // Host path outputs: the scatter image of non-temporal frames (temporal frames publish the history)
     // and the mask view.
-    graph::PersistentImage scatterOutput_{"scatter_output", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                                                VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    graph::PersistentImage scatterOutput_{"scatter_output",
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                              VK_IMAGE_USAGE_TRANSFER_DST_BIT};
     bool hostOutputIsHistory_ = false;
     bool hostFrameRecorded_ = false;
     graph::PersistentImage maskOutput_{"mask_view", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |

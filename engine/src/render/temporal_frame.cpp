@@ -5,8 +5,8 @@
 
 namespace tavs::render {
 
-TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes, VkFormat stencilFormat,
-                             const TemporalFrameSettings& settings, uint32_t framesInFlight)
+TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes,
+                             VkFormat stencilFormat, const TemporalFrameSettings& settings, uint32_t framesInFlight)
     : resources_(resources),
       passes_(passes),
       stencilFormat_(stencilFormat),
@@ -66,7 +66,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     key_.width = w;
     key_.height = h;
     key_.cameraVolumeCount = in.casters->cameraVolumeCount;
-    decision_ = state_.decide(key_, scatterHistory_.valid(), in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
+    decision_ =
+        state_.decide(key_, scatterHistory_.valid(), in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
     surfaceMask_ = {};
     return decision_;
@@ -86,7 +87,8 @@ bool TemporalFrame::cameraNearMovers() const {
             const auto& mesh = in_.scene->meshes[items[i].mesh];
             glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
             frame::expandByTransformedBox(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
-            float pad = directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
+            float pad =
+                directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
             pad += 1e-4f * glm::length(mx - mn);
             if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
         }
@@ -94,14 +96,16 @@ bool TemporalFrame::cameraNearMovers() const {
     return false;
 }
 
-passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow) {
+passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                                 graph::ImageHandle shadow) {
     passes::SurfaceTargets t;
     t.images = {g.usePersistent(surfaceHistory_), g.usePersistent(distanceHistory_), g.usePersistent(motionMask_)};
     if (decision_.mode == TemporalMode::Reused) return t.images;  // nothing moved: the history is the surface too
     if (decision_.mode == TemporalMode::Masked) {
         // The mask goes into the stencil of the camera's depth image; the surface pass then redraws
         // only those pixels, and the scatter pass tests the same stencil.
-        t.images.depth = passes_.motionMask.add(g, pf, t.images.depth, movers_, {&historyWorld_, in_.world}, /*keepDepth*/ true);
+        t.images.depth =
+            passes_.motionMask.add(g, pf, t.images.depth, movers_, {&historyWorld_, in_.world}, /*keepDepth*/ true);
         t.masked = true;
     }
     passes::SurfaceOutputs out = passes_.surface.add(g, pf, shadow, &t);
@@ -109,20 +113,20 @@ passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const pas
     return out;
 }
 
-graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in) {
+graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                             passes::ScatterInputs in) {
     in.target = g.usePersistent(scatterHistory_);
     if (decision_.mode == TemporalMode::Reused) return in.target;
     if (decision_.mode == TemporalMode::Masked)
         in.mask = surfaceMask_.valid() ? surfaceMask_
-                                       : passes_.motionMask.add(g, pf, g.usePersistent(motionMask_), movers_, {&historyWorld_, in_.world});
+                                       : passes_.motionMask.add(g, pf, g.usePersistent(motionMask_), movers_,
+                                                                {&historyWorld_, in_.world});
     in.coverage = &coverage_;
     if (!in_.casters->casters.empty()) in.volumes = passes_.shadowVolume.add(g, pf, in.distance, in_.casters->casters);
     return passes_.scatter.add(g, pf, in);
 }
 
-void TemporalFrame::beginFrame(uint64_t frameNumber, uint64_t pixels) {
-    coverage_.beginFrame(frameNumber, pixels);
-}
+void TemporalFrame::beginFrame(uint64_t frameNumber, uint64_t pixels) { coverage_.beginFrame(frameNumber, pixels); }
 
 void TemporalFrame::finishFrame() {
     if (!active_) return;

@@ -52,8 +52,8 @@ struct TemporalInputs {
 
 class TemporalFrame {
 public:
-    TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes, VkFormat stencilFormat,
-                  const TemporalFrameSettings& settings, uint32_t framesInFlight);
+    TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes,
+                  VkFormat stencilFormat, const TemporalFrameSettings& settings, uint32_t framesInFlight);
     ~TemporalFrame();
     TemporalFrame(const TemporalFrame&) = delete;
     TemporalFrame& operator=(const TemporalFrame&) = delete;
@@ -103,21 +103,25 @@ private:
 
     // The history: scatter (updated in place), the surface pass's images (tool path), the stencil mask,
     // and the node transforms it was computed with.
-    graph::PersistentImage scatterHistory_{"scatter_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage surfaceHistory_{"surface_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage distanceHistory_{"distance_history", VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage scatterHistory_{"scatter_history",
+                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage surfaceHistory_{"surface_history",
+                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage distanceHistory_{"distance_history",
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage motionMask_{"motion_mask",
+                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
 
     // This frame.
     TemporalInputs in_;
     TemporalDecision decision_;
     HistoryKey key_;
-    std::vector<uint32_t> movers_;  // moving draw items
-    bool active_ = false;           // decide() ran: finishFrame() commits
+    std::vector<uint32_t> movers_;    // moving draw items
+    bool active_ = false;             // decide() ran: finishFrame() commits
     graph::ImageHandle surfaceMask_;  // masked surface pass: the mask, in the camera's depth image
 };
 

@@ -18,11 +18,13 @@ TemporalDecision TemporalState::decide(const HistoryKey& key, bool historyValid,
         if (key_->width != key.width || key_->height != key.height) return {TemporalMode::Full, "resized"};
         if (!(key_->camera == key.camera)) return {TemporalMode::Full, "camera changed"};
         if (!(key_->light == key.light)) return {TemporalMode::Full, "light changed"};
-        if (key_->cameraVolumeCount != key.cameraVolumeCount) return {TemporalMode::Full, "camera entered or left a shadow"};
+        if (key_->cameraVolumeCount != key.cameraVolumeCount)
+            return {TemporalMode::Full, "camera entered or left a shadow"};
         return {TemporalMode::Full, "settings or medium changed"};
     }
     if (!historyValid || !key_) return {TemporalMode::Full, "no history"};
-    if (settings_.refresh > 0 && framesSinceFull_ + 1 >= settings_.refresh) return {TemporalMode::Full, "periodic refresh"};
+    if (settings_.refresh > 0 && framesSinceFull_ + 1 >= settings_.refresh)
+        return {TemporalMode::Full, "periodic refresh"};
     if (!moved) return {TemporalMode::Reused, "nothing moved"};
     if (cameraNearMover) return {TemporalMode::Full, "camera near a moving object's shadow"};
     if (skippingMask_) {

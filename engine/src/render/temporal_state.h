@@ -28,7 +28,7 @@ struct HistoryKey {
 };
 
 struct TemporalSettings {
-    uint32_t refresh = 0;        // recompute everything every N frames (the paper's N = 3); 0 = never
+    uint32_t refresh = 0;  // recompute everything every N frames (the paper's N = 3); 0 = never
     // Mask coverage (fraction of the screen) above which masking is skipped. Measured (docs/temporal.md):
     // masked marching costs 0.16 of full marching at 8% coverage, 0.6 at 27%, 0.92 at 60%, 0.99 at 75%.
     float maskThreshold = 0.8f;
@@ -49,8 +49,8 @@ public:
     // historyValid: the persistent image holds a complete earlier result; moved: some moving object's
     // transform differs from the one the history was computed with; cameraNearMover: the camera may lie
     // inside a moving object's (dilated) shadow volume; lastCoverage: the last measured mask coverage.
-    TemporalDecision decide(const HistoryKey& key, bool historyValid, bool resetRequested, bool moved, bool cameraNearMover,
-                            std::optional<double> lastCoverage);
+    TemporalDecision decide(const HistoryKey& key, bool historyValid, bool resetRequested, bool moved,
+                            bool cameraNearMover, std::optional<double> lastCoverage);
     // The frame was recorded with this decision.
     void committed(const TemporalDecision& d, const HistoryKey& key);
     void reset() { key_.reset(); }

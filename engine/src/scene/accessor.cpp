@@ -96,9 +96,9 @@ AccessorLayout accessorLayout(const tinygltf::Model& model, int accessor, const 
 
     out.stride = view.byteStride == 0 ? elementSize : view.byteStride;
     if (out.stride < elementSize)
-        failInput(file, viewName,
-                  fmt::format("byteStride {} is smaller than the {}-byte elements of {}", out.stride, elementSize,
-                              name));
+        failInput(
+            file, viewName,
+            fmt::format("byteStride {} is smaller than the {}-byte elements of {}", out.stride, elementSize, name));
     // Spec 3.6.2.4: byteOffset + stride * (count - 1) + elementSize <= bufferView.byteLength.
     size_t span = 0, end = 0;
     if (__builtin_mul_overflow(out.stride, a.count - 1, &span) || __builtin_add_overflow(span, elementSize, &span) ||

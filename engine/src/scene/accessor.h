@@ -18,11 +18,11 @@ namespace tavs::scene {
 struct AccessorLayout {
     const unsigned char* data = nullptr;  // first element; nullptr: no bufferView (all zeros, spec 3.6.2.3)
     size_t count = 0;
-    size_t stride = 0;           // bytes between elements
-    size_t components = 0;       // 1 (SCALAR) .. 16 (MAT4)
-    size_t componentSize = 0;    // bytes
-    int componentType = 0;       // TINYGLTF_COMPONENT_TYPE_*
-    int type = 0;                // TINYGLTF_TYPE_*
+    size_t stride = 0;         // bytes between elements
+    size_t components = 0;     // 1 (SCALAR) .. 16 (MAT4)
+    size_t componentSize = 0;  // bytes
+    int componentType = 0;     // TINYGLTF_COMPONENT_TYPE_*
+    int type = 0;              // TINYGLTF_TYPE_*
     bool normalized = false;
 };
 

@@ -92,9 +92,8 @@ void buildAdjacency(Mesh& mesh) {
             edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), uint32_t(3 * t + e), a < b});
         }
     }
-    std::sort(edges.begin(), edges.end(), [](const HalfEdge& a, const HalfEdge& b) {
-        return a.key != b.key ? a.key < b.key : a.slot < b.slot;
-    });
+    std::sort(edges.begin(), edges.end(),
+              [](const HalfEdge& a, const HalfEdge& b) { return a.key != b.key ? a.key < b.key : a.slot < b.slot; });
 
     // Opposite corner of edge e in triangle t is corner e+2.
     auto opposite = [&](uint32_t slot) { return idx[slot - slot % 3 + (slot % 3 + 2) % 3]; };

@@ -59,7 +59,8 @@ private:
         f.d = glm::dot(f.n, p_[size_t(a)]);
         faces_.push_back(std::move(f));
         const int id = int(faces_.size() - 1);
-        for (int e = 0; e < 3; ++e) edges_[edgeKey(faces_.back().v[size_t(e)], faces_.back().v[size_t((e + 1) % 3)])] = id;
+        for (int e = 0; e < 3; ++e)
+            edges_[edgeKey(faces_.back().v[size_t(e)], faces_.back().v[size_t((e + 1) % 3)])] = id;
         return id;
     }
 
@@ -76,7 +77,8 @@ private:
         double best = -1.0;
         for (int a : ext)
             for (int b : ext)
-                if (glm::length(p_[size_t(a)] - p_[size_t(b)]) > best) best = glm::length(p_[size_t(a)] - p_[size_t(b)]), i0 = a, i1 = b;
+                if (glm::length(p_[size_t(a)] - p_[size_t(b)]) > best)
+                    best = glm::length(p_[size_t(a)] - p_[size_t(b)]), i0 = a, i1 = b;
         if (!(best > eps_)) return false;
         const dvec3 dir = glm::normalize(p_[size_t(i1)] - p_[size_t(i0)]);
         int i2 = -1;

@@ -34,14 +34,16 @@ void computeBounds(Scene& scene) {
         const glm::mat4& m = world[item.node];
         // Transform the 8 corners of the local AABB: exact enough for framing, and O(1) per mesh.
         for (int c = 0; c < 8; ++c) {
-            const glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
+            const glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x,
+                              (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
                               (c & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
             const glm::vec3 w = glm::vec3(m * glm::vec4(p, 1.0f));
             // Checked per corner: glm::min/max would silently skip a NaN (inf * 0 in the product).
             if (!finite(w))
-                throwBadInput((scene.sourcePath.empty() ? std::string("scene") : scene.sourcePath) +
-                              fmt::format(": nodes[{}]: scene bounds: not finite at t=0 (the world transform overflows)",
-                                          item.node));
+                throwBadInput(
+                    (scene.sourcePath.empty() ? std::string("scene") : scene.sourcePath) +
+                    fmt::format(": nodes[{}]: scene bounds: not finite at t=0 (the world transform overflows)",
+                                item.node));
             lo = glm::min(lo, w);
             hi = glm::max(hi, w);
         }

@@ -10,12 +10,12 @@
 namespace tavs::scene {
 
 struct GltfSource {
-    std::string path;                // as given by the caller, used in every message
-    std::string baseDir;             // directory external URIs resolve against
-    bool binary = false;             // GLB container
+    std::string path;                  // as given by the caller, used in every message
+    std::string baseDir;               // directory external URIs resolve against
+    bool binary = false;               // GLB container
     std::vector<unsigned char> bytes;  // the whole file
-    std::string_view json;           // the JSON text (whole file for .gltf, chunk 0 for .glb)
-    size_t binOffset = 0;            // GLB BIN chunk payload within `bytes` (binSize == 0: none)
+    std::string_view json;             // the JSON text (whole file for .gltf, chunk 0 for .glb)
+    size_t binOffset = 0;              // GLB BIN chunk payload within `bytes` (binSize == 0: none)
     size_t binSize = 0;
 };
 

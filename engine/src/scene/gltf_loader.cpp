@@ -91,7 +91,8 @@ Mesh loadPrimitive(const tinygltf::Model& model, size_t mi, size_t pi, const std
         mesh.normals = generateNormals(mesh.positions, mesh.indices);
     }
     if (prim.material >= 0) {
-        const std::vector<double>& c = model.materials[static_cast<size_t>(prim.material)].pbrMetallicRoughness.baseColorFactor;
+        const std::vector<double>& c =
+            model.materials[static_cast<size_t>(prim.material)].pbrMetallicRoughness.baseColorFactor;
         mesh.baseColor = glm::vec4(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
     }
     buildAdjacency(mesh);
@@ -109,8 +110,8 @@ Node loadNode(const tinygltf::Node& gn) {
     if (gn.translation.size() == 3)
         node.trs.translation = glm::vec3(float(gn.translation[0]), float(gn.translation[1]), float(gn.translation[2]));
     if (gn.rotation.size() == 4)  // glTF (x, y, z, w)
-        node.trs.rotation = glm::normalize(glm::quat(float(gn.rotation[3]), float(gn.rotation[0]),
-                                                     float(gn.rotation[1]), float(gn.rotation[2])));
+        node.trs.rotation = glm::normalize(
+            glm::quat(float(gn.rotation[3]), float(gn.rotation[0]), float(gn.rotation[1]), float(gn.rotation[2])));
     if (gn.scale.size() == 3) node.trs.scale = glm::vec3(float(gn.scale[0]), float(gn.scale[1]), float(gn.scale[2]));
     return node;
 }
@@ -232,7 +233,8 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
         for (uint32_t c : scene.nodes[i].children) scene.nodes[c].parent = static_cast<int>(i);
 
     if (sceneIndex >= 0) {
-        for (int n : model.scenes[static_cast<size_t>(sceneIndex)].nodes) scene.roots.push_back(static_cast<uint32_t>(n));
+        for (int n : model.scenes[static_cast<size_t>(sceneIndex)].nodes)
+            scene.roots.push_back(static_cast<uint32_t>(n));
     } else {
         // No scenes: spec 3.5.2 leaves it to the loader; show every root node.
         for (uint32_t i = 0; i < scene.nodes.size(); ++i)
@@ -291,7 +293,8 @@ Scene loadScene(const std::string& path) {
                                : gltf.LoadASCIIFromString(&model, &err, &warn, src.json.data(),
                                                           static_cast<unsigned int>(src.json.size()), src.baseDir);
     // Warnings (e.g. a missing texture image) do not matter to us; errors do, even with ok == true.
-    if (!ok || !err.empty()) failInput(path, "tinygltf",
+    if (!ok || !err.empty())
+        failInput(path, "tinygltf",
                   err.empty() ? "failed to parse, without detail (the failing part is one tavs does not "
                                 "interpret: skins, images, textures or samplers)"
                               : err);

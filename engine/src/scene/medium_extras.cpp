@@ -19,8 +19,9 @@ glm::vec3 coefficient(const json& v, const std::string& file, const std::string&
     } else if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number()) {
         for (size_t i = 0; i < 3; ++i) c[i] = v[i].get<double>();
     } else {
-        failInput(file, element, fmt::format("expected a number or an array of 3 numbers, got {}",
-                                             v.is_array() ? fmt::format("an array of {}", v.size()) : v.type_name()));
+        failInput(file, element,
+                  fmt::format("expected a number or an array of 3 numbers, got {}",
+                              v.is_array() ? fmt::format("an array of {}", v.size()) : v.type_name()));
     }
     // Range-check in double: converting an out-of-range double to float is undefined behaviour.
     for (double x : c)

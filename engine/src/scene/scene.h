@@ -36,14 +36,14 @@ struct Trs {
 
 struct Node {
     std::string name;
-    int parent = -1;                    // index into Scene::nodes, -1 for a root
+    int parent = -1;  // index into Scene::nodes, -1 for a root
     std::vector<uint32_t> children;
-    bool hasMatrix = false;             // glTF `matrix` given (then `trs` is ignored and not animatable)
+    bool hasMatrix = false;  // glTF `matrix` given (then `trs` is ignored and not animatable)
     glm::mat4 matrix{1.0f};
-    Trs trs;                            // rest pose
-    std::vector<uint32_t> meshes;       // indices into Scene::meshes (one per primitive of its glTF mesh)
-    bool animated = false;              // driven by an animation channel itself
-    bool moving = false;                // animated itself or has an animated ancestor
+    Trs trs;                       // rest pose
+    std::vector<uint32_t> meshes;  // indices into Scene::meshes (one per primitive of its glTF mesh)
+    bool animated = false;         // driven by an animation channel itself
+    bool moving = false;           // animated itself or has an animated ancestor
 };
 
 enum class Interpolation { Step, Linear, CubicSpline };
@@ -53,7 +53,7 @@ struct Channel {
     uint32_t node = 0;
     Path path = Path::Translation;
     Interpolation interpolation = Interpolation::Linear;
-    std::vector<float> times;    // strictly increasing, validated
+    std::vector<float> times;       // strictly increasing, validated
     std::vector<glm::vec4> values;  // vec3 in xyz for T/S, quaternion (x,y,z,w) for R;
                                     // CUBICSPLINE: 3 per key (in-tangent, value, out-tangent)
 };
@@ -70,7 +70,7 @@ struct Camera {
     float yfov = 0.8f;              // radians
     float aspect = 0.0f;            // 0 = use the output image's aspect
     float znear = 0.05f;
-    float zfar = 1000.0f;           // glTF infinite projection -> a far distance from the scene bounds
+    float zfar = 1000.0f;  // glTF infinite projection -> a far distance from the scene bounds
 };
 
 enum class LightType { Spot, Directional };
@@ -78,12 +78,12 @@ enum class LightType { Spot, Directional };
 struct Light {
     bool fromFile = false;
     LightType type = LightType::Spot;
-    glm::vec3 position{0.0f};       // world; unused for directional
+    glm::vec3 position{0.0f};                // world; unused for directional
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // world, unit, the direction light travels
     glm::vec3 color{1.0f};
-    float intensity = 1.0f;         // candela for spot (W/sr-like), lux for directional (glTF units)
-    float range = 0.0f;             // 0 = infinite
-    float innerConeAngle = 0.0f;    // radians, spot only
+    float intensity = 1.0f;       // candela for spot (W/sr-like), lux for directional (glTF units)
+    float range = 0.0f;           // 0 = infinite
+    float innerConeAngle = 0.0f;  // radians, spot only
     float outerConeAngle = 0.7853981f;
 };
 

@@ -80,8 +80,7 @@ private:
         if (v.is_number_unsigned() ? false : v.get<int64_t>() < 0)
             fail(path, fmt::format("negative index {}", v.get<int64_t>()));
         const uint64_t value = v.get<uint64_t>();
-        if (value >= limit)
-            fail(path, fmt::format("index {} out of range ({} has {} elements)", value, target, limit));
+        if (value >= limit) fail(path, fmt::format("index {} out of range ({} has {} elements)", value, target, limit));
     }
 
     void index(const json& obj, const char* key, const std::string& path, size_t limit, const char* target,
@@ -110,10 +109,10 @@ private:
             return def;
         }
         if (!v->is_number_unsigned())
-            fail(dot(path, key), fmt::format("expected a non-negative integer, got {}",
-                                              v->is_number_integer() ? "a negative number"
-                                              : v->is_number()       ? "a fraction"
-                                                                     : typeName(*v)));
+            fail(dot(path, key),
+                 fmt::format("expected a non-negative integer, got {}", v->is_number_integer() ? "a negative number"
+                                                                        : v->is_number()       ? "a fraction"
+                                                                                               : typeName(*v)));
         const uint64_t value = v->get<uint64_t>();
         if (value < min) fail(dot(path, key), fmt::format("must be at least {}, got {}", min, value));
         return value;
@@ -145,8 +144,7 @@ private:
         const json* v = find(obj, key);
         if (!v) return;
         if (!v->is_array()) fail(dot(path, key), fmt::format("expected an array of numbers, got {}", typeName(*v)));
-        if (n != 0 && v->size() != n)
-            fail(dot(path, key), fmt::format("expected {} numbers, got {}", n, v->size()));
+        if (n != 0 && v->size() != n) fail(dot(path, key), fmt::format("expected {} numbers, got {}", n, v->size()));
         for (size_t i = 0; i < v->size(); ++i)
             if (!(*v)[i].is_number())
                 fail(idx(dot(path, key), i), fmt::format("expected a number, got {}", typeName((*v)[i])));
@@ -172,8 +170,7 @@ private:
         if (!v) return;
         if (!v->is_array()) fail(key, fmt::format("expected an array of strings, got {}", typeName(*v)));
         for (size_t i = 0; i < v->size(); ++i)
-            if (!(*v)[i].is_string())
-                fail(idx(key, i), fmt::format("expected a string, got {}", typeName((*v)[i])));
+            if (!(*v)[i].is_string()) fail(idx(key, i), fmt::format("expected a string, got {}", typeName((*v)[i])));
     }
 
     void checkDepth() const;
@@ -206,10 +203,13 @@ void JsonChecker::checkDepth() const {
 
 // Header prefixes tinygltf decodes as embedded base64 (tinygltf 2.7 IsDataURI); any other data URI
 // it would try to open as a file.
-constexpr const char* kDataUriHeaders[] = {
-    "data:application/octet-stream;base64,", "data:application/gltf-buffer;base64,",
-    "data:image/jpeg;base64,", "data:image/png;base64,", "data:image/bmp;base64,", "data:image/gif;base64,",
-    "data:text/plain;base64,"};
+constexpr const char* kDataUriHeaders[] = {"data:application/octet-stream;base64,",
+                                           "data:application/gltf-buffer;base64,",
+                                           "data:image/jpeg;base64,",
+                                           "data:image/png;base64,",
+                                           "data:image/bmp;base64,",
+                                           "data:image/gif;base64,",
+                                           "data:text/plain;base64,"};
 
 bool isBase64Char(char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
@@ -484,8 +484,7 @@ void JsonChecker::run() {
         }
     if (const json* ext = find(root_, "extensions"); ext && ext->is_object())
         if (const json* lp = find(*ext, "KHR_lights_punctual"); lp && lp->is_object())
-            if (const json* lights = find(*lp, "lights"); lights && lights->is_array())
-                lightCount_ = lights->size();
+            if (const json* lights = find(*lp, "lights"); lights && lights->is_array()) lightCount_ = lights->size();
     checkLights();
     checkBuffers();
     checkAccessors();

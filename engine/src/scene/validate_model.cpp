@@ -80,7 +80,8 @@ private:
             bool ok = c.size() == 4;
             for (double v : c) ok = ok && v >= 0.0 && v <= 1.0;  // schema: each in [0, 1]
             if (!ok)
-                fail(fmt::format("materials[{}].pbrMetallicRoughness.baseColorFactor", i), "must be 4 numbers in [0, 1]");
+                fail(fmt::format("materials[{}].pbrMetallicRoughness.baseColorFactor", i),
+                     "must be 4 numbers in [0, 1]");
         }
     }
 
@@ -97,9 +98,9 @@ private:
         // Spec 3.7.2.1 topology: we render triangles; strips and fans are converted to lists by the loader.
         if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
             p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-            const char* kind = (p.mode == TINYGLTF_MODE_POINTS) ? "points"
+            const char* kind = (p.mode == TINYGLTF_MODE_POINTS)                                       ? "points"
                                : (p.mode >= TINYGLTF_MODE_LINE && p.mode <= TINYGLTF_MODE_LINE_STRIP) ? "lines"
-                                                                                                       : "unknown";
+                                                                                                      : "unknown";
             fail(name, fmt::format("mode {} ({}) is not supported; only triangle primitives (4, 5, 6)", p.mode, kind));
         }
         auto pos = p.attributes.find("POSITION");
@@ -144,7 +145,8 @@ private:
             for (size_t c = 0; c < node.children.size(); ++c) {
                 const int child = node.children[c];
                 const std::string cname = fmt::format("{}.children[{}]", name, c);
-                if (child < 0 || static_cast<size_t>(child) >= n) fail(cname, fmt::format("node {} out of range", child));
+                if (child < 0 || static_cast<size_t>(child) >= n)
+                    fail(cname, fmt::format("node {} out of range", child));
                 if (static_cast<size_t>(child) == i) fail(cname, "node is its own child");
                 // Spec 3.5.3: the node hierarchy is a set of disjoint strict trees.
                 if (parent_[static_cast<size_t>(child)] >= 0)
@@ -227,7 +229,8 @@ private:
                     fail(name, fmt::format("target node {} out of range", ch.target_node));
                 if (ch.target_path == "weights") continue;  // morph targets are unsupported: channel ignored
                 int type = TINYGLTF_TYPE_VEC3;
-                if (ch.target_path == "rotation") type = TINYGLTF_TYPE_VEC4;
+                if (ch.target_path == "rotation")
+                    type = TINYGLTF_TYPE_VEC4;
                 else if (ch.target_path != "translation" && ch.target_path != "scale")
                     fail(name, fmt::format("unknown target path '{}'", ch.target_path));
                 // Spec 3.11: an animated node MUST NOT have a matrix.
@@ -279,8 +282,8 @@ private:
         for (size_t i = 0; i < m_.lights.size(); ++i) {
             const tinygltf::Light& l = m_.lights[i];
             const std::string name = fmt::format("KHR_lights_punctual.lights[{}]", i);
-            if (!l.color.empty() && (l.color.size() != 3 || !allFinite(l.color) || l.color[0] < 0 ||
-                                     l.color[1] < 0 || l.color[2] < 0))
+            if (!l.color.empty() &&
+                (l.color.size() != 3 || !allFinite(l.color) || l.color[0] < 0 || l.color[1] < 0 || l.color[2] < 0))
                 fail(name + ".color", "must be 3 finite non-negative numbers");
             if (!finiteFloat(l.intensity) || l.intensity < 0) fail(name + ".intensity", "must be finite and >= 0");
             if (!finiteFloat(l.range) || l.range < 0) fail(name + ".range", "must be finite and > 0");
@@ -288,8 +291,8 @@ private:
                 const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
                 if (!(std::isfinite(inner) && std::isfinite(outer) && inner >= 0.0 && inner < outer &&
                       outer <= kPi / 2 + 1e-7))
-                    fail(name + ".spot", fmt::format("cone angles must satisfy 0 <= inner ({}) < outer ({}) <= pi/2",
-                                                     inner, outer));
+                    fail(name + ".spot",
+                         fmt::format("cone angles must satisfy 0 <= inner ({}) < outer ({}) <= pi/2", inner, outer));
             }
         }
     }

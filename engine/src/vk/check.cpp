@@ -5,8 +5,7 @@ namespace tavs::vk {
 const char* resultName(VkResult r) {
     switch (r) {
 #define CASE(x) \
-    case x:     \
-        return #x;
+    case x: return #x;
         CASE(VK_SUCCESS)
         CASE(VK_NOT_READY)
         CASE(VK_TIMEOUT)
@@ -37,8 +36,7 @@ const char* resultName(VkResult r) {
         CASE(VK_ERROR_OUT_OF_DATE_KHR)
         CASE(VK_ERROR_VALIDATION_FAILED_EXT)
 #undef CASE
-        default:
-            return "VK_RESULT_UNKNOWN";
+        default: return "VK_RESULT_UNKNOWN";
     }
 }
 
@@ -49,7 +47,8 @@ void throwVulkan(const char* call, VkResult r) {
     std::string head = text.substr(0, paren);
     size_t vk = head.rfind("vk");
     std::string name = vk == std::string::npos ? head : head.substr(vk);
-    throw Error(ErrorKind::Vulkan, name + " failed: " + resultName(r) + " (" + std::to_string(int(r)) + ")", int32_t(r));
+    throw Error(ErrorKind::Vulkan, name + " failed: " + resultName(r) + " (" + std::to_string(int(r)) + ")",
+                int32_t(r));
 }
 
 }  // namespace tavs::vk

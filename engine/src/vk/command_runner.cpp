@@ -6,7 +6,8 @@
 namespace tavs::vk {
 
 CommandRunner::CommandRunner(const Context& ctx, uint32_t framesInFlight) : ctx_(ctx) {
-    if (!ctx.ownsDevice() || !ctx.queue()) throw Error(ErrorKind::Runtime, "CommandRunner needs a device owned by tavs");
+    if (!ctx.ownsDevice() || !ctx.queue())
+        throw Error(ErrorKind::Runtime, "CommandRunner needs a device owned by tavs");
     const auto& d = ctx.fn();
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -18,8 +18,8 @@ public:
 
     // Waits for the slot's previous submission, then begins its command buffer.
     VkCommandBuffer begin(uint64_t frame);
-    void submit();      // ends and submits the command buffer begun last
-    void waitIdle();    // waits for every slot's fence
+    void submit();    // ends and submits the command buffer begun last
+    void waitIdle();  // waits for every slot's fence
     uint32_t framesInFlight() const { return uint32_t(slots_.size()); }
 
 private:

@@ -25,14 +25,14 @@ struct RequiredFeature {
     const char* name;
     VkBool32& (*flag)(const FeatureChain&);
 };
-#define TAVS_FEATURE(member, path) {#member, [](const FeatureChain& c) -> VkBool32& { return c.path.member; }}
+#define TAVS_FEATURE(member, path)                                                \
+    {                                                                             \
+#member, [](const FeatureChain& c) -> VkBool32& { return c.path.member; } \
+    }
 constexpr RequiredFeature kRequiredFeatures[] = {
-    TAVS_FEATURE(geometryShader, f2.features),
-    TAVS_FEATURE(depthClamp, f2.features),
-    TAVS_FEATURE(independentBlend, f2.features),
-    TAVS_FEATURE(hostQueryReset, v12),
-    TAVS_FEATURE(dynamicRendering, v13),
-    TAVS_FEATURE(synchronization2, v13),
+    TAVS_FEATURE(geometryShader, f2.features),   TAVS_FEATURE(depthClamp, f2.features),
+    TAVS_FEATURE(independentBlend, f2.features), TAVS_FEATURE(hostQueryReset, v12),
+    TAVS_FEATURE(dynamicRendering, v13),         TAVS_FEATURE(synchronization2, v13),
 };
 #undef TAVS_FEATURE
 
@@ -83,7 +83,8 @@ uint32_t pickQueueFamily(const Dispatch& d, VkPhysicalDevice pd) {
 const char* const kRequiredDeviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
 const uint32_t kRequiredDeviceExtensionCount = uint32_t(std::size(kRequiredDeviceExtensions));
 
-void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12, VkPhysicalDeviceVulkan13Features& v13) {
+void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12,
+                      VkPhysicalDeviceVulkan13Features& v13) {
     v13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     v12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
     f2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
@@ -126,20 +127,25 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     std::unique_ptr<Context> ctx(new Context());
     auto gipa = vkGetInstanceProcAddr;  // the loader's; everything else comes through it
     auto createInstance = reinterpret_cast<PFN_vkCreateInstance>(gipa(nullptr, "vkCreateInstance"));
-    auto enumLayers = reinterpret_cast<PFN_vkEnumerateInstanceLayerProperties>(gipa(nullptr, "vkEnumerateInstanceLayerProperties"));
-    auto enumExts = reinterpret_cast<PFN_vkEnumerateInstanceExtensionProperties>(gipa(nullptr, "vkEnumerateInstanceExtensionProperties"));
-    if (!createInstance || !enumLayers || !enumExts) throw Error(ErrorKind::Vulkan, "no Vulkan loader entry points (is libvulkan1 installed?)");
+    auto enumLayers =
+        reinterpret_cast<PFN_vkEnumerateInstanceLayerProperties>(gipa(nullptr, "vkEnumerateInstanceLayerProperties"));
+    auto enumExts = reinterpret_cast<PFN_vkEnumerateInstanceExtensionProperties>(
+        gipa(nullptr, "vkEnumerateInstanceExtensionProperties"));
+    if (!createInstance || !enumLayers || !enumExts)
+        throw Error(ErrorKind::Vulkan, "no Vulkan loader entry points (is libvulkan1 installed?)");
 
     std::vector<const char*> layers, extensions;
     bool validation = options.validation;
     if (validation && !hasInstanceLayer(enumLayers, kValidationLayer)) {
-        std::fprintf(stderr, "tavs: validation requested but %s is not installed; continuing without it\n", kValidationLayer);
+        std::fprintf(stderr, "tavs: validation requested but %s is not installed; continuing without it\n",
+                     kValidationLayer);
         validation = false;
     }
     bool debugUtils = hasInstanceExtension(enumExts, nullptr, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (validation) layers.push_back(kValidationLayer);
-    bool validationFeatures = validation && hasInstanceExtension(enumExts, kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    bool validationFeatures =
+        validation && hasInstanceExtension(enumExts, kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     if (validationFeatures) extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
 
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -164,7 +170,8 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
 
     if (validation && debugUtils && d.vkCreateDebugUtilsMessengerEXT) {
         VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-        mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+        mci.messageSeverity =
+            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
         mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                           VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         mci.pfnUserCallback = &Context::messengerCallback;
@@ -195,7 +202,8 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     }
     if (!ctx->physical_)
         throw Error(ErrorKind::Unsupported, "no suitable Vulkan device (" + std::to_string(count) + " found" +
-                                                (preferred.empty() ? "" : ", wanted '" + preferred + "'") + ";" + reasons + ")");
+                                                (preferred.empty() ? "" : ", wanted '" + preferred + "'") + ";" +
+                                                reasons + ")");
 
     ctx->queueFamily_ = pickQueueFamily(d, ctx->physical_);
     float priority = 1.0f;
@@ -229,14 +237,15 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     ctx->finishSetup();
     ctx->info_.preciseOcclusion = supported.occlusionQueryPrecise;
     if (!options.quiet)
-        std::fprintf(stderr, "tavs: device %s, driver %s%s\n", ctx->info_.deviceName.c_str(), ctx->info_.driverInfo.c_str(),
-                     ctx->validationEnabled() ? ", validation on" : "");
+        std::fprintf(stderr, "tavs: device %s, driver %s%s\n", ctx->info_.deviceName.c_str(),
+                     ctx->info_.driverInfo.c_str(), ctx->validationEnabled() ? ", validation on" : "");
     return ctx;
 }
 
 std::unique_ptr<Context> Context::adopt(const AdoptInfo& info) {
     if (!info.instance || !info.physicalDevice || !info.device || !info.getInstanceProcAddr || !info.getDeviceProcAddr)
-        throw Error(ErrorKind::BadInput, "adopt: instance, physical device, device and both proc-addr functions are required");
+        throw Error(ErrorKind::BadInput,
+                    "adopt: instance, physical device, device and both proc-addr functions are required");
     std::unique_ptr<Context> ctx(new Context());
     ctx->instance_ = info.instance;
     ctx->physical_ = info.physicalDevice;
@@ -269,7 +278,8 @@ void Context::finishSetup() {
     d_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
     d_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &n, families.data());
-    if (queueFamily_ >= n) throw Error(ErrorKind::BadInput, "queue family " + std::to_string(queueFamily_) + " out of range");
+    if (queueFamily_ >= n)
+        throw Error(ErrorKind::BadInput, "queue family " + std::to_string(queueFamily_) + " out of range");
     info_.timestampValidBits = families[queueFamily_].timestampValidBits;
 }
 
@@ -300,10 +310,12 @@ std::vector<std::string> Context::validationMessages() const {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::messengerCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                           VkDebugUtilsMessageTypeFlagsEXT,
-                                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+                                                          const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                          void* user) {
     auto* self = static_cast<Context*>(user);
     const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    std::string text = std::string(error ? "validation error: " : "validation warning: ") + (data->pMessage ? data->pMessage : "");
+    std::string text =
+        std::string(error ? "validation error: " : "validation warning: ") + (data->pMessage ? data->pMessage : "");
     std::fprintf(stderr, "tavs: %s\n", text.c_str());
     if (error) self->validationErrors_.fetch_add(1);
     std::lock_guard<std::mutex> lock(self->messagesMutex_);

@@ -17,7 +17,8 @@ namespace tavs::vk {
 
 // The features and extensions tavs requires of every device, owned or adopted (checkRequirements checks
 // the same list). Resets all three structs, links f2 -> v12 -> v13 (v13.pNext null) and sets the flags.
-void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12, VkPhysicalDeviceVulkan13Features& v13);
+void requiredFeatures(VkPhysicalDeviceFeatures2& f2, VkPhysicalDeviceVulkan12Features& v12,
+                      VkPhysicalDeviceVulkan13Features& v13);
 extern const char* const kRequiredDeviceExtensions[];
 extern const uint32_t kRequiredDeviceExtensionCount;
 
@@ -46,8 +47,8 @@ struct DeviceInfo {
     std::string driverName;
     std::string driverInfo;
     uint32_t apiVersion = 0;
-    float timestampPeriod = 1.0f;         // ns per tick
-    uint32_t timestampValidBits = 0;      // of the queue family we use
+    float timestampPeriod = 1.0f;     // ns per tick
+    uint32_t timestampValidBits = 0;  // of the queue family we use
     VkPhysicalDeviceLimits limits{};
     VkPhysicalDeviceMemoryProperties memory{};
     bool preciseOcclusion = false;  // occlusion queries count samples (else they only say "some")

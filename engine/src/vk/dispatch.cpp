@@ -8,8 +8,8 @@ namespace tavs::vk {
 
 void Dispatch::loadInstance(PFN_vkGetInstanceProcAddr gipa, VkInstance instance) {
     if (!gipa) throw Error(ErrorKind::Vulkan, "vkGetInstanceProcAddr is null");
-#define TAVS_INSTANCE_FN(name)                                                                   \
-    name = reinterpret_cast<PFN_##name>(gipa(instance, #name));                                  \
+#define TAVS_INSTANCE_FN(name)                                  \
+    name = reinterpret_cast<PFN_##name>(gipa(instance, #name)); \
     if (!name) throwUnsupported(std::string("Vulkan entry point not found: ") + #name);
 #define TAVS_INSTANCE_FN_OPTIONAL(name) name = reinterpret_cast<PFN_##name>(gipa(instance, #name));
 #include "vk/dispatch_list.inl"
@@ -17,8 +17,8 @@ void Dispatch::loadInstance(PFN_vkGetInstanceProcAddr gipa, VkInstance instance)
 
 void Dispatch::loadDevice(PFN_vkGetDeviceProcAddr gdpa, VkDevice device) {
     if (!gdpa) throw Error(ErrorKind::Vulkan, "vkGetDeviceProcAddr is null");
-#define TAVS_DEVICE_FN(name)                                                                     \
-    name = reinterpret_cast<PFN_##name>(gdpa(device, #name));                                    \
+#define TAVS_DEVICE_FN(name)                                  \
+    name = reinterpret_cast<PFN_##name>(gdpa(device, #name)); \
     if (!name) throwUnsupported(std::string("Vulkan device entry point not found: ") + #name);
 #define TAVS_DEVICE_FN_OPTIONAL(name) name = reinterpret_cast<PFN_##name>(gdpa(device, #name));
 #include "vk/dispatch_list.inl"

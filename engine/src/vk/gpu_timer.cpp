@@ -38,8 +38,9 @@ bool GpuTimer::tryRead(Slot& s) {
     }
     // Pairs of (value, availability) per query.
     std::vector<uint64_t> data(size_t(n) * 2 * 2, 0);
-    VkResult r = ctx_.fn().vkGetQueryPoolResults(ctx_.device(), s.pool, 0, 2 * n, data.size() * sizeof(uint64_t), data.data(),
-                                                 2 * sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
+    VkResult r = ctx_.fn().vkGetQueryPoolResults(ctx_.device(), s.pool, 0, 2 * n, data.size() * sizeof(uint64_t),
+                                                 data.data(), 2 * sizeof(uint64_t),
+                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
     // VK_NOT_READY only says some query in the range is unavailable: check the ones we wrote.
     if (r != VK_SUCCESS && r != VK_NOT_READY) throwVulkan("vkGetQueryPoolResults", r);
     for (uint32_t i = 0; i < n; ++i)

@@ -12,7 +12,9 @@ VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * 
 }  // namespace
 
 MemoryAllocator::MemoryAllocator(const Context& ctx, VkDeviceSize blockSize)
-    : ctx_(ctx), blockSize_(blockSize), granularity_(std::max<VkDeviceSize>(1, ctx.info().limits.bufferImageGranularity)) {}
+    : ctx_(ctx),
+      blockSize_(blockSize),
+      granularity_(std::max<VkDeviceSize>(1, ctx.info().limits.bufferImageGranularity)) {}
 
 MemoryAllocator::~MemoryAllocator() {
     if (live_ != 0) std::fprintf(stderr, "tavs: %zu device memory allocations leaked\n", live_);
@@ -60,7 +62,8 @@ bool MemoryAllocator::allocateFromBlock(Block& b, VkDeviceSize size, VkDeviceSiz
     return false;
 }
 
-Allocation MemoryAllocator::allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) {
+Allocation MemoryAllocator::allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
+                                     VkMemoryPropertyFlags preferred) {
     uint32_t type = findType(req.memoryTypeBits, required | preferred);
     if (type == UINT32_MAX) type = findType(req.memoryTypeBits, required);
     if (type == UINT32_MAX) throwUnsupported("no Vulkan memory type with the required properties");

@@ -18,8 +18,8 @@ struct Allocation {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;
     uint32_t memoryType = 0;
-    int block = -1;           // -1: dedicated
-    void* mapped = nullptr;   // host pointer at `offset`, when host-visible
+    int block = -1;          // -1: dedicated
+    void* mapped = nullptr;  // host pointer at `offset`, when host-visible
 };
 
 class MemoryAllocator {
@@ -30,7 +30,8 @@ public:
     MemoryAllocator& operator=(const MemoryAllocator&) = delete;
 
     // `required` must be met; `preferred` is tried first (e.g. DEVICE_LOCAL for host-visible data).
-    Allocation allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
+    Allocation allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred = 0);
     void free(const Allocation& a);
     size_t liveAllocations() const { return live_; }
     VkDeviceSize bytesInBlocks() const;

@@ -26,7 +26,7 @@ public:
     OcclusionCounter& operator=(const OcclusionCounter&) = delete;
 
     void beginFrame(uint64_t frame, uint64_t pixels);  // collects finished results, selects this frame's pool
-    void begin(VkCommandBuffer cmd);  // around one draw (inside rendering)
+    void begin(VkCommandBuffer cmd);                   // around one draw (inside rendering)
     void end(VkCommandBuffer cmd);
     void collect();
     const std::optional<OcclusionResult>& lastCompleted() const { return last_; }

@@ -18,7 +18,8 @@ VkShaderModule createModule(const Context& ctx, std::span<const uint32_t> code, 
 
 }  // namespace
 
-void Pipeline::createLayout(const std::vector<DescriptorBinding>& bindings, uint32_t pushSize, VkShaderStageFlags pushStages) {
+void Pipeline::createLayout(const std::vector<DescriptorBinding>& bindings, uint32_t pushSize,
+                            VkShaderStageFlags pushStages) {
     std::vector<VkDescriptorSetLayoutBinding> b;
     for (const auto& x : bindings) b.push_back({x.binding, x.type, 1, x.stages, nullptr});
     VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -93,7 +94,8 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
     std::vector<VkPipelineColorBlendAttachmentState> blend = desc.blend;
     if (blend.empty()) {
         VkPipelineColorBlendAttachmentState off{};
-        off.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+        off.colorWriteMask =
+            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
         blend.assign(desc.colorFormats.size(), off);
     }
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
@@ -127,7 +129,8 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
     for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
-        throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r), int32_t(r));
+        throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r),
+                    int32_t(r));
     }
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline_), desc.name);
 }
@@ -137,13 +140,20 @@ Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&
     createLayout(desc.bindings, desc.pushConstantSize, VK_SHADER_STAGE_COMPUTE_BIT);
     VkShaderModule m = createModule(ctx, desc.comp, desc.name + ".comp");
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, m, "main", nullptr};
+    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                nullptr,
+                0,
+                VK_SHADER_STAGE_COMPUTE_BIT,
+                m,
+                "main",
+                nullptr};
     ci.layout = layout_;
     VkResult r = ctx.fn().vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, ctx.allocator(), &pipeline_);
     ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
     if (r != VK_SUCCESS) {
         destroy();
-        throw Error(ErrorKind::Vulkan, "vkCreateComputePipelines (" + desc.name + ") failed: " + resultName(r), int32_t(r));
+        throw Error(ErrorKind::Vulkan, "vkCreateComputePipelines (" + desc.name + ") failed: " + resultName(r),
+                    int32_t(r));
     }
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline_), desc.name);
 }
@@ -178,7 +188,8 @@ Pipeline& Pipeline::operator=(Pipeline&& o) noexcept {
     return *this;
 }
 
-DescriptorWriter& DescriptorWriter::sampled(uint32_t binding, VkImageView view, VkSampler sampler, VkImageLayout layout) {
+DescriptorWriter& DescriptorWriter::sampled(uint32_t binding, VkImageView view, VkSampler sampler,
+                                            VkImageLayout layout) {
     images_.push_back({sampler, view, layout});
     entries_.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images_.size() - 1});
     return *this;
@@ -188,12 +199,14 @@ DescriptorWriter& DescriptorWriter::storageImage(uint32_t binding, VkImageView v
     entries_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images_.size() - 1});
     return *this;
 }
-DescriptorWriter& DescriptorWriter::uniform(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
+DescriptorWriter& DescriptorWriter::uniform(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                            VkDeviceSize range) {
     buffers_.push_back({buffer, offset, range});
     entries_.push_back({binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffers_.size() - 1});
     return *this;
 }
-DescriptorWriter& DescriptorWriter::storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
+DescriptorWriter& DescriptorWriter::storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                                  VkDeviceSize range) {
     buffers_.push_back({buffer, offset, range});
     entries_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers_.size() - 1});
     return *this;
@@ -213,10 +226,12 @@ void DescriptorWriter::push(const Context& ctx, VkCommandBuffer cmd, const Pipel
         writes.push_back(w);
     }
     if (!writes.empty())
-        ctx.fn().vkCmdPushDescriptorSetKHR(cmd, pipeline.bindPoint(), pipeline.layout(), 0, uint32_t(writes.size()), writes.data());
+        ctx.fn().vkCmdPushDescriptorSetKHR(cmd, pipeline.bindPoint(), pipeline.layout(), 0, uint32_t(writes.size()),
+                                           writes.data());
 }
 
-Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare, bool reversedZ) : ctx_(&ctx) {
+Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare, bool reversedZ)
+    : ctx_(&ctx) {
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     si.magFilter = filter;
     si.minFilter = filter;

@@ -107,7 +107,8 @@ public:
     Sampler() = default;
     // compare: a depth-comparison sampler, LESS_OR_EQUAL with a white border (depth 1: outside the map is
     // lit), or with reversedZ GREATER_OR_EQUAL with a black border (depth 0, the far plane of such maps).
-    Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare = false, bool reversedZ = false);
+    Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare = false,
+            bool reversedZ = false);
     ~Sampler();
     Sampler(Sampler&& o) noexcept { *this = std::move(o); }
     Sampler& operator=(Sampler&& o) noexcept;

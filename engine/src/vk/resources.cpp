@@ -7,7 +7,8 @@
 
 namespace tavs::vk {
 
-VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImageAspectFlags aspect, const std::string& name) {
+VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImageAspectFlags aspect,
+                                          const std::string& name) {
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -19,7 +20,8 @@ VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImag
     return view;
 }
 
-graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) {
+graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
+                                                    const std::string& name) {
     if (desc.width == 0 || desc.height == 0 || desc.format == VK_FORMAT_UNDEFINED)
         throw Error(ErrorKind::Runtime, "image '" + name + "': empty extent or undefined format");
     const auto& d = ctx_.fn();
@@ -46,7 +48,8 @@ graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc
     TAVS_VK(d.vkBindImageMemory(ctx_.device(), img.image, a->memory, a->offset));
     VkImageAspectFlags aspect = graph::aspectOf(desc.format);
     img.view = createView(img.image, desc.format, aspect, name);
-    if (aspect & VK_IMAGE_ASPECT_DEPTH_BIT) img.depthView = createView(img.image, desc.format, VK_IMAGE_ASPECT_DEPTH_BIT, name + ".depth");
+    if (aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
+        img.depthView = createView(img.image, desc.format, VK_IMAGE_ASPECT_DEPTH_BIT, name + ".depth");
     if (aspect & VK_IMAGE_ASPECT_STENCIL_BIT)
         img.stencilView = createView(img.image, desc.format, VK_IMAGE_ASPECT_STENCIL_BIT, name + ".stencil");
     ++liveImages_;
@@ -68,8 +71,8 @@ void ResourceAllocator::destroyImage(graph::PhysicalImage& img) {
     --liveImages_;
 }
 
-graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage, bool hostVisible,
-                                                      const std::string& name) {
+graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage,
+                                                      bool hostVisible, const std::string& name) {
     if (desc.size == 0) throw Error(ErrorKind::Runtime, "buffer '" + name + "': size 0");
     const auto& d = ctx_.fn();
     VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -83,7 +86,8 @@ graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& d
     ctx_.setName(VK_OBJECT_TYPE_BUFFER, uint64_t(buf.buffer), name);
     VkMemoryRequirements req{};
     d.vkGetBufferMemoryRequirements(ctx_.device(), buf.buffer, &req);
-    VkMemoryPropertyFlags required = hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    VkMemoryPropertyFlags required =
+        hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
     VkMemoryPropertyFlags preferred = hostVisible ? VK_MEMORY_PROPERTY_HOST_COHERENT_BIT : 0;
     auto* a = new Allocation(memory_.allocate(req, required, preferred));
     buf.allocation = a;
@@ -105,7 +109,8 @@ void ResourceAllocator::destroyBuffer(graph::PhysicalBuffer& buf) {
     --liveBuffers_;
 }
 
-Buffer::Buffer(ResourceAllocator& alloc, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible, const std::string& name)
+Buffer::Buffer(ResourceAllocator& alloc, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+               const std::string& name)
     : alloc_(&alloc), buffer_(alloc.createBuffer({size}, usage, hostVisible, name)) {}
 
 Buffer::~Buffer() {
@@ -142,7 +147,8 @@ void Buffer::upload(const void* data, VkDeviceSize size, VkDeviceSize offset) {
     if (offset + size > buffer_.size) throw Error(ErrorKind::Runtime, "Buffer::upload past the end of the buffer");
     std::memcpy(static_cast<char*>(buffer_.mapped) + offset, data, size_t(size));
     const auto& ctx = alloc_->context();
-    syncNonCoherent(ctx, *static_cast<Allocation*>(buffer_.allocation), ctx.fn().vkFlushMappedMemoryRanges, "vkFlushMappedMemoryRanges");
+    syncNonCoherent(ctx, *static_cast<Allocation*>(buffer_.allocation), ctx.fn().vkFlushMappedMemoryRanges,
+                    "vkFlushMappedMemoryRanges");
 }
 
 void Buffer::invalidate() {

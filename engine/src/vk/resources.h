@@ -13,7 +13,8 @@ class Context;
 class ResourceAllocator : public graph::PersistentAllocator {
 public:
     ResourceAllocator(const Context& ctx, MemoryAllocator& memory) : ctx_(ctx), memory_(memory) {}
-    graph::PhysicalImage createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) override;
+    graph::PhysicalImage createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
+                                     const std::string& name) override;
     void destroyImage(graph::PhysicalImage& image) override;
     graph::PhysicalBuffer createBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage, bool hostVisible,
                                        const std::string& name) override;
@@ -33,7 +34,8 @@ private:
 class Buffer {
 public:
     Buffer() = default;
-    Buffer(ResourceAllocator& alloc, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible, const std::string& name);
+    Buffer(ResourceAllocator& alloc, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+           const std::string& name);
     ~Buffer();
     Buffer(Buffer&& o) noexcept { *this = std::move(o); }
     Buffer& operator=(Buffer&& o) noexcept;

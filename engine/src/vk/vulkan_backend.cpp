@@ -44,7 +44,8 @@ void VulkanBackend::beginFrame(uint64_t frame) {
     timer_.beginFrame(frame);
 }
 
-graph::PhysicalImage VulkanBackend::acquireTransientImage(const graph::ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) {
+graph::PhysicalImage VulkanBackend::acquireTransientImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
+                                                          const std::string& name) {
     for (auto& i : pool_->images) {
         if (!i.inUse && i.image.desc == desc && (i.image.usage & usage) == usage) {
             i.inUse = true;

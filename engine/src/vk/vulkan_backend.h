@@ -21,9 +21,11 @@ public:
     GpuTimer& timer() { return timer_; }
     void trimTransients();  // frees every pooled transient (resize, shutdown)
 
-    graph::PhysicalImage acquireTransientImage(const graph::ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) override;
+    graph::PhysicalImage acquireTransientImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
+                                               const std::string& name) override;
     void releaseTransientImage(const graph::PhysicalImage& image) override;
-    graph::PhysicalBuffer acquireTransientBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage, const std::string& name) override;
+    graph::PhysicalBuffer acquireTransientBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage,
+                                                 const std::string& name) override;
     void releaseTransientBuffer(const graph::PhysicalBuffer& buffer) override;
     void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> images,
                          std::span<const VkBufferMemoryBarrier2> buffers) override;

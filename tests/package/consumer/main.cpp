@@ -19,11 +19,13 @@ int main() {
     settings.width = 64;
     settings.height = 64;
     std::unique_ptr<tavs::VolumetricPass> pass;
-    expect(tavs::createPass(tavs::HostDevice{}, settings, &pass) == tavs::Status::InvalidArgument, "null handles -> InvalidArgument");
+    expect(tavs::createPass(tavs::HostDevice{}, settings, &pass) == tavs::Status::InvalidArgument,
+           "null handles -> InvalidArgument");
     expect(!pass, "no pass after a failure");
     tavs::HostDevice newer;
     newer.headerVersion = TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR + 1, 0, 0);
-    expect(tavs::createPass(newer, settings, &pass) == tavs::Status::VersionMismatch, "major mismatch -> VersionMismatch");
+    expect(tavs::createPass(newer, settings, &pass) == tavs::Status::VersionMismatch,
+           "major mismatch -> VersionMismatch");
     if (failures) return 1;
     std::printf("tavs consumer: ok (tavs %d.%d.%d)\n", TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR, TAVS_VERSION_PATCH);
     return 0;
