@@ -23,6 +23,16 @@ void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& p
     fn.vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
 }
 
+void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline) {
+    for (const auto& item : frame.scene->items()) {
+        const auto& mesh = frame.scene->meshes()[item.mesh];
+        gpu::DrawPush push{};
+        push.model = (*frame.world)[item.node];
+        push.baseColor = mesh.baseColor;
+        drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
+    }
+}
+
 VkStencilOpState stencilMaskedTest() {
     VkStencilOpState test{};
     test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;

@@ -45,6 +45,9 @@ enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
+// Draws every draw item's triangles at this frame's pose (model matrix and base colour pushed per item).
+void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline);
+
 // Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
 VkStencilOpState stencilMaskedTest();
 

@@ -53,13 +53,7 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);
-            for (const auto& item : frame.scene->items()) {
-                const auto& mesh = frame.scene->meshes()[item.mesh];
-                gpu::DrawPush push{};
-                push.model = (*frame.world)[item.node];
-                push.baseColor = mesh.baseColor;
-                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Triangles);
-            }
+            drawItems(frame, cmd, pipeline_);
             fn.vkCmdEndRendering(cmd);
         });
     return data.depth;

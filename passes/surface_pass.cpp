@@ -130,13 +130,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             w.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
             w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler());
             w.push(*frame.ctx, cmd, pipeline);
-            for (const auto& item : frame.scene->items()) {
-                const auto& mesh = frame.scene->meshes()[item.mesh];
-                gpu::DrawPush push{};
-                push.model = (*frame.world)[item.node];
-                push.baseColor = mesh.baseColor;
-                drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
-            }
+            drawItems(frame, cmd, pipeline);
             fn.vkCmdEndRendering(cmd);
         });
     return data.out;

@@ -72,3 +72,13 @@ endif()
 add_dependencies(tavs_api_tests tavs-example-host)  # the CLI test runs the built binary
 target_compile_definitions(tavs_api_tests PRIVATE TAVS_EXAMPLE_HOST_EXE="$<TARGET_FILE:tavs-example-host>")
 add_subdirectory(package)
+
+# The layering rule (docs/design.md): the real tree passes the check the build runs, and a tree with
+# upward includes is rejected with each offending file and include named.
+add_test(NAME layers.SourceTreeIsLayered
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/cmake/CheckLayers.cmake)
+add_test(NAME layers.UpwardIncludesAreRejected
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward -P ${PROJECT_SOURCE_DIR}/tools/cmake/CheckLayers.cmake)
+# The message appears only when the check fails: both offenders, each with the include it must not make.
+set_tests_properties(layers.UpwardIncludesAreRejected PROPERTIES PASS_REGULAR_EXPRESSION
+  "engine/src/frame/bad_frame.h \\(layer frame\\) includes \"passes/scatter_pass.h\".*passes/bad_pass.cpp \\(layer passes\\) includes \"render/renderer.h\"")
