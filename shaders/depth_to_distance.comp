@@ -17,8 +17,9 @@ void main() {
     float dist = frame.cameraPos.w;
     if (z != params.x) {
         vec2 ndc = (vec2(p) + 0.5) * frame.screen.zw * 2.0 - 1.0;
-        vec4 wp = frame.invViewProj * vec4(ndc, z, 1.0);
-        float d = length(wp.xyz / wp.w - frame.cameraPos.xyz);
+        // Relative to the eye: the offset's length loses no precision to the camera's world position.
+        vec4 e = frame.invViewProjFromEye * vec4(ndc, z, 1.0);
+        float d = length(e.xyz / e.w);
         if (!isnan(d) && !isinf(d)) dist = min(d, frame.cameraPos.w);
     }
     imageStore(distanceImage, p, vec4(dist));

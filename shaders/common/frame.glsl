@@ -8,12 +8,14 @@ layout(std140, set = 0, binding = kBindingFrame) uniform Frame {
 };
 
 // World-space ray through the centre of pixel `pixel` (integer coordinates, row 0 at the top).
+// Unprojected relative to the eye: through invViewProj the two points would carry world coordinates of
+// size |eye| but lie only ~znear apart, so their fp32 rounding would tilt the direction by ~eps |eye| / znear.
 void cameraRay(vec2 pixel, out vec3 origin, out vec3 dir) {
     vec2 ndc = (pixel + 0.5) * frame.screen.zw * 2.0 - 1.0;
-    vec4 nearP = frame.invViewProj * vec4(ndc, 0.0, 1.0);
+    vec4 nearP = frame.invViewProjFromEye * vec4(ndc, 0.0, 1.0);
     // A second point at ndc z = 0.5, not on the far plane: for zfar / znear > ~1e7 the fp32 projection
-    // rounds f / (f - n) to 1, so ndc z = 1 unprojects to infinity (w = 0) and the ray became NaN.
-    vec4 midP = frame.invViewProj * vec4(ndc, 0.5, 1.0);
+    // rounds f / (f - n) to 1, so ndc z = 1 unprojects to infinity (w = 0) and the ray would be NaN.
+    vec4 midP = frame.invViewProjFromEye * vec4(ndc, 0.5, 1.0);
     origin = frame.cameraPos.xyz;
     dir = normalize(midP.xyz / midP.w - nearP.xyz / nearP.w);
 }

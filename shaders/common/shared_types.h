@@ -42,6 +42,9 @@ TAVS_CONST kLightUnshadowed = 2;  // lit, but no caster can shadow the view: the
 struct FrameUniforms {
     mat4 viewProj;  // world -> camera clip (Vulkan clip space, y down, depth 0..1)
     mat4 invViewProj;
+    // inverse(proj * mat4(mat3(view))): camera clip -> world offset from cameraPos. Without the camera's
+    // translation, points near the eye unproject to small fp32 coordinates that keep their precision.
+    mat4 invViewProjFromEye;
     mat4 lightViewProj;  // world -> light clip (the shadow map's projection)
     mat4 invLightViewProj;
     vec4 cameraPos;      // xyz; w = far distance (rays that hit nothing stop there)

@@ -65,25 +65,26 @@ struct Tolerance {
 // Tolerances per scene and method at 64 steps and a 1024^2 shadow map: the measured error x 2, rounded
 // up to 2 significant digits (measured on lavapipe: llvmpipe, LLVM 15.0.6, Mesa 22.3.6, LP_NUM_THREADS=2;
 // identical over repeated runs). Measured relRMSE / maxRelAway:
-//   SpotRoom          full 2.8745e-3 / 3.9634e-2   hybrid 3.3751e-3 / 3.9684e-2
-//   DirectionalFloor  full 9.5574e-4 / 5.7862e-3   hybrid 1.0086e-3 / 2.7518e-3
-//   CameraInShadow    full 6.3285e-2 / 0           hybrid 2.1999e-5 / 0
-//   LightInView       full 1.8994e-3 / 1.8457e-4   hybrid 1.2414e-4 / 1.9659e-4
-//   OpenRect          full 3.1805e-3 / 3.9634e-2   hybrid 1.2464e-3 / 3.9684e-2
+//   SpotRoom          full 2.5882e-3 / 1.5863e-4   hybrid 3.1369e-3 / 8.3515e-5
+//   DirectionalFloor  full 9.5505e-4 / 5.7847e-3   hybrid 1.0069e-3 / 2.7525e-3
+//   CameraInShadow    full 6.3285e-2 / 0           hybrid 3.9949e-6 / 0
+//   LightInView       full 1.9011e-3 / 2.2257e-5   hybrid 9.1073e-5 / 1.2847e-5
+//   OpenRect          full 2.9297e-3 / 3.5500e-2   hybrid 3.9014e-5 / 4.7410e-3
 // CameraInShadow: the camera is in the box's shadow and the lit part of each ray is the thin ring between
 // the box's shadow cone (29 deg) and the spot's outer cone (34 deg). Full's 64 steps over the whole cone
 // span put only a few steps into it (~1/steps); hybrid marches only inside [0, back] and integrates the
 // ring exactly. Its pixels away from the edge band see no lit medium: 0 in both, so their tolerance is 0.
-// SpotRoom / OpenRect share their camera and worst pixel (27, 0), a ray passing close to the light: its
-// error is the fp32 view-ray direction's (see NoOccluderInLightFrustum in skip_test.cpp), not the march's.
+// SpotRoom's worst pixel away from edges, (27, 0), is a ray passing close to the light, whose integral goes
+// like 1/h and so magnifies the fp32 rounding of the ray; its relRMSE is the edge band's. OpenRect full's
+// worst pixel is its march's per-step error (hybrid, marching a shorter interval, has 4.7e-3 there at most).
 Tolerance toleranceFor(AccScene s, frame::ScatterMethod m) {
     const bool full = m == frame::ScatterMethod::Full;
     switch (s) {
-        case AccScene::SpotRoom: return full ? Tolerance{5.8e-3, 8.0e-2} : Tolerance{6.8e-3, 8.0e-2};
+        case AccScene::SpotRoom: return full ? Tolerance{5.2e-3, 3.2e-4} : Tolerance{6.3e-3, 1.7e-4};
         case AccScene::DirectionalFloor: return full ? Tolerance{2.0e-3, 1.2e-2} : Tolerance{2.1e-3, 5.6e-3};
-        case AccScene::CameraInShadow: return full ? Tolerance{0.13, 0.0} : Tolerance{4.4e-5, 0.0};
-        case AccScene::LightInView: return full ? Tolerance{3.8e-3, 3.7e-4} : Tolerance{2.5e-4, 4.0e-4};
-        case AccScene::OpenRect: return full ? Tolerance{6.4e-3, 8.0e-2} : Tolerance{2.5e-3, 8.0e-2};
+        case AccScene::CameraInShadow: return full ? Tolerance{0.13, 0.0} : Tolerance{8.0e-6, 0.0};
+        case AccScene::LightInView: return full ? Tolerance{3.9e-3, 4.5e-5} : Tolerance{1.9e-4, 2.6e-5};
+        case AccScene::OpenRect: return full ? Tolerance{5.9e-3, 7.2e-2} : Tolerance{7.9e-5, 9.5e-3};
     }
     return {0.0, 0.0};
 }

@@ -93,20 +93,13 @@ TEST_F(GpuTest, NoOccluderInLightFrustum) {
     std::printf("[NoOccluder] hybrid vs reference: relRMSE %.3e maxRel %.3e at (%zu, %zu): gpu %.6g ref %.6g\n",
                 e.relRmse, e.maxRelAway, e.worstPixel % size, e.worstPixel / size, hybrid.scatter[4 * e.worstPixel],
                 r[e.worstPixel].x);
-    // Measured 5.2e-4 / 5.3e-3, far above the ~7e-6 per-ray accuracy of tests/math. The residual is not in
-    // the integral but in the view ray: cameraRay() (shaders/common/frame.glsl) takes the direction as the
-    // difference of two points unprojected through invViewProj, which holds the camera's translation. The
-    // two points are only ~znear = 0.02 apart, and each has world coordinates ~|eye| (~4) carrying their
-    // fp32 rounding, so the direction is off by ~eps |eye| / znear: up to 3e-5 rad here (CPU emulation
-    // of the shader's arithmetic). The integral of a ray passing the light at distance h goes
-    // like 1/h, so rays grazing the light (the worst pixels, rays to the ceiling just above it) move by
-    // ~t * 3e-5 / h: the reference along the emulated fp32 rays differs from the exact one by relRMSE 5.3e-4,
-    // max 2.3e-2. With a camera-relative unprojection (inverse(proj * mat4(mat3(view))), origin = eye)
-    // the GPU's error here drops to 1.2e-5 / 6.7e-5. The tolerances are kept: they hold the fp32 ray's
-    // RMS effect with a 2x margin; its max depends on where the rounding falls (the emulated rays reach
-    // 2.3e-2, lavapipe's stay at 5.3e-3), so another driver may need the max raised, not lowered.
-    EXPECT_LE(e.relRmse, 1e-3);
-    EXPECT_LE(e.maxRelAway, 1e-2);
+    // Measured 1.2e-5 / 6.7e-5 (lavapipe; bounds are measured x 2). The view ray is unprojected relative
+    // to the eye (cameraRay() in shaders/common/frame.glsl), so its direction is exact to a few fp32 ulps
+    // (~1e-7 rad) instead of ~eps |eye| / znear. What remains is fp32 rounding: of that direction, which a
+    // ray passing the light at distance h turns into ~t * 1e-7 / h (the lit integral goes like 1/h), and of
+    // the lit integral along the ray (<= 7e-6 per ray, tests/math/spot_segment_test.cpp).
+    EXPECT_LE(e.relRmse, 2.5e-5);
+    EXPECT_LE(e.maxRelAway, 1.4e-4);
     const Frame full = render(s.engine, settingsFor(size, frame::ScatterMethod::Full, 512), 2);
     EXPECT_TRUE(contains(full.timed, "shadow_map")) << "full marches against the shadow map";
     const double vsFull = relRmse(hybrid.scatter, full.scatter);

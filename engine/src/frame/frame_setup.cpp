@@ -8,7 +8,7 @@
 namespace tavs::frame {
 namespace {
 
-static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
+static_assert(sizeof(gpu::FrameUniforms) == 5 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 2 * 16, "DrawPush must match its std430 layout");
 static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 
@@ -79,6 +79,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     gpu::FrameUniforms u{};
     u.viewProj = cam.proj * cam.view;
     u.invViewProj = glm::inverse(u.viewProj);
+    u.invViewProjFromEye = glm::inverse(cam.proj * glm::mat4(glm::mat3(cam.view)));
     u.lightViewProj = light.viewProj;
     u.invLightViewProj = glm::inverse(light.viewProj);
     u.cameraPos = glm::vec4(cam.position, cam.zfar);
