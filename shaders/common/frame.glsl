@@ -8,7 +8,7 @@ layout(std140, set = 0, binding = kBindingFrame) uniform Frame {
 };
 
 // World-space ray through the centre of pixel `pixel` (integer coordinates, row 0 at the top).
-// Unprojected relative to the eye: through invViewProj the two points would carry world coordinates of
+// Unprojected relative to the eye: through the inverse of viewProj the two points would carry world coordinates of
 // size |eye| but lie only ~znear apart, so their fp32 rounding would tilt the direction by ~eps |eye| / znear.
 void cameraRay(vec2 pixel, out vec3 origin, out vec3 dir) {
     vec2 ndc = (pixel + 0.5) * frame.screen.zw * 2.0 - 1.0;

@@ -41,7 +41,6 @@ TAVS_CONST kLightUnshadowed = 2;  // lit, but no caster can shadow the view: the
 // std140 uniform block, one per frame in flight.
 struct FrameUniforms {
     mat4 viewProj;  // world -> camera clip (Vulkan clip space, y down, depth 0..1)
-    mat4 invViewProj;
     // inverse(proj * mat4(mat3(view))): camera clip -> world offset from cameraPos. Without the camera's
     // translation, points near the eye unproject to small fp32 coordinates that keep their precision.
     mat4 invViewProjFromEye;

@@ -8,7 +8,7 @@
 namespace tavs::frame {
 namespace {
 
-static_assert(sizeof(gpu::FrameUniforms) == 5 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
+static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 2 * 16, "DrawPush must match its std430 layout");
 static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 
@@ -78,7 +78,6 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height) {
     gpu::FrameUniforms u{};
     u.viewProj = cam.proj * cam.view;
-    u.invViewProj = glm::inverse(u.viewProj);
     u.invViewProjFromEye = glm::inverse(cam.proj * glm::mat4(glm::mat3(cam.view)));
     u.lightViewProj = light.viewProj;
     u.invLightViewProj = glm::inverse(light.viewProj);
