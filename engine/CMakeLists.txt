@@ -123,3 +123,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tavsConfigVersion.c
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tavsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tavsConfigVersion.cmake
   DESTINATION ${TAVS_CMAKE_DIR} COMPONENT tavs)
+# The same library for builds without CMake: lib/pkgconfig/tavs.pc (`c++ $(pkg-config --cflags --libs tavs)`).
+file(RELATIVE_PATH TAVS_PC_PREFIX_FROM_PCDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" TAVS_PC_PREFIX_FROM_PCDIR "${TAVS_PC_PREFIX_FROM_PCDIR}")
+configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/tavs.pc.in ${CMAKE_CURRENT_BINARY_DIR}/tavs.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tavs.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT tavs)

@@ -1,18 +1,6 @@
 # Installs the build into WORK_DIR/prefix, checks what was installed, then configures, builds and runs
 # the consumer against it (see CMakeLists.txt).
-file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
-
-# Only the package (component tavs): the tools' install rules need every tool built, the package only the library.
-run("cmake --install" ${CMAKE_COMMAND} --install ${TAVS_BUILD_DIR} --prefix ${prefix} --component tavs)
+include(${CMAKE_CURRENT_LIST_DIR}/install_package.cmake)
 
 # The public headers and the package config are there; no internal header is.
 foreach(f include/tavs/tavs.h include/tavs/version.h)
@@ -36,7 +24,4 @@ run("consumer configure" ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/buil
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
 run("consumer build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run("consumer run" ${WORK_DIR}/build/tavs_consumer)
-message(STATUS "${last_output}")
-if(NOT last_output MATCHES "tavs consumer: ok")
-  message(FATAL_ERROR "the consumer did not report ok")
-endif()
+expect_consumer_ok("${last_output}")
