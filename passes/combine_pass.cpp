@@ -23,6 +23,7 @@ graph::ImageHandle CombinePass::add(graph::FrameGraph& graph, const PassFrame& f
     const auto& data = graph.addPass<Data>(
         "combine",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Combine));
             d.surface = b.read(surface, graph::Access::ComputeStorageRead);
             if (scatter.valid()) d.scatter = b.read(scatter, graph::Access::ComputeStorageRead);
             d.beauty = b.write(b.createImage("beauty", {kHdrFormat, frame.width, frame.height}),

@@ -23,6 +23,7 @@ graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const Pass
     const auto& data = graph.addPass<Data>(
         "depth_to_distance",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Surface));
             d.depth = b.read(hostDepth, graph::Access::ComputeSampled);
             d.distance = b.write(b.createImage("distance", {kDistanceFormat, frame.width, frame.height}),
                                  graph::Access::ComputeStorageWrite);

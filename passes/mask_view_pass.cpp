@@ -26,6 +26,7 @@ graph::ImageHandle MaskViewPass::add(graph::FrameGraph& graph, const PassFrame& 
     const auto& data = graph.addPass<Data>(
         "mask_view",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Mask));
             d.target = b.write(target, graph::Access::ColorWrite);
             if (masked) d.stencil = b.read(stencil, graph::Access::DepthStencilRead);
         },

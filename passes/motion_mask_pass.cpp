@@ -79,6 +79,7 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
     const auto& data = graph.addPass<Data>(
         "motion_mask",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Mask));
             d.stencil =
                 b.write(stencil, keepDepth ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
         },

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/frame_stage.h"
 #include "frame/frame_setup.h"
 #include "frame/gpu_scene.h"
 #include "shaders/common/shared_types.h"

@@ -8,7 +8,11 @@ graph::ImageHandle addClearPass(graph::FrameGraph& graph, const PassFrame& frame
         graph::ImageHandle image;
     };
     const auto& data = graph.addPass<Data>(
-        name, [&](graph::PassBuilder& b, Data& d) { d.image = b.write(target, graph::Access::TransferDst); },
+        name,
+        [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Combine));
+            d.image = b.write(target, graph::Access::TransferDst);
+        },
         [frame](graph::PassContext& pc, const Data& d) {
             VkClearColorValue zero{};
             VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
@@ -25,6 +29,7 @@ void addPublishPass(graph::FrameGraph& graph, const std::string& name, graph::Im
     graph.addPass<Data>(
         name,
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Combine));
             d.image = b.read(image, graph::Access::ShaderSampled);
             b.sideEffect();
         },

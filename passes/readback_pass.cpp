@@ -30,6 +30,7 @@ void addReadbackPass(graph::FrameGraph& graph, const PassFrame& frame, const std
     graph.addPass<Data>(
         "readback_" + name,
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Readback));
             d.image = b.read(image, graph::Access::TransferSrc);
             d.buffer = b.write(graph.usePersistent(target), graph::Access::TransferDst);
             b.sideEffect();
@@ -59,6 +60,7 @@ void addReadbackFillPass(graph::FrameGraph& graph, const PassFrame& frame, const
     graph.addPass<Data>(
         "readback_" + name,
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Readback));
             d.buffer = b.write(graph.usePersistent(target), graph::Access::TransferDst);
             b.sideEffect();
         },

@@ -40,6 +40,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     const auto& data = graph.addPass<Data>(
         name,
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::March));
             d.shadowMap = b.read(in.shadowMap, graph::Access::FragmentSampled);
             d.distance = b.read(in.distance, graph::Access::FragmentSampled);
             if (volumes) {

@@ -30,6 +30,7 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
     const auto& data = graph.addPass<Data>(
         "shadow_map",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Shadow));
             d.depth = b.createImage("shadow_map", {kShadowMapFormat, settings.size, settings.size});
             d.depth = b.write(d.depth, graph::Access::DepthStencilWrite);
         },

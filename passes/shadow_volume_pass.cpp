@@ -58,6 +58,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
     const auto& data = graph.addPass<Data>(
         "shadow_volumes",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Volumes));
             d.out.bounds = b.write(b.createImage("volume_bounds", {kVolumeBoundsFormat, frame.width, frame.height}),
                                    graph::Access::ColorWrite);
             d.out.count = b.write(b.createImage("volume_count", {kVolumeCountFormat, frame.width, frame.height}),

@@ -70,6 +70,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
     const auto& data = graph.addPass<Data>(
         masked ? "surface_masked" : "surface",
         [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Surface));
             if (targets) {
                 // Masked: the pixels outside the mask keep their contents, so they are read (kept) too.
                 const graph::Access color = masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite;

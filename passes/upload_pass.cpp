@@ -5,7 +5,11 @@ namespace tavs::passes {
 void addUploadPass(graph::FrameGraph& graph, const PassFrame& frame, std::vector<frame::BufferCopy> copies) {
     struct Data {};
     graph.addPass<Data>(
-        "upload_meshes", [](graph::PassBuilder& b, Data&) { b.sideEffect(); },
+        "upload_meshes",
+        [](graph::PassBuilder& b, Data&) {
+            b.stage(stageId(FrameStage::Upload));
+            b.sideEffect();
+        },
         [frame, copies = std::move(copies)](graph::PassContext& pc, const Data&) {
             const auto& fn = frame.ctx->fn();
             for (const auto& c : copies) {

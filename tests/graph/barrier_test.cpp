@@ -23,7 +23,7 @@ void expectBarrier(const ImageBarrier& b, VkPipelineStageFlags2 srcStages, VkAcc
 
 // Pass "w" writes a transient with `writeAccess`, side-effect passes "r0", "r1", ... read it in order.
 struct Chain {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle h;
     Chain(const ImageDesc& desc, Access writeAccess, std::initializer_list<Access> reads) {
         h = g.addPass<OneImage>(
@@ -104,7 +104,7 @@ TEST(Barriers, ReaderAtANewStageGetsAChainedBarrierWithoutTransition) {
 }
 
 TEST(Barriers, WriteAfterReadIsAnExecutionDependencyOnAllReaders) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 = g.addPass<OneImage>(
                           "w1",
                           [](PassBuilder& b, OneImage& d) {
@@ -128,7 +128,7 @@ TEST(Barriers, WriteAfterReadIsAnExecutionDependencyOnAllReaders) {
 }
 
 TEST(Barriers, WriteAfterWriteMakesTheFirstWriteAvailable) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 =
         g.addPass<OneImage>(
              "w1",
@@ -150,7 +150,7 @@ TEST(Barriers, WriteAfterWriteMakesTheFirstWriteAvailable) {
 
 TEST(Barriers, ImportedImageArrivesInItsStateAndLeavesInTheFinalOne) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     ImageHandle target = g.importImage(
         "target", backend.makeImage(kColorDesc),
         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
@@ -174,7 +174,7 @@ TEST(Barriers, ImportedImageArrivesInItsStateAndLeavesInTheFinalOne) {
 
 TEST(Barriers, ImportedReadStateIsMergedWithLaterReaders) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     // Arrives sampled by the host's fragment shader, nothing pending: a compute read needs no barrier,
     // but the later write must wait for both readers.
     ImageHandle img = g.importImage("hostTex", backend.makeImage(kColorDesc),
@@ -199,7 +199,7 @@ TEST(Barriers, ImportedReadStateIsMergedWithLaterReaders) {
 }
 
 TEST(Barriers, ReadAndWriteInOnePassFoldIntoOneBarrier) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 = g.addPass<OneImage>(
                           "w",
                           [](PassBuilder& b, OneImage& d) {
@@ -227,7 +227,7 @@ TEST(Barriers, ReadAndWriteInOnePassFoldIntoOneBarrier) {
 }
 
 TEST(Barriers, BufferFirstWriteNeedsNoBarrierThenRawToIndirect) {
-    FrameGraph g;
+    TestGraph g;
     BufferHandle args = g.addPass<OneBuffer>(
                              "cull",
                              [](PassBuilder& b, OneBuffer& d) {
@@ -251,7 +251,7 @@ TEST(Barriers, BufferFirstWriteNeedsNoBarrierThenRawToIndirect) {
 // No write anywhere before, same layout: only the host's readers must be waited for.
 TEST(Barriers, WriteAfterHostReadsWithoutAnyEarlierWrite) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     BufferHandle vb =
         g.importBuffer("vertices", backend.makeBuffer(kBufferDesc), VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
                        VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
@@ -271,7 +271,7 @@ TEST(Barriers, WriteAfterHostReadsWithoutAnyEarlierWrite) {
 
 TEST(Barriers, ImportedReadbackBufferIsMadeVisibleToTheHost) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     BufferHandle rb = g.importBuffer("readback", backend.makeBuffer(kBufferDesc), VK_PIPELINE_STAGE_2_NONE,
                                      VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     g.addPass<NoData>(

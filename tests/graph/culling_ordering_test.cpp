@@ -24,7 +24,7 @@ void expectPlan(const CompiledPlan& plan, const std::vector<std::string>& kept,
 
 // shadow -> surface -> combine, plus an unrelated debug pass declared in between.
 TEST(Ordering, KeptPassesRunInDeclarationOrder) {
-    FrameGraph g;
+    TestGraph g;
     auto& shadow = addImageWriter(g, "shadow", "shadowMap", kDepthDesc, Access::DepthStencilWrite);
     auto& surface = g.addPass<OneImage>(
         "surface",
@@ -59,7 +59,7 @@ TEST(Ordering, KeptPassesRunInDeclarationOrder) {
 }
 
 TEST(Culling, PassWhoseOutputNobodyReadsIsCulled) {
-    FrameGraph g;
+    TestGraph g;
     auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.addPass<OneImage>(
         "unused",
@@ -70,7 +70,7 @@ TEST(Culling, PassWhoseOutputNobodyReadsIsCulled) {
 }
 
 TEST(Culling, SideEffectPassIsKeptAndKeepsItsInputs) {
-    FrameGraph g;
+    TestGraph g;
     auto& producer = addBufferWriter(g, "producer", "stats", kBufferDesc, Access::ComputeStorageWrite);
     addSideEffectReader(g, "readback", producer.h, Access::TransferSrc);
     g.addPass<NoData>(
@@ -80,7 +80,7 @@ TEST(Culling, SideEffectPassIsKeptAndKeepsItsInputs) {
 }
 
 TEST(Culling, ChainIsCulledTransitively) {
-    FrameGraph g;
+    TestGraph g;
     auto& a = addImageWriter(g, "a", "a", kColorDesc, Access::ColorWrite);
     auto& b1 = g.addPass<OneImage>(
         "b",
@@ -103,7 +103,7 @@ TEST(Culling, ChainIsCulledTransitively) {
 }
 
 TEST(Culling, OverwrittenVersionCullsItsWriterButReadWriteKeepsIt) {
-    FrameGraph g;
+    TestGraph g;
     auto& clear = addImageWriter(g, "clear", "x", kColorDesc, Access::ColorWrite);
     // ColorWrite does not keep the contents: "clear" is dead.
     auto& overwrite = g.addPass<OneImage>(
@@ -120,7 +120,7 @@ TEST(Culling, ImportedWithFinalStateAndPersistentWritesAreRoots) {
     NullBackend backend;
     PersistentImage history("history", VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
     history.ensure(backend, kColorDesc);
-    FrameGraph g;
+    TestGraph g;
     ImageHandle target = g.importImage(
         "target", backend.makeImage(kColorDesc), {},
         {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
@@ -137,7 +137,7 @@ TEST(Culling, ImportedWithFinalStateAndPersistentWritesAreRoots) {
 }
 
 TEST(Culling, ReadOnlyPassWithoutSideEffectIsCulled) {
-    FrameGraph g;
+    TestGraph g;
     auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.addPass<NoData>(
         "look", [&](PassBuilder& b, NoData&) { b.read(a.h, Access::FragmentSampled); }, noExec);

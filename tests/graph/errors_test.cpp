@@ -7,7 +7,7 @@
 namespace tavs::graph::test {
 namespace {
 
-ImageHandle writeColor(FrameGraph& g, const std::string& pass, const std::string& image) {
+ImageHandle writeColor(TestGraph& g, const std::string& pass, const std::string& image) {
     return g
         .addPass<OneImage>(
             pass,
@@ -17,7 +17,7 @@ ImageHandle writeColor(FrameGraph& g, const std::string& pass, const std::string
 }
 
 TEST(GraphErrors, ReadingAStaleVersionNamesPassResourceAndVersions) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 = writeColor(g, "surface", "radiance");
     g.addPass<NoData>(
         "blend", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
@@ -33,7 +33,7 @@ TEST(GraphErrors, ReadingAStaleVersionNamesPassResourceAndVersions) {
 }
 
 TEST(GraphErrors, WritingAStaleVersionIsAnError) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 = writeColor(g, "a", "img");
     g.addPass<NoData>(
         "b", [&](PassBuilder& b, NoData&) { b.write(v1, Access::ColorReadWrite); }, noExec);
@@ -47,7 +47,7 @@ TEST(GraphErrors, WritingAStaleVersionIsAnError) {
 }
 
 TEST(GraphErrors, StaleBufferHandle) {
-    FrameGraph g;
+    TestGraph g;
     BufferHandle v1 = g.addPass<OneBuffer>(
                            "a",
                            [](PassBuilder& b, OneBuffer& d) {
@@ -66,7 +66,7 @@ TEST(GraphErrors, StaleBufferHandle) {
 }
 
 TEST(GraphErrors, WritingTwiceInOnePass) {
-    FrameGraph g;
+    TestGraph g;
     std::string msg = graphErrorOf([&] {
         g.addPass<NoData>(
             "twice",
@@ -82,7 +82,7 @@ TEST(GraphErrors, WritingTwiceInOnePass) {
 }
 
 TEST(GraphErrors, ReadingANeverWrittenTransient) {
-    FrameGraph g;
+    TestGraph g;
     std::string msg = graphErrorOf([&] {
         g.addPass<NoData>(
             "early",
@@ -103,7 +103,7 @@ TEST(GraphErrors, ReadingANeverWrittenTransient) {
 }
 
 TEST(GraphErrors, AccessNotValidForTheResourceKind) {
-    FrameGraph g;
+    TestGraph g;
     std::string msg = graphErrorOf([&] {
         g.addPass<NoData>(
             "p", [](PassBuilder& b, NoData&) { b.write(b.createBuffer("buf", kBufferDesc), Access::ColorWrite); },
@@ -127,7 +127,7 @@ TEST(GraphErrors, AccessNotValidForTheResourceKind) {
 }
 
 TEST(GraphErrors, ReadWithAWritingAccessAndViceVersa) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle img = writeColor(g, "w", "img");
     std::string msg = graphErrorOf([&] {
         g.addPass<NoData>(
@@ -142,7 +142,7 @@ TEST(GraphErrors, ReadWithAWritingAccessAndViceVersa) {
 }
 
 TEST(GraphErrors, ConflictingLayoutsInOnePass) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle img = writeColor(g, "w", "img");
     std::string msg = graphErrorOf([&] {
         g.addPass<NoData>(
@@ -158,7 +158,7 @@ TEST(GraphErrors, ConflictingLayoutsInOnePass) {
 }
 
 TEST(GraphErrors, SupersededOutput) {
-    FrameGraph g;
+    TestGraph g;
     ImageHandle v1 = writeColor(g, "a", "img");
     g.markOutput(v1);
     g.addPass<NoData>(
@@ -173,7 +173,7 @@ TEST(GraphErrors, PersistentImageWithoutTheNeededUsage) {
     NullBackend backend;
     PersistentImage img("hist", VK_IMAGE_USAGE_SAMPLED_BIT);
     img.ensure(backend, kColorDesc);
-    FrameGraph g;
+    TestGraph g;
     ImageHandle h = g.usePersistent(img);
     g.addPass<NoData>(
         "march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
@@ -184,7 +184,7 @@ TEST(GraphErrors, PersistentImageWithoutTheNeededUsage) {
 
 TEST(GraphErrors, BadImportsAndMissingPersistent) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     EXPECT_CONTAINS(graphErrorOf([&] { g.importImage("null", PhysicalImage{}, {}, {}); }), "'null'");
     PhysicalImage noFormat = backend.makeImage({});
     EXPECT_CONTAINS(graphErrorOf([&] { g.importImage("fmt", noFormat, {}, {}); }), "format");
@@ -195,7 +195,7 @@ TEST(GraphErrors, BadImportsAndMissingPersistent) {
 
 TEST(GraphErrors, ContextLookupOfAnUndeclaredResource) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     ImageHandle a = writeColor(g, "a", "imgA");
     ImageHandle b2;
     bool threw = false;
@@ -216,6 +216,29 @@ TEST(GraphErrors, ContextLookupOfAnUndeclaredResource) {
     g.markOutput(b2);
     g.execute(backend, VK_NULL_HANDLE, 1);
     EXPECT_TRUE(threw);
+}
+
+// Stages are required: a pass that declares none fails compile() with its name, even when it would be
+// culled (a rarely kept pass must not hide without one).
+TEST(GraphErrors, PassWithoutAStageNamesThePass) {
+    TestGraph g;
+    ImageHandle kept = writeColor(g, "surface", "radiance");
+    g.FrameGraph::addPass<OneImage>(
+        "unstaged",
+        [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("unused", kColorDesc), Access::ColorWrite); },
+        noExec);
+    g.markOutput(kept);
+    const std::string msg = graphErrorOf([&] { g.compile(); });
+    EXPECT_CONTAINS(msg, "pass 'unstaged' declares no stage");
+}
+
+TEST(GraphErrors, NoStageIsNotAValidStage) {
+    FrameGraph g;
+    const std::string msg = graphErrorOf([&] {
+        g.addPass<NoData>(
+            "bad", [](PassBuilder& b, NoData&) { b.stage(kNoStage); }, noExec);
+    });
+    EXPECT_CONTAINS(msg, "pass 'bad': invalid stage id");
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ using Call = NullBackend::Call;
 
 TEST(Execute, BeginEndOncePerKeptPassInOrderWithSlots) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     std::vector<std::string> ran;
     auto& a = g.addPass<OneImage>(
         "a", [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite); },
@@ -56,9 +56,37 @@ TEST(Execute, BeginEndOncePerKeptPassInOrderWithSlots) {
     EXPECT_TRUE(backend.liveTransientImages.empty());
 }
 
-TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
+TEST(Execute, EachPassHandsItsStageToThePlanAndTheBackend) {
     NullBackend backend;
     FrameGraph g;
+    auto& a = g.addPass<OneImage>(
+        "a",
+        [](PassBuilder& b, OneImage& d) {
+            b.stage(1);
+            d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite);
+        },
+        noExec);
+    g.addPass<NoData>(
+        "b",
+        [&](PassBuilder& b, NoData&) {
+            b.stage(4);
+            b.read(a.h, Access::FragmentSampled);
+            b.sideEffect();
+        },
+        noExec);
+    g.execute(backend, VK_NULL_HANDLE, 1);
+    ASSERT_EQ(g.plan().passes.size(), 2u);
+    EXPECT_EQ(g.plan().passes[0].stage, 1);
+    EXPECT_EQ(g.plan().passes[1].stage, 4);
+    std::vector<StageId> begun;
+    for (const Call& c : backend.calls)
+        if (c.kind == Call::BeginPass) begun.push_back(c.stage);
+    EXPECT_EQ(begun, (std::vector<StageId>{1, 4}));
+}
+
+TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
+    NullBackend backend;
+    TestGraph g;
     auto& w = addImageWriter(g, "w", "img", kColorDesc, Access::ColorWrite);
     addSideEffectReader(g, "sample", w.h, Access::FragmentSampled);
     addSideEffectReader(g, "copy", w.h, Access::TransferSrc);
@@ -81,7 +109,7 @@ TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
 
 TEST(Execute, VulkanBarrierStructsCarryTheRightFields) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     VkImage depthImage = VK_NULL_HANDLE;
     VkBuffer argsBuffer = VK_NULL_HANDLE;
     struct Data {
@@ -137,7 +165,7 @@ TEST(Execute, VulkanBarrierStructsCarryTheRightFields) {
 
 TEST(Execute, FinalBarriersFollowTheLastPass) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     PhysicalImage hostImage = backend.makeImage(kColorDesc);
     ImageHandle target = g.importImage(
         "target", hostImage, {},
@@ -160,7 +188,7 @@ TEST(Execute, FinalBarriersFollowTheLastPass) {
 
 TEST(Execute, TransientsAreReleasedWhenAPassThrows) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     auto& a = g.addPass<OneImage>(
         "boom", [](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage("x", kColorDesc), Access::ColorWrite); },
         [](PassContext&, const OneImage&) { throw std::runtime_error("record failed"); });
@@ -172,7 +200,7 @@ TEST(Execute, TransientsAreReleasedWhenAPassThrows) {
 
 TEST(Execute, SecondExecuteIsAnError) {
     NullBackend backend;
-    FrameGraph g;
+    TestGraph g;
     auto& a = addImageWriter(g, "a", "x", kColorDesc, Access::ColorWrite);
     g.markOutput(a.h);
     g.execute(backend, VK_NULL_HANDLE, 1);

@@ -1,6 +1,7 @@
 // Small helpers shared by the graph tests.
 #pragma once
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -26,15 +27,33 @@ struct OneBuffer {
 };
 inline constexpr auto noExec = [](PassContext&, const auto&) {};
 
+// Any stage: the graph only carries the id.
+inline constexpr StageId kTestStage = 3;
+
+// A frame graph whose passes all declare kTestStage (the stage tests call FrameGraph::addPass itself).
+class TestGraph : public FrameGraph {
+public:
+    template <class Data, class Setup, class Exec>
+    const Data& addPass(const std::string& name, Setup&& setup, Exec&& exec) {
+        return FrameGraph::addPass<Data>(
+            name,
+            [&setup](PassBuilder& b, Data& d) {
+                b.stage(kTestStage);
+                setup(b, d);
+            },
+            std::forward<Exec>(exec));
+    }
+};
+
 // Adds pass `pass`, which creates the transient image `image` and writes it with `access`.
-inline const OneImage& addImageWriter(FrameGraph& g, const std::string& pass, const std::string& image,
+inline const OneImage& addImageWriter(TestGraph& g, const std::string& pass, const std::string& image,
                                       const ImageDesc& desc, Access access) {
     return g.addPass<OneImage>(
         pass, [&](PassBuilder& b, OneImage& d) { d.h = b.write(b.createImage(image, desc), access); }, noExec);
 }
 
 // Adds pass `pass`, which creates the transient buffer `buffer` and writes it with `access`.
-inline const OneBuffer& addBufferWriter(FrameGraph& g, const std::string& pass, const std::string& buffer,
+inline const OneBuffer& addBufferWriter(TestGraph& g, const std::string& pass, const std::string& buffer,
                                         const BufferDesc& desc, Access access) {
     return g.addPass<OneBuffer>(
         pass, [&](PassBuilder& b, OneBuffer& d) { d.h = b.write(b.createBuffer(buffer, desc), access); }, noExec);
@@ -42,7 +61,7 @@ inline const OneBuffer& addBufferWriter(FrameGraph& g, const std::string& pass, 
 
 // Adds pass `pass`, which reads `h` with `access` and has a side effect (so it is never culled).
 template <typename Handle>
-void addSideEffectReader(FrameGraph& g, const std::string& pass, Handle h, Access access) {
+void addSideEffectReader(TestGraph& g, const std::string& pass, Handle h, Access access) {
     g.addPass<NoData>(
         pass,
         [&](PassBuilder& b, NoData&) {

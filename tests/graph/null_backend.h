@@ -25,6 +25,7 @@ public:
         enum Kind { Barrier, BeginPass, EndPass } kind;
         uint32_t slot = 0;
         std::string name;                           // BeginPass
+        StageId stage = kNoStage;                   // BeginPass
         std::vector<VkImageMemoryBarrier2> images;  // Barrier
         std::vector<VkBufferMemoryBarrier2> buffers;
     };
@@ -83,10 +84,11 @@ public:
         c.buffers.assign(buffers.begin(), buffers.end());
         calls.push_back(std::move(c));
     }
-    void beginPass(VkCommandBuffer, uint32_t slot, const std::string& name) override {
+    void beginPass(VkCommandBuffer, uint32_t slot, const std::string& name, StageId stage) override {
         Call c{Call::BeginPass};
         c.slot = slot;
         c.name = name;
+        c.stage = stage;
         calls.push_back(std::move(c));
     }
     void endPass(VkCommandBuffer, uint32_t slot) override {

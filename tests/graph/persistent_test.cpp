@@ -49,7 +49,7 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
     PersistentImage img("mask", kHistoryUsage);
     img.ensure(backend, kColorDesc);
     {
-        FrameGraph g;
+        TestGraph g;
         ImageHandle h = g.usePersistent(img);
         ImageHandle v1 =
             g.addPass<OneImage>(
@@ -67,7 +67,7 @@ TEST(PersistentSync, StateIsCarriedIntoTheNextFrame) {
 
     backend.calls.clear();
     {
-        FrameGraph g;
+        TestGraph g;
         ImageHandle h = g.usePersistent(img);
         g.addPass<NoData>(
             "march", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
@@ -96,7 +96,7 @@ TEST(PersistentSync, HistoryAcrossTwoFrames) {
     first.ensure(backend, kColorDesc);
     second.ensure(backend, kColorDesc);
     {
-        FrameGraph g;
+        TestGraph g;
         ImageHandle cur = g.usePersistent(first);
         g.addPass<NoData>(
             "march", [&](PassBuilder& b, NoData&) { b.write(cur, Access::ComputeStorageWrite); }, noExec);
@@ -104,7 +104,7 @@ TEST(PersistentSync, HistoryAcrossTwoFrames) {
     }
     backend.calls.clear();
     {
-        FrameGraph g;
+        TestGraph g;
         ImageHandle prev = g.usePersistent(first);
         ImageHandle cur = g.usePersistent(second);
         g.addPass<NoData>(
@@ -138,7 +138,7 @@ TEST(PersistentSync, UseOnlyInACulledPassLeavesTheStateAlone) {
     const ImageState before{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     img.state() = before;
-    FrameGraph g;
+    TestGraph g;
     ImageHandle h = g.usePersistent(img);
     g.addPass<NoData>(
         "look", [&](PassBuilder& b, NoData&) { b.read(h, Access::ComputeSampled); }, noExec);
@@ -154,7 +154,7 @@ TEST(PersistentSync, BufferStateCarriedAcrossFrames) {
     PersistentBuffer buf("counters", VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, false);
     buf.ensure(backend, kBufferDesc);
     {
-        FrameGraph g;
+        TestGraph g;
         BufferHandle h = g.usePersistent(buf);
         g.addPass<NoData>(
             "count", [&](PassBuilder& b, NoData&) { b.write(h, Access::ComputeStorageWrite); }, noExec);
@@ -164,7 +164,7 @@ TEST(PersistentSync, BufferStateCarriedAcrossFrames) {
     EXPECT_EQ(buf.access(), VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     backend.calls.clear();
     {
-        FrameGraph g;
+        TestGraph g;
         BufferHandle h = g.usePersistent(buf);
         addSideEffectReader(g, "draw", h, Access::IndirectRead);
         g.execute(backend, VK_NULL_HANDLE, 2);

@@ -1,6 +1,8 @@
 // tavs-profile as a program: its files parse and hold the expected fields, bad arguments exit 2, and
 // Ctrl-C still leaves complete partial output.
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <csignal>
 #include <thread>
 
@@ -8,7 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "io/image_io.h"
 #include "profile/tool_runner.h"
+#include "tools/profile/frame_plot.h"
 
 namespace tavs::test {
 namespace {
@@ -31,9 +35,11 @@ TEST(ProfileCli, WritesCsvJsonAndTrace) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("frame (GPU)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("attribution:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nstage "), std::string::npos) << "the table ends with a stage summary\n" << r.out;
 
     const json s = json::parse(readFile(dir / "s.json"));
-    for (const char* k : {"device", "settings", "scene", "passes", "gpu_frame", "cpu_frame", "attribution", "frames"})
+    for (const char* k :
+         {"device", "settings", "scene", "passes", "stages", "gpu_frame", "cpu_frame", "attribution", "frames"})
         EXPECT_TRUE(s.contains(k)) << k;
     EXPECT_FALSE(s["device"]["name"].get<std::string>().empty());
     EXPECT_TRUE(s["device"].contains("driver_info"));
@@ -48,7 +54,24 @@ TEST(ProfileCli, WritesCsvJsonAndTrace) {
              {"name", "frames", "mean_ms", "median_ms", "p95_ms", "min_ms", "max_ms", "share", "skipped_frames"})
             EXPECT_TRUE(p.contains(k)) << k;
         EXPECT_GT(p["mean_ms"].get<double>(), 0.0);
+        EXPECT_TRUE(p.contains("stage")) << p["name"];
     }
+    std::map<std::string, std::string> stageOf;
+    for (const auto& p : s["passes"]) stageOf[p["name"]] = p["stage"];
+    EXPECT_EQ(stageOf["scatter_hybrid"], "march");
+    EXPECT_EQ(stageOf["shadow_volumes"], "volumes");
+    ASSERT_FALSE(s["stages"].empty());
+    double shares = 0.0;
+    for (const auto& st : s["stages"]) {
+        for (const char* k : {"name", "frames", "mean_ms", "median_ms", "p95_ms", "share"})
+            EXPECT_TRUE(st.contains(k)) << k;
+        shares += st["share"].get<double>();
+    }
+    EXPECT_NEAR(shares,
+                s["attribution"]["pass_sum_ms"]["mean_ms"].get<double>() / s["gpu_frame"]["mean_ms"].get<double>(),
+                1e-6)
+        << "the stages' shares add up to the mean pass sum over the mean GPU frame";
+    EXPECT_FALSE(s.contains("temporal")) << "decisions only for the temporal method";
     const auto& a = s["attribution"];
     EXPECT_LE(a["pass_sum_ms"]["mean_ms"].get<double>(), s["gpu_frame"]["mean_ms"].get<double>() * (1 + 1e-9) + 1e-6);
     EXPECT_GE(a["gpu_gap_ms"]["min_ms"].get<double>(), -1e-6);
@@ -56,33 +79,84 @@ TEST(ProfileCli, WritesCsvJsonAndTrace) {
     // CSV: one row per frame and pass, matching each frame's plan in the summary.
     const auto rows = readCsv(dir / "f.csv");
     ASSERT_GE(rows.size(), 2u);
-    EXPECT_EQ(rows[0], (std::vector<std::string>{"frame", "pass", "begin_ms", "end_ms", "ms"}));
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"frame", "stage", "pass", "begin_ms", "end_ms", "ms"}));
     std::map<int, std::vector<std::string>> byFrame;
+    std::map<int, std::map<std::string, double>> stageMs;  // frame -> stage -> sum of its passes
     for (size_t i = 1; i < rows.size(); ++i) {
-        ASSERT_EQ(rows[i].size(), 5u);
-        EXPECT_LE(std::stod(rows[i][2]), std::stod(rows[i][3]));
-        EXPECT_GT(std::stod(rows[i][4]), 0.0);
-        byFrame[std::stoi(rows[i][0])].push_back(rows[i][1]);
+        ASSERT_EQ(rows[i].size(), 6u);
+        EXPECT_EQ(rows[i][1], stageOf[rows[i][2]]) << rows[i][2];
+        EXPECT_LE(std::stod(rows[i][3]), std::stod(rows[i][4]));
+        EXPECT_GT(std::stod(rows[i][5]), 0.0);
+        byFrame[std::stoi(rows[i][0])].push_back(rows[i][2]);
+        stageMs[std::stoi(rows[i][0])][rows[i][1]] += std::stod(rows[i][5]);
     }
     ASSERT_EQ(s["frames"].size(), 4u);
-    for (const auto& f : s["frames"])
-        EXPECT_EQ(byFrame[f["frame"].get<int>()], f["plan"].get<std::vector<std::string>>());
+    for (const auto& f : s["frames"]) {
+        const int k = f["frame"].get<int>();
+        EXPECT_EQ(byFrame[k], f["plan"].get<std::vector<std::string>>());
+        // The JSON's per-frame stage times are the sums of the CSV's passes of each stage.
+        ASSERT_EQ(f["stages"].size(), stageMs[k].size()) << "frame " << k;
+        for (const auto& [stage, ms] : stageMs[k]) EXPECT_NEAR(f["stages"][stage].get<double>(), ms, 1e-5) << stage;
+    }
 
     // Trace: named GPU and CPU tracks, complete events with durations.
     const json t = json::parse(readFile(dir / "t.json"));
     ASSERT_TRUE(t["traceEvents"].is_array());
+    // GPU passes carry their stage as the category and lie inside a "stage" event on the same track.
     size_t gpuPasses = 0, cpu = 0, names = 0;
+    std::vector<json> stageSpans;
+    for (const auto& e : t["traceEvents"])
+        if (e["ph"] == "X" && e["cat"] == "stage") stageSpans.push_back(e);
     for (const auto& e : t["traceEvents"]) {
         if (e["ph"] == "M") ++names;
         if (e["ph"] != "X") continue;
         EXPECT_GE(e["dur"].get<double>(), 0.0);
         EXPECT_TRUE(e.contains("ts") && e.contains("pid") && e.contains("tid"));
-        if (e["cat"] == "gpu" && e["tid"].get<int>() >= 2) ++gpuPasses;
         if (e["cat"] == "cpu") ++cpu;
+        if (e["cat"] == "cpu" || e["cat"] == "gpu" || e["cat"] == "stage") continue;
+        ++gpuPasses;
+        EXPECT_EQ(e["cat"], stageOf[e["name"]]) << e["name"];
+        const double b = e["ts"].get<double>(), end = b + e["dur"].get<double>();
+        const bool nested = std::any_of(stageSpans.begin(), stageSpans.end(), [&](const json& st) {
+            return st["tid"] == e["tid"] && st["name"] == e["cat"] && st["ts"].get<double>() <= b + 1e-3 &&
+                   st["ts"].get<double>() + st["dur"].get<double>() >= end - 1e-3;
+        });
+        EXPECT_TRUE(nested) << e["name"] << " is not inside a '" << e["cat"] << "' stage event";
     }
     EXPECT_EQ(gpuPasses, rows.size() - 1);
+    EXPECT_GE(stageSpans.size(), 4u * 4u) << "shadow, surface, volumes, march, combine per frame";
     EXPECT_EQ(cpu, 3u * 4u);  // record, submit, wait per frame
     EXPECT_GE(names, 4u);
+}
+
+TEST(ProfileCli, TemporalRunCountsDecisionsAndMaskCoverage) {
+    const auto dir = freshDir();
+    const auto r = runProfile(with(kSmall, {"--method", "temporal", "--frames", "5", "--warmup", "1", "--json",
+                                            (dir / "s.json").string(), "--plot", (dir / "run.png").string()}),
+                              dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("temporal: 5 frame(s): full "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("mask coverage"), std::string::npos) << r.out;
+    const json s = json::parse(readFile(dir / "s.json"));
+    ASSERT_TRUE(s.contains("temporal"));
+    size_t counted = 0, masked = 0;
+    for (const auto& [mode, n] : s["temporal"]["modes"].items()) counted += n.get<size_t>();
+    EXPECT_EQ(counted, 5u);
+    for (const auto& f : s["frames"]) {
+        const std::string mode = f["temporal"]["mode"];
+        EXPECT_FALSE(f["temporal"]["reason"].get<std::string>().empty());
+        if (mode != "masked") continue;
+        ++masked;
+        ASSERT_TRUE(f["temporal"]["mask_coverage"].is_number()) << "frame " << f["frame"];
+        EXPECT_GT(f["temporal"]["mask_coverage"].get<double>(), 0.0);
+        EXPECT_LT(f["temporal"]["mask_coverage"].get<double>(), 1.0);
+    }
+    EXPECT_GE(masked, 3u) << "the default scene's animation gives masked frames";
+    EXPECT_EQ(s["temporal"]["mask_coverage"]["frames"].get<size_t>(), masked);
+    // The plot of the run (its bars are counted in frame_plot_test.cpp): a PNG of the plot's size.
+    const io::ImageRgba png = io::readImage((dir / "run.png").string());
+    EXPECT_EQ(png.width, uint32_t(profile::kFramePlotWidth));
+    EXPECT_EQ(png.height, uint32_t(profile::kFramePlotHeight));
 }
 
 TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
@@ -99,6 +173,7 @@ TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
         {"sweep", "--tolerance", "0"},
         {"sweep", "--png", "plot.jpg"},
         {"sweep", "--svg", "plot.png"},
+        {"--plot", "run.gif"},
     };
     for (const auto& args : cases) {
         const auto r = runProfile(args, dir);

@@ -9,6 +9,7 @@
 #include "support/image_diff.h"
 #include "tools/common/cli_options.h"
 #include "tools/profile/run.h"
+#include "tools/profile/stages.h"
 #include "tools/profile/stats.h"
 
 namespace tavs::test {
@@ -55,15 +56,35 @@ TEST_F(FrameLoopTest, EveryPlannedPassIsTimedInEveryFrame) {
                     << "passes on one queue run one after another here";
                 lastEnd = t.endMs;
                 sum += t.ms();
+                EXPECT_TRUE(frameStageFromId(t.stage).has_value()) << t.name << " has no stage";
             }
+            // The stages partition the passes: their per-frame times add up to the pass sum.
+            const profile::StageTimes st = profile::stageTimes(f.gpu);
+            double stageSum = 0.0;
+            for (double ms : st.ms) stageSum += ms;
+            EXPECT_EQ(st.unstagedMs, 0.0);
+            EXPECT_NEAR(stageSum, sum, 1e-9 * sum);
             EXPECT_GT(f.gpu.gpuMs, 0.0);
             EXPECT_LE(sum, f.gpu.gpuMs * (1.0 + 1e-9) + profile::kAttributionEpsilonMs)
                 << "passes must fit in the GPU frame";
             EXPECT_GT(f.recordMs, 0.0);
             EXPECT_GT(f.cpuMs(), 0.0);
         }
-        const auto s = profile::summarize(run);
+        const auto s = profile::summarize(run, method == "temporal");
         EXPECT_EQ(s.frames, 5u);
+        double shares = 0.0;
+        for (const auto& st : s.stages.stages) shares += st.share;
+        EXPECT_NEAR(shares, s.attribution.passSum.mean / s.passes[s.passes.size() - 2].mean, 1e-6)
+            << "the stages' shares add up to the mean pass sum over the mean GPU frame";
+        EXPECT_EQ(s.stages.temporal, method == "temporal");
+        if (method == "temporal") {
+            size_t decided = 0;
+            for (const auto& [mode, n] : s.stages.decisions.modes) decided += n;
+            EXPECT_EQ(decided, 5u);
+            for (const auto& f : run.frames)
+                EXPECT_EQ(f.maskCoverage.has_value(), f.temporal.mode == render::TemporalMode::Masked)
+                    << "frame " << f.frame << " (" << f.temporal.reason << ")";
+        }
         EXPECT_EQ(s.attribution.untimedFrames, 0u);
         EXPECT_FALSE(s.attribution.overlap);
         EXPECT_GE(s.attribution.gpuGap.min, -profile::kAttributionEpsilonMs);

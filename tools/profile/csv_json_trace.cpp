@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "io/image_io.h"
 #include "tools/common/cli_options.h"
+#include "tools/profile/stages.h"
 
 #ifndef TAVS_VERSION
 #define TAVS_VERSION "unknown"
@@ -71,11 +73,11 @@ json imageSettingsJson(const RunInfo& info) {
 }
 
 std::string framesCsv(const RunResult& run) {
-    std::string out = "frame,pass,begin_ms,end_ms,ms\n";
+    std::string out = "frame,stage,pass,begin_ms,end_ms,ms\n";
     for (const auto& f : run.frames)
         for (const auto& p : f.gpu.passes)
-            out += std::to_string(f.frame) + "," + csvField(p.name) + "," + fmt(p.beginMs) + "," + fmt(p.endMs) + "," +
-                   fmt(p.ms()) + "\n";
+            out += std::to_string(f.frame) + "," + stageName(p.stage) + "," + csvField(p.name) + "," + fmt(p.beginMs) +
+                   "," + fmt(p.endMs) + "," + fmt(p.ms()) + "\n";
     return out;
 }
 
@@ -94,10 +96,14 @@ json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summa
     j["frames_measured"] = run.frames.size();
     j["interrupted"] = run.interrupted;
     j["wall_ms"] = run.wallMs;
+    std::map<std::string, std::string> stageOf;  // pass name -> the stage it declared
+    for (const auto& f : run.frames)
+        for (const auto& p : f.gpu.passes) stageOf.emplace(p.name, stageName(p.stage));
     json passes = json::array();
     for (const auto& s : summary.passes) {
         json p = statsJson(s);
         p["name"] = s.name;
+        if (auto it = stageOf.find(s.name); it != stageOf.end()) p["stage"] = it->second;
         if (s.name == "frame (GPU)")
             j["gpu_frame"] = p;
         else if (s.name == "frame (CPU)")
@@ -106,6 +112,19 @@ json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summa
             passes.push_back(p);
     }
     j["passes"] = passes;
+    json stages = json::array();
+    for (const auto& s : summary.stages.stages) {
+        json st = statsJson(s);
+        st["name"] = s.name;
+        stages.push_back(st);
+    }
+    j["stages"] = stages;
+    if (summary.stages.temporal) {
+        const auto& d = summary.stages.decisions;
+        json t = {{"frames", d.frames}, {"modes", d.modes}, {"reasons", d.reasons}};
+        t["mask_coverage"] = statsJson(d.coverage);
+        j["temporal"] = t;
+    }
     const auto& a = summary.attribution;
     j["attribution"] = {
         {"timed_frames", a.frames},          {"untimed_frames", a.untimedFrames}, {"pass_sum_ms", statsJson(a.passSum)},
@@ -119,6 +138,12 @@ json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summa
         for (const auto& s : summary.passes)
             if (s.name.rfind("frame (", 0) != 0 && std::find(f.plan.begin(), f.plan.end(), s.name) == f.plan.end())
                 skipped.push_back(s.name);
+        json stageMs = json::object();
+        const StageTimes st = stageTimes(f.gpu);
+        for (uint8_t i = 0; i < kFrameStageCount; ++i)
+            if (st.ran[i]) stageMs[stageName(i)] = st.ms[i];
+        json temporal = {{"mode", render::temporalModeName(f.temporal.mode)}, {"reason", f.temporal.reason}};
+        temporal["mask_coverage"] = f.maskCoverage ? json(*f.maskCoverage) : json(nullptr);
         frames.push_back({{"frame", f.frame},
                           {"time", f.time},
                           {"timed", f.timed},
@@ -129,6 +154,8 @@ json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summa
                           {"submit_ms", f.submitMs},
                           {"wait_ms", f.waitMs},
                           {"plan", f.plan},
+                          {"stages", stageMs},
+                          {"temporal", temporal},
                           {"skipped", skipped}});
     }
     j["frames"] = frames;
@@ -161,7 +188,9 @@ json traceJson(const RunInfo& info, const RunResult& run) {
                       {"dur", std::max(0.0, durMs) * 1000.0},
                       {"args", std::move(args)}});
     };
-    std::vector<double> laneEnd;  // GPU pass lanes: a pass overlapping the previous one goes one lane down
+    // GPU pass lanes: each run of consecutive passes of one stage is a "stage" event with its passes
+    // nested inside it (category = the stage); a run overlapping the previous one goes one lane down.
+    std::vector<double> laneEnd;
     double gpuCursor = 0.0;
     for (const auto& f : run.frames) {
         const std::string fn = "frame " + std::to_string(f.frame);
@@ -172,17 +201,29 @@ json traceJson(const RunInfo& info, const RunResult& run) {
         if (!f.timed) continue;
         const double base = std::max(f.submitStartMs + f.submitMs, gpuCursor);
         complete(fn, "gpu", kGpuPid, kGpuFrameTid, base, f.gpu.gpuMs, {{"frame", f.frame}, {"gpu_ms", f.gpu.gpuMs}});
-        for (const auto& p : f.gpu.passes) {
-            const double b = base + p.beginMs;
+        const auto& passes = f.gpu.passes;
+        for (size_t first = 0; first < passes.size();) {
+            size_t last = first;
+            double end = passes[first].endMs;
+            while (last + 1 < passes.size() && passes[last + 1].stage == passes[first].stage)
+                end = std::max(end, passes[++last].endMs);
+            const std::string stage = stageName(passes[first].stage);
+            const double b = base + passes[first].beginMs;
             size_t lane = 0;
             while (lane < laneEnd.size() && laneEnd[lane] > b + kAttributionEpsilonMs) ++lane;
             if (lane == laneEnd.size()) {
                 laneEnd.push_back(0.0);
                 meta("thread_name", kGpuPid, int(2 + lane),
-                     lane == 0 ? "GPU passes" : "GPU passes (overlap " + std::to_string(lane) + ")");
+                     lane == 0 ? "GPU stages and passes"
+                               : "GPU stages and passes (overlap " + std::to_string(lane) + ")");
             }
-            laneEnd[lane] = base + p.endMs;
-            complete(p.name, "gpu", kGpuPid, int(2 + lane), b, p.ms(), {{"frame", f.frame}, {"ms", p.ms()}});
+            laneEnd[lane] = base + end;
+            complete(stage, "stage", kGpuPid, int(2 + lane), b, end - passes[first].beginMs,
+                     {{"frame", f.frame}, {"ms", end - passes[first].beginMs}});
+            for (size_t i = first; i <= last; ++i)
+                complete(passes[i].name, stage.c_str(), kGpuPid, int(2 + lane), base + passes[i].beginMs,
+                         passes[i].ms(), {{"frame", f.frame}, {"ms", passes[i].ms()}});
+            first = last + 1;
         }
         gpuCursor = base + f.gpu.gpuMs;
     }

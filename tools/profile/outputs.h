@@ -30,7 +30,7 @@ struct RunInfo {
 nlohmann::json imageSettingsJson(const RunInfo& info);
 nlohmann::json deviceJson(const vk::DeviceInfo& d);
 
-std::string framesCsv(const RunResult& run);  // frame,pass,begin_ms,end_ms,ms
+std::string framesCsv(const RunResult& run);  // frame,stage,pass,begin_ms,end_ms,ms
 nlohmann::json summaryJson(const RunInfo& info, const RunResult& run, const Summary& summary);
 nlohmann::json traceJson(const RunInfo& info, const RunResult& run);
 

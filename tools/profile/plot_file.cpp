@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "io/image_io.h"
 #include "tools/profile/plot_draw.h"
+#include "tools/profile/plot_surface.h"
 
 namespace tavs::profile {
 namespace {
@@ -34,10 +35,10 @@ void check(cairo_status_t status, const char* what) {
         throwRuntime(std::string("plot: ") + what + ": " + cairo_status_to_string(status));
 }
 
-void draw(cairo_surface_t* surface, const PlotData& data) {
+void draw(cairo_surface_t* surface, const std::function<void(cairo_t*)>& drawing) {
     check(cairo_surface_status(surface), "cannot create the surface");
     const Context cr(cairo_create(surface));
-    drawPlot(cr.get(), data);
+    drawing(cr.get());
     check(cairo_status(cr.get()), "drawing failed");
 }
 
@@ -57,20 +58,24 @@ void requirePlotFormat(const std::string& path, PlotFormat expected, const char*
                       " file, got '" + path + "'");
 }
 
-std::string renderPlot(const PlotData& data, PlotFormat format) {
+std::string renderCairo(int width, int height, PlotFormat format, const std::function<void(cairo_t*)>& drawing) {
     std::string bytes;
     if (format == PlotFormat::Png) {
-        const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kPlotWidth, kPlotHeight));
-        draw(surface.get(), data);
+        const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+        draw(surface.get(), drawing);
         check(cairo_surface_write_to_png_stream(surface.get(), appendBytes, &bytes), "cannot encode the PNG");
     } else {
-        const Surface surface(cairo_svg_surface_create_for_stream(appendBytes, &bytes, kPlotWidth, kPlotHeight));
+        const Surface surface(cairo_svg_surface_create_for_stream(appendBytes, &bytes, width, height));
         cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-        draw(surface.get(), data);
+        draw(surface.get(), drawing);
         cairo_surface_finish(surface.get());  // the SVG is streamed out here
         check(cairo_surface_status(surface.get()), "cannot write the SVG");
     }
     return bytes;
+}
+
+std::string renderPlot(const PlotData& data, PlotFormat format) {
+    return renderCairo(kPlotWidth, kPlotHeight, format, [&](cairo_t* cr) { drawPlot(cr, data); });
 }
 
 void writePlot(const std::string& path, const PlotData& data) {

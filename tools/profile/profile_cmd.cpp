@@ -10,6 +10,7 @@
 #include "tools/common/cli_parse.h"
 #include "tools/profile/commands.h"
 #include "tools/profile/files.h"
+#include "tools/profile/frame_plot.h"
 #include "tools/profile/outputs.h"
 #include "tools/profile/signal.h"
 
@@ -26,16 +27,19 @@ int profileCommand(int argc, char** argv) {
     tools::addSceneOptions(app, so);
     int frames = 100, warmup = 5;
     double fps = 30.0;
-    std::string csv, json, trace;
+    std::string csv, json, trace, plot;
     bool progressFlag = false, quiet = false;
     app.add_option("--frames", frames, "measured frames N")->capture_default_str();
     app.add_option("--warmup", warmup, "frames rendered before measuring (pipelines, caches, history)")
         ->capture_default_str();
     app.add_option("--fps", fps, "animation clock: frame k is at t = k / fps")->capture_default_str();
-    app.add_option("--csv", csv, "write one row per frame and pass: frame,pass,begin_ms,end_ms,ms");
+    app.add_option("--csv", csv, "write one row per frame and pass: frame,stage,pass,begin_ms,end_ms,ms");
     app.add_option("--json", json,
-                   "write the summary (device, settings, scene hash, per-pass statistics, attribution)");
+                   "write the summary (device, settings, scene hash, per-pass and per-stage statistics, attribution)");
     app.add_option("--trace", trace, "write a Chrome trace-event JSON (chrome://tracing, ui.perfetto.dev)");
+    app.add_option("--plot", plot,
+                   "draw the run (.png or .svg): a stacked bar of stage times per frame; for the temporal method "
+                   "the decision under each bar and the mask coverage");
     app.add_flag("--progress", progressFlag, "report progress on stderr even when it is not a terminal");
     app.add_flag("--quiet", quiet, "do not print the table");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-profile")) return *exitCode;
@@ -50,6 +54,10 @@ int profileCommand(int argc, char** argv) {
     if (!csv.empty()) prepareOutputPath(csv, "--csv");
     if (!json.empty()) prepareOutputPath(json, "--json");
     if (!trace.empty()) prepareOutputPath(trace, "--trace");
+    if (!plot.empty()) {
+        plotFormatOf(plot, "--plot");
+        prepareOutputPath(plot, "--plot");
+    }
 
     RunInfo info;
     info.scenePath = so.scenePath.empty() ? tools::defaultScenePath() : so.scenePath;
@@ -70,10 +78,16 @@ int profileCommand(int argc, char** argv) {
     RunResult run = runFrames(*ctx, scene, config, {}, &progress);
     const bool interrupted = run.interrupted || interruptRequested();
 
-    const Summary summary = summarize(run);
+    const Summary summary = summarize(run, config.settings.method == frame::ScatterMethod::Temporal);
     if (!csv.empty()) io::writeTextAtomic(csv, framesCsv(run));
     if (!json.empty()) writeJsonAtomic(json, summaryJson(info, run, summary));
     if (!trace.empty()) writeJsonAtomic(trace, traceJson(info, run));
+    if (!plot.empty())
+        writeFramePlot(plot, run,
+                       {"tavs-profile " + so.method + ", " + std::to_string(info.settings.width) + "x" +
+                            std::to_string(info.settings.height) + ", " + std::to_string(run.frames.size()) +
+                            " frames on " + ctx->info().deviceName,
+                        config.settings.method == frame::ScatterMethod::Temporal});
     if (!quiet) {
         std::printf("tavs-profile: %zu/%d frame(s) (+%d warm-up) %ux%u, method %s, %u steps on %s (%s)%s\n",
                     run.frames.size(), frames, warmup, info.settings.width, info.settings.height, so.method.c_str(),

@@ -55,6 +55,7 @@ RunResult runFrames(const vk::Context& ctx, const scene::Scene& scene, const Run
             rec.gpu = *t;
             rec.timed = true;
         }
+        if (rec.temporal.mode == render::TemporalMode::Masked) rec.maskCoverage = renderer.maskCoverageOf(rec.frame);
         if (compared && sink)
             for (auto a : config.readback) sink(rec.frame, a, renderer.readAov(a, rec.frame));
         if (rec.frame >= uint64_t(config.warmup)) result.frames.push_back(std::move(rec));
@@ -82,6 +83,7 @@ RunResult runFrames(const vk::Context& ctx, const scene::Scene& scene, const Run
         rec.recordStartMs = msBetween(start, t0);
         renderer.record(cmd, rec.frame, req);
         rec.plan = planNames(renderer.lastPlan());
+        rec.temporal = renderer.lastTemporal();
         auto t1 = Clock::now();
         rec.recordMs = msBetween(t0, t1);
         if (inFlight) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct FrameRecord {
     std::vector<std::string> plan;  // passes that ran (the compiled plan), in execution order
     vk::FrameTimings gpu;           // their GPU times; gpu.passes is empty when timed == false
     bool timed = false;
+    render::TemporalDecision temporal;   // the temporal method's decision (mode full for the other methods)
+    std::optional<double> maskCoverage;  // masked frames: fraction of the pixels the mask marched again
     double recordMs = 0, submitMs = 0, waitMs = 0;
     double cpuMs() const { return recordMs + submitMs + waitMs; }
     // Wall-clock starts (ms since the run began) for the trace.

@@ -6,7 +6,7 @@ namespace tavs::profile {
 
 double median(std::vector<double> v) { return tools::summarize("", std::move(v)).median; }
 
-Summary summarize(const RunResult& run) {
+Summary summarize(const RunResult& run, bool temporalMethod) {
     Summary s;
     tools::TimingTable table;
     std::vector<double> sums, gpuGaps, cpuGaps, coverage;
@@ -32,6 +32,7 @@ Summary summarize(const RunResult& run) {
     a.gpuGap = tools::summarize("GPU frame - pass sum", gpuGaps);
     a.cpuGap = tools::summarize("CPU frame - GPU frame", cpuGaps);
     a.coverage = tools::summarize("coverage", coverage).mean;
+    s.stages = summarizeStages(run, temporalMethod);
     return s;
 }
 
@@ -54,6 +55,7 @@ void printSummary(std::FILE* out, const Summary& s, const RunResult& run) {
         a.cpuGap.mean, a.cpuGap.max);
     if (a.untimedFrames)
         std::fprintf(out, "             %zu frame(s) had no timestamps and are left out\n", a.untimedFrames);
+    printStageSummary(out, s.stages);
 }
 
 }  // namespace tavs::profile

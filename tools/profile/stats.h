@@ -7,6 +7,7 @@
 
 #include "tools/common/timing_table.h"
 #include "tools/profile/run.h"
+#include "tools/profile/stages.h"
 
 namespace tavs::profile {
 
@@ -23,13 +24,15 @@ struct Attribution {
 struct Summary {
     std::vector<tools::PassStats> passes;  // per pass in first-run order, then "frame (GPU)", "frame (CPU)"
     Attribution attribution;
+    StageSummary stages;
     size_t frames = 0;  // timed frames the statistics cover
 };
 
 // Tolerance for "the passes fit inside the GPU frame": timestamp rounding only.
 constexpr double kAttributionEpsilonMs = 1e-6;
 
-Summary summarize(const RunResult& run);
+// temporalMethod: also summarise the temporal decisions and the mask coverage.
+Summary summarize(const RunResult& run, bool temporalMethod = false);
 void printSummary(std::FILE* out, const Summary& s, const RunResult& run);
 double median(std::vector<double> v);
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include "core/frame_stage.h"
+
 namespace tavs::profile {
 
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
@@ -42,7 +44,7 @@ void markPareto(std::vector<SweepPoint>& points) {
 double renderMs(const vk::FrameTimings& t) {
     double b = std::numeric_limits<double>::max(), e = 0.0;
     for (const auto& p : t.passes) {
-        if (p.name.rfind("readback_", 0) == 0) continue;
+        if (p.stage == stageId(FrameStage::Readback)) continue;
         b = std::min(b, p.beginMs);
         e = std::max(e, p.endMs);
     }

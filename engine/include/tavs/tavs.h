@@ -174,6 +174,9 @@ struct FrameInputs {
 struct PassTiming {
     char name[32];
     double milliseconds;
+    // The stage of the frame the pass belongs to: "upload", "shadow", "surface", "volumes", "mask",
+    // "march", "combine" or "readback" (docs/profiling.md).
+    char stage[16];
 };
 
 struct FrameOutputs {

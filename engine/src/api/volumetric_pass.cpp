@@ -11,6 +11,7 @@
 #include "api/guarded.h"
 #include "api/settings_check.h"
 #include "core/error.h"
+#include "core/frame_stage.h"
 #include "render/renderer.h"
 #include "scene/adjacency.h"
 #include "tavs/tavs.h"
@@ -252,6 +253,9 @@ public:
                 if (timings && *count < capacity) {
                     std::snprintf(timings[*count].name, sizeof timings[*count].name, "%s", p.name.c_str());
                     timings[*count].milliseconds = p.ms();
+                    const auto stage = frameStageFromId(p.stage);
+                    std::snprintf(timings[*count].stage, sizeof timings[*count].stage, "%s",
+                                  stage ? std::string(frameStageName(*stage)).c_str() : "unstaged");
                 }
                 ++*count;
             }

@@ -9,6 +9,11 @@
 
 namespace tavs::graph {
 
+// Which stage of the frame a pass belongs to: the graph only carries it (to the plan and the backend's
+// timestamps); what the ids mean is up to the user of the graph. Every pass must declare one.
+using StageId = uint8_t;
+inline constexpr StageId kNoStage = 0xFF;
+
 struct ImageDesc {
     VkFormat format = VK_FORMAT_UNDEFINED;
     uint32_t width = 0, height = 0;
@@ -53,7 +58,7 @@ public:
     virtual void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> images,
                                  std::span<const VkBufferMemoryBarrier2> buffers) = 0;
     // Bracket one pass: a debug label with the pass's name and a begin/end timestamp pair.
-    virtual void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name) = 0;
+    virtual void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, StageId stage) = 0;
     virtual void endPass(VkCommandBuffer cmd, uint32_t slot) = 0;
 };
 

@@ -50,7 +50,8 @@ public:
     ImageHandle write(ImageHandle h, Access a);  // returns the new version; read-write accesses too
     BufferHandle read(BufferHandle h, Access a);
     BufferHandle write(BufferHandle h, Access a);
-    void sideEffect();  // never culled (e.g. a readback)
+    void sideEffect();       // never culled (e.g. a readback)
+    void stage(StageId id);  // required: compile() fails on a pass that declares none
 
 private:
     friend class FrameGraph;
@@ -92,6 +93,7 @@ struct BufferBarrier {
 struct CompiledPass {
     uint32_t pass;  // index into the declared passes
     std::string name;
+    StageId stage = kNoStage;
     std::vector<ImageBarrier> imageBarriers;
     std::vector<BufferBarrier> bufferBarriers;
 };
@@ -145,7 +147,7 @@ public:
     void markOutput(ImageHandle h);
     void markOutput(BufferHandle h);
 
-    void compile();                    // throws GraphError
+    void compile();                    // throws GraphError (also for a pass without a stage)
     const CompiledPlan& plan() const;  // valid after compile()
     // Creates transient physical resources (from the backend's pool), records every kept pass with its
     // barriers, timestamps and debug label, and updates persistent and imported resource states.

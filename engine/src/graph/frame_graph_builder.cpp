@@ -118,6 +118,11 @@ void PassBuilder::sideEffect() {
     graph_.impl_->passes[pass_].sideEffect = true;
     graph_.impl_->compiled = false;
 }
+void PassBuilder::stage(StageId id) {
+    if (id == kNoStage) throw GraphError("pass '" + graph_.impl_->passes[pass_].name + "': invalid stage id");
+    graph_.impl_->passes[pass_].stage = id;
+    graph_.impl_->compiled = false;
+}
 
 // ---- FrameGraph: declaration ----
 

@@ -91,6 +91,10 @@ void FrameGraph::Impl::compile() {
                              passes[r.writerOf[r.version()]].name + "')");
     }
 
+    // Checked for culled passes too, so that a pass which is rarely kept cannot hide without one.
+    for (const Pass& pass : passes)
+        if (pass.stage == kNoStage) throw GraphError("pass '" + pass.name + "' declares no stage");
+
     const std::vector<bool> kept = cull(*this);
     plan = CompiledPlan{};
     used.assign(resources.size(), false);
@@ -105,7 +109,7 @@ void FrameGraph::Impl::compile() {
             plan.culled.push_back(pass.name);
             continue;
         }
-        CompiledPass cp{p, pass.name, {}, {}};
+        CompiledPass cp{p, pass.name, pass.stage, {}, {}};
         for (const ResourceUse& u : pass.uses) {
             const Resource& r = resources[u.resource];
             // Declaration order is the execution order: a handle can only come from an earlier pass.

@@ -108,7 +108,7 @@ void FrameGraph::execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNu
     for (uint32_t slot = 0; slot < g.plan.passes.size(); ++slot) {
         const CompiledPass& cp = g.plan.passes[slot];
         emit(cp.imageBarriers, cp.bufferBarriers);
-        backend.beginPass(cmd, slot, cp.name);
+        backend.beginPass(cmd, slot, cp.name, cp.stage);
         PassContext ctx(*this, cmd, frameNumber, cp.pass);
         if (g.passes[cp.pass].exec) g.passes[cp.pass].exec(ctx);
         backend.endPass(cmd, slot);

@@ -53,6 +53,7 @@ struct Pass {
     std::string name;
     std::vector<ResourceUse> uses;
     bool sideEffect = false;
+    StageId stage = kNoStage;
     std::shared_ptr<void> data;
     std::function<void(PassContext&)> exec;
     const ResourceUse* find(uint32_t resource) const {

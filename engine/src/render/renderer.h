@@ -116,6 +116,8 @@ public:
     const TemporalDecision& lastTemporal() const { return temporal_.decision(); }
     // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
     std::optional<double> lastMaskCoverage() { return temporal_.lastMaskCoverage(); }
+    // The mask coverage of masked frame `frameNumber`, after its fence (nullopt for other frames).
+    std::optional<double> maskCoverageOf(uint64_t frameNumber) { return temporal_.maskCoverageOf(frameNumber); }
 
 private:
     // This frame's decisions, made by prepareFrame() before any pass is added.

@@ -150,4 +150,9 @@ std::optional<double> TemporalFrame::lastMaskCoverage() {
     return r->pixels ? double(r->samples) / double(r->pixels) : 0.0;
 }
 
+std::optional<double> TemporalFrame::maskCoverageOf(uint64_t frameNumber) {
+    const std::optional<double> c = lastMaskCoverage();
+    return c && coverage_.lastCompleted()->frame == frameNumber ? c : std::nullopt;
+}
+
 }  // namespace tavs::render

@@ -90,6 +90,8 @@ public:
     void invalidate();
     // Mask coverage (fraction of pixels marched again) of the newest completed masked frame.
     std::optional<double> lastMaskCoverage();
+    // The mask coverage of masked frame `frameNumber`, once its count has completed (else nullopt).
+    std::optional<double> maskCoverageOf(uint64_t frameNumber);
 
 private:
     bool cameraNearMovers() const;

@@ -19,6 +19,7 @@ GpuTimer::GpuTimer(const Context& ctx, uint32_t framesInFlight, uint32_t maxPass
         // Host reset (Vulkan 1.2 hostQueryReset): no command needed before the first use.
         ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 2 * maxPasses_);
         s.names.resize(maxPasses_);
+        s.stages.assign(maxPasses_, graph::kNoStage);
         s.used.assign(maxPasses_, false);
     }
 }
@@ -56,7 +57,7 @@ bool GpuTimer::tryRead(Slot& s) {
         uint64_t b = data[4 * i] & mask_, e = data[4 * i + 2] & mask_;
         if (e < b) e = b;  // never report negative durations (wrap within validBits is not expected per frame)
         lastEnd = std::max(lastEnd, e);
-        ft.passes.push_back({s.names[i], double(b - first) * toMs, double(e - first) * toMs});
+        ft.passes.push_back({s.names[i], s.stages[i], double(b - first) * toMs, double(e - first) * toMs});
     }
     ft.gpuMs = double(lastEnd - first) * toMs;
     s.pending = false;
@@ -78,9 +79,10 @@ void GpuTimer::beginFrame(uint64_t frame) {
     current_ = &s;
 }
 
-void GpuTimer::writeBegin(VkCommandBuffer cmd, uint32_t slot, const std::string& name) {
+void GpuTimer::writeBegin(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage) {
     if (!current_ || slot >= maxPasses_) return;  // more passes than queries: that pass is untimed
     current_->names[slot] = name;
+    current_->stages[slot] = stage;
     current_->used[slot] = true;
     current_->pending = true;
     ctx_.fn().vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, current_->pool, 2 * slot);

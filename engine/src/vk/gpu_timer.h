@@ -10,13 +10,16 @@
 
 #include <vulkan/vulkan.h>
 
+#include "graph/backend.h"
+
 namespace tavs::vk {
 
 class Context;
 
 struct PassTiming {
     std::string name;
-    double beginMs = 0.0;  // relative to the frame's first timestamp
+    graph::StageId stage = graph::kNoStage;  // the stage the pass declared
+    double beginMs = 0.0;                    // relative to the frame's first timestamp
     double endMs = 0.0;
     double ms() const { return endMs - beginMs; }
 };
@@ -37,7 +40,7 @@ public:
     // Starts recording frame `frame`: collects whatever finished, then reuses the oldest pool. The
     // caller guarantees (frames-in-flight fencing) that the pool being reused is no longer executing.
     void beginFrame(uint64_t frame);
-    void writeBegin(VkCommandBuffer cmd, uint32_t slot, const std::string& name);
+    void writeBegin(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage);
     void writeEnd(VkCommandBuffer cmd, uint32_t slot);
     // Polls every pending frame without waiting and keeps the newest completed one.
     void collect();
@@ -49,6 +52,7 @@ private:
         bool pending = false;
         uint64_t frame = 0;
         std::vector<std::string> names;  // by pass slot
+        std::vector<graph::StageId> stages;
         std::vector<bool> used;
     };
     bool tryRead(Slot& s);

@@ -91,13 +91,13 @@ void VulkanBackend::pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImage
     ctx_.fn().vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void VulkanBackend::beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name) {
+void VulkanBackend::beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage) {
     if (ctx_.fn().vkCmdBeginDebugUtilsLabelEXT) {
         VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
         label.pLabelName = name.c_str();
         ctx_.fn().vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
     }
-    timer_.writeBegin(cmd, slot, name);
+    timer_.writeBegin(cmd, slot, name, stage);
 }
 
 void VulkanBackend::endPass(VkCommandBuffer cmd, uint32_t slot) {

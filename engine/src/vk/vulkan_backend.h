@@ -29,7 +29,7 @@ public:
     void releaseTransientBuffer(const graph::PhysicalBuffer& buffer) override;
     void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> images,
                          std::span<const VkBufferMemoryBarrier2> buffers) override;
-    void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name) override;
+    void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage) override;
     void endPass(VkCommandBuffer cmd, uint32_t slot) override;
 
 private:
