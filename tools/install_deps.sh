@@ -9,6 +9,7 @@ PACKAGES=(
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libopenimageio-dev openimageio-tools
   libcairo2-dev fonts-dejavu-core
+  librenderdoc-dev renderdoccmd
   libgtest-dev libgmock-dev
   xvfb xauth
 )

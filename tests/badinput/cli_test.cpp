@@ -18,12 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// $TAVS_BINARY_DIR, else the build folder this test binary sits in (<build>/tests/tavs_badinput_tests).
-std::string renderBinary() {
-    if (const char* bin = std::getenv("TAVS_BINARY_DIR")) return std::string(bin) + "/tools/render/tavs-render";
-    return (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "tools/render/tavs-render").string();
-}
-
 std::string base64(const std::string& bytes) {
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,13 @@ inline ProcessResult runProcess(const std::string& program, const std::vector<st
     int status = 0;
     if (waitpid(pid, &status, 0) == pid && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
     return r;
+}
+
+// tavs-render: $TAVS_BINARY_DIR, else the build folder this test binary sits in (<build>/tests/...).
+inline std::string renderBinary() {
+    if (const char* bin = std::getenv("TAVS_BINARY_DIR")) return std::string(bin) + "/tools/render/tavs-render";
+    const auto self = std::filesystem::read_symlink("/proc/self/exe");
+    return (self.parent_path().parent_path() / "tools/render/tavs-render").string();
 }
 
 }  // namespace tavs::test

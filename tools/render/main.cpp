@@ -13,6 +13,7 @@
 #include "tools/common/cli_options.h"
 #include "tools/common/cli_parse.h"
 #include "tools/common/timing_table.h"
+#include "tools/render/renderdoc_capture.h"
 #include "vk/command_runner.h"
 #include "vk/context.h"
 
@@ -44,6 +45,7 @@ int run(int argc, char** argv) {
     std::string outDir = "out", aovList = "beauty";
     float exposure = 1.0f;
     bool quiet = false;
+    int captureFrame = -1;
     app.add_option("--frames", frames, "number of frames to render")->capture_default_str();
     app.add_option("--fps", fps, "frames per second of the animation clock (t = k / fps)")->capture_default_str();
     app.add_option("--out", outDir, "output folder (created if missing)")->capture_default_str();
@@ -51,10 +53,13 @@ int run(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--exposure", exposure, "exposure multiplier for the PNG tonemap")->capture_default_str();
     app.add_flag("--quiet", quiet, "do not print the timing table");
+    app.add_option("--capture-frame", captureFrame,
+                   "capture frame K with RenderDoc (run under `renderdoccmd capture`; otherwise says how)");
     if (const auto exitCode = tavs::tools::parseOrExit(app, argc, argv, "tavs-render")) return *exitCode;
     if (frames < 1 || frames > 100000) tavs::throwBadInput("--frames: must be between 1 and 100000");
     if (!(fps > 0.0) || !std::isfinite(fps)) tavs::throwBadInput("--fps: must be > 0");
     if (!(exposure > 0.0f) || !std::isfinite(exposure)) tavs::throwBadInput("--exposure: must be > 0");
+    if (captureFrame >= frames) tavs::throwBadInput("--capture-frame: must be below --frames");
     const auto aovs = parseAovs(aovList);
     auto settings = tavs::tools::rendererSettings(so);
     tavs::scene::Scene scene = tavs::tools::loadSceneWithOverrides(so);
@@ -68,6 +73,11 @@ int run(int argc, char** argv) {
     tavs::render::Renderer renderer(*ctx, settings);
     renderer.setScene(scene);
     tavs::tools::TimingTable table;
+    std::unique_ptr<tavs::tools::RenderDocCapture> capture;
+    if (captureFrame >= 0) {
+        capture = tavs::tools::RenderDocCapture::attach(ctx->instance());
+        if (!capture) std::fprintf(stderr, "%s\n", tavs::tools::RenderDocCapture::launchHint("tavs-render").c_str());
+    }
 
     std::vector<tavs::render::Aov> readback = aovs;
     if (std::find(readback.begin(), readback.end(), tavs::render::Aov::Beauty) == readback.end())
@@ -77,10 +87,14 @@ int run(int argc, char** argv) {
         tavs::render::FrameRequest req;
         req.time = double(k) / fps;
         req.readback = readback;
+        const bool capturing = capture && k == captureFrame;
+        if (capturing) capture->begin();
         VkCommandBuffer cmd = runner.begin(uint64_t(k));
         renderer.record(cmd, uint64_t(k), req);
         runner.submit();
         runner.waitIdle();
+        if (capturing && !capture->end())
+            std::fprintf(stderr, "tavs-render: RenderDoc wrote no capture of frame %d\n", k);
         double cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         if (auto t = renderer.lastTimings(); t && t->frame == uint64_t(k)) table.add(*t, cpuMs);
 
