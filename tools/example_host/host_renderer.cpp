@@ -130,6 +130,7 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
     tavs::HostDevice hd = device.hostDevice(options.framesInFlight);
     hd.allocator = options.allocator;
     if (options.getDeviceProcAddr) hd.getDeviceProcAddr = options.getDeviceProcAddr;
+    hd.headerVersion = options.headerVersion;
     hd.log = &logToStderr;
     tavs::Settings settings = options.settings;
     settings.width = width_;

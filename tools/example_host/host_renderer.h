@@ -79,6 +79,7 @@ struct HostOptions {
     uint32_t shadowMapSize = 1024;
     bool restoreShadowLayout = true;  // ShadowMapInput::restoreLayout (false: tavs leaves it sampled)
     PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;  // tests: wrap tavs's device entry points
+    uint32_t headerVersion = TAVS_VERSION;                // tests: pose as a host built against an older header
 };
 
 // What a windowed host adds to a frame (tavs-view): its own passes after tavs, and the semaphores of

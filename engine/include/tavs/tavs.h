@@ -174,6 +174,10 @@ struct FrameInputs {
 struct PassTiming {
     char name[32];
     double milliseconds;
+    // The stage of the frame the pass belongs to: "upload", "shadow", "surface", "volumes", "mask",
+    // "march", "combine" or "readback" (docs/profiling.md). Appended in 0.3: a host built against an
+    // older header gets the older, shorter struct filled (the library reads HostDevice::headerVersion).
+    char stage[16];
 };
 
 struct FrameOutputs {

@@ -1,5 +1,6 @@
 // The public API (tavs/tavs.h) over the renderer: argument checks, conversions from the host's plain
 // structs, and the boundary where internal exceptions become Status codes (nothing is thrown across it).
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "api/guarded.h"
 #include "api/settings_check.h"
 #include "core/error.h"
+#include "core/frame_stage.h"
 #include "render/renderer.h"
 #include "scene/adjacency.h"
 #include "tavs/tavs.h"
@@ -81,10 +83,20 @@ frame::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     return m;
 }
 
+// PassTiming gained `stage` (appended) in 0.3: a host built against an 0.2 header passes an array of the
+// shorter struct, so the library writes with that stride and leaves the stage out.
+size_t passTimingSize(uint32_t headerVersion) {
+    const uint32_t minor = (headerVersion >> 12) & 0x3ff;
+    return minor >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
+}
+
 class PassImpl final : public VolumetricPass {
 public:
     PassImpl(const HostDevice& device, const Settings& settings)
-        : log_(device.log, device.logUser), framesInFlight_(device.framesInFlight), settings_(settings) {
+        : log_(device.log, device.logUser),
+          framesInFlight_(device.framesInFlight),
+          passTimingSize_(passTimingSize(device.headerVersion)),
+          settings_(settings) {
         vk::AdoptInfo info;
         info.instance = device.instance;
         info.physicalDevice = device.physicalDevice;
@@ -250,8 +262,16 @@ public:
             if (!t) return;
             for (const auto& p : t->passes) {
                 if (timings && *count < capacity) {
-                    std::snprintf(timings[*count].name, sizeof timings[*count].name, "%s", p.name.c_str());
-                    timings[*count].milliseconds = p.ms();
+                    // The host's array has the element size of the header it was built with.
+                    auto* out =
+                        reinterpret_cast<PassTiming*>(reinterpret_cast<char*>(timings) + *count * passTimingSize_);
+                    std::snprintf(out->name, sizeof out->name, "%s", p.name.c_str());
+                    out->milliseconds = p.ms();
+                    if (passTimingSize_ >= sizeof(PassTiming)) {
+                        const auto stage = frameStageFromId(p.stage);
+                        std::snprintf(out->stage, sizeof out->stage, "%s",
+                                      stage ? std::string(frameStageName(*stage)).c_str() : "unstaged");
+                    }
                 }
                 ++*count;
             }
@@ -279,6 +299,7 @@ private:
 
     Logger log_;
     uint32_t framesInFlight_;
+    size_t passTimingSize_;  // sizeof(PassTiming) in the host's header version
     Settings settings_;
     std::unique_ptr<vk::Context> ctx_;
     std::unique_ptr<render::Renderer> renderer_;
