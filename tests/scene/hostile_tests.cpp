@@ -289,11 +289,13 @@ TEST(SceneHostile, MatrixBeyondFloatRange) {
 }
 
 TEST(SceneHostile, MatrixTransformOverflowsBounds) {
-    // Each matrix is finite in float, but the product of the hierarchy overflows to Inf.
+    // Each matrix is within the accepted 1e15, but the product of the hierarchy overflows to Inf.
     GltfBuilder b = quadScene();
-    b.j["nodes"][0]["matrix"] = {1e30, 0, 0, 0, 0, 1e30, 0, 0, 0, 0, 1e30, 0, 0, 0, 0, 1};
+    const json big = {1e14, 0, 0, 0, 0, 1e14, 0, 0, 0, 0, 1e14, 0, 0, 0, 0, 1};
+    b.j["nodes"][0]["matrix"] = big;
     b.j["nodes"][0]["children"] = {1};
-    b.addNode({{"matrix", {1e30, 0, 0, 0, 0, 1e30, 0, 0, 0, 0, 1e30, 0, 0, 0, 0, 1}}, {"mesh", 0}});
+    b.addNode({{"matrix", big}, {"children", {2}}});
+    b.addNode({{"matrix", big}, {"mesh", 0}});
     expectBadInput(b.write(testDir(), "overflow.gltf"), {"scene bounds", "not finite"});
 }
 

@@ -99,6 +99,21 @@ AccessorLayout accessorLayout(const tinygltf::Model& model, int accessor, const 
         failInput(
             file, viewName,
             fmt::format("byteStride {} is smaller than the {}-byte elements of {}", out.stride, elementSize, name));
+    // Spec 3.6.2.4: the accessor's offset into its view and into its buffer, and the stride, are
+    // multiples of the component size; a misaligned accessor would read across component boundaries.
+    if (a.byteOffset % out.componentSize != 0)
+        failInput(file, name,
+                  fmt::format("byteOffset {} is not a multiple of the component size ({} bytes)", a.byteOffset,
+                              out.componentSize));
+    // Unsigned wrap-around keeps the remainder: every component size divides 2^64.
+    if ((view.byteOffset + a.byteOffset) % out.componentSize != 0)
+        failInput(file, name,
+                  fmt::format("{}.byteOffset {} + byteOffset {} is not a multiple of the component size ({} bytes)",
+                              viewName, view.byteOffset, a.byteOffset, out.componentSize));
+    if (out.stride % out.componentSize != 0)
+        failInput(file, viewName,
+                  fmt::format("byteStride {} is not a multiple of the component size ({} bytes) of {}", out.stride,
+                              out.componentSize, name));
     // Spec 3.6.2.4: byteOffset + stride * (count - 1) + elementSize <= bufferView.byteLength.
     size_t span = 0, end = 0;
     if (__builtin_mul_overflow(out.stride, a.count - 1, &span) || __builtin_add_overflow(span, elementSize, &span) ||

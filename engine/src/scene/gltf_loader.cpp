@@ -141,6 +141,18 @@ Animation loadAnimation(const tinygltf::Model& model, size_t ai, const std::stri
     return anim;
 }
 
+// A camera or light needs an invertible world matrix: a view matrix and a shadow projection are
+// built from its inverse. Tested in double on the 3x3 part, relative to the column lengths so that
+// uniform scale does not matter, only collapse (a zero scale, or columns that are nearly parallel).
+bool invertible(const glm::mat4& m) {
+    const glm::dvec3 c0(m[0]), c1(m[1]), c2(m[2]), t(m[3]);
+    const double l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+    const double det = glm::dot(c0, glm::cross(c1, c2));
+    // 1e-18: the float column length the camera code normalises by must not underflow.
+    const bool finite = std::isfinite(l0 * l1 * l2) && std::isfinite(det) && std::isfinite(glm::length(t));
+    return finite && l0 > 1e-18 && l1 > 1e-18 && l2 > 1e-18 && std::fabs(det) > 1e-6 * l0 * l1 * l2;
+}
+
 // Nodes reachable from the scene roots, ascending index order.
 std::vector<uint32_t> reachableNodes(const Scene& scene) {
     std::vector<uint8_t> seen(scene.nodes.size(), 0);
@@ -164,14 +176,14 @@ void loadCamera(const tinygltf::Model& model, uint32_t nodeIndex, const glm::mat
     const tinygltf::Camera& gc = model.cameras[static_cast<size_t>(ci)];
     if (gc.type != "perspective")
         failInput(file, fmt::format("cameras[{}]", ci), fmt::format("{} cameras are not supported", gc.type));
+    if (!invertible(world))
+        failInput(file, fmt::format("nodes[{}]", nodeIndex), "camera world matrix is not invertible");
     Camera cam;
     cam.fromFile = true;
     // The view must be rigid: strip any scale the node hierarchy put on the camera.
     cam.cameraToWorld = world;
     for (int c = 0; c < 3; ++c) {
         const float len = glm::length(glm::vec3(world[c]));
-        if (!(len > 1e-20f) || !std::isfinite(len))
-            failInput(file, fmt::format("nodes[{}]", nodeIndex), "camera transform is singular");
         cam.cameraToWorld[c] = glm::vec4(glm::vec3(world[c]) / len, 0.0f);
     }
     cam.yfov = float(gc.perspective.yfov);
@@ -188,16 +200,15 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const g
     if (gl.type == "point") failInput(file, name, "KHR_lights_punctual point lights are not supported yet");
     if (gl.type != "spot" && gl.type != "directional")
         failInput(file, name, fmt::format("unknown light type '{}'", gl.type));
+    if (!invertible(world))
+        failInput(file, fmt::format("nodes[{}]", nodeIndex), "light world matrix is not invertible");
     Light light;
     light.fromFile = true;
     light.type = gl.type == "spot" ? LightType::Spot : LightType::Directional;
     light.position = glm::vec3(world[3]);
     // KHR_lights_punctual: lights shine along their local -Z.
     const glm::vec3 dir = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
-    const float len = glm::length(dir);
-    if (!(len > 1e-20f) || !std::isfinite(len))
-        failInput(file, fmt::format("nodes[{}]", nodeIndex), "light transform is singular");
-    light.direction = dir / len;
+    light.direction = dir / glm::length(dir);
     if (gl.color.size() == 3) light.color = glm::vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
     light.intensity = float(gl.intensity);
     light.range = float(gl.range);

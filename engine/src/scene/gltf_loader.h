@@ -7,9 +7,13 @@
 // hierarchy with TRS or matrix; the first perspective camera and the first KHR_lights_punctual spot or
 // directional light on a node of the loaded scene (lowest node index); T/R/S animations with STEP,
 // LINEAR and CUBICSPLINE; the medium from scene (or root) extras.tavs.medium (medium_extras.h).
-// Refused with a clear message: points/lines, sparse accessors, orthographic cameras, point lights,
-// required extensions other than KHR_lights_punctual. Ignored: materials beyond baseColorFactor,
-// textures, skins, morph targets and "weights" animation channels.
+// Refused with a clear message: glTF other than 2.x (or minVersion above 2.0), required extensions
+// other than KHR_lights_punctual, points/lines, sparse accessors, index accessors without a
+// bufferView, misaligned accessors, transform entries beyond 1e15, cameras and lights whose world
+// matrix is not invertible, orthographic cameras, point lights. Accessors without a bufferView read
+// as zeros (spec 3.6.2.3). Ignored: materials beyond baseColorFactor,
+// textures, skins, morph targets and "weights" animation channels; their references are still
+// range-checked.
 #pragma once
 #include <string>
 

@@ -150,6 +150,13 @@ private:
                 fail(idx(dot(path, key), i), fmt::format("expected a number, got {}", typeName((*v)[i])));
     }
 
+    // An optional number that must be > 0 when present.
+    void positive(const json& obj, const char* key, const std::string& path) const {
+        number(obj, key, path, false);
+        const json* v = find(obj, key);
+        if (v && !(v->get<double>() > 0.0)) fail(dot(path, key), fmt::format("must be positive, got {}", v->dump()));
+    }
+
     const std::string* string(const json& obj, const char* key, const std::string& path, bool required) const {
         const json* v = find(obj, key);
         if (!v) {
@@ -173,6 +180,7 @@ private:
             if (!(*v)[i].is_string()) fail(idx(key, i), fmt::format("expected a string, got {}", typeName((*v)[i])));
     }
 
+    void checkIndicesHaveView(const json& prim, const std::string& path) const;
     void checkDepth() const;
     void checkBuffers() const;
     void checkBufferSource(const json& buffer, const std::string& path, uint64_t byteLength) const;
@@ -184,6 +192,8 @@ private:
     void checkAnimations() const;
     void checkLights() const;
     void checkMaterials() const;
+    void checkIgnoredReferences() const;
+    void checkNames() const;
 
     const json& root_;
     const GltfSource& src_;
@@ -291,7 +301,14 @@ void JsonChecker::checkBuffers() const {
         // Schema: byteStride in [4, 252] and (spec 3.6.2.4) a multiple of 4.
         if (v.contains("byteStride") && (stride < 4 || stride > 252 || stride % 4 != 0))
             fail(dot(path, "byteStride"), fmt::format("{} is not a multiple of 4 in [4, 252]", stride));
-        integer(v, "target", path, false);
+        // Schema enum: ARRAY_BUFFER or ELEMENT_ARRAY_BUFFER; anything else is not a glTF file.
+        if (v.contains("target")) {
+            const uint64_t target = unsignedInt(v, "target", path, false);
+            if (target != 34962 && target != 34963)
+                fail(dot(path, "target"), fmt::format("{} is neither 34962 (ARRAY_BUFFER) nor 34963 "
+                                                      "(ELEMENT_ARRAY_BUFFER)",
+                                                      target));
+        }
     }
 }
 
@@ -329,6 +346,53 @@ void JsonChecker::checkMaterials() const {
     }
 }
 
+// Properties tavs does not render (textures, images, samplers, skins, texture references of
+// materials) are still range-checked: an out-of-range index makes the file invalid glTF.
+void JsonChecker::checkIgnoredReferences() const {
+    if (const json* textures = find(root_, "textures"))
+        for (size_t i = 0; i < textures->size(); ++i) {
+            index((*textures)[i], "sampler", idx("textures", i), count("samplers"), "samplers");
+            index((*textures)[i], "source", idx("textures", i), count("images"), "images");
+        }
+    if (const json* images = find(root_, "images"))
+        for (size_t i = 0; i < images->size(); ++i) {
+            index((*images)[i], "bufferView", idx("images", i), count("bufferViews"), "bufferViews");
+            string((*images)[i], "uri", idx("images", i), false);
+            string((*images)[i], "mimeType", idx("images", i), false);
+        }
+    if (const json* skins = find(root_, "skins"))
+        for (size_t i = 0; i < skins->size(); ++i) {
+            index((*skins)[i], "inverseBindMatrices", idx("skins", i), count("accessors"), "accessors");
+            index((*skins)[i], "skeleton", idx("skins", i), count("nodes"), "nodes");
+        }
+    const json* materials = find(root_, "materials");
+    if (!materials) return;
+    auto textureInfo = [&](const json& owner, const char* key, const std::string& path) {
+        if (const json* info = object(owner, key, path))
+            index(*info, "index", dot(path, key), count("textures"), "textures", true);
+    };
+    for (size_t i = 0; i < materials->size(); ++i) {
+        const json& m = (*materials)[i];
+        const std::string path = idx("materials", i);
+        for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) textureInfo(m, key, path);
+        if (const json* pbr = find(m, "pbrMetallicRoughness"))
+            for (const char* key : {"baseColorTexture", "metallicRoughnessTexture"})
+                textureInfo(*pbr, key, dot(path, "pbrMetallicRoughness"));
+    }
+}
+
+// Every glTF property's `name` is a string (schema glTFChildOfRootProperty); tinygltf would drop
+// any other type without a word.
+void JsonChecker::checkNames() const {
+    for (const char* key : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
+                            "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
+        const json* items = find(root_, key);
+        if (!items || !items->is_array()) continue;
+        for (size_t i = 0; i < items->size(); ++i)
+            if ((*items)[i].is_object()) string((*items)[i], "name", idx(key, i), false);
+    }
+}
+
 void JsonChecker::checkMeshes() const {
     const json* meshes = objectArray(root_, "meshes", "");
     if (!meshes) return;
@@ -344,6 +408,7 @@ void JsonChecker::checkMeshes() const {
             for (auto it = attrs->begin(); it != attrs->end(); ++it)
                 checkIndexValue(it.value(), dot(path, "attributes") + "." + it.key(), accessors, "accessors");
             index(prim, "indices", path, accessors, "accessors");
+            checkIndicesHaveView(prim, path);
             index(prim, "material", path, count("materials"), "materials");
             integer(prim, "mode", path, false);
             // Morph targets are ignored, but tinygltf parses them; keep them well-formed.
@@ -355,6 +420,18 @@ void JsonChecker::checkMeshes() const {
         }
         numberArray((*meshes)[m], "weights", mpath, 0);
     }
+}
+
+// Spec 3.6.2.3 allows an accessor without a bufferView (all zeros), but as indices it makes every
+// triangle degenerate, and tinygltf 2.7 refuses it with a message that names no property.
+void JsonChecker::checkIndicesHaveView(const json& prim, const std::string& path) const {
+    const json* indices = find(prim, "indices");
+    if (!indices) return;
+    const json& accessor = root_.at("accessors").at(indices->get<size_t>());
+    if (!accessor.contains("bufferView"))
+        fail(dot(path, "indices"), fmt::format("accessors[{}] has no bufferView (all-zero indices draw nothing); "
+                                               "index accessors without data are not supported",
+                                               indices->get<size_t>()));
 }
 
 void JsonChecker::checkNodes() const {
@@ -402,8 +479,10 @@ void JsonChecker::checkCameras() const {
             const std::string ppath = dot(path, "perspective");
             number(*p, "yfov", ppath, true);
             number(*p, "znear", ppath, true);
-            number(*p, "zfar", ppath, false);
-            number(*p, "aspectRatio", ppath, false);
+            // Schema: zfar and aspectRatio, when present, are > 0. tinygltf reads an absent one as 0,
+            // so an explicit 0 must be refused here, before it is indistinguishable.
+            positive(*p, "zfar", ppath);
+            positive(*p, "aspectRatio", ppath);
         } else if (*type == "orthographic") {
             object(c, "orthographic", path, true);  // refused later, and only if a node uses it
         } else {
@@ -472,8 +551,12 @@ void JsonChecker::run() {
     checkDepth();
     const json* asset = object(root_, "asset", "", true);
     string(*asset, "version", "asset", true);
+    string(*asset, "minVersion", "asset", false);
     stringArray(root_, "extensionsUsed");
     stringArray(root_, "extensionsRequired");
+    // Before anything else: a file of another glTF version, or one that needs an extension tavs does
+    // not implement (Draco, meshopt, ...), would otherwise fail later on data it cannot read.
+    validateAssetHeader(root_, src_);
     // Top-level arrays we do not interpret must still be arrays of objects for tinygltf.
     for (const char* key : {"images", "textures", "samplers", "skins"}) objectArray(root_, key, "");
     // Skins are not used, but tinygltf refuses one without joints with no detail: name it here.
@@ -494,6 +577,8 @@ void JsonChecker::run() {
     checkNodes();
     checkScenes();
     checkAnimations();
+    checkIgnoredReferences();
+    checkNames();
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ namespace tavs::scene {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxTransformEntry = 1e15;  // largest |entry| of a node matrix or TRS
 
 // Finite and representable as float: the scene model is float, and converting an out-of-range
 // double to float is undefined behaviour.
@@ -37,7 +38,6 @@ public:
         : m_(model), file_(src.path), sceneIndex_(sceneIndex) {}
 
     void run() {
-        checkExtensions();
         checkBufferViews();
         for (size_t i = 0; i < m_.accessors.size(); ++i) accessorLayout(m_, static_cast<int>(i), file_);
         checkMaterials();
@@ -51,14 +51,6 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& where, const std::string& what) const { failInput(file_, where, what); }
-
-    void checkExtensions() const {
-        // Spec 3.12: a loader MUST refuse files whose required extensions it does not implement.
-        for (size_t i = 0; i < m_.extensionsRequired.size(); ++i)
-            if (m_.extensionsRequired[i] != "KHR_lights_punctual")
-                fail(fmt::format("extensionsRequired[{}]", i),
-                     fmt::format("extension '{}' is required but not supported", m_.extensionsRequired[i]));
-    }
 
     void checkBufferViews() const {
         for (size_t i = 0; i < m_.bufferViews.size(); ++i) {
@@ -162,6 +154,10 @@ private:
             if (!allFinite(node.rotation)) fail(name + ".rotation", "not finite in float range");
             if (!allFinite(node.scale)) fail(name + ".scale", "not finite in float range");
             if (!allFinite(node.matrix)) fail(name + ".matrix", "not finite in float range");
+            checkMagnitude(node.translation, name + ".translation");
+            checkMagnitude(node.rotation, name + ".rotation");
+            checkMagnitude(node.scale, name + ".scale");
+            checkMagnitude(node.matrix, name + ".matrix");
             if (node.rotation.size() == 4) {
                 const double len2 = node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
                                     node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3];
@@ -184,6 +180,15 @@ private:
             }
             for (size_t c : chain) state[c] = 2;
         }
+    }
+
+    // Finite is not enough: a product of a few 1e15 entries overflows float, and far below that the
+    // float scene loses all precision. No real scene is 1e15 metres across.
+    void checkMagnitude(const std::vector<double>& values, const std::string& name) const {
+        for (size_t i = 0; i < values.size(); ++i)
+            if (std::fabs(values[i]) > kMaxTransformEntry)
+                fail(name,
+                     fmt::format("entry {} is {:g}, beyond the {:g} tavs accepts", i, values[i], kMaxTransformEntry));
     }
 
     void checkNodeLight(const tinygltf::Node& node, const std::string& name) const {
