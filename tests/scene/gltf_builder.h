@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,11 +45,15 @@ inline std::string base64(const std::vector<unsigned char>& data) {
     return out;
 }
 
-// A fresh directory per test: <tmp>/tavs_scene_tests/<suite>.<test>/
+// A fresh directory per test: <tmp>/tavs_scene_tests/<build>/<suite>.<test>/, where <build> is a hash
+// of this test binary's path, so that runs from several build folders (the normal build and the
+// sanitizer build, or other checkouts on the machine) never share files.
 inline std::string testDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tavs_scene_tests" /
-                                      (std::string(info->test_suite_name()) + "." + info->name());
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "tavs_scene_tests" /
+        std::to_string(std::hash<std::string>{}(std::filesystem::read_symlink("/proc/self/exe").string())) /
+        (std::string(info->test_suite_name()) + "." + info->name());
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();

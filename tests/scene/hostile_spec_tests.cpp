@@ -233,6 +233,14 @@ TEST(SceneHostileSpec, AccessorWithoutBufferViewReadsZeros) {
     for (const glm::vec3& n : s.meshes[0].normals) EXPECT_EQ(n, glm::vec3(0.0f));
 }
 
+TEST(SceneHostileSpec, HugeAccessorWithoutBufferViewIsRefused) {
+    GltfBuilder b = quadScene();
+    b.j["accessors"].push_back({{"componentType", 5126}, {"count", 4000000000u}, {"type", "VEC3"}});
+    b.j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 2;
+    expectBadInput(b.write(testDir(), "hugezeros.gltf"),
+                   {"accessors[2]", "count 4000000000 without a bufferView (all zeros) exceeds"});
+}
+
 TEST(SceneHostileSpec, IndicesWithoutBufferViewAreRefused) {
     GltfBuilder b = quadScene();
     b.j["accessors"][1].erase("bufferView");

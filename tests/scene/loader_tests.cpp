@@ -1,5 +1,6 @@
 // Valid glTF input: meshes, indices, normals, hierarchy, camera, lights, medium, containers.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include <glm/gtc/quaternion.hpp>
@@ -276,6 +277,37 @@ TEST(SceneLoader, RepositoryDefaultSceneLoads) {
         EXPECT_LT(s.boundsMin[c], s.boundsMax[c] + 1e-6f);
     }
     for (const Mesh& m : s.meshes) EXPECT_EQ(m.adjacency.size(), 2 * m.indices.size());
+}
+
+}  // namespace
+}  // namespace tavs::scene::test
+
+namespace tavs::scene::test {
+namespace {
+
+// Every file of the fuzzer's seed corpus (tests/fuzz/corpus) is valid input that loads: a seed that
+// is refused only covers the first check it fails, not the forms it was written to cover. The
+// exceptions are the fuzzer's findings, kept as regress_* files: they only have to be refused cleanly.
+TEST(SceneLoader, EveryFuzzSeedLoads) {
+    const char* source = std::getenv("TAVS_SOURCE_DIR");
+    ASSERT_NE(source, nullptr) << "TAVS_SOURCE_DIR is set by the test main()";
+    const std::filesystem::path corpus = std::filesystem::path(source) / "tests" / "fuzz" / "corpus";
+    size_t seeds = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(corpus)) {
+        SCOPED_TRACE(entry.path().string());
+        if (entry.path().filename().string().rfind("regress_", 0) == 0) {
+            try {
+                (void)loadScene(entry.path().string());
+            } catch (const tavs::Error& e) {
+                EXPECT_EQ(e.kind(), tavs::ErrorKind::BadInput) << e.what();
+            }
+            continue;
+        }
+        const Scene s = loadScene(entry.path().string());
+        EXPECT_FALSE(s.meshes.empty());
+        ++seeds;
+    }
+    EXPECT_GE(seeds, 10u);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 namespace tavs::scene {
 namespace {
 
+constexpr size_t kMaxZeroElements = size_t(1) << 20;  // elements of an accessor without a bufferView
+
 size_t componentBytes(int componentType) {
     switch (componentType) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -76,7 +78,12 @@ AccessorLayout accessorLayout(const tinygltf::Model& model, int accessor, const 
     if (a.count == 0) failInput(file, name, "count must be at least 1");
     const size_t elementSize = out.componentSize * out.components;  // <= 64, cannot overflow
     if (a.bufferView < 0) {
-        // Spec 3.6.2.3: no bufferView means all zeros; the byte range is then empty.
+        // Spec 3.6.2.3: no bufferView means all zeros; the byte range is then empty. Nothing in the
+        // file bounds the count then, so cap what a few bytes of JSON can make tavs allocate.
+        if (a.count > kMaxZeroElements)
+            failInput(file, name,
+                      fmt::format("count {} without a bufferView (all zeros) exceeds the {} elements tavs reads",
+                                  a.count, kMaxZeroElements));
         out.stride = elementSize;
         return out;
     }

@@ -72,10 +72,8 @@ void splitGlb(GltfSource& src) {
 }  // namespace
 
 GltfSource readGltfSource(const std::string& path) {
-    GltfSource src;
-    src.path = path;
     const size_t slash = path.find_last_of('/');
-    src.baseDir = (slash == std::string::npos) ? std::string(".") : path.substr(0, slash + 1);
+    const std::string baseDir = (slash == std::string::npos) ? std::string(".") : path.substr(0, slash + 1);
 
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) failInput(path, "", "file not found");
@@ -87,11 +85,19 @@ GltfSource readGltfSource(const std::string& path) {
     // tinygltf takes lengths as unsigned int; refuse what it cannot address rather than truncate.
     if (static_cast<uint64_t>(end) > std::numeric_limits<uint32_t>::max())
         failInput(path, "", "file is larger than 4 GiB");
-    if (end == 0) failInput(path, "", "file is empty");
-    src.bytes.resize(static_cast<size_t>(end));
+    std::vector<unsigned char> bytes(static_cast<size_t>(end));
     in.seekg(0);
-    if (!in.read(reinterpret_cast<char*>(src.bytes.data()), end)) failInput(path, "", "read error");
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), end)) failInput(path, "", "read error");
+    return gltfSourceFromBytes(path, std::move(bytes), baseDir);
+}
 
+GltfSource gltfSourceFromBytes(const std::string& path, std::vector<unsigned char> bytes, const std::string& baseDir) {
+    if (bytes.empty()) failInput(path, "", "file is empty");
+    if (bytes.size() > std::numeric_limits<uint32_t>::max()) failInput(path, "", "file is larger than 4 GiB");
+    GltfSource src;
+    src.path = path;
+    src.baseDir = baseDir;
+    src.bytes = std::move(bytes);
     const bool glbMagic = src.bytes.size() >= 4 && std::memcmp(src.bytes.data(), "glTF", 4) == 0;
     src.binary = glbMagic || hasGlbExtension(path);
     if (src.binary) {

@@ -22,4 +22,8 @@ struct GltfSource {
 // Throws tavs::Error(BadInput) naming the file for a missing/unreadable/empty file or a broken GLB.
 GltfSource readGltfSource(const std::string& path);
 
+// The same from bytes already in memory: `path` names them in messages and, with the bytes' magic,
+// decides GLB or JSON; external URIs resolve against `baseDir`.
+GltfSource gltfSourceFromBytes(const std::string& path, std::vector<unsigned char> bytes, const std::string& baseDir);
+
 }  // namespace tavs::scene

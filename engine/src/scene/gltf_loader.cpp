@@ -282,10 +282,8 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
     return scene;
 }
 
-}  // namespace
-
-Scene loadScene(const std::string& path) {
-    const GltfSource src = readGltfSource(path);
+Scene loadSource(const GltfSource& src) {
+    const std::string& path = src.path;
 
     json root;
     try {
@@ -316,6 +314,14 @@ Scene loadScene(const std::string& path) {
     Scene scene = buildScene(model, root, path, sceneIndex);
     applyDefaults(scene);
     return scene;
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path) { return loadSource(readGltfSource(path)); }
+
+Scene loadScene(std::vector<unsigned char> bytes, const std::string& name, const std::string& baseDir) {
+    return loadSource(gltfSourceFromBytes(name, std::move(bytes), baseDir));
 }
 
 }  // namespace tavs::scene

@@ -11,16 +11,20 @@
 // other than KHR_lights_punctual, points/lines, sparse accessors, index accessors without a
 // bufferView, misaligned accessors, transform entries beyond 1e15, cameras and lights whose world
 // matrix is not invertible, orthographic cameras, point lights. Accessors without a bufferView read
-// as zeros (spec 3.6.2.3). Ignored: materials beyond baseColorFactor,
-// textures, skins, morph targets and "weights" animation channels; their references are still
-// range-checked.
+// as zeros (spec 3.6.2.3). Ignored: materials beyond baseColorFactor, textures, skins, morph targets
+// and "weights" animation channels; their references are still range-checked.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
 namespace tavs::scene {
 
 Scene loadScene(const std::string& path);
+
+// The same from a file's bytes in memory (the fuzzer's entry point): `name` stands for the file in
+// messages and, with the bytes' magic, decides GLB or JSON; external URIs resolve against `baseDir`.
+Scene loadScene(std::vector<unsigned char> bytes, const std::string& name, const std::string& baseDir);
 
 }  // namespace tavs::scene
