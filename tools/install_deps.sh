@@ -10,6 +10,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools
   libcairo2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev
+  clang-14 libfuzzer-14-dev
   xvfb xauth
 )
 missing=()
