@@ -11,6 +11,7 @@ PACKAGES=(
   libcairo2-dev fonts-dejavu-core
   librenderdoc-dev renderdoccmd
   libgtest-dev libgmock-dev
+  clang-14 libfuzzer-14-dev
   xvfb xauth
 )
 missing=()

@@ -11,6 +11,8 @@
 namespace tavs::scene {
 namespace {
 
+constexpr size_t kMaxZeroElements = size_t(1) << 20;  // elements of an accessor without a bufferView
+
 size_t componentBytes(int componentType) {
     switch (componentType) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -76,7 +78,12 @@ AccessorLayout accessorLayout(const tinygltf::Model& model, int accessor, const 
     if (a.count == 0) failInput(file, name, "count must be at least 1");
     const size_t elementSize = out.componentSize * out.components;  // <= 64, cannot overflow
     if (a.bufferView < 0) {
-        // Spec 3.6.2.3: no bufferView means all zeros; the byte range is then empty.
+        // Spec 3.6.2.3: no bufferView means all zeros; the byte range is then empty. Nothing in the
+        // file bounds the count then, so cap what a few bytes of JSON can make tavs allocate.
+        if (a.count > kMaxZeroElements)
+            failInput(file, name,
+                      fmt::format("count {} without a bufferView (all zeros) exceeds the {} elements tavs reads",
+                                  a.count, kMaxZeroElements));
         out.stride = elementSize;
         return out;
     }
@@ -99,6 +106,21 @@ AccessorLayout accessorLayout(const tinygltf::Model& model, int accessor, const 
         failInput(
             file, viewName,
             fmt::format("byteStride {} is smaller than the {}-byte elements of {}", out.stride, elementSize, name));
+    // Spec 3.6.2.4: the accessor's offset into its view and into its buffer, and the stride, are
+    // multiples of the component size; a misaligned accessor would read across component boundaries.
+    if (a.byteOffset % out.componentSize != 0)
+        failInput(file, name,
+                  fmt::format("byteOffset {} is not a multiple of the component size ({} bytes)", a.byteOffset,
+                              out.componentSize));
+    // Unsigned wrap-around keeps the remainder: every component size divides 2^64.
+    if ((view.byteOffset + a.byteOffset) % out.componentSize != 0)
+        failInput(file, name,
+                  fmt::format("{}.byteOffset {} + byteOffset {} is not a multiple of the component size ({} bytes)",
+                              viewName, view.byteOffset, a.byteOffset, out.componentSize));
+    if (out.stride % out.componentSize != 0)
+        failInput(file, viewName,
+                  fmt::format("byteStride {} is not a multiple of the component size ({} bytes) of {}", out.stride,
+                              out.componentSize, name));
     // Spec 3.6.2.4: byteOffset + stride * (count - 1) + elementSize <= bufferView.byteLength.
     size_t span = 0, end = 0;
     if (__builtin_mul_overflow(out.stride, a.count - 1, &span) || __builtin_add_overflow(span, elementSize, &span) ||
