@@ -193,7 +193,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     plan.hybrid = settings_.method != frame::ScatterMethod::Full;  // temporal marches like hybrid
     plan.temporal = scatterActive_ && settings_.method == frame::ScatterMethod::Temporal;
     // The tool path's temporal method keeps the surface images too and redraws only masked pixels.
-    const bool maskSurface = plan.temporal && !host && passes_.surface.canMask();
+    plan.maskSurface = plan.temporal && !host && passes_.surface.canMask();
     if (plan.temporal) {
         TemporalInputs in;
         in.scene = &scene_;
@@ -205,7 +205,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         in.rayReach = rayReach;
         in.width = w;
         in.height = h;
-        in.maskSurface = maskSurface;
+        in.maskSurface = plan.maskSurface;
         in.reset = request.reset;
         temporal_.decide(in);
     } else {
@@ -220,7 +220,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     u.lightMode.x = !light_.present            ? gpu::kLightAbsent
                     : casters_.casters.empty() ? gpu::kLightUnshadowed
                                                : gpu::kLightShadowed;
-    u.mask.x = temporal_.maskDilation(light_, maskSurface);
+    u.mask.x = temporal_.maskDilation(light_, plan.maskSurface);
     plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
     uniforms_[plan.slot].upload(&u, sizeof(u));
 
@@ -251,7 +251,7 @@ passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePla
         surf.distance = passes_.depthToDistance.add(g, plan.pf, depth, host->clearDepth);
         return surf;
     }
-    if (plan.temporal && passes_.surface.canMask()) return temporal_.addSurface(g, plan.pf, shadow);
+    if (plan.maskSurface) return temporal_.addSurface(g, plan.pf, shadow);
     return passes_.surface.add(g, plan.pf, shadow);
 }
 

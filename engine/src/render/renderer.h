@@ -123,9 +123,10 @@ private:
     // This frame's decisions, made by prepareFrame() before any pass is added.
     struct FramePlan {
         const HostFrame* host = nullptr;
-        uint32_t slot = 0;      // frame-in-flight slot: uniforms and readback buffers
-        bool hybrid = false;    // bounded by shadow volumes (hybrid and temporal)
-        bool temporal = false;  // the temporal method runs (it needs something to scatter)
+        uint32_t slot = 0;         // frame-in-flight slot: uniforms and readback buffers
+        bool hybrid = false;       // bounded by shadow volumes (hybrid and temporal)
+        bool temporal = false;     // the temporal method runs (it needs something to scatter)
+        bool maskSurface = false;  // temporal tool path: surface images kept and redrawn under the mask
         bool needShadowMap = false;
         passes::PassFrame pf;
     };
