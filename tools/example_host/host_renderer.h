@@ -121,6 +121,7 @@ public:
     const std::vector<glm::mat4>& world() const { return world_; }  // of the last inputs()
     const Image& depth() const { return depth_; }
     const ShadowMapper* shadowMapper() const { return shadowMapper_.get(); }
+    ShadowMapper* shadowMapper() { return shadowMapper_.get(); }  // a host that samples the map sets its layout
     VkImageLayout depthLayout() const { return depthLayout_; }
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }

@@ -49,6 +49,8 @@ ShadowMapper::ShadowMapper(const Device& device, const Scene& scene, uint32_t si
         }
     }
     if (boundsMin_.x > boundsMax_.x) boundsMin_ = boundsMax_ = glm::vec3(0.0f);
+    sceneMin_ = boundsMin_;
+    sceneMax_ = boundsMax_;
     const glm::vec3 pad = 0.05f * (boundsMax_ - boundsMin_) + 1e-3f;
     boundsMin_ -= pad;
     boundsMax_ += pad;

@@ -34,13 +34,19 @@ public:
     VkImageLayout layout() const { return layout_; }
     const Image& image() const { return image_; }
     bool reversedZ() const { return reversedZ_; }
+    uint32_t size() const { return size_; }
+    // The world bounds of every draw over the whole animation (object-space boxes at 64 times), before
+    // the padding the projection adds: what a host derives light-dependent terms of its shading from.
+    glm::vec3 sceneBoundsMin() const { return sceneMin_; }
+    glm::vec3 sceneBoundsMax() const { return sceneMax_; }
 
 private:
     const Device& device_;
     const Scene& scene_;
     uint32_t size_;
     bool reversedZ_;
-    glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
+    glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};  // padded
+    glm::vec3 sceneMin_{0.0f}, sceneMax_{0.0f};
     std::unique_ptr<DepthPrepass> pass_;
     Image image_;
     VkImageLayout layout_ = VK_IMAGE_LAYOUT_UNDEFINED;

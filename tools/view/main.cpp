@@ -1,29 +1,37 @@
 // tavs-view: an interactive viewer, and a host of tavs's public API like tools/example_host (whose kit
-// it uses: own device, own scene loading, own depth pre-pass). Per frame: depth pre-pass, tavs, then the
-// viewer's forward Lambert pass adding tavs's scatter, blitted to the swapchain.
+// it uses: own device, own scene loading, own depth pre-pass, own shadow map, which it hands tavs). Per
+// frame: depth pre-pass and shadow map, tavs, then the viewer's forward pass shading surfaces as tavs's
+// surface pass does (against the same shadow map), and the compose pass adding tavs's scatter and
+// tonemapping as tavs-render's PNGs are, blitted to the swapchain. It shows the scene's camera (and its
+// animation) until the mouse moves it.
 //
 //   mouse drag: orbit   wheel: zoom   space: play / pause   1/2/3: full / hybrid / temporal
-//   M: tint the pixels tavs marched this frame (the mask)   S: scatter only   Esc: quit
+//   M: tint the pixels tavs marched this frame (the mask)   S: beauty / scatter only / surface only   Esc: quit
 //
-//   tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation]
-//             [--show-mask] [--frames N --screenshot FILE.png]   (automation: N frames, write the image, exit)
+//   tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation] [--show-mask]
+//             [--show beauty|scatter|surface] [--exposure X] [--frames N --screenshot FILE.png|FILE.exr]
+//   (automation: N frames at t = k / 30, then the image: .png as shown, .exr the linear radiance, exit)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
-#include <OpenImageIO/imageio.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "compose_pass.h"
 #include "forward_pass.h"
 #include "host_args.h"
 #include "host_renderer.h"
+#include "screenshot.h"
 #include "swapchain.h"
+#include "view_args.h"
 
 #ifndef TAVS_DEFAULT_SCENE
 #define TAVS_DEFAULT_SCENE "assets/default_scene.glb"
@@ -32,6 +40,7 @@
 namespace {
 
 struct Orbit {
+    bool active = false;  // false: the scene's camera (until the first drag or zoom)
     glm::vec3 target{0.0f};
     float yaw = 0.0f, pitch = 0.0f, radius = 4.0f;
     bool dragging = false;
@@ -45,15 +54,33 @@ struct Orbit {
 
 struct State {
     Orbit orbit;
-    bool playing = true, scatterOnly = false, showMask = false;
+    glm::mat4 sceneView{1.0f};  // the scene camera's view this frame: where the orbit starts from
+    bool playing = true, showMask = false;
+    view::ViewMode mode = view::ViewMode::Beauty;
     int method = -1;  // pending method change (key 1/2/3)
 };
+
+const char* modeName(view::ViewMode m) {
+    return m == view::ViewMode::Scatter ? "scatter" : m == view::ViewMode::Surface ? "surface" : "beauty";
+}
+
+Orbit orbitFromView(const glm::mat4& view) {
+    const glm::mat4 camToWorld = glm::inverse(view);
+    const glm::vec3 eye(camToWorld[3]), fwd = glm::normalize(-glm::vec3(camToWorld[2]));
+    Orbit o;
+    o.active = true;
+    o.radius = 4.0f;
+    o.target = eye + o.radius * fwd;  // eye = target - r * dir with dir = fwd
+    o.pitch = -std::asin(std::clamp(-fwd.y, -1.0f, 1.0f));
+    o.yaw = std::atan2(fwd.x, -fwd.z);
+    return o;
+}
 
 void onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
     if (key == GLFW_KEY_SPACE) s->playing = !s->playing;
-    if (key == GLFW_KEY_S) s->scatterOnly = !s->scatterOnly;
+    if (key == GLFW_KEY_S) s->mode = view::ViewMode((uint32_t(s->mode) + 1) % 3);
     if (key == GLFW_KEY_M) s->showMask = !s->showMask;
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_3) s->method = key - GLFW_KEY_1;
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
@@ -61,6 +88,7 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
 void onButton(GLFWwindow* w, int button, int action, int) {
     auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
     if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        if (!s->orbit.active) s->orbit = orbitFromView(s->sceneView);
         s->orbit.dragging = action == GLFW_PRESS;
         glfwGetCursorPos(w, &s->orbit.lastX, &s->orbit.lastY);
     }
@@ -75,70 +103,17 @@ void onCursor(GLFWwindow* w, double x, double y) {
 }
 void onScroll(GLFWwindow* w, double, double dy) {
     auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
+    if (!s->orbit.active) s->orbit = orbitFromView(s->sceneView);
     s->orbit.radius = std::clamp(s->orbit.radius * std::pow(0.9f, float(dy)), 0.2f, 100.0f);
-}
-
-Orbit orbitFromCamera(const host::Scene& scene) {
-    const glm::mat4 camToWorld = glm::inverse(host::cameraView(scene, scene.worldTransforms(0.0)));
-    const glm::vec3 eye(camToWorld[3]), fwd = glm::normalize(-glm::vec3(camToWorld[2]));
-    Orbit o;
-    o.radius = 4.0f;
-    o.target = eye + o.radius * fwd;
-    o.pitch = std::asin(std::clamp(-fwd.y, -1.0f, 1.0f));  // eye = target - r * dir, dir = fwd
-    o.pitch = -o.pitch;
-    o.yaw = std::atan2(fwd.x, -fwd.z);
-    return o;
-}
-
-// color: RGBA8, in TRANSFER_SRC_OPTIMAL after the frame's blit.
-bool writePng(const host::Device& device, const host::Image& color, const std::string& path) {
-    const std::vector<uint8_t> pixels =
-        host::readImage(device, color.image, color.width, color.height, 4, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) return false;
-    OIIO::ImageSpec spec(int(color.width), int(color.height), 4, OIIO::TypeDesc::UINT8);
-    return out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close();
-}
-
-int usage() {
-    std::fprintf(stderr,
-                 "usage: tavs-view [--scene FILE.glb] [--size WxH] [--method full|hybrid|temporal] [--validation] "
-                 "[--show-mask] [--frames N --screenshot FILE.png]\n");
-    return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string scenePath = TAVS_DEFAULT_SCENE, screenshot;
-    uint32_t width = 640, height = 480;
-    int frames = 0;  // 0: until the window closes
-    bool validation = false, showMask = false;
-    tavs::Method method = tavs::Method::Temporal;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const bool more = i + 1 < argc;
-        if (a == "--scene" && more)
-            scenePath = argv[++i];
-        else if (a == "--screenshot" && more)
-            screenshot = argv[++i];
-        else if (a == "--frames" && more)
-            frames = std::atoi(argv[++i]);
-        else if (a == "--validation")
-            validation = true;
-        else if (a == "--show-mask")
-            showMask = true;
-        else if (a == "--size" && more) {
-            if (!host::parseSize(argv[++i], width, height)) return usage();
-        } else if (a == "--method" && more) {
-            const auto m = host::methodFromName(argv[++i]);
-            if (!m) return usage();
-            method = *m;
-        } else
-            return usage();
-    }
-    if (frames < 0 || (!screenshot.empty() && frames == 0)) return usage();
+    const std::optional<view::ViewArgs> parsed = view::parseViewArgs(argc, argv, TAVS_DEFAULT_SCENE);
+    if (!parsed) return 2;
+    const view::ViewArgs& args = *parsed;
+    const int frames = args.frames;
     if (!glfwInit()) {
         std::fprintf(stderr, "tavs-view: error: glfwInit failed (no display?)\n");
         return 1;
@@ -147,13 +122,13 @@ int main(int argc, char** argv) {
     GLFWwindow* window = nullptr;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     try {
-        const host::Scene scene = host::loadScene(scenePath);
+        const host::Scene scene = host::loadScene(args.scene);
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-        window = glfwCreateWindow(int(width), int(height), "tavs-view", nullptr, nullptr);
+        window = glfwCreateWindow(int(args.width), int(args.height), "tavs-view", nullptr, nullptr);
         if (!window) throw std::runtime_error("glfwCreateWindow failed");
         State state;
-        state.orbit = orbitFromCamera(scene);
-        state.showMask = showMask;
+        state.showMask = args.showMask;
+        state.mode = args.mode;
         glfwSetWindowUserPointer(window, &state);
         glfwSetKeyCallback(window, onKey);
         glfwSetMouseButtonCallback(window, onButton);
@@ -161,7 +136,7 @@ int main(int argc, char** argv) {
         glfwSetScrollCallback(window, onScroll);
 
         host::DeviceOptions dopt;
-        dopt.validation = validation;
+        dopt.validation = args.validation;
         uint32_t n = 0;
         const char** ext = glfwGetRequiredInstanceExtensions(&n);
         if (!ext) throw std::runtime_error("GLFW found no Vulkan surface support");
@@ -188,16 +163,27 @@ int main(int argc, char** argv) {
             host::HostOptions options;
             options.width = swapchain.extent().width;
             options.height = swapchain.extent().height;
-            options.settings.method = method;
-            options.settings.exportMask = true;  // the M key shows it
+            options.settings.method = args.method;
+            options.settings.exportMask = true;         // the M key shows it
+            options.shadow = host::ShadowSource::Host;  // the viewer's own map, shading its surfaces and handed to tavs
+            options.shadowMapSize = options.settings.shadowMapSize;  // the size tavs-render's map has
             host::ExampleHost app(device, scene, options);
+            host::ShadowMapper& shadowMapper = *app.shadowMapper();
             view::ForwardPass forward(device, options.framesInFlight);
-            auto makeColor = [&] {
+            view::ComposePass compose(device);
+            // radiance: the forward pass's surface term, then the linear picture; display: tonemapped.
+            auto makeRadiance = [&] {
+                return device.createImage(
+                    VK_FORMAT_R32G32B32A32_SFLOAT, app.width(), app.height(),
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                    VK_IMAGE_ASPECT_COLOR_BIT);
+            };
+            auto makeDisplay = [&] {
                 return device.createImage(VK_FORMAT_R8G8B8A8_UNORM, app.width(), app.height(),
-                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                           VK_IMAGE_ASPECT_COLOR_BIT);
             };
-            host::Image color = makeColor();
+            host::Image radiance = makeRadiance(), color = makeDisplay();
             std::vector<VkSemaphore> acquired(options.framesInFlight);
             for (VkSemaphore& s : acquired) {
                 VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
@@ -215,8 +201,10 @@ int main(int argc, char** argv) {
                 swapchain.create(uint32_t(w), uint32_t(h));
                 const tavs::Status s = app.resize(swapchain.extent().width, swapchain.extent().height);
                 if (s != tavs::Status::Ok) throw std::runtime_error(std::string("tavs resize: ") + tavs::statusName(s));
+                device.destroy(radiance);
                 device.destroy(color);
-                color = makeColor();
+                radiance = makeRadiance();
+                color = makeDisplay();
             };
 
             double t = 0.0, lastTime = glfwGetTime(), titleTime = 0.0;
@@ -257,15 +245,24 @@ int main(int argc, char** argv) {
                 if (ar != VK_SUBOPTIMAL_KHR) HOST_CHECK(ar);
 
                 tavs::FrameInputs in = app.inputs(t);
-                const glm::mat4 viewM = state.orbit.view();
+                state.sceneView = glm::make_mat4(in.camera.view);
+                const glm::mat4 viewM = state.orbit.active ? state.orbit.view() : state.sceneView;
                 std::memcpy(in.camera.view, glm::value_ptr(viewM), sizeof in.camera.view);
                 view::ForwardParams fp;
                 fp.viewProj = glm::make_mat4(in.camera.projection) * viewM;
-                fp.cameraPos = state.orbit.eye();
+                fp.cameraPos = glm::vec3(glm::inverse(viewM)[3]);
                 fp.light = in.light;
                 fp.medium = in.medium;
-                fp.scatterOnly = state.scatterOnly;
-                fp.showMask = state.showMask;
+                fp.shadow.view = shadowMapper.image().view;
+                fp.shadow.viewProj = shadowMapper.lightViewProj(in.light);
+                fp.shadow.size = shadowMapper.size();
+                fp.shadow.reversedZ = shadowMapper.reversedZ();
+                fp.boundsMin = shadowMapper.sceneBoundsMin();
+                fp.boundsMax = shadowMapper.sceneBoundsMax();
+                view::ComposeParams cp;
+                cp.mode = state.mode;
+                cp.exposure = args.exposure;
+                cp.showMask = state.showMask;
                 host::FrameHooks hooks;
                 hooks.wait = acquire;
                 hooks.waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
@@ -273,8 +270,17 @@ int main(int argc, char** argv) {
                 const VkImage target = swapchain.image(imageIndex);
                 const uint32_t slot = app.slot();
                 hooks.afterTavs = [&](VkCommandBuffer cmd, const tavs::FrameOutputs& out) {
-                    forward.record(cmd, slot, color, app.depth(), out.scatterView, out.maskView, scene, app.meshes(),
-                                   app.world(), fp);
+                    // The shadow map the frame rendered (and tavs read, leaving it in shadowMapLayout()),
+                    // sampled by the forward pass; the next frame's map starts from there.
+                    host::imageBarrier(
+                        cmd, shadowMapper.image().image, VK_IMAGE_ASPECT_DEPTH_BIT, shadowMapper.layout(),
+                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                    shadowMapper.setLayout(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+                    forward.record(cmd, slot, radiance, app.depth(), scene, app.meshes(), app.world(), fp);
+                    compose.record(cmd, radiance, color, out.scatterView, out.maskView, cp);
                     host::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0,
                                        VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
@@ -312,7 +318,7 @@ int main(int argc, char** argv) {
                     if (options.settings.method == tavs::Method::Temporal)
                         title += std::string(" (") + out.temporalMode + ")";
                     title += state.playing ? "" : " | paused";
-                    title += state.scatterOnly ? " | scatter only" : "";
+                    title += state.mode == view::ViewMode::Beauty ? "" : std::string(" | ") + modeName(state.mode);
                     title += state.showMask ? " | mask" : "";
                     if (app.pass().lastTimings(timings, 16, &count) == tavs::Status::Ok) {
                         double total = 0.0;
@@ -334,13 +340,14 @@ int main(int argc, char** argv) {
                 }
             }
             HOST_CHECK(vkDeviceWaitIdle(device.device()));
-            if (!screenshot.empty()) {
-                if (!writePng(device, color, screenshot)) throw std::runtime_error("cannot write " + screenshot);
-                std::printf("tavs-view: %d frames, %ux%u screenshot written to %s\n", frame, color.width, color.height,
-                            screenshot.c_str());
+            if (!args.screenshot.empty()) {
+                view::writeScreenshot(device, color, radiance, args.screenshot);
+                std::printf("tavs-view: %d frames, %ux%u %s screenshot written to %s\n", frame, color.width,
+                            color.height, modeName(state.mode), args.screenshot.c_str());
             }
             for (VkSemaphore s : acquired) vkDestroySemaphore(device.device(), s, nullptr);
             device.destroy(color);
+            device.destroy(radiance);
         }
         if (device.validationErrors()) {
             std::fprintf(stderr, "tavs-view: error: %u validation errors\n", device.validationErrors());

@@ -1,39 +1,68 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Lambert with the light (no shadows: tavs's own shadow map stays inside tavs), attenuated by the medium,
-// plus tavs's in-scatter at this pixel, tonemapped for display.
+// The surface term tavs's own surface pass computes (shaders/surface.frag), from the viewer's own shadow
+// map: Lp * exp(-sigma_t * dp), Lp = one-sided Lambert under the light (spot cone, 1/d^2, the light's
+// path attenuated by exp(-sigma_t * d_light), PCF shadow) plus a constant ambient. Linear radiance; the
+// compose pass adds tavs's scatter and tonemaps.
 #include "view_push.glsl"
 layout(location = 0) in vec3 vWorld;
 layout(location = 1) in vec3 vNormal;
-layout(location = 0) out vec4 outColor;
-layout(set = 0, binding = 0) uniform sampler2D scatterImage;
-layout(set = 0, binding = 2) uniform sampler2D maskImage;  // R8: 1 where tavs marched this frame
+layout(location = 0) out vec4 outRadiance;
+layout(set = 0, binding = 0) uniform sampler2DShadow shadowMap;
+
+// KHR_lights_punctual's recommended spot falloff, squared (as tavs's spotConeFactor).
+float spotConeFactor(vec3 toPoint) {
+    if (frame.lightPos.w > 0.5) return 1.0;
+    float cd = dot(frame.lightDir.xyz, toPoint);
+    float cosOuter = frame.lightDir.w, cosInner = frame.lightRadiance.w;
+    float scale = 1.0 / max(0.001, cosInner - cosOuter);
+    float a = clamp(cd * scale - cosOuter * scale, 0.0, 1.0);
+    return a * a;
+}
+
+// PCF visibility from the light: (2r+1)^2 bilinear comparisons; outside the map and beyond its far
+// plane = lit (as tavs's shadowVisibility).
+float shadowVisibility(vec3 p) {
+    vec4 c = frame.lightViewProj * vec4(p, 1.0);
+    if (c.w <= 0.0) return 1.0;
+    vec3 ndc = c.xyz / c.w;
+    if (frame.shadowParams.w > 0.5 ? ndc.z <= 0.0 : ndc.z >= 1.0) return 1.0;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    int r = int(frame.shadowParams.y);
+    float texel = frame.shadowParams.x;
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, ndc.z));
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
 
 void main() {
+    vec3 toCamera = frame.cameraPos.xyz - vWorld;
+    float dp = length(toCamera);
     vec3 n = normalize(vNormal);
-    vec3 l;
-    float falloff;
-    float lightDistance;
-    if (frame.lightPos.w < 0.5) {
-        vec3 toLight = frame.lightPos.xyz - vWorld;
-        lightDistance = length(toLight);
-        l = toLight / max(lightDistance, 1e-6);
-        float cd = dot(-l, normalize(frame.lightDir.xyz));
-        float spot = clamp((cd - frame.lightDir.w) / max(frame.lightColor.w - frame.lightDir.w, 1e-4), 0.0, 1.0);
-        falloff = spot * spot / max(lightDistance * lightDistance, 1e-6);
-    } else {
-        l = -normalize(frame.lightDir.xyz);
-        lightDistance = 0.0;
-        falloff = 1.0;
-    }
-    float ndl = abs(dot(n, l));  // two-sided, like tavs's surface pass
+    if (dot(n, toCamera) < 0.0) n = -n;  // either side may face the camera (rooms are seen from inside)
     vec3 albedo = pc.baseColor.rgb;
-    vec3 lp = albedo / 3.14159265 * frame.lightColor.rgb * ndl * falloff * exp(-frame.sigmaT.xyz * lightDistance) + albedo * 0.02;
-    float dp = length(vWorld - frame.cameraPos.xyz);
-    vec3 surface = lp * exp(-frame.sigmaT.xyz * dp);
-    vec3 scatter = texelFetch(scatterImage, ivec2(gl_FragCoord.xy), 0).rgb;
-    vec3 c = (frame.cameraPos.w > 0.5 && frame.cameraPos.w < 1.5 ? scatter : surface + scatter) * frame.sigmaT.w;
-    c = vec3(1.0) - exp(-c);          // soft tonemap
-    if (frame.cameraPos.w > 1.5) c = mix(c, vec3(1.0, 0.1, 0.1), 0.45 * texelFetch(maskImage, ivec2(gl_FragCoord.xy), 0).r);
-    outColor = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
+    vec3 sigmaT = frame.sigmaT.xyz;
+    vec3 direct = vec3(0.0);
+    if (frame.shadowParams.z > 0.5) {
+        vec3 l;
+        float falloff, lightPath;
+        if (frame.lightPos.w > 0.5) {
+            l = -frame.lightDir.xyz;
+            falloff = 1.0;
+            lightPath = max(0.0, dot(vWorld - frame.lightPlane.xyz, frame.lightDir.xyz));
+        } else {
+            vec3 d = vWorld - frame.lightPos.xyz;
+            float dist = max(length(d), frame.sigmaT.w);
+            l = -d / dist;
+            falloff = spotConeFactor(d / dist) / (dist * dist);
+            lightPath = dist;
+        }
+        float ndl = max(0.0, dot(n, l));  // one-sided: a face turned away from the light gets no direct light
+        if (ndl > 0.0 && falloff > 0.0)
+            direct = albedo * (1.0 / 3.14159265358979) * frame.lightRadiance.rgb * ndl * falloff *
+                     shadowVisibility(vWorld) * exp(-sigmaT * lightPath);
+    }
+    vec3 lp = direct + albedo * frame.ambient.rgb;
+    outRadiance = vec4(lp * exp(-sigmaT * dp), 1.0);
 }

@@ -11,6 +11,6 @@ void main() {
     precise vec4 world = pc.model * vec4(position, 1.0);
     precise vec4 clip = frame.viewProj * world;
     vWorld = world.xyz;
-    vNormal = mat3(pc.model) * normal;  // the scene's transforms are rigid + uniform scale
+    vNormal = transpose(inverse(mat3(pc.model))) * normal;  // as tavs's surface.vert
     gl_Position = clip;
 }
