@@ -1,5 +1,5 @@
 # tavs-view: the interactive viewer (GLFW 3.3), a host of the public API like tools/example_host, whose
-# kit (scene loading, device, depth pre-pass, the frame loop) it builds on (tools/CMakeLists.txt adds
+# kit (scene loading, device, depth pre-pass, shadow map, the frame loop) it builds on (tools/CMakeLists.txt adds
 # example_host before view).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   find_package(glfw3 3.3 CONFIG REQUIRED)
