@@ -270,7 +270,7 @@ int main(int argc, char** argv) {
                 const VkImage target = swapchain.image(imageIndex);
                 const uint32_t slot = app.slot();
                 hooks.afterTavs = [&](VkCommandBuffer cmd, const tavs::FrameOutputs& out) {
-                    // The shadow map the frame rendered (and tavs read, leaving it in shadowMapLayout()),
+                    // The shadow map this frame rendered (tavs left it where shadowMapper.layout() says),
                     // sampled by the forward pass; the next frame's map starts from there.
                     host::imageBarrier(
                         cmd, shadowMapper.image().image, VK_IMAGE_ASPECT_DEPTH_BIT, shadowMapper.layout(),
