@@ -69,6 +69,10 @@ protected:
         write("point_light.gltf", triangleGltf(3, true));
         write("accessor_out_of_range.gltf", triangleGltf(4, false));
         write("triangle.gltf", triangleGltf(3, false));
+        std::string named = triangleGltf(3, false);
+        const std::string scenes = R"("scenes":[{)";
+        named.replace(named.find(scenes), scenes.size(), scenes + R"("name":7,)");
+        write("numeric_scene_name.gltf", named);
         fs::create_directories(dir_ / "a_directory.gltf");
         ASSERT_TRUE(fs::exists(renderBinary())) << renderBinary() << " not built (build target tavs-render)";
     }
@@ -118,6 +122,7 @@ const BadCase kBadCases[] = {
     {"GOutOfRange", {"--g", "1.5"}},
     {"ShadowMapTooSmall", {"--shadow-map", "3"}},
     {"UnknownFlag", {"--no-such-flag"}},
+    {"WarningUnderStrict", {"@numeric_scene_name.gltf", "--strict"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, ::testing::ValuesIn(kBadCases),
@@ -143,10 +148,40 @@ TEST_F(Cli, DefaultSceneWritesPngAndExr) {
     EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
 }
 
+// Something the file holds that tavs does not render: one warning line naming the file and the element,
+// and the frame still renders.
+TEST_F(Cli, IgnoredFeatureWarnsOnOneLine) {
+    const ProcessResult r = runProcess(
+        renderBinary(), {path("numeric_scene_name.gltf"), "--size", "16x16", "--out", path("out"), "--quiet"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    // The warning line, then the device line the context prints.
+    const std::string warning = "tavs-render: warning: " + path("numeric_scene_name.gltf") +
+                                ": scenes[0].name: expected a string, got number; the name is ignored\n";
+    EXPECT_EQ(r.err.substr(0, warning.size()), warning) << r.err;
+    EXPECT_EQ(r.err.find("warning", warning.size()), std::string::npos) << "one warning line only:\n" << r.err;
+    EXPECT_TRUE(fs::exists(path("out/beauty_0000.png")));
+}
+
+TEST_F(Cli, StrictTurnsTheWarningIntoTheError) {
+    const ProcessResult r = runProcess(
+        renderBinary(), {path("numeric_scene_name.gltf"), "--size", "16x16", "--out", path("out"), "--strict"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.err, "tavs-render: error: " + path("numeric_scene_name.gltf") +
+                         ": scenes[0].name: expected a string, got number; the name is ignored (--strict)\n");
+}
+
+TEST_F(Cli, DefaultSceneHasNoWarnings) {
+    const ProcessResult r =
+        runProcess(renderBinary(), {"--size", "16x16", "--out", path("out"), "--quiet", "--strict"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, HelpExitsZero) {
     const ProcessResult r = runProcess(renderBinary(), {"--help"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("--size"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--strict"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(path("out")));
 }
 

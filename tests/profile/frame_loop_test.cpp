@@ -27,7 +27,7 @@ profile::RunResult runSmall(const std::string& method, int frames, int warmup) {
     c.settings = tools::rendererSettings(so);
     c.frames = frames;
     c.warmup = warmup;
-    const scene::Scene scene = tools::loadSceneWithOverrides(so);
+    const scene::Scene scene = tools::loadSceneWithOverrides(so, "tavs-profile");
     return profile::runFrames(gpuContext(), scene, c, {}, nullptr);
 }
 
@@ -112,7 +112,7 @@ TEST_F(FrameLoopTest, TemporalInFlightEqualsHybrid) {
         c.frames = 8;
         c.warmup = 1;
         c.readback = {render::Aov::Beauty};
-        const scene::Scene scene = tools::loadSceneWithOverrides(so);
+        const scene::Scene scene = tools::loadSceneWithOverrides(so, "tavs-profile");
         const auto run = profile::runFrames(
             gpuContext(), scene, c,
             [&](uint64_t, render::Aov, std::vector<float>&& rgba) { last[m] = std::move(rgba); }, nullptr);

@@ -108,6 +108,26 @@ TEST(SceneAnimation, SampleChannelDirect) {
     EXPECT_FLOAT_EQ(sampleChannel(ch, 9.0f).y, 5.0f);  // after the last key
 }
 
+// Between two equal keys the value is the key itself, bit for bit, at every time: something that stops
+// moving compares equal from frame to frame.
+TEST(SceneAnimation, LinearHoldIsExactlyTheKey) {
+    for (Path path : {Path::Translation, Path::Rotation}) {
+        Channel ch;
+        ch.path = path;
+        ch.interpolation = Interpolation::Linear;
+        ch.times = {0.0f, 0.2f, 1.0f};
+        const glm::vec4 held =
+            path == Path::Rotation ? glm::vec4(0.1f, 0.7f, 0.3f, 0.6f) : glm::vec4(1.6f, 0.3f, 2.7f, 0);
+        ch.values = {{0, 0, 0, 1}, held, held};
+        const glm::vec4 first = sampleChannel(ch, 0.2f);
+        for (int i = 1; i < 100; ++i) {
+            const glm::vec4 v = sampleChannel(ch, 0.2f + 0.008f * float(i));
+            EXPECT_EQ(v, first) << "t = " << 0.2f + 0.008f * float(i);
+        }
+        EXPECT_EQ(sampleChannel(ch, 1.0f), first);
+    }
+}
+
 TEST(SceneAnimation, MovingFlagsPropagateToChildren) {
     const Scene s =
         loadScene(animated("translation", "LINEAR", {0, 1}, {{0, 0, 0, 0}, {1, 0, 0, 0}}).write(testDir(), "m.gltf"));

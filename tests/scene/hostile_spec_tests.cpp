@@ -122,11 +122,20 @@ TEST(SceneHostileSpec, ImageBufferViewOutOfRange) {
     expectBadInput(b.write(testDir(), "img.gltf"), {"images[0].bufferView", "out of range"});
 }
 
-TEST(SceneHostileSpec, MaterialTextureOutOfRange) {
+// A texture reference rendering does not need: the file loads, with a warning (warning_tests.cpp).
+TEST(SceneHostileSpec, MaterialTextureOutOfRangeIsAWarning) {
     GltfBuilder b = quadScene();
     b.j["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    const Scene s = loadScene(b.write(testDir(), "mattex.gltf"));
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(s.warnings[0].element, "materials[0].pbrMetallicRoughness.baseColorTexture.index");
+}
+
+TEST(SceneHostileSpec, MaterialTextureIndexNotAnInteger) {
+    GltfBuilder b = quadScene();
+    b.j["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", "zero"}}}}}}});
     expectBadInput(b.write(testDir(), "mattex.gltf"),
-                   {"materials[0].pbrMetallicRoughness.baseColorTexture.index", "out of range"});
+                   {"materials[0].pbrMetallicRoughness.baseColorTexture.index", "expected a 32-bit integer"});
 }
 
 TEST(SceneHostileSpec, SkinInverseBindMatricesOutOfRange) {
@@ -135,10 +144,12 @@ TEST(SceneHostileSpec, SkinInverseBindMatricesOutOfRange) {
     expectBadInput(b.write(testDir(), "skin.gltf"), {"skins[0].inverseBindMatrices", "out of range"});
 }
 
-TEST(SceneHostileSpec, NumericAccessorName) {
+TEST(SceneHostileSpec, NumericAccessorNameIsAWarning) {
     GltfBuilder b = quadScene();
     b.j["accessors"][0]["name"] = 5;
-    expectBadInput(b.write(testDir(), "name.gltf"), {"accessors[0].name", "expected a string"});
+    const Scene s = loadScene(b.write(testDir(), "name.gltf"));
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(s.warnings[0].element, "accessors[0].name");
 }
 
 TEST(SceneHostileSpec, BogusBufferViewTarget) {

@@ -77,6 +77,29 @@ inline uint32_t addMesh(scene::Scene& s, scene::Mesh mesh) {
     return mi;
 }
 
+// Adds an empty node with the local rest pose `trs` (a root, or a child of `parent`); returns its index.
+// A camera or light is attached to it with Camera::node / Light::node.
+inline uint32_t addNode(scene::Scene& s, const scene::Trs& trs, int parent = -1) {
+    scene::Node n;
+    n.trs = trs;
+    n.parent = parent;
+    const auto index = uint32_t(s.nodes.size());
+    s.nodes.push_back(n);
+    if (parent < 0)
+        s.roots.push_back(index);
+    else
+        s.nodes[size_t(parent)].children.push_back(index);
+    return index;
+}
+
+// The TRS of a rigid transform (a camera's cameraToWorld).
+inline scene::Trs rigidTrs(const glm::mat4& m) {
+    scene::Trs t;
+    t.translation = glm::vec3(m[3]);
+    t.rotation = glm::quat_cast(glm::mat3(m));
+    return t;
+}
+
 // cameraToWorld of a camera at `eye` looking at `target` (glTF convention: looks down local -Z, +Y up).
 inline glm::mat4 lookAtCameraToWorld(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0, 1, 0}) {
     const glm::vec3 back = glm::normalize(eye - target);

@@ -187,8 +187,10 @@ scene::Mesh loadRoom(const std::string& file, scene::Scene& out) {
         }
     }
     if (!room || !bunny) throwBadInput(file + ": expected nodes 'Room' and 'Bunny' (the bundled default scene)");
-    out.camera = src.camera;
-    out.light = src.light;
+    // Placed as at t = 0: their nodes are the source file's, not this scene's.
+    out.camera = src.cameraAt(world);
+    out.light = src.lightAt(world);
+    out.camera.node = out.light.node = -1;
     out.medium = src.medium;
     out.camera.fromFile = out.light.fromFile = out.medium.fromFile = true;
     return *bunny;

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "scene/defaults.h"
+#include "scene/diagnostics.h"
 #include "scene/gltf_loader.h"
 
 #ifndef TAVS_SOURCE_DIR
@@ -37,6 +38,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
+    app.add_flag("--strict", o.strict,
+                 "fail (exit 2) when the scene holds anything tavs does not render, instead of warning");
 }
 
 std::string defaultScenePath() {
@@ -82,8 +85,16 @@ glm::vec3 parseRgb(const std::string& text, const char* option) {
     return c;
 }
 
-scene::Scene loadSceneWithOverrides(const SceneOptions& o) {
+scene::Scene loadSceneWithOverrides(const SceneOptions& o, const char* tool) {
     scene::Scene s = scene::loadScene(o.scenePath.empty() ? defaultScenePath() : o.scenePath);
+    if (o.strict && !s.warnings.empty()) {
+        // One error line: the first warning, and how many more there are.
+        const size_t more = s.warnings.size() - 1;
+        throwBadInput(scene::formatWarning(s.sourcePath, s.warnings[0]) + " (--strict" +
+                      (more ? "; " + std::to_string(more) + (more == 1 ? " more warning)" : " more warnings)") : ")"));
+    }
+    for (const scene::Warning& w : s.warnings)
+        std::fprintf(stderr, "%s: warning: %s\n", tool, scene::formatWarning(s.sourcePath, w).c_str());
     scene::applyDefaults(s);
     if (!o.sigmaA.empty()) s.medium.sigmaA = parseRgb(o.sigmaA, "--sigma-a");
     if (!o.sigmaS.empty()) s.medium.sigmaS = parseRgb(o.sigmaS, "--sigma-s");

@@ -24,12 +24,15 @@ struct SceneOptions {
     std::string method = "hybrid";
     uint32_t steps = 64;
     std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
+    bool strict = false;              // a scene warning (something the file holds that tavs ignores) is an error
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& o);
 std::string defaultScenePath();
-// Loads the scene (or the default), applies defaults and the medium overrides. Throws tavs::Error.
-scene::Scene loadSceneWithOverrides(const SceneOptions& o);
+// Loads the scene (or the default), applies defaults and the medium overrides. Prints each of the
+// scene's warnings as one line "<tool>: warning: <file>: <element>: <what>" on stderr; with --strict
+// a warning throws BadInput instead (exit 2, the first warning as the one error line). Throws tavs::Error.
+scene::Scene loadSceneWithOverrides(const SceneOptions& o, const char* tool);
 // The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);
 // "full" | "hybrid" | "temporal"; nullopt for anything else.

@@ -61,7 +61,7 @@ int profileCommand(int argc, char** argv) {
 
     RunInfo info;
     info.scenePath = so.scenePath.empty() ? tools::defaultScenePath() : so.scenePath;
-    scene::Scene scene = tools::loadSceneWithOverrides(so);
+    scene::Scene scene = tools::loadSceneWithOverrides(so, "tavs-profile");
     info.scene = hashFile(info.scenePath);
     info.method = so.method;
     info.refresh = so.refresh;

@@ -143,7 +143,7 @@ int sweepCommand(int argc, char** argv) {
     }
 
     const std::string scenePath = so.scenePath.empty() ? tools::defaultScenePath() : so.scenePath;
-    scene::Scene scene = tools::loadSceneWithOverrides(so);
+    scene::Scene scene = tools::loadSceneWithOverrides(so, "tavs-profile");
     const FileDigest digest = hashFile(scenePath);
     installInterruptHandler();
     auto ctx = vk::Context::createHeadless();

@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
     if (captureFrame >= frames) tavs::throwBadInput("--capture-frame: must be below --frames");
     const auto aovs = parseAovs(aovList);
     auto settings = tavs::tools::rendererSettings(so);
-    tavs::scene::Scene scene = tavs::tools::loadSceneWithOverrides(so);
+    tavs::scene::Scene scene = tavs::tools::loadSceneWithOverrides(so, "tavs-render");
 
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);

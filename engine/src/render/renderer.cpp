@@ -116,6 +116,16 @@ void Renderer::addMesh(scene::Mesh mesh) {
     gpuScene_->addMesh(scene_.meshes.back());
 }
 
+void Renderer::setCamera(const scene::Camera& camera) {
+    scene_.camera = camera;
+    scene_.camera.node = -1;
+}
+
+void Renderer::setLight(const scene::Light& light) {
+    scene_.light = light;
+    scene_.light.node = -1;
+}
+
 void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
     if (!hostMap) {
         // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
@@ -180,10 +190,11 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         camera_ = host->camera;
         lightBounds_.growToContain(scene_, gpuScene_->items(), world_);
     } else {
+        // The camera and the light follow their nodes like the meshes, at the same time.
         world_ = scene_.worldTransforms(request.time);
-        camera_ = frame::cameraState(scene_.camera, float(w) / float(h));
+        camera_ = frame::cameraState(scene_.cameraAt(world_), float(w) / float(h));
     }
-    const scene::Light& sceneLight = host ? host->light : scene_.light;
+    const scene::Light sceneLight = host ? host->light : scene_.lightAt(world_);
     light_ = frame::lightState(sceneLight, lightBounds_.min(), lightBounds_.max());
     light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
     setShadowProjection(host ? host->shadowMap : nullptr);

@@ -81,8 +81,10 @@ public:
     // instance list names it, so the history stays.
     void addMesh(scene::Mesh mesh);
     // Change one part of the scene; the temporal method notices the change and recomputes the frame.
-    void setCamera(const scene::Camera& camera) { scene_.camera = camera; }
-    void setLight(const scene::Light& light) { scene_.light = light; }
+    // An explicit camera or light wins over the file's animation: it is used as given at every time,
+    // detached from any node (Camera::node / Light::node are ignored).
+    void setCamera(const scene::Camera& camera);
+    void setLight(const scene::Light& light);
     void setMedium(const scene::Medium& medium) { scene_.medium = medium; }
     // Host path: the instances to draw (mesh, node = index into HostFrame::world). A different list drops
     // the temporal history.

@@ -60,6 +60,10 @@ glm::vec4 sampleChannel(const Channel& ch, float t) {
     switch (ch.interpolation) {
         case Interpolation::Step: return finish(ch, keyValue(ch, k));
         case Interpolation::Linear:
+            // A hold (two equal keys) is exactly the key: a camera, light or mesh that stops must compare
+            // equal from frame to frame (the temporal method reuses its history only then), and
+            // x (1 - s) + x s is not always x in float.
+            if (ch.values[k] == ch.values[k + 1]) return finish(ch, ch.values[k]);
             if (ch.path == Path::Rotation) {
                 glm::quat q0 = toQuat(ch.values[k]), q1 = toQuat(ch.values[k + 1]);
                 if (glm::dot(q0, q1) < 0.0f) q1 = -q1;  // shortest path (appendix C, "Spherical linear")

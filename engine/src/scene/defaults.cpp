@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -20,6 +21,19 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 float boundsRadius(const Scene& s) {
     const float r = 0.5f * glm::length(s.boundsMax - s.boundsMin);
     return r > 1e-6f ? r : 0.5f;
+}
+
+// The camera's positions: at t = 0, and for a camera on a moving node 64 samples over the animation.
+std::vector<glm::vec3> cameraPath(const Scene& scene) {
+    std::vector<glm::vec3> path{glm::vec3(scene.camera.cameraToWorld[3])};
+    const int node = scene.camera.node;
+    if (node < 0 || static_cast<size_t>(node) >= scene.nodes.size() || !scene.nodes[size_t(node)].moving) return path;
+    float duration = 0.0f;
+    for (const Animation& a : scene.animations) duration = std::max(duration, a.duration);
+    constexpr int kSamples = 64;
+    for (int s = 1; s < kSamples; ++s)
+        path.push_back(glm::vec3(scene.worldTransforms(duration * double(s) / double(kSamples - 1))[size_t(node)][3]));
+    return path;
 }
 
 }  // namespace
@@ -73,9 +87,10 @@ void applyDefaults(Scene& scene) {
         cam.zfar = 1.5f * (distance + radius);
         scene.camera = cam;
     } else if (!(scene.camera.zfar > 0.0f)) {
-        // Infinite projection in the file: far plane just beyond the farthest point of the bounds.
-        const glm::vec3 eye = glm::vec3(scene.camera.cameraToWorld[3]);
-        const float reach = glm::length(eye - centre) + radius;
+        // Infinite projection in the file: far plane just beyond the farthest point of the bounds, from
+        // every place an animated camera visits (one far plane for all frames).
+        float reach = 0.0f;
+        for (const glm::vec3& eye : cameraPath(scene)) reach = std::max(reach, glm::length(eye - centre) + radius);
         scene.camera.zfar = std::max(1.5f * reach, 2.0f * scene.camera.znear);
     }
 

@@ -34,4 +34,32 @@ void failInput(const std::string& file, const std::string& element, const std::s
     throwBadInput(message);
 }
 
+std::string formatWarning(const std::string& file, const Warning& warning) {
+    std::string line = oneLine(file, 200) + ": ";
+    if (!warning.element.empty()) line += oneLine(warning.element, 200) + ": ";
+    return line + oneLine(warning.message, 400);
+}
+
+void WarningList::add(const std::string& element, const std::string& message) {
+    for (Entry& e : entries_)
+        if (e.warning.message == message) {
+            ++e.more;
+            return;
+        }
+    entries_.push_back({{oneLine(element, 200), oneLine(message, 400)}, 0});
+}
+
+std::vector<Warning> WarningList::take() {
+    std::vector<Warning> out;
+    out.reserve(entries_.size());
+    for (Entry& e : entries_) {
+        if (e.more > 0)
+            e.warning.message +=
+                " (and " + std::to_string(e.more) + (e.more == 1 ? " more element)" : " more elements)");
+        out.push_back(std::move(e.warning));
+    }
+    entries_.clear();
+    return out;
+}
+
 }  // namespace tavs::scene

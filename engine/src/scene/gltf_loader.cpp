@@ -15,6 +15,7 @@
 #include "scene/defaults.h"
 #include "scene/diagnostics.h"
 #include "scene/gltf_container.h"
+#include "scene/ignored_features.h"
 #include "scene/medium_extras.h"
 #include "scene/validate.h"
 
@@ -141,18 +142,6 @@ Animation loadAnimation(const tinygltf::Model& model, size_t ai, const std::stri
     return anim;
 }
 
-// A camera or light needs an invertible world matrix: a view matrix and a shadow projection are
-// built from its inverse. Tested in double on the 3x3 part, relative to the column lengths so that
-// uniform scale does not matter, only collapse (a zero scale, or columns that are nearly parallel).
-bool invertible(const glm::mat4& m) {
-    const glm::dvec3 c0(m[0]), c1(m[1]), c2(m[2]), t(m[3]);
-    const double l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
-    const double det = glm::dot(c0, glm::cross(c1, c2));
-    // 1e-18: the float column length the camera code normalises by must not underflow.
-    const bool finite = std::isfinite(l0 * l1 * l2) && std::isfinite(det) && std::isfinite(glm::length(t));
-    return finite && l0 > 1e-18 && l1 > 1e-18 && l2 > 1e-18 && std::fabs(det) > 1e-6 * l0 * l1 * l2;
-}
-
 // Nodes reachable from the scene roots, ascending index order.
 std::vector<uint32_t> reachableNodes(const Scene& scene) {
     std::vector<uint8_t> seen(scene.nodes.size(), 0);
@@ -170,45 +159,36 @@ std::vector<uint32_t> reachableNodes(const Scene& scene) {
     return out;
 }
 
-void loadCamera(const tinygltf::Model& model, uint32_t nodeIndex, const glm::mat4& world, Scene& scene,
+// The camera on node `nodeIndex`, attached to it: it follows the node's animation.
+void loadCamera(const tinygltf::Model& model, uint32_t nodeIndex, const std::vector<glm::mat4>& world, Scene& scene,
                 const std::string& file) {
     const int ci = model.nodes[nodeIndex].camera;
     const tinygltf::Camera& gc = model.cameras[static_cast<size_t>(ci)];
     if (gc.type != "perspective")
         failInput(file, fmt::format("cameras[{}]", ci), fmt::format("{} cameras are not supported", gc.type));
-    if (!invertible(world))
-        failInput(file, fmt::format("nodes[{}]", nodeIndex), "camera world matrix is not invertible");
     Camera cam;
     cam.fromFile = true;
-    // The view must be rigid: strip any scale the node hierarchy put on the camera.
-    cam.cameraToWorld = world;
-    for (int c = 0; c < 3; ++c) {
-        const float len = glm::length(glm::vec3(world[c]));
-        cam.cameraToWorld[c] = glm::vec4(glm::vec3(world[c]) / len, 0.0f);
-    }
+    cam.node = static_cast<int>(nodeIndex);
     cam.yfov = float(gc.perspective.yfov);
     cam.aspect = float(gc.perspective.aspectRatio);  // 0 when absent = use the image aspect
     cam.znear = float(gc.perspective.znear);
     cam.zfar = float(gc.perspective.zfar);  // 0 when absent = infinite; applyDefaults picks a far plane
     scene.camera = cam;
+    scene.camera = scene.cameraAt(world);  // its placement at t = 0 (and the invertibility check)
 }
 
-void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const glm::mat4& world, Scene& scene,
-               const std::string& file) {
+// The light on node `nodeIndex`, attached to it like the camera.
+void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const std::vector<glm::mat4>& world,
+               Scene& scene, const std::string& file, WarningList& warnings) {
     const tinygltf::Light& gl = model.lights[static_cast<size_t>(li)];
     const std::string name = fmt::format("KHR_lights_punctual.lights[{}]", li);
     if (gl.type == "point") failInput(file, name, "KHR_lights_punctual point lights are not supported yet");
     if (gl.type != "spot" && gl.type != "directional")
         failInput(file, name, fmt::format("unknown light type '{}'", gl.type));
-    if (!invertible(world))
-        failInput(file, fmt::format("nodes[{}]", nodeIndex), "light world matrix is not invertible");
     Light light;
     light.fromFile = true;
+    light.node = static_cast<int>(nodeIndex);
     light.type = gl.type == "spot" ? LightType::Spot : LightType::Directional;
-    light.position = glm::vec3(world[3]);
-    // KHR_lights_punctual: lights shine along their local -Z.
-    const glm::vec3 dir = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
-    light.direction = dir / glm::length(dir);
     if (gl.color.size() == 3) light.color = glm::vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
     light.intensity = float(gl.intensity);
     light.range = float(gl.range);
@@ -216,7 +196,11 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const g
         light.innerConeAngle = float(gl.spot.innerConeAngle);
         light.outerConeAngle = float(gl.spot.outerConeAngle);
     }
+    // KHR_lights_punctual: range is a cut-off for point and spot lights; tavs lights reach to infinity.
+    if (light.type == LightType::Spot && light.range > 0.0f)
+        warnings.add(name + ".range", "range ignored: the light has no cut-off distance");
     scene.light = light;
+    scene.light = scene.lightAt(world);  // its placement at t = 0 (and the invertibility check)
 }
 
 int nodeLight(const tinygltf::Node& node) {
@@ -225,7 +209,8 @@ int nodeLight(const tinygltf::Node& node) {
     return it->second.Get("light").GetNumberAsInt();  // shape validated by validateModel
 }
 
-Scene buildScene(const tinygltf::Model& model, const json& root, const std::string& file, int sceneIndex) {
+Scene buildScene(const tinygltf::Model& model, const json& root, const std::string& file, int sceneIndex,
+                 WarningList& warnings) {
     Scene scene;
     scene.sourcePath = file;
 
@@ -255,17 +240,30 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
     for (size_t ai = 0; ai < model.animations.size(); ++ai) scene.animations.push_back(loadAnimation(model, ai, file));
     updateMotionFlags(scene);
 
+    // The first camera and the first light of the loaded scene render (lowest node index); the others
+    // are reported.
     const std::vector<glm::mat4> world = scene.worldTransforms(0.0);
-    bool haveCamera = false, haveLight = false;
+    int cameraNode = -1, lightIndex = -1;
     for (uint32_t n : reachableNodes(scene)) {
         const tinygltf::Node& gn = model.nodes[n];
-        if (!haveCamera && gn.camera >= 0) {
-            loadCamera(model, n, world[n], scene, file);
-            haveCamera = true;
+        if (gn.camera >= 0) {
+            if (cameraNode < 0) {
+                loadCamera(model, n, world, scene, file);
+                cameraNode = static_cast<int>(n);
+            } else {
+                warnings.add(fmt::format("nodes[{}]", n),
+                             fmt::format("camera {} ignored: only the first camera (on nodes[{}]) is rendered",
+                                         gn.camera, cameraNode));
+            }
         }
-        if (const int li = nodeLight(gn); !haveLight && li >= 0) {
-            loadLight(model, n, li, world[n], scene, file);
-            haveLight = true;
+        if (const int li = nodeLight(gn); li >= 0) {
+            if (lightIndex < 0) {
+                loadLight(model, n, li, world, scene, file, warnings);
+                lightIndex = li;
+            } else {
+                warnings.add(fmt::format("nodes[{}].extensions.KHR_lights_punctual", n),
+                             fmt::format("light {} ignored: only one light is rendered (light {})", li, lightIndex));
+            }
         }
     }
 
@@ -311,8 +309,11 @@ Scene loadSource(const GltfSource& src) {
     const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);
     validateModel(model, src, sceneIndex);
 
-    Scene scene = buildScene(model, root, path, sceneIndex);
+    WarningList warnings;
+    listIgnoredFeatures(root, sceneIndex, warnings);
+    Scene scene = buildScene(model, root, path, sceneIndex, warnings);
     applyDefaults(scene);
+    scene.warnings = warnings.take();
     return scene;
 }
 

@@ -64,11 +64,16 @@ struct Animation {
     float duration = 0.0f;  // last key time over all channels
 };
 
+// A camera or light may be attached to a node: it then follows that node's world transform at every
+// frame's time (Scene::cameraAt / lightAt), animated like any mesh. Without a node (-1) its world
+// placement is the one stored here, at every time.
 struct Camera {
     bool fromFile = false;
-    glm::mat4 cameraToWorld{1.0f};  // camera looks down its local -Z, +Y up (glTF convention)
-    float yfov = 0.8f;              // radians
-    float aspect = 0.0f;            // 0 = use the output image's aspect
+    int node = -1;  // the node it is attached to, or -1
+    // Camera looks down its local -Z, +Y up (glTF convention). With a node: its placement at t = 0.
+    glm::mat4 cameraToWorld{1.0f};
+    float yfov = 0.8f;    // radians
+    float aspect = 0.0f;  // 0 = use the output image's aspect
     float znear = 0.05f;
     float zfar = 1000.0f;  // glTF infinite projection -> a far distance from the scene bounds
 };
@@ -77,9 +82,11 @@ enum class LightType { Spot, Directional };
 
 struct Light {
     bool fromFile = false;
+    int node = -1;  // the node it is attached to (it sits at the node's origin and shines along its -Z), or -1
     LightType type = LightType::Spot;
-    glm::vec3 position{0.0f};                // world; unused for directional
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // world, unit, the direction light travels
+    // World placement (with a node: at t = 0).
+    glm::vec3 position{0.0f};                // unused for directional
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the direction light travels
     glm::vec3 color{1.0f};
     float intensity = 1.0f;       // candela for spot (W/sr-like), lux for directional (glTF units)
     float range = 0.0f;           // 0 = infinite
@@ -95,8 +102,17 @@ struct Medium {
     glm::vec3 sigmaT() const { return sigmaA + sigmaS; }
 };
 
+// Something in the file that tavs does not render: reported, never dropped silently. `element` names
+// it in the file ("materials[2].alphaMode"), `message` says what is ignored; both one line.
+struct Warning {
+    std::string element;
+    std::string message;
+    friend bool operator==(const Warning&, const Warning&) = default;
+};
+
 struct Scene {
     std::string sourcePath;
+    std::vector<Warning> warnings;  // what the loader ignored, in file order
     std::vector<Mesh> meshes;
     std::vector<Node> nodes;
     std::vector<uint32_t> roots;
@@ -110,6 +126,11 @@ struct Scene {
     // their own duration), then composed down the hierarchy into world transforms (one per node).
     std::vector<glm::mat4> worldTransforms(double t) const;
     bool hasMotion() const;  // any node is moving
+    // The camera and the light at the node transforms `world` (worldTransforms(t)): attached ones follow
+    // their node (the camera without the node's scale: the view stays rigid), the others are returned as
+    // they are. Throws BadInput naming the node when its world matrix is not invertible.
+    Camera cameraAt(const std::vector<glm::mat4>& world) const;
+    Light lightAt(const std::vector<glm::mat4>& world) const;
 };
 
 // Instances to draw: (mesh, node) pairs in a stable order; moving ones are flagged.

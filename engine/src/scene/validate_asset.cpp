@@ -9,15 +9,13 @@
 
 #include "scene/diagnostics.h"
 #include "scene/gltf_container.h"
+#include "scene/ignored_features.h"
 #include "scene/validate.h"
 
 namespace tavs::scene {
 namespace {
 
 using nlohmann::json;
-
-// The extensions tavs implements; any other one in extensionsRequired refuses the file.
-constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual"};
 
 struct Version {
     uint32_t major = 0;
@@ -33,12 +31,6 @@ bool parseVersion(const std::string& text, Version& out) {
     auto [p1, e1] = std::from_chars(begin, begin + dotPos, out.major);
     auto [p2, e2] = std::from_chars(begin + dotPos + 1, end, out.minor);
     return e1 == std::errc() && p1 == begin + dotPos && e2 == std::errc() && p2 == end;
-}
-
-bool supported(const std::string& extension) {
-    for (const char* e : kSupportedExtensions)
-        if (extension == e) return true;
-    return false;
 }
 
 }  // namespace
@@ -69,7 +61,7 @@ void validateAssetHeader(const json& root, const GltfSource& src) {
     if (auto it = root.find("extensionsRequired"); it != root.end())
         for (size_t i = 0; i < it->size(); ++i) {
             const std::string& name = (*it)[i].get_ref<const std::string&>();
-            if (!supported(name))
+            if (!extensionSupported(name))
                 failInput(src.path, fmt::format("extensionsRequired[{}]", i),
                           fmt::format("extension '{}' is required but not supported", name));
         }

@@ -193,7 +193,6 @@ private:
     void checkLights() const;
     void checkMaterials() const;
     void checkIgnoredReferences() const;
-    void checkNames() const;
 
     const json& root_;
     const GltfSource& src_;
@@ -346,8 +345,8 @@ void JsonChecker::checkMaterials() const {
     }
 }
 
-// Properties tavs does not render (textures, images, samplers, skins, texture references of
-// materials) are still range-checked: an out-of-range index makes the file invalid glTF.
+// Properties tavs does not render (textures, images, samplers, skins) are still range-checked: an
+// out-of-range index makes the file invalid glTF. Names of any type are left to listIgnoredFeatures.
 void JsonChecker::checkIgnoredReferences() const {
     if (const json* textures = find(root_, "textures"))
         for (size_t i = 0; i < textures->size(); ++i) {
@@ -367,9 +366,10 @@ void JsonChecker::checkIgnoredReferences() const {
         }
     const json* materials = find(root_, "materials");
     if (!materials) return;
+    // A texture reference is not rendered: an integer that names no texture is reported by
+    // listIgnoredFeatures (ignored_features.h); only a shape tinygltf cannot parse is an error.
     auto textureInfo = [&](const json& owner, const char* key, const std::string& path) {
-        if (const json* info = object(owner, key, path))
-            index(*info, "index", dot(path, key), count("textures"), "textures", true);
+        if (const json* info = object(owner, key, path)) integer(*info, "index", dot(path, key), true);
     };
     for (size_t i = 0; i < materials->size(); ++i) {
         const json& m = (*materials)[i];
@@ -378,18 +378,6 @@ void JsonChecker::checkIgnoredReferences() const {
         if (const json* pbr = find(m, "pbrMetallicRoughness"))
             for (const char* key : {"baseColorTexture", "metallicRoughnessTexture"})
                 textureInfo(*pbr, key, dot(path, "pbrMetallicRoughness"));
-    }
-}
-
-// Every glTF property's `name` is a string (schema glTFChildOfRootProperty); tinygltf would drop
-// any other type without a word.
-void JsonChecker::checkNames() const {
-    for (const char* key : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
-                            "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
-        const json* items = find(root_, key);
-        if (!items || !items->is_array()) continue;
-        for (size_t i = 0; i < items->size(); ++i)
-            if ((*items)[i].is_object()) string((*items)[i], "name", idx(key, i), false);
     }
 }
 
@@ -578,7 +566,6 @@ void JsonChecker::run() {
     checkScenes();
     checkAnimations();
     checkIgnoredReferences();
-    checkNames();
 }
 
 }  // namespace

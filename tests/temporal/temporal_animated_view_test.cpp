@@ -1,0 +1,97 @@
+// The temporal method under a camera or light that the scene's animation moves and then stops: while it
+// moves every frame is a full frame ("camera changed" / "light changed", from the history key), after it
+// stops the history is used again (reused when nothing else moves, masked with a moving occluder), and
+// every frame equals hybrid within 1e-4 of the peak.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtx/quaternion.hpp>
+
+#include "scene/animation.h"
+#include "support/gpu_test.h"
+#include "temporal/temporal_scenes.h"
+#include "temporal/temporal_sequence.h"
+
+namespace tavs::test {
+namespace {
+
+enum class Moves { Camera, Light };
+
+struct Case {
+    Moves moves;
+    bool occluderMoves;
+};
+
+constexpr int kFrames = 12;
+constexpr int kLastMovingFrame = 6;  // the motion ends at t = 0.2 s = frame 6 (t = k / 30)
+
+scene::Scene sceneFor(const Case& c) {
+    scene::Scene s = temporalScene(Motion::Translation);
+    if (!c.occluderMoves) s.animations.clear();
+    scene::Animation anim;
+    if (c.moves == Moves::Camera) {
+        const uint32_t node = addNode(s, rigidTrs(s.camera.cameraToWorld));
+        s.camera.node = int(node);
+        const glm::vec4 a(glm::vec3(s.camera.cameraToWorld[3]), 0.0f), b = a + glm::vec4(-0.8f, 0.2f, -0.3f, 0.0f);
+        anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
+    } else {
+        scene::Trs pose;
+        pose.translation = s.light.position;
+        pose.rotation = glm::rotation(glm::vec3(0, 0, -1), s.light.direction);
+        const uint32_t node = addNode(s, pose);
+        s.light.node = int(node);
+        const glm::vec4 a(s.light.position, 0.0f), b = a + glm::vec4(0.6f, 0.0f, 0.2f, 0.0f);
+        anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
+    }
+    anim.duration = 2.0f;
+    s.animations.push_back(anim);
+    scene::updateMotionFlags(s);
+    return s;
+}
+
+std::string caseName(const Case& c) {
+    return std::string(c.moves == Moves::Camera ? "Camera" : "Light") + (c.occluderMoves ? "AndOccluder" : "Alone");
+}
+
+class TemporalAnimatedView : public GpuTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(TemporalAnimatedView, FullWhileMovingThenHistoryAndEqualsHybrid) {
+    const Case c = GetParam();
+    const scene::Scene scene = sceneFor(c);
+    const uint32_t size = 96;
+    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, kFrames, size, 24, 512);
+    const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, kFrames, size, 24, 512);
+    const std::string changed = c.moves == Moves::Camera ? "camera changed" : "light changed";
+    int historyFrames = 0;
+    for (int k = 0; k < kFrames; ++k) {
+        const render::TemporalDecision& d = temporal.decisions[size_t(k)];
+        const ImageDiff diff = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+        ASSERT_GT(diff.peak, 0.0f) << "frame " << k;
+        EXPECT_LE(diff.worst, 1e-4f * diff.peak) << "frame " << k << " (" << d.reason << ")";
+        if (k == 0) continue;
+        if (k <= kLastMovingFrame) {
+            EXPECT_EQ(d.mode, render::TemporalMode::Full) << "frame " << k;
+            EXPECT_EQ(d.reason, changed) << "frame " << k;
+            // The image really changes from frame to frame while the camera or light moves.
+            const ImageDiff step = diffAgainst(hybrid.scatter[size_t(k)], hybrid.scatter[size_t(k - 1)]);
+            EXPECT_GT(step.worst, 1e-3f * step.peak) << "frame " << k;
+            continue;
+        }
+        EXPECT_NE(d.reason, changed) << "frame " << k << ": it stopped moving";
+        if (!c.occluderMoves) {
+            EXPECT_EQ(d.mode, render::TemporalMode::Reused) << "frame " << k << " (" << d.reason << ")";
+            EXPECT_EQ(d.reason, "nothing moved");
+        }
+        historyFrames += d.mode != render::TemporalMode::Full;
+    }
+    EXPECT_GE(historyFrames, (kFrames - 1 - kLastMovingFrame) / 2) << "most frames after the stop use the history";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, TemporalAnimatedView,
+                         ::testing::Values(Case{Moves::Camera, false}, Case{Moves::Camera, true},
+                                           Case{Moves::Light, false}, Case{Moves::Light, true}),
+                         [](const ::testing::TestParamInfo<Case>& p) { return caseName(p.param); });
+
+}  // namespace
+}  // namespace tavs::test
