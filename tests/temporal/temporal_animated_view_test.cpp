@@ -88,6 +88,47 @@ TEST_P(TemporalAnimatedView, FullWhileMovingThenHistoryAndEqualsHybrid) {
     EXPECT_GE(historyFrames, (kFrames - 1 - kLastMovingFrame) / 2) << "most frames after the stop use the history";
 }
 
+// Renderer::setCamera / setLight win over the file's animation: from then on the given camera or light
+// holds at every time, so the history is reused although the node goes on moving.
+TEST_F(GpuTest, ExplicitCameraAndLightWinOverTheAnimation) {
+    for (Moves moves : {Moves::Camera, Moves::Light}) {
+        const scene::Scene scene = sceneFor({moves, false});
+        render::RendererSettings settings;
+        settings.width = settings.height = 32;
+        settings.method = frame::ScatterMethod::Temporal;
+        settings.steps = 16;
+        settings.shadow.size = 256;
+        TestRenderer run(scene, settings);
+        render::Renderer& r = run.renderer();
+        run.frame(0, animationFrame(0, 30.0));
+        run.frame(1, animationFrame(1, 30.0));
+        const std::string changed = moves == Moves::Camera ? "camera changed" : "light changed";
+        EXPECT_EQ(r.lastTemporal().reason, changed);
+        const glm::vec3 fixedEye(2.0f, 1.5f, 2.5f), fixedLight(-0.5f, 3.8f, 0.0f);
+        if (moves == Moves::Camera) {
+            scene::Camera camera = scene.camera;
+            camera.cameraToWorld = lookAtCameraToWorld(fixedEye, {-0.2f, 1.4f, -0.4f});
+            r.setCamera(camera);
+        } else {
+            scene::Light light = scene.light;
+            light.position = fixedLight;
+            r.setLight(light);
+        }
+        for (int k = 2; k <= 4; ++k) {  // the node still moves until frame 6
+            run.frame(uint64_t(k), animationFrame(k, 30.0));
+            if (moves == Moves::Camera)
+                EXPECT_LT(glm::length(r.camera().position - fixedEye), 1e-6f) << "frame " << k;
+            else
+                EXPECT_LT(glm::length(r.light().position - fixedLight), 1e-6f) << "frame " << k;
+            if (k == 2) {
+                EXPECT_EQ(r.lastTemporal().reason, changed);
+            } else {
+                EXPECT_EQ(r.lastTemporal().mode, render::TemporalMode::Reused) << "frame " << k;
+            }
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, TemporalAnimatedView,
                          ::testing::Values(Case{Moves::Camera, false}, Case{Moves::Camera, true},
                                            Case{Moves::Light, false}, Case{Moves::Light, true}),
