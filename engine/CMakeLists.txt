@@ -3,7 +3,8 @@
 #   tavs_core   (engine/src/core)   errors, maths shared with the shaders
 #   tavs_graph  (engine/src/graph)  frame graph, no device needed
 #   tavs_vk     (engine/src/vk)     Vulkan device, memory, pipelines, queries, the graph's Vulkan backend
-#   tavs_scene  (engine/src/scene)  glTF loading, validation, animation, adjacency
+#   tavs_scene  (engine/src/scene)  glTF loading, validation, animation, adjacency, texture decoding
+#                                   (PNG / JPEG from memory through OpenImageIO)
 #   tavs_io     (engine/src/io)     EXR / PNG files through OpenImageIO (tools and tests only)
 #   tavs_frame  (engine/src/frame)  per-frame data the passes consume: camera/light state, uniforms, the
 #                                   GPU scene, caster analysis, the host shadow map, the shared settings
@@ -39,7 +40,8 @@ tavs_module(tavs_core ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
 tavs_module(tavs_graph ${CMAKE_CURRENT_SOURCE_DIR}/src/graph)
 target_link_libraries(tavs_graph PUBLIC tavs_core)
 tavs_module(tavs_scene ${CMAKE_CURRENT_SOURCE_DIR}/src/scene)
-target_link_libraries(tavs_scene PUBLIC tavs_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(tavs_scene PUBLIC tavs_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt
+  OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 tavs_module(tavs_vk ${CMAKE_CURRENT_SOURCE_DIR}/src/vk)
 target_link_libraries(tavs_vk PUBLIC tavs_core tavs_graph PRIVATE fmt::fmt)
 

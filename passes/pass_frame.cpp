@@ -23,13 +23,44 @@ void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& p
     fn.vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
 }
 
-void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline) {
+namespace {
+
+bool accepts(ItemFilter filter, const frame::GpuMesh& mesh) {
+    return filter == ItemFilter::All || (filter == ItemFilter::Masked) == mesh.masked();
+}
+
+}  // namespace
+
+gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item) {
+    const auto& mesh = frame.scene->meshes()[item.mesh];
+    gpu::DrawPush push{};
+    push.model = (*frame.world)[item.node];
+    push.baseColor = mesh.baseColor;
+    push.material = glm::vec4(mesh.alphaCutoff, mesh.texcoords.handle() ? 1.0f : 0.0f, 0.0f, 0.0f);
+    return push;
+}
+
+void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline, ItemFilter filter) {
     for (const auto& item : frame.scene->items()) {
         const auto& mesh = frame.scene->meshes()[item.mesh];
-        gpu::DrawPush push{};
-        push.model = (*frame.world)[item.node];
-        push.baseColor = mesh.baseColor;
-        drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
+        if (accepts(filter, mesh))
+            drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item), MeshTopology::Triangles);
+    }
+}
+
+void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
+                       const vk::DescriptorWriter& common, ItemFilter filter) {
+    const frame::GpuScene& scene = *frame.scene;
+    for (const auto& item : scene.items()) {
+        const auto& mesh = scene.meshes()[item.mesh];
+        if (!accepts(filter, mesh) || !mesh.indexCount) continue;
+        const frame::GpuTexture& texture = scene.textures()[mesh.texture];
+        vk::DescriptorWriter w = common;
+        w.storageBuffer(gpu::kBindingTexcoords, mesh.texcoords.handle() ? mesh.texcoords.handle() : scene.noTexcoords(),
+                        0, VK_WHOLE_SIZE);
+        w.sampled(gpu::kBindingBaseColorTexture, texture.view, texture.sampler);
+        w.push(*frame.ctx, cmd, pipeline);
+        drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item), MeshTopology::Triangles);
     }
 }
 

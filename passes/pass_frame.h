@@ -46,8 +46,20 @@ enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
-// Draws every draw item's triangles at this frame's pose (model matrix and base colour pushed per item).
-void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline);
+// Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material.
+enum class ItemFilter { All, Opaque, Masked };
+
+// The push constants of `item` at this frame's pose: model matrix, base colour, alpha cutoff.
+gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item);
+
+// Draws the draw items' triangles at this frame's pose (push constants from drawPush()).
+void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
+               ItemFilter filter = ItemFilter::All);
+
+// The same for pipelines that read the material: per item, `common` plus that mesh's texture
+// coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
+void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
+                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All);
 
 // Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
 VkStencilOpState stencilMaskedTest();

@@ -5,7 +5,7 @@
 namespace tavs::passes {
 
 ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
-    vk::GraphicsPipelineDesc d;
+    vk::GraphicsPipelineDesc d;  // opaque casters: depth only, no fragment shader
     d.name = "shadow_map";
     d.vert = shaders::shadow_map_vert();
     d.vertexInput.stride = frame::GpuScene::kVertexStride;
@@ -20,6 +20,15 @@ ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
+    // Alpha-masked casters: the same state, plus the alpha test (discarded fragments let the light through).
+    d.name = "shadow_map_masked";
+    d.vert = shaders::shadow_map_masked_vert();
+    d.frag = shaders::shadow_map_masked_frag();
+    d.bindings.push_back({gpu::kBindingTexcoords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT});
+    d.bindings.push_back(
+        {gpu::kBindingBaseColorTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    maskedPipeline_ = vk::Pipeline(ctx, d);
 }
 
 graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame,
@@ -51,10 +60,14 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             setViewport(*frame.ctx, cmd, settings.size, settings.size);
             fn.vkCmdSetDepthBias(cmd, settings.biasConstant, 0.0f, settings.biasSlope);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
-                .push(*frame.ctx, cmd, pipeline_);
-            drawItems(frame, cmd, pipeline_);
+            vk::DescriptorWriter common;
+            common.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
+            common.push(*frame.ctx, cmd, pipeline_);
+            drawItems(frame, cmd, pipeline_, ItemFilter::Opaque);
+            if (frame.scene->hasMaskedMeshes()) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, maskedPipeline_.handle());
+                drawMaterialItems(frame, cmd, maskedPipeline_, common, ItemFilter::Masked);
+            }
             fn.vkCmdEndRendering(cmd);
         });
     return data.depth;

@@ -1,4 +1,5 @@
-// Shadow map: depth of every mesh from the light, with constant + slope-scaled depth bias.
+// Shadow map: depth of every mesh from the light, with constant + slope-scaled depth bias. Opaque meshes
+// draw depth only; alpha-masked meshes draw with an alpha-testing fragment shader after them.
 #pragma once
 #include "graph/frame_graph.h"
 #include "frame/settings.h"
@@ -13,7 +14,8 @@ public:
                            const frame::ShadowMapSettings& settings) const;
 
 private:
-    vk::Pipeline pipeline_;
+    vk::Pipeline pipeline_;        // opaque casters
+    vk::Pipeline maskedPipeline_;  // alpha-masked casters
 };
 
 }  // namespace tavs::passes

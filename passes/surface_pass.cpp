@@ -24,9 +24,12 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     d.depthClamp = true;
     d.colorFormats = {kHdrFormat, kDistanceFormat};
     d.depthFormat = depthFormat;
-    d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                  {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.bindings = {
+        {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+        {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+        {gpu::kBindingTexcoords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+        {gpu::kBindingBaseColorTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     return d;
@@ -130,8 +133,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             vk::DescriptorWriter w;
             w.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
             w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler());
-            w.push(*frame.ctx, cmd, pipeline);
-            drawItems(frame, cmd, pipeline);
+            drawMaterialItems(frame, cmd, pipeline, w);
             fn.vkCmdEndRendering(cmd);
         });
     return data.out;

@@ -1,6 +1,7 @@
-// Upload: copies staged data into the meshes' device-local buffers (frame::StagedUploads), first in the
-// frame, then makes the copies visible to vertex and index reads of every later pass. The mesh buffers
-// are not graph resources (every mesh pass binds them directly), so this pass states its own barrier
+// Upload: copies staged data into the meshes' device-local buffers and the textures' images
+// (frame::StagedUploads), first in the frame, then makes the copies visible to vertex, index and
+// shader reads of every later pass (textures: in SHADER_READ_ONLY_OPTIMAL). Mesh buffers and textures
+// are not graph resources (every mesh pass binds them directly), so this pass states its own barriers
 // and is kept as a side effect.
 #pragma once
 #include <vector>
@@ -11,6 +12,6 @@
 
 namespace tavs::passes {
 
-void addUploadPass(graph::FrameGraph& graph, const PassFrame& frame, std::vector<frame::BufferCopy> copies);
+void addUploadPass(graph::FrameGraph& graph, const PassFrame& frame, frame::UploadBatch copies);
 
 }  // namespace tavs::passes

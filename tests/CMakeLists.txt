@@ -38,7 +38,8 @@ if(TARGET tavs_math_tests)  # the GLSL-compiles test runs glslangValidator on a 
   target_compile_definitions(tavs_math_tests PRIVATE TAVS_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}"
                              TAVS_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()
-tavs_test_dir(scene tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+tavs_test_dir(scene tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
+  OpenImageIO::OpenImageIO_Util)
 # Support for tests that render on lavapipe.
 add_library(tavs_gpu_test_support STATIC support/gpu_test.cpp)
 target_link_libraries(tavs_gpu_test_support PUBLIC tavs_engine tavs_io GTest::gtest)

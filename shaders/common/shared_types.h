@@ -29,6 +29,8 @@ TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left bef
 TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
+TAVS_CONST kBindingTexcoords = 4;     // surface, masked shadow map: the mesh's texture coordinates (vec2 per vertex)
+TAVS_CONST kBindingBaseColorTexture = 5;  // surface, masked shadow map: the mesh's base-colour texture (sRGB)
 
 TAVS_CONST kLightSpot = 0;
 TAVS_CONST kLightDirectional = 1;
@@ -60,12 +62,15 @@ struct FrameUniforms {
     uvec4 lightMode;     // x = kLightAbsent / kLightShadowed / kLightUnshadowed
 };
 
-// Per-draw push constants for mesh passes (96 bytes: within the 128 every device guarantees).
+// Per-draw push constants for mesh passes (112 bytes: within the 128 every device guarantees).
 // Passes that need an object at its previous transform draw it again with that model matrix.
 struct DrawPush {
     mat4 model;
     vec4 baseColor;
     uvec4 flags;  // x: pass-specific mode
+    // x: alpha cutoff (alpha-masked meshes: fragments with alpha < x are discarded; 0: opaque);
+    // y: 1 when the texcoord binding holds this mesh's texture coordinates, 0 when it has none
+    vec4 material;
 };
 
 // ScatterPush::method: the scatter shader's two modes.

@@ -65,6 +65,36 @@ inline scene::Mesh boxMesh(const std::string& name, glm::vec3 lo, glm::vec3 hi, 
     return m;
 }
 
+// An n x 1 texture of alternately opaque (even columns) and fully transparent (odd columns) texels:
+// mapped across an alpha-masked quad with nearest filtering, a grille of (n + 1) / 2 bars whose edges
+// are the texel edges.
+inline scene::Image stripeImage(int n) {
+    scene::Image im;
+    im.name = "stripes";
+    im.width = uint32_t(n);
+    im.height = 1;
+    for (int i = 0; i < n; ++i) im.rgba.insert(im.rgba.end(), {200, 180, 150, uint8_t(i % 2 ? 0 : 255)});
+    return im;
+}
+
+// The horizontal rectangle of floorMesh (x in [x0, x1], z in [z0, z1], height y) as an alpha-masked
+// grille: u = (x - x0) / (x1 - x0) across stripeImage(stripes), which is added to `s`. Its bars are
+// x in [x0 + 2k w, x0 + (2k + 1) w], w = (x1 - x0) / stripes.
+inline scene::Mesh grilleMesh(scene::Scene& s, const std::string& name, float x0, float x1, float z0, float z1, float y,
+                              int stripes) {
+    scene::Mesh m = floorMesh(name, x0, x1, z0, z1, y, {1.0f, 1.0f, 1.0f});
+    for (const glm::vec3& p : m.positions) m.texcoords[0].push_back({(p.x - x0) / (x1 - x0), 0.5f});
+    scene::TextureRef ref;
+    ref.image = uint32_t(s.images.size());
+    ref.sampler.mag = ref.sampler.min = scene::Filter::Nearest;
+    ref.sampler.mip = scene::MipFilter::None;
+    ref.sampler.wrapS = ref.sampler.wrapT = scene::Wrap::ClampToEdge;
+    m.baseColorTexture = ref;
+    m.alphaMode = scene::AlphaMode::Mask;
+    s.images.push_back(stripeImage(stripes));
+    return m;
+}
+
 // Adds `mesh` under a new identity root node; returns the mesh index.
 inline uint32_t addMesh(scene::Scene& s, scene::Mesh mesh) {
     const auto mi = uint32_t(s.meshes.size());

@@ -115,7 +115,7 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast,
                                            Motion::Several, Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly,
-                                           Motion::HullProxy),
+                                           Motion::HullProxy, Motion::MaskedGrille),
                          [](const ::testing::TestParamInfo<Motion>& param) {
                              return std::string(motionName(param.param));
                          });

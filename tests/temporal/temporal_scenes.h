@@ -42,7 +42,18 @@ inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, 
     return m;
 }
 
-enum class Motion { Translation, Rotation, Scaling, Fast, Several, Open, EnterLeaveLight, HighPoly, HullProxy };
+enum class Motion {
+    Translation,
+    Rotation,
+    Scaling,
+    Fast,
+    Several,
+    Open,
+    EnterLeaveLight,
+    HighPoly,
+    HullProxy,
+    MaskedGrille
+};
 inline const char* motionName(Motion m) {
     switch (m) {
         case Motion::Translation: return "Translation";
@@ -54,6 +65,7 @@ inline const char* motionName(Motion m) {
         case Motion::EnterLeaveLight: return "EnterLeaveLight";
         case Motion::HighPoly: return "HighPoly";
         case Motion::HullProxy: return "HullProxy";
+        case Motion::MaskedGrille: return "MaskedGrille";
     }
     return "?";
 }
@@ -200,6 +212,18 @@ inline scene::Scene temporalScene(Motion motion) {
             anim.channels.push_back(
                 channel(n, scene::Path::Rotation, t3,
                         {quatXYZW(0.0f, {1, 2, 0}), quatXYZW(2.0f, {1, 2, 0}), quatXYZW(4.0f, {1, 2, 0})}));
+            break;
+        }
+        case Motion::MaskedGrille: {
+            // An alpha-masked grille (7 stripes) drifting and tilting under the light: the mask and the
+            // shadow volumes take its whole quad, the shadow map's alpha test its bars.
+            uint32_t n =
+                addMovingMesh(s, grilleMesh(s, "grille", -0.6f, 0.6f, -0.5f, 0.5f, 0.0f, 7), {-0.3f, 2.3f, 0.0f});
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.3f, 2.3f, 0.0f, 0}, {0.4f, 2.1f, 0.2f, 0}, {-0.3f, 2.3f, 0.0f, 0}}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {0, 0, 1}), quatXYZW(0.6f, {0.2f, 0, 1}), quatXYZW(0.0f, {0, 0, 1})}));
             break;
         }
         case Motion::EnterLeaveLight: {

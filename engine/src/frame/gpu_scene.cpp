@@ -1,9 +1,14 @@
 #include "frame/gpu_scene.h"
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
+#include "core/error.h"
+#include "frame/mip_chain.h"
 #include "scene/adjacency.h"
 #include "scene/convex_hull.h"
+#include "vk/context.h"
 
 namespace tavs::frame {
 namespace {
@@ -42,17 +47,104 @@ scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
     return m;
 }
 
+VkSamplerCreateInfo samplerInfo(const scene::Sampler& s) {
+    auto filter = [](scene::Filter f) { return f == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; };
+    auto address = [](scene::Wrap w) {
+        return w == scene::Wrap::ClampToEdge      ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
+               : w == scene::Wrap::MirroredRepeat ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
+                                                  : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    };
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = filter(s.mag);
+    si.minFilter = filter(s.min);
+    si.mipmapMode = s.mip == scene::MipFilter::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    si.addressModeU = address(s.wrapS);
+    si.addressModeV = address(s.wrapT);
+    si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    si.maxLod = s.mip == scene::MipFilter::None ? 0.0f : VK_LOD_CLAMP_NONE;  // no mipmap mode: the base level only
+    si.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    return si;
+}
+
 }  // namespace
 
 GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene)
-    : uploads_(alloc), items_(scene::drawItems(scene)) {
+    : alloc_(alloc), uploads_(alloc), items_(scene::drawItems(scene)) {
+    scene::Image white;
+    white.name = "white";
+    white.width = white.height = 1;
+    white.rgba = {255, 255, 255, 255};
+    addImage(white);
+    textureFor(0, scene::Sampler{});  // textures_[0]
+    const float zero[2] = {0.0f, 0.0f};
+    noTexcoords_ = vk::Buffer(alloc, sizeof(zero), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "no_texcoords");
+    noTexcoords_.upload(zero, sizeof(zero));
+    for (const auto& image : scene.images) addImage(image);
     for (const auto& m : scene.meshes) addMesh(m);
     buildMaskProxies(scene);
+}
+
+GpuScene::~GpuScene() {
+    for (auto& image : images_) alloc_.destroyImage(image);
+}
+
+void GpuScene::addImage(const scene::Image& image) {
+    const MipChain chain = buildSrgbMipChain(image.rgba.data(), image.width, image.height);
+    // A texture larger than the device allows starts at the first level that fits.
+    const uint32_t limit = alloc_.context().info().limits.maxImageDimension2D;
+    size_t first = 0;
+    while (first + 1 < chain.levels.size() && std::max(chain.levels[first].width, chain.levels[first].height) > limit)
+        ++first;
+    const MipLevel& top = chain.levels[first];
+    const auto levels = uint32_t(chain.levels.size() - first);
+    const std::string name = "texture." + (image.name.empty() ? std::to_string(images_.size()) : image.name);
+    graph::PhysicalImage gpu =
+        alloc_.createSampledImage(VK_FORMAT_R8G8B8A8_SRGB, top.width, top.height, levels,
+                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, name);
+    std::vector<VkBufferImageCopy> regions;
+    for (uint32_t l = 0; l < levels; ++l) {
+        const MipLevel& level = chain.levels[first + l];
+        VkBufferImageCopy r{};
+        r.bufferOffset = level.offset - top.offset;
+        r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+        r.imageExtent = {level.width, level.height, 1};
+        regions.push_back(r);
+    }
+    uploads_.uploadImage(chain.texels.data() + top.offset, chain.texels.size() - top.offset, gpu.image, levels,
+                         std::move(regions), name);
+    images_.push_back(gpu);
+}
+
+uint32_t GpuScene::textureFor(uint32_t image, const scene::Sampler& desc) {
+    size_t sampler = 0;
+    while (sampler < samplers_.size() && !(samplers_[sampler].first == desc)) ++sampler;
+    if (sampler == samplers_.size()) samplers_.emplace_back(desc, vk::Sampler(alloc_.context(), samplerInfo(desc)));
+    for (size_t t = 0; t < textureKeys_.size(); ++t)
+        if (textureKeys_[t] == std::pair<uint32_t, size_t>(image, sampler)) return uint32_t(t);
+    textureKeys_.emplace_back(image, sampler);
+    textures_.push_back({images_[image].view, samplers_[sampler].second.handle()});
+    return uint32_t(textures_.size() - 1);
 }
 
 void GpuScene::addMesh(const scene::Mesh& m) {
     GpuMesh g;
     g.baseColor = m.baseColor;
+    if (m.alphaMode == scene::AlphaMode::Mask) g.alphaCutoff = m.alphaCutoff;
+    if (g.masked()) ++maskedMeshes_;
+    if (m.baseColorTexture && !m.positions.empty() && !m.indices.empty()) {
+        const scene::TextureRef& ref = *m.baseColorTexture;
+        const uint32_t image = ref.image + 1;  // images_[0] is the white image
+        if (image >= images_.size())
+            throw Error(ErrorKind::Runtime, "GpuScene: mesh '" + m.name + "' refers to image " +
+                                                std::to_string(ref.image) + ", which its scene does not have");
+        std::vector<glm::vec2> uv(m.positions.size(), glm::vec2(0.0f));
+        const std::vector<glm::vec2>& set = m.texcoords[ref.texCoord];
+        for (size_t i = 0; i < uv.size() && i < set.size(); ++i)
+            uv[i] = glm::vec2(ref.uvTransform * glm::vec3(set[i], 1.0f));
+        g.texcoords = uploads_.upload(uv.data(), uv.size() * sizeof(glm::vec2), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      (m.name.empty() ? "mesh" : m.name) + ".texcoords");
+        g.texture = textureFor(image, ref.sampler);
+    }
     g.closed = m.closed;
     g.boundsMin = m.boundsMin;
     g.boundsMax = m.boundsMax;

@@ -15,11 +15,24 @@ vk::Buffer StagedUploads::upload(const void* data, VkDeviceSize size, VkBufferUs
     return dst;
 }
 
-std::vector<BufferCopy> StagedUploads::take(uint64_t frameNumber) {
-    std::vector<BufferCopy> copies;
-    copies.reserve(pending_.size());
+void StagedUploads::uploadImage(const void* data, VkDeviceSize size, VkImage dst, uint32_t mipLevels,
+                                std::vector<VkBufferImageCopy> regions, const std::string& name) {
+    Staged s;
+    s.staging = vk::Buffer(alloc_, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, name + ".staging");
+    s.staging.upload(data, size);
+    s.image = dst;
+    s.mipLevels = mipLevels;
+    s.regions = std::move(regions);
+    pending_.push_back(std::move(s));
+}
+
+UploadBatch StagedUploads::take(uint64_t frameNumber) {
+    UploadBatch copies;
     for (auto& s : pending_) {
-        copies.push_back({s.staging.handle(), s.dst, s.staging.size()});
+        if (s.image)
+            copies.images.push_back({s.staging.handle(), s.image, s.mipLevels, s.regions});
+        else
+            copies.buffers.push_back({s.staging.handle(), s.dst, s.staging.size()});
         s.frame = frameNumber;
         inFlight_.push_back(std::move(s));
     }

@@ -1,4 +1,4 @@
-// Uploads into device-local buffers through host-visible staging buffers, recorded by the next frame
+// Uploads into device-local buffers and images through host-visible staging buffers, recorded by the next frame
 // (passes/upload_pass.h) so the owned-device tools and a host engine, which owns the queue, take the
 // same path: on a discrete GPU the meshes the passes read every frame then live in video memory.
 // A staging buffer lives until the frame that copied from it can no longer be in flight.
@@ -18,15 +18,33 @@ struct BufferCopy {
     VkDeviceSize size = 0;
 };
 
+// A staged image upload: every mip level's texels, packed one after another in `src`.
+struct ImageCopy {
+    VkBuffer src = VK_NULL_HANDLE;
+    VkImage dst = VK_NULL_HANDLE;
+    uint32_t mipLevels = 1;
+    std::vector<VkBufferImageCopy> regions;  // one per level
+};
+
+// What one frame's upload pass records.
+struct UploadBatch {
+    std::vector<BufferCopy> buffers;
+    std::vector<ImageCopy> images;  // left SHADER_READ_ONLY_OPTIMAL for fragment and vertex shaders
+};
+
 class StagedUploads {
 public:
     explicit StagedUploads(vk::ResourceAllocator& alloc) : alloc_(alloc) {}
     // A device-local buffer of `usage` that will hold `data` once the next frame's upload pass ran.
     vk::Buffer upload(const void* data, VkDeviceSize size, VkBufferUsageFlags usage, const std::string& name);
+    // `data` (all mip levels, `regions` saying where each one is) into the colour image `dst`, which is
+    // in UNDEFINED layout until the next frame's upload pass.
+    void uploadImage(const void* data, VkDeviceSize size, VkImage dst, uint32_t mipLevels,
+                     std::vector<VkBufferImageCopy> regions, const std::string& name);
     bool pending() const { return !pending_.empty(); }
     // The copies for frame `frameNumber` to record; their staging buffers stay alive until retire()
     // learns that frame is done.
-    std::vector<BufferCopy> take(uint64_t frameNumber);
+    UploadBatch take(uint64_t frameNumber);
     // Frame `frameNumber` is about to be recorded, so (frames-in-flight discipline) every frame up to
     // frameNumber - framesInFlight has finished: their staging buffers are freed.
     void retire(uint64_t frameNumber, uint32_t framesInFlight);
@@ -36,6 +54,9 @@ private:
     struct Staged {
         vk::Buffer staging;
         VkBuffer dst = VK_NULL_HANDLE;
+        VkImage image = VK_NULL_HANDLE;  // an image upload instead of a buffer copy
+        uint32_t mipLevels = 1;
+        std::vector<VkBufferImageCopy> regions;
         uint64_t frame = 0;  // the frame that copies it (in flight)
     };
     vk::ResourceAllocator& alloc_;

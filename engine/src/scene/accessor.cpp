@@ -159,6 +159,42 @@ std::vector<glm::vec4> readFloats(const tinygltf::Model& model, int accessor, co
     return out;
 }
 
+std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessor, size_t vertexCount,
+                                     const std::string& file, const std::string& use) {
+    const AccessorLayout l = accessorLayout(model, accessor, file);
+    const bool isFloat = l.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && !l.normalized;
+    const bool isUnorm = l.normalized && (l.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                          l.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if (l.type != TINYGLTF_TYPE_VEC2 || !(isFloat || isUnorm))
+        failInput(file, element(accessor, use),
+                  fmt::format("expected VEC2 of float or normalized unsigned byte/short, got componentType {} {}{}",
+                              l.componentType, typeName(l.type), l.normalized ? " normalized" : ""));
+    if (l.count != vertexCount)
+        failInput(file, element(accessor, use),
+                  fmt::format("count {} differs from the POSITION count {}", l.count, vertexCount));
+    std::vector<glm::vec2> out(l.count, glm::vec2(0.0f));
+    if (!l.data) return out;
+    for (size_t i = 0; i < l.count; ++i) {
+        const unsigned char* p = l.data + i * l.stride;
+        for (size_t c = 0; c < 2; ++c) {
+            float v = 0.0f;
+            if (isFloat) {
+                std::memcpy(&v, p + 4 * c, 4);  // memcpy: may be unaligned
+                if (!std::isfinite(v))
+                    failInput(file, element(accessor, use), fmt::format("element {} is not finite", i));
+            } else if (l.componentSize == 1) {
+                v = float(p[c]) / 255.0f;
+            } else {
+                uint16_t u = 0;
+                std::memcpy(&u, p + 2 * c, 2);
+                v = float(u) / 65535.0f;
+            }
+            out[i][int(c)] = v;
+        }
+    }
+    return out;
+}
+
 std::vector<uint32_t> readIndices(const tinygltf::Model& model, int accessor, size_t vertexCount,
                                   const std::string& file, const std::string& use) {
     const AccessorLayout l = accessorLayout(model, accessor, file);

@@ -42,6 +42,11 @@ void requireFloat(const tinygltf::Model& model, int accessor, int type, const st
 std::vector<glm::vec4> readFloats(const tinygltf::Model& model, int accessor, const std::string& file,
                                   const std::string& use);
 
+// TEXCOORD_n accessor (spec 3.7.2.1): VEC2 of float, or of normalized unsigned byte / short (mapped to
+// [0, 1]), with `vertexCount` elements. Throws on any other layout or count, and on NaN/Inf.
+std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessor, size_t vertexCount,
+                                     const std::string& file, const std::string& use);
+
 // Index accessor: SCALAR u8/u16/u32, not normalized. Throws on an index >= vertexCount.
 std::vector<uint32_t> readIndices(const tinygltf::Model& model, int accessor, size_t vertexCount,
                                   const std::string& file, const std::string& use);

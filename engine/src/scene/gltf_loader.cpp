@@ -15,6 +15,7 @@
 #include "scene/defaults.h"
 #include "scene/diagnostics.h"
 #include "scene/gltf_container.h"
+#include "scene/materials.h"
 #include "scene/medium_extras.h"
 #include "scene/validate.h"
 
@@ -22,11 +23,6 @@ namespace tavs::scene {
 namespace {
 
 using nlohmann::json;
-
-// Textures are not used: skip decoding images (and do not depend on tinygltf's stb_image build).
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true;
-}
 
 std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& file,
                                 const std::string& use) {
@@ -69,7 +65,8 @@ std::vector<glm::vec3> generateNormals(const std::vector<glm::vec3>& pos, const 
     return out;
 }
 
-Mesh loadPrimitive(const tinygltf::Model& model, size_t mi, size_t pi, const std::string& file) {
+Mesh loadPrimitive(const tinygltf::Model& model, size_t mi, size_t pi, const std::string& file,
+                   MaterialLoader& materials) {
     const tinygltf::Mesh& gm = model.meshes[mi];
     const tinygltf::Primitive& prim = gm.primitives[pi];
     const std::string name = fmt::format("meshes[{}].primitives[{}]", mi, pi);
@@ -90,11 +87,7 @@ Mesh loadPrimitive(const tinygltf::Model& model, size_t mi, size_t pi, const std
     } else {
         mesh.normals = generateNormals(mesh.positions, mesh.indices);
     }
-    if (prim.material >= 0) {
-        const std::vector<double>& c =
-            model.materials[static_cast<size_t>(prim.material)].pbrMetallicRoughness.baseColorFactor;
-        mesh.baseColor = glm::vec4(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
-    }
+    materials.apply(model, prim, mesh, name);
     buildAdjacency(mesh);
     return mesh;
 }
@@ -225,7 +218,8 @@ int nodeLight(const tinygltf::Node& node) {
     return it->second.Get("light").GetNumberAsInt();  // shape validated by validateModel
 }
 
-Scene buildScene(const tinygltf::Model& model, const json& root, const std::string& file, int sceneIndex) {
+Scene buildScene(const tinygltf::Model& model, const json& root, const std::string& file, int sceneIndex,
+                 MaterialLoader& materials) {
     Scene scene;
     scene.sourcePath = file;
 
@@ -233,8 +227,9 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
     for (size_t mi = 0; mi < model.meshes.size(); ++mi)
         for (size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi) {
             meshMap[mi].push_back(static_cast<uint32_t>(scene.meshes.size()));
-            scene.meshes.push_back(loadPrimitive(model, mi, pi, file));
+            scene.meshes.push_back(loadPrimitive(model, mi, pi, file, materials));
         }
+    scene.images = materials.takeImages();
 
     for (const tinygltf::Node& gn : model.nodes) {
         scene.nodes.push_back(loadNode(gn));
@@ -295,23 +290,26 @@ Scene loadSource(const GltfSource& src) {
 
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(skipImage, nullptr);
+    // Images are decoded by MaterialLoader (OpenImageIO), not by tinygltf's stb_image build.
+    MaterialLoader materials(root, src);
+    gltf.SetImageLoader(MaterialLoader::imageLoader(), &materials);
     std::string err, warn;
     const bool ok = src.binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, src.bytes.data(),
                                                            static_cast<unsigned int>(src.bytes.size()), src.baseDir)
                                : gltf.LoadASCIIFromString(&model, &err, &warn, src.json.data(),
                                                           static_cast<unsigned int>(src.json.size()), src.baseDir);
-    // Warnings (e.g. a missing texture image) do not matter to us; errors do, even with ok == true.
+    // Warnings (e.g. a missing image file) are reported where the image is used; errors matter even
+    // with ok == true.
     if (!ok || !err.empty())
         failInput(path, "tinygltf",
-                  err.empty() ? "failed to parse, without detail (the failing part is one tavs does not "
-                                "interpret: skins, images, textures or samplers)"
+                  err.empty() ? "failed to parse, without detail (the failing part is one tavs leaves to tinygltf: "
+                                "skins, or the images' sources)"
                               : err);
 
     const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);
     validateModel(model, src, sceneIndex);
 
-    Scene scene = buildScene(model, root, path, sceneIndex);
+    Scene scene = buildScene(model, root, path, sceneIndex, materials);
     applyDefaults(scene);
     return scene;
 }

@@ -2,6 +2,7 @@
 // homogeneous participating medium, and animations that move some nodes. Loaded from glTF 2.0
 // (gltf_loader.h) or built in code (tests, the host API). All quantities are in scene units.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +12,41 @@
 #include <glm/gtc/quaternion.hpp>
 
 namespace tavs::scene {
+
+// glTF material alphaMode (spec 3.9.4): MASK discards fragments whose alpha is below the cutoff (in
+// the surface and shadow-map passes); BLEND renders as OPAQUE (tavs does not blend surfaces).
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// glTF sampler (spec 3.8.4 "Samplers"). Filters left undefined by the file are linear with linear
+// mipmaps (trilinear); a minification filter without a mipmap mode samples the base level only.
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class Filter { Nearest, Linear };
+enum class MipFilter { None, Nearest, Linear };
+struct Sampler {
+    Filter mag = Filter::Linear;
+    Filter min = Filter::Linear;
+    MipFilter mip = MipFilter::Linear;
+    Wrap wrapS = Wrap::Repeat;
+    Wrap wrapT = Wrap::Repeat;
+    friend bool operator==(const Sampler&, const Sampler&) = default;
+};
+
+// A decoded glTF image: 8-bit RGBA, row 0 is the top row (texture coordinate v = 0), colour
+// sRGB-encoded as base-colour textures are (spec 3.9.2), alpha linear.
+struct Image {
+    std::string name;
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // width * height * 4
+};
+
+// A material's base-colour texture: which image, how it is sampled, which texture coordinate set
+// it reads and the KHR_texture_transform that maps that set to image coordinates.
+struct TextureRef {
+    uint32_t image = 0;  // index into Scene::images
+    Sampler sampler;
+    uint32_t texCoord = 0;        // TEXCOORD_<texCoord> (0 or 1)
+    glm::mat3 uvTransform{1.0f};  // uv' = (uvTransform * vec3(uv, 1)).xy (identity without the extension)
+};
 
 // One glTF mesh primitive (triangles only), in the local space of the node that references it.
 struct Mesh {
@@ -26,6 +62,11 @@ struct Mesh {
     bool closed = false;  // every edge has exactly two triangles (a closed 2-manifold)
     glm::vec4 baseColor{1.0f};
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local-space AABB of positions
+    // TEXCOORD_0 and TEXCOORD_1, one per position each (empty when the primitive has none).
+    std::array<std::vector<glm::vec2>, 2> texcoords;
+    std::optional<TextureRef> baseColorTexture;  // multiplies baseColor; its texCoord set is present
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;  // AlphaMode::Mask: fragments with alpha < alphaCutoff are discarded
 };
 
 struct Trs {
@@ -98,6 +139,7 @@ struct Medium {
 struct Scene {
     std::string sourcePath;
     std::vector<Mesh> meshes;
+    std::vector<Image> images;  // the images the meshes' base-colour textures use
     std::vector<Node> nodes;
     std::vector<uint32_t> roots;
     std::vector<Animation> animations;

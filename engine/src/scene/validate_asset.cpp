@@ -17,7 +17,7 @@ namespace {
 using nlohmann::json;
 
 // The extensions tavs implements; any other one in extensionsRequired refuses the file.
-constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual"};
+constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_texture_transform"};
 
 struct Version {
     uint32_t major = 0;

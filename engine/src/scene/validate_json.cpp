@@ -3,6 +3,7 @@
 #include <climits>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
@@ -192,6 +193,7 @@ private:
     void checkAnimations() const;
     void checkLights() const;
     void checkMaterials() const;
+    void checkTextures() const;
     void checkIgnoredReferences() const;
     void checkNames() const;
 
@@ -336,14 +338,74 @@ void JsonChecker::checkAccessors() const {
     }
 }
 
+// What tavs renders of a material: base colour factor and texture (with KHR_texture_transform), alpha mode
+// and cutoff. tavs reads TEXCOORD_0 and TEXCOORD_1, so a base-colour texture on another set is refused.
 void JsonChecker::checkMaterials() const {
     const json* materials = objectArray(root_, "materials", "");
     if (!materials) return;
     for (size_t i = 0; i < materials->size(); ++i) {
+        const json& m = (*materials)[i];
         const std::string path = idx("materials", i);
-        if (const json* pbr = object((*materials)[i], "pbrMetallicRoughness", path))
-            numberArray(*pbr, "baseColorFactor", dot(path, "pbrMetallicRoughness"), 4);
+        if (const std::string* mode = string(m, "alphaMode", path, false))
+            if (*mode != "OPAQUE" && *mode != "MASK" && *mode != "BLEND")
+                fail(dot(path, "alphaMode"), fmt::format("'{}' is not OPAQUE, MASK or BLEND", *mode));
+        number(m, "alphaCutoff", path, false);
+        if (const json* c = find(m, "alphaCutoff"); c && !(c->get<double>() >= 0.0))
+            fail(dot(path, "alphaCutoff"), fmt::format("must be at least 0, got {}", c->dump()));
+        const json* pbr = object(m, "pbrMetallicRoughness", path);
+        if (!pbr) continue;
+        const std::string ppath = dot(path, "pbrMetallicRoughness");
+        numberArray(*pbr, "baseColorFactor", ppath, 4);
+        const json* info = object(*pbr, "baseColorTexture", ppath);
+        if (!info) continue;
+        const std::string ipath = dot(ppath, "baseColorTexture");
+        auto texCoordSet = [&](const json& owner, const std::string& ownerPath) {
+            if (find(owner, "texCoord") && unsignedInt(owner, "texCoord", ownerPath, false) > 1)
+                fail(dot(ownerPath, "texCoord"), fmt::format("TEXCOORD_{}: tavs reads TEXCOORD_0 and TEXCOORD_1 only",
+                                                             owner.at("texCoord").dump()));
+        };
+        texCoordSet(*info, ipath);
+        const json* ext = object(*info, "extensions", ipath);
+        const json* tt = ext ? object(*ext, "KHR_texture_transform", dot(ipath, "extensions")) : nullptr;
+        if (!tt) continue;
+        const std::string tpath = dot(dot(ipath, "extensions"), "KHR_texture_transform");
+        numberArray(*tt, "offset", tpath, 2);
+        number(*tt, "rotation", tpath, false);
+        numberArray(*tt, "scale", tpath, 2);
+        texCoordSet(*tt, tpath);
     }
+}
+
+// Samplers' filter and wrap enums (spec 5.26), and images' source: exactly one of uri and bufferView, a
+// bufferView image with its mimeType, and only the image types glTF 2.0 defines.
+void JsonChecker::checkTextures() const {
+    if (const json* samplers = objectArray(root_, "samplers", ""))
+        for (size_t i = 0; i < samplers->size(); ++i) {
+            const json& s = (*samplers)[i];
+            const std::string path = idx("samplers", i);
+            auto oneOf = [&](const char* key, std::initializer_list<uint64_t> allowed) {
+                if (!find(s, key)) return;
+                const uint64_t v = unsignedInt(s, key, path, false);
+                for (uint64_t a : allowed)
+                    if (v == a) return;
+                fail(dot(path, key), fmt::format("{} is not a glTF {} value", v, key));
+            };
+            oneOf("magFilter", {9728, 9729});
+            oneOf("minFilter", {9728, 9729, 9984, 9985, 9986, 9987});
+            oneOf("wrapS", {33071, 33648, 10497});
+            oneOf("wrapT", {33071, 33648, 10497});
+        }
+    if (const json* images = objectArray(root_, "images", ""))
+        for (size_t i = 0; i < images->size(); ++i) {
+            const json& im = (*images)[i];
+            const std::string path = idx("images", i);
+            const bool hasUri = find(im, "uri") != nullptr, hasView = find(im, "bufferView") != nullptr;
+            if (hasUri == hasView) fail(path, "an image has exactly one of uri and bufferView");
+            const std::string* mime = string(im, "mimeType", path, false);
+            if (hasView && !mime) fail(dot(path, "mimeType"), "required with bufferView");
+            if (mime && *mime != "image/png" && *mime != "image/jpeg")
+                fail(dot(path, "mimeType"), fmt::format("'{}' is not image/png or image/jpeg", *mime));
+        }
 }
 
 // Properties tavs does not render (textures, images, samplers, skins, texture references of
@@ -572,6 +634,7 @@ void JsonChecker::run() {
     checkBuffers();
     checkAccessors();
     checkMaterials();
+    checkTextures();
     checkMeshes();
     checkCameras();
     checkNodes();

@@ -111,7 +111,8 @@ private:
                                       m_.accessors[static_cast<size_t>(nrm->second)].count, vertexCount));
             readFloats(m_, nrm->second, file_, use);
         }
-        // Other attributes (TEXCOORD_n, ...) are unused; their byte ranges were checked with all accessors.
+        // TEXCOORD_0/1 are read and checked by MaterialLoader; other attributes are unused.
+        // Their byte ranges were checked with all accessors.
 
         size_t elementCount = vertexCount;
         if (p.indices >= 0) {

@@ -244,6 +244,10 @@ Sampler::Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode addre
     TAVS_VK(ctx.fn().vkCreateSampler(ctx.device(), &si, ctx.allocator(), &sampler_));
 }
 
+Sampler::Sampler(const Context& ctx, const VkSamplerCreateInfo& info) : ctx_(&ctx) {
+    TAVS_VK(ctx.fn().vkCreateSampler(ctx.device(), &info, ctx.allocator(), &sampler_));
+}
+
 Sampler::~Sampler() {
     if (ctx_ && sampler_) ctx_->fn().vkDestroySampler(ctx_->device(), sampler_, ctx_->allocator());
 }

@@ -109,6 +109,7 @@ public:
     // lit), or with reversedZ GREATER_OR_EQUAL with a black border (depth 0, the far plane of such maps).
     Sampler(const Context& ctx, VkFilter filter, VkSamplerAddressMode address, bool compare = false,
             bool reversedZ = false);
+    Sampler(const Context& ctx, const VkSamplerCreateInfo& info);
     ~Sampler();
     Sampler(Sampler&& o) noexcept { *this = std::move(o); }
     Sampler& operator=(Sampler&& o) noexcept;

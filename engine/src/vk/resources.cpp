@@ -8,12 +8,12 @@
 namespace tavs::vk {
 
 VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImageAspectFlags aspect,
-                                          const std::string& name) {
+                                          const std::string& name, uint32_t mipLevels) {
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format;
-    vi.subresourceRange = {aspect, 0, 1, 0, 1};
+    vi.subresourceRange = {aspect, 0, mipLevels, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
     TAVS_VK(ctx_.fn().vkCreateImageView(ctx_.device(), &vi, ctx_.allocator(), &view));
     ctx_.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view), name);
@@ -22,6 +22,17 @@ VkImageView ResourceAllocator::createView(VkImage image, VkFormat format, VkImag
 
 graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
                                                     const std::string& name) {
+    return create(desc, 1, usage, name);
+}
+
+graph::PhysicalImage ResourceAllocator::createSampledImage(VkFormat format, uint32_t width, uint32_t height,
+                                                           uint32_t mipLevels, VkImageUsageFlags usage,
+                                                           const std::string& name) {
+    return create({format, width, height}, mipLevels, usage, name);
+}
+
+graph::PhysicalImage ResourceAllocator::create(const graph::ImageDesc& desc, uint32_t mipLevels,
+                                               VkImageUsageFlags usage, const std::string& name) {
     if (desc.width == 0 || desc.height == 0 || desc.format == VK_FORMAT_UNDEFINED)
         throw Error(ErrorKind::Runtime, "image '" + name + "': empty extent or undefined format");
     const auto& d = ctx_.fn();
@@ -29,7 +40,7 @@ graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc
     ci.imageType = VK_IMAGE_TYPE_2D;
     ci.format = desc.format;
     ci.extent = {desc.width, desc.height, 1};
-    ci.mipLevels = 1;
+    ci.mipLevels = mipLevels;
     ci.arrayLayers = 1;
     ci.samples = VK_SAMPLE_COUNT_1_BIT;
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -47,7 +58,7 @@ graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc
     img.allocation = a;
     TAVS_VK(d.vkBindImageMemory(ctx_.device(), img.image, a->memory, a->offset));
     VkImageAspectFlags aspect = graph::aspectOf(desc.format);
-    img.view = createView(img.image, desc.format, aspect, name);
+    img.view = createView(img.image, desc.format, aspect, name, mipLevels);
     if (aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
         img.depthView = createView(img.image, desc.format, VK_IMAGE_ASPECT_DEPTH_BIT, name + ".depth");
     if (aspect & VK_IMAGE_ASPECT_STENCIL_BIT)

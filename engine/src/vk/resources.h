@@ -16,6 +16,10 @@ public:
     graph::PhysicalImage createImage(const graph::ImageDesc& desc, VkImageUsageFlags usage,
                                      const std::string& name) override;
     void destroyImage(graph::PhysicalImage& image) override;
+    // A sampled colour image with `mipLevels` levels (its view covers them all), device-local; freed
+    // with destroyImage.
+    graph::PhysicalImage createSampledImage(VkFormat format, uint32_t width, uint32_t height, uint32_t mipLevels,
+                                            VkImageUsageFlags usage, const std::string& name);
     graph::PhysicalBuffer createBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage, bool hostVisible,
                                        const std::string& name) override;
     void destroyBuffer(graph::PhysicalBuffer& buffer) override;
@@ -24,7 +28,10 @@ public:
     size_t liveBuffers() const { return liveBuffers_; }
 
 private:
-    VkImageView createView(VkImage image, VkFormat format, VkImageAspectFlags aspect, const std::string& name);
+    VkImageView createView(VkImage image, VkFormat format, VkImageAspectFlags aspect, const std::string& name,
+                           uint32_t mipLevels = 1);
+    graph::PhysicalImage create(const graph::ImageDesc& desc, uint32_t mipLevels, VkImageUsageFlags usage,
+                                const std::string& name);
     const Context& ctx_;
     MemoryAllocator& memory_;
     size_t liveImages_ = 0, liveBuffers_ = 0;
