@@ -47,7 +47,7 @@ struct Wall {
 
 // The wall z = 0, x, y in [-1, 1], seen head-on from z = 3; TEXCOORD_0 maps (x, y) = (-1, 1) (top left)
 // to uv (0, 0) and (1, -1) to (1, 1) (glTF: v runs down the image).
-Wall texturedWall(const glm::mat3& uvTransform, bool masked) {
+Wall texturedWall(const glm::mat3& uvTransform, bool masked, float distance = 3.0f) {
     Wall w;
     scene::Scene& s = w.scene;
     scene::Mesh m = wallMesh("wall", -1, 1, -1, 1, 0, glm::vec3(kFactor));
@@ -60,7 +60,7 @@ Wall texturedWall(const glm::mat3& uvTransform, bool masked) {
     if (masked) m.alphaMode = scene::AlphaMode::Mask;
     s.images.push_back(checker(masked));
     addMesh(s, std::move(m));
-    s.camera.cameraToWorld = lookAtCameraToWorld({0, 0, 3}, {0, 0, 0});
+    s.camera.cameraToWorld = lookAtCameraToWorld({0, 0, distance}, {0, 0, 0});
     s.camera.yfov = 0.6f;
     s.camera.zfar = 50.0f;
     s.light.intensity = 0.0f;  // ambient only
@@ -162,6 +162,38 @@ TEST_F(TextureSurface, AlphaMaskDiscardsHoles) {
     EXPECT_EQ(c.bad, 0u);
     EXPECT_GT(c.textured, size_t(kSize) * kSize / 6);
     EXPECT_GT(c.holes, size_t(kSize) * kSize / 6);
+}
+
+// Minification through the mip chain: a 64 x 64 checker of single black and white texels seen from
+// afar (about 6 texels per pixel) with trilinear filtering. Every level from 1 on is uniform, the
+// linear-light average 0.5 (sRGB 188); the base level alone would alias to black or white per pixel,
+// and averaging the sRGB codes instead would give linear 0.21.
+TEST_F(TextureSurface, MipmapsAverageLinearLight) {
+    Wall w = texturedWall(glm::mat3(1.0f), false, 30.0f);
+    scene::Image& im = w.scene.images[0];
+    im.width = im.height = 64;
+    im.rgba.clear();
+    for (uint32_t j = 0; j < 64; ++j)
+        for (uint32_t i = 0; i < 64; ++i) {
+            const uint8_t v = (i + j) % 2 ? 255 : 0;
+            im.rgba.insert(im.rgba.end(), {v, v, v, 255});
+        }
+    w.scene.meshes[0].baseColorTexture->sampler = scene::Sampler{};  // trilinear
+    w.scene.meshes[0].baseColor = glm::vec4(1.0f);
+    const RenderResult r = renderScene(w.scene, ambientOnly());
+    // The wall spans 2 / (2 tan(0.3) 30) of the image: ~10 pixels around the centre; test the inner 6 x 6.
+    const double expected = srgbToLinear(188.0 / 255.0);
+    size_t tested = 0;
+    double worst = 0.0;
+    for (uint32_t y = kSize / 2 - 3; y < kSize / 2 + 3; ++y)
+        for (uint32_t x = kSize / 2 - 3; x < kSize / 2 + 3; ++x)
+            for (int ch = 0; ch < 3; ++ch) {
+                worst =
+                    std::max(worst, std::abs(double(r.surface[4 * (size_t(y) * kSize + x) + size_t(ch)]) - expected));
+                ++tested;
+            }
+    std::printf("mipmapped wall: %zu values, worst |error| %.3g against %.4f\n", tested, worst, expected);
+    EXPECT_LT(worst, 1e-2);
 }
 
 }  // namespace
