@@ -89,6 +89,9 @@ GpuScene::~GpuScene() {
 }
 
 void GpuScene::addImage(const scene::Image& image) {
+    if (image.width == 0 || image.height == 0 || image.rgba.size() != size_t(image.width) * image.height * 4)
+        throw Error(ErrorKind::Runtime, "GpuScene: image '" + image.name + "' is empty or its texels do not match " +
+                                            std::to_string(image.width) + " x " + std::to_string(image.height));
     const MipChain chain = buildSrgbMipChain(image.rgba.data(), image.width, image.height);
     // A texture larger than the device allows starts at the first level that fits.
     const uint32_t limit = alloc_.context().info().limits.maxImageDimension2D;
