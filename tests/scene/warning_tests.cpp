@@ -129,12 +129,6 @@ TEST(SceneWarnings, MaterialExtension) {
                      "KHR_materials_emissive_strength ignored: materials render with baseColorFactor only");
 }
 
-TEST(SceneWarnings, BaseColorTexture) {
-    json m = material();
-    m["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
-    expectOneWarning(withMaterial(m), "materials[0].pbrMetallicRoughness.baseColorTexture", "baseColorTexture ignored");
-}
-
 TEST(SceneWarnings, OtherTextures) {
     const Scene s =
         loadScene(withMaterial(material({{"normalTexture", {{"index", 0}}}, {"occlusionTexture", {{"index", 0}}}}))
@@ -142,25 +136,6 @@ TEST(SceneWarnings, OtherTextures) {
     ASSERT_EQ(s.warnings.size(), 2u);
     EXPECT_EQ(s.warnings[0].element, "materials[0].normalTexture");
     EXPECT_EQ(s.warnings[1].element, "materials[0].occlusionTexture");
-}
-
-TEST(SceneWarnings, TextureTransform) {
-    json m = material();
-    m["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0},
-                                                     {"extensions", {{"KHR_texture_transform", {{"scale", {2, 2}}}}}}};
-    GltfBuilder b = withMaterial(m);
-    b.j["extensionsUsed"] = {"KHR_texture_transform"};
-    const Scene s = loadScene(b.write(testDir(), "tt.gltf"));
-    ASSERT_EQ(s.warnings.size(), 2u);  // the transform, and the texture it transforms
-    EXPECT_EQ(s.warnings[0].element,
-              "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform");
-    EXPECT_NE(s.warnings[0].message.find("KHR_texture_transform ignored"), std::string::npos);
-    EXPECT_EQ(s.warnings[1].element, "materials[0].pbrMetallicRoughness.baseColorTexture");
-}
-
-TEST(SceneWarnings, AlphaModeMask) {
-    expectOneWarning(withMaterial(material({{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}})), "materials[0].alphaMode",
-                     "MASK ignored: renders opaque");
 }
 
 TEST(SceneWarnings, AlphaModeBlend) {
@@ -235,7 +210,7 @@ TEST(SceneWarnings, TextureIndexMinusOne) {
 
 TEST(SceneWarnings, OneMessageForManyElementsIsOneLine) {
     GltfBuilder b = quadScene();
-    for (int i = 0; i < 3; ++i) b.j["materials"].push_back(material({{"alphaMode", "MASK"}}));
+    for (int i = 0; i < 3; ++i) b.j["materials"].push_back(material({{"alphaMode", "BLEND"}}));
     const Scene s = loadScene(b.write(testDir(), "many.gltf"));
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0].element, "materials[0].alphaMode");

@@ -11,7 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual"};
+constexpr const char* kSupportedExtensions[] = {"KHR_lights_punctual", "KHR_texture_transform"};
 
 std::string idx(const std::string& base, size_t i) { return fmt::format("{}[{}]", base, i); }
 std::string dot(const std::string& base, const std::string& key) { return base.empty() ? key : base + "." + key; }
@@ -71,7 +71,6 @@ private:
     static std::string extensionMessage(const std::string& name) {
         if (name.rfind("KHR_materials_", 0) == 0)
             return fmt::format("{} ignored: materials render with baseColorFactor only", name);
-        if (name == "KHR_texture_transform") return fmt::format("{} ignored: textures are not rendered", name);
         return fmt::format("extension {} is not supported; ignored", name);
     }
 
@@ -86,8 +85,9 @@ private:
         }
     }
 
-    // A texture reference: one warning, for a reference that names no texture or for the texture itself.
-    void texture(const json& owner, const char* key, const std::string& path) {
+    // A texture reference: one warning, for a reference that names no texture (it is ignored), or for a
+    // texture in a slot tavs does not render (every slot but baseColorTexture).
+    void texture(const json& owner, const char* key, const std::string& path, bool rendered = false) {
         const json* info = find(owner, key);
         if (!info) return;
         const std::string where = dot(path, key);
@@ -98,10 +98,7 @@ private:
                                                    index.dump(), textures));
             return;
         }
-        if (std::string(key) == "baseColorTexture")
-            out_.add(where, "baseColorTexture ignored: textures are not rendered (the base colour is baseColorFactor)");
-        else
-            out_.add(where, fmt::format("{} ignored: textures are not rendered", key));
+        if (!rendered) out_.add(where, fmt::format("{} ignored: only the base colour texture is rendered", key));
     }
 
     void materials() {
@@ -112,11 +109,11 @@ private:
             const std::string path = idx("materials", i);
             if (const json* pbr = find(m, "pbrMetallicRoughness")) {
                 const std::string ppath = dot(path, "pbrMetallicRoughness");
-                texture(*pbr, "baseColorTexture", ppath);
+                texture(*pbr, "baseColorTexture", ppath, /*rendered*/ true);
                 texture(*pbr, "metallicRoughnessTexture", ppath);
             }
             for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) texture(m, key, path);
-            if (const json* mode = find(m, "alphaMode"); mode && mode->is_string() && *mode != "OPAQUE")
+            if (const json* mode = find(m, "alphaMode"); mode && mode->is_string() && *mode == "BLEND")
                 out_.add(dot(path, "alphaMode"),
                          fmt::format("{} ignored: renders opaque", mode->get_ref<const std::string&>()));
             if (const json* e = find(m, "emissiveFactor"); e && e->is_array()) {

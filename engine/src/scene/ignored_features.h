@@ -1,6 +1,6 @@
 // What a glTF file holds that tavs does not render, found on the raw JSON after validation (validate.h)
-// proved its shape: unsupported extensions, material features beyond baseColorFactor (textures,
-// alphaMode, emission, KHR_materials_*), vertex colours, morph targets and their weights animations,
+// proved its shape: unsupported extensions, material features beyond the base colour and alpha mask
+// (textures other than baseColorTexture, alphaMode BLEND, emission, KHR_materials_*), vertex colours, morph targets and their weights animations,
 // skins, scenes other than the loaded one, and wrong-typed properties that rendering does not need
 // (a non-string name, a texture reference that names no texture). Cameras and lights beyond the
 // rendered ones are the loader's to report (it decides which ones render).
