@@ -14,7 +14,8 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
                   {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingVolumeBounds, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                  {gpu::kBindingVolumeCount, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                  {gpu::kBindingVolumeCount, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                  {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::ScatterPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
@@ -30,10 +31,11 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
 
 graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const {
     struct Data {
-        graph::ImageHandle shadowMap, distance, bounds, count, mask, scatter;
+        graph::ImageHandle shadowMap, distance, bounds, count, pyramid, mask, scatter;
     };
     const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
+    const bool pyramid = in.pyramid.valid();
     const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full"
                        : masked                                ? "scatter_masked"
                                                                : "scatter_hybrid";
@@ -47,13 +49,14 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 d.bounds = b.read(in.volumes.bounds, graph::Access::FragmentSampled);
                 d.count = b.read(in.volumes.count, graph::Access::FragmentSampled);
             }
+            if (pyramid) d.pyramid = b.read(in.pyramid, graph::Access::FragmentSampled);
             if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             graph::ImageHandle target =
                 in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, pyramid](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -86,19 +89,23 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             // Without volumes the shader never reads the volume bindings; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;
             VkImageView countView = volumes ? pc.image(d.count).view : pc.image(d.distance).view;
+            VkImageView pyramidView = pyramid ? pc.image(d.pyramid).view : pc.image(d.distance).view;
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
                 .sampled(gpu::kBindingVolumeBounds, boundsView, nearest)
                 .sampled(gpu::kBindingVolumeCount, countView, nearest)
+                .sampled(gpu::kBindingPyramid, pyramidView, nearest)
                 .push(*frame.ctx, cmd, pipeline);
-            // The shader has two modes: full marching, or hybrid (also what the temporal method marches).
-            gpu::ScatterPush push;
+            // Two methods (full, or hybrid: also what the temporal method marches), two ways to visit cells.
+            gpu::ScatterPush push{};
             push.method = in.method == frame::ScatterMethod::Full ? gpu::kScatterFull : gpu::kScatterBounded;
             push.steps = in.steps;
             push.hasVolumes = volumes ? 1u : 0u;
             push.cameraVolumeCount = in.cameraVolumeCount;
+            push.march = in.march == frame::MarchMode::Minmax ? gpu::kMarchMinmax : gpu::kMarchPlain;
+            push.hasPyramid = pyramid ? 1u : 0u;
             fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -1,25 +1,32 @@
 #version 460
 // The in-scatter term of the paper's Eq. 1 for the view ray through this pixel (the `scatter` AOV):
 //   L = integral_0^t_hit sigma_s p(theta) I color A(x) V(x) exp(-sigma_t (d(x) + t)) / d(x)^2 dt
-// (common/scatter_math.glsl defines every factor). Two methods:
-//   full   (push.method = kScatterFull): march [0, t_hit], clipped to the light's cone / frustum, in push.steps steps;
-//   hybrid (push.method = kScatterBounded): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray
-//           is lit and integrated in closed form / quadrature, only [front, back] is marched, at the
-//           step length full would use.
-// Each step adds the exact unshadowed integral over the step times the shadow-map visibility at its
-// midpoint (docs/design.md, "The method", step 4), so steps only switch light on and off.
+// (common/scatter_math.glsl defines every factor).
+//
+// One discretization for every method (docs/scattering.md, "One discretization"): the lit part of the ray
+// [c0, c1] (cone / frustum clipped, up to the surface) is split into push.steps cells of equal length
+// anchored at c0, and cell i contributes seg(cell) * V(mid(cell)), seg the exact unshadowed integral over the
+// cell and V the shadow-map comparison at its midpoint. The methods differ only in which cells they sample:
+//   full   (kScatterFull): every cell;
+//   hybrid (kScatterBounded, Wyman & Ramsey 2008; also what the temporal method marches): the cells that
+//          overlap [front, back] of the shadow-volume pass; the others are shown lit through the min/max
+//          pyramid (the comparison's 2x2 footprint and the depth bias can darken a cell just outside the
+//          geometric volume) and integrated in closed form, or sampled where the pyramid cannot decide.
+// push.march = kMarchMinmax visits the sampled cells through the pyramid too: a run of cells whose depth
+// range lies in front of every texel their footprints can read is lit, one behind all of them is dark; only
+// the undecided cells are sampled. Both give the per-cell sum up to float rounding.
 // early_fragment_tests: the temporal method's stencil mask rejects unchanged pixels before shading.
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
 #include "common/scatter_math.glsl"
+#include "common/shadow_minmax.glsl"
 
 layout(early_fragment_tests) in;
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(set = 0, binding = kBindingVolumeBounds) uniform sampler2D volumeBounds;  // RG: (-front, back)
 layout(set = 0, binding = kBindingVolumeCount) uniform sampler2D volumeCount;   // R: entries - exits before t_hit
-// x = method, y = steps, z = 1 when shadow volumes were rasterised (else no caster: all lit),
-// w = number of shadow volumes containing the camera (computed on the CPU).
+layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;           // RG: (min, max) depth keys
 layout(push_constant) uniform Push { ScatterPush push; };
 layout(location = 0) out vec4 outScatter;
 
@@ -78,75 +85,171 @@ bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
     return t1 > t0;
 }
 
+// ------------------------------------------------------------------------------------- the cell grid
+// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid over [c0, c1].
+struct Ray {
+    vec3 o, w;
+    bool directional;
+    SmSpotRay sr;
+    SmSpotLight sl;
+    SmDirLight dl;
+    SmMedium m;
+    float c0, c1, dt;
+    int cells;
+};
+
+float cellStart(Ray r, int i) { return i >= r.cells ? r.c1 : r.c0 + r.dt * float(i); }
+float cellMid(Ray r, int i) { return 0.5 * (cellStart(r, i) + cellStart(r, i + 1)); }
+
+// The exact unshadowed integral over one cell (the cheap per-step primitive) and over a run of cells.
+vec3 cellLight(Ray r, float ta, float tb) {
+    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotStep(r.sr, r.sl, r.m, ta, tb);
+}
+vec3 runLight(Ray r, float ta, float tb) {
+    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotSegment(r.sr, r.sl, r.m, ta, tb);
+}
+
+vec3 sampledCell(Ray r, int i) {
+    float ta = cellStart(r, i), tb = cellStart(r, i + 1);
+    float v = mediumVisibility(r.o + (0.5 * (ta + tb)) * r.w);
+    return v > 0.0 ? cellLight(r, ta, tb) * v : vec3(0.0);
+}
+
+// ------------------------------------------------------------------------- deciding runs of cells
+const int kRunUndecided = 0, kRunLit = 1, kRunDark = 2;
+// Margins that keep a decision true for the sampler's own arithmetic: the midpoints between the run's ends
+// are projected separately (a few ulps off the segment between the ends), and the sampler computes its tap
+// coordinates and the reference depth in float too.
+const float kFootprintMargin = 1.0 / 64.0;  // texels
+const float kDepthMargin = 1.0e-6;
+
+// Whether every cell midpoint of the run between midpoints tA and tB is lit (all four taps of every
+// midpoint pass the comparison), dark (all fail) or undecided. The midpoints lie on one segment in
+// light clip space (a perspective or orthographic projection maps lines to lines, and depth is monotonic
+// along it while w > 0), so their taps lie in the footprints of the segment's bounding box, and their
+// depths between the ends' depths.
+int runState(Ray r, float tA, float tB) {
+    vec4 a = frame.lightViewProj * vec4(r.o + tA * r.w, 1.0);
+    vec4 b = frame.lightViewProj * vec4(r.o + tB * r.w, 1.0);
+    if (!(a.w > 0.0) || !(b.w > 0.0)) return kRunUndecided;  // the sampler's w <= 0 rule applies per cell
+    vec3 na = a.xyz / a.w, nb = b.xyz / b.w;
+    if (beyondShadowFar(na.z) || beyondShadowFar(nb.z)) return kRunUndecided;  // so does beyond-far
+    vec2 size = vec2(textureSize(shadowMap, 0));
+    vec2 sa = (na.xy * 0.5 + 0.5) * size - 0.5, sb = (nb.xy * 0.5 + 0.5) * size - 0.5;
+    vec2 lo = floor(min(sa, sb) - kFootprintMargin) + 1.0, hi = floor(max(sa, sb) + kFootprintMargin) + 1.0;
+    if (any(isnan(lo)) || any(isnan(hi))) return kRunUndecided;
+    // Clamped footprints outside the map cover only border texels and the edge's own, which read at least
+    // as far: conservative.
+    ivec2 size0 = ivec2(size) + 1;
+    ivec2 i0 = ivec2(clamp(lo, vec2(0.0), vec2(size0 - 1))), i1 = ivec2(clamp(hi, vec2(0.0), vec2(size0 - 1)));
+    int span = max(i1.x - i0.x, i1.y - i0.y);
+    int k = span <= 1 ? 0 : findMSB(span - 1) + 1;  // the level where the box covers at most 2 x 2 texels
+    ivec2 origin = minmaxLevelOrigin(size0, k), q0 = i0 >> k, q1 = i1 >> k;
+    vec2 mm = texelFetch(pyramid, origin + q0, 0).rg;
+    mm = minmaxCombine(mm, texelFetch(pyramid, origin + ivec2(q1.x, q0.y), 0).rg);
+    mm = minmaxCombine(mm, texelFetch(pyramid, origin + ivec2(q0.x, q1.y), 0).rg);
+    mm = minmaxCombine(mm, texelFetch(pyramid, origin + q1, 0).rg);
+    float sign = frame.shadowParams.w > 0.5 ? -1.0 : 1.0;
+    float za = sign * na.z, zb = sign * nb.z;
+    if (max(za, zb) + kDepthMargin <= mm.x) return kRunLit;
+    if (min(za, zb) - kDepthMargin > mm.y) return kRunDark;
+    return kRunUndecided;
+}
+
+// Cells [i0, i1) through the pyramid: try the longest run first, halve until decided, grow again after a
+// decided run; a single undecided cell is sampled. Every cell gets what sampledCell would give it.
+vec3 walkCells(Ray r, int i0, int i1) {
+    vec3 sum = vec3(0.0);
+    int i = i0;
+    int n = i1 - i0;
+    while (i < i1) {
+        n = min(n, i1 - i);
+        int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
+        if (state == kRunLit) {
+            sum += n == 1 ? cellLight(r, cellStart(r, i), cellStart(r, i + 1))
+                          : runLight(r, cellStart(r, i), cellStart(r, i + n));
+        } else if (state == kRunUndecided) {
+            if (n > 1) {
+                n = (n + 1) / 2;
+                continue;
+            }
+            sum += sampledCell(r, i);
+        }
+        i += n;
+        n *= 2;
+    }
+    return sum;
+}
+
+vec3 sampleCells(Ray r, int i0, int i1) {
+    vec3 sum = vec3(0.0);
+    for (int i = i0; i < i1; ++i) sum += sampledCell(r, i);
+    return sum;
+}
+
+// Cells [i0, i1) that the shadow volumes show lit, unless the shadow map's footprint reaches them.
+vec3 litCells(Ray r, int i0, int i1) {
+    if (i1 <= i0) return vec3(0.0);
+    if (push.hasPyramid == 0u) return runLight(r, cellStart(r, i0), cellStart(r, i1));  // nothing casts
+    return walkCells(r, i0, i1);
+}
+
+vec3 markedCells(Ray r, int i0, int i1) {
+    if (i1 <= i0) return vec3(0.0);
+    return push.march == kMarchMinmax && push.hasPyramid != 0u ? walkCells(r, i0, i1) : sampleCells(r, i0, i1);
+}
+
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     float tHit = texelFetch(sceneDistance, p, 0).r;
-    vec3 o, w;
-    cameraRay(vec2(p), o, w);
-    SmMedium m = medium();
-    bool directional = frame.lightPos.w == float(kLightDirectional);
-    SmSpotLight sl = spotLight();
-    SmDirLight dl = dirLight();
-    SmSpotRay sr;
+    Ray r;
+    cameraRay(vec2(p), r.o, r.w);
+    r.m = medium();
+    r.directional = frame.lightPos.w == float(kLightDirectional);
+    r.sl = spotLight();
+    r.dl = dirLight();
     // The lit part of the ray: inside the spot cone / the directional light's frustum.
-    float c0 = 0.0, c1 = tHit;
-    if (directional) {
-        if (!clipToLightBox(o, w, c0, c1)) {
+    r.c0 = 0.0;
+    r.c1 = tHit;
+    if (r.directional) {
+        if (!clipToLightBox(r.o, r.w, r.c0, r.c1)) {
             outScatter = vec4(0.0);
             return;
         }
     } else {
-        sr = smSpotRaySetup(o, w, sl, tHit);
-        c0 = sr.tOut0;
-        c1 = sr.tOut1;
-        if (!(c1 > c0)) {  // the ray never enters the cone: no work
+        r.sr = smSpotRaySetup(r.o, r.w, r.sl, tHit);
+        r.c0 = r.sr.tOut0;
+        r.c1 = r.sr.tOut1;
+        if (!(r.c1 > r.c0)) {  // the ray never enters the cone: no work
             outScatter = vec4(0.0);
             return;
         }
     }
+    r.cells = max(int(push.steps), 1);
+    r.dt = (r.c1 - r.c0) / float(r.cells);
 
-    float m0 = c0, m1 = c1;  // the part to march
-    vec3 lit = vec3(0.0);
+    vec3 L;
     if (push.method == kScatterBounded) {
-        float front = 3.0e38, back = -3.0e38;
+        // The cells overlapping [front, back] are marked for marching; no volume crossing: none.
+        int iA = r.cells, iB = r.cells;
         if (push.hasVolumes != 0u) {
             vec2 b = texelFetch(volumeBounds, p, 0).rg;
-            front = -b.r;
-            back = b.g;
-            if (push.cameraVolumeCount > 0u) front = 0.0;                                                   // camera starts in shadow
-            if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;          // surface point in shadow
+            float front = -b.r, back = b.g;
+            if (push.cameraVolumeCount > 0u) front = 0.0;                                              // camera starts in shadow
+            if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;  // surface point in shadow
+            float m0 = clamp(front, r.c0, r.c1), m1 = clamp(back, r.c0, r.c1);
+            if (m1 > m0) {
+                iA = clamp(int(floor((m0 - r.c0) / r.dt)), 0, r.cells - 1);
+                iB = clamp(int(ceil((m1 - r.c0) / r.dt)), iA + 1, r.cells);
+                // Exact overlap in the grid's own arithmetic (the divisions above may round across a boundary).
+                if (iA > 0 && cellStart(r, iA) > m0) --iA;
+                if (iB < r.cells && cellStart(r, iB) < m1) ++iB;
+            }
         }
-        m0 = clamp(front, c0, c1);
-        m1 = clamp(back, c0, c1);
-        if (!(m1 > m0)) {
-            m0 = c1;
-            m1 = c1;
-        }
-        // Closed form / quadrature on the lit pieces [c0, m0] and [m1, c1].
-        if (directional) {
-            lit = smDirSegment(o, w, dl, m, c0, m0) + smDirSegment(o, w, dl, m, m1, c1);
-        } else {
-            lit = smSpotSegment(sr, sl, m, c0, m0) + smSpotSegment(sr, sl, m, m1, c1);
-        }
+        L = litCells(r, 0, iA) + markedCells(r, iA, iB) + litCells(r, iB, r.cells);
+    } else {
+        L = markedCells(r, 0, r.cells);
     }
-    vec3 marched = vec3(0.0);
-    // push.steps steps span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] at the
-    // same step length (at least 2 steps), so both methods resolve shadows alike and hybrid's saving is
-    // the part of the ray it does not march.
-    int steps = max(int(push.steps), 1);
-    if (push.method == kScatterBounded && c1 > c0) steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
-    if (m1 > m0) {
-        float dt = (m1 - m0) / float(steps);
-        for (int i = 0; i < steps; ++i) {
-            float ta = m0 + dt * float(i);
-            float tb = i == steps - 1 ? m1 : ta + dt;
-            float v = mediumVisibility(o + (0.5 * (ta + tb)) * w);
-            if (v <= 0.0) continue;
-            vec3 seg = directional ? smDirSegment(o, w, dl, m, ta, tb) : smSpotStep(sr, sl, m, ta, tb);
-            marched += seg * v;
-        }
-    }
-    vec3 L = lit + marched;
     if (any(isnan(L)) || any(isinf(L))) L = vec3(0.0);  // never let a NaN into an image or the history
     outScatter = vec4(max(L, vec3(0.0)), 1.0);
 }

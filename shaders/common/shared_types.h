@@ -26,6 +26,7 @@ TAVS_CONST kBindingSceneDepth = 3;   // the camera's distance-to-hit image
 // Pass-specific bindings (4 and up), named for what they hold.
 TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
 TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
+TAVS_CONST kBindingPyramid = 6;       // scatter: the shadow map's min/max pyramid (common/shadow_minmax.glsl)
 TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
@@ -72,12 +73,28 @@ struct DrawPush {
 TAVS_CONST kScatterFull = 0;     // march the whole lit part of the ray
 TAVS_CONST kScatterBounded = 1;  // march only between the shadow-volume bounds (hybrid and temporal)
 
-// Push constants of the scatter pass (16 bytes, four scalars: std430 packs them as C++ does).
+// ScatterPush::march: how the marcher visits the cells it must evaluate.
+TAVS_CONST kMarchPlain = 0;   // every cell sampled
+TAVS_CONST kMarchMinmax = 1;  // runs of cells decided lit or dark through the min/max pyramid, the rest sampled
+
+// Push constants of the scatter pass (32 bytes, scalars in groups of four: std430 packs them as C++ does).
 struct ScatterPush {
     uint method;             // kScatterFull / kScatterBounded
     uint steps;              // cells over the lit part of the ray
     uint hasVolumes;         // 1: the volume bindings hold this frame's bounds; 0: no caster can shadow the view
     uint cameraVolumeCount;  // shadow volumes the camera starts in
+    uint march;              // kMarchPlain / kMarchMinmax
+    uint hasPyramid;         // 1: kBindingPyramid holds this frame's pyramid (hybrid's lit parts are checked with it)
+    uint pad0;
+    uint pad1;
+};
+
+// Push constants of the min/max pyramid pass (16 bytes).
+struct MinMaxPush {
+    uint level;      // the level this dispatch writes
+    uint reversedZ;  // 1: a reversed-Z map (GREATER_OR_EQUAL comparison, border 0)
+    uint pad0;
+    uint pad1;
 };
 
 #ifdef __cplusplus

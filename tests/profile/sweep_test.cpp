@@ -1,5 +1,7 @@
 // tavs-profile sweep: the error of the full method falls with steps, the front is marked, the plots
 // are written, and the reference is rendered once and then reused from the cache.
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "io/image_io.h"
@@ -20,6 +22,8 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
                                            "256",
                                            "--methods",
                                            "full,hybrid",
+                                           "--marches",
+                                           "plain,minmax",
                                            "--steps-list",
                                            "4,16,64",
                                            "--frames",
@@ -42,19 +46,27 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     EXPECT_EQ(first.err.find("cached"), std::string::npos) << first.err;
 
     const auto rows = readCsv(dir / "s.csv");
-    ASSERT_EQ(rows.size(), 1u + 6u);
+    ASSERT_EQ(rows.size(), 1u + 12u);
     const auto& h = rows[0];
     auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
-    for (const char* c :
-         {"method", "steps", "median_gpu_ms", "rmse_rel", "max_abs_rel", "psnr_db", "frac_above_tol", "pareto"})
+    for (const char* c : {"method", "march", "steps", "median_gpu_ms", "rmse_rel", "max_abs_rel", "psnr_db",
+                          "frac_above_tol", "pareto"})
         ASSERT_LT(col(c), h.size()) << c;
     std::vector<double> fullErr;
+    std::map<std::string, std::vector<double>> errByMarch;  // method/steps -> the error of each march
     size_t front = 0;
     for (size_t i = 1; i < rows.size(); ++i) {
         ASSERT_EQ(rows[i].size(), h.size());
         EXPECT_GT(std::stod(rows[i][col("median_gpu_ms")]), 0.0);
-        if (rows[i][col("method")] == "full") fullErr.push_back(std::stod(rows[i][col("rmse_rel")]));
+        const double err = std::stod(rows[i][col("rmse_rel")]);
+        if (rows[i][col("method")] == "full" && rows[i][col("march")] == "plain") fullErr.push_back(err);
+        errByMarch[rows[i][col("method")] + "/" + rows[i][col("steps")]].push_back(err);
         front += rows[i][col("pareto")] == "1";
+    }
+    // The march only changes how cells are visited: the same error, up to float rounding.
+    for (const auto& [config, errs] : errByMarch) {
+        ASSERT_EQ(errs.size(), 2u) << config;
+        EXPECT_NEAR(errs[0], errs[1], 2e-4 + 1e-2 * errs[0]) << config;
     }
     ASSERT_EQ(fullErr.size(), 3u);
     EXPECT_GT(fullErr[0], fullErr[1]) << "full: 4 steps must be worse than 16";

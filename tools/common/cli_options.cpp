@@ -36,7 +36,12 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
            "(hybrid, then re-marching only the pixels moving objects can change)")
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
-    app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
+    app.add_option("--steps", o.steps, "cells over the lit part of every view ray, every method alike (1..4096)")
+        ->capture_default_str();
+    app.add_option("--march", o.march,
+                   "how the cells are visited: plain (sample every cell) or minmax (decide runs of cells lit or dark "
+                   "through the shadow map's min/max pyramid, sample the rest); the same image either way")
+        ->capture_default_str();
 }
 
 std::string defaultScenePath() {
@@ -111,6 +116,9 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     }
     if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
     r.steps = o.steps;
+    const auto march = marchModeFromName(o.march);
+    if (!march) throwBadInput("--march: must be plain or minmax, not '" + o.march + "'");
+    r.march = *march;
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;
     r.shadow.biasSlope = o.biasSlope;
@@ -118,6 +126,14 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     r.surface.ambient = glm::vec3(o.ambient);
     return r;
 }
+
+std::optional<frame::MarchMode> marchModeFromName(const std::string& name) {
+    if (name == "plain") return frame::MarchMode::Plain;
+    if (name == "minmax") return frame::MarchMode::Minmax;
+    return std::nullopt;
+}
+
+const char* marchModeName(frame::MarchMode m) { return m == frame::MarchMode::Minmax ? "minmax" : "plain"; }
 
 std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name) {
     if (name == "full") return frame::ScatterMethod::Full;

@@ -23,6 +23,7 @@ struct SceneOptions {
     float ambient = 0.02f;
     std::string method = "hybrid";
     uint32_t steps = 64;
+    std::string march = "minmax";
     std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
 };
 
@@ -32,6 +33,9 @@ std::string defaultScenePath();
 scene::Scene loadSceneWithOverrides(const SceneOptions& o);
 // The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);
+// "plain" | "minmax"; nullopt for anything else.
+std::optional<frame::MarchMode> marchModeFromName(const std::string& name);
+const char* marchModeName(frame::MarchMode m);
 // "full" | "hybrid" | "temporal"; nullopt for anything else.
 std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name);
 // Throws BadInput naming `option` for unknown names.

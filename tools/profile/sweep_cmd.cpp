@@ -1,4 +1,4 @@
-// `tavs-profile sweep SCENE ...`: run time against error over method x steps x refresh (x size).
+// `tavs-profile sweep SCENE ...`: run time against error over method x march x steps x refresh (x size).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,7 +64,7 @@ Measured measure(const vk::Context& ctx, const scene::Scene& scene, RunConfig co
 
 int sweepCommand(int argc, char** argv) {
     CLI::App app{
-        "tavs-profile sweep: run time against error. For every configuration of the grid method x steps x\n"
+        "tavs-profile sweep: run time against error. For every configuration of the grid method x march x steps x\n"
         "refresh (x size), renders warmup+N frames, takes the median GPU frame time and the error of the\n"
         "compared frames against a reference (method full, --reference-steps), cached in --cache.\n"
         "Writes --csv (one row per configuration), --svg and --png (the plot, Pareto front marked).\n"
@@ -75,7 +75,8 @@ int sweepCommand(int argc, char** argv) {
     app.remove_option(app.get_option("--method"));
     app.remove_option(app.get_option("--steps"));
     app.remove_option(app.get_option("--refresh"));
-    std::string methods = "full,hybrid", stepsList = "8,16,32,64,128", refreshList = "0", sizes;
+    std::string methods = "full,hybrid", marches = "plain,minmax", stepsList = "8,16,32,64,128", refreshList = "0",
+                sizes;
     int frames = 3, warmup = 1, every = 0;
     double fps = 30.0, tolerance = 1e-3;
     uint32_t referenceSteps = 1024;
@@ -83,6 +84,8 @@ int sweepCommand(int argc, char** argv) {
                 aovName = "scatter";
     bool rebuild = false, progressFlag = false, quiet = false;
     app.add_option("--methods", methods, "comma-separated methods: full, hybrid, temporal")->capture_default_str();
+    app.add_option("--marches", marches, "comma-separated ways to visit the cells: plain, minmax")
+        ->capture_default_str();
     app.add_option("--steps-list", stepsList, "comma-separated marching steps")->capture_default_str();
     app.add_option("--refresh-list", refreshList, "comma-separated full-frame intervals (temporal only)")
         ->capture_default_str();
@@ -108,6 +111,9 @@ int sweepCommand(int argc, char** argv) {
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-profile")) return *exitCode;
     const auto methodList = splitList(methods, "--methods");
     for (const auto& m : methodList) tools::checkMethodName(m, "--methods");
+    const auto marchList = splitList(marches, "--marches");
+    for (const auto& m : marchList)
+        if (!tools::marchModeFromName(m)) throwBadInput("--marches: '" + m + "' is not plain or minmax");
     const auto steps = parseUints(stepsList, "--steps-list", 1, 4096);
     const auto refreshes = parseUints(refreshList, "--refresh-list", 0, 100000);
     std::vector<std::pair<uint32_t, uint32_t>> sizeList;
@@ -134,10 +140,10 @@ int sweepCommand(int argc, char** argv) {
         requirePlotFormat(png, PlotFormat::Png, "--png");
         prepareOutputPath(png, "--png");
     }
-    const auto grid = buildGrid(methodList, steps, refreshes, sizeList);
+    const auto grid = buildGrid(methodList, steps, refreshes, sizeList, marchList);
     for (const auto& c : grid) {  // every configuration's settings are valid before anything renders
         tools::SceneOptions o = so;
-        o.method = c.method, o.steps = c.steps, o.refresh = c.refresh,
+        o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh,
         o.size = std::to_string(c.width) + "x" + std::to_string(c.height);
         (void)tools::rendererSettings(o);
     }
@@ -192,7 +198,7 @@ int sweepCommand(int argc, char** argv) {
             if (c.width != w || c.height != h) continue;
             if (interruptRequested()) break;
             tools::SceneOptions o = so;
-            o.method = c.method, o.steps = c.steps, o.refresh = c.refresh, o.size = ro.size;
+            o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh, o.size = ro.size;
             RunConfig cfg = rc;
             cfg.settings = tools::rendererSettings(o);
             progress.setLabel("tavs-profile: " + seriesLabel(c, false) + " " + std::to_string(c.steps) + " steps");
@@ -231,11 +237,12 @@ int sweepCommand(int argc, char** argv) {
         std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n",
                     points.size(), frames, warmup, aovName.c_str(), ctx->info().deviceName.c_str(),
                     ctx->info().driverInfo.c_str());
-        std::printf("%-10s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "steps", "refresh", "size", "gpu ms",
-                    "cpu ms", "rmse rel", "max rel", "psnr dB", "pareto");
+        std::printf("%-10s %-6s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "march", "steps", "refresh",
+                    "size", "gpu ms", "cpu ms", "rmse rel", "max rel", "psnr dB", "pareto");
         for (const auto& p : points)
-            std::printf("%-10s %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(),
-                        p.config.steps, p.config.refresh ? std::to_string(*p.config.refresh).c_str() : "-",
+            std::printf("%-10s %-6s %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(),
+                        p.config.march.c_str(), p.config.steps,
+                        p.config.refresh ? std::to_string(*p.config.refresh).c_str() : "-",
                         (std::to_string(p.config.width) + "x" + std::to_string(p.config.height)).c_str(), p.medianGpuMs,
                         p.medianCpuMs, p.error.rmseRel, p.error.maxAbsRel, p.error.psnrDb, p.pareto ? "*" : "");
     }

@@ -22,6 +22,7 @@ void validateSettings(const Settings& s) {
     if (s.method != Method::Full && s.method != Method::Hybrid && s.method != Method::Temporal)
         throwBadInput("Settings.method must be Full, Hybrid or Temporal");
     checkRange("steps", s.steps, 1, 4096);
+    if (s.march != March::Plain && s.march != March::Minmax) throwBadInput("Settings.march must be Plain or Minmax");
     if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f))
         throwBadInput("Settings.maskThreshold must be in [0, 1]");
     if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))

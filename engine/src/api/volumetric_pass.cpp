@@ -34,6 +34,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
         default: break;  // validateSettings rejected it
     }
     r.steps = s.steps;
+    r.march = s.march == March::Plain ? frame::MarchMode::Plain : frame::MarchMode::Minmax;
     r.temporal.refresh = s.refresh;
     r.temporal.maskThreshold = s.maskThreshold;
     r.maskDilationTexels = s.maskDilationTexels;
@@ -90,13 +91,24 @@ size_t passTimingSize(uint32_t headerVersion) {
     return minor >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
 }
 
+// Settings gained `march` (appended) in 0.4: a host built against an older header passes the shorter
+// struct, so only its fields are read and the rest keep their defaults.
+Settings hostSettings(const Settings& s, uint32_t headerVersion) {
+    const uint32_t minor = (headerVersion >> 12) & 0x3ff;
+    if (minor >= 4) return s;
+    Settings out;
+    std::memcpy(static_cast<void*>(&out), &s, offsetof(Settings, march));
+    return out;
+}
+
 class PassImpl final : public VolumetricPass {
 public:
     PassImpl(const HostDevice& device, const Settings& settings)
         : log_(device.log, device.logUser),
           framesInFlight_(device.framesInFlight),
           passTimingSize_(passTimingSize(device.headerVersion)),
-          settings_(settings) {
+          headerVersion_(device.headerVersion),
+          settings_(hostSettings(settings, device.headerVersion)) {
         vk::AdoptInfo info;
         info.instance = device.instance;
         info.physicalDevice = device.physicalDevice;
@@ -245,8 +257,9 @@ public:
         });
     }
 
-    Status setSettings(const Settings& settings) override {
+    Status setSettings(const Settings& hostValue) override {
         return call([&] {
+            const Settings settings = hostSettings(hostValue, headerVersion_);
             toRendererSettings(settings, framesInFlight_);         // validates before anything changes
             TAVS_VK(ctx_->fn().vkDeviceWaitIdle(ctx_->device()));  // the old renderer's resources may be in flight
             settings_ = settings;
@@ -300,6 +313,7 @@ private:
     Logger log_;
     uint32_t framesInFlight_;
     size_t passTimingSize_;  // sizeof(PassTiming) in the host's header version
+    uint32_t headerVersion_;
     Settings settings_;
     std::unique_ptr<vk::Context> ctx_;
     std::unique_ptr<render::Renderer> renderer_;
@@ -342,7 +356,7 @@ Status createPass(const HostDevice& device, const Settings& settings, std::uniqu
         return Status::InvalidArgument;
     }
     return guarded(log, [&] {
-        validateSettings(settings);  // before the device is adopted
+        validateSettings(hostSettings(settings, device.headerVersion));  // before the device is adopted
         *pass = std::make_unique<PassImpl>(device, settings);
     });
 }

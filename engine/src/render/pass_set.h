@@ -7,6 +7,7 @@
 #include "passes/motion_mask_pass.h"
 #include "passes/scatter_pass.h"
 #include "passes/shadow_map_pass.h"
+#include "passes/shadow_minmax_pass.h"
 #include "passes/shadow_volume_pass.h"
 #include "passes/surface_pass.h"
 
@@ -17,6 +18,7 @@ struct PassSet {
     // (then the surface pass can run masked).
     PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat)
         : shadowMap(ctx),
+          shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
           combine(ctx),
           depthToDistance(ctx),
@@ -25,6 +27,7 @@ struct PassSet {
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}
     passes::ShadowMapPass shadowMap;
+    passes::ShadowMinMaxPass shadowMinMax;
     passes::SurfacePass surface;
     passes::CombinePass combine;
     passes::DepthToDistancePass depthToDistance;

@@ -262,8 +262,10 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
     in.shadowMap = shadow;
     in.distance = distance;
     in.method = settings_.method;
+    in.march = settings_.march;
     in.steps = settings_.steps;
     in.cameraVolumeCount = casters_.cameraVolumeCount;
+    in.pyramid = addPyramid(g, plan, shadow);
     if (plan.temporal) return temporal_.addScatter(g, plan.pf, in);
     if (plan.host) {
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
@@ -272,6 +274,17 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
     if (plan.hybrid && !casters_.casters.empty())
         in.volumes = passes_.shadowVolume.add(g, plan.pf, distance, casters_.casters);
     return passes_.scatter.add(g, plan.pf, in);
+}
+
+graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow) {
+    // Hybrid checks its lit parts with the pyramid; full reads it only to walk runs of cells. Without a
+    // caster in view there is nothing to check. A frame that reuses the history culls it with the march.
+    if (!plan.needShadowMap || casters_.casters.empty()) return {};
+    if (!plan.hybrid && settings_.march != frame::MarchMode::Minmax) return {};
+    const glm::uvec2 extent =
+        hostShadowMapUsed_ ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
+                           : glm::uvec2(settings_.shadow.size);
+    return passes_.shadowMinMax.add(g, plan.pf, shadow, extent);
 }
 
 void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter) {

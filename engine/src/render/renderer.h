@@ -41,7 +41,8 @@ struct RendererSettings {
     frame::ShadowMapSettings shadow;
     frame::SurfaceSettings surface;
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
-    uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
+    uint32_t steps = 64;  // cells over the lit part of every view ray (one grid for every method)
+    frame::MarchMode march = frame::MarchMode::Minmax;
     TemporalSettings temporal;
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
     bool exportMask = false;          // host path: also publish the mask view (maskResult())
@@ -136,6 +137,8 @@ private:
     // The scatter image (invalid when nothing scatters and there is no host output to fill).
     graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow,
                                   graph::ImageHandle distance);
+    // The shadow map's min/max pyramid when the marcher reads it (invalid otherwise).
+    graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow);
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
     void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,

@@ -1,0 +1,90 @@
+#include "passes/shadow_minmax_pass.h"
+
+#include <algorithm>
+
+#include "shaders/embedded.h"
+
+namespace tavs::passes {
+namespace {
+
+constexpr VkFormat kPyramidFormat = VK_FORMAT_R32G32_SFLOAT;
+
+// The CPU side of common/shadow_minmax.glsl's layout: level 0 has one footprint per texel plus one.
+glm::uvec2 levelSize(glm::uvec2 size0, uint32_t k) { return (size0 + ((1u << k) - 1u)) >> k; }
+
+}  // namespace
+
+uint32_t minmaxLevelCount(glm::uvec2 mapExtent) {
+    const uint32_t n = std::max(mapExtent.x, mapExtent.y) + 1u;
+    uint32_t levels = 1;
+    while ((1u << (levels - 1)) < n) ++levels;
+    return levels;
+}
+
+glm::uvec2 minmaxAtlasExtent(glm::uvec2 mapExtent) {
+    const glm::uvec2 size0 = mapExtent + 1u;
+    uint32_t column = 0;  // levels 1.. stacked in one column right of level 0
+    for (uint32_t k = 1; k < minmaxLevelCount(mapExtent); ++k) column += levelSize(size0, k).y;
+    return {size0.x + levelSize(size0, 1).x, std::max(size0.y, column)};
+}
+
+ShadowMinMaxPass::ShadowMinMaxPass(const vk::Context& ctx) {
+    vk::ComputePipelineDesc d;
+    d.name = "shadow_minmax";
+    d.comp = shaders::shadow_minmax_comp();
+    d.bindings = {{gpu::kBindingShadowDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {gpu::kBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    d.pushConstantSize = sizeof(gpu::MinMaxPush);
+    pipeline_ = vk::Pipeline(ctx, d);
+}
+
+graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
+                                         glm::uvec2 mapExtent) const {
+    struct Data {
+        graph::ImageHandle depth, pyramid;
+    };
+    const glm::uvec2 atlas = minmaxAtlasExtent(mapExtent);
+    const auto& data = graph.addPass<Data>(
+        "shadow_minmax",
+        [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Shadow));
+            d.depth = b.read(shadowMap, graph::Access::ComputeSampled);
+            d.pyramid = b.write(b.createImage("shadow_minmax", {kPyramidFormat, atlas.x, atlas.y}),
+                                graph::Access::ComputeStorageWrite);  // levels read earlier levels: barriers inside
+        },
+        [this, frame, mapExtent](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+            const auto& depth = pc.image(d.depth);
+            vk::DescriptorWriter()
+                .sampled(gpu::kBindingShadowDepth, depth.depthView ? depth.depthView : depth.view,
+                         frame.samplers->nearestClamp.handle())
+                .storageImage(gpu::kBindingOutput, pc.image(d.pyramid).view)
+                .push(*frame.ctx, cmd, pipeline_);
+            const glm::uvec2 size0 = mapExtent + 1u;
+            const uint32_t levels = minmaxLevelCount(mapExtent);
+            for (uint32_t k = 0; k < levels; ++k) {
+                if (k > 0) {
+                    // Level k reads what level k - 1 wrote.
+                    VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+                    mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+                    mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+                    mb.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+                    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+                    dep.memoryBarrierCount = 1;
+                    dep.pMemoryBarriers = &mb;
+                    fn.vkCmdPipelineBarrier2(cmd, &dep);
+                }
+                gpu::MinMaxPush push{};
+                push.level = k;
+                push.reversedZ = frame.light && frame.light->shadowReversedZ ? 1u : 0u;
+                fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+                const glm::uvec2 n = levelSize(size0, k);
+                fn.vkCmdDispatch(cmd, (n.x + 7) / 8, (n.y + 7) / 8, 1);
+            }
+        });
+    return data.pyramid;
+}
+
+}  // namespace tavs::passes

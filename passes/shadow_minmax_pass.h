@@ -1,0 +1,28 @@
+// The shadow map's min/max pyramid (`shadow_minmax`): per bilinear footprint, then per 2^k x 2^k block of
+// footprints, the nearest and farthest stored depth. The scatter marcher reads it to decide whole runs of
+// cells lit or dark at once (shaders/common/shadow_minmax.glsl has the layout and the keys).
+#pragma once
+#include <glm/glm.hpp>
+
+#include "graph/frame_graph.h"
+#include "passes/pass_frame.h"
+
+namespace tavs::passes {
+
+// The atlas holding every level for a shadow map of `mapExtent` texels, and the number of levels.
+glm::uvec2 minmaxAtlasExtent(glm::uvec2 mapExtent);
+uint32_t minmaxLevelCount(glm::uvec2 mapExtent);
+
+class ShadowMinMaxPass {
+public:
+    explicit ShadowMinMaxPass(const vk::Context& ctx);
+    // shadowMap: the depth image (tavs's own or the host's), mapExtent its size; the map's depth convention
+    // comes from frame.light.
+    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
+                           glm::uvec2 mapExtent) const;
+
+private:
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace tavs::passes
