@@ -18,15 +18,22 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
                   {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::ScatterPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    pipeline_ = vk::Pipeline(ctx, d);
+    for (uint32_t march : {gpu::kMarchPlain, gpu::kMarchMinmax}) {
+        d.fragConstants = {march};
+        d.name = march == gpu::kMarchMinmax ? "scatter_minmax" : "scatter";
+        pipeline_[march] = vk::Pipeline(ctx, d);
+    }
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
     // pixels never run it.
-    d.name = "scatter_masked";
     d.stencilTest = true;
     d.stencilFront = d.stencilBack = stencilMaskedTest();
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
-    maskedPipeline_ = vk::Pipeline(ctx, d);
+    for (uint32_t march : {gpu::kMarchPlain, gpu::kMarchMinmax}) {
+        d.fragConstants = {march};
+        d.name = march == gpu::kMarchMinmax ? "scatter_masked_minmax" : "scatter_masked";
+        maskedPipeline_[march] = vk::Pipeline(ctx, d);
+    }
 }
 
 graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const {
@@ -81,7 +88,8 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 ri.pStencilAttachment = &stencil;
                 if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &stencil;
             }
-            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
+            const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
+            const vk::Pipeline& pipeline = masked ? maskedPipeline_[march] : pipeline_[march];
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
@@ -98,14 +106,12 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 .sampled(gpu::kBindingVolumeCount, countView, nearest)
                 .sampled(gpu::kBindingPyramid, pyramidView, nearest)
                 .push(*frame.ctx, cmd, pipeline);
-            // Two methods (full, or hybrid: also what the temporal method marches), two ways to visit cells.
+            // Two methods: full marching, or hybrid (also what the temporal method marches).
             gpu::ScatterPush push{};
             push.method = in.method == frame::ScatterMethod::Full ? gpu::kScatterFull : gpu::kScatterBounded;
             push.steps = in.steps;
             push.hasVolumes = volumes ? 1u : 0u;
             push.cameraVolumeCount = in.cameraVolumeCount;
-            push.march = in.march == frame::MarchMode::Minmax ? gpu::kMarchMinmax : gpu::kMarchPlain;
-            push.hasPyramid = pyramid ? 1u : 0u;
             fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -1,7 +1,7 @@
-// The in-scatter pass (the `scatter` AOV): a full-screen triangle whose fragment shader integrates the view
-// ray on one grid of cells, sampling the shadow map in every cell (`full`) or only in the cells between the
-// front-most and back-most shadow-volume polygons (`hybrid`), the rest shown lit through the min/max pyramid.
-// See shaders/scatter.frag.
+// The in-scatter pass (the `scatter` AOV): a full-screen triangle whose fragment shader marches the view
+// ray against the shadow map (`full`) or, with shadow-volume bounds, integrates the lit parts exactly and
+// marches only between the front-most and back-most volume polygons (`hybrid`); `minmax` visits the marched
+// cells in runs the shadow map's min/max pyramid decides. See shaders/scatter.frag.
 #pragma once
 #include "graph/frame_graph.h"
 #include "frame/settings.h"
@@ -15,9 +15,8 @@ struct ScatterInputs {
     graph::ImageHandle shadowMap;
     graph::ImageHandle distance;
     ShadowVolumeOutputs volumes;  // hybrid with casters; invalid handles when no caster can shadow the view
-    graph::ImageHandle pyramid;   // the shadow map's min/max pyramid; invalid when nothing casts
+    graph::ImageHandle pyramid;   // the shadow map's min/max pyramid (march minmax); invalid: plain
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
-    frame::MarchMode march = frame::MarchMode::Minmax;
     uint32_t steps = 64;
     uint32_t cameraVolumeCount = 0;  // shadow volumes the camera starts in
     // Temporal: write into this (persistent) image instead of a new one; with `mask`, only pixels whose
@@ -34,8 +33,10 @@ public:
 
 private:
     VkFormat stencilFormat_;
-    vk::Pipeline pipeline_;        // every pixel
-    vk::Pipeline maskedPipeline_;  // stencil == 1 only
+    // [march]: plain or minmax, specialised so the plain variant carries no walk (on a SIMD rasteriser a
+    // shader's size and divergent loops cost even where they are not taken).
+    vk::Pipeline pipeline_[2];        // every pixel
+    vk::Pipeline maskedPipeline_[2];  // stencil == 1 only
 };
 
 }  // namespace tavs::passes

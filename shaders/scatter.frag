@@ -1,20 +1,16 @@
 #version 460
 // The in-scatter term of the paper's Eq. 1 for the view ray through this pixel (the `scatter` AOV):
 //   L = integral_0^t_hit sigma_s p(theta) I color A(x) V(x) exp(-sigma_t (d(x) + t)) / d(x)^2 dt
-// (common/scatter_math.glsl defines every factor).
-//
-// One discretization for every method (docs/scattering.md, "One discretization"): the lit part of the ray
-// [c0, c1] (cone / frustum clipped, up to the surface) is split into push.steps cells of equal length
-// anchored at c0, and cell i contributes seg(cell) * V(mid(cell)), seg the exact unshadowed integral over the
-// cell and V the shadow-map comparison at its midpoint. The methods differ only in which cells they sample:
-//   full   (kScatterFull): every cell;
-//   hybrid (kScatterBounded, Wyman & Ramsey 2008; also what the temporal method marches): the cells that
-//          overlap [front, back] of the shadow-volume pass; the others are shown lit through the min/max
-//          pyramid (the comparison's 2x2 footprint and the depth bias can darken a cell just outside the
-//          geometric volume) and integrated in closed form, or sampled where the pyramid cannot decide.
-// push.march = kMarchMinmax visits the sampled cells through the pyramid too: a run of cells whose depth
-// range lies in front of every texel their footprints can read is lit, one behind all of them is dark; only
-// the undecided cells are sampled. Both give the per-cell sum up to float rounding.
+// (common/scatter_math.glsl defines every factor). Two methods:
+//   full   (push.method = kScatterFull): march [0, t_hit], clipped to the light's cone / frustum, in push.steps cells;
+//   hybrid (push.method = kScatterBounded): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray is
+//           lit and integrated in closed form / quadrature, only [front, back] is marched, at the cell length
+//           full would use.
+// Each cell adds the exact unshadowed integral over the cell times the shadow-map visibility at its
+// midpoint (docs/design.md, "The method", step 4), so cells only switch light on and off.
+// Specialization constant 0 (kMarchMode) picks how the marched cells are visited: plain samples each one;
+// minmax decides runs of cells lit or dark through the shadow map's min/max pyramid and samples only the
+// undecided cells (docs/scattering.md, "The min/max hierarchy"), which gives the same sum up to rounding.
 // early_fragment_tests: the temporal method's stencil mask rejects unchanged pixels before shading.
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
@@ -22,6 +18,7 @@
 #include "common/shadow_minmax.glsl"
 
 layout(early_fragment_tests) in;
+layout(constant_id = 0) const uint kMarchMode = kMarchPlain;
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(set = 0, binding = kBindingVolumeBounds) uniform sampler2D volumeBounds;  // RG: (-front, back)
@@ -59,9 +56,9 @@ SmDirLight dirLight() {
     return l;
 }
 
-// Visibility of a medium point: one hardware-filtered comparison (bilinear 2x2), outside the map lit.
-float mediumVisibility(vec3 x) {
-    vec4 c = frame.lightViewProj * vec4(x, 1.0);
+// Visibility of a medium point given in light clip space: one hardware-filtered comparison (bilinear 2x2),
+// outside the map lit.
+float mediumVisibility(vec4 c) {
     if (c.w <= 0.0) return 1.0;
     vec3 ndc = c.xyz / c.w;
     if (beyondShadowFar(ndc.z)) return 1.0;
@@ -86,9 +83,11 @@ bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
 }
 
 // ------------------------------------------------------------------------------------- the cell grid
-// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid over [c0, c1].
+// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid of cells marched
+// over [c0, c1].
 struct Ray {
     vec3 o, w;
+    vec4 clipO, clipW;  // the ray in light clip space: lightViewProj * (o + t w, 1) = clipO + t clipW
     bool directional;
     SmSpotRay sr;
     SmSpotLight sl;
@@ -111,8 +110,32 @@ vec3 runLight(Ray r, float ta, float tb) {
 
 vec3 sampledCell(Ray r, int i) {
     float ta = cellStart(r, i), tb = cellStart(r, i + 1);
-    float v = mediumVisibility(r.o + (0.5 * (ta + tb)) * r.w);
+    float v = mediumVisibility(r.clipO + (0.5 * (ta + tb)) * r.clipW);
     return v > 0.0 ? cellLight(r, ta, tb) * v : vec3(0.0);
+}
+
+// Lit stretches found by the walk, integrated after it: adjacent lit runs merge into one stretch, and the
+// quadrature runs outside the walk's divergent loop (on a SIMD rasteriser every lane would otherwise wait
+// for each lane's every run). Overflow is integrated at once.
+const int kMaxStretches = 8;
+vec2 litStretch[kMaxStretches];
+int litStretches = 0;
+
+void addLit(Ray r, float ta, float tb, inout vec3 sum) {
+    if (litStretches > 0 && litStretch[litStretches - 1].y == ta) {
+        litStretch[litStretches - 1].y = tb;
+    } else if (litStretches < kMaxStretches) {
+        litStretch[litStretches++] = vec2(ta, tb);
+    } else {
+        sum += runLight(r, ta, tb);
+    }
+}
+
+vec3 integrateLitStretches(Ray r) {
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < litStretches; ++k) sum += runLight(r, litStretch[k].x, litStretch[k].y);
+    litStretches = 0;
+    return sum;
 }
 
 // ------------------------------------------------------------------------- deciding runs of cells
@@ -129,8 +152,8 @@ const float kDepthMargin = 1.0e-6;
 // along it while w > 0), so their taps lie in the footprints of the segment's bounding box, and their
 // depths between the ends' depths.
 int runState(Ray r, float tA, float tB) {
-    vec4 a = frame.lightViewProj * vec4(r.o + tA * r.w, 1.0);
-    vec4 b = frame.lightViewProj * vec4(r.o + tB * r.w, 1.0);
+    vec4 a = r.clipO + tA * r.clipW;
+    vec4 b = r.clipO + tB * r.clipW;
     if (!(a.w > 0.0) || !(b.w > 0.0)) return kRunUndecided;  // the sampler's w <= 0 rule applies per cell
     vec3 na = a.xyz / a.w, nb = b.xyz / b.w;
     if (beyondShadowFar(na.z) || beyondShadowFar(nb.z)) return kRunUndecided;  // so does beyond-far
@@ -166,8 +189,7 @@ vec3 walkCells(Ray r, int i0, int i1) {
         n = min(n, i1 - i);
         int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
         if (state == kRunLit) {
-            sum += n == 1 ? cellLight(r, cellStart(r, i), cellStart(r, i + 1))
-                          : runLight(r, cellStart(r, i), cellStart(r, i + n));
+            addLit(r, cellStart(r, i), cellStart(r, i + n), sum);
         } else if (state == kRunUndecided) {
             if (n > 1) {
                 n = (n + 1) / 2;
@@ -187,16 +209,9 @@ vec3 sampleCells(Ray r, int i0, int i1) {
     return sum;
 }
 
-// Cells [i0, i1) that the shadow volumes show lit, unless the shadow map's footprint reaches them.
-vec3 litCells(Ray r, int i0, int i1) {
-    if (i1 <= i0) return vec3(0.0);
-    if (push.hasPyramid == 0u) return runLight(r, cellStart(r, i0), cellStart(r, i1));  // nothing casts
-    return walkCells(r, i0, i1);
-}
-
-vec3 markedCells(Ray r, int i0, int i1) {
-    if (i1 <= i0) return vec3(0.0);
-    return push.march == kMarchMinmax && push.hasPyramid != 0u ? walkCells(r, i0, i1) : sampleCells(r, i0, i1);
+vec3 markedCells(Ray r) {
+    if (r.cells <= 0) return vec3(0.0);
+    return kMarchMode == kMarchMinmax ? walkCells(r, 0, r.cells) : sampleCells(r, 0, r.cells);
 }
 
 void main() {
@@ -204,52 +219,60 @@ void main() {
     float tHit = texelFetch(sceneDistance, p, 0).r;
     Ray r;
     cameraRay(vec2(p), r.o, r.w);
+    r.clipO = frame.lightViewProj * vec4(r.o, 1.0);
+    r.clipW = frame.lightViewProj * vec4(r.w, 0.0);
     r.m = medium();
     r.directional = frame.lightPos.w == float(kLightDirectional);
     r.sl = spotLight();
     r.dl = dirLight();
     // The lit part of the ray: inside the spot cone / the directional light's frustum.
-    r.c0 = 0.0;
-    r.c1 = tHit;
+    float c0 = 0.0, c1 = tHit;
     if (r.directional) {
-        if (!clipToLightBox(r.o, r.w, r.c0, r.c1)) {
+        if (!clipToLightBox(r.o, r.w, c0, c1)) {
             outScatter = vec4(0.0);
             return;
         }
     } else {
         r.sr = smSpotRaySetup(r.o, r.w, r.sl, tHit);
-        r.c0 = r.sr.tOut0;
-        r.c1 = r.sr.tOut1;
-        if (!(r.c1 > r.c0)) {  // the ray never enters the cone: no work
+        c0 = r.sr.tOut0;
+        c1 = r.sr.tOut1;
+        if (!(c1 > c0)) {  // the ray never enters the cone: no work
             outScatter = vec4(0.0);
             return;
         }
     }
-    r.cells = max(int(push.steps), 1);
-    r.dt = (r.c1 - r.c0) / float(r.cells);
 
-    vec3 L;
+    float m0 = c0, m1 = c1;  // the part to march
+    vec3 L = vec3(0.0);
     if (push.method == kScatterBounded) {
-        // The cells overlapping [front, back] are marked for marching; no volume crossing: none.
-        int iA = r.cells, iB = r.cells;
+        float front = 3.0e38, back = -3.0e38;
         if (push.hasVolumes != 0u) {
             vec2 b = texelFetch(volumeBounds, p, 0).rg;
-            float front = -b.r, back = b.g;
+            front = -b.r;
+            back = b.g;
             if (push.cameraVolumeCount > 0u) front = 0.0;                                              // camera starts in shadow
             if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;  // surface point in shadow
-            float m0 = clamp(front, r.c0, r.c1), m1 = clamp(back, r.c0, r.c1);
-            if (m1 > m0) {
-                iA = clamp(int(floor((m0 - r.c0) / r.dt)), 0, r.cells - 1);
-                iB = clamp(int(ceil((m1 - r.c0) / r.dt)), iA + 1, r.cells);
-                // Exact overlap in the grid's own arithmetic (the divisions above may round across a boundary).
-                if (iA > 0 && cellStart(r, iA) > m0) --iA;
-                if (iB < r.cells && cellStart(r, iB) < m1) ++iB;
-            }
         }
-        L = litCells(r, 0, iA) + markedCells(r, iA, iB) + litCells(r, iB, r.cells);
-    } else {
-        L = markedCells(r, 0, r.cells);
+        m0 = clamp(front, c0, c1);
+        m1 = clamp(back, c0, c1);
+        if (!(m1 > m0)) {
+            m0 = c1;
+            m1 = c1;
+        }
+        // Closed form / quadrature on the lit pieces [c0, m0] and [m1, c1].
+        L = runLight(r, c0, m0) + runLight(r, m1, c1);
     }
+    // push.steps cells span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] in cells
+    // of the same length (at least 2), so both methods resolve shadows alike and hybrid's saving is the
+    // part of the ray it does not march.
+    int steps = max(int(push.steps), 1);
+    if (push.method == kScatterBounded)
+        steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
+    r.c0 = m0;
+    r.c1 = m1;
+    r.cells = m1 > m0 ? steps : 0;
+    r.dt = (m1 - m0) / float(steps);
+    L += markedCells(r) + integrateLitStretches(r);
     if (any(isnan(L)) || any(isinf(L))) L = vec3(0.0);  // never let a NaN into an image or the history
     outScatter = vec4(max(L, vec3(0.0)), 1.0);
 }

@@ -73,20 +73,16 @@ struct DrawPush {
 TAVS_CONST kScatterFull = 0;     // march the whole lit part of the ray
 TAVS_CONST kScatterBounded = 1;  // march only between the shadow-volume bounds (hybrid and temporal)
 
-// ScatterPush::march: how the marcher visits the cells it must evaluate.
+// The scatter shader's specialization constant 0: how the marcher visits the cells it marches.
 TAVS_CONST kMarchPlain = 0;   // every cell sampled
 TAVS_CONST kMarchMinmax = 1;  // runs of cells decided lit or dark through the min/max pyramid, the rest sampled
 
-// Push constants of the scatter pass (32 bytes, scalars in groups of four: std430 packs them as C++ does).
+// Push constants of the scatter pass (16 bytes, four scalars: std430 packs them as C++ does).
 struct ScatterPush {
     uint method;             // kScatterFull / kScatterBounded
-    uint steps;              // cells over the lit part of the ray
+    uint steps;              // full: cells over the lit part of the ray
     uint hasVolumes;         // 1: the volume bindings hold this frame's bounds; 0: no caster can shadow the view
     uint cameraVolumeCount;  // shadow volumes the camera starts in
-    uint march;              // kMarchPlain / kMarchMinmax
-    uint hasPyramid;         // 1: kBindingPyramid holds this frame's pyramid (hybrid's lit parts are checked with it)
-    uint pad0;
-    uint pad1;
 };
 
 // Push constants of the min/max pyramid pass (16 bytes).

@@ -1,6 +1,7 @@
-// One discretization for every method (docs/scattering.md, "One discretization"): full, hybrid and the
-// min/max walk evaluate the same per-cell sum, so on every accuracy scene they agree to float rounding
-// (1e-4 of the image's peak), at every step count, shadow-map size and PCF radius.
+// The min/max march (docs/scattering.md, "The min/max hierarchy") visits the same cells as the plain march
+// and decides whole runs of them lit or dark through the shadow map's pyramid; every cell gets what sampling
+// it would give. So on every accuracy scene, for full and hybrid, minmax equals plain to float rounding
+// (1e-4 of the image's peak), at few and many steps, for tiny, odd and large shadow maps.
 #include <tuple>
 
 #include "scatter/accuracy_scenes.h"
@@ -11,8 +12,6 @@ namespace {
 constexpr uint32_t kSize = 64;
 constexpr double kRounding = 1e-4;  // of the peak: fp32 rounding and the fp32 quadrature of lit runs (<= 7e-6)
 
-const char* marchName(frame::MarchMode m) { return m == frame::MarchMode::Minmax ? "Minmax" : "Plain"; }
-
 render::RendererSettings settings(frame::ScatterMethod method, frame::MarchMode march, uint32_t steps,
                                   uint32_t shadowSize = 1024) {
     render::RendererSettings s = settingsFor(kSize, method, steps, shadowSize);
@@ -21,99 +20,68 @@ render::RendererSettings settings(frame::ScatterMethod method, frame::MarchMode 
 }
 
 // max |a - b| over the peak of b; the peak must be positive (the scene scatters).
-double worstOfPeak(const Frame& a, const Frame& b, const char* what) {
+double worstOfPeak(const Frame& a, const Frame& b, const std::string& what) {
     const ImageDiff d = diffAgainst(a.scatter, b.scatter);
     EXPECT_GT(d.peak, 0.0f) << what << ": the scene must scatter light";
     const double worst = d.peak > 0.0f ? double(d.worst) / d.peak : 1.0;
-    std::printf("[%s] max %.3e of peak (pixel %zu,%zu)\n", what, worst, d.worstPixel % kSize, d.worstPixel / kSize);
+    std::printf("[%s] max %.3e of peak (pixel %zu,%zu)\n", what.c_str(), worst, d.worstPixel % kSize,
+                d.worstPixel / kSize);
     return worst;
 }
 
-const auto kScenes = ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
-                                       AccScene::LightInView, AccScene::OpenRect);
+class MinmaxEqualsPlain : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
 
-// Per scene at 64 steps: full plain is the per-cell sum itself; full minmax, hybrid plain and hybrid minmax
-// must all equal it.
-class OneDiscretization : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
-
-TEST_P(OneDiscretization, EveryMethodAndMarchEqualsFullPlain) {
+TEST_P(MinmaxEqualsPlain, ForFullAndHybrid) {
     const TestScene s = accScene(GetParam());
-    const Frame reference = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64));
-    EXPECT_FALSE(contains(reference.plan, "shadow_minmax")) << "full plain needs no pyramid";
-    for (const auto method : {frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid})
-        for (const auto march : {frame::MarchMode::Plain, frame::MarchMode::Minmax}) {
-            if (method == frame::ScatterMethod::Full && march == frame::MarchMode::Plain) continue;
-            const Frame f = render(s.engine, settings(method, march, 64));
-            if (method == frame::ScatterMethod::Hybrid) {
-                EXPECT_TRUE(contains(f.plan, "shadow_volumes")) << "hybrid must be bounded by the volumes";
-                EXPECT_TRUE(contains(f.plan, "shadow_minmax")) << "hybrid checks its unmarched cells with it";
-            }
-            if (march == frame::MarchMode::Minmax) EXPECT_TRUE(contains(f.plan, "shadow_minmax"));
-            const std::string what = s.name + " " + methodName(method) + "/" + marchName(march) + " vs Full/Plain";
-            EXPECT_LE(worstOfPeak(f, reference, what.c_str()), kRounding);
-        }
+    for (const auto method : {frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid}) {
+        const Frame plain = render(s.engine, settings(method, frame::MarchMode::Plain, 64));
+        const Frame minmax = render(s.engine, settings(method, frame::MarchMode::Minmax, 64));
+        EXPECT_FALSE(contains(plain.plan, "shadow_minmax")) << "the plain march needs no pyramid";
+        EXPECT_TRUE(contains(minmax.plan, "shadow_minmax")) << "the walk reads this frame's pyramid";
+        EXPECT_LE(worstOfPeak(minmax, plain, s.name + " " + methodName(method) + " minmax vs plain"), kRounding);
+    }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, OneDiscretization, kScenes,
+INSTANTIATE_TEST_SUITE_P(Scenes, MinmaxEqualsPlain,
+                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                           AccScene::LightInView, AccScene::OpenRect),
                          [](const ::testing::TestParamInfo<AccScene>& p) { return accSceneName(p.param); });
 
-// The grid, not a step length, is what every method shares: the same holds at few and at many cells.
-class OneDiscretizationSteps : public GpuTest, public ::testing::WithParamInterface<std::tuple<AccScene, uint32_t>> {};
+// Few and many steps (a run is at most the whole ray; at 512 steps most runs are long), and maps from 16
+// texels (every footprint near the border, level sizes rounding up) to 4096, with every PCF radius.
+class MinmaxAcrossSettings : public GpuTest,
+                             public ::testing::WithParamInterface<std::tuple<uint32_t, uint32_t, int>> {};
 
-TEST_P(OneDiscretizationSteps, HybridMinmaxEqualsFullPlain) {
-    const auto [which, steps] = GetParam();
-    const TestScene s = accScene(which);
-    const Frame full = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, steps));
-    const Frame hybrid = render(s.engine, settings(frame::ScatterMethod::Hybrid, frame::MarchMode::Minmax, steps));
-    const std::string what = s.name + " hybrid/minmax vs full/plain @" + std::to_string(steps);
-    EXPECT_LE(worstOfPeak(hybrid, full, what.c_str()), kRounding);
-}
-
-INSTANTIATE_TEST_SUITE_P(Steps, OneDiscretizationSteps,
-                         ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::CameraInShadow),
-                                            ::testing::Values(8u, 256u)),
-                         [](const ::testing::TestParamInfo<std::tuple<AccScene, uint32_t>>& p) {
-                             return std::string(accSceneName(std::get<0>(p.param))) + "_" +
-                                    std::to_string(std::get<1>(p.param));
-                         });
-
-// Odd, tiny and large maps (the pyramid's level sizes round up; a 16-texel map makes every footprint touch
-// the border), and every PCF radius the surface uses.
-class MinmaxAcrossMaps : public GpuTest, public ::testing::WithParamInterface<std::tuple<uint32_t, int>> {};
-
-TEST_P(MinmaxAcrossMaps, EqualsPlain) {
-    const auto [shadowSize, pcf] = GetParam();
+TEST_P(MinmaxAcrossSettings, FullEqualsPlain) {
+    const auto [steps, shadowSize, pcf] = GetParam();
     const TestScene s = accScene(AccScene::SpotRoom);
-    render::RendererSettings p = settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64, shadowSize);
+    render::RendererSettings p = settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, steps, shadowSize);
     p.surface.pcfRadius = pcf;
     render::RendererSettings m = p;
     m.march = frame::MarchMode::Minmax;
     const Frame plain = render(s.engine, p), minmax = render(s.engine, m);
-    const std::string what = "SpotRoom shadow " + std::to_string(shadowSize) + " pcf " + std::to_string(pcf);
-    EXPECT_LE(worstOfPeak(minmax, plain, what.c_str()), kRounding);
-    // Hybrid against full on the same map: the pyramid shows hybrid's unmarched cells lit exactly.
-    render::RendererSettings h = m;
-    h.method = frame::ScatterMethod::Hybrid;
-    const Frame hybrid = render(s.engine, h);
-    EXPECT_LE(worstOfPeak(hybrid, plain, (what + " hybrid").c_str()), kRounding);
+    EXPECT_LE(worstOfPeak(minmax, plain,
+                          "SpotRoom full " + std::to_string(steps) + " steps, map " + std::to_string(shadowSize) +
+                              ", pcf " + std::to_string(pcf)),
+              kRounding);
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, MinmaxAcrossMaps,
-                         ::testing::Values(std::tuple{16u, 1}, std::tuple{100u, 0}, std::tuple{4096u, 3}),
-                         [](const ::testing::TestParamInfo<std::tuple<uint32_t, int>>& p) {
-                             return "map" + std::to_string(std::get<0>(p.param)) + "_pcf" +
-                                    std::to_string(std::get<1>(p.param));
+INSTANTIATE_TEST_SUITE_P(Settings, MinmaxAcrossSettings,
+                         ::testing::Values(std::tuple{8u, 1024u, 1}, std::tuple{512u, 1024u, 2},
+                                           std::tuple{64u, 16u, 0}, std::tuple{64u, 100u, 3},
+                                           std::tuple{64u, 4096u, 1}),
+                         [](const ::testing::TestParamInfo<std::tuple<uint32_t, uint32_t, int>>& p) {
+                             return "steps" + std::to_string(std::get<0>(p.param)) + "_map" +
+                                    std::to_string(std::get<1>(p.param)) + "_pcf" +
+                                    std::to_string(std::get<2>(p.param));
                          });
 
-// The pyramid only runs where something reads it: full marching plain needs none, and a scene without a
-// caster in the light's view has no shadow map to reduce.
-TEST_F(GpuTest, PyramidOnlyWhereTheMarchReadsIt) {
+// The pyramid runs as its own timed pass, and only where something can cast: a scene without a caster in
+// the light's view has no shadow map to reduce.
+TEST_F(GpuTest, PyramidIsTimedAndSkippedWithoutCasters) {
     const TestScene s = accScene(AccScene::SpotRoom);
-    const Frame plain = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64));
-    EXPECT_FALSE(contains(plain.plan, "shadow_minmax"));
     const Frame minmax = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Minmax, 64), 2);
     EXPECT_TRUE(contains(minmax.timed, "shadow_minmax")) << "timed as its own pass";
-
     TestScene empty = accScene(AccScene::SpotRoom);
     empty.engine.meshes.clear();
     empty.engine.nodes.clear();

@@ -7,11 +7,10 @@
 //     than 5% from the one with every occluder shrunk by delta, delta = 1.5 shadow-map texels at the
 //     occluder's far side (the mask is dilated by one pixel).
 // What bounds the error:
-//   * the per-cell error: each cell adds the EXACT unshadowed integral of the cell times V at its
-//     midpoint, so a cell is only wrong when a shadow boundary falls inside it, by at most that cell's
-//     share of the ray integral (~1/steps of the lit part of the ray per boundary crossing). Full and
-//     hybrid evaluate the same cells (docs/scattering.md, "One discretization"; march_equivalence_test.cpp
-//     checks they agree to rounding), so they share one error.
+//   * the per-step error: each step adds the EXACT unshadowed integral of the step times V at its
+//     midpoint, so a step is only wrong when a shadow boundary falls inside it, by at most that step's
+//     share of the ray integral (~1/steps of the marched interval per boundary crossing). Hybrid marches
+//     only [front, back] (shorter interval, smaller steps) and integrates the rest exactly.
 //   * the shadow-map texel error: V is one bilinear comparison tap, so a boundary moves by up to ~1
 //     texel (plus the depth bias along the light ray), i.e. a few 1e-3 scene units here; away from edges
 //     that is a relative error of ~(texel / lit length of the ray), in the edge band it is O(1) of the
@@ -135,6 +134,31 @@ INSTANTIATE_TEST_SUITE_P(
                                          AccScene::LightInView, AccScene::OpenRect),
                        ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
     paramName);
+
+// Hybrid and full use the same shadow map and the same step integral, so at a high step count they
+// converge to the same image: what remains is the per-step error of full's longer marched interval.
+class HybridVsFull : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
+
+TEST_P(HybridVsFull, AgreeAt512Steps) {
+    const TestScene s = accScene(GetParam());
+    const Frame full = render(s.engine, settingsFor(kSize, frame::ScatterMethod::Full, 512, kShadow));
+    const Frame hybrid = render(s.engine, settingsFor(kSize, frame::ScatterMethod::Hybrid, 512, kShadow));
+    const double rmse = relRmse(hybrid.scatter, full.scatter);
+    const ImageDiff d = diffAgainst(hybrid.scatter, full.scatter);
+    const double worst = double(d.worst) / d.peak;
+    std::printf("[%s] hybrid vs full @512: relRMSE %.3e, max %.3e of peak\n", s.name.c_str(), rmse, worst);
+    // Measured: relRMSE <= 3.7e-3 (CameraInShadow), max <= 1.2e-2 of peak (DirectionalFloor): full's step
+    // share at a boundary (1/512 of the cone span) against hybrid's (1/512 of [front, back]).
+    EXPECT_LE(rmse, 6e-3);
+    EXPECT_LE(worst, 2e-2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HybridVsFull,
+                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                           AccScene::LightInView, AccScene::OpenRect),
+                         [](const ::testing::TestParamInfo<AccScene>& p) {
+                             return std::string(accSceneName(p.param));
+                         });
 
 // The shadow-map texel error at shadow edges: hybrid at 512 steps (marching error far below the texel
 // error) vs the reference, in the edge band, for shadow maps of 512, 1024 and 2048 texels. The error

@@ -112,6 +112,25 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
     }
 }
 
+// The min/max march under the temporal method: the masked pixels are walked through this frame's pyramid,
+// the rest kept, and every frame still equals per-frame hybrid with the plain march.
+TEST_F(GpuTest, TemporalMinmaxEqualsHybridPlain) {
+    const scene::Scene scene = temporalScene(Motion::Several);
+    const int frames = 12;
+    const uint32_t size = 96;
+    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, 24, 512);
+    const Sequence temporal =
+        renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, 24, 512, 1, frame::MarchMode::Minmax);
+    int masked = 0;
+    for (int k = 0; k < frames; ++k) {
+        const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+        ASSERT_GT(d.peak, 0.0f);
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+        masked += temporal.decisions[size_t(k)].mode == render::TemporalMode::Masked;
+    }
+    EXPECT_GE(masked, frames / 2) << "the sequence must exercise masked frames";
+}
+
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast,
                                            Motion::Several, Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly,

@@ -17,13 +17,15 @@ struct Sequence {
 };
 
 inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size,
-                               uint32_t steps, uint32_t shadowMapSize, int pcfRadius = 1) {
+                               uint32_t steps, uint32_t shadowMapSize, int pcfRadius = 1,
+                               frame::MarchMode march = frame::MarchMode::Plain) {
     render::RendererSettings settings;
     settings.width = settings.height = size;
     settings.method = method;
     settings.steps = steps;
     settings.shadow.size = shadowMapSize;
     settings.surface.pcfRadius = pcfRadius;
+    settings.march = march;
     TestRenderer run(scene, settings);
     render::Renderer& renderer = run.renderer();
     Sequence out;

@@ -36,11 +36,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
            "(hybrid, then re-marching only the pixels moving objects can change)")
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
-    app.add_option("--steps", o.steps, "cells over the lit part of every view ray, every method alike (1..4096)")
-        ->capture_default_str();
+    app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
     app.add_option("--march", o.march,
-                   "how the cells are visited: plain (sample every cell) or minmax (decide runs of cells lit or dark "
-                   "through the shadow map's min/max pyramid, sample the rest); the same image either way")
+                   "how the marched steps are visited: plain (sample every step) or minmax (decide runs of steps lit "
+                   "or dark through the shadow map's min/max pyramid, sample the rest); the same image either way")
         ->capture_default_str();
 }
 

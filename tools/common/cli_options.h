@@ -23,7 +23,7 @@ struct SceneOptions {
     float ambient = 0.02f;
     std::string method = "hybrid";
     uint32_t steps = 64;
-    std::string march = "minmax";
+    std::string march = "plain";
     std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
 };
 

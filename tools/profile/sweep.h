@@ -14,7 +14,7 @@ namespace tavs::profile {
 
 struct SweepConfig {
     std::string method;
-    std::string march = "minmax";  // plain | minmax
+    std::string march = "plain";  // plain | minmax
     uint32_t steps = 64;
     std::optional<uint32_t> refresh;  // temporal only
     uint32_t width = 0, height = 0;
@@ -33,7 +33,7 @@ struct SweepPoint {
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
                                    const std::vector<uint32_t>& refreshes,
                                    const std::vector<std::pair<uint32_t, uint32_t>>& sizes,
-                                   const std::vector<std::string>& marches = {"minmax"});
+                                   const std::vector<std::string>& marches = {"plain"});
 // Marks points no other point of the same size beats in both time and error.
 void markPareto(std::vector<SweepPoint>& points);
 double renderMs(const vk::FrameTimings& t);

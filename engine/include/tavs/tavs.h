@@ -60,9 +60,9 @@ struct HostDevice {
 };
 
 enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
-// How the marcher visits the cells a method samples; both give the same image up to float rounding.
+// How the marcher visits the cells a method marches; both give the same image up to float rounding.
 // Plain samples every cell; Minmax decides runs of cells lit or dark through a min/max pyramid of the shadow
-// map and samples only the rest (docs/scattering.md).
+// map and samples only the rest (docs/scattering.md, where the table says when it pays).
 enum class March : uint32_t { Plain = 0, Minmax = 1 };
 
 // Each field's valid range and default; createPass() and setSettings() return InvalidArgument for a
@@ -72,7 +72,7 @@ struct Settings {
     uint32_t width = 0, height = 0;
     // Full, Hybrid or Temporal; default Temporal.
     Method method = Method::Temporal;
-    // 1..4096, default 64: cells over the lit part of every view ray (the same grid for every method).
+    // 1..4096, default 64: marching steps per marched interval.
     uint32_t steps = 64;
     // Any value, default 0: temporal: recompute everything every N frames (0 = never).
     uint32_t refresh = 0;
@@ -91,8 +91,8 @@ struct Settings {
     float shadowBiasSlope = 4.0f;
     // Default false: also output the mask view (FrameOutputs::maskView), for diagnostics.
     bool exportMask = false;
-    // Plain or Minmax, default Minmax (since 0.4; a host built against an older header gets the default).
-    March march = March::Minmax;
+    // Plain or Minmax, default Plain (since 0.4; a host built against an older header gets the default).
+    March march = March::Plain;
 };
 
 using MeshId = uint32_t;

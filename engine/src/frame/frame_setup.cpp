@@ -10,7 +10,7 @@ namespace {
 
 static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 2 * 16, "DrawPush must match its std430 layout");
-static_assert(sizeof(gpu::ScatterPush) == 32, "ScatterPush must match its std430 layout");
+static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 static_assert(sizeof(gpu::MinMaxPush) == 16, "MinMaxPush must match its std430 layout");
 
 // Vulkan clip space has y pointing down; flipping the projection keeps world +Y up on screen.

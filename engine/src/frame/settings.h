@@ -26,9 +26,9 @@ struct SurfaceSettings {
 // first frame, then only the pixels of the motion mask (Lin et al. 2013), the rest reused exactly.
 enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
 
-// How the marcher visits the cells a method samples (docs/scattering.md): plain samples every one; minmax
-// decides runs of cells lit or dark through the shadow map's min/max pyramid and samples only the rest. Both
-// give the same sum up to float rounding.
+// How the marcher visits the cells (steps) a method marches (docs/scattering.md): plain samples every one;
+// minmax decides runs of cells lit or dark through the shadow map's min/max pyramid and samples only the
+// rest. Both give the same sum up to float rounding.
 enum class MarchMode : uint32_t { Plain = 0, Minmax = 1 };
 
 }  // namespace tavs::frame

@@ -262,7 +262,6 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
     in.shadowMap = shadow;
     in.distance = distance;
     in.method = settings_.method;
-    in.march = settings_.march;
     in.steps = settings_.steps;
     in.cameraVolumeCount = casters_.cameraVolumeCount;
     in.pyramid = addPyramid(g, plan, shadow);
@@ -277,10 +276,9 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
 }
 
 graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow) {
-    // Hybrid checks its lit parts with the pyramid; full reads it only to walk runs of cells. Without a
-    // caster in view there is nothing to check. A frame that reuses the history culls it with the march.
-    if (!plan.needShadowMap || casters_.casters.empty()) return {};
-    if (!plan.hybrid && settings_.march != frame::MarchMode::Minmax) return {};
+    // Only the minmax march reads it, and without a caster in view there is nothing to decide. A frame that
+    // reuses the history culls it with the march.
+    if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap || casters_.casters.empty()) return {};
     const glm::uvec2 extent =
         hostShadowMapUsed_ ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
                            : glm::uvec2(settings_.shadow.size);

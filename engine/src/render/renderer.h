@@ -41,8 +41,8 @@ struct RendererSettings {
     frame::ShadowMapSettings shadow;
     frame::SurfaceSettings surface;
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
-    uint32_t steps = 64;  // cells over the lit part of every view ray (one grid for every method)
-    frame::MarchMode march = frame::MarchMode::Minmax;
+    uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
+    frame::MarchMode march = frame::MarchMode::Plain;
     TemporalSettings temporal;
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
     bool exportMask = false;          // host path: also publish the mask view (maskResult())

@@ -48,6 +48,11 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
 
     std::vector<VkPipelineShaderStageCreateInfo> stages;
     std::vector<VkShaderModule> modules;
+    std::vector<VkSpecializationMapEntry> fragEntries;
+    for (uint32_t i = 0; i < desc.fragConstants.size(); ++i)
+        fragEntries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    VkSpecializationInfo fragSpecialization{uint32_t(fragEntries.size()), fragEntries.data(),
+                                            desc.fragConstants.size() * sizeof(uint32_t), desc.fragConstants.data()};
     auto addStage = [&](std::span<const uint32_t> code, VkShaderStageFlagBits stage, const char* suffix) {
         if (code.empty()) return;
         VkShaderModule m = createModule(ctx, code, desc.name + suffix);
@@ -56,6 +61,7 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
         si.stage = stage;
         si.module = m;
         si.pName = "main";
+        if (stage == VK_SHADER_STAGE_FRAGMENT_BIT && !fragEntries.empty()) si.pSpecializationInfo = &fragSpecialization;
         stages.push_back(si);
     };
     addStage(desc.vert, VK_SHADER_STAGE_VERTEX_BIT, ".vert");

@@ -26,6 +26,9 @@ struct VertexInput {
 struct GraphicsPipelineDesc {
     std::string name;
     std::span<const uint32_t> vert, geom, frag;  // geom/frag may be empty
+    // Fragment-shader specialization constants: value i for constant_id i (32-bit each). A variant chosen
+    // this way is compiled without the code its constants rule out.
+    std::vector<uint32_t> fragConstants;
     VertexInput vertexInput;
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cull = VK_CULL_MODE_NONE;
