@@ -40,6 +40,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
     app.add_flag("--strict", o.strict,
                  "fail (exit 2) when the scene holds anything tavs does not render, instead of warning");
+    app.add_option("--march", o.march,
+                   "how the marched steps are visited: plain (sample every step) or minmax (decide runs of steps lit "
+                   "or dark through the shadow map's min/max pyramid, sample the rest); the same image either way")
+        ->capture_default_str();
 }
 
 std::string defaultScenePath() {
@@ -122,6 +126,9 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     }
     if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
     r.steps = o.steps;
+    const auto march = marchModeFromName(o.march);
+    if (!march) throwBadInput("--march: must be plain or minmax, not '" + o.march + "'");
+    r.march = *march;
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;
     r.shadow.biasSlope = o.biasSlope;
@@ -129,6 +136,14 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     r.surface.ambient = glm::vec3(o.ambient);
     return r;
 }
+
+std::optional<frame::MarchMode> marchModeFromName(const std::string& name) {
+    if (name == "plain") return frame::MarchMode::Plain;
+    if (name == "minmax") return frame::MarchMode::Minmax;
+    return std::nullopt;
+}
+
+const char* marchModeName(frame::MarchMode m) { return m == frame::MarchMode::Minmax ? "minmax" : "plain"; }
 
 std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name) {
     if (name == "full") return frame::ScatterMethod::Full;

@@ -60,6 +60,10 @@ struct HostDevice {
 };
 
 enum class Method : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
+// How the marcher visits the cells a method marches; both give the same image up to float rounding.
+// Plain samples every cell; Minmax decides runs of cells lit or dark through a min/max pyramid of the shadow
+// map and samples only the rest (docs/scattering.md, where the table says when it pays).
+enum class March : uint32_t { Plain = 0, Minmax = 1 };
 
 // Each field's valid range and default; createPass() and setSettings() return InvalidArgument for a
 // value outside its range, and the log message names the field.
@@ -87,6 +91,8 @@ struct Settings {
     float shadowBiasSlope = 4.0f;
     // Default false: also output the mask view (FrameOutputs::maskView), for diagnostics.
     bool exportMask = false;
+    // Plain or Minmax, default Plain (since 0.4; a host built against an older header gets the default).
+    March march = March::Plain;
 };
 
 using MeshId = uint32_t;

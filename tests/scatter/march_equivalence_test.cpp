@@ -1,0 +1,95 @@
+// The min/max march (docs/scattering.md, "The min/max hierarchy") visits the same cells as the plain march
+// and decides whole runs of them lit or dark through the shadow map's pyramid; every cell gets what sampling
+// it would give. So on every accuracy scene, for full and hybrid, minmax equals plain to float rounding
+// (1e-4 of the image's peak), at few and many steps, for tiny, odd and large shadow maps.
+#include <tuple>
+
+#include "scatter/accuracy_scenes.h"
+
+namespace tavs::test::scatter {
+namespace {
+
+constexpr uint32_t kSize = 64;
+constexpr double kRounding = 1e-4;  // of the peak: fp32 rounding and the fp32 quadrature of lit runs (<= 7e-6)
+
+render::RendererSettings settings(frame::ScatterMethod method, frame::MarchMode march, uint32_t steps,
+                                  uint32_t shadowSize = 1024) {
+    render::RendererSettings s = settingsFor(kSize, method, steps, shadowSize);
+    s.march = march;
+    return s;
+}
+
+// max |a - b| over the peak of b; the peak must be positive (the scene scatters).
+double worstOfPeak(const Frame& a, const Frame& b, const std::string& what) {
+    const ImageDiff d = diffAgainst(a.scatter, b.scatter);
+    EXPECT_GT(d.peak, 0.0f) << what << ": the scene must scatter light";
+    const double worst = d.peak > 0.0f ? double(d.worst) / d.peak : 1.0;
+    std::printf("[%s] max %.3e of peak (pixel %zu,%zu)\n", what.c_str(), worst, d.worstPixel % kSize,
+                d.worstPixel / kSize);
+    return worst;
+}
+
+class MinmaxEqualsPlain : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
+
+TEST_P(MinmaxEqualsPlain, ForFullAndHybrid) {
+    const TestScene s = accScene(GetParam());
+    for (const auto method : {frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid}) {
+        const Frame plain = render(s.engine, settings(method, frame::MarchMode::Plain, 64));
+        const Frame minmax = render(s.engine, settings(method, frame::MarchMode::Minmax, 64));
+        EXPECT_FALSE(contains(plain.plan, "shadow_minmax")) << "the plain march needs no pyramid";
+        EXPECT_TRUE(contains(minmax.plan, "shadow_minmax")) << "the walk reads this frame's pyramid";
+        EXPECT_LE(worstOfPeak(minmax, plain, s.name + " " + methodName(method) + " minmax vs plain"), kRounding);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MinmaxEqualsPlain,
+                         ::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor, AccScene::CameraInShadow,
+                                           AccScene::LightInView, AccScene::OpenRect),
+                         [](const ::testing::TestParamInfo<AccScene>& p) { return accSceneName(p.param); });
+
+// Few and many steps (a run is at most the whole ray; at 512 steps most runs are long), and maps from 16
+// texels (every footprint near the border, level sizes rounding up) to 4096, with every PCF radius.
+class MinmaxAcrossSettings : public GpuTest,
+                             public ::testing::WithParamInterface<std::tuple<uint32_t, uint32_t, int>> {};
+
+TEST_P(MinmaxAcrossSettings, FullEqualsPlain) {
+    const auto [steps, shadowSize, pcf] = GetParam();
+    const TestScene s = accScene(AccScene::SpotRoom);
+    render::RendererSettings p = settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, steps, shadowSize);
+    p.surface.pcfRadius = pcf;
+    render::RendererSettings m = p;
+    m.march = frame::MarchMode::Minmax;
+    const Frame plain = render(s.engine, p), minmax = render(s.engine, m);
+    EXPECT_LE(worstOfPeak(minmax, plain,
+                          "SpotRoom full " + std::to_string(steps) + " steps, map " + std::to_string(shadowSize) +
+                              ", pcf " + std::to_string(pcf)),
+              kRounding);
+}
+
+INSTANTIATE_TEST_SUITE_P(Settings, MinmaxAcrossSettings,
+                         ::testing::Values(std::tuple{8u, 1024u, 1}, std::tuple{512u, 1024u, 2},
+                                           std::tuple{64u, 16u, 0}, std::tuple{64u, 100u, 3},
+                                           std::tuple{64u, 4096u, 1}),
+                         [](const ::testing::TestParamInfo<std::tuple<uint32_t, uint32_t, int>>& p) {
+                             return "steps" + std::to_string(std::get<0>(p.param)) + "_map" +
+                                    std::to_string(std::get<1>(p.param)) + "_pcf" +
+                                    std::to_string(std::get<2>(p.param));
+                         });
+
+// The pyramid runs as its own timed pass, and only where something can cast: a scene without a caster in
+// the light's view has no shadow map to reduce.
+TEST_F(GpuTest, PyramidIsTimedAndSkippedWithoutCasters) {
+    const TestScene s = accScene(AccScene::SpotRoom);
+    const Frame minmax = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Minmax, 64), 2);
+    EXPECT_TRUE(contains(minmax.timed, "shadow_minmax")) << "timed as its own pass";
+    TestScene empty = accScene(AccScene::SpotRoom);
+    empty.engine.meshes.clear();
+    empty.engine.nodes.clear();
+    empty.engine.roots.clear();
+    const Frame none = render(empty.engine, settings(frame::ScatterMethod::Hybrid, frame::MarchMode::Minmax, 64));
+    ASSERT_TRUE(none.scatterActive);
+    EXPECT_FALSE(contains(none.plan, "shadow_minmax"));
+}
+
+}  // namespace
+}  // namespace tavs::test::scatter
