@@ -71,6 +71,14 @@ if(TARGET tavs-view)
 endif()
 add_dependencies(tavs_api_tests tavs-example-host)  # the CLI test runs the built binary
 target_compile_definitions(tavs_api_tests PRIVATE TAVS_EXAMPLE_HOST_EXE="$<TARGET_FILE:tavs-example-host>")
+# Allocation-failure injection (support/vk_fault_injector: a test-only interposer on the device's entry
+# points), several passes on one device, and the bounded soak.
+add_library(tavs_fault_injector STATIC support/vk_fault_injector.cpp)
+target_include_directories(tavs_fault_injector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tavs_fault_injector PUBLIC Vulkan::Vulkan)
+target_compile_options(tavs_fault_injector PRIVATE ${TAVS_WARNINGS})
+tavs_test_dir(hardening tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
+target_sources(tavs_hardening_tests PRIVATE api/host_support.cpp)  # the example host's device and scene
 add_subdirectory(package)
 
 # The layering rule (docs/design.md): the real tree passes the check the build runs, and a tree with

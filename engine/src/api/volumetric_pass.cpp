@@ -109,7 +109,7 @@ public:
         ctx_ = vk::Context::adopt(info);
         log_(LogLevel::Info, "tavs " + std::to_string(TAVS_VERSION_MAJOR) + "." + std::to_string(TAVS_VERSION_MINOR) +
                                  " on " + ctx_->info().deviceName + " (" + ctx_->info().driverInfo + ")");
-        rebuild();
+        rebuild(settings);
     }
 
     ~PassImpl() override {
@@ -137,9 +137,9 @@ public:
                     throwBadInput("registerMesh: index " + std::to_string(i) + " >= vertex count");
             m.normals.assign(m.positions.size(), glm::vec3(0, 1, 0));  // shading normals are the host's business
             scene::buildAdjacency(m);
+            renderer_->addMesh(m);  // first: a failure leaves the pass without the mesh, as it was
             *id = MeshId(scene_.meshes.size());
-            scene_.meshes.push_back(m);  // kept for rebuild() (setSettings)
-            renderer_->addMesh(std::move(m));
+            scene_.meshes.push_back(std::move(m));  // kept for rebuild() (setSettings)
         });
     }
 
@@ -249,8 +249,7 @@ public:
         return call([&] {
             toRendererSettings(settings, framesInFlight_);         // validates before anything changes
             TAVS_VK(ctx_->fn().vkDeviceWaitIdle(ctx_->device()));  // the old renderer's resources may be in flight
-            settings_ = settings;
-            rebuild();
+            rebuild(settings);
         });
     }
 
@@ -291,10 +290,14 @@ private:
         return s;
     }
 
-    void rebuild() {
-        renderer_.reset();
-        renderer_ = std::make_unique<render::Renderer>(*ctx_, toRendererSettings(settings_, framesInFlight_));
-        renderer_->setScene(scene_);
+    // The renderer for `settings` with every registered mesh. Built before the old one goes, so that a
+    // failure leaves the pass as it was (a new renderer holds pipelines and meshes; its images come with
+    // its first frame).
+    void rebuild(const Settings& settings) {
+        auto next = std::make_unique<render::Renderer>(*ctx_, toRendererSettings(settings, framesInFlight_));
+        next->setScene(scene_);
+        renderer_ = std::move(next);
+        settings_ = settings;
     }
 
     Logger log_;

@@ -56,7 +56,15 @@ void GpuScene::addMesh(const scene::Mesh& m) {
     g.closed = m.closed;
     g.boundsMin = m.boundsMin;
     g.boundsMax = m.boundsMax;
-    if (!m.positions.empty() && !m.indices.empty()) upload(uploads_, m, g);
+    if (!m.positions.empty() && !m.indices.empty()) {
+        const size_t staged = uploads_.pendingCount();
+        try {
+            upload(uploads_, m, g);
+        } catch (...) {
+            uploads_.dropPending(staged);  // the copies into this mesh's buffers, which go with g
+            throw;
+        }
+    }
     meshes_.push_back(std::move(g));
     proxyConsidered_.push_back(false);
 }

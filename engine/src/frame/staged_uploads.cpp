@@ -15,16 +15,19 @@ vk::Buffer StagedUploads::upload(const void* data, VkDeviceSize size, VkBufferUs
     return dst;
 }
 
-std::vector<BufferCopy> StagedUploads::take(uint64_t frameNumber) {
-    std::vector<BufferCopy> copies;
-    copies.reserve(pending_.size());
+std::vector<BufferCopy> StagedUploads::copies() const {
+    std::vector<BufferCopy> out;
+    out.reserve(pending_.size());
+    for (const auto& s : pending_) out.push_back({s.staging.handle(), s.dst, s.staging.size()});
+    return out;
+}
+
+void StagedUploads::recorded(uint64_t frameNumber) {
     for (auto& s : pending_) {
-        copies.push_back({s.staging.handle(), s.dst, s.staging.size()});
         s.frame = frameNumber;
         inFlight_.push_back(std::move(s));
     }
     pending_.clear();
-    return copies;
 }
 
 void StagedUploads::retire(uint64_t frameNumber, uint32_t framesInFlight) {

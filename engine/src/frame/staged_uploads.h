@@ -3,6 +3,7 @@
 // same path: on a discrete GPU the meshes the passes read every frame then live in video memory.
 // A staging buffer lives until the frame that copied from it can no longer be in flight.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -24,9 +25,15 @@ public:
     // A device-local buffer of `usage` that will hold `data` once the next frame's upload pass ran.
     vk::Buffer upload(const void* data, VkDeviceSize size, VkBufferUsageFlags usage, const std::string& name);
     bool pending() const { return !pending_.empty(); }
-    // The copies for frame `frameNumber` to record; their staging buffers stay alive until retire()
+    size_t pendingCount() const { return pending_.size(); }
+    // Drops the pending copies after the first `count` (their destinations failed to be made).
+    void dropPending(size_t count) { pending_.resize(std::min(count, pending_.size())); }
+    // The copies the next frame records. They stay pending until recorded() says a frame recorded them,
+    // so a frame that fails while it is recorded leaves them to the next one.
+    std::vector<BufferCopy> copies() const;
+    // Frame `frameNumber` recorded the pending copies: their staging buffers stay alive until retire()
     // learns that frame is done.
-    std::vector<BufferCopy> take(uint64_t frameNumber);
+    void recorded(uint64_t frameNumber);
     // Frame `frameNumber` is about to be recorded, so (frames-in-flight discipline) every frame up to
     // frameNumber - framesInFlight has finished: their staging buffers are freed.
     void retire(uint64_t frameNumber, uint32_t framesInFlight);

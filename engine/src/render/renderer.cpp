@@ -112,8 +112,8 @@ void Renderer::setScene(const scene::Scene& scene) {
 
 void Renderer::addMesh(scene::Mesh mesh) {
     if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::addMesh before setScene");
+    gpuScene_->addMesh(mesh);  // first: a failure leaves the scene as it was
     scene_.meshes.push_back(std::move(mesh));
-    gpuScene_->addMesh(scene_.meshes.back());
 }
 
 void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
@@ -328,7 +328,8 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     graph::FrameGraph g;
     frame::StagedUploads& uploads = gpuScene_->uploads();
     uploads.retire(frameNumber, settings_.framesInFlight);
-    if (uploads.pending()) passes::addUploadPass(g, plan.pf, uploads.take(frameNumber));
+    const bool uploading = uploads.pending();
+    if (uploading) passes::addUploadPass(g, plan.pf, uploads.copies());
     graph::ImageHandle shadow = addShadowMap(g, plan);
     passes::SurfaceOutputs surf = addSurface(g, plan, shadow);
     graph::ImageHandle scatter = addScatter(g, plan, shadow, surf.distance);
@@ -340,6 +341,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
         if (request.readback.empty()) g.markOutput(beauty);
     }
     executeFrame(g, cmd, frameNumber);
+    if (uploading) uploads.recorded(frameNumber);
 }
 
 void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber) {

@@ -232,7 +232,7 @@ std::unique_ptr<Context> Context::createHeadless(const HeadlessOptions& options)
     dci.ppEnabledExtensionNames = kRequiredDeviceExtensions;
     TAVS_VK(d.vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_));
     ctx->ownsDevice_ = true;
-    d.loadDevice(d.vkGetDeviceProcAddr, ctx->device_);
+    d.loadDevice(options.getDeviceProcAddr ? options.getDeviceProcAddr : d.vkGetDeviceProcAddr, ctx->device_);
     d.vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
     ctx->finishSetup();
     ctx->info_.preciseOcclusion = supported.occlusionQueryPrecise;

@@ -28,6 +28,9 @@ struct HeadlessOptions {
     bool validation = defaultValidation();
     std::string preferredDevice;  // substring of deviceName; empty = env TAVS_DEVICE or the first suitable
     bool quiet = false;           // do not print the device line
+    // Loads the device's entry points through this instead of the loader's vkGetDeviceProcAddr (tests
+    // interpose on it to inject failures); null: the loader's.
+    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;
     static bool defaultValidation();
 };
 

@@ -11,21 +11,29 @@ GpuTimer::GpuTimer(const Context& ctx, uint32_t framesInFlight, uint32_t maxPass
     uint32_t bits = ctx.info().timestampValidBits;
     mask_ = bits >= 64 ? ~0ull : ((1ull << bits) - 1ull);
     ring_.resize(std::max(1u, framesInFlight) + 1);
-    for (auto& s : ring_) {
-        VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        qi.queryCount = 2 * maxPasses_;
-        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
-        // Host reset (Vulkan 1.2 hostQueryReset): no command needed before the first use.
-        ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 2 * maxPasses_);
-        s.names.resize(maxPasses_);
-        s.stages.assign(maxPasses_, graph::kNoStage);
-        s.used.assign(maxPasses_, false);
+    try {
+        for (auto& s : ring_) {
+            VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            qi.queryCount = 2 * maxPasses_;
+            TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
+            // Host reset (Vulkan 1.2 hostQueryReset): no command needed before the first use.
+            ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 2 * maxPasses_);
+            s.names.resize(maxPasses_);
+            s.stages.assign(maxPasses_, graph::kNoStage);
+            s.used.assign(maxPasses_, false);
+        }
+    } catch (...) {
+        release();  // the destructor does not run for a constructor that throws
+        throw;
     }
 }
 
-GpuTimer::~GpuTimer() {
+GpuTimer::~GpuTimer() { release(); }
+
+void GpuTimer::release() {
     for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, ctx_.allocator());
+    ring_.clear();
 }
 
 bool GpuTimer::tryRead(Slot& s) {

@@ -47,6 +47,7 @@ public:
     const std::optional<FrameTimings>& lastCompleted() const { return last_; }
 
 private:
+    void release();
     struct Slot {
         VkQueryPool pool = VK_NULL_HANDLE;
         bool pending = false;

@@ -9,17 +9,25 @@ namespace tavs::vk {
 
 OcclusionCounter::OcclusionCounter(const Context& ctx, uint32_t framesInFlight) : ctx_(ctx) {
     ring_.resize(std::max(1u, framesInFlight) + 1);
-    for (auto& s : ring_) {
-        VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        qi.queryType = VK_QUERY_TYPE_OCCLUSION;
-        qi.queryCount = 1;
-        TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
-        ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 1);
+    try {
+        for (auto& s : ring_) {
+            VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            qi.queryType = VK_QUERY_TYPE_OCCLUSION;
+            qi.queryCount = 1;
+            TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
+            ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 1);
+        }
+    } catch (...) {
+        release();  // the destructor does not run for a constructor that throws
+        throw;
     }
 }
 
-OcclusionCounter::~OcclusionCounter() {
+OcclusionCounter::~OcclusionCounter() { release(); }
+
+void OcclusionCounter::release() {
     for (auto& s : ring_) ctx_.fn().vkDestroyQueryPool(ctx_.device(), s.pool, ctx_.allocator());
+    ring_.clear();
 }
 
 void OcclusionCounter::collect() {

@@ -32,6 +32,7 @@ public:
     const std::optional<OcclusionResult>& lastCompleted() const { return last_; }
 
 private:
+    void release();
     struct Slot {
         VkQueryPool pool = VK_NULL_HANDLE;
         uint64_t frame = 0;

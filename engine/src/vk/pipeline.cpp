@@ -44,101 +44,113 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
         pushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
         if (!desc.geom.empty()) pushStages |= VK_SHADER_STAGE_GEOMETRY_BIT;
     }
-    createLayout(desc.bindings, desc.pushConstantSize, pushStages);
-
-    std::vector<VkPipelineShaderStageCreateInfo> stages;
     std::vector<VkShaderModule> modules;
-    auto addStage = [&](std::span<const uint32_t> code, VkShaderStageFlagBits stage, const char* suffix) {
-        if (code.empty()) return;
-        VkShaderModule m = createModule(ctx, code, desc.name + suffix);
-        modules.push_back(m);
-        VkPipelineShaderStageCreateInfo si{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        si.stage = stage;
-        si.module = m;
-        si.pName = "main";
-        stages.push_back(si);
-    };
-    addStage(desc.vert, VK_SHADER_STAGE_VERTEX_BIT, ".vert");
-    addStage(desc.geom, VK_SHADER_STAGE_GEOMETRY_BIT, ".geom");
-    addStage(desc.frag, VK_SHADER_STAGE_FRAGMENT_BIT, ".frag");
+    try {
+        createLayout(desc.bindings, desc.pushConstantSize, pushStages);
 
-    VkVertexInputBindingDescription vb{0, desc.vertexInput.stride, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    if (desc.vertexInput.stride) {
-        vi.vertexBindingDescriptionCount = 1;
-        vi.pVertexBindingDescriptions = &vb;
-        vi.vertexAttributeDescriptionCount = uint32_t(desc.vertexInput.attributes.size());
-        vi.pVertexAttributeDescriptions = desc.vertexInput.attributes.data();
-    }
-    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = desc.topology;
-    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    vp.viewportCount = 1;
-    vp.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    rs.polygonMode = VK_POLYGON_MODE_FILL;
-    rs.cullMode = desc.cull;
-    rs.frontFace = desc.frontFace;
-    rs.depthClampEnable = desc.depthClamp ? VK_TRUE : VK_FALSE;
-    rs.depthBiasEnable = desc.depthBias ? VK_TRUE : VK_FALSE;
-    rs.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    ds.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
-    ds.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
-    ds.depthCompareOp = desc.depthCompare;
-    ds.stencilTestEnable = desc.stencilTest ? VK_TRUE : VK_FALSE;
-    ds.front = desc.stencilFront;
-    ds.back = desc.stencilBack;
-    std::vector<VkPipelineColorBlendAttachmentState> blend = desc.blend;
-    if (blend.empty()) {
-        VkPipelineColorBlendAttachmentState off{};
-        off.colorWriteMask =
-            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-        blend.assign(desc.colorFormats.size(), off);
-    }
-    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.attachmentCount = uint32_t(blend.size());
-    cb.pAttachments = blend.data();
-    std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    if (desc.depthBias) dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
-    if (desc.dynamicStencilReference) dyn.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
-    VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dy.dynamicStateCount = uint32_t(dyn.size());
-    dy.pDynamicStates = dyn.data();
-    VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    ri.colorAttachmentCount = uint32_t(desc.colorFormats.size());
-    ri.pColorAttachmentFormats = desc.colorFormats.data();
-    ri.depthAttachmentFormat = desc.depthFormat;
-    ri.stencilAttachmentFormat = desc.stencilFormat;
+        std::vector<VkPipelineShaderStageCreateInfo> stages;
+        auto addStage = [&](std::span<const uint32_t> code, VkShaderStageFlagBits stage, const char* suffix) {
+            if (code.empty()) return;
+            VkShaderModule m = createModule(ctx, code, desc.name + suffix);
+            modules.push_back(m);
+            VkPipelineShaderStageCreateInfo si{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+            si.stage = stage;
+            si.module = m;
+            si.pName = "main";
+            stages.push_back(si);
+        };
+        addStage(desc.vert, VK_SHADER_STAGE_VERTEX_BIT, ".vert");
+        addStage(desc.geom, VK_SHADER_STAGE_GEOMETRY_BIT, ".geom");
+        addStage(desc.frag, VK_SHADER_STAGE_FRAGMENT_BIT, ".frag");
 
-    VkGraphicsPipelineCreateInfo gi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-    gi.stageCount = uint32_t(stages.size());
-    gi.pStages = stages.data();
-    gi.pVertexInputState = &vi;
-    gi.pInputAssemblyState = &ia;
-    gi.pViewportState = &vp;
-    gi.pRasterizationState = &rs;
-    gi.pMultisampleState = &ms;
-    gi.pDepthStencilState = &ds;
-    gi.pColorBlendState = &cb;
-    gi.pDynamicState = &dy;
-    gi.layout = layout_;
-    VkResult r = ctx.fn().vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &gi, ctx.allocator(), &pipeline_);
-    for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
-    if (r != VK_SUCCESS) {
+        VkVertexInputBindingDescription vb{0, desc.vertexInput.stride, VK_VERTEX_INPUT_RATE_VERTEX};
+        VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+        if (desc.vertexInput.stride) {
+            vi.vertexBindingDescriptionCount = 1;
+            vi.pVertexBindingDescriptions = &vb;
+            vi.vertexAttributeDescriptionCount = uint32_t(desc.vertexInput.attributes.size());
+            vi.pVertexAttributeDescriptions = desc.vertexInput.attributes.data();
+        }
+        VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+        ia.topology = desc.topology;
+        VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+        vp.viewportCount = 1;
+        vp.scissorCount = 1;
+        VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+        rs.polygonMode = VK_POLYGON_MODE_FILL;
+        rs.cullMode = desc.cull;
+        rs.frontFace = desc.frontFace;
+        rs.depthClampEnable = desc.depthClamp ? VK_TRUE : VK_FALSE;
+        rs.depthBiasEnable = desc.depthBias ? VK_TRUE : VK_FALSE;
+        rs.lineWidth = 1.0f;
+        VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+        ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+        VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+        ds.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
+        ds.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+        ds.depthCompareOp = desc.depthCompare;
+        ds.stencilTestEnable = desc.stencilTest ? VK_TRUE : VK_FALSE;
+        ds.front = desc.stencilFront;
+        ds.back = desc.stencilBack;
+        std::vector<VkPipelineColorBlendAttachmentState> blend = desc.blend;
+        if (blend.empty()) {
+            VkPipelineColorBlendAttachmentState off{};
+            off.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                                 VK_COLOR_COMPONENT_A_BIT;
+            blend.assign(desc.colorFormats.size(), off);
+        }
+        VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+        cb.attachmentCount = uint32_t(blend.size());
+        cb.pAttachments = blend.data();
+        std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+        if (desc.depthBias) dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
+        if (desc.dynamicStencilReference) dyn.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
+        VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+        dy.dynamicStateCount = uint32_t(dyn.size());
+        dy.pDynamicStates = dyn.data();
+        VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+        ri.colorAttachmentCount = uint32_t(desc.colorFormats.size());
+        ri.pColorAttachmentFormats = desc.colorFormats.data();
+        ri.depthAttachmentFormat = desc.depthFormat;
+        ri.stencilAttachmentFormat = desc.stencilFormat;
+
+        VkGraphicsPipelineCreateInfo gi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
+        gi.stageCount = uint32_t(stages.size());
+        gi.pStages = stages.data();
+        gi.pVertexInputState = &vi;
+        gi.pInputAssemblyState = &ia;
+        gi.pViewportState = &vp;
+        gi.pRasterizationState = &rs;
+        gi.pMultisampleState = &ms;
+        gi.pDepthStencilState = &ds;
+        gi.pColorBlendState = &cb;
+        gi.pDynamicState = &dy;
+        gi.layout = layout_;
+        VkResult r =
+            ctx.fn().vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &gi, ctx.allocator(), &pipeline_);
+        for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
+        modules.clear();
+        if (r != VK_SUCCESS)
+            throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r),
+                        int32_t(r));
+    } catch (...) {  // the destructor does not run for a constructor that throws
+        for (VkShaderModule m : modules) ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());
         destroy();
-        throw Error(ErrorKind::Vulkan, "vkCreateGraphicsPipelines (" + desc.name + ") failed: " + resultName(r),
-                    int32_t(r));
+        throw;
     }
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline_), desc.name);
 }
 
 Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&ctx) {
     bindPoint_ = VK_PIPELINE_BIND_POINT_COMPUTE;
-    createLayout(desc.bindings, desc.pushConstantSize, VK_SHADER_STAGE_COMPUTE_BIT);
-    VkShaderModule m = createModule(ctx, desc.comp, desc.name + ".comp");
+    VkShaderModule m = VK_NULL_HANDLE;
+    try {
+        createLayout(desc.bindings, desc.pushConstantSize, VK_SHADER_STAGE_COMPUTE_BIT);
+        m = createModule(ctx, desc.comp, desc.name + ".comp");
+    } catch (...) {  // the destructor does not run for a constructor that throws
+        destroy();
+        throw;
+    }
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                 nullptr,

@@ -40,24 +40,34 @@ graph::PhysicalImage ResourceAllocator::createImage(const graph::ImageDesc& desc
     img.desc = desc;
     img.usage = usage;
     TAVS_VK(d.vkCreateImage(ctx_.device(), &ci, ctx_.allocator(), &img.image));
-    ctx_.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(img.image), name);
-    VkMemoryRequirements req{};
-    d.vkGetImageMemoryRequirements(ctx_.device(), img.image, &req);
-    auto* a = new Allocation(memory_.allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
-    img.allocation = a;
-    TAVS_VK(d.vkBindImageMemory(ctx_.device(), img.image, a->memory, a->offset));
-    VkImageAspectFlags aspect = graph::aspectOf(desc.format);
-    img.view = createView(img.image, desc.format, aspect, name);
-    if (aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
-        img.depthView = createView(img.image, desc.format, VK_IMAGE_ASPECT_DEPTH_BIT, name + ".depth");
-    if (aspect & VK_IMAGE_ASPECT_STENCIL_BIT)
-        img.stencilView = createView(img.image, desc.format, VK_IMAGE_ASPECT_STENCIL_BIT, name + ".stencil");
+    try {
+        ctx_.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(img.image), name);
+        VkMemoryRequirements req{};
+        d.vkGetImageMemoryRequirements(ctx_.device(), img.image, &req);
+        auto* a = new Allocation(memory_.allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+        img.allocation = a;
+        TAVS_VK(d.vkBindImageMemory(ctx_.device(), img.image, a->memory, a->offset));
+        VkImageAspectFlags aspect = graph::aspectOf(desc.format);
+        img.view = createView(img.image, desc.format, aspect, name);
+        if (aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
+            img.depthView = createView(img.image, desc.format, VK_IMAGE_ASPECT_DEPTH_BIT, name + ".depth");
+        if (aspect & VK_IMAGE_ASPECT_STENCIL_BIT)
+            img.stencilView = createView(img.image, desc.format, VK_IMAGE_ASPECT_STENCIL_BIT, name + ".stencil");
+    } catch (...) {
+        release(img);
+        throw;
+    }
     ++liveImages_;
     return img;
 }
 
 void ResourceAllocator::destroyImage(graph::PhysicalImage& img) {
     if (!img.image) return;
+    release(img);
+    --liveImages_;
+}
+
+void ResourceAllocator::release(graph::PhysicalImage& img) {
     const auto& d = ctx_.fn();
     for (VkImageView v : {img.view, img.depthView, img.stencilView})
         if (v) d.vkDestroyImageView(ctx_.device(), v, ctx_.allocator());
@@ -68,7 +78,6 @@ void ResourceAllocator::destroyImage(graph::PhysicalImage& img) {
         delete a;
     }
     img = {};
-    --liveImages_;
 }
 
 graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& desc, VkBufferUsageFlags usage,
@@ -83,22 +92,32 @@ graph::PhysicalBuffer ResourceAllocator::createBuffer(const graph::BufferDesc& d
     buf.size = desc.size;
     buf.usage = usage;
     TAVS_VK(d.vkCreateBuffer(ctx_.device(), &ci, ctx_.allocator(), &buf.buffer));
-    ctx_.setName(VK_OBJECT_TYPE_BUFFER, uint64_t(buf.buffer), name);
-    VkMemoryRequirements req{};
-    d.vkGetBufferMemoryRequirements(ctx_.device(), buf.buffer, &req);
-    VkMemoryPropertyFlags required =
-        hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-    VkMemoryPropertyFlags preferred = hostVisible ? VK_MEMORY_PROPERTY_HOST_COHERENT_BIT : 0;
-    auto* a = new Allocation(memory_.allocate(req, required, preferred));
-    buf.allocation = a;
-    buf.mapped = a->mapped;
-    TAVS_VK(d.vkBindBufferMemory(ctx_.device(), buf.buffer, a->memory, a->offset));
+    try {
+        ctx_.setName(VK_OBJECT_TYPE_BUFFER, uint64_t(buf.buffer), name);
+        VkMemoryRequirements req{};
+        d.vkGetBufferMemoryRequirements(ctx_.device(), buf.buffer, &req);
+        VkMemoryPropertyFlags required =
+            hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+        VkMemoryPropertyFlags preferred = hostVisible ? VK_MEMORY_PROPERTY_HOST_COHERENT_BIT : 0;
+        auto* a = new Allocation(memory_.allocate(req, required, preferred));
+        buf.allocation = a;
+        buf.mapped = a->mapped;
+        TAVS_VK(d.vkBindBufferMemory(ctx_.device(), buf.buffer, a->memory, a->offset));
+    } catch (...) {
+        release(buf);
+        throw;
+    }
     ++liveBuffers_;
     return buf;
 }
 
 void ResourceAllocator::destroyBuffer(graph::PhysicalBuffer& buf) {
     if (!buf.buffer) return;
+    release(buf);
+    --liveBuffers_;
+}
+
+void ResourceAllocator::release(graph::PhysicalBuffer& buf) {
     ctx_.fn().vkDestroyBuffer(ctx_.device(), buf.buffer, ctx_.allocator());
     auto* a = static_cast<Allocation*>(buf.allocation);
     if (a) {
@@ -106,7 +125,6 @@ void ResourceAllocator::destroyBuffer(graph::PhysicalBuffer& buf) {
         delete a;
     }
     buf = {};
-    --liveBuffers_;
 }
 
 Buffer::Buffer(ResourceAllocator& alloc, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,

@@ -24,6 +24,9 @@ public:
     size_t liveBuffers() const { return liveBuffers_; }
 
 private:
+    // Destroys whatever of the image or buffer exists (also a partly created one).
+    void release(graph::PhysicalImage& image);
+    void release(graph::PhysicalBuffer& buffer);
     VkImageView createView(VkImage image, VkFormat format, VkImageAspectFlags aspect, const std::string& name);
     const Context& ctx_;
     MemoryAllocator& memory_;
