@@ -79,6 +79,12 @@ target_link_libraries(tavs_fault_injector PUBLIC Vulkan::Vulkan)
 target_compile_options(tavs_fault_injector PRIVATE ${TAVS_WARNINGS})
 tavs_test_dir(hardening tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
 target_sources(tavs_hardening_tests PRIVATE api/host_support.cpp)  # the example host's device and scene
+if(TARGET tavs-bench-soak)  # the bounded soak: 300 frames per configuration, memory flat after warm-up
+  add_test(NAME hardening.SoakMemoryIsFlat
+    COMMAND tavs-bench-soak --frames 300 --report-every 100 --warmup 100 --size 64x48 --max-rss-growth-mb 2)
+  set_tests_properties(hardening.SoakMemoryIsFlat PROPERTIES TIMEOUT 600
+    ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;LP_NUM_THREADS=2;TAVS_VALIDATION=0")
+endif()
 add_subdirectory(package)
 
 # The layering rule (docs/design.md): the real tree passes the check the build runs, and a tree with

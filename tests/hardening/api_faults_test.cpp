@@ -7,6 +7,7 @@
 // after a failed record(), resize() or setSettings() the pass is usable: the call is made again and the
 // run ends on the image an undisturbed run gives.
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -30,9 +31,11 @@ host::HostOptions faultOptions(tavs::Method method) {
     return o;
 }
 
-// The steps after the host is set up; each returns tavs's status.
+// The steps after the host is set up; each returns tavs's status: frames, resize, a frame, and with
+// the temporal method setSettings and a frame (setSettings rebuilds the renderer the same way for every
+// method, so one method sweeps it).
 constexpr int kFrames = 4;
-constexpr int kSteps = kFrames + 4;  // frames, resize, a frame, setSettings, a frame
+int stepCount(tavs::Method method) { return method == tavs::Method::Temporal ? kFrames + 4 : kFrames + 2; }
 
 tavs::Status step(host::ExampleHost& app, const host::HostOptions& o, int i) {
     if (i == kFrames) return app.resize(kWidth / 2, kHeight / 2);
@@ -68,7 +71,7 @@ protected:
 // The undisturbed run's final scatter image.
 std::vector<float> undisturbed(const host::HostOptions& o) {
     host::ExampleHost app(hostDevice(), hostScene(), o);
-    for (int i = 0; i < kSteps; ++i) EXPECT_EQ(step(app, o, i), tavs::Status::Ok);
+    for (int i = 0; i < stepCount(o.settings.method); ++i) EXPECT_EQ(step(app, o, i), tavs::Status::Ok);
     return app.readScatter();
 }
 
@@ -131,6 +134,8 @@ TEST_F(ApiFaults, CreatePassAndRegisterMeshFailCleanly) {
         expectNoNewHostValidationErrors(n);
         if (HasFailure()) break;
     }
+    std::printf("failed calls %llu..%llu of %llu\n", (unsigned long long)first, (unsigned long long)last,
+                (unsigned long long)total);
 }
 
 TEST_P(ApiFrameFaults, FrameResizeAndSettingsFailuresLeaveThePassUsable) {
@@ -144,7 +149,7 @@ TEST_P(ApiFrameFaults, FrameResizeAndSettingsFailuresLeaveThePassUsable) {
     {
         host::ExampleHost app(hostDevice(), hostScene(), o);
         fault::arm(UINT64_MAX, VK_SUCCESS);
-        for (int i = 0; i < kSteps; ++i) ASSERT_EQ(step(app, o, i), tavs::Status::Ok);
+        for (int i = 0; i < stepCount(o.settings.method); ++i) ASSERT_EQ(step(app, o, i), tavs::Status::Ok);
         total = fault::callsSinceArm();
         fault::disarm();
     }
@@ -155,7 +160,7 @@ TEST_P(ApiFrameFaults, FrameResizeAndSettingsFailuresLeaveThePassUsable) {
             host::ExampleHost app(hostDevice(), hostScene(), o);
             fault::arm(n, n % 2 ? VK_ERROR_OUT_OF_DEVICE_MEMORY : VK_ERROR_OUT_OF_HOST_MEMORY);
             int failures = 0;
-            for (int i = 0; i < kSteps; ++i) {
+            for (int i = 0; i < stepCount(o.settings.method); ++i) {
                 const tavs::Status s = step(app, o, i);
                 if (s == tavs::Status::Ok) continue;
                 EXPECT_EQ(s, tavs::Status::OutOfMemory) << "call " << n << " (" << fault::firedCall() << ")";
@@ -173,6 +178,8 @@ TEST_P(ApiFrameFaults, FrameResizeAndSettingsFailuresLeaveThePassUsable) {
         expectNoNewHostValidationErrors(n);
         if (HasFailure()) break;
     }
+    std::printf("failed calls %llu..%llu of %llu\n", (unsigned long long)first, (unsigned long long)last,
+                (unsigned long long)total);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ApiFrameFaults,

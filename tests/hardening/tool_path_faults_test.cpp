@@ -7,6 +7,7 @@
 // The renderer's set-up is the same for every method, so only Full sweeps it.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -163,7 +164,11 @@ TEST_P(ToolPathFaults, EveryAllocationFailureIsTypedLeakFreeAndRecoverable) {
         expectNoNewValidationErrors();
         if (HasFailure()) break;  // the first broken call is the one to read
     }
-    EXPECT_GT(recovered, 0);
+    std::printf("failed calls %llu..%llu of %llu, %d of them recovered in Renderer::record\n",
+                (unsigned long long)first, (unsigned long long)last, (unsigned long long)total, recovered);
+    if (last == total) {
+        EXPECT_GT(recovered, 0) << "no failure inside a frame was swept";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ToolPathFaults,

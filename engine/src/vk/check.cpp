@@ -1,5 +1,7 @@
 #include "vk/check.h"
 
+#include <cctype>
+
 namespace tavs::vk {
 
 const char* resultName(VkResult r) {
@@ -41,12 +43,19 @@ const char* resultName(VkResult r) {
 }
 
 void throwVulkan(const char* call, VkResult r) {
-    // The macro hands us the whole expression ("d.vkCreateImage(dev, &info, ...)"): keep the entry point name.
-    std::string text(call);
-    size_t paren = text.find('(');
-    std::string head = text.substr(0, paren);
-    size_t vk = head.rfind("vk");
-    std::string name = vk == std::string::npos ? head : head.substr(vk);
+    // The macro hands us the whole expression ("ctx_->fn().vkCreateImage(dev, &info, ...)"): keep the entry
+    // point's name, the first identifier "vk<Upper>...".
+    const std::string text(call);
+    auto identifier = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    std::string name = text.substr(0, text.find('('));
+    for (size_t i = 0; i + 2 < text.size(); ++i) {
+        if (text.compare(i, 2, "vk") != 0 || !std::isupper(static_cast<unsigned char>(text[i + 2]))) continue;
+        if (i > 0 && identifier(text[i - 1])) continue;
+        size_t end = i;
+        while (end < text.size() && identifier(text[end])) ++end;
+        name = text.substr(i, end - i);
+        break;
+    }
     throw Error(ErrorKind::Vulkan, name + " failed: " + resultName(r) + " (" + std::to_string(int(r)) + ")",
                 int32_t(r));
 }
