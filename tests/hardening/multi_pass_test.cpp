@@ -69,6 +69,7 @@ void expectSame(const std::vector<float>& got, const std::vector<float>& want, c
         worst = std::max(worst, std::fabs(got[i] - want[i]));
     }
     ASSERT_GT(peak, 0.0f) << what << " frame " << k << " scatters nothing";
+    if (worst > 0.0f) std::printf("%s frame %d: max |diff| %g of peak %g\n", what, k, worst, peak);
     EXPECT_LE(worst, 1e-6f * peak) << what << " frame " << k << ": max |diff| " << worst << " (peak " << peak << ")";
 }
 

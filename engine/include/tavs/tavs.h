@@ -204,9 +204,14 @@ public:
     virtual Status setSettings(const Settings& settings) = 0;  // recreates what the change needs
     // GPU time per pass of the newest frame whose timestamps are available (never waits).
     virtual Status lastTimings(PassTiming* timings, uint32_t capacity, uint32_t* count) = 0;
+    // After OutOfMemory or VulkanError the pass is as it was before the call and may be used on:
+    // registerMesh registered nothing, setSettings kept the previous settings, and a failed record()
+    // may be repeated for the same frame (what it had recorded into cmd may still be submitted).
+    // DeviceLost is final (see Status).
 };
 
-// Creates the pass. On failure *pass is null and the log callback has the reason.
+// Creates the pass. On failure *pass is null, nothing tavs created is left on the device, and the log
+// callback has the reason.
 Status createPass(const HostDevice& device, const Settings& settings, std::unique_ptr<VolumetricPass>* pass);
 
 // What the host enables in vkCreateDevice for tavs. requiredDeviceFeatures() fills every field and
