@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <vector>
 
@@ -118,6 +119,7 @@ TEST_P(ToolPathFaults, EveryAllocationFailureIsTypedLeakFreeAndRecoverable) {
     if (GetParam() != frame::ScatterMethod::Full) first = std::max(first, setupCalls + 1);
     for (uint64_t n = first; n <= last; ++n) {
         const VkResult injected = n % 2 ? VK_ERROR_OUT_OF_DEVICE_MEMORY : VK_ERROR_OUT_OF_HOST_MEMORY;
+        if (std::getenv("TAVS_FAULT_CALL")) std::fprintf(stderr, "failing call %llu\n", (unsigned long long)n);
         fault::arm(n, injected);
         bool caught = false;
         auto expectTyped = [&](const Error& e) {

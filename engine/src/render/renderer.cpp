@@ -92,6 +92,10 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
 }
 
 Renderer::~Renderer() {
+    // On tavs's own device nobody else waits for the queue: wait here, so that a renderer destroyed with
+    // frames in flight (an error path, in any order of destruction) frees nothing the device still uses.
+    // A host waits itself before destroying the pass (tavs.h).
+    if (ctx_.ownsDevice()) ctx_.fn().vkDeviceWaitIdle(ctx_.device());
     // Persistent resources go first, while the allocators they came from still exist (the temporal
     // frame's history is a member declared after the allocators, so it goes before them too).
     noShadow_.release();
