@@ -4,7 +4,7 @@
 // device memory tavs holds at intervals. Device memory is counted by an interposer on the device's
 // vkAllocateMemory / vkFreeMemory (the same hook a host or a test can use). After --warmup frames, each
 // configuration's device memory must not grow and its RSS must not grow by more than
-// --max-rss-growth-mb: otherwise the tool exits 1. Prints markdown. docs/profiling.md has a long run.
+// --max-rss-growth-mb: otherwise the tool exits 1. Prints markdown. docs/hardening.md has a long run.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
