@@ -26,18 +26,23 @@ void StagedUploads::uploadImage(const void* data, VkDeviceSize size, VkImage dst
     pending_.push_back(std::move(s));
 }
 
-UploadBatch StagedUploads::take(uint64_t frameNumber) {
-    UploadBatch copies;
-    for (auto& s : pending_) {
+UploadBatch StagedUploads::copies() const {
+    UploadBatch out;
+    for (const auto& s : pending_) {
         if (s.image)
-            copies.images.push_back({s.staging.handle(), s.image, s.mipLevels, s.regions});
+            out.images.push_back({s.staging.handle(), s.image, s.mipLevels, s.regions});
         else
-            copies.buffers.push_back({s.staging.handle(), s.dst, s.staging.size()});
+            out.buffers.push_back({s.staging.handle(), s.dst, s.staging.size()});
+    }
+    return out;
+}
+
+void StagedUploads::recorded(uint64_t frameNumber) {
+    for (auto& s : pending_) {
         s.frame = frameNumber;
         inFlight_.push_back(std::move(s));
     }
     pending_.clear();
-    return copies;
 }
 
 void StagedUploads::retire(uint64_t frameNumber, uint32_t framesInFlight) {

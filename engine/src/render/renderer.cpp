@@ -92,6 +92,10 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
 }
 
 Renderer::~Renderer() {
+    // On tavs's own device nobody else waits for the queue: wait here, so that a renderer destroyed with
+    // frames in flight (an error path, in any order of destruction) frees nothing the device still uses.
+    // A host waits itself before destroying the pass (tavs.h).
+    if (ctx_.ownsDevice()) ctx_.fn().vkDeviceWaitIdle(ctx_.device());
     // Persistent resources go first, while the allocators they came from still exist (the temporal
     // frame's history is a member declared after the allocators, so it goes before them too).
     noShadow_.release();
@@ -112,8 +116,8 @@ void Renderer::setScene(const scene::Scene& scene) {
 
 void Renderer::addMesh(scene::Mesh mesh) {
     if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::addMesh before setScene");
+    gpuScene_->addMesh(mesh);  // first: a failure leaves the scene as it was
     scene_.meshes.push_back(std::move(mesh));
-    gpuScene_->addMesh(scene_.meshes.back());
 }
 
 void Renderer::setCamera(const scene::Camera& camera) {
@@ -350,7 +354,8 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     graph::FrameGraph g;
     frame::StagedUploads& uploads = gpuScene_->uploads();
     uploads.retire(frameNumber, settings_.framesInFlight);
-    if (uploads.pending()) passes::addUploadPass(g, plan.pf, uploads.take(frameNumber));
+    const bool uploading = uploads.pending();
+    if (uploading) passes::addUploadPass(g, plan.pf, uploads.copies());
     graph::ImageHandle shadow = addShadowMap(g, plan);
     passes::SurfaceOutputs surf = addSurface(g, plan, shadow);
     graph::ImageHandle scatter = addScatter(g, plan, shadow, surf.distance);
@@ -362,6 +367,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
         if (request.readback.empty()) g.markOutput(beauty);
     }
     executeFrame(g, cmd, frameNumber);
+    if (uploading) uploads.recorded(frameNumber);
 }
 
 void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber) {

@@ -28,6 +28,9 @@ public:
     size_t liveBuffers() const { return liveBuffers_; }
 
 private:
+    // Destroys whatever of the image or buffer exists (also a partly created one).
+    void release(graph::PhysicalImage& image);
+    void release(graph::PhysicalBuffer& buffer);
     VkImageView createView(VkImage image, VkFormat format, VkImageAspectFlags aspect, const std::string& name,
                            uint32_t mipLevels = 1);
     graph::PhysicalImage create(const graph::ImageDesc& desc, uint32_t mipLevels, VkImageUsageFlags usage,
