@@ -113,7 +113,7 @@ TEST_F(ApiFaults, CreatePassAndRegisterMeshFailCleanly) {
     fault::disarm();
     ASSERT_GT(total, 20u);
     const auto [first, last] = sweepRange(total);
-    for (uint64_t n = first; n <= last; ++n) {
+    for (uint64_t n = first; n <= last; n += sweepStride()) {
         fault::arm(n, n % 2 ? VK_ERROR_OUT_OF_DEVICE_MEMORY : VK_ERROR_OUT_OF_HOST_MEMORY);
         {
             std::unique_ptr<tavs::VolumetricPass> pass;
@@ -155,7 +155,7 @@ TEST_P(ApiFrameFaults, FrameResizeAndSettingsFailuresLeaveThePassUsable) {
     }
     ASSERT_GT(total, 5u);
     const auto [first, last] = sweepRange(total);
-    for (uint64_t n = first; n <= last; ++n) {
+    for (uint64_t n = first; n <= last; n += sweepStride()) {
         {
             host::ExampleHost app(hostDevice(), hostScene(), o);
             fault::arm(n, n % 2 ? VK_ERROR_OUT_OF_DEVICE_MEMORY : VK_ERROR_OUT_OF_HOST_MEMORY);

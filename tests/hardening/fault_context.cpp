@@ -25,6 +25,12 @@ std::pair<uint64_t, uint64_t> sweepRange(uint64_t total) {
     return {1, total};
 }
 
+uint64_t sweepStride() {
+    const char* s = std::getenv("TAVS_FAULT_STRIDE");
+    const uint64_t v = s ? std::strtoull(s, nullptr, 10) : 1;
+    return v == 0 ? 1 : v;
+}
+
 void FaultTest::SetUp() {
     vk::Context& ctx = faultContext();
     if (std::getenv("TAVS_VALIDATION") && std::string(std::getenv("TAVS_VALIDATION")) != "0") {

@@ -18,6 +18,9 @@ vk::Context& faultContext();
 // The calls a sweep over `total` calls fails: all of them, or those TAVS_FAULT_CALL names ("N" or
 // "A-B", to debug one failure alone).
 std::pair<uint64_t, uint64_t> sweepRange(uint64_t total);
+// The step between failed calls: TAVS_FAULT_STRIDE (default 1, every call). `.ci/run` sets it to keep the
+// suite within its time budget; a local run sweeps every call.
+uint64_t sweepStride();
 
 class FaultTest : public ::testing::Test {
 public:

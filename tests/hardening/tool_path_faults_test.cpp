@@ -117,7 +117,7 @@ TEST_P(ToolPathFaults, EveryAllocationFailureIsTypedLeakFreeAndRecoverable) {
     int recovered = 0;
     auto [first, last] = sweepRange(total);
     if (GetParam() != frame::ScatterMethod::Full) first = std::max(first, setupCalls + 1);
-    for (uint64_t n = first; n <= last; ++n) {
+    for (uint64_t n = first; n <= last; n += sweepStride()) {
         const VkResult injected = n % 2 ? VK_ERROR_OUT_OF_DEVICE_MEMORY : VK_ERROR_OUT_OF_HOST_MEMORY;
         if (std::getenv("TAVS_FAULT_CALL")) std::fprintf(stderr, "failing call %llu\n", (unsigned long long)n);
         fault::arm(n, injected);

@@ -70,18 +70,24 @@ VkSamplerCreateInfo samplerInfo(const scene::Sampler& s) {
 
 GpuScene::GpuScene(vk::ResourceAllocator& alloc, const scene::Scene& scene)
     : alloc_(alloc), uploads_(alloc), items_(scene::drawItems(scene)) {
-    scene::Image white;
-    white.name = "white";
-    white.width = white.height = 1;
-    white.rgba = {255, 255, 255, 255};
-    addImage(white);
-    textureFor(0, scene::Sampler{});  // textures_[0]
-    const float zero[2] = {0.0f, 0.0f};
-    noTexcoords_ = vk::Buffer(alloc, sizeof(zero), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "no_texcoords");
-    noTexcoords_.upload(zero, sizeof(zero));
-    for (const auto& image : scene.images) addImage(image);
-    for (const auto& m : scene.meshes) addMesh(m);
-    buildMaskProxies(scene);
+    // The images are raw allocations the destructor frees; it does not run when the constructor throws.
+    try {
+        scene::Image white;
+        white.name = "white";
+        white.width = white.height = 1;
+        white.rgba = {255, 255, 255, 255};
+        addImage(white);
+        textureFor(0, scene::Sampler{});  // textures_[0]
+        const float zero[2] = {0.0f, 0.0f};
+        noTexcoords_ = vk::Buffer(alloc, sizeof(zero), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "no_texcoords");
+        noTexcoords_.upload(zero, sizeof(zero));
+        for (const auto& image : scene.images) addImage(image);
+        for (const auto& m : scene.meshes) addMesh(m);
+        buildMaskProxies(scene);
+    } catch (...) {
+        for (auto& image : images_) alloc_.destroyImage(image);
+        throw;
+    }
 }
 
 GpuScene::~GpuScene() {
@@ -113,9 +119,9 @@ void GpuScene::addImage(const scene::Image& image) {
         r.imageExtent = {level.width, level.height, 1};
         regions.push_back(r);
     }
+    images_.push_back(gpu);  // owned from here on, also if staging its texels fails
     uploads_.uploadImage(chain.texels.data() + top.offset, chain.texels.size() - top.offset, gpu.image, levels,
                          std::move(regions), name);
-    images_.push_back(gpu);
 }
 
 uint32_t GpuScene::textureFor(uint32_t image, const scene::Sampler& desc) {
