@@ -20,4 +20,8 @@ add_test(NAME fuzz.run COMMAND tavs_fuzz_loader ${TAVS_FUZZ_FLAGS} -max_total_ti
          -print_final_stats=1 ${TAVS_FUZZ_WORK} ${TAVS_FUZZ_CORPUS})
 math(EXPR TAVS_FUZZ_TIMEOUT "${TAVS_FUZZ_SECONDS} + 120")
 set_tests_properties(fuzz.run PROPERTIES TIMEOUT ${TAVS_FUZZ_TIMEOUT})
-set_tests_properties(fuzz.corpus_replay fuzz.run PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+# Leak checking stays on, with the suppressions of the sanitizer stage (modules tavs does not build).
+set_tests_properties(
+  fuzz.corpus_replay fuzz.run
+  PROPERTIES ENVIRONMENT
+             "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/sanitize/lsan.supp:print_suppressions=0")
