@@ -4,7 +4,8 @@
 
 namespace tavs::passes {
 
-ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
+ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax)
+    : stencilFormat_(stencilFormat) {
     vk::GraphicsPipelineDesc d;
     d.name = "scatter";
     d.vert = shaders::fullscreen_vert();
@@ -18,7 +19,10 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
                   {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::ScatterPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    for (uint32_t march : {gpu::kMarchPlain, gpu::kMarchMinmax}) {
+    // The minmax variants only where the renderer walks (each is a whole compile of the shader).
+    std::vector<uint32_t> marches = {gpu::kMarchPlain};
+    if (withMinmax) marches.push_back(gpu::kMarchMinmax);
+    for (uint32_t march : marches) {
         d.fragConstants = {march};
         d.name = march == gpu::kMarchMinmax ? "scatter_minmax" : "scatter";
         pipeline_[march] = vk::Pipeline(ctx, d);
@@ -29,7 +33,7 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat) : stenc
     d.stencilFront = d.stencilBack = stencilMaskedTest();
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
-    for (uint32_t march : {gpu::kMarchPlain, gpu::kMarchMinmax}) {
+    for (uint32_t march : marches) {
         d.fragConstants = {march};
         d.name = march == gpu::kMarchMinmax ? "scatter_masked_minmax" : "scatter_masked";
         maskedPipeline_[march] = vk::Pipeline(ctx, d);

@@ -28,7 +28,8 @@ struct ScatterInputs {
 
 class ScatterPass {
 public:
-    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat);
+    // withMinmax: also build the minmax variants (add() uses them for inputs with a pyramid).
+    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax);
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const;
 
 private:

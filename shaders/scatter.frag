@@ -179,14 +179,14 @@ int runState(Ray r, float tA, float tB) {
     return kRunUndecided;
 }
 
-// Cells [i0, i1) through the pyramid: try the longest run first, halve until decided, grow again after a
+// The ray's cells through the pyramid: try the longest run first, halve until decided, grow again after a
 // decided run; a single undecided cell is sampled. Every cell gets what sampledCell would give it.
-vec3 walkCells(Ray r, int i0, int i1) {
+vec3 walkCells(Ray r) {
     vec3 sum = vec3(0.0);
-    int i = i0;
-    int n = i1 - i0;
-    while (i < i1) {
-        n = min(n, i1 - i);
+    int i = 0;
+    int n = r.cells;
+    while (i < r.cells) {
+        n = min(n, r.cells - i);
         int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
         if (state == kRunLit) {
             addLit(r, cellStart(r, i), cellStart(r, i + n), sum);
@@ -203,16 +203,13 @@ vec3 walkCells(Ray r, int i0, int i1) {
     return sum;
 }
 
-vec3 sampleCells(Ray r, int i0, int i1) {
+vec3 sampleCells(Ray r) {
     vec3 sum = vec3(0.0);
-    for (int i = i0; i < i1; ++i) sum += sampledCell(r, i);
+    for (int i = 0; i < r.cells; ++i) sum += sampledCell(r, i);
     return sum;
 }
 
-vec3 markedCells(Ray r) {
-    if (r.cells <= 0) return vec3(0.0);
-    return kMarchMode == kMarchMinmax ? walkCells(r, 0, r.cells) : sampleCells(r, 0, r.cells);
-}
+vec3 markedCells(Ray r) { return kMarchMode == kMarchMinmax ? walkCells(r) : sampleCells(r); }
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);

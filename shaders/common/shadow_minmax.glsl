@@ -23,11 +23,5 @@ ivec2 minmaxLevelOrigin(ivec2 size0, int k) {
     return ivec2(size0.x, y);
 }
 
-// Levels until one texel covers every footprint.
-int minmaxLevelCount(ivec2 size0) {
-    int n = max(size0.x, size0.y);
-    return n <= 1 ? 1 : findMSB(n - 1) + 2;
-}
-
 vec2 minmaxCombine(vec2 a, vec2 b) { return vec2(min(a.x, b.x), max(a.y, b.y)); }
 #endif

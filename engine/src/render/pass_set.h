@@ -16,14 +16,15 @@ namespace tavs::render {
 struct PassSet {
     // stencilFormat: the motion mask's format; with a depth aspect it is also the camera's depth image
     // (then the surface pass can run masked).
-    PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat)
+    // withMinmax: the scatter pass can walk the min/max pyramid (frame::MarchMode::Minmax).
+    PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax)
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
           combine(ctx),
           depthToDistance(ctx),
           shadowVolume(ctx),
-          scatter(ctx, stencilFormat),
+          scatter(ctx, stencilFormat, withMinmax),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}
     passes::ShadowMapPass shadowMap;
