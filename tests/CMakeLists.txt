@@ -10,20 +10,27 @@ target_compile_definitions(tavs_test_main PRIVATE TAVS_TEST_SOURCE_DIR="${PROJEC
   TAVS_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # One gtest binary per test directory, linked against the modules it tests; each TEST is a ctest case.
+# COST n: ctest's scheduling weight for the folder's cases. A clean clone has no timing history, and
+# ctest -j starts the heaviest cases first only if told, so the long sweeps do not run last on one core.
 function(tavs_test_dir dir)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  set(cost ${arg_COST})
+  if(NOT cost)
+    set(cost 0)
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
   set(target tavs_${dir}_tests)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE tavs_test_main ${ARGN})
+  target_link_libraries(${target} PRIVATE tavs_test_main ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${TAVS_WARNINGS})
   gtest_discover_tests(${target}
     TEST_PREFIX "${dir}."
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 900)
+    PROPERTIES TIMEOUT 900 COST ${cost})
 endfunction()
 
 tavs_test_dir(graph tavs_graph)
@@ -78,12 +85,12 @@ add_library(tavs_fault_injector STATIC support/vk_fault_injector.cpp)
 target_include_directories(tavs_fault_injector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tavs_fault_injector PUBLIC Vulkan::Vulkan)
 target_compile_options(tavs_fault_injector PRIVATE ${TAVS_WARNINGS})
-tavs_test_dir(hardening tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
+tavs_test_dir(hardening COST 1000 tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
 target_sources(tavs_hardening_tests PRIVATE api/host_support.cpp)  # the example host's device and scene
 if(TARGET tavs-bench-soak)  # the bounded soak: 300 frames per configuration, memory flat after warm-up
   add_test(NAME hardening.SoakMemoryIsFlat
     COMMAND tavs-bench-soak --frames 300 --report-every 100 --warmup 100 --size 64x48 --max-rss-growth-mb 2)
-  set_tests_properties(hardening.SoakMemoryIsFlat PROPERTIES TIMEOUT 600
+  set_tests_properties(hardening.SoakMemoryIsFlat PROPERTIES TIMEOUT 600 COST 1000
     ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;LP_NUM_THREADS=2;TAVS_VALIDATION=0")
 endif()
 add_subdirectory(package)

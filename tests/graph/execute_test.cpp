@@ -84,6 +84,31 @@ TEST(Execute, EachPassHandsItsStageToThePlanAndTheBackend) {
     EXPECT_EQ(begun, (std::vector<StageId>{1, 4}));
 }
 
+// The labels a capture shows: one group for the frame, in it one group per run of consecutive passes
+// of one stage (a stage that comes back later opens a new group), each pass inside its stage's group.
+TEST(Execute, LabelsNestFrameStageAndPass) {
+    NullBackend backend;
+    FrameGraph g;
+    const StageId stages[] = {1, 1, 4, 1};
+    ImageHandle prev{};
+    for (int i = 0; i < 4; ++i) {
+        auto& p = g.addPass<OneImage>(
+            "p" + std::to_string(i),
+            [&, i](PassBuilder& b, OneImage& d) {
+                b.stage(stages[i]);
+                if (i > 0) b.read(prev, Access::FragmentSampled);
+                d.h = b.write(b.createImage("img" + std::to_string(i), kColorDesc), Access::ColorWrite);
+                if (i == 3) b.sideEffect();
+            },
+            noExec);
+        prev = p.h;
+    }
+    g.execute(backend, VK_NULL_HANDLE, 9);
+    EXPECT_EQ(backend.labels,
+              (std::vector<std::string>{"+tavs frame 9", "+stage 1", "+p0", "-", "+p1", "-", "-", "+stage 4", "+p2",
+                                        "-", "-", "+stage 1", "+p3", "-", "-", "-"}));
+}
+
 TEST(Execute, TransientUsageIsTheUnionOfItsAccesses) {
     NullBackend backend;
     TestGraph g;

@@ -38,6 +38,8 @@ public:
     };
 
     std::vector<Call> calls;
+    // The label nesting execute() asks for: "+name" opens a group or a pass, "-" closes the innermost.
+    std::vector<std::string> labels;
     std::vector<Acquire> acquired;
     std::vector<VkImage> liveTransientImages;
     std::vector<VkBuffer> liveTransientBuffers;
@@ -90,12 +92,19 @@ public:
         c.name = name;
         c.stage = stage;
         calls.push_back(std::move(c));
+        labels.push_back("+" + name);
     }
     void endPass(VkCommandBuffer, uint32_t slot) override {
         Call c{Call::EndPass};
         c.slot = slot;
         calls.push_back(std::move(c));
+        labels.push_back("-");
     }
+    void beginGroup(VkCommandBuffer, const std::string& name) override { labels.push_back("+" + name); }
+    void beginStageGroup(VkCommandBuffer, StageId stage) override {
+        labels.push_back("+stage " + std::to_string(stage));
+    }
+    void endGroup(VkCommandBuffer) override { labels.push_back("-"); }
 
     // ---- PersistentAllocator ----
     PhysicalImage createImage(const ImageDesc& desc, VkImageUsageFlags usage, const std::string& name) override {

@@ -173,16 +173,7 @@ TEST_P(ToolPathFaults, EveryAllocationFailureIsTypedLeakFreeAndRecoverable) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, ToolPathFaults,
-                         ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid,
-                                           frame::ScatterMethod::Temporal),
-                         [](const ::testing::TestParamInfo<frame::ScatterMethod>& p) {
-                             switch (p.param) {
-                                 case frame::ScatterMethod::Full: return std::string("Full");
-                                 case frame::ScatterMethod::Hybrid: return std::string("Hybrid");
-                                 default: return std::string("Temporal");
-                             }
-                         });
+INSTANTIATE_TEST_SUITE_P(Methods, ToolPathFaults, allScatterMethods(), scatterMethodParamName);
 
 }  // namespace
 }  // namespace tavs::test

@@ -80,6 +80,15 @@ std::string sourcePath(const std::string& relative) {
     return root + "/" + relative;
 }
 
+std::string scatterMethodParamName(const ::testing::TestParamInfo<frame::ScatterMethod>& p) {
+    switch (p.param) {
+        case frame::ScatterMethod::Full: return "Full";
+        case frame::ScatterMethod::Hybrid: return "Hybrid";
+        case frame::ScatterMethod::Temporal: return "Temporal";
+    }
+    return "Unknown";
+}
+
 scene::Scene bundledScene(const std::string& relative) {
     scene::Scene s = scene::loadScene(sourcePath(relative));
     scene::applyDefaults(s);

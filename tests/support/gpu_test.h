@@ -60,4 +60,10 @@ std::string sourcePath(const std::string& relative);
 // A scene bundled with the sources (path relative to the source tree), loaded with the engine's defaults.
 scene::Scene bundledScene(const std::string& relative);
 
+// The three scatter methods as a test parameter, and their names in the test's name ("Full", ...).
+inline auto allScatterMethods() {
+    return ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid, frame::ScatterMethod::Temporal);
+}
+std::string scatterMethodParamName(const ::testing::TestParamInfo<frame::ScatterMethod>& p);
+
 }  // namespace tavs::test

@@ -60,6 +60,12 @@ public:
     // Bracket one pass: a debug label with the pass's name and a begin/end timestamp pair.
     virtual void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, StageId stage) = 0;
     virtual void endPass(VkCommandBuffer cmd, uint32_t slot) = 0;
+    // Debug-label groups around the passes, so that a capture (RenderDoc) shows a tree: execute() opens
+    // one group for the frame and, inside it, one per run of consecutive passes of one stage, named by
+    // the backend. Groups nest; endGroup closes the innermost.
+    virtual void beginGroup(VkCommandBuffer cmd, const std::string& name) = 0;
+    virtual void beginStageGroup(VkCommandBuffer cmd, StageId stage) = 0;
+    virtual void endGroup(VkCommandBuffer cmd) = 0;
 };
 
 }  // namespace tavs::graph

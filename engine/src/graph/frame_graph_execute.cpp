@@ -1,5 +1,6 @@
 // execute(): binds physical resources, records every kept pass between its barriers and its
 // begin/end bracket, emits the final barriers, writes sync state back to persistent resources.
+#include <string>
 #include <vector>
 
 #include "graph/graph_impl.h"
@@ -105,15 +106,23 @@ void FrameGraph::execute(Backend& backend, VkCommandBuffer cmd, uint64_t frameNu
             backend.pipelineBarrier(cmd, imageBarriers, bufferBarriers);
     };
 
+    // Labels: frame > stage > pass. A stage group spans consecutive passes of one stage and closes
+    // before the barriers of the next stage's first pass, so each group holds only its own work.
+    backend.beginGroup(cmd, "tavs frame " + std::to_string(frameNumber));
     for (uint32_t slot = 0; slot < g.plan.passes.size(); ++slot) {
         const CompiledPass& cp = g.plan.passes[slot];
+        const bool newStage = slot == 0 || g.plan.passes[slot - 1].stage != cp.stage;
+        if (newStage && slot > 0) backend.endGroup(cmd);
         emit(cp.imageBarriers, cp.bufferBarriers);
+        if (newStage) backend.beginStageGroup(cmd, cp.stage);
         backend.beginPass(cmd, slot, cp.name, cp.stage);
         PassContext ctx(*this, cmd, frameNumber, cp.pass);
         if (g.passes[cp.pass].exec) g.passes[cp.pass].exec(ctx);
         backend.endPass(cmd, slot);
     }
+    if (!g.plan.passes.empty()) backend.endGroup(cmd);
     emit(g.plan.finalImageBarriers, g.plan.finalBufferBarriers);
+    backend.endGroup(cmd);
 
     // Only sync state is written back; whether the contents are meaningful is the caller's call
     // (PersistentImage::setValid).

@@ -1,6 +1,9 @@
 #include "vk/vulkan_backend.h"
 
 #include <algorithm>
+#include <string>
+
+#include "core/frame_stage.h"
 
 #include "vk/check.h"
 #include "vk/context.h"
@@ -92,16 +95,28 @@ void VulkanBackend::pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImage
 }
 
 void VulkanBackend::beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage) {
-    if (ctx_.fn().vkCmdBeginDebugUtilsLabelEXT) {
-        VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
-        label.pLabelName = name.c_str();
-        ctx_.fn().vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
-    }
+    beginGroup(cmd, name);
     timer_.writeBegin(cmd, slot, name, stage);
 }
 
 void VulkanBackend::endPass(VkCommandBuffer cmd, uint32_t slot) {
     timer_.writeEnd(cmd, slot);
+    endGroup(cmd);
+}
+
+void VulkanBackend::beginGroup(VkCommandBuffer cmd, const std::string& name) {
+    if (!ctx_.fn().vkCmdBeginDebugUtilsLabelEXT) return;
+    VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+    label.pLabelName = name.c_str();
+    ctx_.fn().vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
+}
+
+void VulkanBackend::beginStageGroup(VkCommandBuffer cmd, graph::StageId stage) {
+    const auto s = frameStageFromId(stage);
+    beginGroup(cmd, s ? std::string(frameStageName(*s)) : "stage " + std::to_string(stage));
+}
+
+void VulkanBackend::endGroup(VkCommandBuffer cmd) {
     if (ctx_.fn().vkCmdEndDebugUtilsLabelEXT) ctx_.fn().vkCmdEndDebugUtilsLabelEXT(cmd);
 }
 

@@ -1,6 +1,6 @@
 // The frame graph's Vulkan backend: transient resources from per-frame-slot pools (so a frame in flight
 // never shares a transient with the frame being recorded), sync2 barriers, and per-pass debug labels
-// plus timestamps.
+// plus timestamps, nested in frame and stage label groups.
 #pragma once
 #include <memory>
 #include <vector>
@@ -31,6 +31,9 @@ public:
                          std::span<const VkBufferMemoryBarrier2> buffers) override;
     void beginPass(VkCommandBuffer cmd, uint32_t slot, const std::string& name, graph::StageId stage) override;
     void endPass(VkCommandBuffer cmd, uint32_t slot) override;
+    void beginGroup(VkCommandBuffer cmd, const std::string& name) override;
+    void beginStageGroup(VkCommandBuffer cmd, graph::StageId stage) override;  // named as FrameStage names it
+    void endGroup(VkCommandBuffer cmd) override;
 
 private:
     struct PooledImage {
