@@ -87,6 +87,30 @@ target_link_libraries(tavs_fault_injector PUBLIC Vulkan::Vulkan)
 target_compile_options(tavs_fault_injector PRIVATE ${TAVS_WARNINGS})
 tavs_test_dir(hardening COST 1000 tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
 target_sources(tavs_hardening_tests PRIVATE api/host_support.cpp)  # the example host's device and scene
+# The injector as a Vulkan layer, for tools swept as their own processes (RenderCliFaults runs
+# tavs-render with it); its manifest lives in the build tree and is found through VK_ADD_LAYER_PATH.
+add_library(VkLayer_tavs_fault MODULE support/vk_fault_layer.cpp support/vk_fault_injector.cpp)
+target_include_directories(VkLayer_tavs_fault PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(VkLayer_tavs_fault PRIVATE Vulkan::Vulkan)
+target_compile_options(VkLayer_tavs_fault PRIVATE ${TAVS_WARNINGS})
+set(TAVS_FAULT_LAYER_DIR ${CMAKE_CURRENT_BINARY_DIR}/fault_layer)
+file(GENERATE OUTPUT ${TAVS_FAULT_LAYER_DIR}/VkLayer_tavs_fault.json CONTENT [[{
+  "file_format_version": "1.1.2",
+  "layer": {
+    "name": "VK_LAYER_TAVS_fault_injection",
+    "type": "GLOBAL",
+    "library_path": "$<TARGET_FILE:VkLayer_tavs_fault>",
+    "api_version": "1.3.0",
+    "implementation_version": "1",
+    "description": "tavs test layer: fails the Nth fallible device call (TAVS_FAULT_LAYER_CALL)"
+  }
+}
+]])
+add_dependencies(tavs_hardening_tests VkLayer_tavs_fault)
+if(TARGET tavs-render)
+  add_dependencies(tavs_hardening_tests tavs-render)
+endif()
+target_compile_definitions(tavs_hardening_tests PRIVATE TAVS_FAULT_LAYER_DIR="${TAVS_FAULT_LAYER_DIR}")
 if(TARGET tavs-bench-soak)  # the bounded soak: 300 frames per configuration, memory flat after warm-up
   add_test(NAME hardening.SoakMemoryIsFlat
     COMMAND tavs-bench-soak --frames 300 --report-every 100 --warmup 100 --size 64x48 --max-rss-growth-mb 2)

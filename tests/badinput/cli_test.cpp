@@ -80,12 +80,7 @@ protected:
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
     // Files under the output folder (which may legitimately not exist).
-    std::vector<std::string> outputFiles() const {
-        std::vector<std::string> files;
-        if (fs::exists(dir_ / "out"))
-            for (const auto& e : fs::recursive_directory_iterator(dir_ / "out")) files.push_back(e.path().string());
-        return files;
-    }
+    std::vector<std::string> outputFiles() const { return filesUnder(dir_ / "out"); }
     fs::path dir_;
 };
 

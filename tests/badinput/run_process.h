@@ -74,6 +74,14 @@ inline ProcessResult runProcess(const std::string& program, const std::vector<st
 }
 
 // tavs-render: $TAVS_BINARY_DIR, else the build folder this test binary sits in (<build>/tests/...).
+// Every file and folder under `dir` (none when it does not exist): what a run left behind.
+inline std::vector<std::string> filesUnder(const std::filesystem::path& dir) {
+    std::vector<std::string> files;
+    if (std::filesystem::exists(dir))
+        for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) files.push_back(e.path().string());
+    return files;
+}
+
 inline std::string renderBinary() {
     if (const char* bin = std::getenv("TAVS_BINARY_DIR")) return std::string(bin) + "/tools/render/tavs-render";
     const auto self = std::filesystem::read_symlink("/proc/self/exe");
