@@ -7,6 +7,7 @@
 #include "support/gpu_test.h"
 #include "support/image_diff.h"
 #include "temporal/temporal_scenes.h"
+#include "temporal/temporal_sequence.h"
 
 namespace tavs::test {
 namespace {
@@ -161,6 +162,83 @@ TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
     EXPECT_EQ(d[2].reason, "too much moved");
     EXPECT_TRUE(
         std::any_of(d.begin() + 3, d.end(), [](const auto& x) { return x.reason == "re-measuring mask coverage"; }));
+}
+
+// The room with its own mover replaced: `hidden` drifts above the ceiling, behind the spot light and
+// above the camera, where neither sees it (outside both frusta at every frame of the test).
+scene::Scene hiddenMoverScene() {
+    scene::Scene s = temporalScene(Motion::Translation);
+    s.animations[0].channels.clear();  // the room's own mover stays put
+    const uint32_t n =
+        addMovingMesh(s, boxMesh("hidden", glm::vec3(-0.2f), glm::vec3(0.2f), {0.5f, 0.5f, 0.5f}), {2.4f, 6.0f, 2.7f});
+    s.animations[0].channels.push_back(channel(n, scene::Path::Translation, {0.0f, 1.0f, 2.0f},
+                                               {{2.4f, 6.0f, 2.7f, 0}, {1.6f, 6.4f, 2.0f, 0}, {2.4f, 6.0f, 2.7f, 0}}));
+    scene::updateMotionFlags(s);
+    finishScene(s);
+    return s;
+}
+
+// A mover that moves where neither the camera nor the light can see it changes nothing: the history is
+// reused (no mask, no march) and equals the per-frame hybrid image.
+TEST_F(TemporalSkip, AMoverNeitherCameraNorLightSeesCostsNothing) {
+    const scene::Scene scene = hiddenMoverScene();
+    const auto items = scene::drawItems(scene);
+    ASSERT_TRUE(std::any_of(items.begin(), items.end(), [](const auto& d) { return d.moving; }));
+    TemporalRun temporal(scene, frame::ScatterMethod::Temporal);
+    TemporalRun hybrid(scene, frame::ScatterMethod::Hybrid);
+    for (int k = 0; k < 5; ++k) {
+        const double t = k / 30.0;
+        const auto got = temporal.frame(t);
+        const auto want = hybrid.frame(t);
+        const auto& d = temporal.r().lastTemporal();
+        if (k == 0) {
+            EXPECT_EQ(d.mode, render::TemporalMode::Full);
+        } else {
+            EXPECT_EQ(d.mode, render::TemporalMode::Reused) << "frame " << k << ": " << d.reason;
+            EXPECT_EQ(d.reason, "nothing moved") << "frame " << k;
+            for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"})
+                EXPECT_FALSE(ran(temporal.r(), pass)) << "frame " << k << ": " << pass;
+        }
+        EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
+    }
+}
+
+// Several movers, one of which is animated but holds still: only the one that moves is drawn into the
+// mask (its coverage equals that of the same scene with the still one not animated at all), and the
+// result equals hybrid.
+TEST_F(TemporalSkip, OnlyMoversThatMovedAreMasked) {
+    auto withStill = [](bool animated) {
+        scene::Scene s = temporalScene(Motion::Translation);
+        const uint32_t n = addMovingMesh(s, sphereMesh("still", 0.2f, 10, 16), {0.7f, 2.0f, 0.6f});
+        if (animated)
+            s.animations[0].channels.push_back(
+                channel(n, scene::Path::Translation, {0.0f, 2.0f}, {{0.7f, 2.0f, 0.6f, 0}, {0.7f, 2.0f, 0.6f, 0}}));
+        scene::updateMotionFlags(s);
+        finishScene(s);
+        return s;
+    };
+    const scene::Scene still = withStill(true), plain = withStill(false);
+    const auto movers = [](const scene::Scene& s) {
+        const auto items = scene::drawItems(s);
+        return std::count_if(items.begin(), items.end(), [](const auto& d) { return d.moving; });
+    };
+    ASSERT_EQ(movers(still), movers(plain) + 1);
+    const int frames = 4;
+    const Sequence a = renderSequence(still, frame::ScatterMethod::Temporal, frames, 64, 16, 256);
+    const Sequence b = renderSequence(plain, frame::ScatterMethod::Temporal, frames, 64, 16, 256);
+    const Sequence h = renderSequence(still, frame::ScatterMethod::Hybrid, frames, 64, 16, 256);
+    auto maskedPixels = [](const std::vector<float>& mask) {
+        size_t n = 0;
+        for (size_t p = 0; p < mask.size() / 4; ++p) n += mask[4 * p] > 0.5f;
+        return n;
+    };
+    for (int k = 1; k < frames; ++k) {
+        ASSERT_EQ(a.decisions[size_t(k)].mode, render::TemporalMode::Masked) << "frame " << k;
+        EXPECT_GT(maskedPixels(a.mask[size_t(k)]), 0u);
+        EXPECT_EQ(maskedPixels(a.mask[size_t(k)]), maskedPixels(b.mask[size_t(k)])) << "frame " << k;
+        EXPECT_LE(diffAgainst(a.scatter[size_t(k)], h.scatter[size_t(k)]).worst, 1e-4f * rgbPeak(h.scatter[size_t(k)]))
+            << "frame " << k;
+    }
 }
 
 }  // namespace

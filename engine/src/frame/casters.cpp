@@ -66,6 +66,10 @@ bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
     return true;
 }
 
+bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx) {
+    return boxMayIntersectFrustum(light.viewProj, mn, mx);
+}
+
 CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,
                               const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
                               float rayLength) {
@@ -86,7 +90,7 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
             mn = glm::min(mn, wp);
             mx = glm::max(mx, wp);
         }
-        if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) continue;
+        if (!boxMayCast(light, mn, mx)) continue;
         // Per triangle (world space): facing the light, and whether the camera segment crosses it.
         const glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;
         const bool testCamera = segmentMayHitBox(glm::vec3(segStart), glm::vec3(segDir), mn - pad, mx + pad);

@@ -34,4 +34,8 @@ bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx);
 // Whether a world-space box may intersect the frustum of clip matrix m (Vulkan depth 0..1).
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx);
 
+// Whether geometry inside a world-space box can stand in the way of a light ray the shadow map sees:
+// the one rule for which items cast (analyzeCasters) and which movers can change a shadow.
+bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx);
+
 }  // namespace tavs::frame

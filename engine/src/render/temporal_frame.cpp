@@ -1,6 +1,7 @@
 #include "render/temporal_frame.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
 
 namespace tavs::render {
@@ -48,12 +49,26 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     }
     const auto& items = in.gpuScene->items();
     const auto& world = *in.world;
-    movers_.clear();
-    for (uint32_t i = 0; i < items.size(); ++i)
-        if (items[i].moving && !in.scene->meshes[items[i].mesh].indices.empty()) movers_.push_back(i);
     if (historyWorld_.size() != world.size()) historyWorld_ = world;
-    bool moved = false;
-    for (uint32_t i : movers_) moved = moved || historyWorld_[items[i].node] != world[items[i].node];
+    // The movers this frame must mask: those whose transform differs from the history's and that can
+    // change the image at either pose (in the camera's view, or where they can cast). A mover that kept
+    // its pose, or moved where neither the camera nor the light sees it, left its part of the history
+    // exact, so it is neither drawn into the mask nor a reason to march.
+    const glm::mat4 cameraClip = in.camera->proj * in.camera->view;
+    movers_.clear();
+    for (uint32_t i = 0; i < items.size(); ++i) {
+        const auto& mesh = in.scene->meshes[items[i].mesh];
+        const uint32_t node = items[i].node;
+        if (!items[i].moving || mesh.indices.empty() || historyWorld_[node] == world[node]) continue;
+        bool seen = false;
+        for (const glm::mat4* pose : std::initializer_list<const glm::mat4*>{&historyWorld_[node], &world[node]}) {
+            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+            frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
+            seen = seen || frame::boxMayCast(*in.light, mn, mx) || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
+        }
+        if (seen) movers_.push_back(i);
+    }
+    const bool moved = !movers_.empty();
 
     key_ = {};
     key_.camera = *in.camera;

@@ -122,7 +122,7 @@ private:
     TemporalInputs in_;
     TemporalDecision decision_;
     HistoryKey key_;
-    std::vector<uint32_t> movers_;    // moving draw items
+    std::vector<uint32_t> movers_;    // movers that changed this frame where the camera or the light sees them
     bool active_ = false;             // decide() ran: finishFrame() commits
     graph::ImageHandle surfaceMask_;  // masked surface pass: the mask, in the camera's depth image
 };
