@@ -41,14 +41,7 @@ graph::ImageHandle MaskViewPass::add(graph::FrameGraph& graph, const PassFrame& 
             ri.layerCount = 1;
             ri.colorAttachmentCount = 1;
             ri.pColorAttachments = &color;
-            if (masked) {
-                st.imageView = pc.image(d.stencil).view;
-                st.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
-                st.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-                st.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
-                ri.pStencilAttachment = &st;
-                if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &st;
-            }
+            if (masked) attachMaskStencil(ri, st, pc.image(d.stencil).view, stencilFormat_);
             fn.vkCmdBeginRendering(cmd, &ri);
             if (masked) {
                 setViewport(*frame.ctx, cmd, frame.width, frame.height);

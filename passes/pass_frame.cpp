@@ -64,6 +64,16 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
     }
 }
 
+void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachment, VkImageView view, VkFormat format) {
+    attachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    attachment.imageView = view;
+    attachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+    ri.pStencilAttachment = &attachment;
+    if (graph::aspectOf(format) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &attachment;
+}
+
 VkStencilOpState stencilMaskedTest() {
     VkStencilOpState test{};
     test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;

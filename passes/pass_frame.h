@@ -64,6 +64,11 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
 // Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
 VkStencilOpState stencilMaskedTest();
 
+// Attaches the motion mask (`view`, of `format`) to `ri` for a stencil test that reads it: `attachment`
+// (which must outlive the rendering) becomes its stencil attachment, and its depth one too where the
+// format has depth (a combined image must be attached as both).
+void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachment, VkImageView view, VkFormat format);
+
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
 

@@ -76,22 +76,13 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             // Unmasked: every pixel is written. Masked: the rest is the history, loaded.
             color.loadOp = masked ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            VkRenderingAttachmentInfo stencil{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            if (masked) {
-                stencil.imageView = pc.image(d.mask).view;
-                stencil.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
-                stencil.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-                stencil.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
-            }
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
             ri.colorAttachmentCount = 1;
             ri.pColorAttachments = &color;
-            if (masked) {
-                ri.pStencilAttachment = &stencil;
-                if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &stencil;
-            }
+            VkRenderingAttachmentInfo stencil{};
+            if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
             const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
             const vk::Pipeline& pipeline = masked ? maskedPipeline_[march] : pipeline_[march];
             fn.vkCmdBeginRendering(cmd, &ri);

@@ -15,7 +15,7 @@ void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
 
 }  // namespace
 
-ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx) {
+ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
     requireBlendable(ctx, kVolumeBoundsFormat, "R32G32_SFLOAT");
     requireBlendable(ctx, kVolumeCountFormat, "R32_SFLOAT");
     vk::GraphicsPipelineDesc d;
@@ -47,14 +47,23 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx) {
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
+    // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so the
+    // fragments of unmasked pixels never run it.
+    d.name = "shadow_volumes_masked";
+    d.stencilTest = true;
+    d.stencilFront = d.stencilBack = stencilMaskedTest();
+    d.stencilFormat = stencilFormat;
+    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
+    maskedPipeline_ = vk::Pipeline(ctx, d);
 }
 
 ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
-                                          const std::vector<uint32_t>& casters) const {
+                                          const std::vector<uint32_t>& casters, graph::ImageHandle mask) const {
     struct Data {
         ShadowVolumeOutputs out;
-        graph::ImageHandle distance;
+        graph::ImageHandle distance, mask;
     };
+    const bool masked = mask.valid();
     const auto& data = graph.addPass<Data>(
         "shadow_volumes",
         [&](graph::PassBuilder& b, Data& d) {
@@ -64,8 +73,9 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             d.out.count = b.write(b.createImage("volume_count", {kVolumeCountFormat, frame.width, frame.height}),
                                   graph::Access::ColorWrite);
             d.distance = b.read(distance, graph::Access::FragmentSampled);
+            if (masked) d.mask = b.read(mask, graph::Access::DepthStencilRead);
         },
-        [this, frame, casters](graph::PassContext& pc, const Data& d) {
+        [this, frame, casters, masked](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo colors[2] = {
@@ -76,13 +86,16 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             ri.layerCount = 1;
             ri.colorAttachmentCount = 2;
             ri.pColorAttachments = colors;
+            VkRenderingAttachmentInfo stencil{};
+            if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
+            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
-                .push(*frame.ctx, cmd, pipeline_);
+                .push(*frame.ctx, cmd, pipeline);
             for (uint32_t index : casters) {
                 const auto& item = frame.scene->items()[index];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
@@ -90,7 +103,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                 push.model = (*frame.world)[item.node];
                 push.baseColor = mesh.baseColor;
                 push.flags = glm::uvec4(mesh.closed ? 1u : 0u, 0u, 0u, 0u);
-                drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
+                drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Adjacency);
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -19,13 +19,18 @@ constexpr VkFormat kVolumeCountFormat = VK_FORMAT_R32_SFLOAT;
 
 class ShadowVolumePass {
 public:
-    explicit ShadowVolumePass(const vk::Context& ctx);
-    // casters: indices into frame.scene->items() whose volumes can reach the view.
+    // stencilFormat: the motion mask's format (the masked variant tests it).
+    ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat);
+    // casters: indices into frame.scene->items() whose volumes can reach the view. With a valid `mask`
+    // (a temporal frame's motion mask, as the masked scatter pass tests it) only the masked pixels are
+    // rasterised; the bounds and count of the others are left cleared, and nothing reads them.
     ShadowVolumeOutputs add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
-                            const std::vector<uint32_t>& casters) const;
+                            const std::vector<uint32_t>& casters, graph::ImageHandle mask = {}) const;
 
 private:
+    VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
+    vk::Pipeline maskedPipeline_;
 };
 
 }  // namespace tavs::passes

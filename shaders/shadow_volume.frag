@@ -7,6 +7,9 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
 
+// The masked variant tests the motion mask's stencil before the shader runs (no effect without one).
+layout(early_fragment_tests) in;
+
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(location = 0) flat in vec4 svPlane;
 layout(location = 1) flat in uint svTag;

@@ -23,7 +23,7 @@ struct PassSet {
           surface(ctx, surfaceDepthFormat),
           combine(ctx),
           depthToDistance(ctx),
-          shadowVolume(ctx),
+          shadowVolume(ctx, stencilFormat),
           scatter(ctx, stencilFormat, withMinmax),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}

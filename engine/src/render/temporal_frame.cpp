@@ -137,7 +137,9 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const passes:
                                        : passes_.motionMask.add(g, pf, g.usePersistent(motionMask_), movers_,
                                                                 {&historyWorld_, in_.world});
     in.coverage = &coverage_;
-    if (!in_.casters->casters.empty()) in.volumes = passes_.shadowVolume.add(g, pf, in.distance, in_.casters->casters);
+    // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
+    if (!in_.casters->casters.empty())
+        in.volumes = passes_.shadowVolume.add(g, pf, in.distance, in_.casters->casters, in.mask);
     return passes_.scatter.add(g, pf, in);
 }
 
