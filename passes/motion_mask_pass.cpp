@@ -11,7 +11,8 @@ namespace {
 
 // Where this object's slabs may start (see motion_mask.geom): no texel the object covers stores a depth
 // nearer the light than this. Spot: light-space depth z >= r cos(fov/2) for every point in the frustum,
-// and the object's radial distance is at least that of its bounding sphere's nearest point. Directional:
+// and the object's radial distance is at least that of its bounding sphere's nearest point. Point: a
+// cube face's depth is the major-axis coordinate, z >= r / sqrt(3) (the face's corner ray). Directional:
 // the nearest box corner's distance past the light's plane.
 float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
     if (light.type == scene::LightType::Directional) {
@@ -29,7 +30,8 @@ float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec
         radius = std::max(radius, glm::length(glm::vec3(model * glm::vec4(p, 1.0f)) - c));
     }
     float nearest = std::max(glm::length(c - light.position) - radius, 0.0f);
-    return std::max(nearest * std::cos(0.5f * light.fov), 0.5f * light.znear);
+    const float cosWidest = light.type == scene::LightType::Point ? 0.57735027f : std::cos(0.5f * light.fov);
+    return std::max(nearest * cosWidest, 0.5f * light.znear);
 }
 
 uint32_t floatBits(float f) {

@@ -2,9 +2,9 @@
 
 namespace tavs::passes {
 
-void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h) {
-    VkViewport vp{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-    VkRect2D sc{{0, 0}, {w, h}};
+void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x, uint32_t y) {
+    VkViewport vp{float(x), float(y), float(w), float(h), 0.0f, 1.0f};
+    VkRect2D sc{{int32_t(x), int32_t(y)}, {w, h}};
     ctx.fn().vkCmdSetViewport(cmd, 0, 1, &vp);
     ctx.fn().vkCmdSetScissor(cmd, 0, 1, &sc);
 }
@@ -31,25 +31,27 @@ bool accepts(ItemFilter filter, const frame::GpuMesh& mesh) {
 
 }  // namespace
 
-gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item) {
+gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint32_t lightFace) {
     const auto& mesh = frame.scene->meshes()[item.mesh];
     gpu::DrawPush push{};
     push.model = (*frame.world)[item.node];
     push.baseColor = mesh.baseColor;
     push.material = glm::vec4(mesh.alphaCutoff, mesh.texcoords.handle() ? 1.0f : 0.0f, 0.0f, 0.0f);
+    push.flags.z = lightFace;
     return push;
 }
 
-void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline, ItemFilter filter) {
+void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline, ItemFilter filter,
+               uint32_t lightFace) {
     for (const auto& item : frame.scene->items()) {
         const auto& mesh = frame.scene->meshes()[item.mesh];
         if (accepts(filter, mesh))
-            drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item), MeshTopology::Triangles);
+            drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item, lightFace), MeshTopology::Triangles);
     }
 }
 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter) {
+                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace) {
     const frame::GpuScene& scene = *frame.scene;
     for (const auto& item : scene.items()) {
         const auto& mesh = scene.meshes()[item.mesh];
@@ -60,7 +62,7 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
                         0, VK_WHOLE_SIZE);
         w.sampled(gpu::kBindingBaseColorTexture, texture.view, texture.sampler);
         w.push(*frame.ctx, cmd, pipeline);
-        drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item), MeshTopology::Triangles);
+        drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item, lightFace), MeshTopology::Triangles);
     }
 }
 

@@ -37,8 +37,8 @@ struct PassFrame {
     }
 };
 
-// Viewport and scissor covering w x h.
-void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h);
+// Viewport and scissor covering w x h (at x, y).
+void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x = 0, uint32_t y = 0);
 
 // Pushes `push` and draws `mesh`: its triangle list, or its triangles-with-adjacency list (the
 // shadow-volume and motion-mask geometry shaders). Meshes without that index data are skipped.
@@ -49,17 +49,18 @@ void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& p
 // Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material.
 enum class ItemFilter { All, Opaque, Masked };
 
-// The push constants of `item` at this frame's pose: model matrix, base colour, alpha cutoff.
-gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item);
+// The push constants of `item` at this frame's pose: model matrix, base colour, alpha cutoff, and the
+// point light's cube face a shadow-map draw renders (flags.z).
+gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint32_t lightFace = 0);
 
 // Draws the draw items' triangles at this frame's pose (push constants from drawPush()).
 void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-               ItemFilter filter = ItemFilter::All);
+               ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
 
 // The same for pipelines that read the material: per item, `common` plus that mesh's texture
 // coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All);
+                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
 
 // Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
 VkStencilOpState stencilMaskedTest();

@@ -4,6 +4,12 @@
 
 namespace tavs::passes {
 
+glm::uvec2 shadowMapExtent(const frame::LightState& light, const frame::ShadowMapSettings& settings) {
+    if (light.type == scene::LightType::Point)
+        return {gpu::kPointFaceColumns * settings.size, gpu::kPointFaceRows * settings.size};
+    return glm::uvec2(settings.size);
+}
+
 ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
     vk::GraphicsPipelineDesc d;  // opaque casters: depth only, no fragment shader
     d.name = "shadow_map";
@@ -40,7 +46,8 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
         "shadow_map",
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
-            d.depth = b.createImage("shadow_map", {kShadowMapFormat, settings.size, settings.size});
+            const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
+            d.depth = b.createImage("shadow_map", {kShadowMapFormat, extent.x, extent.y});
             d.depth = b.write(d.depth, graph::Access::DepthStencilWrite);
         },
         [this, frame, settings](graph::PassContext& pc, const Data& d) {
@@ -52,21 +59,32 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
             depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             depth.clearValue.depthStencil = {1.0f, 0};
+            const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-            ri.renderArea = {{0, 0}, {settings.size, settings.size}};
+            ri.renderArea = {{0, 0}, {extent.x, extent.y}};
             ri.layerCount = 1;
             ri.pDepthAttachment = &depth;
             fn.vkCmdBeginRendering(cmd, &ri);
-            setViewport(*frame.ctx, cmd, settings.size, settings.size);
             fn.vkCmdSetDepthBias(cmd, settings.biasConstant, 0.0f, settings.biasSlope);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorWriter common;
             common.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
-            common.push(*frame.ctx, cmd, pipeline_);
-            drawItems(frame, cmd, pipeline_, ItemFilter::Opaque);
-            if (frame.scene->hasMaskedMeshes()) {
-                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, maskedPipeline_.handle());
-                drawMaterialItems(frame, cmd, maskedPipeline_, common, ItemFilter::Masked);
+            // A point light draws its six cube faces, each into its tile (the viewport clips to the face's
+            // frustum, the scissor keeps the tile's texels to that face); spot and directional one map.
+            const bool point = frame.light->type == scene::LightType::Point;
+            for (uint32_t face = 0; face < (point ? 6u : 1u); ++face) {
+                const uint32_t n = settings.size;
+                if (point)
+                    setViewport(*frame.ctx, cmd, n, n, (face % gpu::kPointFaceColumns) * n,
+                                (face / gpu::kPointFaceColumns) * n);
+                else
+                    setViewport(*frame.ctx, cmd, n, n);
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+                common.push(*frame.ctx, cmd, pipeline_);
+                drawItems(frame, cmd, pipeline_, ItemFilter::Opaque, face);
+                if (frame.scene->hasMaskedMeshes()) {
+                    fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, maskedPipeline_.handle());
+                    drawMaterialItems(frame, cmd, maskedPipeline_, common, ItemFilter::Masked, face);
+                }
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -2,7 +2,7 @@
 // Motion mask, stage 2 (Lin et al. 2013, Sec. 3, made conservative): for one pose of a moving object,
 // emit (a) the triangle itself, so every pixel whose visible surface may change is covered, and (b) for
 // every silhouette edge (the rule of common/shadow_volume_gs.glsl), a slab around the extruded quad,
-// dilated by the angle (spot) or distance (directional) of `dilation` shadow-map texels on every side and
+// dilated by the angle (spot, point) or distance (directional) of `dilation` shadow-map texels on every side and
 // past both edge ends, with a near cap at the edge. Every medium point whose shadow-map lookup can read a
 // texel this object covers lies inside the union of the slabs and the undilated volume, so every view ray
 // that can see a changed visibility (or a changed volume crossing) crosses one of the emitted polygons.
@@ -46,7 +46,7 @@ void slab(vec3 a, vec3 b) {
     float len = length(n);
     if (!(len > 0.0)) return;
     n /= len;
-    float delta = frame.mask.x;  // slab half-width: radians (spot) or scene units (directional)
+    float delta = frame.mask.x;  // slab half-width: radians (spot, point) or scene units (directional)
     vec3 ua = directional ? ld : normalize(a - L);
     vec3 ub = directional ? ld : normalize(b - L);
     vec3 ea = normalize(cross(n, ua));

@@ -65,6 +65,12 @@ float mediumVisibility(vec4 c) {
     return texture(shadowMap, vec3(ndc.xy * 0.5 + 0.5, ndc.z));
 }
 
+// The same for the point light at world point x: one comparison in the face x falls on (frame.glsl).
+float pointMediumVisibility(vec3 x) {
+    PointShadowCoord c = pointShadowCoord(x);
+    return c.lit ? 1.0 : pointShadowTap(shadowMap, c, vec2(0.0));
+}
+
 // Clips [t0, t1] to the directional light's orthographic shadow frustum (slabs in light clip space).
 bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
     vec3 a = (frame.lightViewProj * vec4(o, 1.0)).xyz;
@@ -89,6 +95,7 @@ struct Ray {
     vec3 o, w;
     vec4 clipO, clipW;  // the ray in light clip space: lightViewProj * (o + t w, 1) = clipO + t clipW
     bool directional;
+    bool point;  // a point light: each midpoint is looked up in its own cube face
     SmSpotRay sr;
     SmSpotLight sl;
     SmDirLight dl;
@@ -110,7 +117,8 @@ vec3 runLight(Ray r, float ta, float tb) {
 
 vec3 sampledCell(Ray r, int i) {
     float ta = cellStart(r, i), tb = cellStart(r, i + 1);
-    float v = mediumVisibility(r.clipO + (0.5 * (ta + tb)) * r.clipW);
+    float tm = 0.5 * (ta + tb);
+    float v = r.point ? pointMediumVisibility(r.o + tm * r.w) : mediumVisibility(r.clipO + tm * r.clipW);
     return v > 0.0 ? cellLight(r, ta, tb) * v : vec3(0.0);
 }
 
@@ -220,9 +228,10 @@ void main() {
     r.clipW = frame.lightViewProj * vec4(r.w, 0.0);
     r.m = medium();
     r.directional = frame.lightPos.w == float(kLightDirectional);
+    r.point = frame.lightPos.w == float(kLightPoint);
     r.sl = spotLight();
     r.dl = dirLight();
-    // The lit part of the ray: inside the spot cone / the directional light's frustum.
+    // The lit part of the ray: inside the spot cone / the directional light's frustum (a point light: all of it).
     float c0 = 0.0, c1 = tHit;
     if (r.directional) {
         if (!clipToLightBox(r.o, r.w, c0, c1)) {

@@ -12,5 +12,9 @@ layout(location = 0) out vec2 uv;
 
 void main() {
     uv = vertexTexcoord(draw);
-    gl_Position = frame.lightViewProj * (draw.model * vec4(inPosition, 1.0));
+    vec4 world = draw.model * vec4(inPosition, 1.0);
+    if (frame.lightPos.w == float(kLightPoint))  // relative to the light, as pointShadowCoord (frame.glsl) looks it up
+        gl_Position = frame.lightFaceProjFromLight[draw.flags.z] * vec4(world.xyz - frame.lightPos.xyz, 1.0);
+    else
+        gl_Position = frame.lightViewProj * world;
 }

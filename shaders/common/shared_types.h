@@ -35,6 +35,9 @@ TAVS_CONST kBindingBaseColorTexture = 5;  // surface, masked shadow map: the mes
 
 TAVS_CONST kLightSpot = 0;
 TAVS_CONST kLightDirectional = 1;
+TAVS_CONST kLightPoint = 2;        // shadow map: the six cube faces as tiles of one atlas (lightFaceProjFromLight)
+TAVS_CONST kPointFaceColumns = 3;  // the atlas is 3 x 2 faces of shadowMapSize^2 texels each
+TAVS_CONST kPointFaceRows = 2;
 
 // FrameUniforms::lightMode.x: whether the light is there, and whether anything can shadow the view.
 TAVS_CONST kLightAbsent = 0;      // no light (zero intensity or colour): surfaces get ambient only
@@ -50,8 +53,8 @@ struct FrameUniforms {
     mat4 lightViewProj;  // world -> light clip (the shadow map's projection)
     mat4 invLightViewProj;
     vec4 cameraPos;      // xyz; w = far distance (rays that hit nothing stop there)
-    vec4 lightPos;       // xyz (spot); w = light type
-    vec4 lightDir;       // xyz: unit direction light travels; w = cos(outer cone)
+    vec4 lightPos;       // xyz (spot, point); w = light type
+    vec4 lightDir;       // xyz: unit direction light travels; w = cos(outer cone) (point: -1)
     vec4 lightRadiance;  // rgb = colour * intensity; w = cos(inner cone)
     vec4 sigmaS;         // rgb scattering per unit length; w = HG g
     vec4 sigmaT;         // rgb extinction per unit length; w = light radius (the 1/d^2 clamp)
@@ -59,8 +62,10 @@ struct FrameUniforms {
     vec4 screen;         // x = width, y = height, z = 1/width, w = 1/height
     vec4 ambient;        // rgb ambient radiance on surfaces
     vec4 lightPlane;     // directional: xyz point on the light's bounding plane
-    vec4 mask;           // x = motion-mask slab half-width (radians for spot, scene units for directional)
+    vec4 mask;           // x = motion-mask slab half-width (radians for spot and point, scene units for directional)
     uvec4 lightMode;     // x = kLightAbsent / kLightShadowed / kLightUnshadowed
+    // Point light: offset from lightPos -> clip of cube face f (+X, -X, +Y, -Y, +Z, -Z).
+    mat4 lightFaceProjFromLight[6];
 };
 
 // Per-draw push constants for mesh passes (112 bytes: within the 128 every device guarantees).
@@ -68,7 +73,7 @@ struct FrameUniforms {
 struct DrawPush {
     mat4 model;
     vec4 baseColor;
-    uvec4 flags;  // x: pass-specific mode
+    uvec4 flags;  // x: pass-specific mode; z: shadow map, the point light's cube face drawn
     // x: alpha cutoff (alpha-masked meshes: fragments with alpha < x are discarded; 0: opaque);
     // y: 1 when the texcoord binding holds this mesh's texture coordinates, 0 when it has none
     vec4 material;

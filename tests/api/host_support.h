@@ -32,6 +32,8 @@ host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method meth
 struct Reference {
     std::vector<float> scatter, distance;
 };
-Reference engineReference(uint32_t width, uint32_t height, frame::ScatterMethod method, int frames);
+// `pointLight`: the scene's light turned into a point light at the same place.
+Reference engineReference(uint32_t width, uint32_t height, frame::ScatterMethod method, int frames,
+                          bool pointLight = false);
 
 }  // namespace tavs::test

@@ -2,6 +2,7 @@
 // line to stderr starting with "tavs-render: error:", and leave no file in the output folder (no
 // partial output). Plus the success path (exit 0, beauty PNG + EXR written) and --help.
 // The binary is $TAVS_BINARY_DIR/tools/render/tavs-render (ctest's environment sets TAVS_BINARY_DIR).
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,7 +113,6 @@ const BadCase kBadCases[] = {
     {"MissingSceneFile", {"@does_not_exist.glb"}},
     {"DirectoryAsScene", {"@a_directory.gltf"}},
     {"MalformedJson", {"@malformed.gltf"}},
-    {"PointLight", {"@point_light.gltf"}},
     {"AccessorOutOfRange", {"@accessor_out_of_range.gltf"}},
     {"SizeZeroWidth", {"--size", "0x5"}},
     {"SizeNotANumber", {"--size", "abc"}},
@@ -134,6 +134,31 @@ TEST_F(Cli, ValidTriangleRenders) {
         runProcess(renderBinary(), {path("triangle.gltf"), "--size", "16x16", "--out", path("out"), "--quiet"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(path("out/beauty_0000.png")));
+}
+
+// A file with a point light renders (every method) without a warning; the minmax march refuses it
+// with one line naming both.
+TEST_F(Cli, PointLightRenders) {
+    for (const char* method : {"full", "hybrid", "temporal"}) {
+        const ProcessResult r = runProcess(renderBinary(), {path("point_light.gltf"), "--size", "16x16", "--method",
+                                                            method, "--frames", "2", "--out", path("out"), "--quiet"});
+        EXPECT_EQ(r.exitCode, 0) << method << ": " << r.err;
+        EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+        EXPECT_TRUE(fs::exists(path("out/beauty_0001.png"))) << method;
+    }
+}
+
+TEST_F(Cli, PointLightWithMinmaxMarchIsOneError) {
+    const ProcessResult r = runProcess(renderBinary(), {path("point_light.gltf"), "--size", "16x16", "--march",
+                                                        "minmax", "--out", path("out"), "--quiet"});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    // The device line the context prints, then the error on one line.
+    const size_t at = r.err.find("tavs-render: error:");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    const std::string line = r.err.substr(at);
+    EXPECT_NE(line.find("minmax march"), std::string::npos) << r.err;
+    EXPECT_NE(line.find("point light"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(Cli, DefaultSceneWritesPngAndExr) {

@@ -144,6 +144,9 @@ struct Scene {
         if (lightType == scene::LightType::Directional) {
             const double radius = std::max(0.5 * glm::length(boundsHi - boundsLo), 1e-6);
             texel = 2.0 * radius / shadowMapSize;
+        } else if (lightType == scene::LightType::Point) {
+            // A cube face's texel subtends at most 2 / size radians (at the face's centre).
+            texel = 2.0 * glm::length(h.p - lightPos) / shadowMapSize;
         } else {
             texel = 2.0 * glm::dot(h.p - lightPos, lightDir) * std::tan(0.5 * spotFov) / shadowMapSize;
         }
@@ -163,6 +166,7 @@ struct Scene {
     }
 
     double spotFactor(const dvec3& toPoint) const {
+        if (lightType == scene::LightType::Point) return 1.0;  // no cone
         const double cd = glm::dot(lightDir, toPoint);
         const double scale = 1.0 / std::max(0.001, cosInner - cosOuter);
         const double a = std::clamp(cd * scale - cosOuter * scale, 0.0, 1.0);

@@ -1,5 +1,5 @@
 // The analytic test scene of the render tests: a floor, a back wall and a box floating above the
-// floor (all axis-aligned, so analytic_surface.h can trace them), a spot or directional light, an
+// floor (all axis-aligned, so analytic_surface.h can trace them), a spot, point or directional light, an
 // absorbing and scattering medium with different coefficients per channel, and a camera whose upper
 // rows see nothing (misses). Returned with its boxes for the CPU reference.
 #pragma once
@@ -32,7 +32,10 @@ inline Built buildScene(scene::LightType lightType, float lightIntensity = -1.0f
     s.camera.znear = 0.1f;
     s.camera.zfar = 40.0f;
     s.light.type = lightType;
-    if (lightType == scene::LightType::Spot) {
+    if (lightType == scene::LightType::Point) {
+        s.light.position = {1.0f, 5.0f, 1.5f};  // where the spot light is, shining everywhere
+        s.light.intensity = 40.0f;
+    } else if (lightType == scene::LightType::Spot) {
         s.light.position = {1.0f, 5.0f, 1.5f};
         s.light.direction = glm::normalize(glm::vec3(-1.0f, -5.0f, -1.5f));
         s.light.innerConeAngle = 0.35f;

@@ -1,6 +1,7 @@
 // The surface and depth AOVs against a double-precision CPU reference (analytic_surface.h) on a scene
 // built in code: a floor, a back wall and a box floating above the floor, in an absorbing, scattering
-// medium, lit by a spot light (and a directional variant).
+// medium, lit by a spot light (and directional and point variants; the point light's PCF reads its
+// cube faces, clamped inside each).
 //
 // Compared pixels: only those whose 3x3 neighbourhood has one face and one analytic visibility
 // (rasterisation coverage at silhouettes and face edges never enters), and whose shadow-map filter
@@ -37,6 +38,10 @@ render::RendererSettings settings() {
     r.surface.ambient = {0.03f, 0.02f, 0.01f};
     // The default slope bias (4) covers the PCF kernel: DefaultBiasIsAcneFree below checks it.
     return r;
+}
+
+const char* lightName(scene::LightType t) {
+    return t == scene::LightType::Spot ? "Spot" : t == scene::LightType::Point ? "Point" : "Directional";
 }
 
 struct Comparison {
@@ -127,9 +132,8 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
     std::printf(
         "surface reference (%s, slope bias %.2f): %zu hit pixels compared (%zu lit, %zu in a shadow, %zu unlit), "
         "%zu misses; %zu outside tolerance (%zu darker); worst relative error %.3g (tol %.g), depth %.3g (tol %.g)\n",
-        b.scene.light.type == scene::LightType::Spot ? "spot" : "directional", double(rs.shadow.biasSlope), c.compared,
-        c.byState[1], c.byState[2], c.byState[0], c.misses, c.bad, c.darker, c.worstRel, kRelTol, c.worstDepthRel,
-        kDepthRelTol);
+        lightName(b.scene.light.type), double(rs.shadow.biasSlope), c.compared, c.byState[1], c.byState[2],
+        c.byState[0], c.misses, c.bad, c.darker, c.worstRel, kRelTol, c.worstDepthRel, kDepthRelTol);
     return c;
 }
 
@@ -157,9 +161,10 @@ TEST_P(SurfaceReference, DefaultBiasIsAcneFree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, SurfaceReference,
-                         ::testing::Values(scene::LightType::Spot, scene::LightType::Directional),
+                         ::testing::Values(scene::LightType::Spot, scene::LightType::Directional,
+                                           scene::LightType::Point),
                          [](const ::testing::TestParamInfo<scene::LightType>& p) {
-                             return p.param == scene::LightType::Spot ? "Spot" : "Directional";
+                             return std::string(lightName(p.param));
                          });
 
 }  // namespace

@@ -34,17 +34,6 @@ struct RefData {
     double delta = 0.0;
 };
 
-double occluderReach(const TestScene& s, const frame::LightState& l) {
-    // Farthest occluder point from the light (spot) -> the widest texel an occluder's edge projects to.
-    double far = 0.0;
-    const dvec3 lp(l.position);
-    for (const auto& b : s.ref.boxes)
-        far = std::max(far, glm::length(0.5 * (b.min + b.max) - lp) + 0.5 * glm::length(b.max - b.min));
-    for (const auto& sp : s.ref.spheres) far = std::max(far, glm::length(sp.center - lp) + sp.radius);
-    for (const auto& r : s.ref.rects) far = std::max(far, glm::length(r.center - lp) + glm::length(r.halfU + r.halfV));
-    return far;
-}
-
 // The reference and its edge mask, computed once per scene (the Full and Hybrid cases share them).
 const RefData& referenceFor(AccScene which, const TestScene& s, const Frame& f) {
     static std::map<AccScene, std::unique_ptr<RefData>> cache;

@@ -88,6 +88,14 @@ inline void setSpot(TestScene& s, glm::vec3 pos, glm::vec3 dir, float inner, flo
     l.color = {1.0f, 0.9f, 0.8f};
 }
 
+inline void setPoint(TestScene& s, glm::vec3 pos, float intensity) {
+    auto& l = s.engine.light;
+    l.type = scene::LightType::Point;
+    l.position = pos;
+    l.intensity = intensity;
+    l.color = {1.0f, 0.9f, 0.8f};
+}
+
 inline void setDirectional(TestScene& s, glm::vec3 dir, float intensity) {
     auto& l = s.engine.light;
     l.type = scene::LightType::Directional;
@@ -103,7 +111,9 @@ inline ref::Scene refScene(const TestScene& s, const frame::LightState& light, c
     r.medium.sigmaS = dvec3(m.sigmaS);
     r.medium.sigmaT = dvec3(m.sigmaT());
     r.medium.g = std::clamp(double(m.g), -0.999, 0.999);
-    r.light.type = light.type == scene::LightType::Spot ? ref::LightType::Spot : ref::LightType::Directional;
+    r.light.type = light.type == scene::LightType::Spot    ? ref::LightType::Spot
+                   : light.type == scene::LightType::Point ? ref::LightType::Point
+                                                           : ref::LightType::Directional;
     r.light.position = dvec3(light.position);
     r.light.direction = glm::normalize(dvec3(light.direction));
     r.light.cosInner = light.cosInner;
@@ -323,10 +333,21 @@ inline void writeFailureImages(const std::string& name, const std::vector<float>
     std::printf("wrote %s/%s_{actual,reference,diff}.exr\n", dir.c_str(), name.c_str());
 }
 
-// World-space width of one shadow-map texel at distance `dist` from the light (spot) or anywhere
-// (directional), from the renderer's light state.
+// Farthest occluder point from the light (spot, point): the widest texel an occluder's edge projects to.
+inline double occluderReach(const TestScene& s, const frame::LightState& l) {
+    double far = 0.0;
+    const dvec3 lp(l.position);
+    for (const auto& b : s.ref.boxes)
+        far = std::max(far, glm::length(0.5 * (b.min + b.max) - lp) + 0.5 * glm::length(b.max - b.min));
+    for (const auto& sp : s.ref.spheres) far = std::max(far, glm::length(sp.center - lp) + sp.radius);
+    for (const auto& r : s.ref.rects) far = std::max(far, glm::length(r.center - lp) + glm::length(r.halfU + r.halfV));
+    return far;
+}
+
+// World-space width of one shadow-map texel at distance `dist` from the light (spot, point: a cube face)
+// or anywhere (directional), from the renderer's light state.
 inline double texelWidth(const frame::LightState& l, uint32_t shadowSize, double dist) {
-    if (l.type == scene::LightType::Spot) return 2.0 * std::tan(0.5 * l.fov) / double(shadowSize) * dist;
+    if (l.type != scene::LightType::Directional) return 2.0 * std::tan(0.5 * l.fov) / double(shadowSize) * dist;
     return 2.0 * l.orthoHalfWidth / double(shadowSize);
 }
 

@@ -483,14 +483,6 @@ TEST(SceneHostile, CameraBadFov) {
     expectBadInput(b.write(testDir(), "fov.gltf"), {"cameras[0].perspective.yfov"});
 }
 
-TEST(SceneHostile, PointLight) {
-    GltfBuilder b = quadScene();
-    b.j["extensions"]["KHR_lights_punctual"]["lights"] = json::array({{{"type", "point"}}});
-    b.j["nodes"][0]["extensions"]["KHR_lights_punctual"]["light"] = 0;
-    expectBadInput(b.write(testDir(), "point.gltf"),
-                   {"KHR_lights_punctual.lights[0]", "KHR_lights_punctual point lights are not supported yet"});
-}
-
 TEST(SceneHostile, SpotConeInnerNotBelowOuter) {
     GltfBuilder b = quadScene();
     b.j["extensions"]["KHR_lights_punctual"]["lights"] =

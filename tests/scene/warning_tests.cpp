@@ -89,10 +89,9 @@ TEST(SceneWarnings, SecondLightThatIsAPointLight) {
                      "light 1 ignored");
 }
 
-TEST(SceneWarnings, FirstLightThatIsAPointLightStaysAnError) {
-    const json point = {{"type", "point"}, {"intensity", 5}};
-    expectBadInput(withLights(lights({point}), {0}).write(testDir(), "point.gltf"),
-                   {"KHR_lights_punctual.lights[0]", "point lights are not supported"});
+TEST(SceneWarnings, PointLightRange) {
+    const json point = {{"type", "point"}, {"intensity", 5}, {"range", 12}};
+    expectOneWarning(withLights(lights({point}), {0}), "KHR_lights_punctual.lights[0].range", "range ignored");
 }
 
 TEST(SceneWarnings, SpotLightRange) {

@@ -281,7 +281,7 @@ dvec3 integratePiece(const Scene& scene, const Ray& ray, double t0, double t1, c
     double sigMin = std::min(st.x, std::min(st.y, st.z));
     for (double sig : {sigMax, sigMin})
         if (sig > 0.0) addGraded(pts, t0, 1.0 / sig, t0, t1, +1);
-    if (scene.light.type == LightType::Spot) {
+    if (scene.light.type != LightType::Directional) {
         SpotGeom g = spotGeom(scene, ray);
         if (g.tc > t0 && g.tc < t1) pts.push_back(g.tc);
         addGraded(pts, g.tc, g.h, t0, t1, +1);
@@ -490,7 +490,8 @@ dvec3 integrand(const Scene& scene, const Ray& ray, double t) {
     double d = glm::length(v);
     dvec3 l = v / d;
     double A = 1.0;
-    if (L.cosOuter >= 0.0) {  // the cone uses the true light position (same model as scatter_math.glsl)
+    if (L.type == LightType::Spot &&
+        L.cosOuter >= 0.0) {  // the cone uses the true light position (same model as scatter_math.glsl)
         dvec3 vTrue = (t - g.tc) * ray.dir - g.hTrue * g.n;
         double dTrue = glm::length(vTrue);
         double cd = dTrue > 0.0 ? glm::dot(L.direction, vTrue) / dTrue : 0.0;
@@ -506,7 +507,7 @@ namespace {
 // Splits [t0, t1] by the spot cone (outer clip, kink split) and integrates each smooth piece.
 dvec3 integrateLit(const Scene& scene, const Ray& ray, double t0, double t1, const Options& opt) {
     const Light& L = scene.light;
-    if (L.type == LightType::Directional || L.cosOuter < 0.0) return integratePiece(scene, ray, t0, t1, opt);
+    if (L.type != LightType::Spot || L.cosOuter < 0.0) return integratePiece(scene, ray, t0, t1, opt);
     std::optional<std::pair<double, double>> outer = clipToCone(ray, L.position, L.direction, L.cosOuter, t0, t1);
     if (!outer) return dvec3(0.0);
     double a = outer->first;

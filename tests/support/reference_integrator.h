@@ -7,7 +7,8 @@
 // with the same conventions as shaders/common/scatter_math.glsl:
 //   * cos theta = dot((x - Lpos) / d, -w): forward scattering (g > 0) brightens a view towards the light;
 //   * A = KHR_lights_punctual falloff a^2, a = clamp((cd - cosOuter) / max(0.001, cosInner - cosOuter), 0, 1),
-//     cd = dot(spotDir, (x - Lpos) / d); cosOuter < 0 means a point light (A = 1);
+//     cd = dot(spotDir, (x - Lpos) / d); a point light (LightType::Point, or a spot with cosOuter < 0) has
+//     A = 1 and no cone clip;
 //   * the light is never closer than Light::radius to a view ray's line (h = max(|q x w|, radius)) for
 //     1/d^2, extinction and the phase angle; the cone factor A uses the true light position;
 //   * directional lights: no 1/d^2, A = 1, d(x) = max(0, dot(x - planePoint, direction)).
@@ -40,11 +41,11 @@ struct Medium {
     double g = 0.0;     // HG asymmetry
 };
 
-enum class LightType { Spot, Directional };
+enum class LightType { Spot, Directional, Point };
 
 struct Light {
     LightType type = LightType::Spot;
-    dvec3 position{0.0};              // spot / point
+    dvec3 position{0.0};              // spot / point (point: V is the segment x -> position, as for spot)
     dvec3 direction{0.0, -1.0, 0.0};  // unit: spot axis, or the directional light's travel direction
     double cosInner = 1.0;            // spot: cos(inner angle)
     double cosOuter = -1.0;           // spot: cos(outer angle) in [0, 1); < 0: point light (no cone)

@@ -18,10 +18,9 @@
 namespace tavs::test {
 namespace {
 
-class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
-
-TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
-    const scene::Scene scene = temporalScene(GetParam());
+// Every frame of `scene` rendered by temporal equals hybrid's (scatter within 1e-4 of the peak, surface
+// and distance bit for bit), and no pixel whose hybrid value changed is outside the mask.
+void expectTemporalEqualsHybrid(const scene::Scene& scene, const std::string& name) {
     const int frames = 32;
     const uint32_t size = 96;
     const Sequence hybrid =
@@ -71,10 +70,36 @@ TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
     const double over = changedTotal ? double(maskedTotal) / double(changedTotal) : 0.0;
     std::printf(
         "[ temporal ] %s: %zu masked frames, mask covers %.1f%% of pixels, changed %.1f%%, over-estimate %.2fx\n",
-        motionName(GetParam()), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
+        name.c_str(), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
         100.0 * double(changedTotal) / double(maskedFrames * size * size), over);
-    RecordProperty("mask_over_estimate", std::to_string(over));
+    ::testing::Test::RecordProperty("mask_over_estimate", std::to_string(over));
 }
+
+class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
+
+TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
+    expectTemporalEqualsHybrid(temporalScene(GetParam()), motionName(GetParam()));
+}
+
+// The same scenes lit by a point light below the ceiling: the mask's slabs are sized from a cube
+// face's texel angle. The Fast box crosses two face seams (from the -X face's view through -Y into
+// +X's), so its shadow and slabs span faces.
+class TemporalPointLight : public GpuTest, public ::testing::WithParamInterface<Motion> {};
+
+TEST_P(TemporalPointLight, EqualsHybridEveryFrameWithRefreshZero) {
+    scene::Scene scene = temporalScene(GetParam());
+    scene.light.type = scene::LightType::Point;
+    scene.light.position = {-0.3f, 3.6f, -0.2f};
+    scene.light.intensity = 12.0f;
+    expectTemporalEqualsHybrid(scene, std::string("point/") + motionName(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Motions, TemporalPointLight,
+                         ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Several, Motion::Open,
+                                           Motion::Fast),
+                         [](const ::testing::TestParamInfo<Motion>& param) {
+                             return std::string(motionName(param.param));
+                         });
 
 // The HullProxy mover is drawn in the mask as its convex hull (the policy of GpuScene).
 TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {

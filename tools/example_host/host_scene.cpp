@@ -210,8 +210,11 @@ Scene loadScene(const std::string& path) {
             const int li = e->second.Get("light").GetNumberAsInt();
             if (li < 0 || size_t(li) >= m.lights.size()) fail("light index out of range");
             const tinygltf::Light& gl = m.lights[size_t(li)];
-            if (gl.type != "spot" && gl.type != "directional") fail("only spot and directional lights are supported");
-            s.light.type = gl.type == "spot" ? tavs::LightType::Spot : tavs::LightType::Directional;
+            if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
+                fail("unknown light type '" + gl.type + "'");
+            s.light.type = gl.type == "spot"    ? tavs::LightType::Spot
+                           : gl.type == "point" ? tavs::LightType::Point
+                                                : tavs::LightType::Directional;
             if (gl.color.size() == 3)
                 for (int c = 0; c < 3; ++c) s.light.color[c] = float(gl.color[size_t(c)]);
             s.light.intensity = float(gl.intensity);
@@ -223,8 +226,7 @@ Scene loadScene(const std::string& path) {
             haveLight = true;
         }
     }
-    if (!haveCamera || !haveLight)
-        fail(path + ": the example host needs a perspective camera and a spot or directional light");
+    if (!haveCamera || !haveLight) fail(path + ": the example host needs a perspective camera and a light");
     const int sceneIndex = m.defaultScene >= 0 ? m.defaultScene : 0;
     if (size_t(sceneIndex) < m.scenes.size()) loadMedium(m.scenes[size_t(sceneIndex)].extras, s.medium);
 

@@ -2,7 +2,7 @@
 // (.glb) with tinygltf, independently of tavs (tavs only ever sees the triangles the host registers and
 // the transforms it passes per frame). Supports what the bundled default scene uses: triangle
 // primitives, a node hierarchy with TRS or matrices, LINEAR / STEP animation of translation, rotation
-// and scale, one perspective camera, one KHR_lights_punctual spot or directional light and the tavs
+// and scale, one perspective camera, one KHR_lights_punctual spot, directional or point light and the tavs
 // medium in the scene's extras.
 #pragma once
 #include <cstdint>

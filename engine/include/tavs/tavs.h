@@ -117,7 +117,9 @@ struct Camera {
     float farDistance = 1000.0f;  // distance a ray that hits nothing is integrated to
 };
 
-enum class LightType : uint32_t { Spot = 0, Directional = 1 };
+// Point: omnidirectional (KHR_lights_punctual `point`, intensity in candela); direction and cone angles
+// are ignored. tavs renders its shadow map itself (FrameInputs::shadowMap must be null for it).
+enum class LightType : uint32_t { Spot = 0, Directional = 1, Point = 2 };
 
 struct Light {
     LightType type = LightType::Spot;

@@ -192,19 +192,29 @@ public:
             host.camera.proj = glm::make_mat4(in.camera.projection);
             host.camera.position = glm::vec3(glm::inverse(view)[3]);
             host.camera.zfar = in.camera.farDistance;
-            host.light.type =
-                in.light.type == LightType::Directional ? scene::LightType::Directional : scene::LightType::Spot;
+            if (in.light.type != LightType::Spot && in.light.type != LightType::Directional &&
+                in.light.type != LightType::Point)
+                throwBadInput("record: light.type must be Spot, Directional or Point");
+            const bool point = in.light.type == LightType::Point;
+            host.light.type = in.light.type == LightType::Directional ? scene::LightType::Directional
+                              : point                                 ? scene::LightType::Point
+                                                                      : scene::LightType::Spot;
             host.light.position = glm::make_vec3(in.light.position);
             host.light.direction = glm::make_vec3(in.light.direction);
             host.light.color = glm::make_vec3(in.light.color);
             host.light.intensity = in.light.intensity;
             host.light.innerConeAngle = in.light.innerConeAngle;
             host.light.outerConeAngle = in.light.outerConeAngle;
-            if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) ||
-                glm::length(host.light.direction) == 0.0f || !(in.light.intensity >= 0.0f) ||
-                !(in.light.innerConeAngle >= 0.0f) || !(in.light.innerConeAngle < in.light.outerConeAngle) ||
-                !(in.light.outerConeAngle <= 1.5707964f))
+            if (point) {  // no direction, no cone
+                host.light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+                if (!finite(in.light.position, 3) || !(in.light.intensity >= 0.0f))
+                    throwBadInput("record: point light must have a finite position and intensity >= 0");
+            } else if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) ||
+                       glm::length(host.light.direction) == 0.0f || !(in.light.intensity >= 0.0f) ||
+                       !(in.light.innerConeAngle >= 0.0f) || !(in.light.innerConeAngle < in.light.outerConeAngle) ||
+                       !(in.light.outerConeAngle <= 1.5707964f)) {
                 throwBadInput("record: light must be finite with 0 <= inner < outer <= pi/2 and a non-zero direction");
+            }
             host.depth.image = in.depth.image;
             host.depth.view = in.depth.view;
             host.depth.depthView = in.depth.view;

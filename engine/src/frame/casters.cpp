@@ -86,7 +86,13 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
             mn = glm::min(mn, wp);
             mx = glm::max(mx, wp);
         }
-        if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) continue;
+        if (light.type == scene::LightType::Point) {
+            // The cube faces see every direction out to the far plane.
+            const glm::vec3 nearest = glm::clamp(light.position, mn, mx);
+            if (glm::length(nearest - light.position) > light.zfar) continue;
+        } else if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) {
+            continue;
+        }
         // Per triangle (world space): facing the light, and whether the camera segment crosses it.
         const glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;
         const bool testCamera = segmentMayHitBox(glm::vec3(segStart), glm::vec3(segDir), mn - pad, mx + pad);

@@ -8,7 +8,7 @@
 namespace tavs::frame {
 namespace {
 
-static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16, "FrameUniforms must match its std140 layout");
+static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16 + 6 * 64, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 3 * 16, "DrawPush must match its std430 layout");
 static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 static_assert(sizeof(gpu::MinMaxPush) == 16, "MinMaxPush must match its std430 layout");
@@ -21,6 +21,19 @@ glm::mat4 vulkanPerspective(float fovy, float aspect, float znear, float zfar) {
 }
 
 glm::vec3 anyPerpendicular(glm::vec3 d) { return std::abs(d.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0); }
+
+// The six cube faces of a point light: +X, -X, +Y, -Y, +Z, -Z, each a 90-degree square perspective
+// along its axis, mapping the offset from the light (not the world position) to clip space. Together
+// the faces cover every direction, and a direction's face is its major axis (the shaders'
+// pointLightFace), so the point projects inside that face's [-1, 1]^2.
+std::array<glm::mat4, 6> cubeFaceProjFromLight(float znear, float zfar) {
+    const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    const glm::mat4 proj = vulkanPerspective(glm::half_pi<float>(), 1.0f, znear, zfar);
+    std::array<glm::mat4, 6> faces;
+    for (int f = 0; f < 6; ++f) faces[f] = proj * glm::lookAtRH(glm::vec3(0.0f), axes[f], ups[f]);
+    return faces;
+}
 
 }  // namespace
 
@@ -47,7 +60,16 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
     const glm::vec3 centre = 0.5f * (bmin + bmax);
     const float radius = std::max(0.5f * glm::length(bmax - bmin), 1e-6f);
     s.radius = 1e-4f * radius;
-    if (light.type == scene::LightType::Spot) {
+    if (light.type == scene::LightType::Point) {
+        s.cosOuter = -1.0f;  // no cone (scatter_math.glsl: cosOuter < 0 is a point light)
+        s.cosInner = 1.0f;
+        s.zfar = std::max((glm::length(centre - s.position) + radius) * 1.01f, 1e-5f);
+        s.znear = std::max(s.zfar * 2e-3f, 1e-6f);  // the spot light's depth-precision rule, per face
+        s.faceProjFromLight = cubeFaceProjFromLight(s.znear, s.zfar);
+        s.viewProj = s.faceProjFromLight[0] * glm::translate(glm::mat4(1.0f), -s.position);
+        s.fov = glm::half_pi<float>();
+        s.planePoint = s.position;
+    } else if (light.type == scene::LightType::Spot) {
         glm::mat4 view = glm::lookAtRH(s.position, s.position + s.direction, anyPerpendicular(s.direction));
         float farthest = glm::length(centre - s.position) + radius;
         s.zfar = std::max(farthest * 1.01f, 1e-5f);
@@ -83,8 +105,10 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.lightViewProj = light.viewProj;
     u.invLightViewProj = glm::inverse(light.viewProj);
     u.cameraPos = glm::vec4(cam.position, cam.zfar);
-    u.lightPos = glm::vec4(light.position, light.type == scene::LightType::Directional ? float(gpu::kLightDirectional)
-                                                                                       : float(gpu::kLightSpot));
+    const uint32_t type = light.type == scene::LightType::Directional ? gpu::kLightDirectional
+                          : light.type == scene::LightType::Point     ? gpu::kLightPoint
+                                                                      : gpu::kLightSpot;
+    u.lightPos = glm::vec4(light.position, float(type));
     u.lightDir = glm::vec4(light.direction, light.cosOuter);
     u.lightRadiance = glm::vec4(light.present ? light.radiance : glm::vec3(0.0f), light.cosInner);
     u.sigmaS = glm::vec4(medium.sigmaS, medium.g);
@@ -95,6 +119,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.ambient = glm::vec4(surface.ambient, 0.0f);
     u.lightPlane = glm::vec4(light.planePoint, 0.0f);
     u.lightMode = glm::uvec4(light.present ? gpu::kLightShadowed : gpu::kLightAbsent, 0u, 0u, 0u);
+    for (int f = 0; f < 6; ++f) u.lightFaceProjFromLight[f] = light.faceProjFromLight[f];
     return u;
 }
 

@@ -2,6 +2,8 @@
 // y down, depth 0..1, so image row 0 is the top), the light's shadow-map projection fitted to the scene,
 // and the FrameUniforms block the shaders read.
 #pragma once
+#include <array>
+
 #include <glm/glm.hpp>
 
 #include "frame/settings.h"
@@ -25,13 +27,19 @@ struct LightState {
     glm::vec3 direction{0.0f, -1.0f, 0.0f};
     glm::vec3 radiance{1.0f};  // colour * intensity
     float cosInner = 1.0f, cosOuter = 0.7f;
-    glm::mat4 viewProj{1.0f};  // world -> light clip
+    glm::mat4 viewProj{1.0f};  // world -> light clip (point: the +X face's)
+    // Point light: offset from the light (x - position) -> clip of the six cube faces (+X, -X, +Y, -Y,
+    // +Z, -Z), 90-degree perspective projections; the shadow map holds them as tiles of one atlas
+    // (gpu::kPointFaceColumns x gpu::kPointFaceRows faces, face f at column f % columns, row f / columns).
+    // Relative to the light, so a face's depth does not carry the rounding of the light's world position
+    // (with it, surfaces facing a face squarely, where the slope bias is 0, showed acne).
+    std::array<glm::mat4, 6> faceProjFromLight{};
     float znear = 0.05f, zfar = 100.0f;
     glm::vec3 planePoint{0.0f};   // directional: where light enters the scene bounds
     float radius = 1e-4f;         // clamps 1/d^2 near the light
-    float fov = 0.0f;             // spot: the shadow map's square field of view (radians)
+    float fov = 0.0f;             // spot: the shadow map's square field of view (point: a face's, pi/2)
     float orthoHalfWidth = 0.0f;  // directional: half the shadow map's width in scene units
-    // The shadow map's texel (spot: the largest angle one subtends; directional: its width), set by the
+    // The shadow map's texel (spot, point: the largest angle one subtends; directional: its width), set by the
     // renderer for the map in use (its own or the host's), and the map's depth convention.
     float shadowTexel = 0.0f;
     bool shadowReversedZ = false;

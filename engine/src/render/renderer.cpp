@@ -134,12 +134,24 @@ void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
     if (!hostMap) {
         // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
         // largest angle, 2 tan(fov / 2) / n (d atan(u) <= du).
+        // A point light's cube faces are 90-degree maps of the same size: 2 / n at a face's centre.
         const float n = float(settings_.shadow.size);
-        light_.shadowTexel = light_.type == scene::LightType::Spot ? 2.0f * std::tan(0.5f * light_.fov) / n
-                                                                   : 2.0f * light_.orthoHalfWidth / n;
-        light_.shadowExtent = glm::uvec2(settings_.shadow.size);
+        light_.shadowTexel = light_.type == scene::LightType::Directional ? 2.0f * light_.orthoHalfWidth / n
+                                                                          : 2.0f * std::tan(0.5f * light_.fov) / n;
+        light_.shadowExtent = passes::shadowMapExtent(light_, settings_.shadow);
+        const uint32_t limit = ctx_.info().limits.maxImageDimension2D;
+        if (light_.shadowExtent.x > limit)
+            throw Error(ErrorKind::Unsupported,
+                        "point light: a shadow map of " + std::to_string(settings_.shadow.size) +
+                            " texels per cube face needs a " + std::to_string(light_.shadowExtent.x) + "x" +
+                            std::to_string(light_.shadowExtent.y) + " atlas, above the device's limit of " +
+                            std::to_string(limit));
         return;
     }
+    if (light_.type == scene::LightType::Point)
+        throw Error(ErrorKind::Unsupported,
+                    "shadowMap: a host shadow map for a point light is not supported (tavs renders the point "
+                    "light's cube faces itself; pass no shadow map)");
     const auto& desc = hostMap->image.desc;
     const frame::ShadowProjection p =
         frame::analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
@@ -199,6 +211,8 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         camera_ = frame::cameraState(scene_.cameraAt(world_), float(w) / float(h));
     }
     const scene::Light sceneLight = host ? host->light : scene_.lightAt(world_);
+    if (sceneLight.type == scene::LightType::Point && settings_.march == frame::MarchMode::Minmax)
+        throw Error(ErrorKind::Unsupported, "the minmax march does not support a point light (use the plain march)");
     light_ = frame::lightState(sceneLight, lightBounds_.min(), lightBounds_.max());
     light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
     setShadowProjection(host ? host->shadowMap : nullptr);
@@ -296,7 +310,7 @@ graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& p
     if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap || casters_.casters.empty()) return {};
     const glm::uvec2 extent =
         hostShadowMapUsed_ ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
-                           : glm::uvec2(settings_.shadow.size);
+                           : passes::shadowMapExtent(light_, settings_.shadow);
     return passes_.shadowMinMax.add(g, plan.pf, shadow, extent);
 }
 

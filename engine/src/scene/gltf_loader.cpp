@@ -175,13 +175,12 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const s
                Scene& scene, const std::string& file, WarningList& warnings) {
     const tinygltf::Light& gl = model.lights[static_cast<size_t>(li)];
     const std::string name = fmt::format("KHR_lights_punctual.lights[{}]", li);
-    if (gl.type == "point") failInput(file, name, "KHR_lights_punctual point lights are not supported yet");
-    if (gl.type != "spot" && gl.type != "directional")
+    if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
         failInput(file, name, fmt::format("unknown light type '{}'", gl.type));
     Light light;
     light.fromFile = true;
     light.node = static_cast<int>(nodeIndex);
-    light.type = gl.type == "spot" ? LightType::Spot : LightType::Directional;
+    light.type = gl.type == "spot" ? LightType::Spot : gl.type == "point" ? LightType::Point : LightType::Directional;
     if (gl.color.size() == 3) light.color = glm::vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
     light.intensity = float(gl.intensity);
     light.range = float(gl.range);
@@ -190,7 +189,7 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const s
         light.outerConeAngle = float(gl.spot.outerConeAngle);
     }
     // KHR_lights_punctual: range is a cut-off for point and spot lights; tavs lights reach to infinity.
-    if (light.type == LightType::Spot && light.range > 0.0f)
+    if (light.type != LightType::Directional && light.range > 0.0f)
         warnings.add(name + ".range", "range ignored: the light has no cut-off distance");
     scene.light = light;
     scene.light = scene.lightAt(world);  // its placement at t = 0 (and the invertibility check)

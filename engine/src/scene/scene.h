@@ -1,4 +1,5 @@
-// The scene model tavs renders: triangle meshes placed by a node hierarchy, one light, one camera, a
+// The scene model tavs renders: triangle meshes placed by a node hierarchy, one light (spot, directional or
+// point), one camera, a
 // homogeneous participating medium, and animations that move some nodes. Loaded from glTF 2.0
 // (gltf_loader.h) or built in code (tests, the host API). All quantities are in scene units.
 #pragma once
@@ -119,7 +120,7 @@ struct Camera {
     float zfar = 1000.0f;  // glTF infinite projection -> a far distance from the scene bounds
 };
 
-enum class LightType { Spot, Directional };
+enum class LightType { Spot, Directional, Point };
 
 struct Light {
     bool fromFile = false;
@@ -127,9 +128,9 @@ struct Light {
     LightType type = LightType::Spot;
     // World placement (with a node: at t = 0).
     glm::vec3 position{0.0f};                // unused for directional
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the direction light travels
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the direction light travels (unused for point)
     glm::vec3 color{1.0f};
-    float intensity = 1.0f;       // candela for spot (W/sr-like), lux for directional (glTF units)
+    float intensity = 1.0f;       // candela for spot and point (W/sr-like), lux for directional (glTF units)
     float range = 0.0f;           // 0 = infinite
     float innerConeAngle = 0.0f;  // radians, spot only
     float outerConeAngle = 0.7853981f;
