@@ -44,6 +44,7 @@ SmSpotLight spotLight() {
     l.intensity = 1.0;
     l.color = frame.lightRadiance.rgb;
     l.radius = frame.sigmaT.w;
+    l.range = frame.lightPlane.w;
     return l;
 }
 

@@ -1,6 +1,6 @@
 #version 460
 // The surface term of the paper's Eq. 1: Lp * exp(-sigma_t * dp). Lp is Lambert under the light
-// (spot cone, 1/d^2, the light's own path attenuated by exp(-sigma_t * d_light), PCF shadow) plus a
+// (spot cone, range window, 1/d^2, the light's own path attenuated by exp(-sigma_t * d_light), PCF shadow) plus a
 // constant ambient, with the albedo baseColorFactor * baseColorTexture; alpha-masked meshes discard
 // the fragments below their cutoff. Also writes the ray distance dp (the scatter passes integrate up to it).
 #extension GL_GOOGLE_include_directive : require
@@ -39,7 +39,7 @@ void main() {
             vec3 d = worldPos - frame.lightPos.xyz;
             float dist = max(length(d), frame.sigmaT.w);
             l = -d / dist;
-            falloff = spotConeFactor(d / dist) / (dist * dist);
+            falloff = spotConeFactor(d / dist) * rangeWindow(dist) / (dist * dist);
             lightPath = dist;
         }
         float ndl = max(0.0, dot(n, l));

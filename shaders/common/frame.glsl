@@ -30,6 +30,15 @@ float spotConeFactor(vec3 toPoint) {
     return a * a;
 }
 
+// KHR_lights_punctual range window of a spot or point light at distance d (lightPlane.w = range, 0:
+// infinite), the formula of scatter_math.glsl's smRangeWindow.
+float rangeWindow(float d) {
+    if (!(frame.lightPlane.w > 0.0)) return 1.0;
+    float x = d / frame.lightPlane.w;
+    float a = clamp(1.0 - x * x * x * x, 0.0, 1.0);
+    return a * a;
+}
+
 // Whether light-clip depth z lies beyond the shadow map's far plane, where nothing was rasterised
 // (shadowParams.w = 1: a reversed-Z map, whose far plane is depth 0).
 bool beyondShadowFar(float z) { return frame.shadowParams.w > 0.5 ? z <= 0.0 : z >= 1.0; }

@@ -20,7 +20,8 @@
 // so cos theta = 1 when the camera looks straight at the light (light travelling towards the eye) and
 // forward scattering (g > 0) brightens that view, as it must.
 // HG (Henyey & Greenstein 1941): p(c) = (1 - g^2) / (4 pi (1 + g^2 - 2 g c)^{3/2}), integrates to 1 over
-// the sphere. A(x) is the KHR_lights_punctual spot falloff (see smSpotCone).
+// the sphere. A(x) is the KHR_lights_punctual spot falloff (see smSpotCone), times the range window
+// (smRangeWindow) for a light with a range.
 //
 // ------------------------------------------------------------------------------------------------------
 // THE SUBSTITUTION (spot / point light). q = Lpos - o, t_c = dot(q, w) (closest approach on the line),
@@ -68,6 +69,7 @@
 // API (all prefixed sm; C++: tavs::sm::):
 //   float smHgPhase(float cosTheta, float g)
 //   float smSpotCone(float cosAngle, float cosInner, float cosOuter)
+//   float smRangeWindow(float d, float invRange)
 //   bool  smClipRayToCone(vec3 o, vec3 w, vec3 apex, vec3 axis, float cosA, inout float t0, inout float t1)
 //   bool  smClipRayToSpotCone(vec3 o, vec3 w, vec3 lightPos, vec3 spotDir, float cosOuter, inout t0, inout t1)
 //   SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax)      once per ray, tMax finite
@@ -124,6 +126,7 @@ struct SmSpotLight {  // a spot (or, with cosOuter = -1, a point) light
     float intensity;  // scalar intensity I
     vec3 color;       // RGB colour
     float radius;     // physical radius: the light is never closer than this to a ray (> 0)
+    float range;      // KHR_lights_punctual range (smRangeWindow); 0: infinite
 };
 
 struct SmDirLight {
@@ -146,6 +149,7 @@ struct SmSpotRay {
     float tOut1;
     float tIn0;       // [tIn0, tIn1]: the part where A == 1 (the KHR falloff's kink), empty likewise
     float tIn1;
+    float invRange;   // 1 / range, 0 for an infinite range; [tOut0, tOut1] then also lies within the range
 };
 
 // ------------------------------------------------------------------------------------------ elementary
@@ -229,6 +233,19 @@ SM_FN float smSpotConeScaled(float cosAngle, float cosOuter, float scale) {
 // cosAngle = dot(spotDir, (x - Lpos) / d).
 SM_FN float smSpotCone(float cosAngle, float cosInner, float cosOuter) {
     return smSpotConeScaled(cosAngle, cosOuter, smSpotConeScale(cosInner, cosOuter));
+}
+
+// ------------------------------------------------------------------------------------------- range
+// KHR_lights_punctual recommended range attenuation, the window that multiplies 1/d^2:
+// clamp(1 - (d / range)^4, 0, 1)^2. It is a polynomial in d, 1 at the light and 0 from d = range on
+// with a zero derivative there, so the quadrature integrates it with the rest of the node on the part of
+// the ray within the range (the ray is clipped to that sphere, so no panel straddles its edge).
+// invRange = 1 / range; 0: no range, the window is 1.
+SM_FN float smRangeWindow(float d, float invRange) {
+    float x = d * invRange;
+    float x2 = x * x;
+    float a = clamp(1.0f - x2 * x2, 0.0f, 1.0f);
+    return a * a;
 }
 
 // F(t) = dot(v, axis) - cosA |v| with v = p + t w: >= 0 exactly inside the cone's forward nappe. F is
@@ -344,8 +361,20 @@ SM_FN SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax) {
     r.tOut1 = tMax;
     r.tIn0 = 0.0f;
     r.tIn1 = tMax;
+    r.invRange = light.range > 0.0f ? 1.0f / light.range : 0.0f;
+    if (light.range > 0.0f) {
+        // The half chord of the sphere d = range (d with the clamped h, as the nodes evaluate it).
+        float chord = light.range > r.h ? sqrt((light.range - r.h) * (light.range + r.h)) : 0.0f;
+        r.tOut0 = max(r.tOut0, r.tc - chord);
+        r.tOut1 = min(r.tOut1, r.tc + chord);
+        if (!(r.tOut1 > r.tOut0)) {
+            r.tOut0 = 0.0f;
+            r.tOut1 = 0.0f;
+        }
+    }
     if (isSpot) {
-        if (!smClipRayToCone(o, w, light.position, light.direction, light.cosOuter, r.tOut0, r.tOut1)) {
+        if (!(r.tOut1 > r.tOut0) ||
+            !smClipRayToCone(o, w, light.position, light.direction, light.cosOuter, r.tOut0, r.tOut1)) {
             r.tOut0 = 0.0f;
             r.tOut1 = 0.0f;
         }
@@ -382,6 +411,7 @@ SM_FN vec3 smSpotNode(SmSpotRay r, SmMedium m, float E) {
         float cd = len > 0.0f ? -(r.sw * cosT + r.sn * hs) / len : 0.0f;
         cone = smSpotConeScaled(cd, r.cosOuter, r.coneScale);
     }
+    if (r.invRange > 0.0f) cone *= smRangeWindow(mx * (e2 + h2) / (2.0f * eh), r.invRange);  // d = (E^2 + h^2) / 2E
     float path = max(r.tc + E, 0.0f);  // = d + t >= 0
     return exp(-m.sigmaT * path) * (phase * cone);
 }
@@ -546,6 +576,7 @@ SM_FN vec3 smSpotIntegrand(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float 
     float d = max(length(v), max(light.radius, 1e-30f));
     vec3 l = v / d;
     float cone = light.cosOuter < 0.0f ? 1.0f : smSpotCone(dot(light.direction, l), light.cosInner, light.cosOuter);
+    if (light.range > 0.0f) cone *= smRangeWindow(d, 1.0f / light.range);
     float phase = smHgPhase(-dot(l, w), m.g);
     return m.sigmaS * light.color * exp(-m.sigmaT * max(d + t, 0.0f)) *
            (light.intensity * phase * cone / (d * d));

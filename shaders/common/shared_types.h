@@ -61,7 +61,7 @@ struct FrameUniforms {
     vec4 shadowParams;   // x = 1/shadow-map size, y = PCF radius in texels, z = light near, w = 1: reversed-Z map
     vec4 screen;         // x = width, y = height, z = 1/width, w = 1/height
     vec4 ambient;        // rgb ambient radiance on surfaces
-    vec4 lightPlane;     // directional: xyz point on the light's bounding plane
+    vec4 lightPlane;     // directional: xyz point on the light's bounding plane; spot, point: w = range (0: infinite)
     vec4 mask;           // x = motion-mask slab half-width (radians for spot and point, scene units for directional)
     uvec4 lightMode;     // x = kLightAbsent / kLightShadowed / kLightUnshadowed
     // Point light: offset from lightPos -> clip of cube face f (+X, -X, +Y, -Y, +Z, -Z).

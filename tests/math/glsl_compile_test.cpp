@@ -20,7 +20,7 @@ void main() {
     float f = float(gl_GlobalInvocationID.x);
     SmMedium m; m.sigmaS = vec3(0.1f); m.sigmaT = vec3(0.2f, 0.3f, 0.4f); m.g = 0.5f;
     SmSpotLight l; l.position = vec3(0.0f, 2.0f, 0.0f); l.direction = vec3(0.0f, -1.0f, 0.0f);
-    l.cosInner = 0.9f; l.cosOuter = 0.8f; l.intensity = 10.0f; l.color = vec3(1.0f); l.radius = 1e-4f;
+    l.cosInner = 0.9f; l.cosOuter = 0.8f; l.intensity = 10.0f; l.color = vec3(1.0f); l.radius = 1e-4f; l.range = 0.0f;
     vec3 o = vec3(f, 0.0f, -5.0f); vec3 w = normalize(vec3(0.0f, 0.2f, 1.0f));
     SmSpotRay r = smSpotRaySetup(o, w, l, 20.0f);
     vec3 a = smSpotSegment(r, l, m, 0.0f, 20.0f) + smSpotLitSegment(o, w, l, m, 1.0f, 5.0f)

@@ -90,6 +90,7 @@ inline SmSpotLight spot(glm::vec3 pos, glm::vec3 dir, float innerDeg, float oute
     l.intensity = intensity;
     l.color = glm::vec3(1.0f, 0.8f, 0.6f);
     l.radius = radius;
+    l.range = 0.0f;
     return l;
 }
 

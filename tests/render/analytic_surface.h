@@ -63,6 +63,7 @@ struct Scene {
     scene::LightType lightType = scene::LightType::Spot;
     dvec3 lightPos{0.0}, lightDir{0.0, -1.0, 0.0}, radiance{1.0};
     double cosInner = 1.0, cosOuter = 0.7;
+    double range = 0.0;                  // spot, point: KHR_lights_punctual range (0 = infinite)
     dvec3 planePoint{0.0};               // directional
     dvec3 boundsLo{0.0}, boundsHi{0.0};  // the scene's world AABB (the directional shadow map covers its sphere)
     dvec3 sigmaT{0.0}, ambient{0.0};
@@ -78,6 +79,7 @@ struct Scene {
         r.radiance = dvec3(s.light.color) * double(s.light.intensity);
         r.cosInner = std::cos(double(s.light.innerConeAngle));
         r.cosOuter = std::cos(double(s.light.outerConeAngle));
+        r.range = double(s.light.range);
         // Where a directional light enters the bounding sphere of the (static) scene's world AABB.
         const dvec3 lo(s.boundsMin), hi(s.boundsMax);
         const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
@@ -188,6 +190,10 @@ struct Scene {
             const double dist = glm::length(d);
             l = -d / dist;
             falloff = spotFactor(d / dist) / (dist * dist);
+            if (range > 0.0) {  // KHR_lights_punctual's recommended window
+                const double a = std::clamp(1.0 - std::pow(dist / range, 4.0), 0.0, 1.0);
+                falloff *= a * a;
+            }
             lightPath = dist;
         }
         const double ndl = std::max(0.0, glm::dot(h.n, l));

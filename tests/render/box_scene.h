@@ -35,6 +35,7 @@ inline Built buildScene(scene::LightType lightType, float lightIntensity = -1.0f
     if (lightType == scene::LightType::Point) {
         s.light.position = {1.0f, 5.0f, 1.5f};  // where the spot light is, shining everywhere
         s.light.intensity = 40.0f;
+        s.light.range = 9.0f;  // the window falls across the floor and the wall
     } else if (lightType == scene::LightType::Spot) {
         s.light.position = {1.0f, 5.0f, 1.5f};
         s.light.direction = glm::normalize(glm::vec3(-1.0f, -5.0f, -1.5f));

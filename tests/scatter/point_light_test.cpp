@@ -1,5 +1,6 @@
 // Point lights (KHR_lights_punctual `point`): the scatter AOV of full and hybrid against the double
-// reference, the two methods against each other, and the extremes. The GPU looks visibility up in the
+// reference (also with a `range`, and a spot light with one), the two methods against each other, and
+// the extremes. The GPU looks visibility up in the
 // cube face a point falls on (an atlas of six 90-degree maps), with the PCF footprint clamped inside
 // the face; the reference uses analytic visibility, so a leak at a face seam, a face drawn with the wrong
 // projection or a wrong face choice shows up as a shadow in the wrong place.
@@ -12,13 +13,15 @@ constexpr uint32_t kSize = 64;
 constexpr uint32_t kShadow = 512;  // per cube face: the atlas is 1536 x 1024
 constexpr double kFloor = 0.05;
 
-enum class PointScene { Room, SeamShadow, CameraNearLight };
+enum class PointScene { Room, SeamShadow, CameraNearLight, Range, SpotRange };
 
 const char* pointSceneName(PointScene s) {
     switch (s) {
         case PointScene::Room: return "Room";
         case PointScene::SeamShadow: return "SeamShadow";
         case PointScene::CameraNearLight: return "CameraNearLight";
+        case PointScene::Range: return "Range";
+        case PointScene::SpotRange: return "SpotRange";
     }
     return "?";
 }
@@ -51,6 +54,22 @@ TestScene pointScene(PointScene which) {
             addBox(s, {-0.4f, 1.2f, -0.9f}, {0.3f, 1.5f, -0.3f});
             setCamera(s, {0.45f, 2.55f, 0.3f}, {-0.3f, 0.6f, -1.2f}, 1.2f);
             break;
+        case PointScene::Range:
+            // Room's light with a 2.5 m range: the window falls to 0 inside the room, the camera stands
+            // within the range, and some rays leave it before they end.
+            setPoint(s, {-0.3f, 3.0f, -0.2f}, 12.0f);
+            s.engine.light.range = 2.5f;
+            addBox(s, {-0.6f, 1.8f, -0.5f}, {0.2f, 2.2f, 0.3f});
+            addSphere(s, {0.9f, 1.3f, 0.6f}, 0.3f, 96, 192);
+            setCamera(s, {1.4f, 1.6f, 1.2f}, {-0.6f, 1.4f, -1.0f}, 1.2f);
+            break;
+        case PointScene::SpotRange:
+            // The same window on a spot light (the same integral, clipped to the cone and the sphere).
+            setSpot(s, {-0.3f, 3.0f, -0.2f}, {0.3f, -1.0f, 0.2f}, 0.5f, 0.8f, 12.0f);
+            s.engine.light.range = 2.8f;
+            addBox(s, {-0.6f, 1.8f, -0.5f}, {0.2f, 2.2f, 0.3f});
+            setCamera(s, {1.4f, 1.6f, 1.2f}, {-0.6f, 1.4f, -1.0f}, 1.2f);
+            break;
     }
     finishScene(s.engine);
     return s;
@@ -67,8 +86,11 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
     const TestScene s = pointScene(which);
     const Frame f = render(s.engine, settingsFor(kSize, method, 64, kShadow));
     ASSERT_TRUE(f.scatterActive);
-    ASSERT_EQ(f.light.type, scene::LightType::Point);
-    EXPECT_EQ(f.light.shadowExtent, glm::uvec2(3 * kShadow, 2 * kShadow));
+    if (which != PointScene::SpotRange) {
+        ASSERT_EQ(f.light.type, scene::LightType::Point);
+        EXPECT_EQ(f.light.shadowExtent, glm::uvec2(3 * kShadow, 2 * kShadow));
+    }
+    EXPECT_EQ(f.light.range, s.engine.light.range);
     const std::vector<dvec3> ref = reference(s, f);
     const double delta = 1.5 * texelWidth(f.light, kShadow, occluderReach(s, f.light));
     const std::vector<bool> edge = edgeMask(s, f, ref, delta, 0.05, kFloor);
@@ -107,7 +129,8 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, PointLightVsReference,
-    ::testing::Combine(::testing::Values(PointScene::Room, PointScene::SeamShadow, PointScene::CameraNearLight),
+    ::testing::Combine(::testing::Values(PointScene::Room, PointScene::SeamShadow, PointScene::CameraNearLight,
+                                         PointScene::Range, PointScene::SpotRange),
                        ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
     [](const ::testing::TestParamInfo<Param>& p) {
         return std::string(pointSceneName(std::get<0>(p.param))) + "_" + methodName(std::get<1>(p.param));

@@ -121,6 +121,7 @@ inline ref::Scene refScene(const TestScene& s, const frame::LightState& light, c
     r.light.intensity = 1.0;
     r.light.color = light.present ? dvec3(light.radiance) : dvec3(0.0);
     r.light.radius = light.radius;
+    r.light.range = light.range;
     r.light.planePoint = dvec3(light.planePoint);
     r.farDistance = cam.zfar;  // a ray that hits nothing runs to the camera's far distance (surface pass)
     return r;

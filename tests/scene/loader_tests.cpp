@@ -209,8 +209,7 @@ TEST(SceneLoader, SpotLightFromNode) {
     EXPECT_FLOAT_EQ(s.light.outerConeAngle, 0.6f);
 }
 
-// A point light follows its node's position; without `range` the file loads without a warning, with
-// it the light still loads and `range` is reported (tavs lights have no cut-off distance).
+// A point light follows its node's position; `range` (optional) is kept for its window.
 TEST(SceneLoader, PointLightFromNode) {
     const json point = {{"type", "point"}, {"color", {0.5, 1, 1}}, {"intensity", 25}};
     GltfBuilder b = withLight(point, {{"translation", {1, 3, -2}}});
@@ -224,14 +223,13 @@ TEST(SceneLoader, PointLightFromNode) {
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().element << ": " << s.warnings.front().message;
 }
 
-TEST(SceneLoader, PointLightWithRangeLoadsAndWarns) {
+TEST(SceneLoader, PointLightWithRange) {
     const json point = {{"type", "point"}, {"intensity", 25}, {"range", 8}};
     GltfBuilder b = withLight(point, {{"translation", {0, 2, 0}}});
     const Scene s = loadScene(b.write(testDir(), "point_range.gltf"));
     EXPECT_EQ(s.light.type, LightType::Point);
     EXPECT_FLOAT_EQ(s.light.range, 8.0f);
-    ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_EQ(s.warnings[0].element, "KHR_lights_punctual.lights[0].range");
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().element << ": " << s.warnings.front().message;
 }
 
 TEST(SceneLoader, DirectionalLightFromNode) {

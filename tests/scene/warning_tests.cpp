@@ -89,17 +89,6 @@ TEST(SceneWarnings, SecondLightThatIsAPointLight) {
                      "light 1 ignored");
 }
 
-TEST(SceneWarnings, PointLightRange) {
-    const json point = {{"type", "point"}, {"intensity", 5}, {"range", 12}};
-    expectOneWarning(withLights(lights({point}), {0}), "KHR_lights_punctual.lights[0].range", "range ignored");
-}
-
-TEST(SceneWarnings, SpotLightRange) {
-    json spot = kSpot;
-    spot["range"] = 20;
-    expectOneWarning(withLights(lights({spot}), {0}), "KHR_lights_punctual.lights[0].range", "range ignored");
-}
-
 TEST(SceneWarnings, UnsupportedExtensionUsed) {
     GltfBuilder b = quadScene();
     b.j["extensionsUsed"] = {"EXT_lights_image_based"};

@@ -499,14 +499,28 @@ dvec3 integrand(const Scene& scene, const Ray& ray, double t) {
         double a = std::clamp(cd * scale - L.cosOuter * scale, 0.0, 1.0);
         A = a * a;
     }
+    if (L.range > 0.0) {  // KHR_lights_punctual's recommended window, clamp(1 - (d / range)^4, 0, 1)^2
+        const double x = d / L.range;
+        const double a = std::clamp(1.0 - std::pow(x, 4.0), 0.0, 1.0);
+        A *= a * a;
+    }
     double phase = hgPhase(glm::dot(l, -ray.dir), m.g);
     return m.sigmaS * L.color * (L.intensity * phase * A / (d * d)) * glm::exp(-m.sigmaT * (d + t));
 }
 
 namespace {
-// Splits [t0, t1] by the spot cone (outer clip, kink split) and integrates each smooth piece.
+// Splits [t0, t1] by the spot cone (outer clip, kink split) and integrates each smooth piece; a light
+// with a range first clips [t0, t1] to the sphere d = range, where its window reaches 0.
 dvec3 integrateLit(const Scene& scene, const Ray& ray, double t0, double t1, const Options& opt) {
     const Light& L = scene.light;
+    if (L.type != LightType::Directional && L.range > 0.0) {
+        const SpotGeom g = spotGeom(scene, ray);
+        if (!(g.h < L.range)) return dvec3(0.0);
+        const double half = std::sqrt(L.range * L.range - g.h * g.h);
+        t0 = std::max(t0, g.tc - half);
+        t1 = std::min(t1, g.tc + half);
+        if (!(t1 > t0)) return dvec3(0.0);
+    }
     if (L.type != LightType::Spot || L.cosOuter < 0.0) return integratePiece(scene, ray, t0, t1, opt);
     std::optional<std::pair<double, double>> outer = clipToCone(ray, L.position, L.direction, L.cosOuter, t0, t1);
     if (!outer) return dvec3(0.0);

@@ -54,6 +54,9 @@ struct Light {
     double radius =
         0.0;  // spot: the light's physical radius (the 1/d^2 clamp); > 0 if a ray may pass through the light
     dvec3 planePoint{0.0};  // directional: a point of the bounding plane where the light enters
+    // spot / point: KHR_lights_punctual range, 0 = infinite; 1/d^2 is multiplied by
+    // clamp(1 - (d / range)^4, 0, 1)^2 (d with the radius clamp, as 1/d^2)
+    double range = 0.0;
 };
 
 struct Sphere {  // solid

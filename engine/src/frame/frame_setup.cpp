@@ -55,6 +55,7 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
     s.position = light.position;
     s.direction = glm::normalize(light.direction);
     s.radiance = light.color * light.intensity;
+    s.range = light.type == scene::LightType::Directional ? 0.0f : std::max(light.range, 0.0f);
     s.cosInner = std::cos(light.innerConeAngle);
     s.cosOuter = std::cos(light.outerConeAngle);
     const glm::vec3 centre = 0.5f * (bmin + bmax);
@@ -117,7 +118,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
                                light.shadowReversedZ ? 1.0f : 0.0f);
     u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
     u.ambient = glm::vec4(surface.ambient, 0.0f);
-    u.lightPlane = glm::vec4(light.planePoint, 0.0f);
+    u.lightPlane = glm::vec4(light.planePoint, light.range);
     u.lightMode = glm::uvec4(light.present ? gpu::kLightShadowed : gpu::kLightAbsent, 0u, 0u, 0u);
     for (int f = 0; f < 6; ++f) u.lightFaceProjFromLight[f] = light.faceProjFromLight[f];
     return u;

@@ -37,6 +37,7 @@ struct LightState {
     float znear = 0.05f, zfar = 100.0f;
     glm::vec3 planePoint{0.0f};   // directional: where light enters the scene bounds
     float radius = 1e-4f;         // clamps 1/d^2 near the light
+    float range = 0.0f;           // spot, point: KHR_lights_punctual range (its window), 0 = infinite
     float fov = 0.0f;             // spot: the shadow map's square field of view (point: a face's, pi/2)
     float orthoHalfWidth = 0.0f;  // directional: half the shadow map's width in scene units
     // The shadow map's texel (spot, point: the largest angle one subtends; directional: its width), set by the

@@ -172,7 +172,7 @@ void loadCamera(const tinygltf::Model& model, uint32_t nodeIndex, const std::vec
 
 // The light on node `nodeIndex`, attached to it like the camera.
 void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const std::vector<glm::mat4>& world,
-               Scene& scene, const std::string& file, WarningList& warnings) {
+               Scene& scene, const std::string& file) {
     const tinygltf::Light& gl = model.lights[static_cast<size_t>(li)];
     const std::string name = fmt::format("KHR_lights_punctual.lights[{}]", li);
     if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
@@ -188,9 +188,6 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const s
         light.innerConeAngle = float(gl.spot.innerConeAngle);
         light.outerConeAngle = float(gl.spot.outerConeAngle);
     }
-    // KHR_lights_punctual: range is a cut-off for point and spot lights; tavs lights reach to infinity.
-    if (light.type != LightType::Directional && light.range > 0.0f)
-        warnings.add(name + ".range", "range ignored: the light has no cut-off distance");
     scene.light = light;
     scene.light = scene.lightAt(world);  // its placement at t = 0 (and the invertibility check)
 }
@@ -251,7 +248,7 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
         }
         if (const int li = nodeLight(gn); li >= 0) {
             if (lightIndex < 0) {
-                loadLight(model, n, li, world, scene, file, warnings);
+                loadLight(model, n, li, world, scene, file);
                 lightIndex = li;
             } else {
                 warnings.add(fmt::format("nodes[{}].extensions.KHR_lights_punctual", n),

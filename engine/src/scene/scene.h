@@ -131,7 +131,7 @@ struct Light {
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the direction light travels (unused for point)
     glm::vec3 color{1.0f};
     float intensity = 1.0f;       // candela for spot and point (W/sr-like), lux for directional (glTF units)
-    float range = 0.0f;           // 0 = infinite
+    float range = 0.0f;           // spot, point: 0 = infinite, else KHR_lights_punctual's range window
     float innerConeAngle = 0.0f;  // radians, spot only
     float outerConeAngle = 0.7853981f;
 };
