@@ -67,6 +67,11 @@ bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
 }
 
 bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx) {
+    if (light.type == scene::LightType::Point) {
+        // The cube faces see every direction out to the far plane.
+        const glm::vec3 nearest = glm::clamp(light.position, mn, mx);
+        return glm::length(nearest - light.position) <= light.zfar;
+    }
     return boxMayIntersectFrustum(light.viewProj, mn, mx);
 }
 

@@ -172,16 +172,15 @@ void loadCamera(const tinygltf::Model& model, uint32_t nodeIndex, const std::vec
 
 // The light on node `nodeIndex`, attached to it like the camera.
 void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const std::vector<glm::mat4>& world,
-               Scene& scene, const std::string& file, WarningList& warnings) {
+               Scene& scene, const std::string& file) {
     const tinygltf::Light& gl = model.lights[static_cast<size_t>(li)];
     const std::string name = fmt::format("KHR_lights_punctual.lights[{}]", li);
-    if (gl.type == "point") failInput(file, name, "KHR_lights_punctual point lights are not supported yet");
-    if (gl.type != "spot" && gl.type != "directional")
+    if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
         failInput(file, name, fmt::format("unknown light type '{}'", gl.type));
     Light light;
     light.fromFile = true;
     light.node = static_cast<int>(nodeIndex);
-    light.type = gl.type == "spot" ? LightType::Spot : LightType::Directional;
+    light.type = gl.type == "spot" ? LightType::Spot : gl.type == "point" ? LightType::Point : LightType::Directional;
     if (gl.color.size() == 3) light.color = glm::vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
     light.intensity = float(gl.intensity);
     light.range = float(gl.range);
@@ -189,9 +188,6 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const s
         light.innerConeAngle = float(gl.spot.innerConeAngle);
         light.outerConeAngle = float(gl.spot.outerConeAngle);
     }
-    // KHR_lights_punctual: range is a cut-off for point and spot lights; tavs lights reach to infinity.
-    if (light.type == LightType::Spot && light.range > 0.0f)
-        warnings.add(name + ".range", "range ignored: the light has no cut-off distance");
     scene.light = light;
     scene.light = scene.lightAt(world);  // its placement at t = 0 (and the invertibility check)
 }
@@ -252,7 +248,7 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
         }
         if (const int li = nodeLight(gn); li >= 0) {
             if (lightIndex < 0) {
-                loadLight(model, n, li, world, scene, file, warnings);
+                loadLight(model, n, li, world, scene, file);
                 lightIndex = li;
             } else {
                 warnings.add(fmt::format("nodes[{}].extensions.KHR_lights_punctual", n),
