@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +34,33 @@ std::vector<tavs::render::Aov> parseAovs(const std::string& list) {
     if (out.empty()) tavs::throwBadInput("--aov: empty list");
     return out;
 }
+
+// The files a run writes: a run that fails (an exception, or exit 1) removes the ones it wrote, and the
+// output folder if it made it, so a failed run leaves no output, never the frames before the failure.
+class RunOutputs {
+public:
+    explicit RunOutputs(std::string dir) : dir_(std::move(dir)), existed_(std::filesystem::exists(dir_)) {}
+    ~RunOutputs() {
+        if (kept_) return;
+        std::error_code ec;
+        for (const auto& f : files_) std::filesystem::remove(f, ec);
+        if (!existed_ && std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
+    }
+    RunOutputs(const RunOutputs&) = delete;
+    RunOutputs& operator=(const RunOutputs&) = delete;
+    // The path of output `name`, recorded before it is written (a half-written file goes too).
+    std::string add(const std::string& name) {
+        files_.push_back(dir_ + "/" + name);
+        return files_.back();
+    }
+    void keep() { kept_ = true; }
+
+private:
+    std::string dir_;
+    bool existed_;
+    bool kept_ = false;
+    std::vector<std::string> files_;
+};
 
 int run(int argc, char** argv) {
     CLI::App app{
@@ -65,6 +95,7 @@ int run(int argc, char** argv) {
     tavs::scene::Scene scene = tavs::tools::loadSceneWithOverrides(so, "tavs-render");
 
     std::error_code ec;
+    RunOutputs outputs(outDir);
     std::filesystem::create_directories(outDir, ec);
     if (ec) tavs::throwBadInput("--out: cannot create " + outDir + ": " + ec.message());
 
@@ -102,16 +133,17 @@ int run(int argc, char** argv) {
         std::snprintf(index, sizeof index, "%04d", k);
         for (auto a : aovs) {
             tavs::io::ImageRgba img{settings.width, settings.height, renderer.readAov(a, uint64_t(k))};
-            tavs::io::writeExr(outDir + "/" + tavs::render::aovName(a) + "_" + index + ".exr", img);
+            tavs::io::writeExr(outputs.add(std::string(tavs::render::aovName(a)) + "_" + index + ".exr"), img);
         }
         tavs::io::ImageRgba beauty{settings.width, settings.height,
                                    renderer.readAov(tavs::render::Aov::Beauty, uint64_t(k))};
-        tavs::io::writePng(outDir + "/beauty_" + index + ".png", beauty, exposure);
+        tavs::io::writePng(outputs.add(std::string("beauty_") + index + ".png"), beauty, exposure);
     }
     if (ctx->validationErrorCount() > 0) {
         std::fprintf(stderr, "tavs-render: error: %u Vulkan validation errors\n", ctx->validationErrorCount());
         return 1;
     }
+    outputs.keep();
     if (!quiet) {
         std::printf("tavs-render: %d frame(s) %ux%u on %s (%s) -> %s/\n", frames, settings.width, settings.height,
                     ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(), outDir.c_str());
