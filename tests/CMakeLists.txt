@@ -85,13 +85,13 @@ add_library(tavs_fault_injector STATIC support/vk_fault_injector.cpp)
 target_include_directories(tavs_fault_injector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tavs_fault_injector PUBLIC Vulkan::Vulkan)
 target_compile_options(tavs_fault_injector PRIVATE ${TAVS_WARNINGS})
+set_target_properties(tavs_fault_injector PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also inside the layer below
 tavs_test_dir(hardening COST 1000 tavs_fault_injector tavs_host_kit tavs_gpu_test_support)
 target_sources(tavs_hardening_tests PRIVATE api/host_support.cpp)  # the example host's device and scene
 # The injector as a Vulkan layer, for tools swept as their own processes (RenderCliFaults runs
 # tavs-render with it); its manifest lives in the build tree and is found through VK_ADD_LAYER_PATH.
-add_library(VkLayer_tavs_fault MODULE support/vk_fault_layer.cpp support/vk_fault_injector.cpp)
-target_include_directories(VkLayer_tavs_fault PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(VkLayer_tavs_fault PRIVATE Vulkan::Vulkan)
+add_library(VkLayer_tavs_fault MODULE support/vk_fault_layer.cpp)
+target_link_libraries(VkLayer_tavs_fault PRIVATE tavs_fault_injector)
 target_compile_options(VkLayer_tavs_fault PRIVATE ${TAVS_WARNINGS})
 set(TAVS_FAULT_LAYER_DIR ${CMAKE_CURRENT_BINARY_DIR}/fault_layer)
 file(GENERATE OUTPUT ${TAVS_FAULT_LAYER_DIR}/VkLayer_tavs_fault.json CONTENT [[{

@@ -1,7 +1,6 @@
 #include "render/temporal_frame.h"
 
 #include <algorithm>
-#include <initializer_list>
 #include <limits>
 
 namespace tavs::render {
@@ -61,7 +60,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         const uint32_t node = items[i].node;
         if (!items[i].moving || mesh.indices.empty() || historyWorld_[node] == world[node]) continue;
         bool seen = false;
-        for (const glm::mat4* pose : std::initializer_list<const glm::mat4*>{&historyWorld_[node], &world[node]}) {
+        const glm::mat4* poses[] = {&historyWorld_[node], &world[node]};
+        for (const glm::mat4* pose : poses) {
             glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
             frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
             seen = seen || frame::boxMayCast(*in.light, mn, mx) || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
