@@ -4,7 +4,7 @@
 
 namespace tavs::passes {
 
-ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax)
+ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked)
     : stencilFormat_(stencilFormat) {
     vk::GraphicsPipelineDesc d;
     d.name = "scatter";
@@ -27,6 +27,7 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool wi
         d.name = march == gpu::kMarchMinmax ? "scatter_minmax" : "scatter";
         pipeline_[march] = vk::Pipeline(ctx, d);
     }
+    if (!withMasked) return;
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
     // pixels never run it.
     d.stencilTest = true;
@@ -47,6 +48,10 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
     const bool pyramid = in.pyramid.valid();
+    const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
+    if (!(masked ? maskedPipeline_ : pipeline_)[march].handle())
+        throwUnsupported(std::string("scatter pass: no ") + (masked ? "masked " : "") + (pyramid ? "minmax" : "plain") +
+                         " variant was built for this renderer");
     const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full"
                        : masked                                ? "scatter_masked"
                                                                : "scatter_hybrid";
@@ -67,7 +72,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked, pyramid](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, pyramid, march](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -83,7 +88,6 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             ri.pColorAttachments = &color;
             VkRenderingAttachmentInfo stencil{};
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
-            const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
             const vk::Pipeline& pipeline = masked ? maskedPipeline_[march] : pipeline_[march];
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);

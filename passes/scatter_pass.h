@@ -29,7 +29,10 @@ struct ScatterInputs {
 class ScatterPass {
 public:
     // withMinmax: also build the minmax variants (add() uses them for inputs with a pyramid).
-    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax);
+    // withMasked: also build the stencil-masked variants (add() uses them for inputs with a mask). Each
+    // variant is a whole compile of the shader, the dearest part of creating a renderer, so a renderer
+    // builds only the ones its method can use.
+    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked);
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const;
 
 private:

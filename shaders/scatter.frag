@@ -266,8 +266,8 @@ void main() {
             m0 = c1;
             m1 = c1;
         }
-        // Closed form / quadrature on the lit pieces [c0, m0] and [m1, c1].
-        L = runLight(r, c0, m0) + runLight(r, m1, c1);
+        // Closed form / quadrature on the lit pieces [c0, m0] and [m1, c1], through one call site.
+        SM_ROLLED for (int k = 0; k < 2; ++k) L += runLight(r, k == 0 ? c0 : m1, k == 0 ? m0 : c1);
     }
     // push.steps cells span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] in cells
     // of the same length (at least 2), so both methods resolve shadows alike and hybrid's saving is the

@@ -9,11 +9,15 @@ target_link_libraries(tavs_test_main PUBLIC GTest::gtest)
 target_compile_definitions(tavs_test_main PRIVATE TAVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAVS_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# One gtest binary per test directory, linked against the modules it tests; each TEST is a ctest case.
-# COST n: ctest's scheduling weight for the folder's cases. A clean clone has no timing history, and
-# ctest -j starts the heaviest cases first only if told, so the long sweeps do not run last on one core.
+# One gtest binary per test directory, linked against the modules it tests.
+# SUITES: one ctest case per gtest suite (`<folder>.<Suite>`, tools/cmake/GtestSuites.cmake), so the tests
+# of a suite share one process: its start-up and its Vulkan device are paid once per suite, not once per
+# test. Without it each TEST is its own case (`<folder>.<Suite>.<Test>`), for folders whose tests run
+# processes of their own or are long sweeps that ctest -j should spread.
+# COST n: ctest's scheduling weight per test. A clean clone has no timing history, and ctest -j starts
+# the heaviest cases first only if told, so the long sweeps do not run last on one core.
 function(tavs_test_dir dir)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SUITES" "COST" "")
   set(cost ${arg_COST})
   if(NOT cost)
     set(cost 0)
@@ -27,25 +31,43 @@ function(tavs_test_dir dir)
   target_link_libraries(${target} PRIVATE tavs_test_main ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${TAVS_WARNINGS})
-  gtest_discover_tests(${target}
-    TEST_PREFIX "${dir}."
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 900 COST ${cost})
+  if(NOT arg_SUITES)
+    gtest_discover_tests(${target}
+      TEST_PREFIX "${dir}."
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 900 COST ${cost})
+    return()
+  endif()
+  set(cases ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake)
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${target}> -DOUT=${cases} -DPREFIX=${dir}.
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -DTIMEOUT=900 -DWEIGHT=${cost}
+      -P ${PROJECT_SOURCE_DIR}/tools/cmake/GtestSuites.cmake
+    BYPRODUCTS ${cases} VERBATIM)
+  set(include ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites_include.cmake)
+  file(WRITE ${include} "if(EXISTS [=[${cases}]=])
+  include([=[${cases}]=])
+else()
+"
+    "  add_test([=[${dir}.NOT_BUILT]=] [=[${target}_NOT_BUILT]=])
+endif()
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include})
 endfunction()
 
-tavs_test_dir(graph tavs_graph)
+tavs_test_dir(graph SUITES COST 1 tavs_graph)
 # Double-precision reference integrator (tests/support), the truth the maths and render tests compare to.
 add_library(tavs_reference STATIC support/reference_integrator.cpp)
 target_include_directories(tavs_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tavs_reference PUBLIC tavs_core)
 target_compile_options(tavs_reference PRIVATE ${TAVS_WARNINGS})
 
-tavs_test_dir(math tavs_core tavs_reference)
+tavs_test_dir(math SUITES COST 1 tavs_core tavs_reference)
 if(TARGET tavs_math_tests)  # the GLSL-compiles test runs glslangValidator on a shader including common/
   target_compile_definitions(tavs_math_tests PRIVATE TAVS_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}"
                              TAVS_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()
-tavs_test_dir(scene tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
+tavs_test_dir(scene SUITES COST 1 tavs_scene TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   OpenImageIO::OpenImageIO_Util)
 # Support for tests that render on lavapipe.
 add_library(tavs_gpu_test_support STATIC support/gpu_test.cpp)
@@ -54,15 +76,15 @@ target_include_directories(tavs_gpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(tavs_gpu_test_support PRIVATE TAVS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(tavs_gpu_test_support PRIVATE ${TAVS_WARNINGS})
 
-tavs_test_dir(render tavs_gpu_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
-tavs_test_dir(profile tavs_gpu_test_support tavs_profile_lib)
-tavs_test_dir(stress tavs_gpu_test_support tavs_reference OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-tavs_test_dir(scatter tavs_gpu_test_support tavs_reference)
+tavs_test_dir(render SUITES COST 10 tavs_gpu_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+tavs_test_dir(profile SUITES COST 10 tavs_gpu_test_support tavs_profile_lib)
+tavs_test_dir(stress SUITES COST 10 tavs_gpu_test_support tavs_reference OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+tavs_test_dir(scatter SUITES COST 10 tavs_gpu_test_support tavs_reference)
 tavs_test_dir(badinput tavs_gpu_test_support)
 if(TARGET tavs-render)
   add_dependencies(tavs_badinput_tests tavs-render)  # the CLI tests run the built tool
 endif()
-tavs_test_dir(temporal tavs_gpu_test_support)
+tavs_test_dir(temporal SUITES COST 10 tavs_gpu_test_support)
 if(TARGET tavs_profile_tests AND TARGET tavs-profile)  # the CLI tests run the built binary
   add_dependencies(tavs_profile_tests tavs-profile)
 endif()
@@ -72,7 +94,7 @@ endif()
 if(NOT TARGET tavs_host_kit)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tools/example_host ${PROJECT_BINARY_DIR}/tools/example_host)
 endif()
-tavs_test_dir(api tavs_host_kit tavs_gpu_test_support OpenImageIO::OpenImageIO)
+tavs_test_dir(api SUITES COST 10 tavs_host_kit tavs_gpu_test_support OpenImageIO::OpenImageIO)
 if(TARGET tavs-view)
   add_dependencies(tavs_api_tests tavs-view)  # the viewer test runs the built binary under xvfb-run
   target_compile_definitions(tavs_api_tests PRIVATE TAVS_VIEW_EXE="$<TARGET_FILE:tavs-view>")

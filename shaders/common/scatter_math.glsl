@@ -97,6 +97,10 @@
 #ifndef SM_CPP
 #define SM_FN
 #define SM_INOUT(T) inout T
+// A loop the shader compiler must keep rolled: every inlined copy of a heavy body costs pipeline creation
+// time (each call site of a function is a copy after inlining), and keeping one copy costs nothing at run time.
+#extension GL_EXT_control_flow_attributes : require
+#define SM_ROLLED [[dont_unroll]]
 #endif
 
 const float SM_PI = 3.14159265358979f;
@@ -531,7 +535,13 @@ SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, f
     float Eia = max(smSpotE(r.h, ia - r.tc), Ea);
     float Eib = max(smSpotE(r.h, ib - r.tc), Eia);
     float Eb = max(smSpotE(r.h, b - r.tc), Eib);
-    vec3 s = smSpotPiece(r, m, Ea, Eia) + smSpotPiece(r, m, Eia, Eib) + smSpotPiece(r, m, Eib, Eb);
+    // The three pieces through one call site (SM_ROLLED); summed in the same order as written out.
+    vec3 s = vec3(0.0f);
+    SM_ROLLED for (int k = 0; k < 3; ++k) {
+        float lo = k == 0 ? Ea : (k == 1 ? Eia : Eib);
+        float hi = k == 0 ? Eia : (k == 1 ? Eib : Eb);
+        s += smSpotPiece(r, m, lo, hi);
+    }
     return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
 }
 

@@ -122,7 +122,9 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
     }
     std::printf("    %zu pixels away from edges over 2.5e-2\n", outliers);
     EXPECT_LE(outliers, kOutliers);
-    if (which == PointScene::SeamShadow) EXPECT_GT(e.edgePixels, 0u) << "the occluders must cast a visible shadow";
+    if (which == PointScene::SeamShadow) {
+        EXPECT_GT(e.edgePixels, 0u) << "the occluders must cast a visible shadow";
+    }
     if (::testing::Test::HasFailure())
         writeFailureImages(s.name + "_" + methodName(method), f.scatter, ref, kSize, kSize);
 }
@@ -177,8 +179,9 @@ TEST_F(GpuTest, PointLightStress) {
     for (frame::ScatterMethod m : {frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid}) {
         const Frame f = render(inside.engine, settingsFor(48, m, 64, 256));
         EXPECT_TRUE(finiteNonNegative(f.scatter) && finiteNonNegative(f.beauty)) << methodName(m);
-        if (m == frame::ScatterMethod::Full)
+        if (m == frame::ScatterMethod::Full) {
             EXPECT_LE(peakOf(f.scatter), 1e-2f * peakOf(open.scatter)) << "light leaks out of the box around it";
+        }
     }
     const Frame unit = render(base.engine, settingsFor(48, frame::ScatterMethod::Hybrid, 32, 256));
     for (float intensity : {1e-6f, 1e6f}) {

@@ -8,6 +8,7 @@
 // Only the common subset of GLSL and C++ may be used in the .glsl; the macros below bridge the rest:
 //   SM_FN        "inline" (one definition in every translation unit)
 //   SM_INOUT(T)  "T&"     (GLSL "inout T")
+//   SM_ROLLED    nothing  (GLSL "[[dont_unroll]]", which only matters to a shader compiler)
 #pragma once
 
 #include <glm/glm.hpp>
@@ -18,7 +19,9 @@ using namespace glm;  // vec3, dot, cross, clamp, exp, atan(y, x), fma, ... with
 #define SM_CPP 1
 #define SM_FN inline
 #define SM_INOUT(T) T&
+#define SM_ROLLED
 #include "shaders/common/scatter_math.glsl"
+#undef SM_ROLLED
 #undef SM_INOUT
 #undef SM_FN
 #undef SM_CPP

@@ -17,14 +17,16 @@ struct PassSet {
     // stencilFormat: the motion mask's format; with a depth aspect it is also the camera's depth image
     // (then the surface pass can run masked).
     // withMinmax: the scatter pass can walk the min/max pyramid (frame::MarchMode::Minmax).
-    PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax)
+    // withMasked: the scatter pass can march a motion mask's pixels only (the temporal method).
+    PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax,
+            bool withMasked)
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
           combine(ctx),
           depthToDistance(ctx),
           shadowVolume(ctx, stencilFormat),
-          scatter(ctx, stencilFormat, withMinmax),
+          scatter(ctx, stencilFormat, withMinmax, withMasked),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}
     passes::ShadowMapPass shadowMap;
