@@ -4,12 +4,15 @@
 // device memory tavs holds at intervals. Device memory is counted by an interposer on the device's
 // vkAllocateMemory / vkFreeMemory (the same hook a host or a test can use). After --warmup frames, each
 // configuration's device memory must not grow and its RSS must not grow by more than
-// --max-rss-growth-mb: otherwise the tool exits 1. Prints markdown. docs/hardening.md has a long run.
+// --max-rss-growth-mb: otherwise the tool exits 1. The heap in use (malloc's own count, every arena) is
+// printed beside RSS: RSS that rises while the heap in use does not is the allocator's free lists and
+// arenas settling, not memory held. Prints markdown. docs/hardening.md has a long run.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <malloc.h>
 #include <map>
 #include <memory>
 #include <string>
@@ -70,6 +73,12 @@ double rssMb() {
     return 0.0;
 }
 
+// Bytes malloc has handed out and not had back, over every arena (mallinfo2 sums them), mmapped blocks included.
+double heapMb() {
+    const struct mallinfo2 m = mallinfo2();
+    return double(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);
+}
+
 double deviceMb() { return double(g_deviceBytes) / (1024.0 * 1024.0); }
 
 struct Options {
@@ -79,11 +88,12 @@ struct Options {
     uint32_t width = 256, height = 256;
     double maxRssGrowthMb = 2.0;
     std::string scene = TAVS_DEFAULT_SCENE;
+    std::string only;  // one configuration by name (empty: all)
 };
 
 struct Summary {
     std::string name;
-    double rssAtWarmup = 0, rssEnd = 0, deviceAtWarmup = 0, deviceEnd = 0;
+    double rssAtWarmup = 0, rssEnd = 0, heapAtWarmup = 0, heapEnd = 0, deviceAtWarmup = 0, deviceEnd = 0;
 };
 
 // Runs `frame(k)` for every frame, printing a row every reportEvery frames; returns the summary.
@@ -96,15 +106,18 @@ Summary soak(const std::string& name, const Options& o, Frame&& frame) {
         const int done = k + 1;
         if (done == o.warmup) {
             s.rssAtWarmup = rssMb();
+            s.heapAtWarmup = heapMb();
             s.deviceAtWarmup = deviceMb();
         }
         if (done % o.reportEvery == 0 || done == o.frames) {
             const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::printf("| %s | %d | %.1f | %.1f | %.0f |\n", name.c_str(), done, rssMb(), deviceMb(), sec);
+            std::printf("| %s | %d | %.1f | %.1f | %.1f | %.0f |\n", name.c_str(), done, rssMb(), heapMb(), deviceMb(),
+                        sec);
             std::fflush(stdout);
         }
     }
     s.rssEnd = rssMb();
+    s.heapEnd = heapMb();
     s.deviceEnd = deviceMb();
     return s;
 }
@@ -176,7 +189,13 @@ bool parse(int argc, char** argv, Options& o) {
             o.maxRssGrowthMb = std::atof(v);
         else if (a == "--scene")
             o.scene = v;
-        else if (a == "--size") {
+        else if (a == "--only") {
+            o.only = v;
+            if (o.only != "full" && o.only != "hybrid" && o.only != "temporal" && o.only != "host") {
+                std::fprintf(stderr, "tavs-bench-soak: --only must be full, hybrid, temporal or host\n");
+                return false;
+            }
+        } else if (a == "--size") {
             if (std::sscanf(v, "%ux%u", &o.width, &o.height) != 2 || !o.width || !o.height) {
                 std::fprintf(stderr, "tavs-bench-soak: --size must be WxH\n");
                 return false;
@@ -200,24 +219,31 @@ int main(int argc, char** argv) {
     if (!parse(argc, argv, o)) {
         std::fprintf(stderr,
                      "usage: tavs-bench-soak [--frames N=10000] [--report-every N=1000] [--warmup N=100] "
-                     "[--size WxH=256x256] [--max-rss-growth-mb MB=2] [--scene FILE]\n");
+                     "[--size WxH=256x256] [--max-rss-growth-mb MB=2] [--scene FILE] "
+                     "[--only full|hybrid|temporal|host]\n");
         return 2;
     }
     try {
-        std::printf("| configuration | frames | RSS (MB) | Vulkan memory (MB) | seconds |\n|---|---|---|---|---|\n");
+        std::printf(
+            "| configuration | frames | RSS (MB) | heap in use (MB) | Vulkan memory (MB) | seconds |\n"
+            "|---|---|---|---|---|---|\n");
         std::vector<Summary> all;
-        all.push_back(soakTool(o, tavs::frame::ScatterMethod::Full, "full"));
-        all.push_back(soakTool(o, tavs::frame::ScatterMethod::Hybrid, "hybrid"));
-        all.push_back(soakTool(o, tavs::frame::ScatterMethod::Temporal, "temporal"));
-        all.push_back(soakHost(o));
+        auto wanted = [&](const char* name) { return o.only.empty() || o.only == name; };
+        if (wanted("full")) all.push_back(soakTool(o, tavs::frame::ScatterMethod::Full, "full"));
+        if (wanted("hybrid")) all.push_back(soakTool(o, tavs::frame::ScatterMethod::Hybrid, "hybrid"));
+        if (wanted("temporal")) all.push_back(soakTool(o, tavs::frame::ScatterMethod::Temporal, "temporal"));
+        if (wanted("host")) all.push_back(soakHost(o));
         int failures = 0;
         std::printf("\nafter %d warm-up frames, to frame %d:\n", o.warmup, o.frames);
         for (const Summary& s : all) {
             const double rss = s.rssEnd - s.rssAtWarmup, dev = s.deviceEnd - s.deviceAtWarmup;
             const bool ok = rss <= o.maxRssGrowthMb && dev <= 0.0;
-            std::printf("  %-14s RSS %.1f -> %.1f MB (%+.2f), Vulkan memory %.1f -> %.1f MB (%+.2f)%s\n",
-                        s.name.c_str(), s.rssAtWarmup, s.rssEnd, rss, s.deviceAtWarmup, s.deviceEnd, dev,
-                        ok ? "" : "  GROWS");
+            std::printf(
+                "  %-14s RSS %.1f -> %.1f MB (%+.2f), heap in use %.1f -> %.1f MB (%+.2f), Vulkan memory %.1f -> %.1f "
+                "MB "
+                "(%+.2f)%s\n",
+                s.name.c_str(), s.rssAtWarmup, s.rssEnd, rss, s.heapAtWarmup, s.heapEnd, s.heapEnd - s.heapAtWarmup,
+                s.deviceAtWarmup, s.deviceEnd, dev, ok ? "" : "  GROWS");
             failures += ok ? 0 : 1;
         }
         if (failures) {
