@@ -34,7 +34,7 @@ graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const Pass
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             const auto& depth = pc.image(d.depth);
             vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingSceneDepth, depth.depthView ? depth.depthView : depth.view,
                          frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.distance).view)

@@ -74,28 +74,29 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
 
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                                        const std::vector<uint32_t>& movers,
-                                       std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth) const {
+                                       std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth,
+                                       bool accumulate) const {
     struct Data {
         graph::ImageHandle stencil;
     };
     const auto& data = graph.addPass<Data>(
-        "motion_mask",
+        frame.passName("motion_mask"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Mask));
-            d.stencil =
-                b.write(stencil, keepDepth ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+            d.stencil = b.write(stencil, keepDepth || accumulate ? graph::Access::DepthStencilReadWrite
+                                                                 : graph::Access::DepthStencilWrite);
         },
-        [this, frame, movers, poses, keepDepth](graph::PassContext& pc, const Data& d) {
+        [this, frame, movers, poses, keepDepth, accumulate](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             att.imageView = pc.image(d.stencil).view;
             att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-            att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            att.loadOp = accumulate ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
             att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             att.clearValue.depthStencil = {1.0f, 0};
             VkRenderingAttachmentInfo depth = att;
-            if (keepDepth)
+            if (keepDepth || accumulate)
                 depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the camera's depth, for the masked surface pass
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
@@ -106,7 +107,7 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);
             for (const auto* pose : poses) {
                 for (uint32_t index : movers) {

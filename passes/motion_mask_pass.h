@@ -18,10 +18,12 @@ public:
     MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat);
     // movers: draw-item indices; poses: the node transforms of each pose to rasterise (e.g. history, now).
     // keepDepth: the stencil is that of the camera's persistent depth/stencil image (the masked surface
-    // pass), whose depth aspect is kept; otherwise the image holds only the mask.
+    // pass), whose depth aspect is kept; otherwise the image holds only the mask. accumulate: the stencil
+    // already holds another light's mask and this light's is added to it (the mask of several lights is
+    // their union); otherwise it is cleared first.
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                            const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
-                           bool keepDepth = false) const;
+                           bool keepDepth = false, bool accumulate = false) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:

@@ -2,6 +2,7 @@
 // buffers, this frame's node transforms, the frame's uniform block and shared samplers. Owned by the
 // renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -25,11 +26,15 @@ struct PassFrame {
     const vk::Context* ctx = nullptr;
     const frame::GpuScene* scene = nullptr;
     const std::vector<glm::mat4>* world = nullptr;  // per node, this frame
-    VkBuffer uniforms = VK_NULL_HANDLE;             // FrameUniforms for this frame
+    VkBuffer uniforms = VK_NULL_HANDLE;             // FrameUniforms for this frame, one slice per light
+    VkDeviceSize uniformOffset = 0;                 // this light's slice
     uint32_t width = 0, height = 0;
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
     const Samplers* samplers = nullptr;
     const frame::LightState* light = nullptr;
+    // Appended to the names of the passes this light has to itself ("[light 1]"); empty in a one-light scene.
+    std::string lightTag;
+    std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
         return light && light->shadowReversedZ ? samplers->shadowCompareReversedZ.handle()

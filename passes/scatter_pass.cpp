@@ -51,7 +51,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                        : masked                                ? "scatter_masked"
                                                                : "scatter_hybrid";
     const auto& data = graph.addPass<Data>(
-        name,
+        frame.passName(name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
             d.shadowMap = b.read(in.shadowMap, graph::Access::FragmentSampled);
@@ -63,7 +63,8 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (pyramid) d.pyramid = b.read(in.pyramid, graph::Access::FragmentSampled);
             if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             graph::ImageHandle target =
-                in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
+                in.target.valid() ? in.target
+                                  : b.createImage(frame.passName("scatter"), {kHdrFormat, frame.width, frame.height});
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
@@ -94,7 +95,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             VkImageView countView = volumes ? pc.image(d.count).view : pc.image(d.distance).view;
             VkImageView pyramidView = pyramid ? pc.image(d.pyramid).view : pc.image(d.distance).view;
             vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
                 .sampled(gpu::kBindingVolumeBounds, boundsView, nearest)

@@ -43,11 +43,11 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
         graph::ImageHandle depth;
     };
     const auto& data = graph.addPass<Data>(
-        "shadow_map",
+        frame.passName("shadow_map"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
             const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
-            d.depth = b.createImage("shadow_map", {kShadowMapFormat, extent.x, extent.y});
+            d.depth = b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
             d.depth = b.write(d.depth, graph::Access::DepthStencilWrite);
         },
         [this, frame, settings](graph::PassContext& pc, const Data& d) {
@@ -67,7 +67,7 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
             fn.vkCmdBeginRendering(cmd, &ri);
             fn.vkCmdSetDepthBias(cmd, settings.biasConstant, 0.0f, settings.biasSlope);
             vk::DescriptorWriter common;
-            common.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
+            common.uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms));
             // A point light draws its six cube faces, each into its tile (the viewport clips to the face's
             // frustum, the scissor keeps the tile's texels to that face); spot and directional one map.
             const bool point = frame.light->type == scene::LightType::Point;

@@ -45,11 +45,11 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
     };
     const glm::uvec2 atlas = minmaxAtlasExtent(mapExtent);
     const auto& data = graph.addPass<Data>(
-        "shadow_minmax",
+        frame.passName("shadow_minmax"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
             d.depth = b.read(shadowMap, graph::Access::ComputeSampled);
-            d.pyramid = b.write(b.createImage("shadow_minmax", {kPyramidFormat, atlas.x, atlas.y}),
+            d.pyramid = b.write(b.createImage(frame.passName("shadow_minmax"), {kPyramidFormat, atlas.x, atlas.y}),
                                 graph::Access::ComputeStorageWrite);  // levels read earlier levels: barriers inside
         },
         [this, frame, mapExtent](graph::PassContext& pc, const Data& d) {

@@ -65,13 +65,15 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
     };
     const bool masked = mask.valid();
     const auto& data = graph.addPass<Data>(
-        "shadow_volumes",
+        frame.passName("shadow_volumes"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Volumes));
-            d.out.bounds = b.write(b.createImage("volume_bounds", {kVolumeBoundsFormat, frame.width, frame.height}),
-                                   graph::Access::ColorWrite);
-            d.out.count = b.write(b.createImage("volume_count", {kVolumeCountFormat, frame.width, frame.height}),
-                                  graph::Access::ColorWrite);
+            d.out.bounds = b.write(
+                b.createImage(frame.passName("volume_bounds"), {kVolumeBoundsFormat, frame.width, frame.height}),
+                graph::Access::ColorWrite);
+            d.out.count =
+                b.write(b.createImage(frame.passName("volume_count"), {kVolumeCountFormat, frame.width, frame.height}),
+                        graph::Access::ColorWrite);
             d.distance = b.read(distance, graph::Access::FragmentSampled);
             if (masked) d.mask = b.read(mask, graph::Access::DepthStencilRead);
         },
@@ -93,7 +95,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
                 .push(*frame.ctx, cmd, pipeline);
             for (uint32_t index : casters) {

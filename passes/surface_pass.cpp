@@ -35,10 +35,33 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     return d;
 }
 
+// A further light: the same shader and vertex positions at depth EQUAL (the first light's draw wrote the
+// depth, and surface.vert's positions are precise, so the visible fragment passes again), its radiance
+// added, the distance and the depth left as they are.
+vk::GraphicsPipelineDesc additive(vk::GraphicsPipelineDesc d) {
+    d.name += "_add";
+    d.depthWrite = false;
+    d.depthCompare = VK_COMPARE_OP_EQUAL;
+    VkPipelineColorBlendAttachmentState add{};
+    add.blendEnable = VK_TRUE;
+    add.srcColorBlendFactor = add.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    add.colorBlendOp = VK_BLEND_OP_ADD;
+    add.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    add.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    add.alphaBlendOp = VK_BLEND_OP_ADD;
+    add.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendAttachmentState keep{};
+    keep.colorWriteMask = 0;
+    d.blend = {add, keep};
+    return d;
+}
+
 }  // namespace
 
 SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFormat_(depthFormat) {
     pipeline_ = vk::Pipeline(ctx, surfaceDesc(depthFormat));
+    addPipeline_ = vk::Pipeline(ctx, additive(surfaceDesc(depthFormat)));
     if (!(graph::aspectOf(depthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT)) return;
     vk::GraphicsPipelineDesc m = surfaceDesc(depthFormat);
     m.name = "surface_masked";
@@ -46,6 +69,7 @@ SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFo
     m.stencilTest = true;
     m.stencilFront = m.stencilBack = stencilMaskedTest();
     maskedPipeline_ = vk::Pipeline(ctx, m);
+    maskedAddPipeline_ = vk::Pipeline(ctx, additive(m));
     vk::GraphicsPipelineDesc c;
     c.name = "surface_clear";
     c.vert = shaders::surface_clear_vert();
@@ -61,12 +85,13 @@ SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFo
     clearPipeline_ = vk::Pipeline(ctx, c);
 }
 
-SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
-                                const SurfaceTargets* targets) const {
+SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame,
+                                const std::vector<SurfaceLight>& lights, const SurfaceTargets* targets) const {
     struct Data {
         SurfaceOutputs out;
-        graph::ImageHandle shadowMap;
+        std::vector<graph::ImageHandle> shadowMaps;  // per light
     };
+    if (lights.empty()) throw Error(ErrorKind::Runtime, "surface pass: no light (pass an absent one)");
     const bool masked = targets && targets->masked;
     if (masked && !canMask())
         throw Error(ErrorKind::Runtime, "surface pass: masked drawing needs a depth/stencil format");
@@ -89,9 +114,10 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                 d.out.depth = b.write(b.createImage("camera_depth", {depthFormat_, frame.width, frame.height}),
                                       graph::Access::DepthStencilWrite);
             }
-            d.shadowMap = b.read(shadowMap, graph::Access::FragmentSampled);
+            for (const SurfaceLight& l : lights)
+                d.shadowMaps.push_back(b.read(l.shadowMap, graph::Access::FragmentSampled));
         },
-        [this, frame, masked](graph::PassContext& pc, const Data& d) {
+        [this, frame, lights, masked](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             // Rays that hit nothing run to the camera's far distance.
@@ -124,16 +150,22 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             if (masked) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline_.handle());
                 vk::DescriptorWriter()
-                    .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .push(*frame.ctx, cmd, clearPipeline_);
                 fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             }
-            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
-            vk::DescriptorWriter w;
-            w.uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms));
-            w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler());
-            drawMaterialItems(frame, cmd, pipeline, w);
+            for (size_t i = 0; i < lights.size(); ++i) {
+                const PassFrame& lf = lights[i].frame;
+                // A further light without light adds nothing.
+                if (i > 0 && !lf.light->present) continue;
+                const vk::Pipeline& pipeline =
+                    i == 0 ? (masked ? maskedPipeline_ : pipeline_) : (masked ? maskedAddPipeline_ : addPipeline_);
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+                vk::DescriptorWriter w;
+                w.uniform(gpu::kBindingFrame, lf.uniforms, lf.uniformOffset, sizeof(gpu::FrameUniforms));
+                w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMaps[i]).view, lf.shadowSampler());
+                drawMaterialItems(lf, cmd, pipeline, w);
+            }
             fn.vkCmdEndRendering(cmd);
         });
     return data.out;

@@ -1,6 +1,9 @@
-// Surface pass: every mesh shaded by the light through the shadow map, attenuated towards the camera
+// Surface pass: every mesh shaded by the lights through their shadow maps, attenuated towards the camera
 // (the first term of the paper's Eq. 1), into a linear HDR target; also the camera's depth buffer and
 // the distance from the camera to the hit (t_hit of the scatter integral; camera far where nothing is hit).
+// The first light draws the meshes with the depth test (its slice carries the ambient term); every further
+// light draws them again with depth EQUAL and adds its direct term (additive blending), so the radiance is
+// the sum over lights and the depth and distance are the first draw's.
 //
 // The temporal method keeps the three images from frame to frame (persistent targets) and, on masked
 // frames, redraws only the pixels of the motion mask: the mask lives in the stencil aspect of the
@@ -20,6 +23,12 @@ struct SurfaceOutputs {
     graph::ImageHandle depth;     // the depth format given to the pass
 };
 
+// One light the surface is shaded by: its frame (uniform slice, shadow sampler) and its shadow map.
+struct SurfaceLight {
+    PassFrame frame;
+    graph::ImageHandle shadowMap;
+};
+
 // Persistent images to render into (all three valid), and whether only stencil-masked pixels are drawn.
 struct SurfaceTargets {
     SurfaceOutputs images;
@@ -30,17 +39,20 @@ class SurfacePass {
 public:
     // depthFormat: the camera depth image's format; with a stencil aspect the pass can also run masked.
     SurfacePass(const vk::Context& ctx, VkFormat depthFormat);
-    // Without a light the renderer passes a 1x1 placeholder depth image the shader never samples.
-    SurfaceOutputs add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
+    // lights: at least one (the first's slice holds the ambient term). Without a light the renderer passes a
+    // 1x1 placeholder depth image the shader never samples.
+    SurfaceOutputs add(graph::FrameGraph& graph, const PassFrame& frame, const std::vector<SurfaceLight>& lights,
                        const SurfaceTargets* targets = nullptr) const;
     VkFormat depthFormat() const { return depthFormat_; }
     bool canMask() const { return maskedPipeline_.handle() != VK_NULL_HANDLE; }
 
 private:
     VkFormat depthFormat_;
-    vk::Pipeline pipeline_;        // every pixel (depth attachment only)
-    vk::Pipeline maskedPipeline_;  // stencil == 1 only (depth + stencil attachments of the same image)
-    vk::Pipeline clearPipeline_;   // resets stencil == 1 pixels to the clear values
+    vk::Pipeline pipeline_;           // every pixel (depth attachment only)
+    vk::Pipeline maskedPipeline_;     // stencil == 1 only (depth + stencil attachments of the same image)
+    vk::Pipeline clearPipeline_;      // resets stencil == 1 pixels to the clear values
+    vk::Pipeline addPipeline_;        // a further light: depth EQUAL, its direct term added to the radiance
+    vk::Pipeline maskedAddPipeline_;  // the same under the stencil mask
 };
 
 }  // namespace tavs::passes

@@ -30,8 +30,11 @@ TAVS_CONST kBindingPyramid = 6;       // scatter: the shadow map's min/max pyram
 TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
+TAVS_CONST kBindingLightScatter = 8;  // scatter sum: light i's in-scatter at binding 8 + i (kMaxLights of them)
 TAVS_CONST kBindingTexcoords = 4;     // surface, masked shadow map: the mesh's texture coordinates (vec2 per vertex)
 TAVS_CONST kBindingBaseColorTexture = 5;  // surface, masked shadow map: the mesh's base-colour texture (sRGB)
+
+TAVS_CONST kMaxLights = 8;  // lights per scene (scene::kMaxLights); each has its own uniform slice
 
 TAVS_CONST kLightSpot = 0;
 TAVS_CONST kLightDirectional = 1;

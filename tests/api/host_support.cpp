@@ -40,7 +40,7 @@ host::HostOptions hostOptions(uint32_t width, uint32_t height, tavs::Method meth
 
 Reference engineReference(uint32_t width, uint32_t height, frame::ScatterMethod method, int frames, bool pointLight) {
     scene::Scene s = bundledScene("assets/default_scene.glb");
-    if (pointLight) s.light.type = scene::LightType::Point;
+    if (pointLight) s.lights[0].type = scene::LightType::Point;
     // The same settings tavs::Settings' defaults give the API's renderer.
     const tavs::Settings api;
     render::RendererSettings r;

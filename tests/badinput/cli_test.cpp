@@ -118,6 +118,9 @@ const BadCase kBadCases[] = {
     {"ShadowMapTooSmall", {"--shadow-map", "3"}},
     {"UnknownFlag", {"--no-such-flag"}},
     {"WarningUnderStrict", {"@numeric_scene_name.gltf", "--strict"}},
+    {"LightPastTheLast", {"@point_light.gltf", "--light", "1"}},  // one light: --light is 0-based
+    {"LightNegative", {"@point_light.gltf", "--light", "-1"}},
+    {"LightOfASceneWithoutLightsButTheDefault", {"@triangle.gltf", "--light", "1"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, ::testing::ValuesIn(kBadCases),
@@ -141,6 +144,13 @@ TEST_F(Cli, PointLightRenders) {
         EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
         EXPECT_TRUE(fs::exists(path("out/beauty_0001.png"))) << method;
     }
+}
+
+TEST_F(Cli, LightZeroIsTheFirstLight) {
+    const ProcessResult r = runProcess(
+        renderBinary(), {path("point_light.gltf"), "--size", "16x16", "--light", "0", "--out", path("out"), "--quiet"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(path("out/beauty_0000.png")));
 }
 
 TEST_F(Cli, PointLightWithMinmaxMarchIsOneError) {

@@ -73,13 +73,13 @@ struct Scene {
     static Scene from(const scene::Scene& s, std::vector<Box> boxes, glm::vec3 ambient) {
         Scene r;
         r.boxes = std::move(boxes);
-        r.lightType = s.light.type;
-        r.lightPos = dvec3(s.light.position);
-        r.lightDir = glm::normalize(dvec3(s.light.direction));
-        r.radiance = dvec3(s.light.color) * double(s.light.intensity);
-        r.cosInner = std::cos(double(s.light.innerConeAngle));
-        r.cosOuter = std::cos(double(s.light.outerConeAngle));
-        r.range = double(s.light.range);
+        r.lightType = s.lights[0].type;
+        r.lightPos = dvec3(s.lights[0].position);
+        r.lightDir = glm::normalize(dvec3(s.lights[0].direction));
+        r.radiance = dvec3(s.lights[0].color) * double(s.lights[0].intensity);
+        r.cosInner = std::cos(double(s.lights[0].innerConeAngle));
+        r.cosOuter = std::cos(double(s.lights[0].outerConeAngle));
+        r.range = double(s.lights[0].range);
         // Where a directional light enters the bounding sphere of the (static) scene's world AABB.
         const dvec3 lo(s.boundsMin), hi(s.boundsMax);
         const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);

@@ -31,25 +31,25 @@ inline Built buildScene(scene::LightType lightType, float lightIntensity = -1.0f
     s.camera.yfov = 0.9f;
     s.camera.znear = 0.1f;
     s.camera.zfar = 40.0f;
-    s.light.type = lightType;
+    s.lights[0].type = lightType;
     if (lightType == scene::LightType::Point) {
-        s.light.position = {1.0f, 5.0f, 1.5f};  // where the spot light is, shining everywhere
-        s.light.intensity = 40.0f;
-        s.light.range = 9.0f;  // the window falls across the floor and the wall
+        s.lights[0].position = {1.0f, 5.0f, 1.5f};  // where the spot light is, shining everywhere
+        s.lights[0].intensity = 40.0f;
+        s.lights[0].range = 9.0f;  // the window falls across the floor and the wall
     } else if (lightType == scene::LightType::Spot) {
-        s.light.position = {1.0f, 5.0f, 1.5f};
-        s.light.direction = glm::normalize(glm::vec3(-1.0f, -5.0f, -1.5f));
-        s.light.innerConeAngle = 0.35f;
-        s.light.outerConeAngle = 0.6f;
-        s.light.intensity = 40.0f;
+        s.lights[0].position = {1.0f, 5.0f, 1.5f};
+        s.lights[0].direction = glm::normalize(glm::vec3(-1.0f, -5.0f, -1.5f));
+        s.lights[0].innerConeAngle = 0.35f;
+        s.lights[0].outerConeAngle = 0.6f;
+        s.lights[0].intensity = 40.0f;
     } else {
-        s.light.direction = glm::normalize(glm::vec3(0.4f, -1.0f, -0.3f));
-        s.light.intensity = 2.5f;
+        s.lights[0].direction = glm::normalize(glm::vec3(0.4f, -1.0f, -0.3f));
+        s.lights[0].intensity = 2.5f;
     }
-    s.light.color = {1.0f, 0.9f, 0.8f};
+    s.lights[0].color = {1.0f, 0.9f, 0.8f};
     s.medium.sigmaA = {0.01f, 0.02f, 0.03f};
     s.medium.sigmaS = {0.04f, 0.05f, 0.06f};
-    if (lightIntensity >= 0.0f) s.light.intensity = lightIntensity;
+    if (lightIntensity >= 0.0f) s.lights[0].intensity = lightIntensity;
     finishScene(s);
     return b;
 }

@@ -57,7 +57,8 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
     const auto ref = analytic::Scene::from(b.scene, b.boxes, rs.surface.ambient);
     const int W = int(rs.width), H = int(rs.height);
     const double footprintTexels = rs.surface.pcfRadius + 2.0;
-    const double spotFov = std::min(2.0 * b.scene.light.outerConeAngle * 1.05 + 0.02, 170.0 * 3.14159265358979 / 180.0);
+    const double spotFov =
+        std::min(2.0 * b.scene.lights[0].outerConeAngle * 1.05 + 0.02, 170.0 * 3.14159265358979 / 180.0);
 
     // Analytic hit, visibility and radiance per pixel; key = face * 2 + V, -1 for a miss.
     const size_t n = size_t(W) * size_t(H);
@@ -132,7 +133,7 @@ Comparison compare(const Built& b, const render::RendererSettings& rs, bool repo
     std::printf(
         "surface reference (%s, slope bias %.2f): %zu hit pixels compared (%zu lit, %zu in a shadow, %zu unlit), "
         "%zu misses; %zu outside tolerance (%zu darker); worst relative error %.3g (tol %.g), depth %.3g (tol %.g)\n",
-        lightName(b.scene.light.type), double(rs.shadow.biasSlope), c.compared, c.byState[1], c.byState[2],
+        lightName(b.scene.lights[0].type), double(rs.shadow.biasSlope), c.compared, c.byState[1], c.byState[2],
         c.byState[0], c.misses, c.bad, c.darker, c.worstRel, kRelTol, c.worstDepthRel, kDepthRelTol);
     return c;
 }

@@ -63,7 +63,7 @@ Wall texturedWall(const glm::mat3& uvTransform, bool masked, float distance = 3.
     s.camera.cameraToWorld = lookAtCameraToWorld({0, 0, distance}, {0, 0, 0});
     s.camera.yfov = 0.6f;
     s.camera.zfar = 50.0f;
-    s.light.intensity = 0.0f;  // ambient only
+    s.lights[0].intensity = 0.0f;  // ambient only
     finishScene(s);
     w.uvTransform = uvTransform;
     return w;

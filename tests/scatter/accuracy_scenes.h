@@ -52,16 +52,16 @@ inline TestScene accScene(AccScene which) {
         case AccScene::CameraInShadow:
             // The camera sits below the box, inside its shadow volume (the CPU counts 1 volume).
             s = spotRoom(accSceneName(which));
-            s.engine.light.position = {0.0f, 3.9f, 0.0f};
-            s.engine.light.direction = {0.0f, -1.0f, 0.0f};
+            s.engine.lights[0].position = {0.0f, 3.9f, 0.0f};
+            s.engine.lights[0].direction = {0.0f, -1.0f, 0.0f};
             addBox(s, {-0.5f, 2.6f, -0.5f}, {0.5f, 3.0f, 0.5f});
             setCamera(s, {0.1f, 1.5f, 0.15f}, {2.5f, 0.9f, -1.5f}, 1.1f);
             break;
         case AccScene::LightInView:
             // Looking up the cone at the light: the 1/d^2 peak and the forward-scattering HG peak on screen.
             s = spotRoom(accSceneName(which));
-            s.engine.light.position = {0.0f, 3.8f, 0.0f};
-            s.engine.light.direction = {0.0f, -1.0f, 0.0f};
+            s.engine.lights[0].position = {0.0f, 3.8f, 0.0f};
+            s.engine.lights[0].direction = {0.0f, -1.0f, 0.0f};
             addBox(s, {0.25f, 2.6f, 0.1f}, {0.65f, 2.9f, 0.5f});
             setCamera(s, {0.6f, 0.7f, 0.9f}, {0.0f, 3.8f, 0.0f}, 1.0f);
             break;

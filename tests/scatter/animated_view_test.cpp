@@ -113,7 +113,7 @@ TEST_F(AnimatedView, TranslatingCamera) {
     const uint32_t node = addNode(s.engine, rigidTrs(rest));
     s.engine.camera.node = int(node);
     addAnimation(s.engine, {motion(node, scene::Path::Translation, glm::vec4(eye0, 0), glm::vec4(eye0 + shift, 0))});
-    const scene::Light light = s.engine.light;
+    const scene::Light light = s.engine.lights[0];
     checkFrames(s, {0, 5, 11}, [&](int k) {
         glm::mat4 m = rest;
         m[3] = glm::vec4(eye0 + progress(k) * shift, 1.0f);
@@ -135,7 +135,7 @@ TEST_F(AnimatedView, CameraUnderAnAnimatedAncestor) {
     s.engine.camera.node = int(camera);
     addAnimation(s.engine, {motion(rig, scene::Path::Translation, glm::vec4(rig0, 0), glm::vec4(rig0 + slide, 0))});
     ASSERT_TRUE(s.engine.nodes[camera].moving);
-    const scene::Light light = s.engine.light;
+    const scene::Light light = s.engine.lights[0];
     checkFrames(s, {0, 6, 11}, [&](int k) {
         glm::mat4 m = rest;
         m[3] = glm::vec4(glm::vec3(rest[3]) + progress(k) * slide, 1.0f);
@@ -145,12 +145,12 @@ TEST_F(AnimatedView, CameraUnderAnAnimatedAncestor) {
 
 TEST_F(AnimatedView, DriftingSpotLight) {
     TestScene s = boxRoom("DriftingSpotLight");
-    const glm::vec3 p0 = s.engine.light.position, drift(1.2f, 0.0f, 0.0f), dir = s.engine.light.direction;
+    const glm::vec3 p0 = s.engine.lights[0].position, drift(1.2f, 0.0f, 0.0f), dir = s.engine.lights[0].direction;
     scene::Trs pose;
     pose.translation = p0;
     pose.rotation = glm::rotation(glm::vec3(0, 0, -1), dir);  // the light shines along its node's -Z
     const uint32_t node = addNode(s.engine, pose);
-    s.engine.light.node = int(node);
+    s.engine.lights[0].node = int(node);
     addAnimation(s.engine, {motion(node, scene::Path::Translation, glm::vec4(p0, 0), glm::vec4(p0 + drift, 0))});
     const glm::mat4 cam = s.engine.camera.cameraToWorld;
     checkFrames(s, {0, 8, 11}, [&](int k) { return Placement{cam, p0 + progress(k) * drift, dir}; });
@@ -159,14 +159,14 @@ TEST_F(AnimatedView, DriftingSpotLight) {
 TEST_F(AnimatedView, RotatingDirectionalLight) {
     TestScene s = accScene(AccScene::DirectionalFloor);
     s.name = "RotatingDirectionalLight";
-    const glm::vec3 dir0 = s.engine.light.direction;
+    const glm::vec3 dir0 = s.engine.lights[0].direction;
     const float turn = 1.2f;  // radians about +Y over the motion
     const glm::quat q0 = glm::rotation(glm::vec3(0, 0, -1), dir0);
     const glm::quat q1 = glm::angleAxis(turn, glm::vec3(0, 1, 0)) * q0;
     scene::Trs pose;
     pose.rotation = q0;
     const uint32_t node = addNode(s.engine, pose);
-    s.engine.light.node = int(node);
+    s.engine.lights[0].node = int(node);
     addAnimation(s.engine, {motion(node, scene::Path::Rotation, xyzw(q0), xyzw(q1))});
     const glm::mat4 cam = s.engine.camera.cameraToWorld;
     checkFrames(s, {0, 6, 11}, [&](int k) {

@@ -58,7 +58,7 @@ TestScene pointScene(PointScene which) {
             // Room's light with a 2.5 m range: the window falls to 0 inside the room, the camera stands
             // within the range, and some rays leave it before they end.
             setPoint(s, {-0.3f, 3.0f, -0.2f}, 12.0f);
-            s.engine.light.range = 2.5f;
+            s.engine.lights[0].range = 2.5f;
             addBox(s, {-0.6f, 1.8f, -0.5f}, {0.2f, 2.2f, 0.3f});
             addSphere(s, {0.9f, 1.3f, 0.6f}, 0.3f, 96, 192);
             setCamera(s, {1.4f, 1.6f, 1.2f}, {-0.6f, 1.4f, -1.0f}, 1.2f);
@@ -66,7 +66,7 @@ TestScene pointScene(PointScene which) {
         case PointScene::SpotRange:
             // The same window on a spot light (the same integral, clipped to the cone and the sphere).
             setSpot(s, {-0.3f, 3.0f, -0.2f}, {0.3f, -1.0f, 0.2f}, 0.5f, 0.8f, 12.0f);
-            s.engine.light.range = 2.8f;
+            s.engine.lights[0].range = 2.8f;
             addBox(s, {-0.6f, 1.8f, -0.5f}, {0.2f, 2.2f, 0.3f});
             setCamera(s, {1.4f, 1.6f, 1.2f}, {-0.6f, 1.4f, -1.0f}, 1.2f);
             break;
@@ -90,7 +90,7 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
         ASSERT_EQ(f.light.type, scene::LightType::Point);
         EXPECT_EQ(f.light.shadowExtent, glm::uvec2(3 * kShadow, 2 * kShadow));
     }
-    EXPECT_EQ(f.light.range, s.engine.light.range);
+    EXPECT_EQ(f.light.range, s.engine.lights[0].range);
     const std::vector<dvec3> ref = reference(s, f);
     const double delta = 1.5 * texelWidth(f.light, kShadow, occluderReach(s, f.light));
     const std::vector<bool> edge = edgeMask(s, f, ref, delta, 0.05, kFloor);
@@ -110,16 +110,7 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
     // place: the shadow-volume rasteriser's, not the cube map's), which integrates the rest of such a
     // ray as lit.
     constexpr size_t kOutliers = 4;
-    size_t outliers = 0;
-    for (size_t i = 0; i < ref.size(); ++i) {
-        if (edge[i]) continue;
-        for (int c = 0; c < 3; ++c)
-            if (std::abs(double(f.scatter[4 * i + size_t(c)]) - ref[i][c]) >
-                2.5e-2 * std::max(ref[i][c], kFloor * e.mean)) {
-                ++outliers;
-                break;
-            }
-    }
+    const size_t outliers = countAwayFromEdges(f.scatter, ref, edge, 2.5e-2, kFloor * e.mean);
     std::printf("    %zu pixels away from edges over 2.5e-2\n", outliers);
     EXPECT_LE(outliers, kOutliers);
     if (which == PointScene::SeamShadow) EXPECT_GT(e.edgePixels, 0u) << "the occluders must cast a visible shadow";
@@ -183,7 +174,7 @@ TEST_F(GpuTest, PointLightStress) {
     const Frame unit = render(base.engine, settingsFor(48, frame::ScatterMethod::Hybrid, 32, 256));
     for (float intensity : {1e-6f, 1e6f}) {
         TestScene s = base;
-        s.engine.light.intensity *= intensity;
+        s.engine.lights[0].intensity *= intensity;
         const Frame f = render(s.engine, settingsFor(48, frame::ScatterMethod::Hybrid, 32, 256));
         EXPECT_TRUE(finiteNonNegative(f.scatter) && finiteNonNegative(f.beauty)) << "intensity x" << intensity;
         std::vector<float> scaled = unit.scatter;

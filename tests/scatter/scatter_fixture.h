@@ -77,8 +77,15 @@ inline void setMedium(TestScene& s, glm::vec3 sigmaA, glm::vec3 sigmaS, float g)
     s.engine.medium.g = g;
 }
 
-inline void setSpot(TestScene& s, glm::vec3 pos, glm::vec3 dir, float inner, float outer, float intensity) {
-    auto& l = s.engine.light;
+// Light `index` of the scene (added when the scene has fewer).
+inline scene::Light& lightSlot(TestScene& s, size_t index) {
+    if (s.engine.lights.size() <= index) s.engine.lights.resize(index + 1);
+    return s.engine.lights[index];
+}
+
+inline void setSpot(TestScene& s, glm::vec3 pos, glm::vec3 dir, float inner, float outer, float intensity,
+                    size_t index = 0) {
+    auto& l = lightSlot(s, index);
     l.type = scene::LightType::Spot;
     l.position = pos;
     l.direction = glm::normalize(dir);
@@ -88,16 +95,16 @@ inline void setSpot(TestScene& s, glm::vec3 pos, glm::vec3 dir, float inner, flo
     l.color = {1.0f, 0.9f, 0.8f};
 }
 
-inline void setPoint(TestScene& s, glm::vec3 pos, float intensity) {
-    auto& l = s.engine.light;
+inline void setPoint(TestScene& s, glm::vec3 pos, float intensity, size_t index = 0) {
+    auto& l = lightSlot(s, index);
     l.type = scene::LightType::Point;
     l.position = pos;
     l.intensity = intensity;
     l.color = {1.0f, 0.9f, 0.8f};
 }
 
-inline void setDirectional(TestScene& s, glm::vec3 dir, float intensity) {
-    auto& l = s.engine.light;
+inline void setDirectional(TestScene& s, glm::vec3 dir, float intensity, size_t index = 0) {
+    auto& l = lightSlot(s, index);
     l.type = scene::LightType::Directional;
     l.direction = glm::normalize(dir);
     l.intensity = intensity;
@@ -140,10 +147,11 @@ inline ref::Camera refCamera(const scene::Camera& c) {
 struct Frame {
     std::vector<float> scatter, beauty, surface;  // RGBA, row 0 at the top
     uint32_t width = 0, height = 0;
-    std::vector<std::string> plan;   // passes that ran (Renderer::lastPlan)
-    std::vector<std::string> timed;  // passes in the timing report of the last frame
-    std::vector<double> scatterMs;   // per frame (from frame 1 on): GPU time of the scatter pass(es)
-    frame::LightState light;
+    std::vector<std::string> plan;          // passes that ran (Renderer::lastPlan)
+    std::vector<std::string> timed;         // passes in the timing report of the last frame
+    std::vector<double> scatterMs;          // per frame (from frame 1 on): GPU time of the scatter pass(es)
+    frame::LightState light;                // the first light
+    std::vector<frame::LightState> lights;  // every light
     frame::CameraState camera;
     bool scatterActive = false;
 };
@@ -181,6 +189,7 @@ inline Frame render(const scene::Scene& sc, render::RendererSettings settings, i
     f.surface = renderer.readAov(render::Aov::Surface, last);
     for (const auto& p : renderer.lastPlan().passes) f.plan.push_back(p.name);
     f.light = renderer.light();
+    f.lights = renderer.lights();
     f.camera = renderer.camera();
     f.scatterActive = renderer.scatterActive();
     return f;
@@ -303,6 +312,21 @@ inline ErrorStats compare(const std::vector<float>& img, const std::vector<dvec3
     e.edgePixels = edgeCount;
     e.edgeRms = edgeCount ? std::sqrt(edgeSq / (3.0 * double(edgeCount))) / e.peak : 0.0;
     return e;
+}
+
+// Pixels outside the edge mask with a channel off the reference by more than rel x max(reference, floor).
+inline size_t countAwayFromEdges(const std::vector<float>& img, const std::vector<dvec3>& r,
+                                 const std::vector<bool>& edge, double rel, double floor) {
+    size_t n = 0;
+    for (size_t i = 0; i < r.size(); ++i) {
+        if (edge[i]) continue;
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(double(img[4 * i + size_t(c)]) - r[i][c]) > rel * std::max(r[i][c], floor)) {
+                ++n;
+                break;
+            }
+    }
+    return n;
 }
 
 // Image vs image (float), same norms, no mask.

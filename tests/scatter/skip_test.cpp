@@ -52,7 +52,7 @@ TEST_P(SkipTest, NoScatteringMedium) {
 // No light (intensity 0): nothing scatters, nothing is shadowed; the shadow map is skipped too.
 TEST_P(SkipTest, NoLight) {
     TestScene s = accScene(AccScene::SpotRoom);
-    s.engine.light.intensity = 0.0f;
+    s.engine.lights[0].intensity = 0.0f;
     const Frame f = render(s.engine, settingsFor(48, GetParam(), 32), 2);
     EXPECT_FALSE(f.scatterActive);
     expectNoScatterPasses(f);

@@ -168,7 +168,7 @@ TEST(SceneDefaults, EmptySceneGetsUnitCubeAndFiniteDefaults) {
     EXPECT_GT(s.camera.zfar, s.camera.znear);
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(s.camera.cameraToWorld[c][r]));
-    EXPECT_TRUE(std::isfinite(s.light.intensity));
+    EXPECT_TRUE(std::isfinite(s.lights[0].intensity));
     EXPECT_TRUE(std::isfinite(s.medium.sigmaS.x));
 }
 
@@ -196,13 +196,13 @@ TEST(SceneDefaults, CameraLightAndFogFrameTheScene) {
     EXPECT_LT(s.camera.znear, glm::length(centre - eye) - radius);
     EXPECT_GT(s.camera.zfar, glm::length(centre - eye) + radius);
     // Light: above the centre, aimed at it, cone wide enough for the bounding sphere.
-    EXPECT_EQ(s.light.type, LightType::Spot);
-    EXPECT_NEAR(s.light.position.x, 10.0f, 1e-5f);
-    EXPECT_GT(s.light.position.y, s.boundsMax.y);
-    EXPECT_NEAR(s.light.direction.y, -1.0f, 1e-6f);
-    const float h = s.light.position.y - centre.y;
-    EXPECT_GE(s.light.outerConeAngle, std::asin(radius / h));
-    EXPECT_NEAR(s.light.intensity / (h * h), 1.0f, 1e-5f);
+    EXPECT_EQ(s.lights[0].type, LightType::Spot);
+    EXPECT_NEAR(s.lights[0].position.x, 10.0f, 1e-5f);
+    EXPECT_GT(s.lights[0].position.y, s.boundsMax.y);
+    EXPECT_NEAR(s.lights[0].direction.y, -1.0f, 1e-6f);
+    const float h = s.lights[0].position.y - centre.y;
+    EXPECT_GE(s.lights[0].outerConeAngle, std::asin(radius / h));
+    EXPECT_NEAR(s.lights[0].intensity / (h * h), 1.0f, 1e-5f);
     // Fog: optical depth across the diagonal ~0.3.
     EXPECT_NEAR(s.medium.sigmaT().x * 2.0f * radius, 0.3f, 1e-5f);
     EXPECT_NEAR(s.medium.sigmaA.x, 0.1f * s.medium.sigmaS.x, 1e-7f);

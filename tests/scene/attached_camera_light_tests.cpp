@@ -97,9 +97,9 @@ TEST(AttachedCameraLight, LightFollowsItsNodesTranslationAndRotation) {
     // From pointing down (-90 deg about X) to pointing along -Z (no rotation).
     animate(b, 1, "rotation", {0.0f, 2.0f}, {{-h, 0, 0, h}, {0, 0, 0, 1}});
     const Scene s = loadScene(b.write(testDir(), "spot.gltf"));
-    EXPECT_EQ(s.light.node, 1);
-    expectVec3(s.light.position, {0, 4, 0});
-    expectVec3(s.light.direction, {0, -1, 0});
+    EXPECT_EQ(s.lights[0].node, 1);
+    expectVec3(s.lights[0].position, {0, 4, 0});
+    expectVec3(s.lights[0].direction, {0, -1, 0});
     const Light at1 = s.lightAt(s.worldTransforms(1.0));
     expectVec3(at1.position, {1, 4, 0});
     expectVec3(at1.direction, glm::normalize(glm::vec3(0, -1, -1)));
@@ -125,7 +125,7 @@ TEST(AttachedCameraLight, UnattachedCameraAndLightStayWhereTheyAre) {
     Scene s;
     s.nodes.push_back(Node{});
     s.camera.cameraToWorld[3] = glm::vec4(1, 2, 3, 1);
-    s.light.position = {4, 5, 6};
+    s.lights[0].position = {4, 5, 6};
     const std::vector<glm::mat4> world{glm::translate(glm::mat4(1.0f), glm::vec3(9.0f))};
     expectVec3(glm::vec3(s.cameraAt(world).cameraToWorld[3]), {1, 2, 3});
     expectVec3(s.lightAt(world).position, {4, 5, 6});

@@ -198,15 +198,15 @@ TEST(SceneLoader, SpotLightFromNode) {
     GltfBuilder b = withLight(spotLight(), {{"translation", {0, 4, 0}}, {"rotation", {-h, 0, 0, h}}});
     b.j["extensionsRequired"] = {"KHR_lights_punctual"};
     const Scene s = loadScene(b.write(testDir(), "spot.gltf"));
-    ASSERT_TRUE(s.light.fromFile);
-    EXPECT_EQ(s.light.type, LightType::Spot);
-    expectVec3(s.light.position, {0, 4, 0});
-    expectVec3(s.light.direction, {0, -1, 0});
-    expectVec3(s.light.color, {1, 0.5f, 0.25f});
-    EXPECT_FLOAT_EQ(s.light.intensity, 40.0f);
-    EXPECT_FLOAT_EQ(s.light.range, 30.0f);
-    EXPECT_FLOAT_EQ(s.light.innerConeAngle, 0.2f);
-    EXPECT_FLOAT_EQ(s.light.outerConeAngle, 0.6f);
+    ASSERT_TRUE(s.lights[0].fromFile);
+    EXPECT_EQ(s.lights[0].type, LightType::Spot);
+    expectVec3(s.lights[0].position, {0, 4, 0});
+    expectVec3(s.lights[0].direction, {0, -1, 0});
+    expectVec3(s.lights[0].color, {1, 0.5f, 0.25f});
+    EXPECT_FLOAT_EQ(s.lights[0].intensity, 40.0f);
+    EXPECT_FLOAT_EQ(s.lights[0].range, 30.0f);
+    EXPECT_FLOAT_EQ(s.lights[0].innerConeAngle, 0.2f);
+    EXPECT_FLOAT_EQ(s.lights[0].outerConeAngle, 0.6f);
 }
 
 // A point light follows its node's position; `range` (optional) is kept for its window.
@@ -214,12 +214,12 @@ TEST(SceneLoader, PointLightFromNode) {
     const json point = {{"type", "point"}, {"color", {0.5, 1, 1}}, {"intensity", 25}};
     GltfBuilder b = withLight(point, {{"translation", {1, 3, -2}}});
     const Scene s = loadScene(b.write(testDir(), "point.gltf"));
-    ASSERT_TRUE(s.light.fromFile);
-    EXPECT_EQ(s.light.type, LightType::Point);
-    expectVec3(s.light.position, {1, 3, -2});
-    expectVec3(s.light.color, {0.5f, 1, 1});
-    EXPECT_FLOAT_EQ(s.light.intensity, 25.0f);
-    EXPECT_FLOAT_EQ(s.light.range, 0.0f);
+    ASSERT_TRUE(s.lights[0].fromFile);
+    EXPECT_EQ(s.lights[0].type, LightType::Point);
+    expectVec3(s.lights[0].position, {1, 3, -2});
+    expectVec3(s.lights[0].color, {0.5f, 1, 1});
+    EXPECT_FLOAT_EQ(s.lights[0].intensity, 25.0f);
+    EXPECT_FLOAT_EQ(s.lights[0].range, 0.0f);
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().element << ": " << s.warnings.front().message;
 }
 
@@ -227,18 +227,18 @@ TEST(SceneLoader, PointLightWithRange) {
     const json point = {{"type", "point"}, {"intensity", 25}, {"range", 8}};
     GltfBuilder b = withLight(point, {{"translation", {0, 2, 0}}});
     const Scene s = loadScene(b.write(testDir(), "point_range.gltf"));
-    EXPECT_EQ(s.light.type, LightType::Point);
-    EXPECT_FLOAT_EQ(s.light.range, 8.0f);
+    EXPECT_EQ(s.lights[0].type, LightType::Point);
+    EXPECT_FLOAT_EQ(s.lights[0].range, 8.0f);
     EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().element << ": " << s.warnings.front().message;
 }
 
 TEST(SceneLoader, DirectionalLightFromNode) {
     GltfBuilder b = withLight({{"type", "directional"}, {"intensity", 3}}, json::object());
     const Scene s = loadScene(b.write(testDir(), "dir.gltf"));
-    EXPECT_EQ(s.light.type, LightType::Directional);
-    expectVec3(s.light.direction, {0, 0, -1});
-    EXPECT_FLOAT_EQ(s.light.intensity, 3.0f);
-    expectVec3(s.light.color, {1, 1, 1});
+    EXPECT_EQ(s.lights[0].type, LightType::Directional);
+    expectVec3(s.lights[0].direction, {0, 0, -1});
+    EXPECT_FLOAT_EQ(s.lights[0].intensity, 3.0f);
+    expectVec3(s.lights[0].color, {1, 1, 1});
 }
 
 TEST(SceneLoader, MediumFromSceneExtrasScalarAndArray) {

@@ -78,15 +78,48 @@ TEST(SceneWarnings, SecondCamera) {
     expectOneWarning(b, "nodes[2]", "camera 1 ignored: only the first camera (on nodes[1]) is rendered");
 }
 
-TEST(SceneWarnings, SecondLight) {
-    expectOneWarning(withLights(lights({kSpot, kDirectional}), {0, 1}), "nodes[2].extensions.KHR_lights_punctual",
-                     "light 1 ignored: only one light is rendered");
+TEST(SceneWarnings, ThreeMixedLightsLoadWithoutWarning) {
+    const json point = {{"type", "point"}, {"intensity", 5}};
+    const Scene s = loadScene(withLights(lights({kSpot, point, kDirectional}), {0, 1, 2}).write(testDir(), "l3.gltf"));
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings[0].element << ": " << s.warnings[0].message;
+    ASSERT_EQ(s.lights.size(), 3u);
+    const LightType types[] = {LightType::Spot, LightType::Point, LightType::Directional};
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_TRUE(s.lights[i].fromFile);
+        EXPECT_EQ(s.lights[i].type, types[i]);
+        EXPECT_EQ(s.lights[i].node, int(i) + 1);  // each follows its own node
+    }
 }
 
-TEST(SceneWarnings, SecondLightThatIsAPointLight) {
-    const json point = {{"type", "point"}, {"intensity", 5}};
-    expectOneWarning(withLights(lights({kSpot, point}), {0, 1}), "nodes[2].extensions.KHR_lights_punctual",
-                     "light 1 ignored");
+TEST(SceneWarnings, LightsBeyondTheMaximumAreDroppedByName) {
+    // kMaxLights + 2 light nodes (nodes[1..10]); the last two are dropped, each named.
+    std::vector<int> lightOfNode;
+    std::vector<json> list;
+    for (size_t i = 0; i < kMaxLights + 2; ++i) {
+        list.push_back(kSpot);
+        lightOfNode.push_back(int(i));
+    }
+    const Scene s = loadScene(withLights(lights(list), lightOfNode).write(testDir(), "l10.gltf"));
+    EXPECT_EQ(s.lights.size(), kMaxLights);
+    ASSERT_EQ(s.warnings.size(), 2u);
+    for (size_t k = 0; k < 2; ++k) {
+        const size_t light = kMaxLights + k;
+        EXPECT_EQ(s.warnings[k].element, "nodes[" + std::to_string(light + 1) + "].extensions.KHR_lights_punctual");
+        EXPECT_NE(s.warnings[k].message.find("light " + std::to_string(light) + " dropped: at most 8 lights"),
+                  std::string::npos)
+            << s.warnings[k].message;
+    }
+}
+
+TEST(SceneWarnings, NinthLightWarns) {
+    std::vector<int> lightOfNode;
+    std::vector<json> list;
+    for (size_t i = 0; i < kMaxLights + 1; ++i) {
+        list.push_back(i % 2 ? kDirectional : kSpot);
+        lightOfNode.push_back(int(i));
+    }
+    expectOneWarning(withLights(lights(list), lightOfNode), "nodes[9].extensions.KHR_lights_punctual",
+                     "light 8 dropped");
 }
 
 TEST(SceneWarnings, UnsupportedExtensionUsed) {

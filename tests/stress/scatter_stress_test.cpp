@@ -71,7 +71,7 @@ std::vector<Case> cases() {
     }
     {
         Case c{"CameraAtLight", baseScene()};
-        const auto& l = c.scene.engine.light;
+        const auto& l = c.scene.engine.lights[0];
         c.scene.engine.camera.cameraToWorld =
             lookAtCameraToWorld(l.position, l.position + l.direction, {0.0f, 0.0f, -1.0f});
         c.rmseTol = 0.02;
@@ -94,7 +94,7 @@ std::vector<Case> cases() {
     for (auto [name, intensity] :
          std::vector<std::pair<const char*, float>>{{"Intensity1em6", 1e-6f}, {"Intensity1e6", 1e6f}}) {
         Case c{name, baseScene()};
-        c.scene.engine.light.intensity = intensity;
+        c.scene.engine.lights[0].intensity = intensity;
         c.rmseTol = 0.02;
         out.push_back(std::move(c));
     }
@@ -177,8 +177,8 @@ TEST_P(ScaledScene, EqualsUnscaled) {
     scaled.camera.cameraToWorld[3] = glm::vec4(glm::vec3(scaled.camera.cameraToWorld[3]) * kf, 1.0f);
     scaled.camera.znear *= kf;
     scaled.camera.zfar *= kf;
-    scaled.light.position *= kf;
-    scaled.light.intensity *= kf * kf;
+    scaled.lights[0].position *= kf;
+    scaled.lights[0].intensity *= kf * kf;
     scaled.medium.sigmaA /= kf;
     scaled.medium.sigmaS /= kf;
     scene::computeBounds(scaled);

@@ -146,7 +146,7 @@ inline glm::mat4 lookAtCameraToWorld(glm::vec3 eye, glm::vec3 target, glm::vec3 
 // Marks camera, light and medium as given (so nothing replaces them) and computes the bounds.
 inline void finishScene(scene::Scene& s) {
     s.camera.fromFile = true;
-    s.light.fromFile = true;
+    s.lights[0].fromFile = true;
     s.medium.fromFile = true;
     scene::computeBounds(s);
 }

@@ -37,11 +37,11 @@ scene::Scene sceneFor(const Case& c) {
         anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
     } else {
         scene::Trs pose;
-        pose.translation = s.light.position;
-        pose.rotation = glm::rotation(glm::vec3(0, 0, -1), s.light.direction);
+        pose.translation = s.lights[0].position;
+        pose.rotation = glm::rotation(glm::vec3(0, 0, -1), s.lights[0].direction);
         const uint32_t node = addNode(s, pose);
-        s.light.node = int(node);
-        const glm::vec4 a(s.light.position, 0.0f), b = a + glm::vec4(0.6f, 0.0f, 0.2f, 0.0f);
+        s.lights[0].node = int(node);
+        const glm::vec4 a(s.lights[0].position, 0.0f), b = a + glm::vec4(0.6f, 0.0f, 0.2f, 0.0f);
         anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
     }
     anim.duration = 2.0f;
@@ -110,7 +110,7 @@ TEST_F(GpuTest, ExplicitCameraAndLightWinOverTheAnimation) {
             camera.cameraToWorld = lookAtCameraToWorld(fixedEye, {-0.2f, 1.4f, -0.4f});
             r.setCamera(camera);
         } else {
-            scene::Light light = scene.light;
+            scene::Light light = scene.lights[0];
             light.position = fixedLight;
             r.setLight(light);
         }

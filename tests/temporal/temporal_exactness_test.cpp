@@ -88,9 +88,9 @@ class TemporalPointLight : public GpuTest, public ::testing::WithParamInterface<
 
 TEST_P(TemporalPointLight, EqualsHybridEveryFrameWithRefreshZero) {
     scene::Scene scene = temporalScene(GetParam());
-    scene.light.type = scene::LightType::Point;
-    scene.light.position = {-0.3f, 3.6f, -0.2f};
-    scene.light.intensity = 12.0f;
+    scene.lights[0].type = scene::LightType::Point;
+    scene.lights[0].position = {-0.3f, 3.6f, -0.2f};
+    scene.lights[0].intensity = 12.0f;
     expectTemporalEqualsHybrid(scene, std::string("point/") + motionName(GetParam()));
 }
 
@@ -120,8 +120,9 @@ TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {
 // floor pixel just outside a moving shadow is masked only if the slabs are wide enough for the kernel.
 TEST(TemporalSurfacePcf, WideKernelsStayExact) {
     scene::Scene scene = temporalScene(Motion::Translation);
-    scene.camera.cameraToWorld = lookAtCameraToWorld(scene.light.position + glm::vec3(0.05f, -0.05f, 0.0f),
-                                                     scene.light.position + scene.light.direction, {0.0f, 0.0f, -1.0f});
+    scene.camera.cameraToWorld =
+        lookAtCameraToWorld(scene.lights[0].position + glm::vec3(0.05f, -0.05f, 0.0f),
+                            scene.lights[0].position + scene.lights[0].direction, {0.0f, 0.0f, -1.0f});
     for (int pcf : {0, 3}) {
         const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, 12, 64, 16, 256, pcf);
         const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, 12, 64, 16, 256, pcf);

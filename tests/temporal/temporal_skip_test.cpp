@@ -103,7 +103,7 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
     EXPECT_TRUE(ran(run.r(), "scatter_hybrid"));
     EXPECT_TRUE(ran(run.r(), "surface"));
 
-    scene::Light light = scene.light;
+    scene::Light light = scene.lights[0];
     light.intensity *= 1.5f;
     expectRecomputed(run, hybrid, 0.3, "light changed", [&](render::Renderer& r) { r.setLight(light); });
 

@@ -10,6 +10,8 @@ HistoryKey key() {
     HistoryKey k;
     k.width = k.height = 64;
     k.steps = 16;
+    k.lights = {frame::LightState{}, frame::LightState{}};
+    k.cameraVolumeCounts = {0, 0};
     return k;
 }
 
@@ -40,7 +42,10 @@ TEST(TemporalState, EveryInvalidationNamesItsReason) {
     k.camera.position.x = 1.0f;
     EXPECT_EQ(s.decide(k, true, false, true, false, std::nullopt).reason, "camera changed");
     k = key();
-    k.light.radiance.x = 2.0f;
+    k.lights[1].radiance.x = 2.0f;  // any light
+    EXPECT_EQ(s.decide(k, true, false, true, false, std::nullopt).reason, "light changed");
+    k = key();
+    k.lights.pop_back();
     EXPECT_EQ(s.decide(k, true, false, true, false, std::nullopt).reason, "light changed");
     k = key();
     k.sigmaS.y = 0.5f;
@@ -49,7 +54,7 @@ TEST(TemporalState, EveryInvalidationNamesItsReason) {
     k.shadow.size = 2048;
     EXPECT_EQ(s.decide(k, true, false, true, false, std::nullopt).reason, "settings or medium changed");
     k = key();
-    k.cameraVolumeCount = 1;
+    k.cameraVolumeCounts[1] = 1;
     EXPECT_EQ(s.decide(k, true, false, true, false, std::nullopt).reason, "camera entered or left a shadow");
     EXPECT_EQ(s.decide(key(), true, true, false, false, std::nullopt).reason, "reset requested");
     EXPECT_EQ(s.decide(key(), true, false, true, true, std::nullopt).reason, "camera near a moving object's shadow");

@@ -32,8 +32,8 @@ const StressCase kCases[] = {
     {"Sigma1e3", [](scene::Scene& s) { setSigmaT(s, 1e3f); }},
     {"GMinus099", [](scene::Scene& s) { s.medium.g = -0.99f; }},
     {"GPlus099", [](scene::Scene& s) { s.medium.g = 0.99f; }},
-    {"Intensity1em6", [](scene::Scene& s) { s.light.intensity = 1e-6f; }},
-    {"Intensity1e6", [](scene::Scene& s) { s.light.intensity = 1e6f; }},
+    {"Intensity1em6", [](scene::Scene& s) { s.lights[0].intensity = 1e-6f; }},
+    {"Intensity1e6", [](scene::Scene& s) { s.lights[0].intensity = 1e6f; }},
     {"Far1e6", [](scene::Scene& s) { s.camera.zfar = 1e6f; }},
 };
 

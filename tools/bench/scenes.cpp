@@ -189,15 +189,17 @@ scene::Mesh loadRoom(const std::string& file, scene::Scene& out) {
     if (!room || !bunny) throwBadInput(file + ": expected nodes 'Room' and 'Bunny' (the bundled default scene)");
     // Placed as at t = 0: their nodes are the source file's, not this scene's.
     out.camera = src.cameraAt(world);
-    out.light = src.lightAt(world);
-    out.camera.node = out.light.node = -1;
+    out.lights = {src.lightAt(world)};
+    out.camera.node = out.lights[0].node = -1;
     out.medium = src.medium;
-    out.camera.fromFile = out.light.fromFile = out.medium.fromFile = true;
+    out.camera.fromFile = out.lights[0].fromFile = out.medium.fromFile = true;
     return *bunny;
 }
 
 // A point on the spot light's axis, `d` metres from the light.
-glm::vec3 onAxis(const scene::Scene& s, float d) { return s.light.position + d * glm::normalize(s.light.direction); }
+glm::vec3 onAxis(const scene::Scene& s, float d) {
+    return s.lights[0].position + d * glm::normalize(s.lights[0].direction);
+}
 
 size_t triangles(const scene::Scene& s) {
     size_t n = 0;

@@ -40,6 +40,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
     app.add_flag("--strict", o.strict,
                  "fail (exit 2) when the scene holds anything tavs does not render, instead of warning");
+    app.add_option("--light", o.light,
+                   "render only light N of the scene (0-based, in node order; the default scene has light 0 only)");
     app.add_option("--march", o.march,
                    "how the marched steps are visited: plain (sample every step) or minmax (decide runs of steps lit "
                    "or dark through the shadow map's min/max pyramid, sample the rest); the same image either way")
@@ -100,6 +102,13 @@ scene::Scene loadSceneWithOverrides(const SceneOptions& o, const char* tool) {
     for (const scene::Warning& w : s.warnings)
         std::fprintf(stderr, "%s: warning: %s\n", tool, scene::formatWarning(s.sourcePath, w).c_str());
     scene::applyDefaults(s);
+    if (o.light) {
+        if (*o.light < 0 || size_t(*o.light) >= s.lights.size())
+            throwBadInput("--light: the scene has " + std::to_string(s.lights.size()) +
+                          (s.lights.size() == 1 ? " light" : " lights") + " (0-based: 0.." +
+                          std::to_string(int(s.lights.size()) - 1) + "), not " + std::to_string(*o.light));
+        s.lights = {s.lights[size_t(*o.light)]};
+    }
     if (!o.sigmaA.empty()) s.medium.sigmaA = parseRgb(o.sigmaA, "--sigma-a");
     if (!o.sigmaS.empty()) s.medium.sigmaS = parseRgb(o.sigmaS, "--sigma-s");
     if (o.g) {

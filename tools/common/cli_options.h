@@ -26,13 +26,15 @@ struct SceneOptions {
     std::string march = "plain";
     std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
     bool strict = false;              // a scene warning (something the file holds that tavs ignores) is an error
+    std::optional<int> light;         // render only this light (0-based index into the scene's lights)
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& o);
 std::string defaultScenePath();
 // Loads the scene (or the default), applies defaults and the medium overrides. Prints each of the
 // scene's warnings as one line "<tool>: warning: <file>: <element>: <what>" on stderr; with --strict
-// a warning throws BadInput instead (exit 2, the first warning as the one error line). Throws tavs::Error.
+// a warning throws BadInput instead (exit 2, the first warning as the one error line). With --light N only
+// the scene's light N is kept (BadInput when there is no light N). Throws tavs::Error.
 scene::Scene loadSceneWithOverrides(const SceneOptions& o, const char* tool);
 // The one place method names map to the renderer (--method, tavs-profile sweep's --methods).
 render::RendererSettings rendererSettings(const SceneOptions& o);

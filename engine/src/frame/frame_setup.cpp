@@ -12,6 +12,7 @@ static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16 + 6 * 64, "FrameUni
 static_assert(sizeof(gpu::DrawPush) == 64 + 3 * 16, "DrawPush must match its std430 layout");
 static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
 static_assert(sizeof(gpu::MinMaxPush) == 16, "MinMaxPush must match its std430 layout");
+static_assert(gpu::kMaxLights == scene::kMaxLights, "the shaders' light count must be the scene's");
 
 // Vulkan clip space has y pointing down; flipping the projection keeps world +Y up on screen.
 glm::mat4 vulkanPerspective(float fovy, float aspect, float znear, float zfar) {

@@ -6,6 +6,7 @@
 #include "passes/mask_view_pass.h"
 #include "passes/motion_mask_pass.h"
 #include "passes/scatter_pass.h"
+#include "passes/scatter_sum_pass.h"
 #include "passes/shadow_map_pass.h"
 #include "passes/shadow_minmax_pass.h"
 #include "passes/shadow_volume_pass.h"
@@ -25,6 +26,7 @@ struct PassSet {
           depthToDistance(ctx),
           shadowVolume(ctx, stencilFormat),
           scatter(ctx, stencilFormat, withMinmax),
+          scatterSum(ctx),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}
     passes::ShadowMapPass shadowMap;
@@ -34,6 +36,7 @@ struct PassSet {
     passes::DepthToDistancePass depthToDistance;
     passes::ShadowVolumePass shadowVolume;
     passes::ScatterPass scatter;
+    passes::ScatterSumPass scatterSum;
     passes::MotionMaskPass motionMask;
     passes::MaskViewPass maskView;
 };

@@ -84,8 +84,11 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
     samplers_.shadowCompareReversedZ =
         vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true, true);
     samplers_.nearestClamp = vk::Sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+    // One slice per light, each at an offset the device can bind.
+    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.info().limits.minUniformBufferOffsetAlignment, 16);
+    uniformStride_ = (sizeof(gpu::FrameUniforms) + align - 1) / align * align;
     for (uint32_t i = 0; i < settings.framesInFlight; ++i)
-        uniforms_.emplace_back(resources_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
+        uniforms_.emplace_back(resources_, uniformStride_ * gpu::kMaxLights, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
                                "frame_uniforms." + std::to_string(i));
     readback_.resize(settings.framesInFlight);
     noShadow_.ensure(resources_, {passes::kShadowMapFormat, 1, 1});
@@ -126,42 +129,42 @@ void Renderer::setCamera(const scene::Camera& camera) {
 }
 
 void Renderer::setLight(const scene::Light& light) {
-    scene_.light = light;
-    scene_.light.node = -1;
+    scene_.lights = {light};
+    scene_.lights[0].node = -1;
 }
 
-void Renderer::setShadowProjection(const frame::HostShadowMap* hostMap) {
+void Renderer::setShadowProjection(frame::LightState& light, const frame::HostShadowMap* hostMap) const {
     if (!hostMap) {
         // tavs's own map: square, settings_.shadow.size texels; at its centre one texel subtends the
         // largest angle, 2 tan(fov / 2) / n (d atan(u) <= du).
         // A point light's cube faces are 90-degree maps of the same size: 2 / n at a face's centre.
         const float n = float(settings_.shadow.size);
-        light_.shadowTexel = light_.type == scene::LightType::Directional ? 2.0f * light_.orthoHalfWidth / n
-                                                                          : 2.0f * std::tan(0.5f * light_.fov) / n;
-        light_.shadowExtent = passes::shadowMapExtent(light_, settings_.shadow);
+        light.shadowTexel = light.type == scene::LightType::Directional ? 2.0f * light.orthoHalfWidth / n
+                                                                        : 2.0f * std::tan(0.5f * light.fov) / n;
+        light.shadowExtent = passes::shadowMapExtent(light, settings_.shadow);
         const uint32_t limit = ctx_.info().limits.maxImageDimension2D;
-        if (light_.shadowExtent.x > limit)
+        if (light.shadowExtent.x > limit)
             throw Error(ErrorKind::Unsupported,
                         "point light: a shadow map of " + std::to_string(settings_.shadow.size) +
-                            " texels per cube face needs a " + std::to_string(light_.shadowExtent.x) + "x" +
-                            std::to_string(light_.shadowExtent.y) + " atlas, above the device's limit of " +
+                            " texels per cube face needs a " + std::to_string(light.shadowExtent.x) + "x" +
+                            std::to_string(light.shadowExtent.y) + " atlas, above the device's limit of " +
                             std::to_string(limit));
         return;
     }
-    if (light_.type == scene::LightType::Point)
+    if (light.type == scene::LightType::Point)
         throw Error(ErrorKind::Unsupported,
                     "shadowMap: a host shadow map for a point light is not supported (tavs renders the point "
                     "light's cube faces itself; pass no shadow map)");
     const auto& desc = hostMap->image.desc;
     const frame::ShadowProjection p =
-        frame::analyzeHostShadowProjection(hostMap->viewProj, light_, desc.width, desc.height, "shadowMap");
-    light_.viewProj = hostMap->viewProj;
-    light_.shadowTexel = p.texel;
-    light_.shadowReversedZ = hostMap->reversedZ;
-    light_.shadowExtent = glm::uvec2(desc.width, desc.height);
-    if (light_.type == scene::LightType::Spot) {
-        light_.fov = 2.0f * p.halfFov;  // the widest ray of the map, for where mask slabs may start
-        light_.znear = 0.0f;            // the host's near plane is unknown: assume geometry at any distance
+        frame::analyzeHostShadowProjection(hostMap->viewProj, light, desc.width, desc.height, "shadowMap");
+    light.viewProj = hostMap->viewProj;
+    light.shadowTexel = p.texel;
+    light.shadowReversedZ = hostMap->reversedZ;
+    light.shadowExtent = glm::uvec2(desc.width, desc.height);
+    if (light.type == scene::LightType::Spot) {
+        light.fov = 2.0f * p.halfFov;  // the widest ray of the map, for where mask slabs may start
+        light.znear = 0.0f;            // the host's near plane is unknown: assume geometry at any distance
     }
 }
 
@@ -210,15 +213,32 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         world_ = scene_.worldTransforms(request.time);
         camera_ = frame::cameraState(scene_.cameraAt(world_), float(w) / float(h));
     }
-    const scene::Light sceneLight = host ? host->light : scene_.lightAt(world_);
-    if (sceneLight.type == scene::LightType::Point && settings_.march == frame::MarchMode::Minmax)
-        throw Error(ErrorKind::Unsupported, "the minmax march does not support a point light (use the plain march)");
-    light_ = frame::lightState(sceneLight, lightBounds_.min(), lightBounds_.max());
-    light_.present = sceneLight.intensity > 0.0f && glm::any(glm::greaterThan(sceneLight.color, glm::vec3(0.0f)));
-    setShadowProjection(host ? host->shadowMap : nullptr);
+    std::vector<scene::Light> sceneLights = host ? std::vector<scene::Light>{host->light} : scene_.lightsAt(world_);
+    if (sceneLights.size() > scene::kMaxLights)
+        throwBadInput("a scene may hold at most " + std::to_string(scene::kMaxLights) + " lights, not " +
+                      std::to_string(sceneLights.size()));
+    if (sceneLights.empty()) {
+        // No light: one absent light keeps every per-light path in place (ambient only, nothing scatters).
+        sceneLights.emplace_back();
+        sceneLights[0].intensity = 0.0f;
+    }
     const float rayReach = lightBounds_.reach() + camera_.zfar;
-    casters_ = frame::analyzeCasters(scene_, gpuScene_->items(), world_, light_, camera_.position, rayReach);
-    scatterActive_ = light_.present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
+    const size_t n = sceneLights.size();
+    lights_.assign(n, {});
+    casters_.assign(n, {});
+    scatterActive_ = false;
+    for (size_t i = 0; i < n; ++i) {
+        const scene::Light& sl = sceneLights[i];
+        if (sl.type == scene::LightType::Point && settings_.march == frame::MarchMode::Minmax)
+            throw Error(ErrorKind::Unsupported,
+                        "the minmax march does not support a point light (use the plain march)");
+        frame::LightState& light = lights_[i];
+        light = frame::lightState(sl, lightBounds_.min(), lightBounds_.max());
+        light.present = sl.intensity > 0.0f && glm::any(glm::greaterThan(sl.color, glm::vec3(0.0f)));
+        setShadowProjection(light, host ? host->shadowMap : nullptr);
+        casters_[i] = frame::analyzeCasters(scene_, gpuScene_->items(), world_, light, camera_.position, rayReach);
+        scatterActive_ = scatterActive_ || lightScatters(uint32_t(i));
+    }
     plan.hybrid = settings_.method != frame::ScatterMethod::Full;  // temporal marches like hybrid
     plan.temporal = scatterActive_ && settings_.method == frame::ScatterMethod::Temporal;
     // The tool path's temporal method keeps the surface images too and redraws only masked pixels.
@@ -229,7 +249,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         in.gpuScene = gpuScene_.get();
         in.world = &world_;
         in.camera = &camera_;
-        in.light = &light_;
+        in.lights = &lights_;
         in.casters = &casters_;
         in.rayReach = rayReach;
         in.width = w;
@@ -240,18 +260,24 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     } else {
         temporal_.idle(settings_.method == frame::ScatterMethod::Temporal ? "no in-scatter" : "not temporal");
     }
-    // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
-    plan.needShadowMap = light_.present && (!casters_.casters.empty() || (scatterActive_ && !plan.hybrid));
-
     frame::SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
-    gpu::FrameUniforms u = frame::frameUniforms(camera_, light_, scene_.medium, surface, w, h);
-    u.lightMode.x = !light_.present            ? gpu::kLightAbsent
-                    : casters_.casters.empty() ? gpu::kLightUnshadowed
-                                               : gpu::kLightShadowed;
-    u.mask.x = temporal_.maskDilation(light_, plan.maskSurface);
     plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
-    uniforms_[plan.slot].upload(&u, sizeof(u));
+    plan.needShadowMap.assign(n, false);
+    for (size_t i = 0; i < n; ++i) {
+        const frame::LightState& light = lights_[i];
+        const frame::CasterAnalysis& casters = casters_[i];
+        // No caster can shadow anything the camera sees: the shadow map is only needed by the full marcher.
+        plan.needShadowMap[i] =
+            light.present && (!casters.casters.empty() || (lightScatters(uint32_t(i)) && !plan.hybrid));
+        gpu::FrameUniforms u = frame::frameUniforms(camera_, light, scene_.medium, surface, w, h);
+        u.lightMode.x = !light.present            ? gpu::kLightAbsent
+                        : casters.casters.empty() ? gpu::kLightUnshadowed
+                                                  : gpu::kLightShadowed;
+        u.mask.x = temporal_.maskDilation(light, plan.maskSurface);
+        if (i > 0) u.ambient = glm::vec4(0.0f);  // the surface's ambient term is added once, with light 0
+        uniforms_[plan.slot].upload(&u, sizeof(u), uniformStride_ * i);
+    }
 
     plan.pf.ctx = &ctx_;
     plan.pf.scene = gpuScene_.get();
@@ -261,57 +287,95 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     plan.pf.height = h;
     plan.pf.cameraFar = camera_.zfar;
     plan.pf.samplers = &samplers_;
-    plan.pf.light = &light_;
+    plan.pf.light = &lights_[0];
+    for (size_t i = 0; i < n; ++i) {
+        passes::PassFrame lf = plan.pf;
+        lf.uniformOffset = uniformStride_ * i;
+        lf.light = &lights_[i];
+        if (n > 1) lf.lightTag = "[light " + std::to_string(i) + "]";
+        plan.lightFrames.push_back(std::move(lf));
+    }
     return plan;
 }
 
-graph::ImageHandle Renderer::addShadowMap(graph::FrameGraph& g, const FramePlan& plan) {
-    const HostFrame* host = plan.host;
-    hostShadowMapUsed_ = plan.needShadowMap && host && host->shadowMap;
-    if (hostShadowMapUsed_)
-        return g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state, host->shadowMap->final);
-    return plan.needShadowMap ? passes_.shadowMap.add(g, plan.pf, settings_.shadow) : g.usePersistent(noShadow_);
+bool Renderer::lightScatters(uint32_t index) const {
+    return lights_[index].present && glm::any(glm::greaterThan(scene_.medium.sigmaS, glm::vec3(0.0f)));
 }
 
-passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow) {
+std::vector<passes::SurfaceLight> Renderer::addShadowMaps(graph::FrameGraph& g, const FramePlan& plan) {
+    const HostFrame* host = plan.host;
+    std::vector<passes::SurfaceLight> out;
+    hostShadowMapUsed_ = false;
+    for (size_t i = 0; i < plan.lightFrames.size(); ++i) {
+        passes::SurfaceLight l{plan.lightFrames[i], {}};
+        if (plan.needShadowMap[i] && host && host->shadowMap) {
+            // The host path has one light, and the host may give its shadow map.
+            hostShadowMapUsed_ = true;
+            l.shadowMap = g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state,
+                                        host->shadowMap->final);
+        } else {
+            l.shadowMap = plan.needShadowMap[i] ? passes_.shadowMap.add(g, l.frame, settings_.shadow)
+                                                : g.usePersistent(noShadow_);
+        }
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
+passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePlan& plan,
+                                            const std::vector<passes::SurfaceLight>& lights) {
     if (const HostFrame* host = plan.host) {
         passes::SurfaceOutputs surf;
         graph::ImageHandle depth = g.importImage("host_depth", host->depth, host->depthState, host->depthFinal);
         surf.distance = passes_.depthToDistance.add(g, plan.pf, depth, host->clearDepth);
         return surf;
     }
-    if (plan.maskSurface) return temporal_.addSurface(g, plan.pf, shadow);
-    return passes_.surface.add(g, plan.pf, shadow);
+    if (plan.maskSurface) return temporal_.addSurface(g, plan.pf, lights);
+    return passes_.surface.add(g, plan.pf, lights);
 }
 
-graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow,
-                                        graph::ImageHandle distance) {
+graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan,
+                                        const std::vector<passes::SurfaceLight>& lights, graph::ImageHandle distance) {
     if (!scatterActive_) return {};
+    std::vector<graph::ImageHandle> images;
+    for (uint32_t i = 0; i < lights.size(); ++i)
+        if (lightScatters(i)) images.push_back(addLightScatter(g, plan, lights, i, distance));
+    // One light: its image is the scatter AOV (and the host's output); several: their sum.
+    return lights.size() == 1 ? images[0] : passes_.scatterSum.add(g, plan.pf, images);
+}
+
+graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
+                                             const std::vector<passes::SurfaceLight>& lights, uint32_t index,
+                                             graph::ImageHandle distance) {
+    const passes::PassFrame& pf = lights[index].frame;
+    const frame::CasterAnalysis& casters = casters_[index];
     passes::ScatterInputs in;
-    in.shadowMap = shadow;
+    in.shadowMap = lights[index].shadowMap;
     in.distance = distance;
     in.method = settings_.method;
     in.steps = settings_.steps;
-    in.cameraVolumeCount = casters_.cameraVolumeCount;
-    in.pyramid = addPyramid(g, plan, shadow);
-    if (plan.temporal) return temporal_.addScatter(g, plan.pf, in);
+    in.cameraVolumeCount = casters.cameraVolumeCount;
+    in.pyramid = addPyramid(g, plan, index, in.shadowMap);
+    if (plan.temporal) return temporal_.addScatter(g, lights, index, in);
     if (plan.host) {
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
         in.target = g.usePersistent(scatterOutput_);
     }
-    if (plan.hybrid && !casters_.casters.empty())
-        in.volumes = passes_.shadowVolume.add(g, plan.pf, distance, casters_.casters);
-    return passes_.scatter.add(g, plan.pf, in);
+    if (plan.hybrid && !casters.casters.empty())
+        in.volumes = passes_.shadowVolume.add(g, pf, distance, casters.casters);
+    return passes_.scatter.add(g, pf, in);
 }
 
-graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow) {
+graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
+                                        graph::ImageHandle shadow) {
     // Only the minmax march reads it, and without a caster in view there is nothing to decide. A frame that
     // reuses the history culls it with the march.
-    if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap || casters_.casters.empty()) return {};
+    if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap[index] || casters_[index].casters.empty())
+        return {};
     const glm::uvec2 extent =
         hostShadowMapUsed_ ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
-                           : passes::shadowMapExtent(light_, settings_.shadow);
-    return passes_.shadowMinMax.add(g, plan.pf, shadow, extent);
+                           : passes::shadowMapExtent(lights_[index], settings_.shadow);
+    return passes_.shadowMinMax.add(g, plan.lightFrames[index], shadow, extent);
 }
 
 void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter) {
@@ -370,9 +434,9 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     uploads.retire(frameNumber, settings_.framesInFlight);
     const bool uploading = uploads.pending();
     if (uploading) passes::addUploadPass(g, plan.pf, uploads.copies());
-    graph::ImageHandle shadow = addShadowMap(g, plan);
-    passes::SurfaceOutputs surf = addSurface(g, plan, shadow);
-    graph::ImageHandle scatter = addScatter(g, plan, shadow, surf.distance);
+    const std::vector<passes::SurfaceLight> lights = addShadowMaps(g, plan);
+    passes::SurfaceOutputs surf = addSurface(g, plan, lights);
+    graph::ImageHandle scatter = addScatter(g, plan, lights, surf.distance);
     if (plan.host) {
         addHostOutputs(g, plan, scatter);
     } else {

@@ -3,6 +3,10 @@
 // [shadow volumes -> scatter] -> combine -> [readbacks]; host path: the host's depth -> distance ->
 // [shadow volumes -> scatter] -> published scatter image. The temporal method's state lives in
 // TemporalFrame. It never submits; the owned-device tools use vk::CommandRunner for that.
+//
+// Several lights (tool path): every light has its own uniform slice, shadow map, shadow volumes and march
+// (passes named "<pass>[light i]", i from 0, when the scene has more than one light); the surface pass sums
+// the lights' direct terms and scatter_sum adds their scatter images. The host path renders one light.
 #pragma once
 #include <array>
 #include <memory>
@@ -83,7 +87,8 @@ public:
     void addMesh(scene::Mesh mesh);
     // Change one part of the scene; the temporal method notices the change and recomputes the frame.
     // An explicit camera or light wins over the file's animation: it is used as given at every time,
-    // detached from any node (Camera::node / Light::node are ignored).
+    // detached from any node (Camera::node / Light::node are ignored). setLight replaces every light of
+    // the scene with this one.
     void setCamera(const scene::Camera& camera);
     void setLight(const scene::Light& light);
     void setMedium(const scene::Medium& medium) { scene_.medium = medium; }
@@ -108,9 +113,13 @@ public:
     std::optional<vk::FrameTimings> lastTimings();
     const graph::CompiledPlan& lastPlan() const { return lastPlan_; }
     const vk::Context& context() const { return ctx_; }
-    const frame::LightState& light() const { return light_; }
+    // This frame's lights (one absent light when the scene has none) and the casters of each; light() and
+    // casters() are the first light's.
+    const frame::LightState& light() const { return lights_.at(0); }
+    const std::vector<frame::LightState>& lights() const { return lights_; }
     const frame::CameraState& camera() const { return camera_; }
-    const frame::CasterAnalysis& casters() const { return casters_; }
+    const frame::CasterAnalysis& casters() const { return casters_.at(0); }
+    const std::vector<frame::CasterAnalysis>& castersPerLight() const { return casters_; }
     // Whether this frame computed in-scatter (false: no light or sigma_s = 0, the scatter passes are culled).
     bool scatterActive() const { return scatterActive_; }
     // Whether the last frame read the host's shadow map (false when it needed no shadow map).
@@ -126,28 +135,38 @@ private:
     // This frame's decisions, made by prepareFrame() before any pass is added.
     struct FramePlan {
         const HostFrame* host = nullptr;
-        uint32_t slot = 0;         // frame-in-flight slot: uniforms and readback buffers
-        bool hybrid = false;       // bounded by shadow volumes (hybrid and temporal)
-        bool temporal = false;     // the temporal method runs (it needs something to scatter)
-        bool maskSurface = false;  // temporal tool path: surface images kept and redrawn under the mask
-        bool needShadowMap = false;
-        passes::PassFrame pf;
+        uint32_t slot = 0;                // frame-in-flight slot: uniforms and readback buffers
+        bool hybrid = false;              // bounded by shadow volumes (hybrid and temporal)
+        bool temporal = false;            // the temporal method runs (it needs something to scatter)
+        bool maskSurface = false;         // temporal tool path: surface images kept and redrawn under the mask
+        std::vector<bool> needShadowMap;  // per light
+        passes::PassFrame pf;             // the frame's passes (light 0's uniform slice)
+        std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
     };
     FramePlan prepareFrame(uint64_t frameNumber, const FrameRequest& request);
-    graph::ImageHandle addShadowMap(graph::FrameGraph& g, const FramePlan& plan);
-    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow);
-    // The scatter image (invalid when nothing scatters and there is no host output to fill).
-    graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow,
-                                  graph::ImageHandle distance);
+    // Every light's shadow map (with its frame), in light order.
+    std::vector<passes::SurfaceLight> addShadowMaps(graph::FrameGraph& g, const FramePlan& plan);
+    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const FramePlan& plan,
+                                      const std::vector<passes::SurfaceLight>& lights);
+    // The scatter image (invalid when nothing scatters and there is no host output to fill): the one
+    // light's, or the sum of every light's.
+    graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan,
+                                  const std::vector<passes::SurfaceLight>& lights, graph::ImageHandle distance);
+    // Light `index`'s scatter image.
+    graph::ImageHandle addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
+                                       const std::vector<passes::SurfaceLight>& lights, uint32_t index,
+                                       graph::ImageHandle distance);
     // The shadow map's min/max pyramid when the marcher reads it (invalid otherwise).
-    graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle shadow);
+    graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
+                                  graph::ImageHandle shadow);
+    bool lightScatters(uint32_t index) const;
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
     void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
                       const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty);
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
     // map or the host's (whose projection replaces light_.viewProj).
-    void setShadowProjection(const frame::HostShadowMap* hostMap);
+    void setShadowProjection(frame::LightState& light, const frame::HostShadowMap* hostMap) const;
     // Compiles and records the frame's graph, then commits the temporal history.
     void executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber);
 
@@ -164,7 +183,8 @@ private:
     scene::Scene scene_;
     std::unique_ptr<frame::GpuScene> gpuScene_;
     frame::LightBounds lightBounds_;
-    std::vector<vk::Buffer> uniforms_;  // one per frame in flight
+    std::vector<vk::Buffer> uniforms_;  // one per frame in flight, kMaxLights slices of uniformStride_ bytes
+    VkDeviceSize uniformStride_ = 0;
     graph::PersistentImage noShadow_{"no_shadow",
                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
     // Readback targets per AOV and frame-in-flight slot.
@@ -172,8 +192,8 @@ private:
     // This frame's inputs (they must outlive the graph's execution).
     std::vector<glm::mat4> world_;
     frame::CameraState camera_;
-    frame::LightState light_;
-    frame::CasterAnalysis casters_;
+    std::vector<frame::LightState> lights_;
+    std::vector<frame::CasterAnalysis> casters_;  // per light
     bool scatterActive_ = false;
     bool hostShadowMapUsed_ = false;
     // Host path outputs: the scatter image of non-temporal frames (temporal frames publish the history)

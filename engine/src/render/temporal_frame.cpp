@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene.h"
 
 namespace tavs::render {
 
@@ -12,10 +16,16 @@ TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& reso
       stencilFormat_(stencilFormat),
       settings_(settings),
       state_(settings.decisions),
-      coverage_(ctx, framesInFlight) {}
+      coverage_(ctx, framesInFlight) {
+    for (uint32_t i = 0; i < scene::kMaxLights; ++i)
+        scatterHistory_.push_back(std::make_unique<graph::PersistentImage>(
+            i == 0 ? std::string("scatter_history") : "scatter_history[light " + std::to_string(i) + "]",
+            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+}
 
 TemporalFrame::~TemporalFrame() {
-    scatterHistory_.release();
+    for (auto& h : scatterHistory_) h->release();
     surfaceHistory_.release();
     distanceHistory_.release();
     motionMask_.release();
@@ -40,7 +50,15 @@ void TemporalFrame::idle(const char* reason) {
 const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     in_ = in;
     const uint32_t w = in.width, h = in.height;
-    scatterHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+    const auto& lights = *in.lights;
+    if (lights.size() > scatterHistory_.size())
+        throw Error(ErrorKind::Runtime, "temporal method: more lights than histories");
+    bool historyValid = true;
+    for (uint32_t i = 0; i < lights.size(); ++i)
+        if (scatters(i)) {
+            scatterHistory_[i]->ensure(resources_, {passes::kHdrFormat, w, h});
+            historyValid = historyValid && scatterHistory_[i]->valid();
+        }
     motionMask_.ensure(resources_, {stencilFormat_, w, h});
     if (in.maskSurface) {
         surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
@@ -64,7 +82,9 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         for (const glm::mat4* pose : poses) {
             glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
             frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
-            seen = seen || frame::boxMayCast(*in.light, mn, mx) || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
+            seen = seen || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
+            for (const frame::LightState& light : lights)
+                seen = seen || (light.present && frame::boxMayCast(light, mn, mx));
         }
         if (seen) movers_.push_back(i);
     }
@@ -72,7 +92,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
 
     key_ = {};
     key_.camera = *in.camera;
-    key_.light = *in.light;
+    key_.lights = lights;
     key_.sigmaA = in.scene->medium.sigmaA;
     key_.sigmaS = in.scene->medium.sigmaS;
     key_.g = in.scene->medium.g;
@@ -80,66 +100,88 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     key_.shadow = settings_.shadow;  // with a host map its extent and projection are in key_.light
     key_.width = w;
     key_.height = h;
-    key_.cameraVolumeCount = in.casters->cameraVolumeCount;
-    decision_ =
-        state_.decide(key_, scatterHistory_.valid(), in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
+    for (const frame::CasterAnalysis& c : *in.casters) key_.cameraVolumeCounts.push_back(c.cameraVolumeCount);
+    decision_ = state_.decide(key_, historyValid, in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
     surfaceMask_ = {};
+    coverageCounted_ = false;
     return decision_;
+}
+
+bool TemporalFrame::scatters(uint32_t light) const {
+    return (*in_.lights)[light].present && glm::any(glm::greaterThan(in_.scene->medium.sigmaS, glm::vec3(0.0f)));
 }
 
 bool TemporalFrame::cameraNearMovers() const {
     // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
     // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
+    // Several lights: any light's segment.
     const auto& items = in_.gpuScene->items();
-    const frame::LightState& light = *in_.light;
     const glm::vec3 camera = in_.camera->position;
-    const bool directional = light.type == scene::LightType::Directional;
-    const glm::vec3 seg = directional ? -light.direction * in_.rayReach : light.position - camera;
-    const float delta = 2.0f * maskDilation(light, in_.maskSurface);
-    for (const auto* pose : {&historyWorld_, in_.world}) {
-        for (uint32_t i : movers_) {
-            const auto& mesh = in_.scene->meshes[items[i].mesh];
-            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-            frame::expandByTransformedBox(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
-            float pad =
-                directional ? delta : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
-            pad += 1e-4f * glm::length(mx - mn);
-            if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
+    for (const frame::LightState& light : *in_.lights) {
+        if (!light.present) continue;
+        const bool directional = light.type == scene::LightType::Directional;
+        const glm::vec3 seg = directional ? -light.direction * in_.rayReach : light.position - camera;
+        const float delta = 2.0f * maskDilation(light, in_.maskSurface);
+        for (const auto* pose : {&historyWorld_, in_.world}) {
+            for (uint32_t i : movers_) {
+                const auto& mesh = in_.scene->meshes[items[i].mesh];
+                glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+                frame::expandByTransformedBox(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
+                float pad = directional
+                                ? delta
+                                : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
+                pad += 1e-4f * glm::length(mx - mn);
+                if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
+            }
         }
     }
     return false;
 }
 
+graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
+                                          graph::ImageHandle stencil, bool keepDepth) {
+    bool first = true;
+    for (const passes::SurfaceLight& l : lights) {
+        if (!l.frame.light->present) continue;
+        stencil = passes_.motionMask.add(g, l.frame, stencil, movers_, {&historyWorld_, in_.world}, keepDepth, !first);
+        first = false;
+    }
+    return stencil;
+}
+
 passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const passes::PassFrame& pf,
-                                                 graph::ImageHandle shadow) {
+                                                 const std::vector<passes::SurfaceLight>& lights) {
     passes::SurfaceTargets t;
     t.images = {g.usePersistent(surfaceHistory_), g.usePersistent(distanceHistory_), g.usePersistent(motionMask_)};
     if (decision_.mode == TemporalMode::Reused) return t.images;  // nothing moved: the history is the surface too
     if (decision_.mode == TemporalMode::Masked) {
         // The mask goes into the stencil of the camera's depth image; the surface pass then redraws
         // only those pixels, and the scatter pass tests the same stencil.
-        t.images.depth =
-            passes_.motionMask.add(g, pf, t.images.depth, movers_, {&historyWorld_, in_.world}, /*keepDepth*/ true);
+        t.images.depth = addMask(g, lights, t.images.depth, /*keepDepth*/ true);
         t.masked = true;
     }
-    passes::SurfaceOutputs out = passes_.surface.add(g, pf, shadow, &t);
+    passes::SurfaceOutputs out = passes_.surface.add(g, pf, lights, &t);
     if (t.masked) surfaceMask_ = out.depth;
     return out;
 }
 
-graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const passes::PassFrame& pf,
-                                             passes::ScatterInputs in) {
-    in.target = g.usePersistent(scatterHistory_);
+graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
+                                             uint32_t index, passes::ScatterInputs in) {
+    const passes::PassFrame& pf = lights[index].frame;
+    in.target = g.usePersistent(*scatterHistory_[index]);
     if (decision_.mode == TemporalMode::Reused) return in.target;
-    if (decision_.mode == TemporalMode::Masked)
-        in.mask = surfaceMask_.valid() ? surfaceMask_
-                                       : passes_.motionMask.add(g, pf, g.usePersistent(motionMask_), movers_,
-                                                                {&historyWorld_, in_.world});
-    in.coverage = &coverage_;
+    if (decision_.mode == TemporalMode::Masked) {
+        // One mask for every light: drawn by the first light that needs it, read by the others.
+        if (!surfaceMask_.valid()) surfaceMask_ = addMask(g, lights, g.usePersistent(motionMask_), false);
+        in.mask = surfaceMask_;
+        // Every light marches the same pixels: the first masked march counts them.
+        if (!coverageCounted_) in.coverage = &coverage_;
+        coverageCounted_ = true;
+    }
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
-    if (!in_.casters->casters.empty())
-        in.volumes = passes_.shadowVolume.add(g, pf, in.distance, in_.casters->casters, in.mask);
+    const auto& casters = (*in_.casters)[index].casters;
+    if (!casters.empty()) in.volumes = passes_.shadowVolume.add(g, pf, in.distance, casters, in.mask);
     return passes_.scatter.add(g, pf, in);
 }
 
@@ -149,13 +191,14 @@ void TemporalFrame::finishFrame() {
     if (!active_) return;
     // The recorded frame leaves a complete result in the persistent image (masked frames keep the rest
     // from before): it becomes the history for the poses of this frame.
-    scatterHistory_.setValid(true);
+    for (uint32_t i = 0; i < in_.lights->size(); ++i)
+        if (scatters(i)) scatterHistory_[i]->setValid(true);
     historyWorld_ = *in_.world;
     state_.committed(decision_, key_);
 }
 
 void TemporalFrame::invalidate() {
-    scatterHistory_.setValid(false);
+    for (auto& h : scatterHistory_) h->setValid(false);
     state_.reset();
     historyWorld_.clear();
 }

@@ -4,10 +4,16 @@
 // history for its poses (finishFrame()). The history images persist across frames; everything else
 // about the frame comes in through TemporalInputs.
 //
+// Several lights: each light keeps its own scatter history (the scatter AOV is their sum, so one light's
+// part cannot be re-marched inside a summed image). One decision and one mask serve all of them: the
+// mask is the union of every light's mask (the movers and their slabs from each light), which contains
+// every pixel any light's value can change in, so each history outside it is exact.
+//
 //   where the mask is decided:     decide() -> TemporalState::decide (temporal_state.*)
 //   where the history is swapped:  finishFrame()
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -42,8 +48,8 @@ struct TemporalInputs {
     const frame::GpuScene* gpuScene = nullptr;
     const std::vector<glm::mat4>* world = nullptr;  // this frame's node transforms
     const frame::CameraState* camera = nullptr;
-    const frame::LightState* light = nullptr;
-    const frame::CasterAnalysis* casters = nullptr;
+    const std::vector<frame::LightState>* lights = nullptr;       // every light (absent ones too)
+    const std::vector<frame::CasterAnalysis>* casters = nullptr;  // per light
     float rayReach = 0.0f;  // how far a camera or light ray can run through the scene
     uint32_t width = 0, height = 0;
     bool maskSurface = false;  // keep the surface images too and redraw them under the mask
@@ -73,14 +79,17 @@ public:
     // directional), including a masked surface pass's PCF reach.
     float maskDilation(const frame::LightState& light, bool maskSurface) const;
 
-    // Graph building, after decide(): the surface images (kept, masked or redrawn whole) and the
-    // scatter image (kept, masked or marched whole). `in` carries the shadow map and the distance.
-    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle shadow);
-    graph::ImageHandle addScatter(graph::FrameGraph& g, const passes::PassFrame& pf, passes::ScatterInputs in);
+    // Graph building, after decide(): the surface images (kept, masked or redrawn whole) and light
+    // `index`'s scatter image (kept, masked or marched whole; `in` carries its shadow map and the
+    // distance). `lights`: every light's frame (uniform slice) and shadow map, in light order.
+    passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                      const std::vector<passes::SurfaceLight>& lights);
+    graph::ImageHandle addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights, uint32_t index,
+                                  passes::ScatterInputs in);
     // The motion mask of a masked frame, for readback and the mask view.
     graph::PersistentImage& maskImage() { return motionMask_; }
-    // The scatter history (the host path's output on temporal frames).
-    const graph::PersistentImage& scatterHistory() const { return scatterHistory_; }
+    // Light `index`'s scatter history (light 0's is the host path's output on temporal frames).
+    const graph::PersistentImage& scatterHistory(uint32_t index = 0) const { return *scatterHistory_[index]; }
 
     // Frame boundaries: before the graph executes (selects this frame's coverage query) and after it was
     // recorded (the frame's images become the history for its poses).
@@ -95,6 +104,10 @@ public:
 
 private:
     bool cameraNearMovers() const;
+    bool scatters(uint32_t light) const;
+    // The union of every present light's mask into `stencil` (keepDepth: the camera's depth image's stencil).
+    graph::ImageHandle addMask(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
+                               graph::ImageHandle stencil, bool keepDepth);
 
     vk::ResourceAllocator& resources_;
     const PassSet& passes_;
@@ -103,11 +116,9 @@ private:
     TemporalState state_;
     vk::OcclusionCounter coverage_;
 
-    // The history: scatter (updated in place), the surface pass's images (tool path), the stencil mask,
-    // and the node transforms it was computed with.
-    graph::PersistentImage scatterHistory_{"scatter_history",
-                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    // The history: scatter per light (updated in place), the surface pass's images (tool path), the
+    // stencil mask, and the node transforms it was computed with.
+    std::vector<std::unique_ptr<graph::PersistentImage>> scatterHistory_;  // kMaxLights, made on first use
     graph::PersistentImage surfaceHistory_{"surface_history",
                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
@@ -124,7 +135,8 @@ private:
     HistoryKey key_;
     std::vector<uint32_t> movers_;    // movers that changed this frame where the camera or the light sees them
     bool active_ = false;             // decide() ran: finishFrame() commits
-    graph::ImageHandle surfaceMask_;  // masked surface pass: the mask, in the camera's depth image
+    graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
+    bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
 };
 
 }  // namespace tavs::render

@@ -17,8 +17,8 @@ TemporalDecision TemporalState::decide(const HistoryKey& key, bool historyValid,
     if (key_ && !(*key_ == key)) {
         if (key_->width != key.width || key_->height != key.height) return {TemporalMode::Full, "resized"};
         if (!(key_->camera == key.camera)) return {TemporalMode::Full, "camera changed"};
-        if (!(key_->light == key.light)) return {TemporalMode::Full, "light changed"};
-        if (key_->cameraVolumeCount != key.cameraVolumeCount)
+        if (!(key_->lights == key.lights)) return {TemporalMode::Full, "light changed"};
+        if (key_->cameraVolumeCounts != key.cameraVolumeCounts)
             return {TemporalMode::Full, "camera entered or left a shadow"};
         return {TemporalMode::Full, "settings or medium changed"};
     }

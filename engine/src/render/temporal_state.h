@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -17,13 +18,13 @@ namespace tavs::render {
 // Everything besides moving objects that the scatter image depends on. Any change invalidates the history.
 struct HistoryKey {
     frame::CameraState camera;
-    frame::LightState light;
+    std::vector<frame::LightState> lights;  // every light, in order
     glm::vec3 sigmaA{0.0f}, sigmaS{0.0f};
     float g = 0.0f;
     uint32_t steps = 0;
     frame::ShadowMapSettings shadow;
     uint32_t width = 0, height = 0;
-    uint32_t cameraVolumeCount = 0;
+    std::vector<uint32_t> cameraVolumeCounts;  // per light
     friend bool operator==(const HistoryKey&, const HistoryKey&) = default;
 };
 

@@ -43,7 +43,8 @@ Camera Scene::cameraAt(const std::vector<glm::mat4>& world) const {
     return out;
 }
 
-Light Scene::lightAt(const std::vector<glm::mat4>& world) const {
+Light Scene::lightAt(const std::vector<glm::mat4>& world, size_t index) const {
+    const Light& light = lights.at(index);
     if (light.node < 0) return light;
     const glm::mat4& m = nodeWorld(*this, light.node, world, "light");
     Light out = light;
@@ -51,6 +52,12 @@ Light Scene::lightAt(const std::vector<glm::mat4>& world) const {
     // KHR_lights_punctual: lights shine along their local -Z.
     const glm::vec3 dir = glm::mat3(m) * glm::vec3(0.0f, 0.0f, -1.0f);
     out.direction = dir / glm::length(dir);
+    return out;
+}
+
+std::vector<Light> Scene::lightsAt(const std::vector<glm::mat4>& world) const {
+    std::vector<Light> out;
+    for (size_t i = 0; i < lights.size(); ++i) out.push_back(lightAt(world, i));
     return out;
 }
 

@@ -94,7 +94,10 @@ void applyDefaults(Scene& scene) {
         scene.camera.zfar = std::max(1.5f * reach, 2.0f * scene.camera.znear);
     }
 
-    if (!scene.light.fromFile) {
+    // A scene without a light from its file (one built in code, or a file with no light) gets the default.
+    const bool fileLights =
+        std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.fromFile; });
+    if (!fileLights) {
         Light light;
         light.type = LightType::Spot;
         const float height = 2.0f * radius;
@@ -104,7 +107,7 @@ void applyDefaults(Scene& scene) {
         light.outerConeAngle = std::min(1.2f * std::asin(radius / height), 1.5f);
         light.innerConeAngle = 0.8f * light.outerConeAngle;
         light.intensity = height * height;  // E = I / d^2 = 1 at the centre
-        scene.light = light;
+        scene.lights = {light};
     }
 
     if (!scene.medium.fromFile) {

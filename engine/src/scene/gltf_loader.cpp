@@ -188,8 +188,8 @@ void loadLight(const tinygltf::Model& model, uint32_t nodeIndex, int li, const s
         light.innerConeAngle = float(gl.spot.innerConeAngle);
         light.outerConeAngle = float(gl.spot.outerConeAngle);
     }
-    scene.light = light;
-    scene.light = scene.lightAt(world);  // its placement at t = 0 (and the invertibility check)
+    scene.lights.push_back(light);
+    scene.lights.back() = scene.lightAt(world, scene.lights.size() - 1);  // its placement at t = 0 (and the check)
 }
 
 int nodeLight(const tinygltf::Node& node) {
@@ -230,10 +230,11 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
     for (size_t ai = 0; ai < model.animations.size(); ++ai) scene.animations.push_back(loadAnimation(model, ai, file));
     updateMotionFlags(scene);
 
-    // The first camera and the first light of the loaded scene render (lowest node index); the others
-    // are reported.
+    // The first camera of the loaded scene renders (lowest node index), and the first kMaxLights lights
+    // in node order; the others are reported.
     const std::vector<glm::mat4> world = scene.worldTransforms(0.0);
-    int cameraNode = -1, lightIndex = -1;
+    int cameraNode = -1;
+    scene.lights.clear();
     for (uint32_t n : reachableNodes(scene)) {
         const tinygltf::Node& gn = model.nodes[n];
         if (gn.camera >= 0) {
@@ -247,13 +248,11 @@ Scene buildScene(const tinygltf::Model& model, const json& root, const std::stri
             }
         }
         if (const int li = nodeLight(gn); li >= 0) {
-            if (lightIndex < 0) {
+            if (scene.lights.size() < kMaxLights)
                 loadLight(model, n, li, world, scene, file);
-                lightIndex = li;
-            } else {
+            else
                 warnings.add(fmt::format("nodes[{}].extensions.KHR_lights_punctual", n),
-                             fmt::format("light {} ignored: only one light is rendered (light {})", li, lightIndex));
-            }
+                             fmt::format("light {} dropped: at most {} lights are rendered", li, kMaxLights));
         }
     }
 

@@ -1,5 +1,5 @@
-// The scene model tavs renders: triangle meshes placed by a node hierarchy, one light (spot, directional or
-// point), one camera, a
+// The scene model tavs renders: triangle meshes placed by a node hierarchy, up to kMaxLights lights (any
+// mix of spot, directional and point), one camera, a
 // homogeneous participating medium, and animations that move some nodes. Loaded from glTF 2.0
 // (gltf_loader.h) or built in code (tests, the host API). All quantities are in scene units.
 #pragma once
@@ -136,6 +136,10 @@ struct Light {
     float outerConeAngle = 0.7853981f;
 };
 
+// The most lights a scene renders (each has its own shadow map, volumes and march; the temporal method's
+// per-light work is bounded by it too). The loader warns about, and drops, the lights beyond it.
+constexpr size_t kMaxLights = 8;
+
 struct Medium {
     bool fromFile = false;
     glm::vec3 sigmaA{0.0f};  // absorption per scene unit
@@ -161,7 +165,9 @@ struct Scene {
     std::vector<uint32_t> roots;
     std::vector<Animation> animations;
     Camera camera;
-    Light light;
+    // Every light, in node order; empty = no light (surfaces get ambient only, nothing scatters). A scene
+    // built in code starts with one default light, which applyDefaults places when it is not from a file.
+    std::vector<Light> lights{Light{}};
     Medium medium;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // world AABB of all meshes at t = 0
 
@@ -169,11 +175,12 @@ struct Scene {
     // their own duration), then composed down the hierarchy into world transforms (one per node).
     std::vector<glm::mat4> worldTransforms(double t) const;
     bool hasMotion() const;  // any node is moving
-    // The camera and the light at the node transforms `world` (worldTransforms(t)): attached ones follow
-    // their node (the camera without the node's scale: the view stays rigid), the others are returned as
-    // they are. Throws BadInput naming the node when its world matrix is not invertible.
+    // The camera and light `index` at the node transforms `world` (worldTransforms(t)): attached ones
+    // follow their node (the camera without the node's scale: the view stays rigid), the others are
+    // returned as they are. Throws BadInput naming the node when its world matrix is not invertible.
     Camera cameraAt(const std::vector<glm::mat4>& world) const;
-    Light lightAt(const std::vector<glm::mat4>& world) const;
+    Light lightAt(const std::vector<glm::mat4>& world, size_t index = 0) const;
+    std::vector<Light> lightsAt(const std::vector<glm::mat4>& world) const;
 };
 
 // Instances to draw: (mesh, node) pairs in a stable order; moving ones are flagged.
