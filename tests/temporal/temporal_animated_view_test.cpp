@@ -1,7 +1,8 @@
 // The temporal method under a camera or light that the scene's animation moves and then stops: while it
 // moves every frame is a full frame ("camera changed" / "light changed", from the history key), after it
 // stops the history is used again (reused when nothing else moves, masked with a moving occluder), and
-// every frame equals hybrid within 1e-4 of the peak.
+// every frame equals hybrid within 1e-4 of the peak. SecondLight: a scene with two lights (spot and point)
+// whose second light moves; the first one's view of the scene never changes.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@
 namespace tavs::test {
 namespace {
 
-enum class Moves { Camera, Light };
+enum class Moves { Camera, Light, SecondLight };
 
 struct Case {
     Moves moves;
@@ -35,6 +36,19 @@ scene::Scene sceneFor(const Case& c) {
         s.camera.node = int(node);
         const glm::vec4 a(glm::vec3(s.camera.cameraToWorld[3]), 0.0f), b = a + glm::vec4(-0.8f, 0.2f, -0.3f, 0.0f);
         anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
+    } else if (c.moves == Moves::SecondLight) {
+        scene::Light point;
+        point.type = scene::LightType::Point;
+        point.position = {1.2f, 3.0f, 0.9f};
+        point.color = {0.7f, 0.85f, 1.0f};
+        point.intensity = 8.0f;
+        s.lights.push_back(point);
+        scene::Trs pose;
+        pose.translation = point.position;
+        const uint32_t node = addNode(s, pose);
+        s.lights[1].node = int(node);
+        const glm::vec4 a(point.position, 0.0f), b = a + glm::vec4(-0.7f, -0.2f, -0.4f, 0.0f);
+        anim.channels.push_back(channel(node, scene::Path::Translation, {0.0f, 0.2f, 2.0f}, {a, b, b}));
     } else {
         scene::Trs pose;
         pose.translation = s.lights[0].position;
@@ -51,7 +65,8 @@ scene::Scene sceneFor(const Case& c) {
 }
 
 std::string caseName(const Case& c) {
-    return std::string(c.moves == Moves::Camera ? "Camera" : "Light") + (c.occluderMoves ? "AndOccluder" : "Alone");
+    const char* what = c.moves == Moves::Camera ? "Camera" : c.moves == Moves::Light ? "Light" : "SecondOfTwoLights";
+    return std::string(what) + (c.occluderMoves ? "AndOccluder" : "Alone");
 }
 
 class TemporalAnimatedView : public GpuTest, public ::testing::WithParamInterface<Case> {};
@@ -131,7 +146,8 @@ TEST_F(GpuTest, ExplicitCameraAndLightWinOverTheAnimation) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, TemporalAnimatedView,
                          ::testing::Values(Case{Moves::Camera, false}, Case{Moves::Camera, true},
-                                           Case{Moves::Light, false}, Case{Moves::Light, true}),
+                                           Case{Moves::Light, false}, Case{Moves::Light, true},
+                                           Case{Moves::SecondLight, false}, Case{Moves::SecondLight, true}),
                          [](const ::testing::TestParamInfo<Case>& p) { return caseName(p.param); });
 
 }  // namespace
