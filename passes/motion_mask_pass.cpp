@@ -59,10 +59,11 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     mark.depthFailOp = VK_STENCIL_OP_REPLACE;
     mark.compareOp = VK_COMPARE_OP_ALWAYS;
     mark.compareMask = 0xff;
-    mark.writeMask = 0x1;
-    mark.reference = 1;
+    mark.writeMask = 0x1;  // dynamic: the light's bit (PassFrame::maskBit)
+    mark.reference = 0xff;
     d.stencilFront = mark;
     d.stencilBack = mark;
+    d.dynamicStencilMasks = true;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     d.stencilFormat = stencilFormat;
     d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
@@ -106,6 +107,9 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
+            fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
+            fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);

@@ -1,6 +1,7 @@
 // Motion mask (Lin et al. 2013, Sec. 3): the moving objects and their dilated shadow-volume slabs,
 // rasterised at the pose the history was computed with and at the current pose, depth test off, into a
-// stencil attachment (value 1 = may change). shaders/motion_mask.geom states why the mask is conservative.
+// stencil attachment: the light's bit (PassFrame::maskBit) set where that light's value may change; the
+// mask of several lights is their union, one bit each. shaders/motion_mask.geom states why the mask is conservative.
 // Movers with a mask proxy (frame::GpuMesh::maskProxy: the convex hull of a large mesh, or the bounding
 // box of a very large one) are drawn as the proxy, which contains them.
 #pragma once

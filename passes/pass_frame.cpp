@@ -79,11 +79,24 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
 VkStencilOpState stencilMaskedTest() {
     VkStencilOpState test{};
     test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
-    test.compareOp = VK_COMPARE_OP_EQUAL;
-    test.compareMask = 0x1;
+    test.compareOp = VK_COMPARE_OP_NOT_EQUAL;  // (0 & 0xff) != (stencil & 0xff): some light's bit is set
+    test.compareMask = 0xff;
     test.writeMask = 0;
-    test.reference = 1;
+    test.reference = 0;
     return test;
+}
+
+VkStencilOpState stencilLightTest() {
+    VkStencilOpState test = stencilMaskedTest();
+    test.compareOp = VK_COMPARE_OP_EQUAL;  // (bit & bit) == (stencil & bit), masks set while recording
+    return test;
+}
+
+void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd) {
+    const auto& fn = frame.ctx->fn();
+    fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
+    fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);
+    fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
 }
 
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear) {

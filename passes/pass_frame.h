@@ -34,6 +34,7 @@ struct PassFrame {
     const frame::LightState* light = nullptr;
     // Appended to the names of the passes this light has to itself ("[light 1]"); empty in a one-light scene.
     std::string lightTag;
+    uint32_t maskBit = 1;  // this light's bit in the motion mask's stencil (light i: 1 << i)
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
@@ -67,8 +68,13 @@ void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
                        const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
 
-// Stencil state that passes where bit 0 of the stencil is set (the motion mask), writing nothing.
+// The motion mask holds one stencil bit per light (PassFrame::maskBit): set where that light's value may
+// change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),
+// writing nothing. stencilLightTest is the state of pipelines that test one light's bit, with dynamic
+// masks (GraphicsPipelineDesc::dynamicStencilMasks) that setStencilLightTest sets for `frame`'s light.
 VkStencilOpState stencilMaskedTest();
+VkStencilOpState stencilLightTest();
+void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd);
 
 // Attaches the motion mask (`view`, of `format`) to `ri` for a stencil test that reads it: `attachment`
 // (which must outlive the rendering) becomes its stencil attachment, and its depth one too where the

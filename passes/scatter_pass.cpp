@@ -30,7 +30,8 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool wi
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
     // pixels never run it.
     d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilMaskedTest();
+    d.stencilFront = d.stencilBack = stencilLightTest();  // this light's bit of the mask
+    d.dynamicStencilMasks = true;
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     for (uint32_t march : marches) {
@@ -89,6 +90,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+            if (masked) setStencilLightTest(frame, cmd);
             VkSampler nearest = frame.samplers->nearestClamp.handle();
             // Without volumes the shader never reads the volume bindings; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;

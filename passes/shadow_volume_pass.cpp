@@ -51,7 +51,8 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     // fragments of unmasked pixels never run it.
     d.name = "shadow_volumes_masked";
     d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilMaskedTest();
+    d.stencilFront = d.stencilBack = stencilLightTest();  // this light's bit of the mask
+    d.dynamicStencilMasks = true;
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     maskedPipeline_ = vk::Pipeline(ctx, d);
@@ -94,6 +95,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+            if (masked) setStencilLightTest(frame, cmd);
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())

@@ -93,6 +93,63 @@ TEST_F(GpuTest, TemporalEqualsHybridWithSeveralLightsAndAMovingOccluder) {
     expectTemporalEqualsHybrid(s, "ThreeLights");
 }
 
+// Two spot lights, one mover above the camera's view inside light 0's cone only: its shadow from light 0
+// falls into view, light 1 neither sees it nor sees it move. Masked frames march light 0 alone (light 1
+// re-marches nothing and keeps its history), and every frame equals hybrid.
+TEST_F(GpuTest, ALightThatDoesNotSeeTheMoverReMarchesNothing) {
+    scene::Scene s;
+    addMesh(s, roomMesh({-3, 0, -3}, {3, 4, 3}));
+    const uint32_t box = addMovingMesh(
+        s, boxMesh("mover", {-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f}, {0.6f, 0.5f, 0.4f}), {0.0f, 3.0f, 0.0f});
+    scene::Animation anim;
+    anim.channels.push_back(channel(box, scene::Path::Translation, {0.0f, 0.5f, 1.0f},
+                                    {{-0.3f, 3.0f, 0.0f, 0}, {0.3f, 3.0f, 0.0f, 0}, {-0.3f, 3.0f, 0.0f, 0}}));
+    anim.duration = 1.0f;
+    s.animations.push_back(anim);
+    scene::updateMotionFlags(s);
+    s.camera.cameraToWorld = lookAtCameraToWorld({0.0f, 2.0f, 2.8f}, {0.0f, 0.0f, 0.5f});
+    s.camera.yfov = 0.8f;
+    s.camera.znear = 0.05f;
+    s.camera.zfar = 30.0f;
+    scene::Light above;
+    above.position = {0.0f, 3.9f, 0.0f};
+    above.direction = {0.0f, -1.0f, 0.0f};
+    above.innerConeAngle = 0.5f;
+    above.outerConeAngle = 0.7f;
+    above.intensity = 20.0f;
+    scene::Light corner = above;
+    corner.position = {2.5f, 3.9f, 2.5f};
+    corner.innerConeAngle = 0.2f;
+    corner.outerConeAngle = 0.3f;
+    corner.intensity = 15.0f;
+    s.lights = {above, corner};
+    s.medium.sigmaA = glm::vec3(0.02f);
+    s.medium.sigmaS = glm::vec3(0.08f);
+    finishScene(s);
+    const int frames = 8;
+    const Sequence hybrid = renderSequence(s, frame::ScatterMethod::Hybrid, frames, 64, 24, 512);
+    const Sequence temporal = renderSequence(s, frame::ScatterMethod::Temporal, frames, 64, 24, 512);
+    size_t masked = 0;
+    for (int k = 0; k < frames; ++k) {
+        const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+        ASSERT_GT(d.peak, 0.0f);
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+        // The mover's shadow really changes the image.
+        if (k > 0)
+            EXPECT_GT(diffAgainst(hybrid.scatter[size_t(k)], hybrid.scatter[size_t(k - 1)]).worst, 1e-3f * d.peak);
+        if (temporal.decisions[size_t(k)].mode != render::TemporalMode::Masked) continue;
+        ++masked;
+        const auto& plan = temporal.plans[size_t(k)];
+        auto ran = [&](const std::string& name) { return std::find(plan.begin(), plan.end(), name) != plan.end(); };
+        EXPECT_TRUE(ran("scatter_masked[light 0]")) << "frame " << k;
+        EXPECT_TRUE(ran("motion_mask[light 0]")) << "frame " << k;
+        EXPECT_FALSE(ran("scatter_masked[light 1]")) << "frame " << k;
+        EXPECT_FALSE(ran("shadow_volumes[light 1]")) << "frame " << k;
+        EXPECT_FALSE(ran("motion_mask[light 1]")) << "frame " << k;
+    }
+    EXPECT_EQ(masked, size_t(frames - 1)) << "every frame after the first is masked";
+}
+
 class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
 
 TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {

@@ -2,6 +2,7 @@
 // and keeps each frame's scatter, mask, surface and distance AOVs and the temporal decision. Shared by
 // the temporal tests.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "render/renderer.h"
@@ -14,6 +15,7 @@ namespace tavs::test {
 struct Sequence {
     std::vector<std::vector<float>> scatter, mask, surface, distance;
     std::vector<render::TemporalDecision> decisions;
+    std::vector<std::vector<std::string>> plans;  // the passes each frame ran
 };
 
 inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size,
@@ -38,6 +40,8 @@ inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod m
         out.surface.push_back(renderer.readAov(render::Aov::Surface, uint64_t(k)));
         out.distance.push_back(renderer.readAov(render::Aov::Depth, uint64_t(k)));
         out.decisions.push_back(renderer.lastTemporal());
+        out.plans.emplace_back();
+        for (const auto& p : renderer.lastPlan().passes) out.plans.back().push_back(p.name);
     }
     return out;
 }

@@ -293,6 +293,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         lf.uniformOffset = uniformStride_ * i;
         lf.light = &lights_[i];
         if (n > 1) lf.lightTag = "[light " + std::to_string(i) + "]";
+        lf.maskBit = 1u << i;
         plan.lightFrames.push_back(std::move(lf));
     }
     return plan;
@@ -467,7 +468,7 @@ std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {
     if (aov == Aov::Mask) {
         const uint8_t* bytes = static_cast<const uint8_t*>(target->physical().mapped);
         for (size_t i = 0; i < n; ++i) {
-            out[4 * i + 0] = out[4 * i + 1] = out[4 * i + 2] = (bytes[i] & 1u) ? 1.0f : 0.0f;
+            out[4 * i + 0] = out[4 * i + 1] = out[4 * i + 2] = bytes[i] != 0 ? 1.0f : 0.0f;
             out[4 * i + 3] = 1.0f;
         }
     } else if (aov == Aov::Depth) {

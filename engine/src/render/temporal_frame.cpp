@@ -67,25 +67,34 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     const auto& items = in.gpuScene->items();
     const auto& world = *in.world;
     if (historyWorld_.size() != world.size()) historyWorld_ = world;
-    // The movers this frame must mask: those whose transform differs from the history's and that can
-    // change the image at either pose (in the camera's view, or where they can cast). A mover that kept
-    // its pose, or moved where neither the camera nor the light sees it, left its part of the history
-    // exact, so it is neither drawn into the mask nor a reason to march.
+    // The movers this frame must mask, per light: those whose transform differs from the history's and
+    // that can change that light's image at either pose (in the camera's view, or where they can cast
+    // for that light). A mover that kept its pose, or moved where neither the camera nor the light sees
+    // it, left that light's history exact, so it is neither drawn into the light's mask nor a reason for
+    // it to march: a light none of whose movers changed re-marches nothing.
     const glm::mat4 cameraClip = in.camera->proj * in.camera->view;
     movers_.clear();
+    lightMovers_.assign(lights.size(), {});
     for (uint32_t i = 0; i < items.size(); ++i) {
         const auto& mesh = in.scene->meshes[items[i].mesh];
         const uint32_t node = items[i].node;
         if (!items[i].moving || mesh.indices.empty() || historyWorld_[node] == world[node]) continue;
-        bool seen = false;
+        bool inView = false;
+        std::vector<bool> casts(lights.size(), false);
         const glm::mat4* poses[] = {&historyWorld_[node], &world[node]};
         for (const glm::mat4* pose : poses) {
             glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
             frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
-            seen = seen || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
-            for (const frame::LightState& light : lights)
-                seen = seen || (light.present && frame::boxMayCast(light, mn, mx));
+            inView = inView || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
+            for (size_t l = 0; l < lights.size(); ++l)
+                casts[l] = casts[l] || (lights[l].present && frame::boxMayCast(lights[l], mn, mx));
         }
+        bool seen = false;
+        for (size_t l = 0; l < lights.size(); ++l)
+            if (lights[l].present && (inView || casts[l])) {
+                lightMovers_[l].push_back(i);
+                seen = true;
+            }
         if (seen) movers_.push_back(i);
     }
     const bool moved = !movers_.empty();
@@ -141,10 +150,12 @@ bool TemporalFrame::cameraNearMovers() const {
 
 graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
                                           graph::ImageHandle stencil, bool keepDepth) {
+    // Each light's movers into its own bit: the first drawn clears the stencil, the others add their bits.
     bool first = true;
-    for (const passes::SurfaceLight& l : lights) {
-        if (!l.frame.light->present) continue;
-        stencil = passes_.motionMask.add(g, l.frame, stencil, movers_, {&historyWorld_, in_.world}, keepDepth, !first);
+    for (size_t i = 0; i < lights.size(); ++i) {
+        if (lightMovers_[i].empty()) continue;
+        stencil = passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world},
+                                         keepDepth, !first);
         first = false;
     }
     return stencil;
@@ -172,10 +183,12 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     in.target = g.usePersistent(*scatterHistory_[index]);
     if (decision_.mode == TemporalMode::Reused) return in.target;
     if (decision_.mode == TemporalMode::Masked) {
-        // One mask for every light: drawn by the first light that needs it, read by the others.
+        // No mover changed what this light sees: its history is this frame's.
+        if (lightMovers_[index].empty()) return in.target;
+        // One mask image for every light (a bit each): drawn by the first light that needs it.
         if (!surfaceMask_.valid()) surfaceMask_ = addMask(g, lights, g.usePersistent(motionMask_), false);
         in.mask = surfaceMask_;
-        // Every light marches the same pixels: the first masked march counts them.
+        // The first masked march counts its pixels (the coverage the mask decisions look at).
         if (!coverageCounted_) in.coverage = &coverage_;
         coverageCounted_ = true;
     }

@@ -5,9 +5,10 @@
 // about the frame comes in through TemporalInputs.
 //
 // Several lights: each light keeps its own scatter history (the scatter AOV is their sum, so one light's
-// part cannot be re-marched inside a summed image). One decision and one mask serve all of them: the
-// mask is the union of every light's mask (the movers and their slabs from each light), which contains
-// every pixel any light's value can change in, so each history outside it is exact.
+// part cannot be re-marched inside a summed image). One decision serves all of them, and one stencil
+// image holds every light's mask, a bit each (the movers that changed where the camera or that light
+// sees them, with their slabs from that light): each light re-marches only its bit's pixels, a light
+// whose movers did not change re-marches nothing, and the surface pass redraws the union.
 //
 //   where the mask is decided:     decide() -> TemporalState::decide (temporal_state.*)
 //   where the history is swapped:  finishFrame()
@@ -133,8 +134,9 @@ private:
     TemporalInputs in_;
     TemporalDecision decision_;
     HistoryKey key_;
-    std::vector<uint32_t> movers_;    // movers that changed this frame where the camera or the light sees them
-    bool active_ = false;             // decide() ran: finishFrame() commits
+    std::vector<uint32_t> movers_;  // movers that changed this frame where the camera or a light sees them
+    std::vector<std::vector<uint32_t>> lightMovers_;  // per light: those where the camera or that light sees them
+    bool active_ = false;                             // decide() ran: finishFrame() commits
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
 };

@@ -112,7 +112,9 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
         cb.pAttachments = blend.data();
         std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
         if (desc.depthBias) dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
-        if (desc.dynamicStencilReference) dyn.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
+        if (desc.dynamicStencilMasks)
+            dyn.insert(dyn.end(), {VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK, VK_DYNAMIC_STATE_STENCIL_WRITE_MASK,
+                                   VK_DYNAMIC_STATE_STENCIL_REFERENCE});
         VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
         dy.dynamicStateCount = uint32_t(dyn.size());
         dy.pDynamicStates = dyn.data();

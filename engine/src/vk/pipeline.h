@@ -39,7 +39,7 @@ struct GraphicsPipelineDesc {
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
     bool stencilTest = false;
     VkStencilOpState stencilFront{}, stencilBack{};
-    bool dynamicStencilReference = false;
+    bool dynamicStencilMasks = false;  // stencil compare mask, write mask and reference set while recording
     std::vector<VkFormat> colorFormats;
     std::vector<VkPipelineColorBlendAttachmentState> blend;  // per colour attachment; empty = no blending, write RGBA
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
