@@ -103,10 +103,11 @@ scene::Scene loadSceneWithOverrides(const SceneOptions& o, const char* tool) {
         std::fprintf(stderr, "%s: warning: %s\n", tool, scene::formatWarning(s.sourcePath, w).c_str());
     scene::applyDefaults(s);
     if (o.light) {
+        if (s.lights.empty()) throwBadInput("--light: the scene has no light");
         if (*o.light < 0 || size_t(*o.light) >= s.lights.size())
             throwBadInput("--light: the scene has " + std::to_string(s.lights.size()) +
                           (s.lights.size() == 1 ? " light" : " lights") + " (0-based: 0.." +
-                          std::to_string(int(s.lights.size()) - 1) + "), not " + std::to_string(*o.light));
+                          std::to_string(s.lights.size() - 1) + "), not " + std::to_string(*o.light));
         s.lights = {s.lights[size_t(*o.light)]};
     }
     if (!o.sigmaA.empty()) s.medium.sigmaA = parseRgb(o.sigmaA, "--sigma-a");

@@ -197,22 +197,7 @@ void Renderer::resize(uint32_t width, uint32_t height) {
         for (auto& b : slot) b.reset();
 }
 
-Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequest& request) {
-    const uint32_t w = settings_.width, h = settings_.height;
-    FramePlan plan;
-    plan.host = request.host;
-    const HostFrame* host = request.host;
-    if (host) {
-        if (!host->world || host->world->size() < gpuScene_->items().size())
-            throwBadInput("host frame: missing instance transforms");
-        world_ = *host->world;
-        camera_ = host->camera;
-        lightBounds_.growToContain(scene_, gpuScene_->items(), world_);
-    } else {
-        // The camera and the light follow their nodes like the meshes, at the same time.
-        world_ = scene_.worldTransforms(request.time);
-        camera_ = frame::cameraState(scene_.cameraAt(world_), float(w) / float(h));
-    }
+void Renderer::prepareLights(const HostFrame* host, float rayReach) {
     std::vector<scene::Light> sceneLights = host ? std::vector<scene::Light>{host->light} : scene_.lightsAt(world_);
     if (sceneLights.size() > scene::kMaxLights)
         throwBadInput("a scene may hold at most " + std::to_string(scene::kMaxLights) + " lights, not " +
@@ -222,7 +207,6 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         sceneLights.emplace_back();
         sceneLights[0].intensity = 0.0f;
     }
-    const float rayReach = lightBounds_.reach() + camera_.zfar;
     const size_t n = sceneLights.size();
     lights_.assign(n, {});
     casters_.assign(n, {});
@@ -239,6 +223,27 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         casters_[i] = frame::analyzeCasters(scene_, gpuScene_->items(), world_, light, camera_.position, rayReach);
         scatterActive_ = scatterActive_ || lightScatters(uint32_t(i));
     }
+}
+
+Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequest& request) {
+    const uint32_t w = settings_.width, h = settings_.height;
+    FramePlan plan;
+    plan.host = request.host;
+    const HostFrame* host = request.host;
+    if (host) {
+        if (!host->world || host->world->size() < gpuScene_->items().size())
+            throwBadInput("host frame: missing instance transforms");
+        world_ = *host->world;
+        camera_ = host->camera;
+        lightBounds_.growToContain(scene_, gpuScene_->items(), world_);
+    } else {
+        // The camera and the light follow their nodes like the meshes, at the same time.
+        world_ = scene_.worldTransforms(request.time);
+        camera_ = frame::cameraState(scene_.cameraAt(world_), float(w) / float(h));
+    }
+    const float rayReach = lightBounds_.reach() + camera_.zfar;
+    prepareLights(host, rayReach);
+    const size_t n = lights_.size();
     plan.hybrid = settings_.method != frame::ScatterMethod::Full;  // temporal marches like hybrid
     plan.temporal = scatterActive_ && settings_.method == frame::ScatterMethod::Temporal;
     // The tool path's temporal method keeps the surface images too and redraws only masked pixels.

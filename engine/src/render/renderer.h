@@ -144,6 +144,9 @@ private:
         std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
     };
     FramePlan prepareFrame(uint64_t frameNumber, const FrameRequest& request);
+    // This frame's lights (the host's one, or the scene's at this frame's transforms; one absent light when
+    // there is none): their states, shadow projections, casters, and whether anything scatters.
+    void prepareLights(const HostFrame* host, float rayReach);
     // Every light's shadow map (with its frame), in light order.
     std::vector<passes::SurfaceLight> addShadowMaps(graph::FrameGraph& g, const FramePlan& plan);
     passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const FramePlan& plan,
