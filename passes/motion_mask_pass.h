@@ -1,6 +1,7 @@
 // Motion mask (Lin et al. 2013, Sec. 3): the moving objects and their dilated shadow-volume slabs,
 // rasterised at the pose the history was computed with and at the current pose, depth test off, into a
-// stencil attachment (value 1 = may change). shaders/motion_mask.geom states why the mask is conservative.
+// stencil attachment: the light's bit (PassFrame::maskBit) set where that light's value may change; the
+// mask of several lights is their union, one bit each. shaders/motion_mask.geom states why the mask is conservative.
 // Movers with a mask proxy (frame::GpuMesh::maskProxy: the convex hull of a large mesh, or the bounding
 // box of a very large one) are drawn as the proxy, which contains them.
 #pragma once
@@ -18,10 +19,12 @@ public:
     MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat);
     // movers: draw-item indices; poses: the node transforms of each pose to rasterise (e.g. history, now).
     // keepDepth: the stencil is that of the camera's persistent depth/stencil image (the masked surface
-    // pass), whose depth aspect is kept; otherwise the image holds only the mask.
+    // pass), whose depth aspect is kept; otherwise the image holds only the mask. accumulate: the stencil
+    // already holds another light's mask and this light's is added to it (the mask of several lights is
+    // their union); otherwise it is cleared first.
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                            const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
-                           bool keepDepth = false) const;
+                           bool keepDepth = false, bool accumulate = false) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:

@@ -31,7 +31,8 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool wi
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
     // pixels never run it.
     d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilMaskedTest();
+    d.stencilFront = d.stencilBack = stencilLightTest();  // this light's bit of the mask
+    d.dynamicStencilMasks = true;
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     for (uint32_t march : marches) {
@@ -56,7 +57,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                        : masked                                ? "scatter_masked"
                                                                : "scatter_hybrid";
     const auto& data = graph.addPass<Data>(
-        name,
+        frame.passName(name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
             d.shadowMap = b.read(in.shadowMap, graph::Access::FragmentSampled);
@@ -68,7 +69,8 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (pyramid) d.pyramid = b.read(in.pyramid, graph::Access::FragmentSampled);
             if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             graph::ImageHandle target =
-                in.target.valid() ? in.target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height});
+                in.target.valid() ? in.target
+                                  : b.createImage(frame.passName("scatter"), {kHdrFormat, frame.width, frame.height});
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
@@ -92,13 +94,14 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+            if (masked) setStencilLightTest(frame, cmd);
             VkSampler nearest = frame.samplers->nearestClamp.handle();
             // Without volumes the shader never reads the volume bindings; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;
             VkImageView countView = volumes ? pc.image(d.count).view : pc.image(d.distance).view;
             VkImageView pyramidView = pyramid ? pc.image(d.pyramid).view : pc.image(d.distance).view;
             vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, 0, sizeof(gpu::FrameUniforms))
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
                 .sampled(gpu::kBindingVolumeBounds, boundsView, nearest)

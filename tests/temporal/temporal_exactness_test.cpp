@@ -75,6 +75,81 @@ void expectTemporalEqualsHybrid(const scene::Scene& scene, const std::string& na
     ::testing::Test::RecordProperty("mask_over_estimate", std::to_string(over));
 }
 
+// Several lights (two spots and a point light), only an occluder moves: every light keeps its own history
+// and re-marches the union of the lights' masks; every frame equals hybrid, surface and distance exactly.
+TEST_F(GpuTest, TemporalEqualsHybridWithSeveralLightsAndAMovingOccluder) {
+    scene::Scene s = temporalScene(Motion::Translation);
+    scene::Light point;
+    point.type = scene::LightType::Point;
+    point.position = {1.2f, 3.0f, 0.9f};
+    point.color = {0.7f, 0.85f, 1.0f};
+    point.intensity = 8.0f;
+    scene::Light spot = s.lights[0];
+    spot.position = {1.5f, 3.8f, -1.2f};
+    spot.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, 0.3f));
+    spot.color = {1.0f, 0.7f, 0.5f};
+    s.lights.push_back(point);
+    s.lights.push_back(spot);
+    expectTemporalEqualsHybrid(s, "ThreeLights");
+}
+
+// Two spot lights, one mover above the camera's view inside light 0's cone only: its shadow from light 0
+// falls into view, light 1 neither sees it nor sees it move. Masked frames march light 0 alone (light 1
+// re-marches nothing and keeps its history), and every frame equals hybrid.
+TEST_F(GpuTest, ALightThatDoesNotSeeTheMoverReMarchesNothing) {
+    scene::Scene s;
+    addMesh(s, roomMesh({-3, 0, -3}, {3, 4, 3}));
+    const uint32_t box = addMovingMesh(
+        s, boxMesh("mover", {-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f}, {0.6f, 0.5f, 0.4f}), {0.0f, 3.0f, 0.0f});
+    scene::Animation anim;
+    anim.channels.push_back(channel(box, scene::Path::Translation, {0.0f, 0.5f, 1.0f},
+                                    {{-0.3f, 3.0f, 0.0f, 0}, {0.3f, 3.0f, 0.0f, 0}, {-0.3f, 3.0f, 0.0f, 0}}));
+    anim.duration = 1.0f;
+    s.animations.push_back(anim);
+    scene::updateMotionFlags(s);
+    s.camera.cameraToWorld = lookAtCameraToWorld({0.0f, 2.0f, 2.8f}, {0.0f, 0.0f, 0.5f});
+    s.camera.yfov = 0.8f;
+    s.camera.znear = 0.05f;
+    s.camera.zfar = 30.0f;
+    scene::Light above;
+    above.position = {0.0f, 3.9f, 0.0f};
+    above.direction = {0.0f, -1.0f, 0.0f};
+    above.innerConeAngle = 0.5f;
+    above.outerConeAngle = 0.7f;
+    above.intensity = 20.0f;
+    scene::Light corner = above;
+    corner.position = {2.5f, 3.9f, 2.5f};
+    corner.innerConeAngle = 0.2f;
+    corner.outerConeAngle = 0.3f;
+    corner.intensity = 15.0f;
+    s.lights = {above, corner};
+    s.medium.sigmaA = glm::vec3(0.02f);
+    s.medium.sigmaS = glm::vec3(0.08f);
+    finishScene(s);
+    const int frames = 8;
+    const Sequence hybrid = renderSequence(s, frame::ScatterMethod::Hybrid, frames, 64, 24, 512);
+    const Sequence temporal = renderSequence(s, frame::ScatterMethod::Temporal, frames, 64, 24, 512);
+    size_t masked = 0;
+    for (int k = 0; k < frames; ++k) {
+        const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+        ASSERT_GT(d.peak, 0.0f);
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+        // The mover's shadow really changes the image.
+        if (k > 0)
+            EXPECT_GT(diffAgainst(hybrid.scatter[size_t(k)], hybrid.scatter[size_t(k - 1)]).worst, 1e-3f * d.peak);
+        if (temporal.decisions[size_t(k)].mode != render::TemporalMode::Masked) continue;
+        ++masked;
+        const auto& plan = temporal.plans[size_t(k)];
+        auto ran = [&](const std::string& name) { return std::find(plan.begin(), plan.end(), name) != plan.end(); };
+        EXPECT_TRUE(ran("scatter_masked[light 0]")) << "frame " << k;
+        EXPECT_TRUE(ran("motion_mask[light 0]")) << "frame " << k;
+        EXPECT_FALSE(ran("scatter_masked[light 1]")) << "frame " << k;
+        EXPECT_FALSE(ran("shadow_volumes[light 1]")) << "frame " << k;
+        EXPECT_FALSE(ran("motion_mask[light 1]")) << "frame " << k;
+    }
+    EXPECT_EQ(masked, size_t(frames - 1)) << "every frame after the first is masked";
+}
+
 class TemporalExactness : public GpuTest, public ::testing::WithParamInterface<Motion> {};
 
 TEST_P(TemporalExactness, EqualsHybridEveryFrameWithRefreshZero) {
@@ -88,9 +163,9 @@ class TemporalPointLight : public GpuTest, public ::testing::WithParamInterface<
 
 TEST_P(TemporalPointLight, EqualsHybridEveryFrameWithRefreshZero) {
     scene::Scene scene = temporalScene(GetParam());
-    scene.light.type = scene::LightType::Point;
-    scene.light.position = {-0.3f, 3.6f, -0.2f};
-    scene.light.intensity = 12.0f;
+    scene.lights[0].type = scene::LightType::Point;
+    scene.lights[0].position = {-0.3f, 3.6f, -0.2f};
+    scene.lights[0].intensity = 12.0f;
     expectTemporalEqualsHybrid(scene, std::string("point/") + motionName(GetParam()));
 }
 
@@ -120,8 +195,9 @@ TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {
 // floor pixel just outside a moving shadow is masked only if the slabs are wide enough for the kernel.
 TEST(TemporalSurfacePcf, WideKernelsStayExact) {
     scene::Scene scene = temporalScene(Motion::Translation);
-    scene.camera.cameraToWorld = lookAtCameraToWorld(scene.light.position + glm::vec3(0.05f, -0.05f, 0.0f),
-                                                     scene.light.position + scene.light.direction, {0.0f, 0.0f, -1.0f});
+    scene.camera.cameraToWorld =
+        lookAtCameraToWorld(scene.lights[0].position + glm::vec3(0.05f, -0.05f, 0.0f),
+                            scene.lights[0].position + scene.lights[0].direction, {0.0f, 0.0f, -1.0f});
     for (int pcf : {0, 3}) {
         const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, 12, 64, 16, 256, pcf);
         const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, 12, 64, 16, 256, pcf);
