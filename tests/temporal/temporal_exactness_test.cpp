@@ -135,8 +135,9 @@ TEST_F(GpuTest, ALightThatDoesNotSeeTheMoverReMarchesNothing) {
         ASSERT_GT(d.peak, 0.0f);
         EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
         // The mover's shadow really changes the image.
-        if (k > 0)
+        if (k > 0) {
             EXPECT_GT(diffAgainst(hybrid.scatter[size_t(k)], hybrid.scatter[size_t(k - 1)]).worst, 1e-3f * d.peak);
+        }
         if (temporal.decisions[size_t(k)].mode != render::TemporalMode::Masked) continue;
         ++masked;
         const auto& plan = temporal.plans[size_t(k)];
