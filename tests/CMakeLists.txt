@@ -133,11 +133,14 @@ if(TARGET tavs-render)
   add_dependencies(tavs_hardening_tests tavs-render)
 endif()
 target_compile_definitions(tavs_hardening_tests PRIVATE TAVS_FAULT_LAYER_DIR="${TAVS_FAULT_LAYER_DIR}")
-if(TARGET tavs-bench-soak)  # the bounded soak: 300 frames per configuration, memory flat after warm-up
-  add_test(NAME hardening.SoakMemoryIsFlat
-    COMMAND tavs-bench-soak --frames 300 --report-every 100 --warmup 100 --size 64x48 --max-rss-growth-mb 2)
-  set_tests_properties(hardening.SoakMemoryIsFlat PROPERTIES TIMEOUT 600 COST 1000
-    ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;LP_NUM_THREADS=2;TAVS_VALIDATION=0")
+if(TARGET tavs-bench-soak)  # the bounded soak: 300 frames, memory flat after warm-up, one process per configuration
+  foreach(config full hybrid temporal host)
+    add_test(NAME hardening.SoakMemoryIsFlat/${config}
+      COMMAND tavs-bench-soak --only ${config} --frames 300 --report-every 100 --warmup 100 --size 64x48
+              --max-growth-mb 2)
+    set_tests_properties(hardening.SoakMemoryIsFlat/${config} PROPERTIES TIMEOUT 600 COST 1000
+      ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;LP_NUM_THREADS=2;TAVS_VALIDATION=0")
+  endforeach()
 endif()
 add_subdirectory(package)
 

@@ -1,12 +1,15 @@
 // tavs-bench-soak: renders thousands of frames of the default scene (its animated object moves every
 // frame) with each method on the tool path (Renderer on tavs's own device) and with the temporal method
-// on the host API path (the example host), and reports the process's resident memory and the Vulkan
-// device memory tavs holds at intervals. Device memory is counted by an interposer on the device's
-// vkAllocateMemory / vkFreeMemory (the same hook a host or a test can use). After --warmup frames, each
-// configuration's device memory must not grow and its RSS must not grow by more than
-// --max-rss-growth-mb: otherwise the tool exits 1. The heap in use (malloc's own count, every arena) is
-// printed beside RSS: RSS that rises while the heap in use does not is the allocator's free lists and
-// arenas settling, not memory held. Prints markdown. docs/hardening.md has a long run.
+// on the host API path (the example host), and reports at intervals the process's resident memory, the
+// peak of the heap in use (malloc's own count over every arena, mmapped blocks included) and the Vulkan
+// device memory tavs holds, counted by an interposer on the device's vkAllocateMemory / vkFreeMemory (the
+// same hook a host or a test can use). After --warmup frames, each configuration's Vulkan memory must not
+// grow and its heap peak over the last interval must not exceed that over the first interval by more
+// than --max-growth-mb: otherwise the tool exits 1. RSS is printed but not bounded: it also counts pages
+// of memory allocated long before that a later frame touches for the first time (on lavapipe device
+// memory is host memory) and the allocator's free lists, so it can rise while the heap and the Vulkan
+// memory stay put. Prints markdown. docs/hardening.md has a long run.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -86,14 +89,18 @@ struct Options {
     int reportEvery = 1000;
     int warmup = 100;
     uint32_t width = 256, height = 256;
-    double maxRssGrowthMb = 2.0;
+    double maxGrowthMb = 2.0;
     std::string scene = TAVS_DEFAULT_SCENE;
     std::string only;  // one configuration by name (empty: all)
 };
 
 struct Summary {
     std::string name;
-    double rssAtWarmup = 0, rssEnd = 0, heapAtWarmup = 0, heapEnd = 0, deviceAtWarmup = 0, deviceEnd = 0;
+    double rssAtWarmup = 0, rssEnd = 0, deviceAtWarmup = 0, deviceEnd = 0;
+    // The heap's peak over the first report interval after warm-up and over the last one. A frame's heap
+    // moves by a megabyte or two with what its command buffers hold (lavapipe records commands into
+    // malloc'd memory), so single samples jitter; the peak of an interval only rises if memory is kept.
+    double heapPeakFirst = 0, heapPeakLast = 0;
 };
 
 // Runs `frame(k)` for every frame, printing a row every reportEvery frames; returns the summary.
@@ -101,23 +108,30 @@ template <class Frame>
 Summary soak(const std::string& name, const Options& o, Frame&& frame) {
     Summary s{name};
     const auto start = std::chrono::steady_clock::now();
+    double heapPeak = 0;
     for (int k = 0; k < o.frames; ++k) {
         frame(k);
         const int done = k + 1;
+        heapPeak = std::max(heapPeak, heapMb());
         if (done == o.warmup) {
             s.rssAtWarmup = rssMb();
-            s.heapAtWarmup = heapMb();
             s.deviceAtWarmup = deviceMb();
+            heapPeak = 0;
         }
-        if (done % o.reportEvery == 0 || done == o.frames) {
+        const bool report = done % o.reportEvery == 0 || done == o.frames;
+        if (report) {
             const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::printf("| %s | %d | %.1f | %.1f | %.1f | %.0f |\n", name.c_str(), done, rssMb(), heapMb(), deviceMb(),
+            std::printf("| %s | %d | %.1f | %.1f | %.1f | %.0f |\n", name.c_str(), done, rssMb(), heapPeak, deviceMb(),
                         sec);
             std::fflush(stdout);
         }
+        if (report && done > o.warmup) {
+            if (s.heapPeakFirst == 0) s.heapPeakFirst = heapPeak;
+            s.heapPeakLast = heapPeak;
+            heapPeak = 0;
+        }
     }
     s.rssEnd = rssMb();
-    s.heapEnd = heapMb();
     s.deviceEnd = deviceMb();
     return s;
 }
@@ -185,8 +199,8 @@ bool parse(int argc, char** argv, Options& o) {
             o.reportEvery = std::atoi(v);
         else if (a == "--warmup")
             o.warmup = std::atoi(v);
-        else if (a == "--max-rss-growth-mb")
-            o.maxRssGrowthMb = std::atof(v);
+        else if (a == "--max-growth-mb")
+            o.maxGrowthMb = std::atof(v);
         else if (a == "--scene")
             o.scene = v;
         else if (a == "--only") {
@@ -205,8 +219,10 @@ bool parse(int argc, char** argv, Options& o) {
             return false;
         }
     }
-    if (o.frames < 1 || o.reportEvery < 1 || o.warmup < 1 || o.warmup >= o.frames) {
-        std::fprintf(stderr, "tavs-bench-soak: need frames >= 1, report-every >= 1 and 1 <= warmup < frames\n");
+    if (o.reportEvery < 1 || o.warmup < 1 || o.frames < o.warmup + 2 * o.reportEvery) {
+        std::fprintf(stderr,
+                     "tavs-bench-soak: need report-every >= 1, warmup >= 1 and frames >= warmup + 2 report-every "
+                     "(the first and the last interval after warm-up are compared)\n");
         return false;
     }
     return true;
@@ -219,7 +235,7 @@ int main(int argc, char** argv) {
     if (!parse(argc, argv, o)) {
         std::fprintf(stderr,
                      "usage: tavs-bench-soak [--frames N=10000] [--report-every N=1000] [--warmup N=100] "
-                     "[--size WxH=256x256] [--max-rss-growth-mb MB=2] [--scene FILE] "
+                     "[--size WxH=256x256] [--max-growth-mb MB=2] [--scene FILE] "
                      "[--only full|hybrid|temporal|host]\n");
         return 2;
     }
@@ -236,19 +252,19 @@ int main(int argc, char** argv) {
         int failures = 0;
         std::printf("\nafter %d warm-up frames, to frame %d:\n", o.warmup, o.frames);
         for (const Summary& s : all) {
-            const double rss = s.rssEnd - s.rssAtWarmup, dev = s.deviceEnd - s.deviceAtWarmup;
-            const bool ok = rss <= o.maxRssGrowthMb && dev <= 0.0;
+            const double heap = s.heapPeakLast - s.heapPeakFirst, dev = s.deviceEnd - s.deviceAtWarmup;
+            const bool ok = heap <= o.maxGrowthMb && dev <= 0.0;
             std::printf(
-                "  %-14s RSS %.1f -> %.1f MB (%+.2f), heap in use %.1f -> %.1f MB (%+.2f), Vulkan memory %.1f -> %.1f "
-                "MB "
+                "  %-14s heap peak %.1f -> %.1f MB (%+.2f), Vulkan memory %.1f -> %.1f MB (%+.2f), RSS %.1f -> %.1f MB "
                 "(%+.2f)%s\n",
-                s.name.c_str(), s.rssAtWarmup, s.rssEnd, rss, s.heapAtWarmup, s.heapEnd, s.heapEnd - s.heapAtWarmup,
-                s.deviceAtWarmup, s.deviceEnd, dev, ok ? "" : "  GROWS");
+                s.name.c_str(), s.heapPeakFirst, s.heapPeakLast, heap, s.deviceAtWarmup, s.deviceEnd, dev,
+                s.rssAtWarmup, s.rssEnd, s.rssEnd - s.rssAtWarmup, ok ? "" : "  GROWS");
             failures += ok ? 0 : 1;
         }
         if (failures) {
-            std::fprintf(stderr, "tavs-bench-soak: memory grew after warm-up (bound: RSS +%.1f MB, Vulkan memory +0)\n",
-                         o.maxRssGrowthMb);
+            std::fprintf(stderr,
+                         "tavs-bench-soak: memory grew after warm-up (bound: heap peak +%.1f MB, Vulkan memory +0)\n",
+                         o.maxGrowthMb);
             return 1;
         }
         return 0;
