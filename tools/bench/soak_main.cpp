@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
     }
     try {
         std::printf(
-            "| configuration | frames | RSS (MB) | heap in use (MB) | Vulkan memory (MB) | seconds |\n"
+            "| configuration | frames | RSS (MB) | heap peak (MB) | Vulkan memory (MB) | seconds |\n"
             "|---|---|---|---|---|---|\n");
         std::vector<Summary> all;
         auto wanted = [&](const char* name) { return o.only.empty() || o.only == name; };
