@@ -18,7 +18,7 @@ ScatterSumPass::ScatterSumPass(const vk::Context& ctx) {
 }
 
 graph::ImageHandle ScatterSumPass::add(graph::FrameGraph& graph, const PassFrame& frame,
-                                       const std::vector<graph::ImageHandle>& lights) const {
+                                       const std::vector<graph::ImageHandle>& lights, graph::ImageHandle target) const {
     if (lights.empty() || lights.size() > gpu::kMaxLights)
         throw Error(ErrorKind::Runtime, "scatter sum: expected 1.." + std::to_string(gpu::kMaxLights) + " images");
     struct Data {
@@ -30,7 +30,7 @@ graph::ImageHandle ScatterSumPass::add(graph::FrameGraph& graph, const PassFrame
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
             for (graph::ImageHandle h : lights) d.lights.push_back(b.read(h, graph::Access::ComputeStorageRead));
-            d.sum = b.write(b.createImage("scatter", {kHdrFormat, frame.width, frame.height}),
+            d.sum = b.write(target.valid() ? target : b.createImage("scatter", {kHdrFormat, frame.width, frame.height}),
                             graph::Access::ComputeStorageWrite);
         },
         [this, frame](graph::PassContext& pc, const Data& d) {

@@ -11,9 +11,10 @@ namespace tavs::passes {
 class ScatterSumPass {
 public:
     explicit ScatterSumPass(const vk::Context& ctx);
-    // lights: 1..gpu::kMaxLights scatter images (kHdrFormat, the frame's size); returns their sum, a new image.
+    // lights: 1..gpu::kMaxLights scatter images (kHdrFormat, the frame's size); returns their sum, in
+    // `target` when it is valid (an image of the same format and size), else in a new image.
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame,
-                           const std::vector<graph::ImageHandle>& lights) const;
+                           const std::vector<graph::ImageHandle>& lights, graph::ImageHandle target = {}) const;
 
 private:
     vk::Pipeline pipeline_;

@@ -47,21 +47,9 @@ Diff compare(const std::vector<float>& a, const std::vector<float>& b) {
 // closed room would shadow the whole interior). Each wall is its own primitive; the ceiling is the one
 // whose vertices all lie at the greatest height.
 host::Scene directionalScene() {
-    host::Scene s = hostScene();
-    s.light.type = tavs::LightType::Directional;
-    s.light.intensity = 2.0f;
-    float top = -1e30f;
-    for (const auto& p : s.primitives)
-        for (size_t v = 1; v < p.positions.size(); v += 3) top = std::max(top, p.positions[v]);
-    std::vector<host::Draw> kept;
-    for (const auto& d : s.draws) {
-        const auto& pos = s.primitives[d.primitive].positions;
-        bool ceiling = !pos.empty();
-        for (size_t v = 1; v < pos.size(); v += 3) ceiling = ceiling && pos[v] > top - 1e-4f;
-        if (!ceiling) kept.push_back(d);
-    }
-    EXPECT_EQ(kept.size() + 1, s.draws.size()) << "expected exactly one ceiling primitive";
-    s.draws = kept;
+    host::Scene s = withoutCeiling(hostScene());
+    s.lights[0].light.type = tavs::LightType::Directional;
+    s.lights[0].light.intensity = 2.0f;
     return s;
 }
 
@@ -96,13 +84,7 @@ std::vector<std::vector<float>> render(const host::Scene& scene, host::ShadowSou
     host::HostOptions o = hostOptions(kW, kH, method);
     o.shadow = source;
     host::ExampleHost app(hostDevice(), scene, o);
-    std::vector<std::vector<float>> out;
-    for (int k = 0; k < frames; ++k) {
-        tavs::FrameOutputs fo;
-        EXPECT_EQ(app.frame(double(k) / 30.0, &fo), tavs::Status::Ok);
-        if (modes) modes->push_back(fo.temporalMode);
-        out.push_back(app.readScatter());
-    }
+    std::vector<std::vector<float>> out = hostFrames(app, frames, modes);
     if (depth) *depth = readDepth(app);
     return out;
 }

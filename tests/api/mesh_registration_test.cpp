@@ -50,7 +50,8 @@ host::Scene cubeGrid(bool separateMeshes) {
     light.hasMatrix = true;
     light.matrix = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 6.0f, 0.0f)), -0.5f * 3.14159265f,
                                glm::vec3(1, 0, 0));
-    s.lightNode = uint32_t(s.nodes.size());
+    host::SceneLight spot;
+    spot.node = uint32_t(s.nodes.size());
     s.nodes.push_back(light);
     host::Node camera;
     camera.translation = glm::vec3(0.0f, 0.0f, 9.0f);
@@ -58,9 +59,10 @@ host::Scene cubeGrid(bool separateMeshes) {
     s.nodes.push_back(camera);
     s.yfov = 0.9f;
     s.zfar = 30.0f;
-    s.light.type = tavs::LightType::Spot;
-    s.light.intensity = 60.0f;
-    s.light.outerConeAngle = 0.6f;
+    spot.light.type = tavs::LightType::Spot;
+    spot.light.intensity = 60.0f;
+    spot.light.outerConeAngle = 0.6f;
+    s.lights = {spot};
     for (int k = 0; k < 3; ++k) s.medium.sigmaS[k] = 0.08f;
     return s;
 }

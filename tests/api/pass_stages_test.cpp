@@ -56,8 +56,8 @@ TEST_F(HostStages, AnOlderHeaderGetsTheShorterPassTiming) {
         double milliseconds;
     };
     static_assert(sizeof(PassTiming02) < sizeof(tavs::PassTiming));
-    host::HostOptions o = hostOptions(32, 24, tavs::Method::Hybrid);
-    o.headerVersion = TAVS_MAKE_VERSION(0, 2, 0);
+    const host::HostOptions o =
+        olderHeaderOptions(hostOptions(32, 24, tavs::Method::Hybrid), TAVS_MAKE_VERSION(0, 2, 0));
     host::ExampleHost app(hostDevice(), hostScene(), o);
     const std::vector<tavs::PassTiming> current = [&] {
         host::HostOptions now = hostOptions(32, 24, tavs::Method::Hybrid);

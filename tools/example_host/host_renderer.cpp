@@ -145,6 +145,7 @@ ExampleHost::ExampleHost(Device& device, const Scene& scene, const HostOptions& 
             shadowMapper_ = std::make_unique<ShadowMapper>(device, scene, options.shadowMapSize,
                                                            options.shadow == ShadowSource::HostReversedZ);
         restoreShadowLayout_ = options.restoreShadowLayout;
+        record_ = options.record;
         depth_ = createDepthImage(device, width_, height_);
         VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -204,7 +205,10 @@ tavs::FrameInputs ExampleHost::inputs(double t) {
     std::memcpy(in.camera.view, glm::value_ptr(view), sizeof in.camera.view);
     std::memcpy(in.camera.projection, glm::value_ptr(proj), sizeof in.camera.projection);
     in.camera.farDistance = scene_.zfar;
-    in.light = worldLight(scene_, world_);
+    lights_ = worldLights(scene_, world_);
+    in.light = lights_[0];
+    in.additionalLights = lights_.size() > 1 ? lights_.data() + 1 : nullptr;
+    in.additionalLightCount = uint32_t(lights_.size() - 1);
     in.medium = scene_.medium;
     in.instances = instances_.data();
     in.instanceCount = uint32_t(instances_.size());
@@ -261,7 +265,7 @@ tavs::Status ExampleHost::frame(const tavs::FrameInputs& given, tavs::FrameOutpu
     in.depth.restoreLayout = given.depth.restoreLayout;
     if (ownShadowMap) in.shadowMap = &shadowMap;
     tavs::FrameOutputs o;
-    const tavs::Status s = pass_->record(cmd, in, &o);
+    const tavs::Status s = record_ ? record_(*pass_, cmd, in, &o) : pass_->record(cmd, in, &o);
     if (s == tavs::Status::Ok) {
         depthLayout_ = o.depthLayout;
         if (ownShadowMap) shadowMapper_->setLayout(o.shadowMapLayout);

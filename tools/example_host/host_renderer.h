@@ -80,6 +80,10 @@ struct HostOptions {
     bool restoreShadowLayout = true;  // ShadowMapInput::restoreLayout (false: tavs leaves it sampled)
     PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;  // tests: wrap tavs's device entry points
     uint32_t headerVersion = TAVS_VERSION;                // tests: pose as a host built against an older header
+    // Tests: record through this instead of pass.record (a host built against an older header passes
+    // its older structs).
+    std::function<tavs::Status(tavs::VolumetricPass&, VkCommandBuffer, const tavs::FrameInputs&, tavs::FrameOutputs*)>
+        record;
 };
 
 // What a windowed host adds to a frame (tavs-view): its own passes after tavs, and the semaphores of
@@ -100,8 +104,9 @@ public:
     ExampleHost(const ExampleHost&) = delete;
     ExampleHost& operator=(const ExampleHost&) = delete;
 
-    // The frame's tavs inputs at animation time t (camera, light, medium from the scene; every draw item
-    // as an instance, moving where the node is animated). The depth fields are filled by frame().
+    // The frame's tavs inputs at animation time t (camera, every light, medium from the scene; every draw
+    // item as an instance, moving where the node is animated). The depth fields are filled by frame(); the
+    // instances and additional lights it points to stay valid until the next inputs().
     tavs::FrameInputs inputs(double t);
     // Records depth pre-pass + tavs (with `in`) into this slot's command buffer and submits it. Returns
     // tavs's status (the frame is still submitted, without tavs, when record() fails).
@@ -138,6 +143,7 @@ private:
     std::unique_ptr<DepthPrepass> prepass_;
     std::unique_ptr<ShadowMapper> shadowMapper_;  // null with ShadowSource::Tavs
     bool restoreShadowLayout_ = true;
+    decltype(HostOptions::record) record_;
     Image depth_;
     VkImageLayout depthLayout_ = VK_IMAGE_LAYOUT_UNDEFINED;  // what the host knows its depth image is in
     VkCommandPool pool_ = VK_NULL_HANDLE;
@@ -145,6 +151,7 @@ private:
     std::vector<VkFence> fences_;
     uint64_t frame_ = 0;
     std::vector<tavs::Instance> instances_;
+    std::vector<tavs::Light> lights_;  // of the last inputs(): light 0 is FrameInputs::light, the rest additional
     std::vector<glm::mat4> world_;
     tavs::FrameOutputs last_;
 };

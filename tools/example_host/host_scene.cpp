@@ -136,6 +136,24 @@ void loadMedium(const tinygltf::Value& extras, tavs::Medium& medium) {
     if (med.Has("g")) medium.g = float(med.Get("g").GetNumberAsDouble());
 }
 
+tavs::Light loadLight(const tinygltf::Light& gl) {
+    if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
+        fail("unknown light type '" + gl.type + "'");
+    tavs::Light l;
+    l.type = gl.type == "spot"    ? tavs::LightType::Spot
+             : gl.type == "point" ? tavs::LightType::Point
+                                  : tavs::LightType::Directional;
+    if (gl.color.size() == 3)
+        for (int c = 0; c < 3; ++c) l.color[c] = float(gl.color[size_t(c)]);
+    l.intensity = float(gl.intensity);
+    if (gl.type == "spot") {
+        l.innerConeAngle = float(gl.spot.innerConeAngle);
+        l.outerConeAngle = float(gl.spot.outerConeAngle);
+    }
+    if (gl.type != "directional") l.range = float(gl.range);  // 0 when absent: infinite
+    return l;
+}
+
 glm::quat toQuat(const glm::vec4& v) { return glm::normalize(glm::quat(v.w, v.x, v.y, v.z)); }
 
 // The same interpolation rules as the glTF spec (appendix C): slerp on the shortest path for rotations.
@@ -174,7 +192,7 @@ Scene loadScene(const std::string& path) {
         primitiveBase[mi] = int(s.primitives.size());
         for (const auto& p : m.meshes[mi].primitives) s.primitives.push_back(loadPrimitive(m, p));
     }
-    bool haveCamera = false, haveLight = false;
+    bool haveCamera = false;
     for (size_t i = 0; i < m.nodes.size(); ++i) {
         const tinygltf::Node& gn = m.nodes[i];
         Node& n = s.nodes[i];
@@ -206,27 +224,18 @@ Scene loadScene(const std::string& path) {
             s.zfar = pc.zfar > 0.0 ? float(pc.zfar) : 1000.0f;
             haveCamera = true;
         }
-        if (auto e = gn.extensions.find("KHR_lights_punctual"); e != gn.extensions.end() && !haveLight) {
+        if (auto e = gn.extensions.find("KHR_lights_punctual"); e != gn.extensions.end()) {
             const int li = e->second.Get("light").GetNumberAsInt();
             if (li < 0 || size_t(li) >= m.lights.size()) fail("light index out of range");
-            const tinygltf::Light& gl = m.lights[size_t(li)];
-            if (gl.type != "spot" && gl.type != "directional" && gl.type != "point")
-                fail("unknown light type '" + gl.type + "'");
-            s.light.type = gl.type == "spot"    ? tavs::LightType::Spot
-                           : gl.type == "point" ? tavs::LightType::Point
-                                                : tavs::LightType::Directional;
-            if (gl.color.size() == 3)
-                for (int c = 0; c < 3; ++c) s.light.color[c] = float(gl.color[size_t(c)]);
-            s.light.intensity = float(gl.intensity);
-            if (gl.type == "spot") {
-                s.light.innerConeAngle = float(gl.spot.innerConeAngle);
-                s.light.outerConeAngle = float(gl.spot.outerConeAngle);
-            }
-            s.lightNode = uint32_t(i);
-            haveLight = true;
+            if (s.lights.size() < kMaxLights)
+                s.lights.push_back({uint32_t(i), loadLight(m.lights[size_t(li)])});
+            else
+                s.warnings.push_back(path + ": nodes[" + std::to_string(i) +
+                                     "].extensions.KHR_lights_punctual: light " + std::to_string(li) +
+                                     " dropped: at most " + std::to_string(kMaxLights) + " lights are rendered");
         }
     }
-    if (!haveCamera || !haveLight) fail(path + ": the example host needs a perspective camera and a light");
+    if (!haveCamera || s.lights.empty()) fail(path + ": the example host needs a perspective camera and a light");
     const int sceneIndex = m.defaultScene >= 0 ? m.defaultScene : 0;
     if (size_t(sceneIndex) < m.scenes.size()) loadMedium(m.scenes[size_t(sceneIndex)].extras, s.medium);
 
@@ -312,15 +321,21 @@ glm::mat4 cameraView(const Scene& scene, const std::vector<glm::mat4>& world) {
     return glm::inverse(c);
 }
 
-tavs::Light worldLight(const Scene& scene, const std::vector<glm::mat4>& world) {
-    tavs::Light l = scene.light;
-    const glm::mat4& w = world[scene.lightNode];
+tavs::Light worldLight(const Scene& scene, const std::vector<glm::mat4>& world, size_t index) {
+    tavs::Light l = scene.lights[index].light;
+    const glm::mat4& w = world[scene.lights[index].node];
     const glm::vec3 d = glm::normalize(glm::mat3(w) * glm::vec3(0.0f, 0.0f, -1.0f));  // lights shine along local -Z
     for (int k = 0; k < 3; ++k) {
         l.position[k] = w[3][k];
         l.direction[k] = d[k];
     }
     return l;
+}
+
+std::vector<tavs::Light> worldLights(const Scene& scene, const std::vector<glm::mat4>& world) {
+    std::vector<tavs::Light> lights;
+    for (size_t i = 0; i < scene.lights.size(); ++i) lights.push_back(worldLight(scene, world, i));
+    return lights;
 }
 
 glm::mat4 vulkanPerspective(float yfov, float aspect, float znear, float zfar) {

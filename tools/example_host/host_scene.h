@@ -2,8 +2,8 @@
 // (.glb) with tinygltf, independently of tavs (tavs only ever sees the triangles the host registers and
 // the transforms it passes per frame). Supports what the bundled default scene uses: triangle
 // primitives, a node hierarchy with TRS or matrices, LINEAR / STEP animation of translation, rotation
-// and scale, one perspective camera, one KHR_lights_punctual spot, directional or point light and the tavs
-// medium in the scene's extras.
+// and scale, one perspective camera, up to 8 KHR_lights_punctual spot, directional or point lights (with
+// their range) and the tavs medium in the scene's extras.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -45,6 +45,13 @@ struct Channel {
     std::vector<glm::vec4> values;  // xyz or quaternion xyzw
 };
 
+// A light on its node (it sits at the node's origin and shines along its -Z).
+struct SceneLight {
+    uint32_t node = 0;
+    tavs::Light light;  // position / direction filled in by worldLights()
+};
+constexpr size_t kMaxLights = 8;  // as many as tavs renders (FrameInputs::light + 7 additional lights)
+
 struct Scene {
     std::vector<Primitive> primitives;
     std::vector<Draw> draws;
@@ -54,9 +61,9 @@ struct Scene {
 
     uint32_t cameraNode = 0;
     float yfov = 0.8f, znear = 0.05f, zfar = 100.0f;
-    uint32_t lightNode = 0;
-    tavs::Light light;  // position / direction filled in by worldLight()
+    std::vector<SceneLight> lights;  // 1..kMaxLights, in node order
     tavs::Medium medium;
+    std::vector<std::string> warnings;  // what the file holds that the host drops (one line each)
 
     std::vector<glm::mat4> worldTransforms(double t) const;
     bool nodeMoving(uint32_t node) const { return nodes[node].moving; }
@@ -65,9 +72,10 @@ struct Scene {
 // Throws std::runtime_error with the reason on anything it cannot read.
 Scene loadScene(const std::string& path);
 
-// The camera's world-to-view matrix (scale stripped) and the light in world space at these transforms.
+// The camera's world-to-view matrix (scale stripped) and the lights in world space at these transforms.
 glm::mat4 cameraView(const Scene& scene, const std::vector<glm::mat4>& world);
-tavs::Light worldLight(const Scene& scene, const std::vector<glm::mat4>& world);
+tavs::Light worldLight(const Scene& scene, const std::vector<glm::mat4>& world, size_t index = 0);
+std::vector<tavs::Light> worldLights(const Scene& scene, const std::vector<glm::mat4>& world);
 // Vulkan clip space: y down, depth 0..1 (what tavs::Camera::projection expects).
 glm::mat4 vulkanPerspective(float yfov, float aspect, float znear, float zfar);
 

@@ -5,8 +5,9 @@
 //
 //   tavs-example-host [--scene FILE.glb] [--size WxH] [--frames N] [--fps F] [--method full|hybrid|temporal]
 //                     [--shadow host|host-reversed-z|tavs] [--validation] [--out scatter.pfm]
-// --shadow: the host renders the light's shadow map itself and hands it to tavs (default; reversed-Z
-// depth with host-reversed-z), or lets tavs render its own (tavs).
+// Every light of the scene (up to 8) goes to tavs. --shadow: the host renders the first light's shadow
+// map itself and hands it to tavs (default; reversed-Z depth with host-reversed-z), or lets tavs render
+// its own (tavs); tavs renders the other lights' maps.
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     host::Scene scene;
     try {
         scene = host::loadScene(scenePath);
+        for (const std::string& w : scene.warnings) std::fprintf(stderr, "tavs-example-host: warning: %s\n", w.c_str());
     } catch (const std::exception& e) {  // bad input: exit 2, like tavs-render
         std::fprintf(stderr, "tavs-example-host: error: %s\n", e.what());
         return 2;

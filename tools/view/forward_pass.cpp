@@ -57,7 +57,8 @@ FrameUniforms frameUniforms(const ForwardParams& p) {
     u.shadowParams = glm::vec4(1.0f / float(std::max(p.shadow.size, 1u)), float(kPcfRadius), present ? 1.0f : 0.0f,
                                p.shadow.reversedZ ? 1.0f : 0.0f);
     u.ambient = glm::vec4(glm::vec3(kAmbient), 0.0f);
-    u.lightPlane = glm::vec4(centre - dir * boundsRadius, 0.0f);  // where light enters the bounding sphere
+    // Where a directional light enters the bounding sphere; a spot light's range.
+    u.lightPlane = glm::vec4(centre - dir * boundsRadius, l.type == tavs::LightType::Directional ? 0.0f : l.range);
     return u;
 }
 

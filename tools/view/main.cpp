@@ -123,6 +123,11 @@ int main(int argc, char** argv) {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     try {
         const host::Scene scene = host::loadScene(args.scene);
+        for (const std::string& w : scene.warnings) std::fprintf(stderr, "tavs-view: warning: %s\n", w.c_str());
+        // The forward pass shades with one light, so tavs gets that one too (the picture stays one lighting).
+        if (scene.lights.size() > 1)
+            std::fprintf(stderr, "tavs-view: warning: %s: lights 1..%zu: only the first light is shown\n",
+                         args.scene.c_str(), scene.lights.size() - 1);
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window = glfwCreateWindow(int(args.width), int(args.height), "tavs-view", nullptr, nullptr);
         if (!window) throw std::runtime_error("glfwCreateWindow failed");
@@ -245,6 +250,8 @@ int main(int argc, char** argv) {
                 if (ar != VK_SUBOPTIMAL_KHR) HOST_CHECK(ar);
 
                 tavs::FrameInputs in = app.inputs(t);
+                in.additionalLights = nullptr;  // light 0 only, as the forward pass shades
+                in.additionalLightCount = 0;
                 state.sceneView = glm::make_mat4(in.camera.view);
                 const glm::mat4 viewM = state.orbit.active ? state.orbit.view() : state.sceneView;
                 std::memcpy(in.camera.view, glm::value_ptr(viewM), sizeof in.camera.view);

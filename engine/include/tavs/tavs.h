@@ -4,8 +4,8 @@
 //   1. createPass() with the host's VkInstance / VkPhysicalDevice / VkDevice, queue family and
 //      vkGetInstanceProcAddr / vkGetDeviceProcAddr (tavs loads every entry point through them).
 //   2. registerMesh() for every mesh that casts shadows (positions + triangle indices, object space).
-//   3. Each frame: record() into the host's command buffer with the host's depth image, camera, light,
-//      medium and the mesh instances with their transforms (mark the ones that move). tavs never submits,
+//   3. Each frame: record() into the host's command buffer with the host's depth image, camera, lights
+//      (up to 8), medium and the mesh instances with their transforms (mark the ones that move). tavs never submits,
 //      never waits on the device and never throws or exits: every call returns a Status.
 //   4. Sample the scatter image (output.scatterView, layout SHADER_READ_ONLY_OPTIMAL, RGBA32F linear
 //      radiance to add to the host's lit surface colour).
@@ -129,6 +129,10 @@ struct Light {
     float intensity = 1.0f;       // KHR_lights_punctual units
     float innerConeAngle = 0.0f;  // radians
     float outerConeAngle = 0.7853982f;
+    // Spot and point: KHR_lights_punctual `range` (the distance where the light's 1/d^2 falls to zero),
+    // finite and >= 0, 0 = infinite; ignored for directional. Appended in 0.5: a host built against an
+    // older header passes the shorter struct (the library reads HostDevice::headerVersion).
+    float range = 0.0f;
 };
 
 struct Medium {
@@ -148,7 +152,8 @@ struct DepthInput {
     bool restoreLayout = true;
 };
 
-// Optional: the host's own shadow map for the light, instead of the one tavs renders from the registered
+// Optional: the host's own shadow map for FrameInputs::light (never for additionalLights, whose shadow
+// maps tavs always renders itself), instead of the one tavs renders from the registered
 // instances. It must hold exactly the registered instances' depths at this frame's transforms (the
 // shadow volumes and the temporal mask are built from those instances; the mask's exactness assumes the
 // map shows no other caster), rendered from the light: for a spot light a perspective projection whose
@@ -170,13 +175,20 @@ struct ShadowMapInput {
 
 struct FrameInputs {
     DepthInput depth;
-    const ShadowMapInput* shadowMap = nullptr;  // null: tavs renders its own (Settings::shadowMapSize)
+    // For `light` only. Null: tavs renders its own (Settings::shadowMapSize); additionalLights always use
+    // tavs's own maps.
+    const ShadowMapInput* shadowMap = nullptr;
     Camera camera;
-    Light light;
+    Light light;  // the first light
     Medium medium;
     const Instance* instances = nullptr;  // every shadow caster this frame
     uint32_t instanceCount = 0;
     bool reset = false;  // forget all history (a cut, a teleport)
+    // The lights after `light` (0..7, so 8 in all), any mix of types; each gets its own shadow map (rendered
+    // by tavs), shadow volumes and march, and the scatter image is the sum of every light's. More than 7,
+    // or a count with a null pointer: InvalidArgument. Appended in 0.5 (an older header has one light).
+    const Light* additionalLights = nullptr;
+    uint32_t additionalLightCount = 0;
 };
 
 struct PassTiming {

@@ -1,5 +1,6 @@
 // The public API (tavs/tavs.h) over the renderer: argument checks, conversions from the host's plain
 // structs, and the boundary where internal exceptions become Status codes (nothing is thrown across it).
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +10,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "api/abi_v0_4.h"
 #include "api/guarded.h"
 #include "api/settings_check.h"
 #include "core/error.h"
@@ -84,21 +86,75 @@ frame::HostShadowMap hostShadowMap(const ShadowMapInput& sm) {
     return m;
 }
 
+uint32_t headerMinor(uint32_t headerVersion) { return (headerVersion >> 12) & 0x3ff; }
+
 // PassTiming gained `stage` (appended) in 0.3: a host built against an 0.2 header passes an array of the
 // shorter struct, so the library writes with that stride and leaves the stage out.
 size_t passTimingSize(uint32_t headerVersion) {
-    const uint32_t minor = (headerVersion >> 12) & 0x3ff;
-    return minor >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
+    return headerMinor(headerVersion) >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
 }
 
 // Settings gained `march` (appended) in 0.4: a host built against an older header passes the shorter
 // struct, so only its fields are read and the rest keep their defaults.
 Settings hostSettings(const Settings& s, uint32_t headerVersion) {
-    const uint32_t minor = (headerVersion >> 12) & 0x3ff;
-    if (minor >= 4) return s;
+    if (headerMinor(headerVersion) >= 4) return s;
     Settings out;
     std::memcpy(static_cast<void*>(&out), &s, offsetof(Settings, march));
     return out;
+}
+
+// Light and FrameInputs grew in 0.5 (Light::range, the additional lights): a host built against an older
+// header passes the 0.4 layout (abi_v0_4.h), read as that and converted.
+FrameInputs hostFrameInputs(const FrameInputs& given, uint32_t headerVersion) {
+    if (headerMinor(headerVersion) >= 5) return given;
+    abi_v0_4::FrameInputs old;
+    std::memcpy(static_cast<void*>(&old), &given, sizeof old);
+    return abi_v0_4::upgraded(old);
+}
+
+// The host's light `field` (for the messages) as the renderer takes it; throws BadInput naming the field.
+scene::Light hostLight(const Light& in, const std::string& field) {
+    if (in.type != LightType::Spot && in.type != LightType::Directional && in.type != LightType::Point)
+        throwBadInput("record: " + field + ".type must be Spot, Directional or Point");
+    const bool point = in.type == LightType::Point;
+    scene::Light l;
+    l.type = in.type == LightType::Directional ? scene::LightType::Directional
+             : point                           ? scene::LightType::Point
+                                               : scene::LightType::Spot;
+    l.position = glm::make_vec3(in.position);
+    l.direction = glm::make_vec3(in.direction);
+    l.color = glm::make_vec3(in.color);
+    l.intensity = in.intensity;
+    l.innerConeAngle = in.innerConeAngle;
+    l.outerConeAngle = in.outerConeAngle;
+    l.range = in.range;
+    if (point) {  // no direction, no cone
+        l.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+        if (!finite(in.position, 3) || !(in.intensity >= 0.0f))
+            throwBadInput("record: " + field + ": a point light must have a finite position and intensity >= 0");
+    } else if (!finite(in.position, 3) || !finite(in.direction, 3) || glm::length(l.direction) == 0.0f ||
+               !(in.intensity >= 0.0f) || !(in.innerConeAngle >= 0.0f) || !(in.innerConeAngle < in.outerConeAngle) ||
+               !(in.outerConeAngle <= 1.5707964f)) {
+        throwBadInput("record: " + field + " must be finite with 0 <= inner < outer <= pi/2 and a non-zero direction");
+    }
+    if (!std::isfinite(in.range) || !(in.range >= 0.0f))
+        throwBadInput("record: " + field + ".range must be finite and >= 0 (0: infinite)");
+    return l;
+}
+
+// Every light of the frame: `light`, then the additional ones.
+std::vector<scene::Light> hostLights(const FrameInputs& in) {
+    constexpr uint32_t kMaxAdditional = uint32_t(scene::kMaxLights) - 1;
+    if (in.additionalLightCount > kMaxAdditional)
+        throwBadInput("record: additionalLightCount is " + std::to_string(in.additionalLightCount) + ", at most " +
+                      std::to_string(kMaxAdditional) + " (" + std::to_string(scene::kMaxLights) + " lights in all)");
+    if (in.additionalLightCount && !in.additionalLights)
+        throwBadInput("record: additionalLights is null with additionalLightCount " +
+                      std::to_string(in.additionalLightCount));
+    std::vector<scene::Light> lights{hostLight(in.light, "light")};
+    for (uint32_t i = 0; i < in.additionalLightCount; ++i)
+        lights.push_back(hostLight(in.additionalLights[i], "additionalLights[" + std::to_string(i) + "]"));
+    return lights;
 }
 
 class PassImpl final : public VolumetricPass {
@@ -155,14 +211,16 @@ public:
         });
     }
 
-    Status record(VkCommandBuffer cmd, const FrameInputs& in, FrameOutputs* out) override {
+    Status record(VkCommandBuffer cmd, const FrameInputs& given, FrameOutputs* out) override {
         return call([&] {
+            const FrameInputs in = hostFrameInputs(given, headerVersion_);
             if (!cmd) throwBadInput("record: command buffer is null");
             if (!in.depth.image || !in.depth.view || in.depth.format == VK_FORMAT_UNDEFINED)
                 throwBadInput("record: the depth image, its view and its format are required");
             if (in.instanceCount && !in.instances) throwBadInput("record: instances is null");
             if (!finite(in.camera.view, 16) || !finite(in.camera.projection, 16) || !(in.camera.farDistance > 0.0f))
                 throwBadInput("record: camera matrices must be finite and farDistance > 0");
+            std::vector<scene::Light> lights = hostLights(in);  // checked before anything changes
             std::vector<scene::DrawItem> items(in.instanceCount);
             world_.resize(in.instanceCount);
             for (uint32_t i = 0; i < in.instanceCount; ++i) {
@@ -192,29 +250,7 @@ public:
             host.camera.proj = glm::make_mat4(in.camera.projection);
             host.camera.position = glm::vec3(glm::inverse(view)[3]);
             host.camera.zfar = in.camera.farDistance;
-            if (in.light.type != LightType::Spot && in.light.type != LightType::Directional &&
-                in.light.type != LightType::Point)
-                throwBadInput("record: light.type must be Spot, Directional or Point");
-            const bool point = in.light.type == LightType::Point;
-            host.light.type = in.light.type == LightType::Directional ? scene::LightType::Directional
-                              : point                                 ? scene::LightType::Point
-                                                                      : scene::LightType::Spot;
-            host.light.position = glm::make_vec3(in.light.position);
-            host.light.direction = glm::make_vec3(in.light.direction);
-            host.light.color = glm::make_vec3(in.light.color);
-            host.light.intensity = in.light.intensity;
-            host.light.innerConeAngle = in.light.innerConeAngle;
-            host.light.outerConeAngle = in.light.outerConeAngle;
-            if (point) {  // no direction, no cone
-                host.light.direction = glm::vec3(0.0f, -1.0f, 0.0f);
-                if (!finite(in.light.position, 3) || !(in.light.intensity >= 0.0f))
-                    throwBadInput("record: point light must have a finite position and intensity >= 0");
-            } else if (!finite(in.light.position, 3) || !finite(in.light.direction, 3) ||
-                       glm::length(host.light.direction) == 0.0f || !(in.light.intensity >= 0.0f) ||
-                       !(in.light.innerConeAngle >= 0.0f) || !(in.light.innerConeAngle < in.light.outerConeAngle) ||
-                       !(in.light.outerConeAngle <= 1.5707964f)) {
-                throwBadInput("record: light must be finite with 0 <= inner < outer <= pi/2 and a non-zero direction");
-            }
+            host.lights = std::move(lights);
             host.depth.image = in.depth.image;
             host.depth.view = in.depth.view;
             host.depth.depthView = in.depth.view;
@@ -357,7 +393,7 @@ Status createPass(const HostDevice& device, const Settings& settings, std::uniqu
     Logger log(device.log, device.logUser);
     if (!pass) return Status::InvalidArgument;
     pass->reset();
-    const uint32_t major = device.headerVersion >> 22, minor = (device.headerVersion >> 12) & 0x3ff;
+    const uint32_t major = device.headerVersion >> 22, minor = headerMinor(device.headerVersion);
     if (major != TAVS_VERSION_MAJOR || minor > TAVS_VERSION_MINOR) {
         log(LogLevel::Error, "tavs: the host was built against header version " + std::to_string(major) + "." +
                                  std::to_string(minor) + ", this library is " + std::to_string(TAVS_VERSION_MAJOR) +

@@ -199,7 +199,7 @@ void Renderer::resize(uint32_t width, uint32_t height) {
 }
 
 void Renderer::prepareLights(const HostFrame* host, float rayReach) {
-    std::vector<scene::Light> sceneLights = host ? std::vector<scene::Light>{host->light} : scene_.lightsAt(world_);
+    std::vector<scene::Light> sceneLights = host ? host->lights : scene_.lightsAt(world_);
     if (sceneLights.size() > scene::kMaxLights)
         throwBadInput("a scene may hold at most " + std::to_string(scene::kMaxLights) + " lights, not " +
                       std::to_string(sceneLights.size()));
@@ -220,7 +220,7 @@ void Renderer::prepareLights(const HostFrame* host, float rayReach) {
         frame::LightState& light = lights_[i];
         light = frame::lightState(sl, lightBounds_.min(), lightBounds_.max());
         light.present = sl.intensity > 0.0f && glm::any(glm::greaterThan(sl.color, glm::vec3(0.0f)));
-        setShadowProjection(light, host ? host->shadowMap : nullptr);
+        setShadowProjection(light, host && i == 0 ? host->shadowMap : nullptr);  // the host's map is light 0's
         casters_[i] = frame::analyzeCasters(scene_, gpuScene_->items(), world_, light, camera_.position, rayReach);
         scatterActive_ = scatterActive_ || lightScatters(uint32_t(i));
     }
@@ -315,8 +315,8 @@ std::vector<passes::SurfaceLight> Renderer::addShadowMaps(graph::FrameGraph& g, 
     hostShadowMapUsed_ = false;
     for (size_t i = 0; i < plan.lightFrames.size(); ++i) {
         passes::SurfaceLight l{plan.lightFrames[i], {}};
-        if (plan.needShadowMap[i] && host && host->shadowMap) {
-            // The host path has one light, and the host may give its shadow map.
+        if (i == 0 && plan.needShadowMap[i] && host && host->shadowMap) {
+            // The host may give light 0's shadow map; tavs renders every other light's.
             hostShadowMapUsed_ = true;
             l.shadowMap = g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state,
                                         host->shadowMap->final);
@@ -347,8 +347,15 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
     std::vector<graph::ImageHandle> images;
     for (uint32_t i = 0; i < lights.size(); ++i)
         if (lightScatters(i)) images.push_back(addLightScatter(g, plan, lights, i, distance));
-    // One light: its image is the scatter AOV (and the host's output); several: their sum.
-    return lights.size() == 1 ? images[0] : passes_.scatterSum.add(g, plan.pf, images);
+    // One light: its image is the scatter AOV (and the host's output); several: their sum (on the host
+    // path written into the published output).
+    if (lights.size() == 1) return images[0];
+    graph::ImageHandle target;
+    if (plan.host) {
+        scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
+        target = g.usePersistent(scatterOutput_);
+    }
+    return passes_.scatterSum.add(g, plan.pf, images, target);
 }
 
 graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
@@ -364,7 +371,7 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     in.cameraVolumeCount = casters.cameraVolumeCount;
     in.pyramid = addPyramid(g, plan, index, in.shadowMap);
     if (plan.temporal) return temporal_.addScatter(g, lights, index, in);
-    if (plan.host) {
+    if (plan.host && lights.size() == 1) {  // several lights: scatter_sum writes the output
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
         in.target = g.usePersistent(scatterOutput_);
     }
@@ -380,13 +387,14 @@ graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& p
     if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap[index] || casters_[index].casters.empty())
         return {};
     const glm::uvec2 extent =
-        hostShadowMapUsed_ ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
-                           : passes::shadowMapExtent(lights_[index], settings_.shadow);
+        hostShadowMapUsed_ && index == 0
+            ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
+            : passes::shadowMapExtent(lights_[index], settings_.shadow);
     return passes_.shadowMinMax.add(g, plan.lightFrames[index], shadow, extent);
 }
 
 void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter) {
-    hostOutputIsHistory_ = plan.temporal;
+    hostOutputIsHistory_ = plan.temporal && lights_.size() == 1;  // several lights publish scatter_sum's image
     hostFrameRecorded_ = true;
     if (!scatterActive_) {
         // Nothing scatters: the output is exactly zero.

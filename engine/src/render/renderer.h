@@ -6,7 +6,8 @@
 //
 // Several lights (tool path): every light has its own uniform slice, shadow map, shadow volumes and march
 // (passes named "<pass>[light i]", i from 0, when the scene has more than one light); the surface pass sums
-// the lights' direct terms and scatter_sum adds their scatter images. The host path renders one light.
+// the lights' direct terms and scatter_sum adds their scatter images. The host path has the same per-light
+// passes (the host's shadow map, if any, is light 0's) and publishes the sum.
 #pragma once
 #include <array>
 #include <memory>
@@ -54,17 +55,17 @@ struct RendererSettings {
 };
 
 // A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface
-// pass, the host's camera, light and instance transforms replace the scene's, and the scatter image is
+// pass, the host's camera, lights and instance transforms replace the scene's, and the scatter image is
 // the output (left readable by shaders).
 struct HostFrame {
     frame::CameraState camera;
-    scene::Light light;
-    graph::PhysicalImage depth;    // the host's depth image (view: depth aspect)
-    graph::ImageState depthState;  // as it arrives
-    graph::ImageState depthFinal;  // as it must be left (layout UNDEFINED: leave it sampled)
+    std::vector<scene::Light> lights;  // 1..scene::kMaxLights
+    graph::PhysicalImage depth;        // the host's depth image (view: depth aspect)
+    graph::ImageState depthState;      // as it arrives
+    graph::ImageState depthFinal;      // as it must be left (layout UNDEFINED: leave it sampled)
     float clearDepth = 1.0f;
     const std::vector<glm::mat4>* world = nullptr;    // one per draw item node
-    const frame::HostShadowMap* shadowMap = nullptr;  // the host's own shadow map, else tavs renders one
+    const frame::HostShadowMap* shadowMap = nullptr;  // light 0's map from the host, else tavs renders one
 };
 
 struct FrameRequest {
@@ -144,7 +145,7 @@ private:
         std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
     };
     FramePlan prepareFrame(uint64_t frameNumber, const FrameRequest& request);
-    // This frame's lights (the host's one, or the scene's at this frame's transforms; one absent light when
+    // This frame's lights (the host's, or the scene's at this frame's transforms; one absent light when
     // there is none): their states, shadow projections, casters, and whether anything scatters.
     void prepareLights(const HostFrame* host, float rayReach);
     // Every light's shadow map (with its frame), in light order.

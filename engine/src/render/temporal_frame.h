@@ -89,7 +89,7 @@ public:
                                   passes::ScatterInputs in);
     // The motion mask of a masked frame, for readback and the mask view.
     graph::PersistentImage& maskImage() { return motionMask_; }
-    // Light `index`'s scatter history (light 0's is the host path's output on temporal frames).
+    // Light `index`'s scatter history (with one light, the host path's output on temporal frames).
     const graph::PersistentImage& scatterHistory(uint32_t index = 0) const { return *scatterHistory_[index]; }
 
     // Frame boundaries: before the graph executes (selects this frame's coverage query) and after it was

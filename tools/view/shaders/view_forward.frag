@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // The surface term tavs's own surface pass computes (shaders/surface.frag), from the viewer's own shadow
-// map: Lp * exp(-sigma_t * dp), Lp = one-sided Lambert under the light (spot cone, 1/d^2, the light's
+// map: Lp * exp(-sigma_t * dp), Lp = one-sided Lambert under the light (spot cone, range window, 1/d^2, the light's
 // path attenuated by exp(-sigma_t * d_light), PCF shadow) plus a constant ambient. Linear radiance; the
 // compose pass adds tavs's scatter and tonemaps.
 #include "view_push.glsl"
@@ -17,6 +17,14 @@ float spotConeFactor(vec3 toPoint) {
     float cosOuter = frame.lightDir.w, cosInner = frame.lightRadiance.w;
     float scale = 1.0 / max(0.001, cosInner - cosOuter);
     float a = clamp(cd * scale - cosOuter * scale, 0.0, 1.0);
+    return a * a;
+}
+
+// KHR_lights_punctual range window at distance d (lightPlane.w = range, 0: infinite; as tavs's rangeWindow).
+float rangeWindow(float d) {
+    if (!(frame.lightPlane.w > 0.0)) return 1.0;
+    float x = d / frame.lightPlane.w;
+    float a = clamp(1.0 - x * x * x * x, 0.0, 1.0);
     return a * a;
 }
 
@@ -55,7 +63,7 @@ void main() {
             vec3 d = vWorld - frame.lightPos.xyz;
             float dist = max(length(d), frame.sigmaT.w);
             l = -d / dist;
-            falloff = spotConeFactor(d / dist) / (dist * dist);
+            falloff = spotConeFactor(d / dist) * rangeWindow(dist) / (dist * dist);
             lightPath = dist;
         }
         float ndl = max(0.0, dot(n, l));  // one-sided: a face turned away from the light gets no direct light

@@ -10,7 +10,7 @@ layout(set = 0, binding = 1, std140) uniform Frame {
     vec4 cameraPos;      // xyz
     vec4 shadowParams;   // x: 1 / shadow-map size, y: PCF radius in texels, z: 1 light present, w: 1 reversed-Z map
     vec4 ambient;        // rgb: ambient radiance on surfaces
-    vec4 lightPlane;     // directional: xyz, where the light enters the scene's bounds
+    vec4 lightPlane;     // directional: xyz, where the light enters the scene's bounds; w: spot range (0: infinite)
 } frame;
 layout(push_constant) uniform Push {
     mat4 model;
