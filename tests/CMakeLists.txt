@@ -94,7 +94,7 @@ endif()
 if(NOT TARGET tavs_host_kit)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tools/example_host ${PROJECT_BINARY_DIR}/tools/example_host)
 endif()
-tavs_test_dir(api SUITES COST 10 tavs_host_kit tavs_gpu_test_support OpenImageIO::OpenImageIO)
+tavs_test_dir(api SUITES COST 10 tavs_host_kit tavs_gpu_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 if(TARGET tavs-view)
   add_dependencies(tavs_api_tests tavs-view)  # the viewer test runs the built binary under xvfb-run
   target_compile_definitions(tavs_api_tests PRIVATE TAVS_VIEW_EXE="$<TARGET_FILE:tavs-view>")
