@@ -40,11 +40,14 @@ struct Config {
 
 // Pass-name groups of the time split.
 enum Group { Mask, March, Volumes, Combine, Other, GroupCount };
-int groupOf(const std::string& pass) {
+// With several lights a pass's name carries its light ("shadow_volumes[light 1]"); `scatter_sum` adds the
+// lights' images, which belongs with combining.
+int groupOf(const std::string& name) {
+    const std::string pass = name.substr(0, name.find('['));
     if (pass == "motion_mask") return Mask;
+    if (pass == "scatter_sum" || pass == "combine") return Combine;
     if (pass.rfind("scatter_", 0) == 0) return March;
     if (pass == "shadow_volumes") return Volumes;
-    if (pass == "combine") return Combine;
     return Other;  // shadow_map, surface
 }
 
@@ -277,7 +280,8 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
     }
     std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
     std::printf(
-        "| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine | shadow map + "
+        "| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine (+ scatter_sum) "
+        "| shadow map + "
         "surface |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results)
@@ -319,7 +323,8 @@ int run(int argc, char** argv) {
     CLI::App app{
         "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
         "tables.\n"
-        "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>. "
+        "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>; "
+        "after a name, +lights<N> (N spot lights) and +dolly (a moving camera). "
         "Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
     Options o;
     app.add_option("--size", o.size, "image size WxH (or N for NxN)")->capture_default_str();

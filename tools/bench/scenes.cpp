@@ -211,12 +211,64 @@ size_t triangles(const scene::Scene& s) {
 }  // namespace
 
 std::vector<std::string> knownSceneNames() {
-    return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>"};
+    return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>", "<scene>+lights<N>", "<scene>+dolly"};
 }
 
-BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) {
+namespace {
+
+// `+lights<N>`: N spot lights in all, the room's own and N - 1 copies of it moved sideways in a row
+// (0.5 m apart, aimed at the same point of the floor), so every light sees the mover.
+void addLightCopies(scene::Scene& s, int n) {
+    const scene::Light base = s.lights.at(0);
+    const glm::vec3 target = base.position + base.direction * (base.position.y / std::max(-base.direction.y, 0.1f));
+    for (int k = 1; k < n; ++k) {
+        scene::Light l = base;
+        const float side = 0.5f * float((k + 1) / 2) * (k % 2 ? 1.0f : -1.0f);
+        l.position += glm::vec3(side, 0.0f, 0.25f * side);
+        l.direction = glm::normalize(target - l.position);
+        s.lights.push_back(l);
+    }
+}
+
+// `+dolly`: the camera slides 0.6 m sideways and back every 4 s, so nothing of one frame is the next's.
+void addCameraDolly(scene::Scene& s, scene::Animation& anim) {
+    const glm::mat4 m = s.camera.cameraToWorld;
+    const glm::vec3 p(m[3]);
+    const glm::vec3 side = glm::normalize(glm::vec3(m[0]));
+    scene::Trs trs = at(p);
+    trs.rotation = glm::quat_cast(glm::mat3(m));
+    const uint32_t n = addNode(s, "Camera", -1, trs);
+    s.camera.node = int(n);
+    anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                                    {glm::vec4(p, 0), glm::vec4(p + 0.6f * side, 0), glm::vec4(p, 0)}));
+}
+
+}  // namespace
+
+BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFile) {
+    // Modifiers after the scene's name: +lights<N> (N spot lights), +dolly (a moving camera).
+    std::string name = fullName;
+    int lights = 1;
+    bool dolly = false;
+    for (size_t plus = name.rfind('+'); plus != std::string::npos; plus = name.rfind('+')) {
+        const std::string mod = name.substr(plus + 1);
+        name.resize(plus);
+        if (mod == "dolly") {
+            dolly = true;
+        } else if (mod.rfind("lights", 0) == 0 && mod.size() > 6 &&
+                   mod.find_first_not_of("0123456789", 6) == std::string::npos) {
+            lights = std::atoi(mod.c_str() + 6);
+            if (lights < 1 || lights > int(scene::kMaxLights))
+                throwBadInput("--scenes: " + fullName + ": +lights<N> needs N in 1.." +
+                              std::to_string(scene::kMaxLights));
+        } else {
+            throwBadInput("--scenes: " + fullName + ": unknown modifier '+" + mod + "' (known: +lights<N>, +dolly)");
+        }
+    }
+    if (name == "default" && (lights != 1 || dolly))
+        throwBadInput("--scenes: " + fullName + ": the default scene takes no modifiers");
     BenchScene b;
-    b.name = name;
+    b.name = fullName;
     scene::Scene& s = b.scene;
     if (name == "default") {
         // The bundled scene as it is: a STATIC bunny (its shadow is marched by hybrid every frame and
@@ -309,6 +361,14 @@ BenchScene makeBenchScene(const std::string& name, const std::string& roomFile) 
     } else {
         throwBadInput("--scenes: unknown scene '" + name +
                       "' (known: bunny, knot, fan, walker, default, slab:<half-width>)");
+    }
+    if (lights > 1) {
+        addLightCopies(s, lights);
+        b.description += ", " + std::to_string(lights) + " spot lights";
+    }
+    if (dolly) {
+        addCameraDolly(s, anim);
+        b.description += ", the camera sliding 0.6 m sideways and back every 4 s";
     }
     for (const auto& c : anim.channels) anim.duration = std::max(anim.duration, c.times.back());
     s.animations.push_back(anim);
