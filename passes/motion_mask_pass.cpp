@@ -1,46 +1,9 @@
 #include "passes/motion_mask_pass.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-
+#include "passes/caster_slab.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
-namespace {
-
-// Where this object's slabs may start (see motion_mask.geom): no texel the object covers stores a depth
-// nearer the light than this. Spot: light-space depth z >= r cos(fov/2) for every point in the frustum,
-// and the object's radial distance is at least that of its bounding sphere's nearest point. Point: a
-// cube face's depth is the major-axis coordinate, z >= r / sqrt(3) (the face's corner ray). Directional:
-// the nearest box corner's distance past the light's plane.
-float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
-    if (light.type == scene::LightType::Directional) {
-        float d = std::numeric_limits<float>::max();
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 p((c & 1) ? bmax.x : bmin.x, (c & 2) ? bmax.y : bmin.y, (c & 4) ? bmax.z : bmin.z);
-            d = std::min(d, glm::dot(glm::vec3(model * glm::vec4(p, 1.0f)) - light.planePoint, light.direction));
-        }
-        return d;
-    }
-    glm::vec3 c = glm::vec3(model * glm::vec4(0.5f * (bmin + bmax), 1.0f));
-    float radius = 0.0f;
-    for (int k = 0; k < 8; ++k) {
-        glm::vec3 p((k & 1) ? bmax.x : bmin.x, (k & 2) ? bmax.y : bmin.y, (k & 4) ? bmax.z : bmin.z);
-        radius = std::max(radius, glm::length(glm::vec3(model * glm::vec4(p, 1.0f)) - c));
-    }
-    float nearest = std::max(glm::length(c - light.position) - radius, 0.0f);
-    const float cosWidest = light.type == scene::LightType::Point ? 0.57735027f : std::cos(0.5f * light.fov);
-    return std::max(nearest * cosWidest, 0.5f * light.znear);
-}
-
-uint32_t floatBits(float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return u;
-}
-
-}  // namespace
 
 MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
     vk::GraphicsPipelineDesc d;

@@ -1,5 +1,8 @@
 #include "passes/shadow_volume_pass.h"
 
+#include <algorithm>
+
+#include "passes/caster_slab.h"
 #include "shaders/embedded.h"
 #include "vk/check.h"
 
@@ -47,6 +50,20 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
+    // The slabs that widen the bounds: same attachments and blending (they add 0 to the count).
+    vk::GraphicsPipelineDesc slab = d;
+    slab.name = "shadow_volume_slabs";
+    slab.bindings.push_back(
+        {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_GEOMETRY_BIT});
+    slab.bindings.push_back(
+        {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_GEOMETRY_BIT});
+    slab.geom = shaders::shadow_volume_slab_geom();
+    slab.frag = shaders::shadow_volume_slab_frag();
+    slabPipeline_ = vk::Pipeline(ctx, slab);
+    slab.name = "shadow_volume_slab_pieces";
+    slab.geom = shaders::shadow_volume_slab_pieces_geom();
+    slabPiecesPipeline_ = vk::Pipeline(ctx, slab);
+    slab.geom = shaders::shadow_volume_slab_geom();
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so the
     // fragments of unmasked pixels never run it.
     d.name = "shadow_volumes_masked";
@@ -56,13 +73,22 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     maskedPipeline_ = vk::Pipeline(ctx, d);
+    d.name = "shadow_volume_slabs_masked";
+    d.geom = slab.geom;
+    d.frag = slab.frag;
+    d.bindings = slab.bindings;
+    maskedSlabPipeline_ = vk::Pipeline(ctx, d);
+    d.name = "shadow_volume_slab_pieces_masked";
+    d.geom = shaders::shadow_volume_slab_pieces_geom();
+    maskedSlabPiecesPipeline_ = vk::Pipeline(ctx, d);
 }
 
 ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
-                                          const std::vector<uint32_t>& casters, graph::ImageHandle mask) const {
+                                          const std::vector<uint32_t>& casters, graph::ImageHandle shadowMap,
+                                          graph::ImageHandle pyramid, graph::ImageHandle mask) const {
     struct Data {
         ShadowVolumeOutputs out;
-        graph::ImageHandle distance, mask;
+        graph::ImageHandle distance, shadowMap, pyramid, mask;
     };
     const bool masked = mask.valid();
     const auto& data = graph.addPass<Data>(
@@ -76,6 +102,8 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                 b.write(b.createImage(frame.passName("volume_count"), {kVolumeCountFormat, frame.width, frame.height}),
                         graph::Access::ColorWrite);
             d.distance = b.read(distance, graph::Access::FragmentSampled);
+            d.shadowMap = b.read(shadowMap, graph::Access::GeometryShaderSampled);
+            d.pyramid = b.read(pyramid, graph::Access::GeometryShaderSampled);
             if (masked) d.mask = b.read(mask, graph::Access::DepthStencilRead);
         },
         [this, frame, casters, masked](graph::PassContext& pc, const Data& d) {
@@ -91,23 +119,52 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             ri.pColorAttachments = colors;
             VkRenderingAttachmentInfo stencil{};
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
-            const vk::Pipeline& pipeline = masked ? maskedPipeline_ : pipeline_;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
-            if (masked) setStencilLightTest(frame, cmd);
-            vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
-                .push(*frame.ctx, cmd, pipeline);
-            for (uint32_t index : casters) {
+            // First the volumes (bounds and count), then every caster's slabs (bounds only): those with long
+            // edges through the pipeline that cuts them into pieces.
+            const frame::LightState& light = *frame.light;
+            auto slabs = [&](uint32_t index) {
                 const auto& item = frame.scene->items()[index];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
-                gpu::DrawPush push{};
-                push.model = (*frame.world)[item.node];
-                push.baseColor = mesh.baseColor;
-                push.flags = glm::uvec4(mesh.closed ? 1u : 0u, 0u, 0u, 0u);
-                drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Adjacency);
+                return slabStart(light, (*frame.world)[item.node], mesh.boundsMin, mesh.boundsMax);
+            };
+            auto longEdges = [&](uint32_t index, float start) {
+                const auto& item = frame.scene->items()[index];
+                const auto& mesh = frame.scene->meshes()[item.mesh];
+                const glm::mat4& m = (*frame.world)[item.node];
+                const float scale = std::max(
+                    {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+                if (light.type == scene::LightType::Point) return false;  // one piece: no one depth per face
+                const float texel = light.type == scene::LightType::Directional
+                                        ? light.shadowTexel
+                                        : light.shadowTexel * std::max(start, 0.5f * light.znear);
+                return mesh.longestEdge * scale > kSlabPieceTexels * texel;
+            };
+            const vk::Pipeline* volumes = masked ? &maskedPipeline_ : &pipeline_;
+            const vk::Pipeline* shortSlabs = masked ? &maskedSlabPipeline_ : &slabPipeline_;
+            const vk::Pipeline* longSlabs = masked ? &maskedSlabPiecesPipeline_ : &slabPiecesPipeline_;
+            for (const vk::Pipeline* pipeline : {volumes, shortSlabs, longSlabs}) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle());
+                if (masked) setStencilLightTest(frame, cmd);
+                vk::DescriptorWriter writer;
+                writer.uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle());
+                if (pipeline != volumes)
+                    writer.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
+                        .sampled(gpu::kBindingPyramid, pc.image(d.pyramid).view, frame.samplers->nearestClamp.handle());
+                writer.push(*frame.ctx, cmd, *pipeline);
+                for (uint32_t index : casters) {
+                    const float start = slabs(index);
+                    if (pipeline != volumes && longEdges(index, start) != (pipeline == longSlabs)) continue;
+                    const auto& item = frame.scene->items()[index];
+                    const auto& mesh = frame.scene->meshes()[item.mesh];
+                    gpu::DrawPush push{};
+                    push.model = (*frame.world)[item.node];
+                    push.baseColor = mesh.baseColor;
+                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(start), 0u, 0u);
+                    drawMesh(*frame.ctx, cmd, *pipeline, mesh, push, MeshTopology::Adjacency);
+                }
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -1,7 +1,7 @@
 #version 460
 // Motion mask, stage 2 (Lin et al. 2013, Sec. 3, made conservative): for one pose of a moving object,
 // emit (a) the triangle itself, so every pixel whose visible surface may change is covered, and (b) for
-// every silhouette edge (the rule of common/shadow_volume_gs.glsl), a slab around the extruded quad,
+// every silhouette edge (common/silhouette.glsl), a slab around the extruded quad,
 // dilated by the angle (spot, point) or distance (directional) of `dilation` shadow-map texels on every side and
 // past both edge ends, with a near cap at the edge. Every medium point whose shadow-map lookup can read a
 // texel this object covers lies inside the union of the slabs and the undilated volume, so every view ray
@@ -9,17 +9,12 @@
 // The mask is stencil-only with depth test off and depth clamp on (no near-plane clipping).
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
+#include "common/silhouette.glsl"
 
 layout(triangles_adjacency) in;
 layout(triangle_strip, max_vertices = 63) out;
 layout(push_constant) uniform Push { DrawPush draw; };
 layout(location = 0) in vec3 worldPos[];
-
-bool facesLight(vec3 a, vec3 b, vec3 c) {
-    vec3 n = cross(b - a, c - a);
-    vec3 toLight = frame.lightPos.w == float(kLightDirectional) ? -frame.lightDir.xyz : frame.lightPos.xyz - a;
-    return dot(n, toLight) > 0.0;
-}
 
 void emitQuad(vec4 p0, vec4 p1, vec4 p2, vec4 p3) {
     gl_Position = p0;
@@ -42,24 +37,9 @@ void slab(vec3 a, vec3 b) {
     bool directional = frame.lightPos.w == float(kLightDirectional);
     vec3 L = frame.lightPos.xyz;
     vec3 ld = frame.lightDir.xyz;
-    vec3 n = directional ? cross(b - a, ld) : cross(a - L, b - L);
-    float len = length(n);
-    if (!(len > 0.0)) return;
-    n /= len;
-    float delta = frame.mask.x;  // slab half-width: radians (spot, point) or scene units (directional)
-    vec3 ua = directional ? ld : normalize(a - L);
-    vec3 ub = directional ? ld : normalize(b - L);
-    vec3 ea = normalize(cross(n, ua));
-    if (dot(ea, b - a) < 0.0) ea = -ea;
-    vec3 eb = normalize(cross(n, ub));
-    if (dot(eb, b - a) < 0.0) eb = -eb;
-    float ra = directional ? 1.0 : length(a - L);
-    float rb = directional ? 1.0 : length(b - L);
     vec3 corner[4];
-    corner[0] = a + ra * delta * (-n - ea);
-    corner[1] = a + ra * delta * (n - ea);
-    corner[2] = b + rb * delta * (-n + eb);
-    corner[3] = b + rb * delta * (n + eb);
+    vec3 n;
+    if (!slabCorners(a, b, frame.mask.x, corner, n)) return;  // mask.x: the slab half-width
     vec4 nearC[4], farC[4];
     float r0 = uintBitsToFloat(draw.flags.y);
     for (int i = 0; i < 4; ++i) {
@@ -86,20 +66,7 @@ void main() {
     EmitVertex();
     EndPrimitive();
     if (frame.lightMode.x == kLightAbsent) return;  // no light: only the footprint matters
-    if (length(cross(v2 - v0, v4 - v0)) == 0.0) return;
-    bool closedMesh = (draw.flags.x & 1u) != 0u;
-    bool lit = facesLight(v0, v2, v4);
-    if (!lit && closedMesh) return;
-    bool n0 = facesLight(v0, v1, v2);
-    bool n1 = facesLight(v2, v3, v4);
-    bool n2 = facesLight(v4, v5, v0);
-    if (n0 != lit) {
-        if (lit) slab(v0, v2); else slab(v2, v0);
-    }
-    if (n1 != lit) {
-        if (lit) slab(v2, v4); else slab(v4, v2);
-    }
-    if (n2 != lit) {
-        if (lit) slab(v4, v0); else slab(v0, v4);
-    }
+    vec3 from[3], to[3];
+    int edges = silhouetteEdges(v0, v1, v2, v3, v4, v5, (draw.flags.x & 1u) != 0u, from, to);
+    for (int k = 0; k < edges; ++k) slab(from[k], to[k]);
 }

@@ -3,11 +3,13 @@
 //   L = integral_0^t_hit sigma_s p(theta) I color A(x) V(x) exp(-sigma_t (d(x) + t)) / d(x)^2 dt
 // (common/scatter_math.glsl defines every factor). Two methods:
 //   full   (push.method = kScatterFull): march [0, t_hit], clipped to the light's cone / frustum, in push.steps cells;
-//   hybrid (push.method = kScatterBounded): Wyman & Ramsey 2008: outside [front, back] from the shadow-volume pass the ray is
-//           lit and integrated in closed form / quadrature, only [front, back] is marched, at the cell length
-//           full would use.
-// Each cell adds the exact unshadowed integral over the cell times the shadow-map visibility at its
-// midpoint (docs/design.md, "The method", step 4), so cells only switch light on and off.
+//   hybrid (push.method = kScatterBounded): Wyman & Ramsey 2008: only the cells that overlap [front, back] from the
+//           shadow-volume pass are marched; the ray outside them is integrated in closed form / quadrature.
+// One discretization (docs/scattering.md): both methods split the lit part [c0, c1] into push.steps cells of
+// equal length anchored at c0. Each cell adds the exact unshadowed integral over the cell times the
+// shadow-map visibility at its midpoint (docs/design.md, "The method", step 4). The volume bounds are
+// widened until every cell hybrid does not march is lit in the comparison too (shadow_volume_slab.*), so
+// hybrid's sum is full's up to the rounding of the closed form.
 // Specialization constant 0 (kMarchMode) picks how the marched cells are visited: plain samples each one;
 // minmax decides runs of cells lit or dark through the shadow map's min/max pyramid and samples only the
 // undecided cells (docs/scattering.md, "The min/max hierarchy"), which gives the same sum up to rounding.
@@ -90,8 +92,8 @@ bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
 }
 
 // ------------------------------------------------------------------------------------- the cell grid
-// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid of cells marched
-// over [c0, c1].
+// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid of `cells` cells
+// over [c0, c1], of which [first, end) are marched.
 struct Ray {
     vec3 o, w;
     vec4 clipO, clipW;  // the ray in light clip space: lightViewProj * (o + t w, 1) = clipO + t clipW
@@ -103,6 +105,7 @@ struct Ray {
     SmMedium m;
     float c0, c1, dt;
     int cells;
+    int first, end;
 };
 
 float cellStart(Ray r, int i) { return i >= r.cells ? r.c1 : r.c0 + r.dt * float(i); }
@@ -168,19 +171,8 @@ int runState(Ray r, float tA, float tB) {
     if (beyondShadowFar(na.z) || beyondShadowFar(nb.z)) return kRunUndecided;  // so does beyond-far
     vec2 size = vec2(textureSize(shadowMap, 0));
     vec2 sa = (na.xy * 0.5 + 0.5) * size - 0.5, sb = (nb.xy * 0.5 + 0.5) * size - 0.5;
-    vec2 lo = floor(min(sa, sb) - kFootprintMargin) + 1.0, hi = floor(max(sa, sb) + kFootprintMargin) + 1.0;
-    if (any(isnan(lo)) || any(isnan(hi))) return kRunUndecided;
-    // Clamped footprints outside the map cover only border texels and the edge's own, which read at least
-    // as far: conservative.
-    ivec2 size0 = ivec2(size) + 1;
-    ivec2 i0 = ivec2(clamp(lo, vec2(0.0), vec2(size0 - 1))), i1 = ivec2(clamp(hi, vec2(0.0), vec2(size0 - 1)));
-    int span = max(i1.x - i0.x, i1.y - i0.y);
-    int k = span <= 1 ? 0 : findMSB(span - 1) + 1;  // the level where the box covers at most 2 x 2 texels
-    ivec2 origin = minmaxLevelOrigin(size0, k), q0 = i0 >> k, q1 = i1 >> k;
-    vec2 mm = texelFetch(pyramid, origin + q0, 0).rg;
-    mm = minmaxCombine(mm, texelFetch(pyramid, origin + ivec2(q1.x, q0.y), 0).rg);
-    mm = minmaxCombine(mm, texelFetch(pyramid, origin + ivec2(q0.x, q1.y), 0).rg);
-    mm = minmaxCombine(mm, texelFetch(pyramid, origin + q1, 0).rg);
+    if (any(isnan(sa)) || any(isnan(sb))) return kRunUndecided;
+    vec2 mm = minmaxOverBox(pyramid, ivec2(size), min(sa, sb), max(sa, sb), kFootprintMargin);
     float sign = frame.shadowParams.w > 0.5 ? -1.0 : 1.0;
     float za = sign * na.z, zb = sign * nb.z;
     if (max(za, zb) + kDepthMargin <= mm.x) return kRunLit;
@@ -192,10 +184,10 @@ int runState(Ray r, float tA, float tB) {
 // decided run; a single undecided cell is sampled. Every cell gets what sampledCell would give it.
 vec3 walkCells(Ray r) {
     vec3 sum = vec3(0.0);
-    int i = 0;
-    int n = r.cells;
-    while (i < r.cells) {
-        n = min(n, r.cells - i);
+    int i = r.first;
+    int n = r.end - r.first;
+    while (i < r.end) {
+        n = min(n, r.end - i);
         int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
         if (state == kRunLit) {
             addLit(r, cellStart(r, i), cellStart(r, i + n), sum);
@@ -214,8 +206,25 @@ vec3 walkCells(Ray r) {
 
 vec3 sampleCells(Ray r) {
     vec3 sum = vec3(0.0);
-    for (int i = 0; i < r.cells; ++i) sum += sampledCell(r, i);
+    for (int i = r.first; i < r.end; ++i) sum += sampledCell(r, i);
     return sum;
+}
+
+// The cells of the grid that overlap [m0, m1] (none when it is empty): cell i spans [cellStart(i),
+// cellStart(i + 1)]. The index from the division is corrected against cellStart itself, so that rounding
+// never drops a cell the bounds reach into.
+void markedRange(inout Ray r, float m0, float m1) {
+    if (!(m1 > m0)) {
+        r.first = r.end = r.cells;
+        return;
+    }
+    int i0 = clamp(int(floor((m0 - r.c0) / r.dt)), 0, r.cells - 1);
+    SM_ROLLED for (int k = 0; k < 2 && i0 > 0 && cellStart(r, i0) > m0; ++k) --i0;
+    SM_ROLLED for (int k = 0; k < 2 && i0 < r.cells - 1 && cellStart(r, i0 + 1) <= m0; ++k) ++i0;
+    int i1 = clamp(int(ceil((m1 - r.c0) / r.dt)), i0 + 1, r.cells);
+    SM_ROLLED for (int k = 0; k < 2 && i1 < r.cells && cellStart(r, i1) < m1; ++k) ++i1;
+    r.first = i0;
+    r.end = i1;
 }
 
 vec3 markedCells(Ray r) { return kMarchMode == kMarchMinmax ? walkCells(r) : sampleCells(r); }
@@ -249,7 +258,13 @@ void main() {
         }
     }
 
-    float m0 = c0, m1 = c1;  // the part to march
+    int steps = max(int(push.steps), 1);
+    r.c0 = c0;
+    r.c1 = c1;
+    r.cells = steps;
+    r.dt = (c1 - c0) / float(steps);
+    r.first = 0;
+    r.end = steps;
     vec3 L = vec3(0.0);
     if (push.method == kScatterBounded) {
         float front = 3.0e38, back = -3.0e38;
@@ -260,25 +275,11 @@ void main() {
             if (push.cameraVolumeCount > 0u) front = 0.0;                                              // camera starts in shadow
             if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;  // surface point in shadow
         }
-        m0 = clamp(front, c0, c1);
-        m1 = clamp(back, c0, c1);
-        if (!(m1 > m0)) {
-            m0 = c1;
-            m1 = c1;
-        }
-        // Closed form / quadrature on the lit pieces [c0, m0] and [m1, c1], through one call site.
-        SM_ROLLED for (int k = 0; k < 2; ++k) L += runLight(r, k == 0 ? c0 : m1, k == 0 ? m0 : c1);
+        markedRange(r, clamp(front, c0, c1), clamp(back, c0, c1));
+        // The unmarked cells are lit: closed form / quadrature on [c0, first) and [end, c1], through one call site.
+        SM_ROLLED for (int k = 0; k < 2; ++k)
+            L += runLight(r, k == 0 ? c0 : cellStart(r, r.end), k == 0 ? cellStart(r, r.first) : c1);
     }
-    // push.steps cells span the whole lit part of the ray [c0, c1]; hybrid marches only [m0, m1] in cells
-    // of the same length (at least 2), so both methods resolve shadows alike and hybrid's saving is the
-    // part of the ray it does not march.
-    int steps = max(int(push.steps), 1);
-    if (push.method == kScatterBounded)
-        steps = clamp(int(ceil(float(steps) * (m1 - m0) / (c1 - c0))), min(2, steps), steps);
-    r.c0 = m0;
-    r.c1 = m1;
-    r.cells = m1 > m0 ? steps : 0;
-    r.dt = (m1 - m0) / float(steps);
     L += markedCells(r) + integrateLitStretches(r);
     if (any(isnan(L)) || any(isinf(L))) L = vec3(0.0);  // never let a NaN into an image or the history
     outScatter = vec4(max(L, vec3(0.0)), 1.0);

@@ -1,17 +1,14 @@
-// Silhouette extrusion shared by the shadow-volume bounds pass and the motion-mask pass.
+// Silhouette extrusion of the shadow-volume pass (shadow_volume.geom, plain and masked).
 //
-// Input: a triangle with adjacency (GL_TRIANGLES_ADJACENCY: 0, 2, 4 are the triangle, 1, 3, 5 the
-// vertices opposite edges 0-2, 2-4, 4-0; scene/adjacency.cpp stores the triangle's own third vertex for a
-// boundary edge, which makes the neighbour the reversed triangle, so boundary edges always count as
-// silhouettes). For every edge where this triangle and its neighbour face the light differently, the
-// edge is extruded away from the light to infinity (w = 0: point light (v - L, 0); directional (dir, 0)),
-// which the camera's far plane clips. Triangles facing away from the light are processed too for open
-// meshes (a single plane casts a shadow from either side); for closed meshes (flags.x & 1) the lit side's
-// silhouettes already bound the volume. Each processed triangle is also emitted as its volume's near cap
-// (tag 1): normally the view ray ends on that very surface (the cap is then ignored, see
-// shadow_volume.frag), but where the surface is not in the depth buffer (clipped by the camera's near
-// plane, or the camera inside an object) the ray enters the volume through the cap. The far cap is at
-// infinity, beyond every ray. Each quad carries its plane (flat), so fragments compute the exact ray/plane distance.
+// For every silhouette edge (common/silhouette.glsl) the edge is extruded away from the light to
+// infinity (w = 0: point light (v - L, 0); directional (dir, 0)), which the camera's far plane clips.
+// Triangles facing away from the light are processed too for open meshes (a single plane casts a shadow
+// from either side); for closed meshes (flags.x & 1) the lit side's silhouettes already bound the volume.
+// Each processed triangle is also emitted as its volume's near cap (tag 1): normally the view ray ends on
+// that very surface (the cap is then ignored, see shadow_volume.frag), but where the surface is not in
+// the depth buffer (clipped by the camera's near plane, or the camera inside an object) the ray enters
+// the volume through the cap. The far cap is at infinity, beyond every ray. Each quad carries its plane
+// (flat), so fragments compute the exact ray/plane distance.
 // Orientation: every processed triangle is taken in the winding that faces the light, so each quad's
 // plane normal points out of its volume; a view ray entering a volume has dot(n, w) < 0. Counting
 // entries minus exits in front of the surface (plus the volumes the camera starts in) tells exactly
@@ -19,12 +16,7 @@
 // never clips a quad away).
 #ifndef TAVS_SHADOW_VOLUME_GS_GLSL
 #define TAVS_SHADOW_VOLUME_GS_GLSL
-
-bool facesLight(vec3 a, vec3 b, vec3 c) {
-    vec3 n = cross(b - a, c - a);
-    vec3 toLight = frame.lightPos.w == float(kLightDirectional) ? -frame.lightDir.xyz : frame.lightPos.xyz - a;
-    return dot(n, toLight) > 0.0;
-}
+#include "silhouette.glsl"
 
 // Emits the extruded quad of edge a -> b (in the light-facing winding) with its outward plane.
 void emitSilhouetteQuad(vec3 a, vec3 b, uint tag) {

@@ -65,7 +65,8 @@ struct FrameUniforms {
     vec4 screen;         // x = width, y = height, z = 1/width, w = 1/height
     vec4 ambient;        // rgb ambient radiance on surfaces
     vec4 lightPlane;     // directional: xyz point on the light's bounding plane; spot, point: w = range (0: infinite)
-    vec4 mask;           // x = motion-mask slab half-width (radians for spot and point, scene units for directional)
+    vec4 mask;           // slab half-widths (radians for spot and point, scene units for directional): x = motion mask,
+                         // y = shadow-volume bounds
     uvec4 lightMode;     // x = kLightAbsent / kLightShadowed / kLightUnshadowed
     // Point light: offset from lightPos -> clip of cube face f (+X, -X, +Y, -Y, +Z, -Z).
     mat4 lightFaceProjFromLight[6];

@@ -1,7 +1,9 @@
-// The min/max march (docs/scattering.md, "The min/max hierarchy") visits the same cells as the plain march
-// and decides whole runs of them lit or dark through the shadow map's pyramid; every cell gets what sampling
-// it would give. So on every accuracy scene, for full and hybrid, minmax equals plain to float rounding
-// (1e-4 of the image's peak), at few and many steps, for tiny, odd and large shadow maps.
+// One discretization (docs/scattering.md): full, hybrid and the min/max walk evaluate the same per-cell sum.
+// Hybrid marches the cells that overlap its widened [front, back] and adds the others in closed form (they
+// are lit in the comparison too); the min/max march (docs/scattering.md, "The min/max hierarchy") decides
+// whole runs of cells lit or dark through the shadow map's pyramid, every cell getting what sampling it
+// would give. So on every accuracy scene every method and march equals full plain to float rounding (1e-4
+// of the image's peak), at few and many steps, for tiny, odd and large shadow maps and every PCF radius.
 #include <tuple>
 
 #include "scatter/accuracy_scenes.h"
@@ -36,7 +38,10 @@ TEST_P(MinmaxEqualsPlain, ForFullAndHybrid) {
     for (const auto method : {frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid}) {
         const Frame plain = render(s.engine, settings(method, frame::MarchMode::Plain, 64));
         const Frame minmax = render(s.engine, settings(method, frame::MarchMode::Minmax, 64));
-        EXPECT_FALSE(contains(plain.plan, "shadow_minmax")) << "the plain march needs no pyramid";
+        if (method == frame::ScatterMethod::Full)
+            EXPECT_FALSE(contains(plain.plan, "shadow_minmax")) << "full's plain march needs no pyramid";
+        else
+            EXPECT_TRUE(contains(plain.plan, "shadow_minmax")) << "hybrid's slabs start where its depths allow";
         EXPECT_TRUE(contains(minmax.plan, "shadow_minmax")) << "the walk reads this frame's pyramid";
         EXPECT_LE(worstOfPeak(minmax, plain, s.name + " " + methodName(method) + " minmax vs plain"), kRounding);
     }
@@ -74,6 +79,58 @@ INSTANTIATE_TEST_SUITE_P(Settings, MinmaxAcrossSettings,
                              return "steps" + std::to_string(std::get<0>(p.param)) + "_map" +
                                     std::to_string(std::get<1>(p.param)) + "_pcf" +
                                     std::to_string(std::get<2>(p.param));
+                         });
+
+// Hybrid (plain and minmax) against full plain, at the same steps: the cells hybrid does not march are the
+// ones full finds lit.
+class OneDiscretization : public GpuTest, public ::testing::WithParamInterface<std::tuple<AccScene, uint32_t>> {};
+
+TEST_P(OneDiscretization, HybridEqualsFull) {
+    const auto [which, steps] = GetParam();
+    const TestScene s = accScene(which);
+    const Frame full = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, steps));
+    for (const auto march : {frame::MarchMode::Plain, frame::MarchMode::Minmax}) {
+        const Frame hybrid = render(s.engine, settings(frame::ScatterMethod::Hybrid, march, steps));
+        EXPECT_TRUE(contains(hybrid.plan, "shadow_volumes")) << "hybrid must be bounded by the volumes";
+        EXPECT_LE(worstOfPeak(hybrid, full,
+                              s.name + " hybrid " + (march == frame::MarchMode::Minmax ? "minmax" : "plain") +
+                                  " vs full plain @" + std::to_string(steps)),
+                  kRounding);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, OneDiscretization,
+                         ::testing::Combine(::testing::Values(AccScene::SpotRoom, AccScene::DirectionalFloor,
+                                                              AccScene::CameraInShadow, AccScene::LightInView,
+                                                              AccScene::OpenRect),
+                                            ::testing::Values(8u, 64u, 256u)),
+                         [](const ::testing::TestParamInfo<std::tuple<AccScene, uint32_t>>& p) {
+                             return std::string(accSceneName(std::get<0>(p.param))) + "_" +
+                                    std::to_string(std::get<1>(p.param));
+                         });
+
+// Tiny, odd and large maps with every PCF radius the surface uses: the slabs' width follows the texel.
+class OneDiscretizationMaps : public GpuTest, public ::testing::WithParamInterface<std::tuple<uint32_t, int>> {};
+
+TEST_P(OneDiscretizationMaps, HybridEqualsFull) {
+    const auto [shadowSize, pcf] = GetParam();
+    const TestScene s = accScene(AccScene::SpotRoom);
+    render::RendererSettings f = settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64, shadowSize);
+    f.surface.pcfRadius = pcf;
+    render::RendererSettings h = f;
+    h.method = frame::ScatterMethod::Hybrid;
+    EXPECT_LE(
+        worstOfPeak(render(s.engine, h), render(s.engine, f),
+                    "SpotRoom hybrid vs full, map " + std::to_string(shadowSize) + ", pcf " + std::to_string(pcf)),
+        kRounding);
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, OneDiscretizationMaps,
+                         ::testing::Values(std::tuple{16u, 0}, std::tuple{100u, 1}, std::tuple{512u, 2},
+                                           std::tuple{4096u, 3}),
+                         [](const ::testing::TestParamInfo<std::tuple<uint32_t, int>>& p) {
+                             return "map" + std::to_string(std::get<0>(p.param)) + "_pcf" +
+                                    std::to_string(std::get<1>(p.param));
                          });
 
 // The pyramid runs as its own timed pass, and only where something can cast: a scene without a caster in

@@ -7,10 +7,10 @@
 //     than 5% from the one with every occluder shrunk by delta, delta = 1.5 shadow-map texels at the
 //     occluder's far side (the mask is dilated by one pixel).
 // What bounds the error:
-//   * the per-step error: each step adds the EXACT unshadowed integral of the step times V at its
-//     midpoint, so a step is only wrong when a shadow boundary falls inside it, by at most that step's
-//     share of the ray integral (~1/steps of the marched interval per boundary crossing). Hybrid marches
-//     only [front, back] (shorter interval, smaller steps) and integrates the rest exactly.
+//   * the per-cell error: each cell adds the EXACT unshadowed integral of the cell times V at its
+//     midpoint, so a cell is only wrong when a shadow boundary falls inside it, by at most that cell's
+//     share of the ray integral (~1/steps of the lit part of the ray per boundary crossing). Hybrid
+//     evaluates the same cells (those it does not march are lit in both).
 //   * the shadow-map texel error: V is one bilinear comparison tap, so a boundary moves by up to ~1
 //     texel (plus the depth bias along the light ray), i.e. a few 1e-3 scene units here; away from edges
 //     that is a relative error of ~(texel / lit length of the ray), in the edge band it is O(1) of the
@@ -51,29 +51,28 @@ struct Tolerance {
     double rmse, maxAway;
 };
 
-// Tolerances per scene and method at 64 steps and a 1024^2 shadow map: the measured error x 2, rounded
-// up to 2 significant digits (measured on lavapipe: llvmpipe, LLVM 15.0.6, Mesa 22.3.6, LP_NUM_THREADS=2;
-// identical over repeated runs). Measured relRMSE / maxRelAway:
-//   SpotRoom          full 2.5882e-3 / 1.5863e-4   hybrid 3.1369e-3 / 8.3515e-5
-//   DirectionalFloor  full 9.5505e-4 / 5.7847e-3   hybrid 1.0069e-3 / 2.7525e-3
-//   CameraInShadow    full 6.3285e-2 / 0           hybrid 3.9949e-6 / 0
-//   LightInView       full 1.9011e-3 / 2.2257e-5   hybrid 9.1073e-5 / 1.2847e-5
-//   OpenRect          full 2.9297e-3 / 3.5500e-2   hybrid 3.9014e-5 / 4.7410e-3
+// Tolerances per scene at 64 steps and a 1024^2 shadow map: the measured error x 2, rounded up to 2
+// significant digits (measured on lavapipe: llvmpipe, LLVM 15.0.6, Mesa 22.3.6, LP_NUM_THREADS=2; identical
+// over repeated runs). Full and hybrid evaluate the same cells (docs/scattering.md, "One discretization"),
+// so one tolerance holds for both. Measured relRMSE / maxRelAway:
+//   SpotRoom          full 2.5882e-3 / 5.8139e-5   hybrid 2.5881e-3 / 8.3515e-5
+//   DirectionalFloor  full 9.5505e-4 / 5.7850e-3   hybrid 9.5505e-4 / 5.7851e-3
+//   CameraInShadow    full 6.3285e-2 / 0           hybrid 6.3285e-2 / 0
+//   LightInView       full 1.9011e-3 / 2.2202e-5   hybrid 1.8999e-3 / 1.2847e-5
+//   OpenRect          full 2.9297e-3 / 3.5498e-2   hybrid 2.9296e-3 / 3.5497e-2
 // CameraInShadow: the camera is in the box's shadow and the lit part of each ray is the thin ring between
-// the box's shadow cone (29 deg) and the spot's outer cone (34 deg). Full's 64 steps over the whole cone
-// span put only a few steps into it (~1/steps); hybrid marches only inside [0, back] and integrates the
-// ring exactly. Its pixels away from the edge band see no lit medium: 0 in both, so their tolerance is 0.
-// SpotRoom's worst pixel away from edges, (27, 0), is a ray passing close to the light, whose integral goes
-// like 1/h and so magnifies the fp32 rounding of the ray; its relRMSE is the edge band's. OpenRect full's
-// worst pixel is its march's per-step error (hybrid, marching a shorter interval, has 4.7e-3 there at most).
-Tolerance toleranceFor(AccScene s, frame::ScatterMethod m) {
-    const bool full = m == frame::ScatterMethod::Full;
+// the box's shadow cone (29 deg) and the spot's outer cone (34 deg). 64 cells over the whole cone span put
+// only a few into it, so the error is the cells' (~1/steps). Its pixels away from the edge band see no lit
+// medium: 0, so their tolerance is 0. SpotRoom's worst pixel away from edges, (27, 0), is a ray passing
+// close to the light, whose integral goes like 1/h and so magnifies the fp32 rounding of the ray; its
+// relRMSE is the edge band's. OpenRect's worst pixel is the per-cell error of its march.
+Tolerance toleranceFor(AccScene s) {
     switch (s) {
-        case AccScene::SpotRoom: return full ? Tolerance{5.2e-3, 3.2e-4} : Tolerance{6.3e-3, 1.7e-4};
-        case AccScene::DirectionalFloor: return full ? Tolerance{2.0e-3, 1.2e-2} : Tolerance{2.1e-3, 5.6e-3};
-        case AccScene::CameraInShadow: return full ? Tolerance{0.13, 0.0} : Tolerance{8.0e-6, 0.0};
-        case AccScene::LightInView: return full ? Tolerance{3.9e-3, 4.5e-5} : Tolerance{1.9e-4, 2.6e-5};
-        case AccScene::OpenRect: return full ? Tolerance{5.9e-3, 7.2e-2} : Tolerance{7.9e-5, 9.5e-3};
+        case AccScene::SpotRoom: return {5.2e-3, 1.7e-4};
+        case AccScene::DirectionalFloor: return {2.0e-3, 1.2e-2};
+        case AccScene::CameraInShadow: return {0.13, 0.0};
+        case AccScene::LightInView: return {3.9e-3, 4.5e-5};
+        case AccScene::OpenRect: return {5.9e-3, 7.2e-2};
     }
     return {0.0, 0.0};
 }
@@ -96,7 +95,7 @@ TEST_P(ScatterVsReference, WithinToleranceAwayFromShadowEdges) {
         e.edgePixels, r.delta, e.edgeRms, e.edgeMax);
     ASSERT_GT(e.peak, 0.0) << "the scene must scatter light";
     EXPECT_LT(e.edgePixels, size_t(kSize) * kSize * 3 / 4) << "the edge band must leave a quarter of the image to test";
-    const Tolerance tol = toleranceFor(which, method);
+    const Tolerance tol = toleranceFor(which);
     EXPECT_LE(e.relRmse, tol.rmse);
     EXPECT_LE(e.maxRelAway, tol.maxAway);
     const size_t wp = e.worstPixel;
@@ -124,8 +123,10 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(frame::ScatterMethod::Full, frame::ScatterMethod::Hybrid)),
     paramName);
 
-// Hybrid and full use the same shadow map and the same step integral, so at a high step count they
-// converge to the same image: what remains is the per-step error of full's longer marched interval.
+// One discretization: hybrid evaluates full's cells, marching those that overlap its widened [front, back]
+// and adding the others in closed form, which the slabs make lit in the shadow-map comparison too. So at
+// 512 steps (and at every step count, march_equivalence_test.cpp) the two agree to float rounding and the
+// quadrature of the lit runs (<= 7e-6 relative).
 class HybridVsFull : public GpuTest, public ::testing::WithParamInterface<AccScene> {};
 
 TEST_P(HybridVsFull, AgreeAt512Steps) {
@@ -136,10 +137,8 @@ TEST_P(HybridVsFull, AgreeAt512Steps) {
     const ImageDiff d = diffAgainst(hybrid.scatter, full.scatter);
     const double worst = double(d.worst) / d.peak;
     std::printf("[%s] hybrid vs full @512: relRMSE %.3e, max %.3e of peak\n", s.name.c_str(), rmse, worst);
-    // Measured: relRMSE <= 3.7e-3 (CameraInShadow), max <= 1.2e-2 of peak (DirectionalFloor): full's step
-    // share at a boundary (1/512 of the cone span) against hybrid's (1/512 of [front, back]).
-    EXPECT_LE(rmse, 6e-3);
-    EXPECT_LE(worst, 2e-2);
+    // Measured: max <= 2.2e-5 of peak (CameraInShadow).
+    EXPECT_LE(worst, 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HybridVsFull,

@@ -27,8 +27,12 @@ inline scene::Mesh sphereMesh(const std::string& name, float radius, int rings, 
     for (int r = 0; r <= rings; ++r) {
         float th = 3.14159265f * float(r) / float(rings);
         for (int s = 0; s <= segments; ++s) {
-            float ph = 2.0f * 3.14159265f * float(s) / float(segments);
-            glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+            // The seam (s = segments) and the poles repeat the very same positions, so the mesh welds closed.
+            float ph = 2.0f * 3.14159265f * float(s % segments) / float(segments);
+            float st = (r == 0 || r == rings) ? 0.0f : std::sin(th), ct = r == 0       ? 1.0f
+                                                                          : r == rings ? -1.0f
+                                                                                       : std::cos(th);
+            glm::vec3 n(st * std::cos(ph), ct, st * std::sin(ph));
             m.positions.push_back(radius * n);
             m.normals.push_back(n);
         }

@@ -99,6 +99,14 @@ LightState lightState(const scene::Light& light, glm::vec3 bmin, glm::vec3 bmax)
     return s;
 }
 
+float volumeSlabHalfWidth(const LightState& light) {
+    // One bilinear comparison reads texels up to one texel away per axis, sqrt(2) in all; a point light's
+    // taps are also clamped up to half a texel (+ 1/64) inside their face: (1 + 0.52) sqrt(2). The
+    // rest is margin for the filter's fixed-point coordinates.
+    const float texels = light.type == scene::LightType::Point ? 2.25f : 1.5f;
+    return texels * light.shadowTexel;
+}
+
 gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height) {
     gpu::FrameUniforms u{};
@@ -120,6 +128,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.screen = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
     u.ambient = glm::vec4(surface.ambient, 0.0f);
     u.lightPlane = glm::vec4(light.planePoint, light.range);
+    u.mask.y = volumeSlabHalfWidth(light);
     u.lightMode = glm::uvec4(light.present ? gpu::kLightShadowed : gpu::kLightAbsent, 0u, 0u, 0u);
     for (int f = 0; f < 6; ++f) u.lightFaceProjFromLight[f] = light.faceProjFromLight[f];
     return u;

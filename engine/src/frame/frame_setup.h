@@ -52,6 +52,10 @@ CameraState cameraState(const scene::Camera& camera, float imageAspect);
 // boundsMin/Max: world bounds of everything that can cast or receive (all frames of the animation).
 LightState lightState(const scene::Light& light, glm::vec3 boundsMin, glm::vec3 boundsMax);
 
+// Half-width of the slabs that widen the shadow-volume bounds (common/silhouette.glsl): the angle
+// (spot, point) or distance (directional) of the texels one medium comparison can read around its point.
+float volumeSlabHalfWidth(const LightState& light);
+
 gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height);
 

@@ -157,6 +157,12 @@ void GpuScene::addMesh(const scene::Mesh& m) {
     g.closed = m.closed;
     g.boundsMin = m.boundsMin;
     g.boundsMax = m.boundsMax;
+    for (size_t i = 0; i + 2 < m.indices.size(); i += 3)
+        for (int e = 0; e < 3; ++e) {
+            const uint32_t a = m.indices[i + e], b = m.indices[i + (e + 1) % 3];
+            if (a < m.positions.size() && b < m.positions.size())
+                g.longestEdge = std::max(g.longestEdge, glm::length(m.positions[a] - m.positions[b]));
+        }
     if (!m.positions.empty() && !m.indices.empty()) {
         const size_t staged = uploads_.pendingCount();
         try {

@@ -28,6 +28,7 @@ struct GpuMesh {
     bool masked() const { return alphaCutoff > 0.0f; }
     bool closed = false;                         // closed 2-manifold: only its light-facing side needs silhouettes
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
+    float longestEdge = 0.0f;                    // local space: the shadow volumes cut long edges' slabs
     // Meshes with many triangles also get a closed proxy that contains them: their convex hull when it
     // has at most a quarter of the triangles and kMaskHullMaxTriangles, else (above kMaskProxyTriangles)
     // their bounding box. The motion mask rasterises the proxy instead (still conservative: it contains

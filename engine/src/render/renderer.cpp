@@ -369,22 +369,24 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     in.method = settings_.method;
     in.steps = settings_.steps;
     in.cameraVolumeCount = casters.cameraVolumeCount;
-    in.pyramid = addPyramid(g, plan, index, in.shadowMap);
-    if (plan.temporal) return temporal_.addScatter(g, lights, index, in);
+    const graph::ImageHandle pyramid = addPyramid(g, plan, index, in.shadowMap);
+    if (settings_.march == frame::MarchMode::Minmax) in.pyramid = pyramid;
+    if (plan.temporal) return temporal_.addScatter(g, lights, index, in, pyramid);
     if (plan.host && lights.size() == 1) {  // several lights: scatter_sum writes the output
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
         in.target = g.usePersistent(scatterOutput_);
     }
     if (plan.hybrid && !casters.casters.empty())
-        in.volumes = passes_.shadowVolume.add(g, pf, distance, casters.casters);
+        in.volumes = passes_.shadowVolume.add(g, pf, distance, casters.casters, in.shadowMap, pyramid);
     return passes_.scatter.add(g, pf, in);
 }
 
 graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                         graph::ImageHandle shadow) {
-    // Only the minmax march reads it, and without a caster in view there is nothing to decide. A frame that
-    // reuses the history culls it with the march.
-    if (settings_.march != frame::MarchMode::Minmax || !plan.needShadowMap[index] || casters_[index].casters.empty())
+    // The minmax march and the shadow volumes' slabs read it, and without a caster in view there is nothing to
+    // decide. A frame that reuses the history culls it with the march.
+    if ((settings_.march != frame::MarchMode::Minmax && !plan.hybrid) || !plan.needShadowMap[index] ||
+        casters_[index].casters.empty())
         return {};
     const glm::uvec2 extent =
         hostShadowMapUsed_ && index == 0

@@ -160,7 +160,7 @@ private:
     graph::ImageHandle addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
                                        const std::vector<passes::SurfaceLight>& lights, uint32_t index,
                                        graph::ImageHandle distance);
-    // The shadow map's min/max pyramid when the marcher reads it (invalid otherwise).
+    // The shadow map's min/max pyramid when the marcher or the shadow volumes read it (invalid otherwise).
     graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle shadow);
     bool lightScatters(uint32_t index) const;

@@ -178,7 +178,7 @@ passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const pas
 }
 
 graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
-                                             uint32_t index, passes::ScatterInputs in) {
+                                             uint32_t index, passes::ScatterInputs in, graph::ImageHandle pyramid) {
     const passes::PassFrame& pf = lights[index].frame;
     in.target = g.usePersistent(*scatterHistory_[index]);
     if (decision_.mode == TemporalMode::Reused) return in.target;
@@ -194,7 +194,8 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     }
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
     const auto& casters = (*in_.casters)[index].casters;
-    if (!casters.empty()) in.volumes = passes_.shadowVolume.add(g, pf, in.distance, casters, in.mask);
+    if (!casters.empty())
+        in.volumes = passes_.shadowVolume.add(g, pf, in.distance, casters, in.shadowMap, pyramid, in.mask);
     return passes_.scatter.add(g, pf, in);
 }
 

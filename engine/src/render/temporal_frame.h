@@ -82,11 +82,12 @@ public:
 
     // Graph building, after decide(): the surface images (kept, masked or redrawn whole) and light
     // `index`'s scatter image (kept, masked or marched whole; `in` carries its shadow map and the
-    // distance). `lights`: every light's frame (uniform slice) and shadow map, in light order.
+    // distance, `pyramid` that map's min/max pyramid for the shadow volumes' slabs). `lights`: every
+    // light's frame (uniform slice) and shadow map, in light order.
     passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const passes::PassFrame& pf,
                                       const std::vector<passes::SurfaceLight>& lights);
     graph::ImageHandle addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights, uint32_t index,
-                                  passes::ScatterInputs in);
+                                  passes::ScatterInputs in, graph::ImageHandle pyramid);
     // The motion mask of a masked frame, for readback and the mask view.
     graph::PersistentImage& maskImage() { return motionMask_; }
     // Light `index`'s scatter history (with one light, the host path's output on temporal frames).
