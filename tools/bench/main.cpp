@@ -54,6 +54,7 @@ int groupOf(const std::string& name) {
 struct FrameStat {
     double ms = 0;  // all timed passes but read-backs
     double group[GroupCount] = {};
+    std::map<std::string, double> passes;  // ms per timed pass (read-backs too)
     double coverage = 0;  // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
     render::TemporalMode mode = render::TemporalMode::Full;
     std::string reason;
@@ -77,7 +78,7 @@ struct Options {
     double fps = 30.0;
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024;
-    bool thresholdSweep = false, verbose = false;
+    bool thresholdSweep = false, verbose = false, passSplit = false;
     std::string roomFile;
 };
 
@@ -165,6 +166,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             if (auto t = run.renderer->lastTimings(); t && t->frame == uint64_t(k)) {
                 f.timed = true;
                 for (const auto& p : t->passes) {
+                    f.passes[p.name] += p.ms();
                     if (p.name.rfind("readback_", 0) == 0) continue;
                     f.ms += p.ms();
                     f.group[groupOf(p.name)] += p.ms();
@@ -295,6 +297,29 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
     for (const auto& r : results) std::printf("- `%s`: %s\n", r.scene.name.c_str(), r.scene.description.c_str());
 }
 
+// Per pass and configuration: the mean over the measured frames (0 where the pass did not run) and the
+// number of frames it ran in, so a pass that a configuration skips shows as such.
+void printPassSplit(const std::vector<SceneResult>& results, const Options& o) {
+    std::printf("\n### Per-pass time, ms per frame (mean over the measured frames, 0 where it did not run)\n\n");
+    std::printf("| scene | config | pass | mean ms | frames ran |\n|---|---|---|---:|---:|\n");
+    for (const auto& r : results)
+        for (const auto& run : r.runs) {
+            std::map<std::string, std::pair<double, int>> sum;
+            int n = 0;
+            for (size_t k = size_t(o.warmup); k < run.frames.size(); ++k) {
+                if (!run.frames[k].timed) continue;
+                ++n;
+                for (const auto& [name, ms] : run.frames[k].passes) {
+                    sum[name].first += ms;
+                    sum[name].second += 1;
+                }
+            }
+            for (const auto& [name, v] : sum)
+                std::printf("| %s | %s | %s | %.2f | %d/%d |\n", r.scene.name.c_str(), run.config.name.c_str(),
+                            name.c_str(), n ? v.first / n : 0.0, v.second, n);
+        }
+}
+
 void printSweep(const std::vector<SceneResult>& results, const Options& o) {
     std::printf(
         "\n### Masked vs full marching against mask coverage (%s, %d frames after %d warm-up; temporal always "
@@ -323,7 +348,8 @@ int run(int argc, char** argv) {
     CLI::App app{
         "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
         "tables.\n"
-        "Scenes: bunny, knot (393k triangles), fan, walker, default (static bunny + moving torus), slab:<half-width>; "
+        "Scenes: bunny, knot (393k triangles), fan, walker, ball, default (static bunny + moving torus), "
+        "slab:<half-width>; "
         "after a name, +lights<N> (N spot lights) and +dolly (a moving camera). "
         "Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
     Options o;
@@ -345,6 +371,7 @@ int run(int argc, char** argv) {
     app.add_flag("--threshold-sweep", o.thresholdSweep,
                  "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
+    app.add_flag("--pass-split", o.passSplit, "also print every pass's mean time per scene and configuration");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;
     if (o.size.find_first_of("xX") == std::string::npos) o.size += "x" + o.size;
     uint32_t w = 0, h = 0;
@@ -380,6 +407,7 @@ int run(int argc, char** argv) {
         printSweep(results, o);
     else
         printMain(results, o);
+    if (o.passSplit) printPassSplit(results, o);
     if (ctx->validationErrorCount() > 0) {
         std::fprintf(stderr, "tavs-bench-temporal: error: %u Vulkan validation errors\n", ctx->validationErrorCount());
         return 1;

@@ -48,6 +48,34 @@ void appendBox(scene::Mesh& m, glm::vec3 lo, glm::vec3 hi, const glm::mat4& xf =
     for (uint32_t i : b.indices) m.indices.push_back(base + i);
 }
 
+// A closed UV sphere of `radius` (rings x segments quads, the poles shared), outward normals.
+scene::Mesh uvSphere(float radius, int rings, int segments) {
+    scene::Mesh m;
+    m.positions.push_back({0, radius, 0});
+    m.normals.push_back({0, 1, 0});
+    for (int r = 1; r < rings; ++r) {
+        const float th = kPi * float(r) / float(rings);
+        for (int k = 0; k < segments; ++k) {
+            const float ph = 2.0f * kPi * float(k) / float(segments);
+            const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+            m.positions.push_back(radius * n);
+            m.normals.push_back(n);
+        }
+    }
+    m.positions.push_back({0, -radius, 0});
+    m.normals.push_back({0, -1, 0});
+    const auto ring = [&](int r, int k) { return uint32_t(1 + (r - 1) * segments + (k % segments)); };
+    const auto bottom = uint32_t(m.positions.size() - 1);
+    for (int k = 0; k < segments; ++k) {
+        m.indices.insert(m.indices.end(), {0u, ring(1, k + 1), ring(1, k)});
+        for (int r = 1; r + 1 < rings; ++r)
+            m.indices.insert(m.indices.end(), {ring(r, k), ring(r, k + 1), ring(r + 1, k + 1), ring(r, k),
+                                               ring(r + 1, k + 1), ring(r + 1, k)});
+        m.indices.insert(m.indices.end(), {ring(rings - 1, k), ring(rings - 1, k + 1), bottom});
+    }
+    return m;
+}
+
 scene::Mesh finishMesh(scene::Mesh m, const std::string& name, glm::vec3 color) {
     m.name = name;
     m.baseColor = glm::vec4(color, 1.0f);
@@ -211,7 +239,8 @@ size_t triangles(const scene::Scene& s) {
 }  // namespace
 
 std::vector<std::string> knownSceneNames() {
-    return {"bunny", "knot", "fan", "walker", "default", "slab:<half-width>", "<scene>+lights<N>", "<scene>+dolly"};
+    return {"bunny",        "knot", "fan", "walker", "ball", "default", "slab:<half-width>", "<scene>+lights<N>",
+            "<scene>+dolly"};
 }
 
 namespace {
@@ -345,6 +374,16 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
         anim.channels.push_back(swing(legR, Z, 0.5f, 1.0f, dur, 0.5f));
         anim.channels.push_back(swing(armL, Z, 0.5f, 1.0f, dur, 0.5f));
         anim.channels.push_back(swing(armR, Z, 0.5f, 1.0f, dur, 0.0f));
+    } else if (name == "ball") {
+        // A small ball moving low in the beam (0.3 m/s, 0.35 m above the lit floor): a small mask.
+        b.description = "ball (0.15 m, 440 triangles) moving 0.3 m/s low in the beam, 0.35 m above the floor";
+        const scene::Light& l = s.lights.at(0);
+        const glm::vec3 floor = l.position + l.direction * (l.position.y / std::max(-l.direction.y, 0.1f));
+        const glm::vec3 c = floor + glm::vec3(-0.3f, 0.35f, 0.0f);
+        uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.15f, 12, 20), "ball", {0.6f, 0.6f, 0.6f}));
+        uint32_t n = addNode(s, "Ball", -1, at(c), {m});
+        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                                        {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.6f, 0, 0), 0), glm::vec4(c, 0)}));
     } else if (name.rfind("slab:", 0) == 0) {
         char* end = nullptr;
         const float w = std::strtof(name.c_str() + 5, &end);
@@ -360,7 +399,7 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.3f, 0, 0), 0), glm::vec4(c, 0)}));
     } else {
         throwBadInput("--scenes: unknown scene '" + name +
-                      "' (known: bunny, knot, fan, walker, default, slab:<half-width>)");
+                      "' (known: bunny, knot, fan, walker, ball, default, slab:<half-width>)");
     }
     if (lights > 1) {
         addLightCopies(s, lights);

@@ -17,7 +17,7 @@ struct BenchScene {
     size_t moverTriangles = 0;  // triangles of the moving meshes
 };
 
-// Known names: bunny, knot, fan, walker, default (the bundled scene itself: static bunny, moving torus),
+// Known names: bunny, knot, fan, walker, ball (a small sphere low in the beam), default (the bundled scene itself: static bunny, moving torus),
 // and slab:<half-width> (a square slab of that half-width in
 // metres drifting under the light, used to sweep the mask coverage for the threshold measurement).
 std::vector<std::string> knownSceneNames();
