@@ -29,6 +29,10 @@ bool accepts(ItemFilter filter, const frame::GpuMesh& mesh) {
     return filter == ItemFilter::All || (filter == ItemFilter::Masked) == mesh.masked();
 }
 
+bool accepts(ItemMotion motion, const scene::DrawItem& item) {
+    return motion == ItemMotion::Any || (motion == ItemMotion::Moving) == item.moving;
+}
+
 }  // namespace
 
 gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint32_t lightFace) {
@@ -42,20 +46,20 @@ gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint
 }
 
 void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline, ItemFilter filter,
-               uint32_t lightFace) {
+               uint32_t lightFace, ItemMotion motion) {
     for (const auto& item : frame.scene->items()) {
         const auto& mesh = frame.scene->meshes()[item.mesh];
-        if (accepts(filter, mesh))
+        if (accepts(filter, mesh) && accepts(motion, item))
             drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item, lightFace), MeshTopology::Triangles);
     }
 }
 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace) {
+                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace, ItemMotion motion) {
     const frame::GpuScene& scene = *frame.scene;
     for (const auto& item : scene.items()) {
         const auto& mesh = scene.meshes()[item.mesh];
-        if (!accepts(filter, mesh) || !mesh.indexCount) continue;
+        if (!accepts(filter, mesh) || !accepts(motion, item) || !mesh.indexCount) continue;
         const frame::GpuTexture& texture = scene.textures()[mesh.texture];
         vk::DescriptorWriter w = common;
         w.storageBuffer(gpu::kBindingTexcoords, mesh.texcoords.handle() ? mesh.texcoords.handle() : scene.noTexcoords(),

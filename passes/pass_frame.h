@@ -52,8 +52,10 @@ enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
-// Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material.
+// Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material; and
+// all, or only those that may move (scene::DrawItem::moving) or only those that may not.
 enum class ItemFilter { All, Opaque, Masked };
+enum class ItemMotion { Any, Static, Moving };
 
 // The push constants of `item` at this frame's pose: model matrix, base colour, alpha cutoff, and the
 // point light's cube face a shadow-map draw renders (flags.z).
@@ -61,12 +63,13 @@ gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint
 
 // Draws the draw items' triangles at this frame's pose (push constants from drawPush()).
 void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-               ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
+               ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0, ItemMotion motion = ItemMotion::Any);
 
 // The same for pipelines that read the material: per item, `common` plus that mesh's texture
 // coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
+                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0,
+                       ItemMotion motion = ItemMotion::Any);
 
 // The motion mask holds one stencil bit per light (PassFrame::maskBit): set where that light's value may
 // change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),

@@ -39,24 +39,63 @@ ShadowMapPass::ShadowMapPass(const vk::Context& ctx) {
 
 graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame& frame,
                                       const frame::ShadowMapSettings& settings) const {
+    return addDraw(graph, frame, settings, "shadow_map", {}, true, ItemMotion::Any);
+}
+
+graph::ImageHandle ShadowMapPass::addStatic(graph::FrameGraph& graph, const PassFrame& frame,
+                                            const frame::ShadowMapSettings& settings, graph::ImageHandle cache) const {
+    return addDraw(graph, frame, settings, "shadow_map_static", cache, true, ItemMotion::Static);
+}
+
+graph::ImageHandle ShadowMapPass::addOverStatic(graph::FrameGraph& graph, const PassFrame& frame,
+                                                const frame::ShadowMapSettings& settings,
+                                                graph::ImageHandle cache) const {
+    struct Copy {
+        graph::ImageHandle src, dst;
+    };
+    const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
+    const auto& copy = graph.addPass<Copy>(
+        frame.passName("shadow_map_copy"),
+        [&](graph::PassBuilder& b, Copy& d) {
+            b.stage(stageId(FrameStage::Shadow));
+            d.src = b.read(cache, graph::Access::TransferSrc);
+            d.dst = b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
+            d.dst = b.write(d.dst, graph::Access::TransferDst);
+        },
+        [frame, extent](graph::PassContext& pc, const Copy& d) {
+            VkImageCopy region{};
+            region.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+            region.dstSubresource = region.srcSubresource;
+            region.extent = {extent.x, extent.y, 1};
+            frame.ctx->fn().vkCmdCopyImage(pc.cmd(), pc.image(d.src).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                           pc.image(d.dst).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        });
+    return addDraw(graph, frame, settings, "shadow_map", copy.dst, false, ItemMotion::Moving);
+}
+
+graph::ImageHandle ShadowMapPass::addDraw(graph::FrameGraph& graph, const PassFrame& frame,
+                                          const frame::ShadowMapSettings& settings, const char* name,
+                                          graph::ImageHandle target, bool clear, ItemMotion motion) const {
     struct Data {
         graph::ImageHandle depth;
     };
     const auto& data = graph.addPass<Data>(
-        frame.passName("shadow_map"),
+        frame.passName(name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
             const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
-            d.depth = b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
-            d.depth = b.write(d.depth, graph::Access::DepthStencilWrite);
+            d.depth = target.valid()
+                          ? target
+                          : b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
+            d.depth = b.write(d.depth, clear ? graph::Access::DepthStencilWrite : graph::Access::DepthStencilReadWrite);
         },
-        [this, frame, settings](graph::PassContext& pc, const Data& d) {
+        [this, frame, settings, clear, motion](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             depth.imageView = pc.image(d.depth).view;
             depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-            depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            depth.loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
             depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             depth.clearValue.depthStencil = {1.0f, 0};
             const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
@@ -80,10 +119,10 @@ graph::ImageHandle ShadowMapPass::add(graph::FrameGraph& graph, const PassFrame&
                     setViewport(*frame.ctx, cmd, n, n);
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
                 common.push(*frame.ctx, cmd, pipeline_);
-                drawItems(frame, cmd, pipeline_, ItemFilter::Opaque, face);
+                drawItems(frame, cmd, pipeline_, ItemFilter::Opaque, face, motion);
                 if (frame.scene->hasMaskedMeshes()) {
                     fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, maskedPipeline_.handle());
-                    drawMaterialItems(frame, cmd, maskedPipeline_, common, ItemFilter::Masked, face);
+                    drawMaterialItems(frame, cmd, maskedPipeline_, common, ItemFilter::Masked, face, motion);
                 }
             }
             fn.vkCmdEndRendering(cmd);

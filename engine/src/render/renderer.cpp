@@ -92,6 +92,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
         uniforms_.emplace_back(resources_, uniformStride_ * gpu::kMaxLights, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
                                "frame_uniforms." + std::to_string(i));
     readback_.resize(settings.framesInFlight);
+    shadowReadback_.resize(settings.framesInFlight);
     noShadow_.ensure(resources_, {passes::kShadowMapFormat, 1, 1});
 }
 
@@ -103,9 +104,11 @@ Renderer::~Renderer() {
     // Persistent resources go first, while the allocators they came from still exist (the temporal
     // frame's history is a member declared after the allocators, so it goes before them too).
     noShadow_.release();
+    shadowCache_.release();
     scatterOutput_.release();
     maskOutput_.release();
     readback_.clear();
+    shadowReadback_.clear();
     gpuScene_.reset();
     uniforms_.clear();
     backend_.trimTransients();
@@ -115,6 +118,7 @@ void Renderer::setScene(const scene::Scene& scene) {
     scene_ = scene;
     gpuScene_ = std::make_unique<frame::GpuScene>(resources_, scene_);
     temporal_.invalidate();
+    shadowCache_.invalidate();
     lightBounds_.fitAnimation(scene_);
 }
 
@@ -181,6 +185,7 @@ void Renderer::setInstances(std::vector<scene::DrawItem> items) {
             throwBadInput("instance refers to unknown mesh " + std::to_string(it.mesh));
     gpuScene_->setItems(std::move(items), scene_);
     temporal_.invalidate();
+    shadowCache_.invalidate();
     lightBounds_.forget();
 }
 
@@ -266,6 +271,9 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     } else {
         temporal_.idle(settings_.method == frame::ScatterMethod::Temporal ? "no in-scatter" : "not temporal");
     }
+    // The temporal method keeps the static casters' shadow depth while the light holds still (a reused
+    // frame needs no shadow map: building the cache there would be the one pass it runs).
+    plan.cacheShadows = plan.temporal && temporal_.decision().mode != TemporalMode::Reused;
     frame::SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
     plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
@@ -320,9 +328,12 @@ std::vector<passes::SurfaceLight> Renderer::addShadowMaps(graph::FrameGraph& g, 
             hostShadowMapUsed_ = true;
             l.shadowMap = g.importImage("host_shadow_map", host->shadowMap->image, host->shadowMap->state,
                                         host->shadowMap->final);
+        } else if (!plan.needShadowMap[i]) {
+            l.shadowMap = g.usePersistent(noShadow_);
+        } else if (plan.cacheShadows) {
+            l.shadowMap = shadowCache_.add(g, resources_, passes_.shadowMap, l.frame, settings_.shadow, uint32_t(i));
         } else {
-            l.shadowMap = plan.needShadowMap[i] ? passes_.shadowMap.add(g, l.frame, settings_.shadow)
-                                                : g.usePersistent(noShadow_);
+            l.shadowMap = passes_.shadowMap.add(g, l.frame, settings_.shadow);
         }
         out.push_back(std::move(l));
     }
@@ -411,6 +422,21 @@ void Renderer::addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph
     passes::addPublishPass(g, "publish_mask", view);
 }
 
+void Renderer::addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan,
+                                  const std::vector<passes::SurfaceLight>& maps) {
+    for (size_t i = 0; i < maps.size(); ++i) {
+        ShadowReadback& r = shadowReadback_[plan.slot][i];
+        r.extent = {0, 0};
+        if (!plan.needShadowMap[i] || (i == 0 && hostShadowMapUsed_)) continue;
+        r.extent = passes::shadowMapExtent(lights_[i], settings_.shadow);
+        if (!r.buffer)
+            r.buffer = std::make_unique<graph::PersistentBuffer>(plan.lightFrames[i].passName("readback_shadow_map"),
+                                                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+        r.buffer->ensure(resources_, {VkDeviceSize(r.extent.x) * r.extent.y * 4});
+        passes::addReadbackPass(g, plan.pf, plan.lightFrames[i].passName("shadow_map"), maps[i].shadowMap, *r.buffer);
+    }
+}
+
 void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
                             const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty) {
     for (Aov a : aovs) {
@@ -443,6 +469,7 @@ void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const s
 
 void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequest& request) {
     if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::record before setScene");
+    shadowCache_.beginFrame();
     const FramePlan plan = prepareFrame(frameNumber, request);
     graph::FrameGraph g;
     frame::StagedUploads& uploads = gpuScene_->uploads();
@@ -450,6 +477,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     const bool uploading = uploads.pending();
     if (uploading) passes::addUploadPass(g, plan.pf, uploads.copies());
     const std::vector<passes::SurfaceLight> lights = addShadowMaps(g, plan);
+    if (request.readShadowMaps) addShadowReadbacks(g, plan, lights);
     passes::SurfaceOutputs surf = addSurface(g, plan, lights);
     graph::ImageHandle scatter = addScatter(g, plan, lights, surf.distance);
     if (plan.host) {
@@ -468,6 +496,7 @@ void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t 
     backend_.beginFrame(frameNumber);
     temporal_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
     g.execute(backend_, cmd, frameNumber);
+    shadowCache_.commit();
     lastPlan_ = g.plan();
     temporal_.finishFrame();
 }
@@ -494,6 +523,14 @@ std::vector<float> Renderer::readAov(Aov aov, uint64_t frameNumber) const {
         std::memcpy(out.data(), src, n * 16);
     }
     return out;
+}
+
+std::vector<float> Renderer::readShadowMap(uint32_t light, uint64_t frameNumber, glm::uvec2* extent) const {
+    const ShadowReadback& r = shadowReadback_.at(frameNumber % settings_.framesInFlight).at(light);
+    if (extent) *extent = r.extent;
+    if (!r.buffer || r.extent.x == 0) return {};
+    const float* src = static_cast<const float*>(r.buffer->physical().mapped);
+    return std::vector<float>(src, src + size_t(r.extent.x) * r.extent.y);
 }
 
 std::optional<vk::FrameTimings> Renderer::lastTimings() {

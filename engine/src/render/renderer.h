@@ -27,6 +27,7 @@
 #include "passes/scatter_pass.h"
 #include "passes/surface_pass.h"
 #include "render/pass_set.h"
+#include "render/static_shadow_cache.h"
 #include "render/temporal_frame.h"
 #include "render/temporal_state.h"
 #include "scene/scene.h"
@@ -69,9 +70,10 @@ struct HostFrame {
 };
 
 struct FrameRequest {
-    double time = 0.0;          // scene time (seconds) the tool path evaluates the animation at
-    bool reset = false;         // forget all history
-    std::vector<Aov> readback;  // AOVs to copy to host buffers (owned-device tools)
+    double time = 0.0;            // scene time (seconds) the tool path evaluates the animation at
+    bool reset = false;           // forget all history
+    std::vector<Aov> readback;    // AOVs to copy to host buffers (owned-device tools)
+    bool readShadowMaps = false;  // also copy every light's shadow map that this frame has (tests, debugging)
     const HostFrame* host = nullptr;
 };
 
@@ -110,6 +112,9 @@ public:
 
     // After the frame's fence: the AOV as RGBA float, row 0 at the top (width*height*4 values).
     std::vector<float> readAov(Aov aov, uint64_t frameNumber) const;
+    // After the frame's fence, with FrameRequest::readShadowMaps: light `light`'s shadow-map depth (its
+    // extent in `extent`, row 0 first), or nothing where that light had no map of tavs's own this frame.
+    std::vector<float> readShadowMap(uint32_t light, uint64_t frameNumber, glm::uvec2* extent = nullptr) const;
     // Per-pass GPU times of the newest frame whose timestamps are available (never waits).
     std::optional<vk::FrameTimings> lastTimings();
     const graph::CompiledPlan& lastPlan() const { return lastPlan_; }
@@ -140,6 +145,7 @@ private:
         bool hybrid = false;              // bounded by shadow volumes (hybrid and temporal)
         bool temporal = false;            // the temporal method runs (it needs something to scatter)
         bool maskSurface = false;         // temporal tool path: surface images kept and redrawn under the mask
+        bool cacheShadows = false;        // temporal, not reused: static casters' shadow depth kept across frames
         std::vector<bool> needShadowMap;  // per light
         passes::PassFrame pf;             // the frame's passes (light 0's uniform slice)
         std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
@@ -166,6 +172,7 @@ private:
     bool lightScatters(uint32_t index) const;
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
+    void addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<passes::SurfaceLight>& maps);
     void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
                       const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty);
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
@@ -183,6 +190,7 @@ private:
     VkFormat stencilFormat_;
     PassSet passes_;
     TemporalFrame temporal_;
+    StaticShadowCache shadowCache_;
 
     scene::Scene scene_;
     std::unique_ptr<frame::GpuScene> gpuScene_;
@@ -193,6 +201,12 @@ private:
                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT};
     // Readback targets per AOV and frame-in-flight slot.
     std::vector<std::array<std::unique_ptr<graph::PersistentBuffer>, size_t(Aov::Count)>> readback_;
+    // Shadow-map readbacks per frame-in-flight slot and light, with the extent each holds (0: none).
+    struct ShadowReadback {
+        std::unique_ptr<graph::PersistentBuffer> buffer;
+        glm::uvec2 extent{0, 0};
+    };
+    std::vector<std::array<ShadowReadback, gpu::kMaxLights>> shadowReadback_;
     // This frame's inputs (they must outlive the graph's execution).
     std::vector<glm::mat4> world_;
     frame::CameraState camera_;

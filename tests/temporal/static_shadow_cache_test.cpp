@@ -1,0 +1,147 @@
+// The static shadow-map cache (render/static_shadow_cache.*): while the light and the static casters hold
+// still, a temporal frame copies the static casters' kept depth and draws only the movers on top. The map
+// must equal the one hybrid draws from every caster, bit for bit, on every frame: with moving occluders,
+// a light that moves and then stops, point lights' cube atlases and new geometry. The plan shows when the
+// cache is built, used and bypassed.
+#include <algorithm>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "support/gpu_test.h"
+#include "temporal/temporal_scenes.h"
+
+namespace tavs::test {
+namespace {
+
+render::RendererSettings cacheSettings(frame::ScatterMethod method) {
+    render::RendererSettings s;
+    s.width = s.height = 48;
+    s.method = method;
+    s.steps = 8;
+    s.shadow.size = 128;
+    return s;
+}
+
+bool inPlan(const render::Renderer& r, const std::string& pass) {
+    const auto& p = r.lastPlan().passes;
+    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
+}
+
+// A temporal renderer (with the cache) and a hybrid one (every caster drawn each frame) on one scene.
+class MapPair {
+public:
+    explicit MapPair(const scene::Scene& scene)
+        : temporal_(scene, cacheSettings(frame::ScatterMethod::Temporal)),
+          hybrid_(scene, cacheSettings(frame::ScatterMethod::Hybrid)) {}
+    // Renders frame k on both and expects every light's shadow map to be the same bits.
+    void frame(int k, const std::string& what) {
+        render::FrameRequest req = animationFrame(k, 30.0, {render::Aov::Scatter});
+        req.readShadowMaps = true;
+        temporal_.frame(uint64_t(k), req);
+        hybrid_.frame(uint64_t(k), req);
+        const size_t lights = hybrid_.renderer().lights().size();
+        for (uint32_t l = 0; l < lights; ++l) {
+            glm::uvec2 et{}, eh{};
+            const auto t = temporal_.renderer().readShadowMap(l, uint64_t(k), &et);
+            const auto h = hybrid_.renderer().readShadowMap(l, uint64_t(k), &eh);
+            ASSERT_FALSE(h.empty()) << what << " frame " << k << " light " << l;
+            ASSERT_EQ(et, eh) << what << " frame " << k << " light " << l;
+            ASSERT_EQ(t.size(), h.size());
+            EXPECT_EQ(std::memcmp(t.data(), h.data(), t.size() * sizeof(float)), 0)
+                << what << " frame " << k << " light " << l << ": the map differs from drawing every caster";
+        }
+    }
+    render::Renderer& temporal() { return temporal_.renderer(); }
+    render::Renderer& hybrid() { return hybrid_.renderer(); }
+
+private:
+    TestRenderer temporal_, hybrid_;
+};
+
+struct CacheCase {
+    const char* name;
+    scene::LightType light;
+    Motion motion;
+};
+void PrintTo(const CacheCase& c, std::ostream* os) { *os << c.name; }
+
+class StaticShadowCache : public GpuTest, public ::testing::WithParamInterface<CacheCase> {};
+
+// The first frame draws every caster (the light was just seen), the second builds the cache, and every
+// later one copies it and draws only the movers: the same map as drawing everything, every frame.
+TEST_P(StaticShadowCache, EqualsDrawingEveryCasterWhileOccludersMove) {
+    scene::Scene scene = temporalScene(GetParam().motion);
+    if (GetParam().light == scene::LightType::Point) {
+        scene.lights[0].type = scene::LightType::Point;
+        scene.lights[0].position = {-0.3f, 3.6f, -0.2f};
+        scene.lights[0].intensity = 12.0f;
+    }
+    MapPair pair(scene);
+    for (int k = 0; k < 6; ++k) {
+        pair.frame(k, GetParam().name);
+        render::Renderer& r = pair.temporal();
+        EXPECT_EQ(inPlan(r, "shadow_map_static"), k == 1) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_map_copy"), k >= 1) << "frame " << k;
+        EXPECT_TRUE(inPlan(r, "shadow_map")) << "frame " << k << ": the movers are drawn over the copy";
+        EXPECT_FALSE(inPlan(pair.hybrid(), "shadow_map_copy")) << "hybrid draws every caster";
+        if (k > 0) {
+            EXPECT_EQ(r.lastTemporal().mode, render::TemporalMode::Masked) << "frame " << k;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, StaticShadowCache,
+                         ::testing::Values(CacheCase{"SpotSeveral", scene::LightType::Spot, Motion::Several},
+                                           CacheCase{"SpotMaskedGrille", scene::LightType::Spot, Motion::MaskedGrille},
+                                           CacheCase{"PointAtlasFast", scene::LightType::Point, Motion::Fast},
+                                           CacheCase{"PointAtlasSeveral", scene::LightType::Point, Motion::Several}),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+// While the light moves (a new position every frame) the map is drawn whole in one pass, with no cache
+// to build or copy; once it stops, the cache is built once and then copied, equal to hybrid throughout.
+TEST_F(GpuTest, StaticShadowCacheFollowsALightThatMovesThenStops) {
+    const scene::Scene scene = temporalScene(Motion::Translation);
+    MapPair pair(scene);
+    scene::Light light = scene.lights[0];
+    int builds = 0;
+    for (int k = 0; k < 10; ++k) {
+        const bool moving = k >= 2 && k <= 4;
+        if (moving) light.position.x += 0.05f;
+        pair.temporal().setLight(light);
+        pair.hybrid().setLight(light);
+        pair.frame(k, "moving light");
+        render::Renderer& r = pair.temporal();
+        builds += inPlan(r, "shadow_map_static");
+        if (moving) {
+            EXPECT_EQ(r.lastTemporal().reason, "light changed") << "frame " << k;
+            EXPECT_FALSE(inPlan(r, "shadow_map_static")) << "frame " << k;
+            EXPECT_FALSE(inPlan(r, "shadow_map_copy")) << "frame " << k;
+        }
+        EXPECT_EQ(inPlan(r, "shadow_map_static"), k == 1 || k == 5) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_map_copy"), k == 1 || k >= 5) << "frame " << k;
+    }
+    EXPECT_EQ(builds, 2);
+}
+
+// New geometry drops the cache: the frame after setScene draws everything, the next one rebuilds.
+TEST_F(GpuTest, StaticShadowCacheIsRebuiltForNewGeometry) {
+    const scene::Scene scene = temporalScene(Motion::Translation);
+    MapPair pair(scene);
+    scene::Scene moved = scene;
+    moved.nodes[1].trs.translation += glm::vec3(0.3f, 0.0f, 0.2f);  // the static pedestal elsewhere
+    scene::computeBounds(moved);
+    for (int k = 0; k < 6; ++k) {
+        if (k == 3) {
+            pair.temporal().setScene(moved);
+            pair.hybrid().setScene(moved);
+        }
+        pair.frame(k, "new geometry");
+        render::Renderer& r = pair.temporal();
+        EXPECT_EQ(inPlan(r, "shadow_map_static"), k == 1 || k == 4) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_map_copy"), k != 0 && k != 3) << "frame " << k;
+    }
+}
+
+}  // namespace
+}  // namespace tavs::test
