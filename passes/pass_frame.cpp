@@ -113,4 +113,17 @@ VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorV
     return a;
 }
 
+VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,
+                                VkRenderingAttachmentInfo& stencil, VkImageView maskView, VkFormat maskFormat) {
+    color = clearedColorAttachment(colorView, {});
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    attachMaskStencil(ri, stencil, maskView, maskFormat);
+    return ri;
+}
+
 }  // namespace tavs::passes

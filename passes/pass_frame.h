@@ -87,6 +87,11 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
 
+// Rendering over the frame's whole image into `color` (loaded and stored: pixels not drawn keep their
+// contents), behind the motion mask's stencil (`maskView` of `maskFormat`; `stencil` must outlive it).
+VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,
+                                VkRenderingAttachmentInfo& stencil, VkImageView maskView, VkFormat maskFormat);
+
 // Formats used across passes.
 constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDistanceFormat = VK_FORMAT_R32_SFLOAT;

@@ -24,7 +24,10 @@ struct PassSet {
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
-          combine(ctx),
+          // The masked combine tests the mask where it is the camera depth image's stencil (masked surface).
+          combine(ctx, withMasked && (graph::aspectOf(surfaceDepthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT)
+                           ? surfaceDepthFormat
+                           : VK_FORMAT_UNDEFINED),
           depthToDistance(ctx),
           shadowVolume(ctx, stencilFormat),
           scatter(ctx, stencilFormat, withMinmax, withMasked),

@@ -483,7 +483,8 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     if (plan.host) {
         addHostOutputs(g, plan, scatter);
     } else {
-        graph::ImageHandle beauty = passes_.combine.add(g, plan.pf, surf.radiance, scatter);
+        graph::ImageHandle beauty = plan.maskSurface ? temporal_.addCombine(g, plan.pf, surf.radiance, scatter)
+                                                     : passes_.combine.add(g, plan.pf, surf.radiance, scatter);
         addReadbacks(g, plan, request.readback, surf, scatter, beauty);
         if (request.readback.empty()) g.markOutput(beauty);
     }

@@ -28,6 +28,7 @@ TemporalFrame::~TemporalFrame() {
     for (auto& h : scatterHistory_) h->release();
     surfaceHistory_.release();
     distanceHistory_.release();
+    beautyHistory_.release();
     motionMask_.release();
 }
 
@@ -44,6 +45,7 @@ float TemporalFrame::maskDilation(const frame::LightState& light, bool maskSurfa
 
 void TemporalFrame::idle(const char* reason) {
     active_ = false;
+    beautyHistory_.setValid(false);  // this frame's beauty is not kept
     decision_ = {TemporalMode::Full, reason};
 }
 
@@ -63,6 +65,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     if (in.maskSurface) {
         surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
         distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
+        beautyHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
     }
     const auto& items = in.gpuScene->items();
     const auto& world = *in.world;
@@ -114,6 +117,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     active_ = true;
     surfaceMask_ = {};
     coverageCounted_ = false;
+    beautyWritten_ = false;
     return decision_;
 }
 
@@ -198,6 +202,21 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     return passes_.scatter.add(g, pf, in);
 }
 
+graph::ImageHandle TemporalFrame::addCombine(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                             graph::ImageHandle surface, graph::ImageHandle scatter) {
+    if (!in_.maskSurface || !passes_.combine.canMask()) return passes_.combine.add(g, pf, surface, scatter);
+    passes::CombineTarget target;
+    target.beauty = g.usePersistent(beautyHistory_);
+    if (beautyHistory_.valid()) {
+        // Surface and scatter are the history's: so is their sum.
+        if (decision_.mode == TemporalMode::Reused) return target.beauty;
+        // Only masked pixels' surface or scatter changed: the sum changes there alone.
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) target.mask = surfaceMask_;
+    }
+    beautyWritten_ = true;
+    return passes_.combine.add(g, pf, surface, scatter, target);
+}
+
 void TemporalFrame::beginFrame(uint64_t frameNumber, uint64_t pixels) { coverage_.beginFrame(frameNumber, pixels); }
 
 void TemporalFrame::finishFrame() {
@@ -206,12 +225,14 @@ void TemporalFrame::finishFrame() {
     // from before): it becomes the history for the poses of this frame.
     for (uint32_t i = 0; i < in_.lights->size(); ++i)
         if (scatters(i)) scatterHistory_[i]->setValid(true);
+    if (beautyWritten_) beautyHistory_.setValid(true);
     historyWorld_ = *in_.world;
     state_.committed(decision_, key_);
 }
 
 void TemporalFrame::invalidate() {
     for (auto& h : scatterHistory_) h->setValid(false);
+    beautyHistory_.setValid(false);
     state_.reset();
     historyWorld_.clear();
 }

@@ -87,6 +87,10 @@ public:
                                       const std::vector<passes::SurfaceLight>& lights);
     graph::ImageHandle addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights, uint32_t index,
                                   passes::ScatterInputs in);
+    // The beauty image on the masked surface path (after addSurface and addScatter): kept across frames,
+    // summed again only under the mask on masked frames, not at all on reused ones.
+    graph::ImageHandle addCombine(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle surface,
+                                  graph::ImageHandle scatter);
     // The motion mask of a masked frame, for readback and the mask view.
     graph::PersistentImage& maskImage() { return motionMask_; }
     // Light `index`'s scatter history (with one light, the host path's output on temporal frames).
@@ -126,6 +130,9 @@ private:
     graph::PersistentImage distanceHistory_{"distance_history",
                                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage beautyHistory_{"beauty_history",
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage motionMask_{"motion_mask",
                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
@@ -139,6 +146,7 @@ private:
     bool active_ = false;                             // decide() ran: finishFrame() commits
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
+    bool beautyWritten_ = false;      // this frame's combine leaves the whole beauty image in beautyHistory_
 };
 
 }  // namespace tavs::render
