@@ -48,8 +48,8 @@ graph::ImageHandle ShadowMapPass::addStatic(graph::FrameGraph& graph, const Pass
 }
 
 graph::ImageHandle ShadowMapPass::addOverStatic(graph::FrameGraph& graph, const PassFrame& frame,
-                                                const frame::ShadowMapSettings& settings,
-                                                graph::ImageHandle cache) const {
+                                                const frame::ShadowMapSettings& settings, graph::ImageHandle cache,
+                                                graph::ImageHandle target) const {
     struct Copy {
         graph::ImageHandle src, dst;
     };
@@ -59,7 +59,9 @@ graph::ImageHandle ShadowMapPass::addOverStatic(graph::FrameGraph& graph, const 
         [&](graph::PassBuilder& b, Copy& d) {
             b.stage(stageId(FrameStage::Shadow));
             d.src = b.read(cache, graph::Access::TransferSrc);
-            d.dst = b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
+            d.dst = target.valid()
+                        ? target
+                        : b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
             d.dst = b.write(d.dst, graph::Access::TransferDst);
         },
         [frame, extent](graph::PassContext& pc, const Copy& d) {

@@ -26,9 +26,11 @@ public:
     // (pass `shadow_map_static`).
     graph::ImageHandle addStatic(graph::FrameGraph& graph, const PassFrame& frame,
                                  const frame::ShadowMapSettings& settings, graph::ImageHandle cache) const;
-    // A new map: `cache` copied (pass `shadow_map_copy`), the movers drawn over it (pass `shadow_map`).
+    // `cache` copied into `target` (pass `shadow_map_copy`; invalid target: a new map), the movers drawn
+    // over it (pass `shadow_map`).
     graph::ImageHandle addOverStatic(graph::FrameGraph& graph, const PassFrame& frame,
-                                     const frame::ShadowMapSettings& settings, graph::ImageHandle cache) const;
+                                     const frame::ShadowMapSettings& settings, graph::ImageHandle cache,
+                                     graph::ImageHandle target = {}) const;
 
 private:
     // Declares a pass that draws `motion`'s casters into `target` (cleared first, or loaded) and returns it.

@@ -7,8 +7,6 @@
 namespace tavs::passes {
 namespace {
 
-constexpr VkFormat kPyramidFormat = VK_FORMAT_R32G32_SFLOAT;
-
 // The CPU side of common/shadow_minmax.glsl's layout: level 0 has one footprint per texel plus one.
 glm::uvec2 levelSize(glm::uvec2 size0, uint32_t k) { return (size0 + ((1u << k) - 1u)) >> k; }
 
@@ -39,7 +37,7 @@ ShadowMinMaxPass::ShadowMinMaxPass(const vk::Context& ctx) {
 }
 
 graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
-                                         glm::uvec2 mapExtent) const {
+                                         glm::uvec2 mapExtent, graph::ImageHandle target) const {
     struct Data {
         graph::ImageHandle depth, pyramid;
     };
@@ -49,8 +47,10 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
             d.depth = b.read(shadowMap, graph::Access::ComputeSampled);
-            d.pyramid = b.write(b.createImage(frame.passName("shadow_minmax"), {kPyramidFormat, atlas.x, atlas.y}),
-                                graph::Access::ComputeStorageWrite);  // levels read earlier levels: barriers inside
+            if (!target.valid())
+                target = b.createImage(frame.passName("shadow_minmax"), {kMinmaxPyramidFormat, atlas.x, atlas.y});
+            d.pyramid =
+                b.write(target, graph::Access::ComputeStorageWrite);  // levels read earlier levels: barriers inside
         },
         [this, frame, mapExtent](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();

@@ -9,6 +9,8 @@
 
 namespace tavs::passes {
 
+constexpr VkFormat kMinmaxPyramidFormat = VK_FORMAT_R32G32_SFLOAT;
+
 // The atlas holding every level for a shadow map of `mapExtent` texels, and the number of levels.
 glm::uvec2 minmaxAtlasExtent(glm::uvec2 mapExtent);
 uint32_t minmaxLevelCount(glm::uvec2 mapExtent);
@@ -17,9 +19,9 @@ class ShadowMinMaxPass {
 public:
     explicit ShadowMinMaxPass(const vk::Context& ctx);
     // shadowMap: the depth image (tavs's own or the host's), mapExtent its size; the map's depth convention
-    // comes from frame.light.
+    // comes from frame.light. target: a kept image of the atlas's extent to build into (invalid: a new one).
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
-                           glm::uvec2 mapExtent) const;
+                           glm::uvec2 mapExtent, graph::ImageHandle target = {}) const;
 
 private:
     vk::Pipeline pipeline_;

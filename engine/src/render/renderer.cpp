@@ -271,8 +271,8 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     } else {
         temporal_.idle(settings_.method == frame::ScatterMethod::Temporal ? "no in-scatter" : "not temporal");
     }
-    // The temporal method keeps the static casters' shadow depth while the light holds still (a reused
-    // frame needs no shadow map: building the cache there would be the one pass it runs).
+    // The temporal method keeps the shadow maps while the light holds still (a reused frame needs no
+    // shadow map: building the cache there would be the one pass it runs).
     plan.cacheShadows = plan.temporal && temporal_.decision().mode != TemporalMode::Reused;
     frame::SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
@@ -401,6 +401,10 @@ graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& p
         hostShadowMapUsed_ && index == 0
             ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
             : passes::shadowMapExtent(lights_[index], settings_.shadow);
+    // tavs's own map on a temporal frame: the pyramid is kept and rebuilt only when the map changed.
+    if (plan.cacheShadows && !(hostShadowMapUsed_ && index == 0))
+        return shadowCache_.addPyramid(g, resources_, passes_.shadowMinMax, plan.lightFrames[index], index, shadow,
+                                       extent);
     return passes_.shadowMinMax.add(g, plan.lightFrames[index], shadow, extent);
 }
 

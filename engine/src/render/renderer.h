@@ -27,7 +27,7 @@
 #include "passes/scatter_pass.h"
 #include "passes/surface_pass.h"
 #include "render/pass_set.h"
-#include "render/static_shadow_cache.h"
+#include "render/shadow_map_cache.h"
 #include "render/temporal_frame.h"
 #include "render/temporal_state.h"
 #include "scene/scene.h"
@@ -145,7 +145,7 @@ private:
         bool hybrid = false;              // bounded by shadow volumes (hybrid and temporal)
         bool temporal = false;            // the temporal method runs (it needs something to scatter)
         bool maskSurface = false;         // temporal tool path: surface images kept and redrawn under the mask
-        bool cacheShadows = false;        // temporal, not reused: static casters' shadow depth kept across frames
+        bool cacheShadows = false;        // temporal, not reused: shadow maps kept across frames (ShadowMapCache)
         std::vector<bool> needShadowMap;  // per light
         passes::PassFrame pf;             // the frame's passes (light 0's uniform slice)
         std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
@@ -190,7 +190,7 @@ private:
     VkFormat stencilFormat_;
     PassSet passes_;
     TemporalFrame temporal_;
-    StaticShadowCache shadowCache_;
+    ShadowMapCache shadowCache_;
 
     scene::Scene scene_;
     std::unique_ptr<frame::GpuScene> gpuScene_;

@@ -1,21 +1,24 @@
-// The static shadow-map cache (render/static_shadow_cache.*): while the light and the static casters hold
-// still, a temporal frame copies the static casters' kept depth and draws only the movers on top. The map
-// must equal the one hybrid draws from every caster, bit for bit, on every frame: with moving occluders,
-// a light that moves and then stops, point lights' cube atlases and new geometry. The plan shows when the
-// cache is built, used and bypassed.
+// The kept shadow maps (render/shadow_map_cache.*): while the light and the static casters hold still, a
+// temporal frame copies the static casters' kept depth and draws only the movers on top, and a frame in
+// which no mover moved uses the last map and its min/max pyramid again with no pass at all. The map must
+// equal the one hybrid draws from every caster, bit for bit, on every frame: with moving occluders, a
+// light that moves and then stops, point lights' cube atlases, new geometry and a moving camera. The plan
+// shows when each image is built, used and bypassed.
 #include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
+#include "support/image_diff.h"
 #include "temporal/temporal_scenes.h"
 
 namespace tavs::test {
 namespace {
 
-render::RendererSettings cacheSettings(frame::ScatterMethod method) {
+render::RendererSettings cacheSettings(frame::ScatterMethod method, frame::MarchMode march) {
     render::RendererSettings s;
+    s.march = march;
     s.width = s.height = 48;
     s.method = method;
     s.steps = 8;
@@ -31,12 +34,13 @@ bool inPlan(const render::Renderer& r, const std::string& pass) {
 // A temporal renderer (with the cache) and a hybrid one (every caster drawn each frame) on one scene.
 class MapPair {
 public:
-    explicit MapPair(const scene::Scene& scene)
-        : temporal_(scene, cacheSettings(frame::ScatterMethod::Temporal)),
-          hybrid_(scene, cacheSettings(frame::ScatterMethod::Hybrid)) {}
-    // Renders frame k on both and expects every light's shadow map to be the same bits.
-    void frame(int k, const std::string& what) {
-        render::FrameRequest req = animationFrame(k, 30.0, {render::Aov::Scatter});
+    explicit MapPair(const scene::Scene& scene, frame::MarchMode march = frame::MarchMode::Plain)
+        : temporal_(scene, cacheSettings(frame::ScatterMethod::Temporal, march)),
+          hybrid_(scene, cacheSettings(frame::ScatterMethod::Hybrid, march)) {}
+    // Renders frame k (at animation frame `at`, default k) on both and expects every light's shadow map to
+    // be the same bits, and the scatter images to agree.
+    void frame(int k, const std::string& what, int at = -1) {
+        render::FrameRequest req = animationFrame(at < 0 ? k : at, 30.0, {render::Aov::Scatter});
         req.readShadowMaps = true;
         temporal_.frame(uint64_t(k), req);
         hybrid_.frame(uint64_t(k), req);
@@ -51,6 +55,10 @@ public:
             EXPECT_EQ(std::memcmp(t.data(), h.data(), t.size() * sizeof(float)), 0)
                 << what << " frame " << k << " light " << l << ": the map differs from drawing every caster";
         }
+        const auto want = hybrid_.renderer().readAov(render::Aov::Scatter, uint64_t(k));
+        EXPECT_LE(diffAgainst(temporal_.renderer().readAov(render::Aov::Scatter, uint64_t(k)), want).worst,
+                  1e-4f * rgbPeak(want))
+            << what << " frame " << k;
     }
     render::Renderer& temporal() { return temporal_.renderer(); }
     render::Renderer& hybrid() { return hybrid_.renderer(); }
@@ -140,6 +148,40 @@ TEST_F(GpuTest, StaticShadowCacheIsRebuiltForNewGeometry) {
         render::Renderer& r = pair.temporal();
         EXPECT_EQ(inPlan(r, "shadow_map_static"), k == 1 || k == 4) << "frame " << k;
         EXPECT_EQ(inPlan(r, "shadow_map_copy"), k != 0 && k != 3) << "frame " << k;
+    }
+}
+
+// The camera moves while nothing else does (full frames, "camera changed"): once the map is kept, no
+// shadow pass and no pyramid pass runs; when the occluder moves again, both are redrawn. Minmax march,
+// so the pyramid is read; the scatter equals hybrid's on every frame.
+TEST_F(GpuTest, KeptShadowMapAndPyramidWhileOnlyTheCameraMoves) {
+    const scene::Scene scene = temporalScene(Motion::Translation);
+    MapPair pair(scene, frame::MarchMode::Minmax);
+    scene::Camera cam = scene.camera;
+    const glm::vec3 eye(2.4f, 1.6f, 2.7f), target(-0.2f, 1.4f, -0.4f);
+    auto anyShadowPass = [](const render::Renderer& r) {
+        return inPlan(r, "shadow_map") || inPlan(r, "shadow_map_copy") || inPlan(r, "shadow_map_static");
+    };
+    for (int k = 0; k < 8; ++k) {
+        const bool cameraMoves = k < 5;
+        if (cameraMoves) {
+            cam.cameraToWorld = lookAtCameraToWorld(eye + glm::vec3(0.04f * float(k), 0.0f, 0.0f), target);
+            pair.temporal().setCamera(cam);
+            pair.hybrid().setCamera(cam);
+        }
+        // Frozen time while the camera moves; then the occluder moves again.
+        pair.frame(k, "moving camera", cameraMoves ? 15 : 15 + (k - 4));
+        render::Renderer& r = pair.temporal();
+        if (k >= 1 && cameraMoves) {
+            EXPECT_EQ(r.lastTemporal().reason, "camera changed") << "frame " << k;
+        } else if (!cameraMoves) {
+            EXPECT_EQ(r.lastTemporal().mode, render::TemporalMode::Masked) << "frame " << k;
+        }
+        const bool kept = k >= 2 && cameraMoves;  // frame 1 builds the static depth and the kept map
+        EXPECT_EQ(anyShadowPass(r), !kept) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_minmax"), !kept) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_map_copy"), k == 1 || !cameraMoves) << "frame " << k;
+        EXPECT_TRUE(inPlan(pair.hybrid(), "shadow_minmax")) << "hybrid builds its pyramid every frame";
     }
 }
 
