@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "frame/casters.h"
+#include "frame/frame_setup.h"
 #include "support/gpu_test.h"
 #include "support/image_diff.h"
 #include "temporal/temporal_scenes.h"
@@ -37,10 +39,11 @@ public:
         s.temporal = ts;
         return s;
     }
-    std::vector<float> frame(double t, bool reset = false) {
+    std::vector<float> frame(double t, bool reset = false, bool shadowMaps = false) {
         render::FrameRequest req;
         req.time = t;
         req.reset = reset;
+        req.readShadowMaps = shadowMaps;
         req.readback = {render::Aov::Scatter};
         run_.frame(frame_, req);
         return r().readAov(render::Aov::Scatter, frame_++);
@@ -50,6 +53,9 @@ public:
 private:
     TestRenderer run_;
     uint64_t frame_ = 0;
+
+public:
+    uint64_t lastFrame() const { return frame_ - 1; }
 };
 
 // Applies `change` to both renderers, renders time t on each and expects the temporal one to have
@@ -238,6 +244,80 @@ TEST_F(TemporalSkip, OnlyMoversThatMovedAreMasked) {
         EXPECT_EQ(maskedPixels(a.mask[size_t(k)]), maskedPixels(b.mask[size_t(k)])) << "frame " << k;
         EXPECT_LE(diffAgainst(a.scatter[size_t(k)], h.scatter[size_t(k)]).worst, 1e-4f * rgbPeak(h.scatter[size_t(k)]))
             << "frame " << k;
+    }
+}
+
+// The room with its own mover replaced by a small box in a corner of the spot light's square shadow
+// frustum but outside its cone (where the spot window is 0), drifting along the same ray from the light,
+// and a camera looking away from it. The box is drawn into the shadow map, yet its shadow falls only
+// where the light reaches nothing: no ray's lit part meets it.
+struct OutsideConeScene {
+    scene::Scene scene;
+    glm::vec3 poses[2];  // the box's centre at t = 0 and at the end of its motion
+    float half = 0.05f;
+};
+
+OutsideConeScene outsideConeScene() {
+    OutsideConeScene o;
+    scene::Scene& s = o.scene;
+    s = temporalScene(Motion::Translation);
+    s.animations[0].channels.clear();
+    const frame::LightState light = frame::lightState(s.lights[0], s.boundsMin, s.boundsMax);
+    // Towards the frustum's corner: 0.73 rad off the axis (the cone's half-angle is 0.6, the corner's 0.81).
+    const glm::vec4 w = glm::inverse(light.viewProj) * glm::vec4(0.85f, 0.85f, 0.5f, 1.0f);
+    const glm::vec3 dir = glm::normalize(glm::vec3(w) / w.w - light.position);
+    o.poses[0] = light.position + 1.3f * dir;
+    o.poses[1] = light.position + 1.6f * dir;
+    const uint32_t n =
+        addMovingMesh(s, boxMesh("corner", glm::vec3(-o.half), glm::vec3(o.half), {0.5f, 0.5f, 0.5f}), o.poses[0]);
+    s.animations[0].channels.push_back(
+        channel(n, scene::Path::Translation, {0.0f, 1.0f}, {glm::vec4(o.poses[0], 0.0f), glm::vec4(o.poses[1], 0.0f)}));
+    // The camera stands past the box (seen from the cone's axis) and looks back across the lit floor.
+    glm::vec3 away = o.poses[0] - light.position;
+    away.y = 0.0f;
+    away = glm::normalize(away);
+    const glm::vec3 eye = glm::vec3(o.poses[0].x, 1.4f, o.poses[0].z) + 0.4f * away;
+    s.camera.cameraToWorld = lookAtCameraToWorld(eye, eye - 2.0f * away - glm::vec3(0.0f, 0.8f, 0.0f));
+    scene::updateMotionFlags(s);
+    finishScene(s);
+    return o;
+}
+
+// A mover whose shadow falls only outside the light's cone (every ray's lit interval misses it) and that
+// the camera does not see re-marches nothing: the frames after the first reuse the history, equal to
+// hybrid, although the mover is in the light's frustum and moves in the shadow map.
+TEST_F(TemporalSkip, AMoverShadowingOnlyOutsideTheConeReMarchesNothing) {
+    const OutsideConeScene o = outsideConeScene();
+    TemporalRun temporal(o.scene, frame::ScatterMethod::Temporal);
+    TemporalRun hybrid(o.scene, frame::ScatterMethod::Hybrid);
+    std::vector<float> firstMap;
+    for (int k = 0; k < 5; ++k) {
+        const double t = 0.2 * k;
+        const auto got = temporal.frame(t);
+        const auto want = hybrid.frame(t, false, true);
+        // The box is in the shadow map, and moves there.
+        const auto map = hybrid.r().readShadowMap(0, hybrid.lastFrame());
+        if (k == 0) firstMap = map;
+        if (k == 4) {
+            EXPECT_NE(map, firstMap) << "the box does not move in the shadow map";
+        }
+        if (k == 0) {
+            // The preconditions: in the light's frustum and outside the camera's at every pose, and the
+            // spot has something to scatter that the camera sees.
+            const frame::CameraState& cam = temporal.r().camera();
+            for (const glm::vec3& c : o.poses) {
+                EXPECT_TRUE(frame::boxMayIntersectFrustum(temporal.r().light().viewProj, c - o.half, c + o.half));
+                EXPECT_FALSE(frame::boxMayIntersectFrustum(cam.proj * cam.view, c - o.half, c + o.half));
+            }
+            ASSERT_GT(rgbPeak(want), 0.0f);
+        }
+        const auto& d = temporal.r().lastTemporal();
+        if (k > 0) {
+            EXPECT_EQ(d.mode, render::TemporalMode::Reused) << "frame " << k << ": " << d.reason;
+            for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"})
+                EXPECT_FALSE(ran(temporal.r(), pass)) << "frame " << k << ": " << pass;
+        }
+        EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
     }
 }
 

@@ -66,13 +66,30 @@ bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx) {
     return true;
 }
 
-bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx) {
+namespace {
+
+// Whether the box's bounding sphere comes within the spot cone widened by `reach` radians (conservative:
+// a small angular margin covers the float rounding of the test itself).
+bool sphereMayMeetCone(const LightState& light, glm::vec3 mn, glm::vec3 mx, float reach) {
+    const glm::vec3 v = 0.5f * (mn + mx) - light.position;
+    const float r = 0.5f * glm::length(mx - mn), d = glm::length(v);
+    if (d <= r * 1.001f + 1e-6f) return true;  // the light is inside (or at) the sphere
+    const float outer = std::acos(glm::clamp(light.cosOuter, -1.0f, 1.0f));
+    const float toAxis = std::acos(glm::clamp(glm::dot(v, light.direction) / d, -1.0f, 1.0f));
+    return toAxis - std::asin(glm::min(r / d, 1.0f)) <= outer + reach + 1e-3f;
+}
+
+}  // namespace
+
+bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx, float reach) {
     if (light.type == scene::LightType::Point) {
         // The cube faces see every direction out to the far plane.
         const glm::vec3 nearest = glm::clamp(light.position, mn, mx);
         return glm::length(nearest - light.position) <= light.zfar;
     }
-    return boxMayIntersectFrustum(light.viewProj, mn, mx);
+    if (!boxMayIntersectFrustum(light.viewProj, mn, mx)) return false;
+    if (light.type != scene::LightType::Spot || light.cosOuter < 0.0f) return true;
+    return sphereMayMeetCone(light, mn, mx, std::max(reach, kConeReachTexels * light.shadowTexel));
 }
 
 CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene::DrawItem>& items,

@@ -34,8 +34,16 @@ bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx);
 // Whether a world-space box may intersect the frustum of clip matrix m (Vulkan depth 0..1).
 bool boxMayIntersectFrustum(const glm::mat4& m, glm::vec3 mn, glm::vec3 mx);
 
-// Whether geometry inside a world-space box can stand in the way of a light ray the shadow map sees:
-// the one rule for which items cast (analyzeCasters) and which movers can change a shadow.
-bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx);
+// How far beyond a spot light's cone (in shadow-map texels) a lookup for a point inside the cone can
+// read: the scatter pass's one bilinear tap reaches sqrt(2) texels, plus a margin for rounding. Geometry
+// farther outside the cone shadows no point the light reaches, so it casts nothing that matters.
+constexpr float kConeReachTexels = 1.5f;
+
+// Whether geometry inside a world-space box can stand in the way of a light ray the shadow map sees and
+// that reaches a point the light lights: the one rule for which items cast (analyzeCasters) and which
+// movers can change a shadow. For a spot light the box must also come within `reach` (radians; at least
+// kConeReachTexels texels) of its cone: the spot window is 0 outside the cone, so a shadow there changes
+// neither the surface nor the scatter.
+bool boxMayCast(const LightState& light, glm::vec3 mn, glm::vec3 mx, float reach = 0.0f);
 
 }  // namespace tavs::frame

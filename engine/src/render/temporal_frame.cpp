@@ -90,7 +90,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
             frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
             inView = inView || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
             for (size_t l = 0; l < lights.size(); ++l)
-                casts[l] = casts[l] || (lights[l].present && frame::boxMayCast(lights[l], mn, mx));
+                casts[l] = casts[l] || (lights[l].present &&
+                                        frame::boxMayCast(lights[l], mn, mx, maskDilation(lights[l], in.maskSurface)));
         }
         bool seen = false;
         for (size_t l = 0; l < lights.size(); ++l)
