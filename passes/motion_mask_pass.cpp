@@ -76,7 +76,7 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                                        const std::vector<uint32_t>& movers,
                                        std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth,
-                                       bool accumulate) const {
+                                       bool accumulate, const std::vector<bool>& footprintOnly) const {
     struct Data {
         graph::ImageHandle stencil;
     };
@@ -87,7 +87,7 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             d.stencil = b.write(stencil, keepDepth || accumulate ? graph::Access::DepthStencilReadWrite
                                                                  : graph::Access::DepthStencilWrite);
         },
-        [this, frame, movers, poses, keepDepth, accumulate](graph::PassContext& pc, const Data& d) {
+        [this, frame, movers, poses, keepDepth, accumulate, footprintOnly](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -114,15 +114,16 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);
             for (const auto* pose : poses) {
-                for (uint32_t index : movers) {
-                    const auto& item = frame.scene->items()[index];
+                for (size_t m = 0; m < movers.size(); ++m) {
+                    const auto& item = frame.scene->items()[movers[m]];
+                    const bool slabs = footprintOnly.empty() || !footprintOnly[m];
                     const auto& full = frame.scene->meshes()[item.mesh];
                     const auto& mesh = full.maskProxy ? *full.maskProxy : full;
                     gpu::DrawPush push{};
                     push.model = (*pose)[item.node];
                     push.baseColor = mesh.baseColor;
                     push.flags = glm::uvec4(
-                        mesh.closed ? 1u : 0u,
+                        (mesh.closed ? 1u : 0u) | (slabs ? 0u : 2u),
                         floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }

@@ -22,9 +22,12 @@ public:
     // pass), whose depth aspect is kept; otherwise the image holds only the mask. accumulate: the stencil
     // already holds another light's mask and this light's is added to it (the mask of several lights is
     // their union); otherwise it is cleared first.
+    // footprintOnly (empty, or one flag per mover): draw that mover's footprint but no slabs, for a mover
+    // that casts nothing this light's values can see (frame::boxMayCast false at both poses).
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                            const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
-                           bool keepDepth = false, bool accumulate = false) const;
+                           bool keepDepth = false, bool accumulate = false,
+                           const std::vector<bool>& footprintOnly = {}) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:

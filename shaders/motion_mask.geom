@@ -86,6 +86,7 @@ void main() {
     EmitVertex();
     EndPrimitive();
     if (frame.lightMode.x == kLightAbsent) return;  // no light: only the footprint matters
+    if ((draw.flags.x & 2u) != 0u) return;           // casts nothing this light's values see: footprint only
     if (length(cross(v2 - v0, v4 - v0)) == 0.0) return;
     bool closedMesh = (draw.flags.x & 1u) != 0u;
     bool lit = facesLight(v0, v2, v4);

@@ -257,7 +257,8 @@ struct OutsideConeScene {
     float half = 0.05f;
 };
 
-OutsideConeScene outsideConeScene() {
+// cameraSeesIt: the camera stands below the light on the cone's far side and looks at the box instead.
+OutsideConeScene outsideConeScene(bool cameraSeesIt = false) {
     OutsideConeScene o;
     scene::Scene& s = o.scene;
     s = temporalScene(Motion::Translation);
@@ -276,8 +277,13 @@ OutsideConeScene outsideConeScene() {
     glm::vec3 away = o.poses[0] - light.position;
     away.y = 0.0f;
     away = glm::normalize(away);
-    const glm::vec3 eye = glm::vec3(o.poses[0].x, 1.4f, o.poses[0].z) + 0.4f * away;
-    s.camera.cameraToWorld = lookAtCameraToWorld(eye, eye - 2.0f * away - glm::vec3(0.0f, 0.8f, 0.0f));
+    if (cameraSeesIt) {
+        const glm::vec3 eye = light.position + glm::vec3(0.0f, -2.6f, 0.0f) - 1.2f * away;
+        s.camera.cameraToWorld = lookAtCameraToWorld(eye, 0.5f * (o.poses[0] + o.poses[1]));
+    } else {
+        const glm::vec3 eye = glm::vec3(o.poses[0].x, 1.4f, o.poses[0].z) + 0.4f * away;
+        s.camera.cameraToWorld = lookAtCameraToWorld(eye, eye - 2.0f * away - glm::vec3(0.0f, 0.8f, 0.0f));
+    }
     scene::updateMotionFlags(s);
     finishScene(s);
     return o;
@@ -318,6 +324,47 @@ TEST_F(TemporalSkip, AMoverShadowingOnlyOutsideTheConeReMarchesNothing) {
                 EXPECT_FALSE(ran(temporal.r(), pass)) << "frame " << k << ": " << pass;
         }
         EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
+    }
+}
+
+// The same box seen by the camera: it changes the pixels it covers, but it casts nothing the light's
+// values can see, so the mask holds its footprint alone (no slabs): every masked pixel lies within the
+// screen rectangle of the box's corners at the two poses. The frames equal hybrid's.
+TEST_F(TemporalSkip, AMoverInViewCastingOutsideTheConeMasksOnlyItsFootprint) {
+    const OutsideConeScene o = outsideConeScene(true);
+    const uint32_t size = 64;
+    const int frames = 5;
+    const Sequence t = renderSequence(o.scene, frame::ScatterMethod::Temporal, frames, size, 16, 256);
+    const Sequence h = renderSequence(o.scene, frame::ScatterMethod::Hybrid, frames, size, 16, 256);
+    const frame::CameraState cam = frame::cameraState(o.scene.camera, 1.0f);
+    glm::vec2 lo(1e9f), hi(-1e9f);
+    for (int k = 0; k < frames; ++k)
+        for (int c = 0; c < 8; ++c) {
+            // The box's centre moves linearly from poses[0] to poses[1] over 1 s; frame k is at k / 30 s.
+            const glm::vec3 centre = glm::mix(o.poses[0], o.poses[1], float(k) / 30.0f);
+            const glm::vec3 p = centre + o.half * glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+            const glm::vec4 clip = cam.proj * cam.view * glm::vec4(p, 1.0f);
+            ASSERT_GT(clip.w, 0.0f);
+            const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * float(size);
+            ASSERT_TRUE(px.x > 0 && px.y > 0 && px.x < size && px.y < size) << "the camera must see the box";
+            lo = glm::min(lo, px);
+            hi = glm::max(hi, px);
+        }
+    for (int k = 1; k < frames; ++k) {
+        ASSERT_EQ(t.decisions[size_t(k)].mode, render::TemporalMode::Masked) << "frame " << k;
+        size_t masked = 0, outside = 0;
+        for (uint32_t y = 0; y < size; ++y)
+            for (uint32_t x = 0; x < size; ++x) {
+                if (t.mask[size_t(k)][4 * (size_t(y) * size + x)] < 0.5f) continue;
+                ++masked;
+                const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
+                outside += c.x < lo.x - 1.0f || c.y < lo.y - 1.0f || c.x > hi.x + 1.0f || c.y > hi.y + 1.0f;
+            }
+        EXPECT_GT(masked, 0u) << "frame " << k;
+        EXPECT_EQ(outside, 0u) << "frame " << k << ": the mask reaches past the box's footprint";
+        EXPECT_EQ(t.surface[size_t(k)], h.surface[size_t(k)]) << "frame " << k;
+        EXPECT_LE(diffAgainst(t.scatter[size_t(k)], h.scatter[size_t(k)]).worst, 1e-4f * rgbPeak(h.scatter[size_t(k)]))
+            << "frame " << k;
     }
 }
 

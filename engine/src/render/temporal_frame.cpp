@@ -78,6 +78,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     const glm::mat4 cameraClip = in.camera->proj * in.camera->view;
     movers_.clear();
     lightMovers_.assign(lights.size(), {});
+    lightFootprintOnly_.assign(lights.size(), {});
     for (uint32_t i = 0; i < items.size(); ++i) {
         const auto& mesh = in.scene->meshes[items[i].mesh];
         const uint32_t node = items[i].node;
@@ -97,6 +98,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         for (size_t l = 0; l < lights.size(); ++l)
             if (lights[l].present && (inView || casts[l])) {
                 lightMovers_[l].push_back(i);
+                // In view but casting nothing this light's values see: only its footprint can change them.
+                lightFootprintOnly_[l].push_back(!casts[l]);
                 seen = true;
             }
         if (seen) movers_.push_back(i);
@@ -160,7 +163,7 @@ graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vecto
     for (size_t i = 0; i < lights.size(); ++i) {
         if (lightMovers_[i].empty()) continue;
         stencil = passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world},
-                                         keepDepth, !first);
+                                         keepDepth, !first, lightFootprintOnly_[i]);
         first = false;
     }
     return stencil;

@@ -142,8 +142,9 @@ private:
     TemporalDecision decision_;
     HistoryKey key_;
     std::vector<uint32_t> movers_;  // movers that changed this frame where the camera or a light sees them
-    std::vector<std::vector<uint32_t>> lightMovers_;  // per light: those where the camera or that light sees them
-    bool active_ = false;                             // decide() ran: finishFrame() commits
+    std::vector<std::vector<uint32_t>> lightMovers_;     // per light: those where the camera or that light sees them
+    std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
+    bool active_ = false;                                // decide() ran: finishFrame() commits
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
     bool beautyWritten_ = false;      // this frame's combine leaves the whole beauty image in beautyHistory_
