@@ -1,6 +1,8 @@
-// The temporal method's beauty image (surface + scatter) is kept across frames: a masked frame sums again
-// only the motion mask's pixels (`combine_masked`), a reused frame not at all. On every frame each pixel
-// must still be the sum of that frame's surface and scatter AOVs (computed here on the CPU).
+// The temporal method's beauty image (surface + scatter), and with several lights their scatter sum, are
+// kept across frames: a masked frame sums again only the motion mask's pixels (`combine_masked`,
+// `scatter_sum_masked`), a reused frame not at all. On every frame each pixel must still be the sum of that
+// frame's surface and scatter AOVs (computed here on the CPU); the scatter sum's own exactness is
+// checked against hybrid by TemporalEqualsHybridWithSeveralLightsAndAMovingOccluder.
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -36,7 +38,13 @@ size_t wrongSums(const std::vector<float>& beauty, const std::vector<float>& sur
     return wrong;
 }
 
-class TemporalCombine : public GpuTest, public ::testing::WithParamInterface<Motion> {};
+struct CombineCase {
+    Motion motion;
+    bool twoLights;
+};
+void PrintTo(const CombineCase& c, std::ostream* os) { *os << motionName(c.motion) << (c.twoLights ? "+2" : ""); }
+
+class TemporalCombine : public GpuTest, public ::testing::WithParamInterface<CombineCase> {};
 
 TEST_P(TemporalCombine, MaskedFramesSumOnlyMaskedPixelsAndStayExact) {
     render::RendererSettings s;
@@ -44,7 +52,14 @@ TEST_P(TemporalCombine, MaskedFramesSumOnlyMaskedPixelsAndStayExact) {
     s.method = frame::ScatterMethod::Temporal;
     s.steps = 16;
     s.shadow.size = 256;
-    TestRenderer run(temporalScene(GetParam()), s);
+    scene::Scene scene = temporalScene(GetParam().motion);
+    if (GetParam().twoLights) {
+        scene::Light second = scene.lights[0];
+        second.position += glm::vec3(0.8f, 0.0f, 0.3f);
+        second.color = {0.6f, 0.8f, 1.0f};
+        scene.lights.push_back(second);
+    }
+    TestRenderer run(scene, s);
     render::Renderer& r = run.renderer();
     const std::vector<render::Aov> aovs = {render::Aov::Beauty, render::Aov::Surface, render::Aov::Scatter};
     std::vector<float> last;
@@ -68,12 +83,20 @@ TEST_P(TemporalCombine, MaskedFramesSumOnlyMaskedPixelsAndStayExact) {
         }
         EXPECT_EQ(inPlan(r, "combine"), mode == render::TemporalMode::Full) << "frame " << k;
         EXPECT_EQ(inPlan(r, "combine_masked"), mode == render::TemporalMode::Masked) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "scatter_sum"), GetParam().twoLights && mode == render::TemporalMode::Full)
+            << "frame " << k;
+        EXPECT_EQ(inPlan(r, "scatter_sum_masked"), GetParam().twoLights && mode == render::TemporalMode::Masked)
+            << "frame " << k;
         last = beauty;
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Motions, TemporalCombine, ::testing::Values(Motion::Translation, Motion::Several),
-                         [](const ::testing::TestParamInfo<Motion>& p) { return std::string(motionName(p.param)); });
+INSTANTIATE_TEST_SUITE_P(Motions, TemporalCombine,
+                         ::testing::Values(CombineCase{Motion::Translation, false}, CombineCase{Motion::Several, false},
+                                           CombineCase{Motion::Several, true}),
+                         [](const ::testing::TestParamInfo<CombineCase>& p) {
+                             return std::string(motionName(p.param.motion)) + (p.param.twoLights ? "TwoLights" : "");
+                         });
 
 }  // namespace
 }  // namespace tavs::test

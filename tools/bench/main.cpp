@@ -45,7 +45,8 @@ enum Group { Mask, March, Volumes, Combine, Other, GroupCount };
 int groupOf(const std::string& name) {
     const std::string pass = name.substr(0, name.find('['));
     if (pass == "motion_mask") return Mask;
-    if (pass == "scatter_sum" || pass == "combine" || pass == "combine_masked") return Combine;
+    if (pass == "scatter_sum" || pass == "scatter_sum_masked" || pass == "combine" || pass == "combine_masked")
+        return Combine;
     if (pass.rfind("scatter_", 0) == 0) return March;
     if (pass == "shadow_volumes") return Volumes;
     return Other;  // shadow_map, surface

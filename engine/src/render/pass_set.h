@@ -24,16 +24,19 @@ struct PassSet {
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
-          // The masked combine tests the mask where it is the camera depth image's stencil (masked surface).
-          combine(ctx, withMasked && (graph::aspectOf(surfaceDepthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT)
-                           ? surfaceDepthFormat
-                           : VK_FORMAT_UNDEFINED),
+          combine(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           depthToDistance(ctx),
           shadowVolume(ctx, stencilFormat),
           scatter(ctx, stencilFormat, withMinmax, withMasked),
-          scatterSum(ctx),
+          scatterSum(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat) {}
+    // The masked combine and scatter sum test the mask where it is the camera depth image's stencil (the
+    // masked surface path); otherwise they have no masked variant.
+    static VkFormat keptImageMaskFormat(VkFormat surfaceDepthFormat, bool withMasked) {
+        return withMasked && (graph::aspectOf(surfaceDepthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT) ? surfaceDepthFormat
+                                                                                                 : VK_FORMAT_UNDEFINED;
+    }
     passes::ShadowMapPass shadowMap;
     passes::ShadowMinMaxPass shadowMinMax;
     passes::SurfacePass surface;

@@ -361,6 +361,7 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
     // One light: its image is the scatter AOV (and the host's output); several: their sum (on the host
     // path written into the published output).
     if (lights.size() == 1) return images[0];
+    if (plan.maskSurface) return temporal_.addScatterSum(g, plan.pf, images);
     graph::ImageHandle target;
     if (plan.host) {
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});

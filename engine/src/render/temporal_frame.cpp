@@ -29,6 +29,7 @@ TemporalFrame::~TemporalFrame() {
     surfaceHistory_.release();
     distanceHistory_.release();
     beautyHistory_.release();
+    sumHistory_.release();
     motionMask_.release();
 }
 
@@ -45,7 +46,8 @@ float TemporalFrame::maskDilation(const frame::LightState& light, bool maskSurfa
 
 void TemporalFrame::idle(const char* reason) {
     active_ = false;
-    beautyHistory_.setValid(false);  // this frame's beauty is not kept
+    beautyHistory_.setValid(false);  // this frame's beauty and scatter sum are not kept
+    sumHistory_.setValid(false);
     decision_ = {TemporalMode::Full, reason};
 }
 
@@ -66,6 +68,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
         distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
         beautyHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+        if (lights.size() > 1) sumHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
     }
     const auto& items = in.gpuScene->items();
     const auto& world = *in.world;
@@ -122,6 +125,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     surfaceMask_ = {};
     coverageCounted_ = false;
     beautyWritten_ = false;
+    sumWritten_ = false;
     return decision_;
 }
 
@@ -206,6 +210,21 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     return passes_.scatter.add(g, pf, in);
 }
 
+graph::ImageHandle TemporalFrame::addScatterSum(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                                const std::vector<graph::ImageHandle>& images) {
+    if (!in_.maskSurface || !passes_.scatterSum.canMask() || !sumHistory_.exists())
+        return passes_.scatterSum.add(g, pf, images);
+    graph::ImageHandle target = g.usePersistent(sumHistory_), mask;
+    if (sumHistory_.valid()) {
+        // Every light's image is its history: so is their sum.
+        if (decision_.mode == TemporalMode::Reused) return target;
+        // A light's image changed only under its bit of the mask, so the sum only under their union.
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) mask = surfaceMask_;
+    }
+    sumWritten_ = true;
+    return passes_.scatterSum.add(g, pf, images, target, mask);
+}
+
 graph::ImageHandle TemporalFrame::addCombine(graph::FrameGraph& g, const passes::PassFrame& pf,
                                              graph::ImageHandle surface, graph::ImageHandle scatter) {
     if (!in_.maskSurface || !passes_.combine.canMask()) return passes_.combine.add(g, pf, surface, scatter);
@@ -230,6 +249,7 @@ void TemporalFrame::finishFrame() {
     for (uint32_t i = 0; i < in_.lights->size(); ++i)
         if (scatters(i)) scatterHistory_[i]->setValid(true);
     if (beautyWritten_) beautyHistory_.setValid(true);
+    if (sumWritten_) sumHistory_.setValid(true);
     historyWorld_ = *in_.world;
     state_.committed(decision_, key_);
 }
@@ -237,6 +257,7 @@ void TemporalFrame::finishFrame() {
 void TemporalFrame::invalidate() {
     for (auto& h : scatterHistory_) h->setValid(false);
     beautyHistory_.setValid(false);
+    sumHistory_.setValid(false);
     state_.reset();
     historyWorld_.clear();
 }

@@ -87,6 +87,10 @@ public:
                                       const std::vector<passes::SurfaceLight>& lights);
     graph::ImageHandle addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights, uint32_t index,
                                   passes::ScatterInputs in);
+    // The sum of several lights' scatter images on the masked surface path (after addScatter): kept across
+    // frames, summed again only under the mask on masked frames, not at all on reused ones.
+    graph::ImageHandle addScatterSum(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                     const std::vector<graph::ImageHandle>& images);
     // The beauty image on the masked surface path (after addSurface and addScatter): kept across frames,
     // summed again only under the mask on masked frames, not at all on reused ones.
     graph::ImageHandle addCombine(graph::FrameGraph& g, const passes::PassFrame& pf, graph::ImageHandle surface,
@@ -133,6 +137,9 @@ private:
     graph::PersistentImage beautyHistory_{"beauty_history",
                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage sumHistory_{"scatter_sum_history",
+                                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage motionMask_{"motion_mask",
                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
@@ -148,6 +155,7 @@ private:
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
     bool beautyWritten_ = false;      // this frame's combine leaves the whole beauty image in beautyHistory_
+    bool sumWritten_ = false;         // this frame's scatter sum leaves the whole sum in sumHistory_
 };
 
 }  // namespace tavs::render
