@@ -16,15 +16,7 @@ CombinePass::CombinePass(const vk::Context& ctx, VkFormat maskFormat) : maskForm
     if (maskFormat == VK_FORMAT_UNDEFINED) return;
     // Masked: the same sum in a fragment shader behind the stencil test (any light's bit), rejected
     // pixels never run it and keep the beauty they had.
-    vk::GraphicsPipelineDesc m;
-    m.name = "combine_masked";
-    m.vert = shaders::fullscreen_vert();
-    m.frag = shaders::combine_masked_frag();
-    m.colorFormats = {kHdrFormat};
-    m.stencilTest = true;
-    m.stencilFront = m.stencilBack = stencilMaskedTest();
-    m.stencilFormat = maskFormat;
-    if (graph::aspectOf(maskFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = maskFormat;
+    vk::GraphicsPipelineDesc m = maskedFullscreenDesc("combine_masked", shaders::combine_masked_frag(), maskFormat);
     m.bindings = {{gpu::kBindingSurfaceImage, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT},
                   {gpu::kBindingScatterImage, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT}};
     maskedPipeline_ = vk::Pipeline(ctx, m);

@@ -1,5 +1,7 @@
 #include "passes/pass_frame.h"
 
+#include "shaders/embedded.h"
+
 namespace tavs::passes {
 
 void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x, uint32_t y) {
@@ -111,6 +113,19 @@ VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorV
     a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     a.clearValue.color = clear;
     return a;
+}
+
+vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const uint32_t> frag, VkFormat maskFormat) {
+    vk::GraphicsPipelineDesc m;
+    m.name = name;
+    m.vert = shaders::fullscreen_vert();
+    m.frag = frag;
+    m.colorFormats = {kHdrFormat};
+    m.stencilTest = true;
+    m.stencilFront = m.stencilBack = stencilMaskedTest();
+    m.stencilFormat = maskFormat;
+    if (graph::aspectOf(maskFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = maskFormat;
+    return m;
 }
 
 VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,

@@ -2,6 +2,7 @@
 // buffers, this frame's node transforms, the frame's uniform block and shared samplers. Owned by the
 // renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
+#include <span>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,10 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
 
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
+
+// A full-screen pass's pipeline that shades only where some light's bit of the motion mask (of
+// `maskFormat`) is set, into one kHdrFormat attachment: the masked variants of the sums over images.
+vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const uint32_t> frag, VkFormat maskFormat);
 
 // Rendering over the frame's whole image into `color` (loaded and stored: pixels not drawn keep their
 // contents), behind the motion mask's stencil (`maskView` of `maskFormat`; `stencil` must outlive it).

@@ -27,15 +27,8 @@ ScatterSumPass::ScatterSumPass(const vk::Context& ctx, VkFormat maskFormat) : ma
     pipeline_ = vk::Pipeline(ctx, d);
     if (maskFormat == VK_FORMAT_UNDEFINED) return;
     // Masked: the same sum in a fragment shader behind the stencil test (any light's bit).
-    vk::GraphicsPipelineDesc m;
-    m.name = "scatter_sum_masked";
-    m.vert = shaders::fullscreen_vert();
-    m.frag = shaders::scatter_sum_masked_frag();
-    m.colorFormats = {kHdrFormat};
-    m.stencilTest = true;
-    m.stencilFront = m.stencilBack = stencilMaskedTest();
-    m.stencilFormat = maskFormat;
-    if (graph::aspectOf(maskFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = maskFormat;
+    vk::GraphicsPipelineDesc m =
+        maskedFullscreenDesc("scatter_sum_masked", shaders::scatter_sum_masked_frag(), maskFormat);
     for (uint32_t i = 0; i < gpu::kMaxLights; ++i)
         m.bindings.push_back(
             {gpu::kBindingLightScatter + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT});
