@@ -1,5 +1,7 @@
 #include "passes/pass_frame.h"
 
+#include "shaders/embedded.h"
+
 namespace tavs::passes {
 
 void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x, uint32_t y) {
@@ -29,6 +31,10 @@ bool accepts(ItemFilter filter, const frame::GpuMesh& mesh) {
     return filter == ItemFilter::All || (filter == ItemFilter::Masked) == mesh.masked();
 }
 
+bool accepts(ItemMotion motion, const scene::DrawItem& item) {
+    return motion == ItemMotion::Any || (motion == ItemMotion::Moving) == item.moving;
+}
+
 }  // namespace
 
 gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint32_t lightFace) {
@@ -42,20 +48,20 @@ gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint
 }
 
 void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline, ItemFilter filter,
-               uint32_t lightFace) {
+               uint32_t lightFace, ItemMotion motion) {
     for (const auto& item : frame.scene->items()) {
         const auto& mesh = frame.scene->meshes()[item.mesh];
-        if (accepts(filter, mesh))
+        if (accepts(filter, mesh) && accepts(motion, item))
             drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item, lightFace), MeshTopology::Triangles);
     }
 }
 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace) {
+                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace, ItemMotion motion) {
     const frame::GpuScene& scene = *frame.scene;
     for (const auto& item : scene.items()) {
         const auto& mesh = scene.meshes()[item.mesh];
-        if (!accepts(filter, mesh) || !mesh.indexCount) continue;
+        if (!accepts(filter, mesh) || !accepts(motion, item) || !mesh.indexCount) continue;
         const frame::GpuTexture& texture = scene.textures()[mesh.texture];
         vk::DescriptorWriter w = common;
         w.storageBuffer(gpu::kBindingTexcoords, mesh.texcoords.handle() ? mesh.texcoords.handle() : scene.noTexcoords(),
@@ -107,6 +113,32 @@ VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorV
     a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     a.clearValue.color = clear;
     return a;
+}
+
+vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const uint32_t> frag, VkFormat maskFormat) {
+    vk::GraphicsPipelineDesc m;
+    m.name = name;
+    m.vert = shaders::fullscreen_vert();
+    m.frag = frag;
+    m.colorFormats = {kHdrFormat};
+    m.stencilTest = true;
+    m.stencilFront = m.stencilBack = stencilMaskedTest();
+    m.stencilFormat = maskFormat;
+    if (graph::aspectOf(maskFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = maskFormat;
+    return m;
+}
+
+VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,
+                                VkRenderingAttachmentInfo& stencil, VkImageView maskView, VkFormat maskFormat) {
+    color = clearedColorAttachment(colorView, {});
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    attachMaskStencil(ri, stencil, maskView, maskFormat);
+    return ri;
 }
 
 }  // namespace tavs::passes

@@ -2,6 +2,7 @@
 // buffers, this frame's node transforms, the frame's uniform block and shared samplers. Owned by the
 // renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,10 @@ enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
 
-// Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material.
+// Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material; and
+// all, or only those that may move (scene::DrawItem::moving) or only those that may not.
 enum class ItemFilter { All, Opaque, Masked };
+enum class ItemMotion { Any, Static, Moving };
 
 // The push constants of `item` at this frame's pose: model matrix, base colour, alpha cutoff, and the
 // point light's cube face a shadow-map draw renders (flags.z).
@@ -61,12 +64,13 @@ gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint
 
 // Draws the draw items' triangles at this frame's pose (push constants from drawPush()).
 void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-               ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
+               ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0, ItemMotion motion = ItemMotion::Any);
 
 // The same for pipelines that read the material: per item, `common` plus that mesh's texture
 // coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0);
+                       const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0,
+                       ItemMotion motion = ItemMotion::Any);
 
 // The motion mask holds one stencil bit per light (PassFrame::maskBit): set where that light's value may
 // change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),
@@ -83,6 +87,15 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
 
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
+
+// A full-screen pass's pipeline that shades only where some light's bit of the motion mask (of
+// `maskFormat`) is set, into one kHdrFormat attachment: the masked variants of the sums over images.
+vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const uint32_t> frag, VkFormat maskFormat);
+
+// Rendering over the frame's whole image into `color` (loaded and stored: pixels not drawn keep their
+// contents), behind the motion mask's stencil (`maskView` of `maskFormat`; `stencil` must outlive it).
+VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,
+                                VkRenderingAttachmentInfo& stencil, VkImageView maskView, VkFormat maskFormat);
 
 // Formats used across passes.
 constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;

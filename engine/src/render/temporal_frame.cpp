@@ -28,6 +28,8 @@ TemporalFrame::~TemporalFrame() {
     for (auto& h : scatterHistory_) h->release();
     surfaceHistory_.release();
     distanceHistory_.release();
+    beautyHistory_.release();
+    sumHistory_.release();
     motionMask_.release();
 }
 
@@ -44,6 +46,8 @@ float TemporalFrame::maskDilation(const frame::LightState& light, bool maskSurfa
 
 void TemporalFrame::idle(const char* reason) {
     active_ = false;
+    beautyHistory_.setValid(false);  // this frame's beauty and scatter sum are not kept
+    sumHistory_.setValid(false);
     decision_ = {TemporalMode::Full, reason};
 }
 
@@ -63,6 +67,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     if (in.maskSurface) {
         surfaceHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
         distanceHistory_.ensure(resources_, {passes::kDistanceFormat, w, h});
+        beautyHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
+        if (lights.size() > 1) sumHistory_.ensure(resources_, {passes::kHdrFormat, w, h});
     }
     const auto& items = in.gpuScene->items();
     const auto& world = *in.world;
@@ -75,6 +81,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     const glm::mat4 cameraClip = in.camera->proj * in.camera->view;
     movers_.clear();
     lightMovers_.assign(lights.size(), {});
+    lightFootprintOnly_.assign(lights.size(), {});
     for (uint32_t i = 0; i < items.size(); ++i) {
         const auto& mesh = in.scene->meshes[items[i].mesh];
         const uint32_t node = items[i].node;
@@ -87,12 +94,15 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
             frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
             inView = inView || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
             for (size_t l = 0; l < lights.size(); ++l)
-                casts[l] = casts[l] || (lights[l].present && frame::boxMayCast(lights[l], mn, mx));
+                casts[l] = casts[l] || (lights[l].present &&
+                                        frame::boxMayCast(lights[l], mn, mx, maskDilation(lights[l], in.maskSurface)));
         }
         bool seen = false;
         for (size_t l = 0; l < lights.size(); ++l)
             if (lights[l].present && (inView || casts[l])) {
                 lightMovers_[l].push_back(i);
+                // In view but casting nothing this light's values see: only its footprint can change them.
+                lightFootprintOnly_[l].push_back(!casts[l]);
                 seen = true;
             }
         if (seen) movers_.push_back(i);
@@ -114,6 +124,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     active_ = true;
     surfaceMask_ = {};
     coverageCounted_ = false;
+    beautyWritten_ = false;
+    sumWritten_ = false;
     return decision_;
 }
 
@@ -155,7 +167,7 @@ graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vecto
     for (size_t i = 0; i < lights.size(); ++i) {
         if (lightMovers_[i].empty()) continue;
         stencil = passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world},
-                                         keepDepth, !first);
+                                         keepDepth, !first, lightFootprintOnly_[i]);
         first = false;
     }
     return stencil;
@@ -199,6 +211,36 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     return passes_.scatter.add(g, pf, in);
 }
 
+graph::ImageHandle TemporalFrame::addScatterSum(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                                const std::vector<graph::ImageHandle>& images) {
+    if (!in_.maskSurface || !passes_.scatterSum.canMask() || !sumHistory_.exists())
+        return passes_.scatterSum.add(g, pf, images);
+    graph::ImageHandle target = g.usePersistent(sumHistory_), mask;
+    if (sumHistory_.valid()) {
+        // Every light's image is its history: so is their sum.
+        if (decision_.mode == TemporalMode::Reused) return target;
+        // A light's image changed only under its bit of the mask, so the sum only under their union.
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) mask = surfaceMask_;
+    }
+    sumWritten_ = true;
+    return passes_.scatterSum.add(g, pf, images, target, mask);
+}
+
+graph::ImageHandle TemporalFrame::addCombine(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                             graph::ImageHandle surface, graph::ImageHandle scatter) {
+    if (!in_.maskSurface || !passes_.combine.canMask()) return passes_.combine.add(g, pf, surface, scatter);
+    passes::CombineTarget target;
+    target.beauty = g.usePersistent(beautyHistory_);
+    if (beautyHistory_.valid()) {
+        // Surface and scatter are the history's: so is their sum.
+        if (decision_.mode == TemporalMode::Reused) return target.beauty;
+        // Only masked pixels' surface or scatter changed: the sum changes there alone.
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) target.mask = surfaceMask_;
+    }
+    beautyWritten_ = true;
+    return passes_.combine.add(g, pf, surface, scatter, target);
+}
+
 void TemporalFrame::beginFrame(uint64_t frameNumber, uint64_t pixels) { coverage_.beginFrame(frameNumber, pixels); }
 
 void TemporalFrame::finishFrame() {
@@ -207,12 +249,16 @@ void TemporalFrame::finishFrame() {
     // from before): it becomes the history for the poses of this frame.
     for (uint32_t i = 0; i < in_.lights->size(); ++i)
         if (scatters(i)) scatterHistory_[i]->setValid(true);
+    if (beautyWritten_) beautyHistory_.setValid(true);
+    if (sumWritten_) sumHistory_.setValid(true);
     historyWorld_ = *in_.world;
     state_.committed(decision_, key_);
 }
 
 void TemporalFrame::invalidate() {
     for (auto& h : scatterHistory_) h->setValid(false);
+    beautyHistory_.setValid(false);
+    sumHistory_.setValid(false);
     state_.reset();
     historyWorld_.clear();
 }
