@@ -53,16 +53,7 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     d.cull = VK_CULL_MODE_NONE;
     d.depthClamp = true;
     d.stencilTest = true;
-    VkStencilOpState mark{};
-    mark.failOp = VK_STENCIL_OP_KEEP;
-    mark.passOp = VK_STENCIL_OP_REPLACE;
-    mark.depthFailOp = VK_STENCIL_OP_REPLACE;
-    mark.compareOp = VK_COMPARE_OP_ALWAYS;
-    mark.compareMask = 0xff;
-    mark.writeMask = 0x1;  // dynamic: the light's bit (PassFrame::maskBit)
-    mark.reference = 0xff;
-    d.stencilFront = mark;
-    d.stencilBack = mark;
+    d.stencilFront = d.stencilBack = stencilMarkLight();
     d.dynamicStencilMasks = true;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     d.stencilFormat = stencilFormat;
@@ -90,26 +81,11 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
         [this, frame, movers, poses, keepDepth, accumulate](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            att.imageView = pc.image(d.stencil).view;
-            att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-            att.loadOp = accumulate ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
-            att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            att.clearValue.depthStencil = {1.0f, 0};
-            VkRenderingAttachmentInfo depth = att;
-            if (keepDepth || accumulate)
-                depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the camera's depth, for the masked surface pass
-            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-            ri.renderArea = {{0, 0}, {frame.width, frame.height}};
-            ri.layerCount = 1;
-            ri.pStencilAttachment = &att;
-            if (graph::aspectOf(stencilFormat_) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &depth;
-            fn.vkCmdBeginRendering(cmd, &ri);
-            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            VkRenderingAttachmentInfo att[2];
+            // The camera's depth is kept for the masked surface pass; another light's mask is added to.
+            beginMaskMarking(frame, cmd, pc.image(d.stencil).view, stencilFormat_, accumulate, keepDepth || accumulate,
+                             att);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
-            fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
-            fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);

@@ -76,6 +76,42 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
     if (graph::aspectOf(format) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &attachment;
 }
 
+VkStencilOpState stencilMarkLight() {
+    VkStencilOpState mark{};
+    mark.failOp = VK_STENCIL_OP_KEEP;
+    mark.passOp = VK_STENCIL_OP_REPLACE;
+    mark.depthFailOp = VK_STENCIL_OP_REPLACE;
+    mark.compareOp = VK_COMPARE_OP_ALWAYS;
+    mark.compareMask = 0xff;
+    mark.writeMask = 0x1;  // dynamic: the light's bit (PassFrame::maskBit)
+    mark.reference = 0xff;
+    return mark;
+}
+
+void beginMaskMarking(const PassFrame& frame, VkCommandBuffer cmd, VkImageView view, VkFormat format, bool loadStencil,
+                      bool loadDepth, VkRenderingAttachmentInfo (&att)[2]) {
+    const auto& fn = frame.ctx->fn();
+    VkRenderingAttachmentInfo& stencil = att[0];
+    stencil = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    stencil.imageView = view;
+    stencil.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    stencil.loadOp = loadStencil ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+    stencil.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    stencil.clearValue.depthStencil = {1.0f, 0};
+    att[1] = stencil;
+    if (loadDepth) att[1].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+    ri.layerCount = 1;
+    ri.pStencilAttachment = &att[0];
+    if (graph::aspectOf(format) & VK_IMAGE_ASPECT_DEPTH_BIT) ri.pDepthAttachment = &att[1];
+    fn.vkCmdBeginRendering(cmd, &ri);
+    setViewport(*frame.ctx, cmd, frame.width, frame.height);
+    fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
+    fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
+    fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0xff);
+}
+
 VkStencilOpState stencilMaskedTest() {
     VkStencilOpState test{};
     test.failOp = test.passOp = test.depthFailOp = VK_STENCIL_OP_KEEP;
@@ -107,6 +143,20 @@ VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorV
     a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     a.clearValue.color = clear;
     return a;
+}
+
+glm::uvec2 lowresExtent(uint32_t w, uint32_t h, uint32_t scale) {
+    return {(w + scale - 1) / scale, (h + scale - 1) / scale};
+}
+
+gpu::LowresPush lowresPush(const PassFrame& frame, uint32_t scale, const frame::RefineRule& rule) {
+    gpu::LowresPush push{};
+    push.scale = scale;
+    push.width = frame.width;
+    push.height = frame.height;
+    push.depthTolerance = rule.depthTolerance;
+    push.valueTolerance = rule.valueTolerance;
+    return push;
 }
 
 }  // namespace tavs::passes

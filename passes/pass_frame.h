@@ -10,6 +10,7 @@
 #include "core/frame_stage.h"
 #include "frame/frame_setup.h"
 #include "frame/gpu_scene.h"
+#include "frame/settings.h"
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
@@ -76,6 +77,15 @@ VkStencilOpState stencilMaskedTest();
 VkStencilOpState stencilLightTest();
 void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd);
 
+// Passes that set this light's bit of a mask (motion mask, refine classify): the pipelines' stencil state
+// (always pass, replace under a dynamic write mask), and the start of their rendering into `view` (of
+// `format`): its stencil cleared to 0 unless loadStencil, a combined format's depth loaded when loadDepth
+// (else cleared to 1), the viewport set and the write mask set to the light's bit. `att` must outlive the
+// rendering.
+VkStencilOpState stencilMarkLight();
+void beginMaskMarking(const PassFrame& frame, VkCommandBuffer cmd, VkImageView view, VkFormat format, bool loadStencil,
+                      bool loadDepth, VkRenderingAttachmentInfo (&att)[2]);
+
 // Attaches the motion mask (`view`, of `format`) to `ri` for a stencil test that reads it: `attachment`
 // (which must outlive the rendering) becomes its stencil attachment, and its depth one too where the
 // format has depth (a combined image must be attached as both).
@@ -83,6 +93,11 @@ void attachMaskStencil(VkRenderingInfo& ri, VkRenderingAttachmentInfo& attachmen
 
 // A colour attachment of `view` in COLOR_ATTACHMENT_OPTIMAL, cleared to `clear` and stored.
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear);
+
+// Reduced-resolution marching: the reduced grid of a w x h image at `scale` (blocks clipped to the image),
+// and the push constants of its passes.
+glm::uvec2 lowresExtent(uint32_t w, uint32_t h, uint32_t scale);
+gpu::LowresPush lowresPush(const PassFrame& frame, uint32_t scale, const frame::RefineRule& rule = {});
 
 // Formats used across passes.
 constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;

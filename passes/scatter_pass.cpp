@@ -53,9 +53,11 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     if (!(masked ? maskedPipeline_ : pipeline_)[march].handle())
         throwUnsupported(std::string("scatter pass: no ") + (masked ? "masked " : "") + (pyramid ? "minmax" : "plain") +
                          " variant was built for this renderer");
-    const char* name = in.method == frame::ScatterMethod::Full ? "scatter_full"
-                       : masked                                ? "scatter_masked"
-                                                               : "scatter_hybrid";
+    const char* name = in.name                                   ? in.name
+                       : in.method == frame::ScatterMethod::Full ? "scatter_full"
+                       : masked                                  ? "scatter_masked"
+                                                                 : "scatter_hybrid";
+    const glm::uvec2 extent = lowresExtent(frame.width, frame.height, in.pixelScale);
     const auto& data = graph.addPass<Data>(
         frame.passName(name),
         [&](graph::PassBuilder& b, Data& d) {
@@ -70,11 +72,12 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (masked) d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             graph::ImageHandle target =
                 in.target.valid() ? in.target
-                                  : b.createImage(frame.passName("scatter"), {kHdrFormat, frame.width, frame.height});
+                                  : b.createImage(frame.passName(in.pixelScale > 1 ? "scatter_lowres" : "scatter"),
+                                                  {kHdrFormat, extent.x, extent.y});
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked, pyramid, march](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -84,7 +87,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             color.loadOp = masked ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-            ri.renderArea = {{0, 0}, {frame.width, frame.height}};
+            ri.renderArea = {{0, 0}, {extent.x, extent.y}};
             ri.layerCount = 1;
             ri.colorAttachmentCount = 1;
             ri.pColorAttachments = &color;
@@ -92,7 +95,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
             const vk::Pipeline& pipeline = masked ? maskedPipeline_[march] : pipeline_[march];
             fn.vkCmdBeginRendering(cmd, &ri);
-            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            setViewport(*frame.ctx, cmd, extent.x, extent.y);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
             if (masked) setStencilLightTest(frame, cmd);
             VkSampler nearest = frame.samplers->nearestClamp.handle();
@@ -114,6 +117,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             push.steps = in.steps;
             push.hasVolumes = volumes ? 1u : 0u;
             push.cameraVolumeCount = in.cameraVolumeCount;
+            push.pixelScale = in.pixelScale;
             fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);

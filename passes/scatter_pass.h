@@ -24,6 +24,10 @@ struct ScatterInputs {
     graph::ImageHandle target;
     graph::ImageHandle mask;
     vk::OcclusionCounter* coverage = nullptr;  // counts the shaded pixels of a masked pass
+    // Reduced-resolution marching: > 1 marches one sample pixel per pixelScale x pixelScale block into an
+    // image of lowresExtent() texels (common/lowres.glsl); 1 marches every pixel.
+    uint32_t pixelScale = 1;
+    const char* name = nullptr;  // the pass's name (before the light tag); null: scatter_full / _hybrid / _masked
 };
 
 class ScatterPass {

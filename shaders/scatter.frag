@@ -16,6 +16,7 @@
 #include "common/frame.glsl"
 #include "common/scatter_math.glsl"
 #include "common/shadow_minmax.glsl"
+#include "common/lowres.glsl"
 
 layout(early_fragment_tests) in;
 layout(constant_id = 0) const uint kMarchMode = kMarchPlain;
@@ -26,6 +27,14 @@ layout(set = 0, binding = kBindingVolumeCount) uniform sampler2D volumeCount;   
 layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;           // RG: (min, max) depth keys
 layout(push_constant) uniform Push { ScatterPush push; };
 layout(location = 0) out vec4 outScatter;
+
+// The full-resolution pixel this fragment marches: its own, or at reduced resolution (push.pixelScale > 1)
+// its block's sample pixel (common/lowres.glsl).
+ivec2 marchedPixel() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    int s = int(push.pixelScale);
+    return s > 1 ? lowresSamplePixel(p, s, ivec2(frame.screen.xy)) : p;
+}
 
 SmMedium medium() {
     SmMedium m;
@@ -221,7 +230,7 @@ vec3 sampleCells(Ray r) {
 vec3 markedCells(Ray r) { return kMarchMode == kMarchMinmax ? walkCells(r) : sampleCells(r); }
 
 void main() {
-    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 p = marchedPixel();
     float tHit = texelFetch(sceneDistance, p, 0).r;
     Ray r;
     cameraRay(vec2(p), r.o, r.w);

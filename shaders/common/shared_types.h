@@ -27,6 +27,9 @@ TAVS_CONST kBindingSceneDepth = 3;   // the camera's distance-to-hit image
 TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
 TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
 TAVS_CONST kBindingPyramid = 6;       // scatter: the shadow map's min/max pyramid (common/shadow_minmax.glsl)
+TAVS_CONST kBindingLowresScatter = 4;   // upsample, refine classify: the in-scatter marched at reduced resolution
+TAVS_CONST kBindingDistanceMinMax = 5;  // refine classify: per block of the reduced grid, the (min, max) distance
+TAVS_CONST kBindingLowresMean = 6;      // refine classify: the mean of the reduced grid's samples (1 x 1)
 TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
@@ -90,12 +93,30 @@ TAVS_CONST kScatterBounded = 1;  // march only between the shadow-volume bounds 
 TAVS_CONST kMarchPlain = 0;   // every cell sampled
 TAVS_CONST kMarchMinmax = 1;  // runs of cells decided lit or dark through the min/max pyramid, the rest sampled
 
-// Push constants of the scatter pass (16 bytes, four scalars: std430 packs them as C++ does).
+// Push constants of the scatter pass (32 bytes, scalars in groups of four: std430 packs them as C++ does).
 struct ScatterPush {
     uint method;             // kScatterFull / kScatterBounded
     uint steps;              // full: cells over the lit part of the ray
     uint hasVolumes;         // 1: the volume bindings hold this frame's bounds; 0: no caster can shadow the view
     uint cameraVolumeCount;  // shadow volumes the camera starts in
+    // Reduced-resolution marching (common/lowres.glsl): fragment b marches full-resolution pixel
+    // lowresSamplePixel(b, pixelScale); 1 marches the fragment's own pixel.
+    uint pixelScale;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+// Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
+struct LowresPush {
+    uint scale;   // full-resolution pixels per reduced pixel, per axis
+    uint width;   // the full resolution
+    uint height;
+    uint pad0;
+    float depthTolerance;  // refine where the footprint's max / min distance exceeds 1 + this
+    float valueTolerance;  // refine where the samples' second difference exceeds this x their level
+    float pad1;
+    float pad2;
 };
 
 // Push constants of the min/max pyramid pass (16 bytes).

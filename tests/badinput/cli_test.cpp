@@ -121,6 +121,9 @@ const BadCase kBadCases[] = {
     {"LightPastTheLast", {"@point_light.gltf", "--light", "1"}},  // one light: --light is 0-based
     {"LightNegative", {"@point_light.gltf", "--light", "-1"}},
     {"LightOfASceneWithoutLightsButTheDefault", {"@triangle.gltf", "--light", "1"}},
+    {"ScaleThree", {"--scale", "3"}},
+    {"ScaleZero", {"--scale", "0"}},
+    {"ScaleNotANumber", {"--scale", "two"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, ::testing::ValuesIn(kBadCases),
@@ -164,6 +167,19 @@ TEST_F(Cli, PointLightWithMinmaxMarchIsOneError) {
     EXPECT_NE(line.find("minmax march"), std::string::npos) << r.err;
     EXPECT_NE(line.find("point light"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << r.err;
+}
+
+// Reduced-resolution marching is not supported by the temporal method: one typed error line (exit 1, as
+// for every Unsupported), before any device work.
+TEST_F(Cli, TemporalWithScaleIsOneError) {
+    const ProcessResult r = runProcess(
+        renderBinary(), {"--size", "16x16", "--method", "temporal", "--scale", "2", "--out", path("out"), "--quiet"});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    const bool oneLine = !r.err.empty() && r.err.back() == '\n' && r.err.find('\n') == r.err.size() - 1;
+    EXPECT_TRUE(oneLine) << "stderr is not exactly one line:\n" << r.err;
+    EXPECT_EQ(r.err.rfind("tavs-render: error: --scale 2:", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("temporal"), std::string::npos) << r.err;
+    EXPECT_TRUE(outputFiles().empty()) << "partial output left in " << path("out");
 }
 
 TEST_F(Cli, DefaultSceneWritesPngAndExr) {

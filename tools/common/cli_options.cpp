@@ -46,6 +46,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
                    "how the marched steps are visited: plain (sample every step) or minmax (decide runs of steps lit "
                    "or dark through the shadow map's min/max pyramid, sample the rest); the same image either way")
         ->capture_default_str();
+    app.add_option("--scale", o.scale,
+                   "march one pixel per SxS block (1, 2 or 4), upsample by depth and re-march at full resolution the "
+                   "pixels at depth edges and shadow boundaries; 1 marches every pixel (not with --method temporal)")
+        ->capture_default_str();
 }
 
 std::string defaultScenePath() {
@@ -139,6 +143,12 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     const auto march = marchModeFromName(o.march);
     if (!march) throwBadInput("--march: must be plain or minmax, not '" + o.march + "'");
     r.march = *march;
+    if (o.scale != 1 && o.scale != 2 && o.scale != 4)
+        throwBadInput("--scale: must be 1, 2 or 4, not " + std::to_string(o.scale));
+    if (o.scale > 1 && r.method == frame::ScatterMethod::Temporal)
+        throwUnsupported("--scale " + std::to_string(o.scale) +
+                         ": the temporal method does not support reduced-resolution marching (use --scale 1)");
+    r.marchScale = o.scale;
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;
     r.shadow.biasSlope = o.biasSlope;

@@ -93,6 +93,11 @@ struct Settings {
     bool exportMask = false;
     // Plain or Minmax, default Plain (since 0.4; a host built against an older header gets the default).
     March march = March::Plain;
+    // 1, 2 or 4, default 1 (since 0.6; a host built against an older header gets the default): march one
+    // pixel per marchScale x marchScale block, upsample by depth and re-march at full resolution the pixels
+    // at depth edges and shadow boundaries (docs/scattering.md, "Reduced-resolution marching"). 1 marches
+    // every pixel. Method::Temporal supports only 1 (Unsupported).
+    uint32_t marchScale = 1;
 };
 
 using MeshId = uint32_t;

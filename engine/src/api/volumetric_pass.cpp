@@ -37,6 +37,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
     }
     r.steps = s.steps;
     r.march = s.march == March::Plain ? frame::MarchMode::Plain : frame::MarchMode::Minmax;
+    r.marchScale = s.marchScale;
     r.temporal.refresh = s.refresh;
     r.temporal.maskThreshold = s.maskThreshold;
     r.maskDilationTexels = s.maskDilationTexels;
@@ -94,12 +95,13 @@ size_t passTimingSize(uint32_t headerVersion) {
     return headerMinor(headerVersion) >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
 }
 
-// Settings gained `march` (appended) in 0.4: a host built against an older header passes the shorter
-// struct, so only its fields are read and the rest keep their defaults.
+// Settings gained `march` (appended) in 0.4 and `marchScale` in 0.6: a host built against an older header
+// passes the shorter struct, so only its fields are read and the rest keep their defaults.
 Settings hostSettings(const Settings& s, uint32_t headerVersion) {
-    if (headerMinor(headerVersion) >= 4) return s;
+    const uint32_t minor = headerMinor(headerVersion);
+    if (minor >= 6) return s;
     Settings out;
-    std::memcpy(static_cast<void*>(&out), &s, offsetof(Settings, march));
+    std::memcpy(static_cast<void*>(&out), &s, minor >= 4 ? offsetof(Settings, marchScale) : offsetof(Settings, march));
     return out;
 }
 

@@ -10,7 +10,8 @@ namespace {
 
 static_assert(sizeof(gpu::FrameUniforms) == 4 * 64 + 12 * 16 + 6 * 64, "FrameUniforms must match its std140 layout");
 static_assert(sizeof(gpu::DrawPush) == 64 + 3 * 16, "DrawPush must match its std430 layout");
-static_assert(sizeof(gpu::ScatterPush) == 16, "ScatterPush must match its std430 layout");
+static_assert(sizeof(gpu::ScatterPush) == 32, "ScatterPush must match its std430 layout");
+static_assert(sizeof(gpu::LowresPush) == 32, "LowresPush must match its std430 layout");
 static_assert(sizeof(gpu::MinMaxPush) == 16, "MinMaxPush must match its std430 layout");
 static_assert(gpu::kMaxLights == scene::kMaxLights, "the shaders' light count must be the scene's");
 

@@ -31,4 +31,14 @@ enum class ScatterMethod : uint32_t { Full = 0, Hybrid = 1, Temporal = 2 };
 // rest. Both give the same sum up to float rounding.
 enum class MarchMode : uint32_t { Plain = 0, Minmax = 1 };
 
+// Reduced-resolution marching (docs/scattering.md, "Reduced-resolution marching"): one pixel of each
+// scale x scale block is marched, the rest upsampled by depth, and the pixels this rule marks marched again
+// at full resolution (shaders/common/lowres.glsl, refine_classify.frag).
+struct RefineRule {
+    float depthTolerance = 0.05f;  // a footprint whose max / min camera distance exceeds 1 + this is a depth edge
+    float valueTolerance =
+        0.1f;  // samples curving by more than this x their level mark a boundary (refine_classify.frag)
+    friend bool operator==(const RefineRule&, const RefineRule&) = default;
+};
+
 }  // namespace tavs::frame

@@ -3,14 +3,17 @@
 #pragma once
 #include "passes/combine_pass.h"
 #include "passes/depth_to_distance_pass.h"
+#include "passes/distance_minmax_pass.h"
 #include "passes/mask_view_pass.h"
 #include "passes/motion_mask_pass.h"
+#include "passes/refine_classify_pass.h"
 #include "passes/scatter_pass.h"
 #include "passes/scatter_sum_pass.h"
 #include "passes/shadow_map_pass.h"
 #include "passes/shadow_minmax_pass.h"
 #include "passes/shadow_volume_pass.h"
 #include "passes/surface_pass.h"
+#include "passes/upsample_pass.h"
 
 namespace tavs::render {
 
@@ -18,7 +21,8 @@ struct PassSet {
     // stencilFormat: the motion mask's format; with a depth aspect it is also the camera's depth image
     // (then the surface pass can run masked).
     // withMinmax: the scatter pass can walk the min/max pyramid (frame::MarchMode::Minmax).
-    // withMasked: the scatter pass can march a motion mask's pixels only (the temporal method).
+    // withMasked: the scatter pass can march a stencil mask's pixels only (the temporal method's motion
+    // mask, reduced-resolution marching's refine mask).
     PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax,
             bool withMasked)
         : shadowMap(ctx),
@@ -30,7 +34,10 @@ struct PassSet {
           scatter(ctx, stencilFormat, withMinmax, withMasked),
           scatterSum(ctx),
           motionMask(ctx, stencilFormat),
-          maskView(ctx, stencilFormat) {}
+          maskView(ctx, stencilFormat),
+          distanceMinMax(ctx),
+          upsample(ctx),
+          refineClassify(ctx, stencilFormat) {}
     passes::ShadowMapPass shadowMap;
     passes::ShadowMinMaxPass shadowMinMax;
     passes::SurfacePass surface;
@@ -41,6 +48,10 @@ struct PassSet {
     passes::ScatterSumPass scatterSum;
     passes::MotionMaskPass motionMask;
     passes::MaskViewPass maskView;
+    // Reduced-resolution marching (RendererSettings::marchScale > 1).
+    passes::DistanceMinMaxPass distanceMinMax;
+    passes::UpsamplePass upsample;
+    passes::RefineClassifyPass refineClassify;
 };
 
 }  // namespace tavs::render

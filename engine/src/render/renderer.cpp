@@ -49,6 +49,10 @@ const RendererSettings& checked(const RendererSettings& s) {
     if (s.shadow.size < 16 || s.shadow.size > 16384) throwBadInput("shadow map size must be between 16 and 16384");
     if (s.framesInFlight == 0 || s.framesInFlight > 8) throwBadInput("frames in flight must be 1..8");
     if (s.steps == 0 || s.steps > 4096) throwBadInput("steps must be between 1 and 4096");
+    if (s.marchScale != 1 && s.marchScale != 2 && s.marchScale != 4)
+        throwBadInput("march scale must be 1, 2 or 4 (got " + std::to_string(s.marchScale) + ")");
+    if (s.marchScale > 1 && s.method == frame::ScatterMethod::Temporal)
+        throwUnsupported("the temporal method does not support a march scale above 1");
     return s;
 }
 
@@ -79,7 +83,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       backend_(ctx, resources_, settings.framesInFlight),
       stencilFormat_(chooseStencilFormat(ctx)),
       passes_(ctx, stencilFormat_, surfaceDepthFormat(stencilFormat_), settings.march == frame::MarchMode::Minmax,
-              settings.method == frame::ScatterMethod::Temporal),
+              settings.method == frame::ScatterMethod::Temporal || settings.marchScale > 1),
       temporal_(ctx, resources_, passes_, stencilFormat_, temporalSettings(settings), settings.framesInFlight) {
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
     samplers_.shadowCompareReversedZ =
@@ -377,7 +381,34 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     }
     if (plan.hybrid && !casters.casters.empty())
         in.volumes = passes_.shadowVolume.add(g, pf, distance, casters.casters);
+    if (settings_.marchScale > 1) return addLowresScatter(g, pf, in, distance);
     return passes_.scatter.add(g, pf, in);
+}
+
+graph::ImageHandle Renderer::addLowresScatter(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                              const passes::ScatterInputs& in, graph::ImageHandle distance) {
+    const uint32_t scale = settings_.marchScale;
+    // Each sample marches its sample pixel's own ray, distance and volume bounds (common/lowres.glsl).
+    passes::ScatterInputs low = in;
+    low.target = {};
+    low.pixelScale = scale;
+    low.name = "march_lowres";
+    const graph::ImageHandle samples = passes_.scatter.add(g, pf, low);
+    if (!distanceMinMax_.valid()) distanceMinMax_ = passes_.distanceMinMax.add(g, pf, distance, scale);
+    const graph::ImageHandle full = passes_.upsample.add(g, pf, samples, distance, scale, settings_.refine, in.target);
+    passes::RefineClassifyInputs classify;
+    classify.lowres = samples;
+    classify.distance = distance;
+    classify.minmax = distanceMinMax_;
+    classify.scale = scale;
+    classify.rule = settings_.refine;
+    classify.accumulate = refineMask_;
+    refineMask_ = passes_.refineClassify.add(g, pf, classify);
+    passes::ScatterInputs refine = in;
+    refine.target = full;
+    refine.mask = refineMask_;
+    refine.name = "march_refine";
+    return passes_.scatter.add(g, pf, refine);
 }
 
 graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
@@ -423,7 +454,10 @@ void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const s
         target->ensure(resources_, {(bytes + 3) / 4 * 4});
         if (a == Aov::Mask) {
             // The stencil mask only exists on masked frames; otherwise every pixel (full) or none was marched.
-            if (temporal_.masked())
+            // Reduced-resolution marching: the refine mask, the pixels marched at full resolution.
+            if (refineMask_.valid())
+                passes::addReadbackPass(g, plan.pf, aovName(a), refineMask_, *target);
+            else if (temporal_.masked())
                 passes::addReadbackPass(g, plan.pf, aovName(a), g.usePersistent(temporal_.maskImage()), *target);
             else
                 passes::addReadbackFillPass(g, plan.pf, aovName(a),
@@ -445,6 +479,8 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::record before setScene");
     const FramePlan plan = prepareFrame(frameNumber, request);
     graph::FrameGraph g;
+    distanceMinMax_ = {};
+    refineMask_ = {};
     frame::StagedUploads& uploads = gpuScene_->uploads();
     uploads.retire(frameNumber, settings_.framesInFlight);
     const bool uploading = uploads.pending();

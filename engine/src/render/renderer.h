@@ -48,6 +48,11 @@ struct RendererSettings {
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t steps = 64;  // marching steps per marched interval (full: the whole lit ray; hybrid: [front, back])
     frame::MarchMode march = frame::MarchMode::Plain;
+    // 1, 2 or 4: march one pixel per marchScale x marchScale block, upsample by depth and re-march at full
+    // resolution the pixels `refine` marks (docs/scattering.md, "Reduced-resolution marching"); 1 marches
+    // every pixel. Not with the temporal method (Unsupported).
+    uint32_t marchScale = 1;
+    frame::RefineRule refine;
     TemporalSettings temporal;
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
     bool exportMask = false;          // host path: also publish the mask view (maskResult())
@@ -163,6 +168,10 @@ private:
     // The shadow map's min/max pyramid when the marcher reads it (invalid otherwise).
     graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle shadow);
+    // Reduced-resolution marching of one light: march_lowres, upsample (into in.target when valid),
+    // refine_classify and march_refine; returns the full-resolution scatter image.
+    graph::ImageHandle addLowresScatter(graph::FrameGraph& g, const passes::PassFrame& pf,
+                                        const passes::ScatterInputs& in, graph::ImageHandle distance);
     bool lightScatters(uint32_t index) const;
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
@@ -200,6 +209,9 @@ private:
     std::vector<frame::CasterAnalysis> casters_;  // per light
     bool scatterActive_ = false;
     bool hostShadowMapUsed_ = false;
+    // This frame's reduced-resolution images shared by the lights: the distance min/max and the refine
+    // stencil (one bit per light); invalid at scale 1.
+    graph::ImageHandle distanceMinMax_, refineMask_;
     // Host path outputs: the scatter image of non-temporal frames (temporal frames publish the history)
     // and the mask view.
     graph::PersistentImage scatterOutput_{"scatter_output",
