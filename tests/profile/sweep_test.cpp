@@ -93,5 +93,57 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     EXPECT_EQ(readCsv(dir / "s.csv").size(), rows.size());
 }
 
+// --scales adds reduced-resolution rows for full and hybrid (the temporal method marches at scale 1 only),
+// each within a little of its scale-1 row's error against the reference; a scale other than 1, 2, 4 is bad
+// input.
+TEST(ProfileSweep, ScalesAddRowsForFullAndHybrid) {
+    const auto dir = freshDir();
+    std::vector<std::string> args = {"sweep",
+                                     "--size",
+                                     "48x48",
+                                     "--shadow-map",
+                                     "256",
+                                     "--methods",
+                                     "hybrid,temporal",
+                                     "--marches",
+                                     "plain",
+                                     "--scales",
+                                     "1,2,4",
+                                     "--steps-list",
+                                     "16",
+                                     "--frames",
+                                     "1",
+                                     "--warmup",
+                                     "1",
+                                     "--reference-steps",
+                                     "128",
+                                     "--cache",
+                                     (dir / "cache").string(),
+                                     "--csv",
+                                     (dir / "s.csv").string(),
+                                     "--svg",
+                                     "",
+                                     "--png",
+                                     ""};
+    const auto run = runProfile(args, dir);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto rows = readCsv(dir / "s.csv");
+    ASSERT_EQ(rows.size(), 1u + 4u);
+    const auto& h = rows[0];
+    auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
+    ASSERT_LT(col("scale"), h.size());
+    std::map<std::string, double> err;  // method/scale -> rmse_rel
+    for (size_t i = 1; i < rows.size(); ++i)
+        err[rows[i][col("method")] + "/" + rows[i][col("scale")]] = std::stod(rows[i][col("rmse_rel")]);
+    ASSERT_EQ(err.count("temporal/1"), 1u);
+    for (const char* s : {"hybrid/1", "hybrid/2", "hybrid/4"}) ASSERT_EQ(err.count(s), 1u) << s;
+    for (const char* s : {"hybrid/2", "hybrid/4"}) EXPECT_LE(err[s], err["hybrid/1"] + 2e-2) << s;
+
+    args[10] = "1,3";
+    const auto bad = runProfile(args, dir);
+    EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    EXPECT_NE(bad.err.find("--scales"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace tavs::test

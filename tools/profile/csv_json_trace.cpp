@@ -69,6 +69,7 @@ json imageSettingsJson(const RunInfo& info) {
               {"sigma_s", rgb(info.medium.sigmaS)},
               {"g", info.medium.g}};
     j["refresh"] = info.refresh ? json(*info.refresh) : json(nullptr);
+    if (s.marchScale > 1) j["march_scale"] = s.marchScale;  // absent at 1: the keys of scale-1 runs stay as they were
     return j;
 }
 

@@ -89,9 +89,11 @@ int profileCommand(int argc, char** argv) {
                             " frames on " + ctx->info().deviceName,
                         config.settings.method == frame::ScatterMethod::Temporal});
     if (!quiet) {
-        std::printf("tavs-profile: %zu/%d frame(s) (+%d warm-up) %ux%u, method %s, %u steps on %s (%s)%s\n",
+        const std::string scale =
+            info.settings.marchScale > 1 ? ", march scale " + std::to_string(info.settings.marchScale) : "";
+        std::printf("tavs-profile: %zu/%d frame(s) (+%d warm-up) %ux%u, method %s, %u steps%s on %s (%s)%s\n",
                     run.frames.size(), frames, warmup, info.settings.width, info.settings.height, so.method.c_str(),
-                    info.settings.steps, ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(),
+                    info.settings.steps, scale.c_str(), ctx->info().deviceName.c_str(), ctx->info().driverInfo.c_str(),
                     interrupted ? ", interrupted" : "");
         printSummary(stdout, summary, run);
     }

@@ -13,16 +13,19 @@ namespace tavs::profile {
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
                                    const std::vector<uint32_t>& refreshes,
                                    const std::vector<std::pair<uint32_t, uint32_t>>& sizes,
-                                   const std::vector<std::string>& marches) {
+                                   const std::vector<std::string>& marches, const std::vector<uint32_t>& scales) {
     std::vector<SweepConfig> out;
     for (auto [w, h] : sizes)
         for (const auto& m : methods)
             for (const auto& march : marches)
-                for (uint32_t s : steps) {
-                    if (m == "temporal") {
-                        for (uint32_t r : refreshes) out.push_back({m, march, s, r, w, h});
-                    } else {
-                        out.push_back({m, march, s, std::nullopt, w, h});
+                for (uint32_t scale : scales) {
+                    if (m == "temporal" && scale != 1) continue;
+                    for (uint32_t s : steps) {
+                        if (m == "temporal") {
+                            for (uint32_t r : refreshes) out.push_back({m, march, s, r, w, h, scale});
+                        } else {
+                            out.push_back({m, march, s, std::nullopt, w, h, scale});
+                        }
                     }
                 }
     return out;
@@ -55,14 +58,14 @@ double renderMs(const vk::FrameTimings& t) {
 
 std::string sweepCsv(const std::vector<SweepPoint>& points) {
     std::string out =
-        "method,march,steps,refresh,width,height,frames,median_gpu_ms,median_cpu_ms,rmse_rel,max_abs_rel,psnr_db,frac_"
-        "above_tol,pareto\n";
+        "method,march,scale,steps,refresh,width,height,frames,median_gpu_ms,median_cpu_ms,rmse_rel,max_abs_rel,psnr_db,"
+        "frac_above_tol,pareto\n";
     char buf[512];
     for (const auto& p : points) {
         const auto& c = p.config;
-        std::snprintf(buf, sizeof buf, "%s,%s,%u,%s,%u,%u,%zu,%.6f,%.6f,%.6g,%.6g,%.4f,%.6g,%d\n", c.method.c_str(),
-                      c.march.c_str(), c.steps, c.refresh ? std::to_string(*c.refresh).c_str() : "", c.width, c.height,
-                      p.frames, p.medianGpuMs, p.medianCpuMs, p.error.rmseRel, p.error.maxAbsRel,
+        std::snprintf(buf, sizeof buf, "%s,%s,%u,%u,%s,%u,%u,%zu,%.6f,%.6f,%.6g,%.6g,%.4f,%.6g,%d\n", c.method.c_str(),
+                      c.march.c_str(), c.scale, c.steps, c.refresh ? std::to_string(*c.refresh).c_str() : "", c.width,
+                      c.height, p.frames, p.medianGpuMs, p.medianCpuMs, p.error.rmseRel, p.error.maxAbsRel,
                       std::isinf(p.error.psnrDb) ? 999.0 : p.error.psnrDb, p.error.fracAboveTol, p.pareto ? 1 : 0);
         out += buf;
     }
@@ -74,6 +77,10 @@ std::string seriesLabel(const SweepConfig& c, bool withSize) {
     // (Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
     s += ' ';
     s += c.march;
+    if (c.scale > 1) {
+        s += " x1/";
+        s += std::to_string(c.scale);
+    }
     if (c.refresh) {
         s += " r=";
         s += std::to_string(*c.refresh);

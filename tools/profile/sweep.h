@@ -18,6 +18,7 @@ struct SweepConfig {
     uint32_t steps = 64;
     std::optional<uint32_t> refresh;  // temporal only
     uint32_t width = 0, height = 0;
+    uint32_t scale = 1;  // reduced-resolution marching (not temporal)
 };
 
 struct SweepPoint {
@@ -29,11 +30,13 @@ struct SweepPoint {
     bool pareto = false;
 };
 
-// method x march x steps x refresh x size; refresh applies to temporal only (other methods get one point).
+// method x march x scale x steps x refresh x size; refresh applies to temporal only (other methods get one
+// point), scales above 1 to full and hybrid only (the temporal method marches at scale 1).
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
                                    const std::vector<uint32_t>& refreshes,
                                    const std::vector<std::pair<uint32_t, uint32_t>>& sizes,
-                                   const std::vector<std::string>& marches = {"plain"});
+                                   const std::vector<std::string>& marches = {"plain"},
+                                   const std::vector<uint32_t>& scales = {1});
 // Marks points no other point of the same size beats in both time and error.
 void markPareto(std::vector<SweepPoint>& points);
 double renderMs(const vk::FrameTimings& t);

@@ -64,8 +64,8 @@ Measured measure(const vk::Context& ctx, const scene::Scene& scene, RunConfig co
 
 int sweepCommand(int argc, char** argv) {
     CLI::App app{
-        "tavs-profile sweep: run time against error. For every configuration of the grid method x march x steps x\n"
-        "refresh (x size), renders warmup+N frames, takes the median GPU frame time and the error of the\n"
+        "tavs-profile sweep: run time against error. For every configuration of the grid method x march x scale x\n"
+        "steps x refresh (x size), renders warmup+N frames, takes the median GPU frame time and the error of the\n"
         "compared frames against a reference (method full, --reference-steps), cached in --cache.\n"
         "Writes --csv (one row per configuration), --svg and --png (the plot, Pareto front marked).\n"
         "Exit codes: 0 success, 2 bad arguments or input, 1 runtime failure, 130 interrupted."};
@@ -75,8 +75,9 @@ int sweepCommand(int argc, char** argv) {
     app.remove_option(app.get_option("--method"));
     app.remove_option(app.get_option("--steps"));
     app.remove_option(app.get_option("--refresh"));
-    std::string methods = "full,hybrid", marches = "plain,minmax", stepsList = "8,16,32,64,128", refreshList = "0",
-                sizes;
+    app.remove_option(app.get_option("--scale"));
+    std::string methods = "full,hybrid", marches = "plain,minmax", scales = "1", stepsList = "8,16,32,64,128",
+                refreshList = "0", sizes;
     int frames = 3, warmup = 1, every = 0;
     double fps = 30.0, tolerance = 1e-3;
     uint32_t referenceSteps = 1024;
@@ -85,6 +86,9 @@ int sweepCommand(int argc, char** argv) {
     bool rebuild = false, progressFlag = false, quiet = false;
     app.add_option("--methods", methods, "comma-separated methods: full, hybrid, temporal")->capture_default_str();
     app.add_option("--marches", marches, "comma-separated ways to visit the cells: plain, minmax")
+        ->capture_default_str();
+    app.add_option("--scales", scales,
+                   "comma-separated march scales: 1, 2, 4 (reduced-resolution marching; full and hybrid only)")
         ->capture_default_str();
     app.add_option("--steps-list", stepsList, "comma-separated marching steps")->capture_default_str();
     app.add_option("--refresh-list", refreshList, "comma-separated full-frame intervals (temporal only)")
@@ -115,6 +119,9 @@ int sweepCommand(int argc, char** argv) {
     for (const auto& m : marchList)
         if (!tools::marchModeFromName(m)) throwBadInput("--marches: '" + m + "' is not plain or minmax");
     const auto steps = parseUints(stepsList, "--steps-list", 1, 4096);
+    const auto scaleList = parseUints(scales, "--scales", 1, 4);
+    for (uint32_t s : scaleList)
+        if (s == 3) throwBadInput("--scales: must be 1, 2 or 4, not 3");
     const auto refreshes = parseUints(refreshList, "--refresh-list", 0, 100000);
     std::vector<std::pair<uint32_t, uint32_t>> sizeList;
     for (const auto& s : splitList(sizes.empty() ? so.size : sizes, "--sizes")) {
@@ -140,10 +147,10 @@ int sweepCommand(int argc, char** argv) {
         requirePlotFormat(png, PlotFormat::Png, "--png");
         prepareOutputPath(png, "--png");
     }
-    const auto grid = buildGrid(methodList, steps, refreshes, sizeList, marchList);
+    const auto grid = buildGrid(methodList, steps, refreshes, sizeList, marchList, scaleList);
     for (const auto& c : grid) {  // every configuration's settings are valid before anything renders
         tools::SceneOptions o = so;
-        o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh,
+        o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh, o.scale = c.scale,
         o.size = std::to_string(c.width) + "x" + std::to_string(c.height);
         (void)tools::rendererSettings(o);
     }
@@ -161,7 +168,7 @@ int sweepCommand(int argc, char** argv) {
     for (auto [w, h] : sizeList) {
         if (interruptRequested()) break;
         tools::SceneOptions ro = so;
-        ro.method = "full", ro.steps = referenceSteps, ro.refresh.reset(),
+        ro.method = "full", ro.steps = referenceSteps, ro.refresh.reset(), ro.scale = 1,
         ro.size = std::to_string(w) + "x" + std::to_string(h);
         RunConfig rc;
         rc.settings = tools::rendererSettings(ro);
@@ -198,7 +205,8 @@ int sweepCommand(int argc, char** argv) {
             if (c.width != w || c.height != h) continue;
             if (interruptRequested()) break;
             tools::SceneOptions o = so;
-            o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh, o.size = ro.size;
+            o.method = c.method, o.march = c.march, o.steps = c.steps, o.refresh = c.refresh, o.scale = c.scale,
+            o.size = ro.size;
             RunConfig cfg = rc;
             cfg.settings = tools::rendererSettings(o);
             progress.setLabel("tavs-profile: " + seriesLabel(c, false) + " " + std::to_string(c.steps) + " steps");
@@ -237,11 +245,11 @@ int sweepCommand(int argc, char** argv) {
         std::printf("tavs-profile sweep: %zu configuration(s), %d frame(s) (+%d warm-up) each, %s AOV, on %s (%s)\n",
                     points.size(), frames, warmup, aovName.c_str(), ctx->info().deviceName.c_str(),
                     ctx->info().driverInfo.c_str());
-        std::printf("%-10s %-6s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "march", "steps", "refresh",
-                    "size", "gpu ms", "cpu ms", "rmse rel", "max rel", "psnr dB", "pareto");
+        std::printf("%-10s %-6s %5s %6s %7s %9s %10s %10s %11s %9s %10s %s\n", "method", "march", "scale", "steps",
+                    "refresh", "size", "gpu ms", "cpu ms", "rmse rel", "max rel", "psnr dB", "pareto");
         for (const auto& p : points)
-            std::printf("%-10s %-6s %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(),
-                        p.config.march.c_str(), p.config.steps,
+            std::printf("%-10s %-6s %5u %6u %7s %9s %10.3f %10.3f %11.3e %9.3e %10.2f %s\n", p.config.method.c_str(),
+                        p.config.march.c_str(), p.config.scale, p.config.steps,
                         p.config.refresh ? std::to_string(*p.config.refresh).c_str() : "-",
                         (std::to_string(p.config.width) + "x" + std::to_string(p.config.height)).c_str(), p.medianGpuMs,
                         p.medianCpuMs, p.error.rmseRel, p.error.maxAbsRel, p.error.psnrDb, p.pareto ? "*" : "");
