@@ -1,35 +1,64 @@
 #include "passes/refine_classify_pass.h"
 
+#include <span>
+#include <utility>
+#include <vector>
+
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
 namespace {
 
-// The mean of the reduced grid's samples, a 1 x 1 image (shaders/lowres_mean.comp).
-graph::ImageHandle addMeanPass(graph::FrameGraph& graph, const PassFrame& frame, const vk::Pipeline& pipeline,
-                               graph::ImageHandle lowres) {
+// The compute passes before the stencil: each reads up to three images (sampled, at their bindings) and
+// writes a new one at kBindingOutput, one invocation per texel in 8 x 8 groups (the mean: one group).
+struct ComputeStep {
+    const char* name;
+    std::vector<std::pair<uint32_t, graph::ImageHandle>> inputs;
+    graph::ImageDesc output;
+    bool singleGroup = false;
+};
+
+graph::ImageHandle addComputeStep(graph::FrameGraph& graph, const PassFrame& frame, const vk::Pipeline& pipeline,
+                                  const ComputeStep& step, const gpu::LowresPush& push) {
     struct Data {
-        graph::ImageHandle lowres, mean;
+        graph::ImageHandle inputs[3], output;
     };
     const auto& data = graph.addPass<Data>(
-        frame.passName("lowres_mean"),
+        frame.passName(step.name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
-            d.lowres = b.read(lowres, graph::Access::ComputeSampled);
-            d.mean = b.write(b.createImage(frame.passName("lowres_mean"), {kHdrFormat, 1, 1}),
-                             graph::Access::ComputeStorageWrite);
+            for (size_t k = 0; k < step.inputs.size(); ++k)
+                d.inputs[k] = b.read(step.inputs[k].second, graph::Access::ComputeSampled);
+            d.output =
+                b.write(b.createImage(frame.passName(step.name), step.output), graph::Access::ComputeStorageWrite);
         },
-        [frame, &pipeline](graph::PassContext& pc, const Data& d) {
+        [frame, &pipeline, step, push](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-            vk::DescriptorWriter()
-                .sampled(gpu::kBindingLowresScatter, pc.image(d.lowres).view, frame.samplers->nearestClamp.handle())
-                .storageImage(gpu::kBindingOutput, pc.image(d.mean).view)
-                .push(*frame.ctx, cmd, pipeline);
-            fn.vkCmdDispatch(cmd, 1, 1, 1);
+            vk::DescriptorWriter w;
+            for (size_t k = 0; k < step.inputs.size(); ++k)
+                w.sampled(step.inputs[k].first, pc.image(d.inputs[k]).view, frame.samplers->nearestClamp.handle());
+            w.storageImage(gpu::kBindingOutput, pc.image(d.output).view).push(*frame.ctx, cmd, pipeline);
+            fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+            if (step.singleGroup)
+                fn.vkCmdDispatch(cmd, 1, 1, 1);
+            else
+                fn.vkCmdDispatch(cmd, (step.output.width + 7) / 8, (step.output.height + 7) / 8, 1);
         });
-    return data.mean;
+    return data.output;
+}
+
+vk::Pipeline computePipeline(const vk::Context& ctx, const char* name, std::span<const uint32_t> code,
+                             std::vector<uint32_t> inputs) {
+    vk::ComputePipelineDesc d;
+    d.name = name;
+    d.comp = code;
+    for (uint32_t binding : inputs)
+        d.bindings.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT});
+    d.bindings.push_back({gpu::kBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT});
+    d.pushConstantSize = sizeof(gpu::LowresPush);
+    return vk::Pipeline(ctx, d);
 }
 
 }  // namespace
@@ -39,11 +68,7 @@ RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilF
     d.name = "refine_classify";
     d.vert = shaders::fullscreen_vert();
     d.frag = shaders::refine_classify_frag();
-    d.bindings = {
-        {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-        {gpu::kBindingLowresScatter, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-        {gpu::kBindingDistanceMinMax, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-        {gpu::kBindingLowresMean, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.bindings = {{gpu::kBindingRefineCells, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::LowresPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
     d.stencilTest = true;
@@ -52,48 +77,54 @@ RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilF
     d.stencilFormat = stencilFormat;
     if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
     pipeline_ = vk::Pipeline(ctx, d);
-    vk::ComputePipelineDesc m;
-    m.name = "lowres_mean";
-    m.comp = shaders::lowres_mean_comp();
-    m.bindings = {{gpu::kBindingLowresScatter, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {gpu::kBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    meanPipeline_ = vk::Pipeline(ctx, m);
+    meanPipeline_ = computePipeline(ctx, "lowres_mean", shaders::lowres_mean_comp(), {gpu::kBindingLowresScatter});
+    curvaturePipeline_ =
+        computePipeline(ctx, "lowres_curvature", shaders::lowres_curvature_comp(), {gpu::kBindingLowresScatter});
+    cellsPipeline_ =
+        computePipeline(ctx, "refine_cells", shaders::refine_cells_comp(),
+                        {gpu::kBindingLowresCurvature, gpu::kBindingDistanceMinMax, gpu::kBindingLowresMean});
 }
 
 graph::ImageHandle RefineClassifyPass::add(graph::FrameGraph& graph, const PassFrame& frame,
                                            const RefineClassifyInputs& in) const {
     struct Data {
-        graph::ImageHandle lowres, distance, minmax, mean, stencil;
+        graph::ImageHandle cells, stencil;
     };
     const bool accumulate = in.accumulate.valid();
-    const graph::ImageHandle mean = addMeanPass(graph, frame, meanPipeline_, in.lowres);
+    const gpu::LowresPush push = lowresPush(frame, in.scale, in.rule);
+    const glm::uvec2 low = lowresExtent(frame.width, frame.height, in.scale), cellGrid = 2u * low - 1u;
+    const graph::ImageHandle mean =
+        addComputeStep(graph, frame, meanPipeline_,
+                       {"lowres_mean", {{gpu::kBindingLowresScatter, in.lowres}}, {kHdrFormat, 1, 1}, true}, push);
+    const graph::ImageHandle curvature = addComputeStep(
+        graph, frame, curvaturePipeline_,
+        {"lowres_curvature", {{gpu::kBindingLowresScatter, in.lowres}}, {VK_FORMAT_R32G32_SFLOAT, low.x, low.y}}, push);
+    const graph::ImageHandle cells = addComputeStep(graph, frame, cellsPipeline_,
+                                                    {"refine_cells",
+                                                     {{gpu::kBindingLowresCurvature, curvature},
+                                                      {gpu::kBindingDistanceMinMax, in.minmax},
+                                                      {gpu::kBindingLowresMean, mean}},
+                                                     {VK_FORMAT_R32_SFLOAT, cellGrid.x, cellGrid.y}},
+                                                    push);
     const auto& data = graph.addPass<Data>(
         frame.passName("refine_classify"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
-            d.lowres = b.read(in.lowres, graph::Access::FragmentSampled);
-            d.distance = b.read(in.distance, graph::Access::FragmentSampled);
-            d.minmax = b.read(in.minmax, graph::Access::FragmentSampled);
-            d.mean = b.read(mean, graph::Access::FragmentSampled);
+            d.cells = b.read(cells, graph::Access::FragmentSampled);
             graph::ImageHandle stencil =
                 accumulate ? in.accumulate : b.createImage("refine_mask", {stencilFormat_, frame.width, frame.height});
             d.stencil =
                 b.write(stencil, accumulate ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
         },
-        [this, frame, in, accumulate](graph::PassContext& pc, const Data& d) {
+        [this, frame, push, accumulate](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att[2];
             beginMaskMarking(frame, cmd, pc.image(d.stencil).view, stencilFormat_, accumulate, accumulate, att);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            VkSampler nearest = frame.samplers->nearestClamp.handle();
             vk::DescriptorWriter()
-                .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, nearest)
-                .sampled(gpu::kBindingLowresScatter, pc.image(d.lowres).view, nearest)
-                .sampled(gpu::kBindingDistanceMinMax, pc.image(d.minmax).view, nearest)
-                .sampled(gpu::kBindingLowresMean, pc.image(d.mean).view, nearest)
+                .sampled(gpu::kBindingRefineCells, pc.image(d.cells).view, frame.samplers->nearestClamp.handle())
                 .push(*frame.ctx, cmd, pipeline_);
-            const gpu::LowresPush push = lowresPush(frame, in.scale, in.rule);
             fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             fn.vkCmdEndRendering(cmd);

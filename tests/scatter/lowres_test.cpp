@@ -199,7 +199,7 @@ TEST_P(LowresVsScaleOne, UpsampleAndRefineMaskFollowTheRule) {
     const Images one = renderImages(sc, base);
     const Images low = renderImages(sc, scaled(base, c.scale));
     for (const char* pass :
-         {"march_lowres", "distance_minmax", "upsample", "lowres_mean", "refine_classify", "march_refine"})
+         {"march_lowres", "distance_minmax", "upsample", "lowres_mean", "lowres_curvature", "refine_cells", "refine_classify", "march_refine"})
         EXPECT_TRUE(contains(low.plan, pass)) << pass << " is not in the plan";
     EXPECT_FALSE(contains(one.plan, "march_lowres")) << "scale 1 marches every pixel";
     EXPECT_EQ(low.depth, one.depth) << "the surface pass does not depend on the scale";
@@ -329,7 +329,7 @@ TEST_F(Lowres, PassesAreTimedPerLight) {
     TestScene s = thinOccluderScene();
     setPoint(s, {1.0f, 3.0f, -1.0f}, 8.0f, 1);
     const Images f = renderImages(s.engine, scaled(settingsFor(40, frame::ScatterMethod::Hybrid, 16), 2), 2);
-    for (const char* pass : {"march_lowres", "upsample", "lowres_mean", "refine_classify", "march_refine"})
+    for (const char* pass : {"march_lowres", "upsample", "lowres_mean", "lowres_curvature", "refine_cells", "refine_classify", "march_refine"})
         for (const char* light : {"[light 0]", "[light 1]"})
             EXPECT_TRUE(contains(f.timed, std::string(pass) + light)) << pass << light << " is not timed";
     EXPECT_TRUE(contains(f.timed, "distance_minmax"));

@@ -398,7 +398,6 @@ graph::ImageHandle Renderer::addLowresScatter(graph::FrameGraph& g, const passes
     const graph::ImageHandle full = passes_.upsample.add(g, pf, samples, distance, scale, settings_.refine, in.target);
     passes::RefineClassifyInputs classify;
     classify.lowres = samples;
-    classify.distance = distance;
     classify.minmax = distanceMinMax_;
     classify.scale = scale;
     classify.rule = settings_.refine;
