@@ -3,7 +3,7 @@
 // exact value of its sample pixel, common/lowres.glsl). Nearest-depth upsampling: bilinear between the
 // pixel's 2 x 2 samples when all of them lie within the depth tolerance of the pixel's own distance,
 // otherwise the value of the sample nearest in depth, so no pixel takes a value from the other side of a
-// depth edge. The refine pass re-marches the pixels where either can be wrong (refine_classify.frag).
+// depth edge. The refine pass re-marches the pixels where either can be wrong (refine_cells.comp).
 #extension GL_GOOGLE_include_directive : require
 #include "common/shared_types.h"
 #include "common/lowres.glsl"

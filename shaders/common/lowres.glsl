@@ -1,7 +1,8 @@
 // Reduced-resolution marching (docs/scattering.md, "Reduced-resolution marching"): where the reduced grid's
-// samples lie, which of them a full-resolution pixel reads, and the rule that decides which pixels are
-// marched again at full resolution. Shared by scatter.frag (the sample pixel), upsample.comp and
-// refine_classify.frag; tests/scatter/lowres_test.cpp implements the same rule on the CPU.
+// samples lie, which of them a full-resolution pixel reads (its footprint), and the depth test of the rule
+// that decides which pixels are marched again at full resolution. Shared by scatter.frag (the sample
+// pixel), upsample.comp, refine_cells.comp and refine_classify.frag; tests/scatter/lowres_test.cpp
+// implements the same on the CPU.
 //
 // Block b of the reduced grid covers full-resolution pixels [b s, b s + s - 1] per axis. Its sample is the
 // full-resolution march of one pixel, lowresSamplePixel(b): the ray, distance and shadow-volume bounds of

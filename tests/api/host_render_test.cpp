@@ -1,5 +1,7 @@
 // The example host renders the default scene's scatter through the public API (its own device, depth
 // pre-pass and command buffers) and must match what the engine renders for the same scene.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "host_support.h"
@@ -38,6 +40,32 @@ TEST_F(HostRender, TemporalScatterMatchesTheEngine) {
 
 TEST_F(HostRender, PointLightMatchesTheEngine) {
     expectMatchesEngine(tavs::Method::Temporal, frame::ScatterMethod::Temporal, /*pointLight*/ true);
+}
+
+// Settings::marchScale on the host path (the host's depth, tavs's output image): the same chain as the tool
+// path, within the scale's error target of the same host at scale 1, and not the scale-1 image itself.
+TEST_F(HostRender, MarchScaleStaysNearScaleOne) {
+    const uint32_t w = 96, h = 72;
+    const host::Scene scene = hostScene();
+    std::vector<float> images[2];
+    for (int i = 0; i < 2; ++i) {
+        host::HostOptions options = hostOptions(w, h, tavs::Method::Hybrid);
+        options.settings.marchScale = i == 0 ? 1 : 2;
+        host::ExampleHost app(hostDevice(), scene, options);
+        for (int k = 0; k < 2; ++k) ASSERT_EQ(app.frame(double(k) / 30.0), tavs::Status::Ok);
+        images[i] = app.readScatter();
+    }
+    ASSERT_EQ(images[0].size(), images[1].size());
+    double num = 0.0, den = 0.0;
+    for (size_t i = 0; i < images[0].size(); ++i) {
+        if (i % 4 == 3) continue;
+        const double d = double(images[1][i]) - images[0][i];
+        num += d * d;
+        den += double(images[0][i]) * images[0][i];
+    }
+    ASSERT_GT(den, 0.0);
+    EXPECT_GT(num, 0.0) << "scale 2 interpolates some pixels";
+    EXPECT_LE(std::sqrt(num / den), 5e-3);
 }
 
 // A host shadow map cannot stand for a point light's six cube faces: the frame is refused as Unsupported.

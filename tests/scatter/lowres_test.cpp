@@ -51,7 +51,7 @@ render::RendererSettings scaled(render::RendererSettings s, uint32_t scale) {
     return s;
 }
 
-// The CPU twin of shaders/common/lowres.glsl, upsample.comp and refine_classify.frag, written from the
+// The CPU twin of shaders/common/lowres.glsl, upsample.comp, lowres_curvature.comp and refine_cells.comp, written from the
 // rule in docs/scattering.md, in the shaders' float arithmetic.
 class LowresRule {
 public:

@@ -33,11 +33,11 @@ enum class MarchMode : uint32_t { Plain = 0, Minmax = 1 };
 
 // Reduced-resolution marching (docs/scattering.md, "Reduced-resolution marching"): one pixel of each
 // scale x scale block is marched, the rest upsampled by depth, and the pixels this rule marks marched again
-// at full resolution (shaders/common/lowres.glsl, refine_classify.frag).
+// at full resolution (shaders/common/lowres.glsl, refine_cells.comp).
 struct RefineRule {
     float depthTolerance = 0.05f;  // a footprint whose max / min camera distance exceeds 1 + this is a depth edge
-    float valueTolerance =
-        0.1f;  // samples curving by more than this x their level mark a boundary (refine_classify.frag)
+    // Samples curving by more than this x their level mark a boundary (shaders/refine_cells.comp).
+    float valueTolerance = 0.1f;
     friend bool operator==(const RefineRule&, const RefineRule&) = default;
 };
 
