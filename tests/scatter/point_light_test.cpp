@@ -104,15 +104,10 @@ TEST_P(PointLightVsReference, WithinOnePercent) {
     ASSERT_GT(e.peak, 0.0);
     EXPECT_LT(e.edgePixels, size_t(kSize) * kSize * 3 / 4);
     EXPECT_LE(e.relRmse, 1e-2);
-    // Away from shadow edges: within 2e-2 (the march's per-step error, measured <= 2.1e-2 for full) except
-    // at most kOutliers pixels. Hybrid's volume count is off by one at a few isolated pixels along one
-    // projected silhouette edge of the sphere's volume (the same pixels with a spot light at the light's
-    // place: the shadow-volume rasteriser's, not the cube map's), which integrates the rest of such a
-    // ray as lit.
-    constexpr size_t kOutliers = 4;
+    // Away from shadow edges: within 2.5e-2 (the march's per-cell error, measured <= 2.3e-2), every pixel.
     const size_t outliers = countAwayFromEdges(f.scatter, ref, edge, 2.5e-2, kFloor * e.mean);
     std::printf("    %zu pixels away from edges over 2.5e-2\n", outliers);
-    EXPECT_LE(outliers, kOutliers);
+    EXPECT_EQ(outliers, 0u);
     if (which == PointScene::SeamShadow) {
         EXPECT_GT(e.edgePixels, 0u) << "the occluders must cast a visible shadow";
     }
@@ -129,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
         return std::string(pointSceneName(std::get<0>(p.param))) + "_" + methodName(std::get<1>(p.param));
     });
 
-// Hybrid vs full at 512 steps: the spot tests' bounds (relRMSE 6e-3, max 2e-2 of the peak).
+// Hybrid vs full at 512 steps: one discretization, so float rounding (measured <= 1.1e-5 of the peak).
 TEST_F(GpuTest, PointLightHybridVsFull) {
     for (PointScene which : {PointScene::Room, PointScene::SeamShadow}) {
         const TestScene s = pointScene(which);
@@ -141,8 +136,7 @@ TEST_F(GpuTest, PointLightHybridVsFull) {
         std::printf("[%s] hybrid vs full @512: relRMSE %.3e max %.3e of peak\n", s.name.c_str(), rmse,
                     d.worst / d.peak);
         ASSERT_GT(d.peak, 0.0f);
-        EXPECT_LE(rmse, 6e-3) << s.name;
-        EXPECT_LE(d.worst, 2e-2f * d.peak) << s.name;
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << s.name;
     }
 }
 
