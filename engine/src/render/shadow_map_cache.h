@@ -5,7 +5,7 @@
 //     depth test keeps the nearest depth whatever the draw order); a scene without movers uses it as is;
 //   - that frame's map itself: when no mover moved since it was drawn (the camera moved, say), the next
 //     frame uses it again with no shadow pass at all;
-//   - the map's min/max pyramid (minmax march): rebuilt only when the map changed.
+//   - the map's min/max pyramid (the slabs, the minmax march): rebuilt only when the map changed.
 //
 // The cache is built on the second frame with the same key, so a light that moves every frame draws its
 // map in one pass as before and pays no copy. The key is the light's state (its projection and extent),
