@@ -1,6 +1,7 @@
 #include "passes/shadow_volume_pass.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "passes/caster_slab.h"
 #include "shaders/embedded.h"
@@ -123,24 +124,24 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             // First the volumes (bounds and count), then every caster's slabs (bounds only): those with long
             // edges through the pipeline that cuts them into pieces.
+            // Per caster, once: where its slabs start and whether its edges are long in the map.
             const frame::LightState& light = *frame.light;
-            auto slabs = [&](uint32_t index) {
-                const auto& item = frame.scene->items()[index];
-                const auto& mesh = frame.scene->meshes()[item.mesh];
-                return slabStart(light, (*frame.world)[item.node], mesh.boundsMin, mesh.boundsMax);
-            };
-            auto longEdges = [&](uint32_t index, float start) {
-                const auto& item = frame.scene->items()[index];
+            std::vector<float> starts(casters.size());
+            std::vector<bool> longEdges(casters.size());
+            for (size_t i = 0; i < casters.size(); ++i) {
+                const auto& item = frame.scene->items()[casters[i]];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
                 const glm::mat4& m = (*frame.world)[item.node];
+                starts[i] = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
                 const float scale = std::max(
                     {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-                if (light.type == scene::LightType::Point) return false;  // one piece: no one depth per face
                 const float texel = light.type == scene::LightType::Directional
                                         ? light.shadowTexel
-                                        : light.shadowTexel * std::max(start, 0.5f * light.znear);
-                return mesh.longestEdge * scale > kSlabPieceTexels * texel;
-            };
+                                        : light.shadowTexel * std::max(starts[i], 0.5f * light.znear);
+                // A point light's slabs are one piece each: its faces have no one depth plane.
+                longEdges[i] =
+                    light.type != scene::LightType::Point && mesh.longestEdge * scale > kSlabPieceTexels * texel;
+            }
             const vk::Pipeline* volumes = masked ? &maskedPipeline_ : &pipeline_;
             const vk::Pipeline* shortSlabs = masked ? &maskedSlabPipeline_ : &slabPipeline_;
             const vk::Pipeline* longSlabs = masked ? &maskedSlabPiecesPipeline_ : &slabPiecesPipeline_;
@@ -154,15 +155,14 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                     writer.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                         .sampled(gpu::kBindingPyramid, pc.image(d.pyramid).view, frame.samplers->nearestClamp.handle());
                 writer.push(*frame.ctx, cmd, *pipeline);
-                for (uint32_t index : casters) {
-                    const float start = slabs(index);
-                    if (pipeline != volumes && longEdges(index, start) != (pipeline == longSlabs)) continue;
-                    const auto& item = frame.scene->items()[index];
+                for (size_t i = 0; i < casters.size(); ++i) {
+                    if (pipeline != volumes && longEdges[i] != (pipeline == longSlabs)) continue;
+                    const auto& item = frame.scene->items()[casters[i]];
                     const auto& mesh = frame.scene->meshes()[item.mesh];
                     gpu::DrawPush push{};
                     push.model = (*frame.world)[item.node];
                     push.baseColor = mesh.baseColor;
-                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(start), 0u, 0u);
+                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(starts[i]), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, *pipeline, mesh, push, MeshTopology::Adjacency);
                 }
             }

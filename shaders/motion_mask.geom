@@ -68,6 +68,7 @@ void main() {
     if (frame.lightMode.x == kLightAbsent) return;  // no light: only the footprint matters
     if ((draw.flags.x & 2u) != 0u) return;  // casts nothing this light's values see: footprint only
     vec3 from[3], to[3];
-    int edges = silhouetteEdges(v0, v1, v2, v3, v4, v5, (draw.flags.x & 1u) != 0u, from, to);
+    bool lit;
+    int edges = silhouetteEdges(v0, v1, v2, v3, v4, v5, (draw.flags.x & 1u) != 0u, from, to, lit);
     for (int k = 0; k < edges; ++k) slab(from[k], to[k]);
 }

@@ -50,24 +50,11 @@ void emitSilhouetteQuad(vec3 a, vec3 b, uint tag) {
 }
 
 void emitShadowVolume(vec3 v0, vec3 v1, vec3 v2, vec3 v3, vec3 v4, vec3 v5, bool closedMesh, uint tag) {
-    if (length(cross(v2 - v0, v4 - v0)) == 0.0) return;  // degenerate triangle: no volume
-    bool lit = facesLight(v0, v2, v4);
-    if (!lit && closedMesh) return;
-    // Neighbour across edge 0-2 is (0, 1, 2), across 2-4 is (2, 3, 4), across 4-0 is (4, 5, 0) -- in the
-    // winding consistent with ours. A degenerate neighbour (collinear) counts as not facing.
-    bool n0 = facesLight(v0, v1, v2);
-    bool n1 = facesLight(v2, v3, v4);
-    bool n2 = facesLight(v4, v5, v0);
-    // A triangle facing away (open meshes only) is processed in the reversed, light-facing winding.
-    if (n0 != lit) {
-        if (lit) emitSilhouetteQuad(v0, v2, tag); else emitSilhouetteQuad(v2, v0, tag);
-    }
-    if (n1 != lit) {
-        if (lit) emitSilhouetteQuad(v2, v4, tag); else emitSilhouetteQuad(v4, v2, tag);
-    }
-    if (n2 != lit) {
-        if (lit) emitSilhouetteQuad(v4, v0, tag); else emitSilhouetteQuad(v0, v4, tag);
-    }
+    vec3 from[3], to[3];
+    bool lit;
+    int edges = silhouetteEdges(v0, v1, v2, v3, v4, v5, closedMesh, from, to, lit);
+    if (edges < 0) return;
+    for (int k = 0; k < edges; ++k) emitSilhouetteQuad(from[k], to[k], tag);
     // Near cap, in the light-facing winding: its plane's normal points towards the light, out of the volume.
     vec3 c0 = v0, c1 = lit ? v2 : v4, c2 = lit ? v4 : v2;
     vec3 cn = normalize(cross(c1 - c0, c2 - c0));

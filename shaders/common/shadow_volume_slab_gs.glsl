@@ -60,15 +60,9 @@ void emitWholeScreen(bool wholeRay) {
     EndPrimitive();
 }
 
-// The least depth key around the slab of edge a -> b (spot, directional), or +inf where no texel of the map
-// can darken it; -inf where its projection is unbounded (a corner at or behind the light's plane). An edge
-// whose quad has no plane (a sliver triangle's edge, pointing at the light in float) extrudes no volume
-// polygon either (common/shadow_volume_gs.glsl): it bounds nothing, and its neighbours' slabs reach past
-// their ends over it.
-float slabNearKey(vec3 a, vec3 b) {
-    vec3 corner[4];
-    vec3 n;
-    if (!slabCorners(a, b, frame.mask.y, corner, n)) return 3.0e38;
+// The least depth key around the slab with these corners (spot, directional), or +inf where no texel of the
+// map can darken it; -inf where its projection is unbounded (a corner at or behind the light's plane).
+float slabNearKey(vec3 corner[4]) {
     vec2 size = vec2(textureSize(shadowMap, 0));
     vec2 lo = vec2(3.0e38), hi = vec2(-3.0e38);
     for (int i = 0; i < 4; ++i) {
@@ -109,10 +103,9 @@ int pieceCount(vec3 a, vec3 b) {
 
 void emitSlab(vec3 a, vec3 b, float start, float reach) {
     float nearKey = start;
-    if (frame.lightPos.w == float(kLightPoint)) {
-        vec3 corner[4];
-        vec3 n;
-        if (gl_InvocationID != 0 || !slabCorners(a, b, frame.mask.y, corner, n)) return;
+    bool point = frame.lightPos.w == float(kLightPoint);
+    if (point) {
+        if (gl_InvocationID != 0) return;
     } else {
         if (!clipToShadowNear(a, b)) return;
         int pieces = pieceCount(a, b);
@@ -120,8 +113,16 @@ void emitSlab(vec3 a, vec3 b, float start, float reach) {
         vec3 a0 = a, d = b - a;
         a = a0 + d * (float(gl_InvocationID) / float(pieces));
         b = gl_InvocationID + 1 == pieces ? b : a0 + d * (float(gl_InvocationID + 1) / float(pieces));
+    }
+    // An edge whose quad has no plane (a sliver triangle's edge, pointing at the light in float) extrudes no
+    // volume polygon either (common/shadow_volume_gs.glsl): it bounds nothing, and its neighbours' slabs
+    // reach past their ends over it.
+    vec3 corner[4];
+    vec3 n;
+    if (!slabCorners(a, b, frame.mask.y, corner, n)) return;
+    if (!point) {
         // Beyond the far plane (or outside the map) everything is lit: no slab.
-        float key = slabNearKey(a, b);
+        float key = slabNearKey(corner);
         if (key < -1.0e30) {
             emitWholeScreen(true);
             return;
@@ -129,7 +130,7 @@ void emitSlab(vec3 a, vec3 b, float start, float reach) {
         if (!(key < (frame.shadowParams.w > 0.5 ? 0.0 : 1.0))) return;
         nearKey = key - kKeyMargin;
     }
-    SlabPolytope s = slabPolytope(a, b, frame.mask.y, nearKey, reach);
+    SlabPolytope s = slabPolytope(corner, nearKey, reach);
     if (!s.valid) {
         emitWholeScreen(true);
         return;
@@ -153,8 +154,9 @@ void emitSlab(vec3 a, vec3 b, float start, float reach) {
 
 void main() {
     vec3 from[3], to[3];
+    bool lit;
     int edges = silhouetteEdges(worldPos[0], worldPos[1], worldPos[2], worldPos[3], worldPos[4], worldPos[5],
-                                (draw.flags.x & 1u) != 0u, from, to);
+                                (draw.flags.x & 1u) != 0u, from, to, lit);
     float start = uintBitsToFloat(draw.flags.y);
     float reach = slabReach();
     for (int k = 0; k < edges; ++k) emitSlab(from[k], to[k], start, reach);

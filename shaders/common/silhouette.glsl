@@ -28,13 +28,16 @@ bool facesLight(vec3 a, vec3 b, vec3 c) {
     return flip ? side < 0.0 : side > 0.0;
 }
 
-// The silhouette edges of triangle (v0, v2, v4) as from[k] -> to[k]; returns how many (0..3).
+// The silhouette edges of triangle (v0, v2, v4) as from[k] -> to[k]; returns how many (0..3), or -1 when
+// the triangle is not processed at all (degenerate, or facing away in a closed mesh). `lit`: whether it
+// faces the light (a processed triangle that does not is taken in the reversed winding).
 int silhouetteEdges(vec3 v0, vec3 v1, vec3 v2, vec3 v3, vec3 v4, vec3 v5, bool closedMesh, out vec3 from[3],
-                    out vec3 to[3]) {
+                    out vec3 to[3], out bool lit) {
     int count = 0;
-    if (length(cross(v2 - v0, v4 - v0)) == 0.0) return 0;  // degenerate triangle: no volume
-    bool lit = facesLight(v0, v2, v4);
-    if (!lit && closedMesh) return 0;
+    lit = false;
+    if (length(cross(v2 - v0, v4 - v0)) == 0.0) return -1;  // degenerate triangle: no volume
+    lit = facesLight(v0, v2, v4);
+    if (!lit && closedMesh) return -1;
     // Neighbour across edge 0-2 is (0, 1, 2), across 2-4 is (2, 3, 4), across 4-0 is (4, 5, 0), in the
     // winding consistent with ours. A degenerate neighbour (collinear) counts as not facing.
     vec3 ea[3] = vec3[3](v0, v2, v4), eb[3] = vec3[3](v2, v4, v0);
@@ -114,12 +117,10 @@ void slabCaps(vec3 corner[4], float nearKey, float reach, out vec4 nearCap, out 
     farCap = farKey * m[3] - sign * m[2];    // sign * clip.z <= farKey * clip.w
 }
 
-SlabPolytope slabPolytope(vec3 a, vec3 b, float delta, float nearKey, float reach) {
+// The polytope of the slab with these corners (slabCorners), its caps at nearKey and reach (slabCaps).
+SlabPolytope slabPolytope(vec3 corner[4], float nearKey, float reach) {
     SlabPolytope s;
     s.valid = false;
-    vec3 corner[4];
-    vec3 n;
-    if (!slabCorners(a, b, delta, corner, n)) return s;
     vec4 nearCap, farCap;
     slabCaps(corner, nearKey, reach, nearCap, farCap);
     bool directional = frame.lightPos.w == float(kLightDirectional);
