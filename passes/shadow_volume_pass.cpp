@@ -19,17 +19,14 @@ void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
 
 }  // namespace
 
-ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
+ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, uint32_t slabCapacity)
+    : stencilFormat_(stencilFormat), slabCapacity_(std::max(slabCapacity, 1u)) {
     requireBlendable(ctx, kVolumeBoundsFormat, "R32G32_SFLOAT");
     requireBlendable(ctx, kVolumeCountFormat, "R32_SFLOAT");
     vk::GraphicsPipelineDesc d;
     d.name = "shadow_volumes";
     d.vert = shaders::shadow_volume_vert();
-    d.geom = shaders::shadow_volume_geom();
     d.frag = shaders::shadow_volume_frag();
-    d.vertexInput.stride = frame::GpuScene::kVertexStride;
-    d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
-    d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
     d.cull = VK_CULL_MODE_NONE;
     d.depthClamp = true;  // no near/far clipping: a quad between the camera and the near plane still counts
     d.colorFormats = {kVolumeBoundsFormat, kVolumeCountFormat};
@@ -45,43 +42,174 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     addBlend.alphaBlendOp = VK_BLEND_OP_ADD;
     addBlend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
     d.blend = {maxBlend, addBlend};
+    // Both draws read their records from the extraction's buffers: no vertex input, no push constants.
     d.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                  {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-    d.pushConstantSize = sizeof(gpu::DrawPush);
-    d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                  {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                  {gpu::kBindingVolumeRecords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
     pipeline_ = vk::Pipeline(ctx, d);
     // The slabs that widen the bounds: same attachments and blending (they add 0 to the count).
     vk::GraphicsPipelineDesc slab = d;
     slab.name = "shadow_volume_slabs";
-    slab.bindings.push_back(
-        {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_GEOMETRY_BIT});
-    slab.bindings.push_back(
-        {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_GEOMETRY_BIT});
-    slab.geom = shaders::shadow_volume_slab_geom();
+    slab.vert = shaders::shadow_volume_slab_vert();
     slab.frag = shaders::shadow_volume_slab_frag();
+    slab.bindings[2] = {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
     slabPipeline_ = vk::Pipeline(ctx, slab);
-    slab.name = "shadow_volume_slab_pieces";
-    slab.geom = shaders::shadow_volume_slab_pieces_geom();
-    slabPiecesPipeline_ = vk::Pipeline(ctx, slab);
-    slab.geom = shaders::shadow_volume_slab_geom();
-    // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so the
-    // fragments of unmasked pixels never run it.
-    d.name = "shadow_volumes_masked";
-    d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilLightTest();  // this light's bit of the mask
-    d.dynamicStencilMasks = true;
-    d.stencilFormat = stencilFormat;
-    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
+    // Masked variants: stencil EQUAL 1, no writes; the shaders declare early_fragment_tests, so the
+    // fragments of unmasked pixels never run them.
+    for (vk::GraphicsPipelineDesc* m : {&d, &slab}) {
+        m->name += "_masked";
+        m->stencilTest = true;
+        m->stencilFront = m->stencilBack = stencilLightTest();  // this light's bit of the mask
+        m->dynamicStencilMasks = true;
+        m->stencilFormat = stencilFormat;
+        if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m->depthFormat = stencilFormat;
+    }
     maskedPipeline_ = vk::Pipeline(ctx, d);
-    d.name = "shadow_volume_slabs_masked";
-    d.geom = slab.geom;
-    d.frag = slab.frag;
-    d.bindings = slab.bindings;
-    maskedSlabPipeline_ = vk::Pipeline(ctx, d);
-    d.name = "shadow_volume_slab_pieces_masked";
-    d.geom = shaders::shadow_volume_slab_pieces_geom();
-    maskedSlabPiecesPipeline_ = vk::Pipeline(ctx, d);
+    maskedSlabPipeline_ = vk::Pipeline(ctx, slab);
+    vk::ComputePipelineDesc extract;
+    extract.name = "shadow_silhouettes";
+    extract.comp = shaders::shadow_silhouettes_comp();
+    extract.bindings = {
+        {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingMeshVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingMeshAdjacency, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingVolumeRecords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+    extract.pushConstantSize = sizeof(gpu::SilhouettePush);
+    extractPipeline_ = vk::Pipeline(ctx, extract);
+}
+
+namespace {
+
+// Per caster, once: where its slabs start and how many pieces each of its edges may be cut into.
+struct CasterSlabs {
+    float start = 0.0f;
+    uint32_t pieces = 1;
+    uint32_t triangles = 0;
+};
+
+CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex) {
+    const auto& item = frame.scene->items()[itemIndex];
+    const auto& mesh = frame.scene->meshes()[item.mesh];
+    const glm::mat4& m = (*frame.world)[item.node];
+    const frame::LightState& light = *frame.light;
+    CasterSlabs c;
+    c.start = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
+    c.triangles = mesh.adjacencyCount / 6;
+    const float scale =
+        std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+    const float texel = light.type == scene::LightType::Directional
+                            ? light.shadowTexel
+                            : light.shadowTexel * std::max(c.start, 0.5f * light.znear);
+    // A point light's slabs are one piece each: its faces have no one depth plane.
+    if (light.type != scene::LightType::Point && mesh.longestEdge * scale > kSlabPieceTexels * texel)
+        c.pieces = kSlabPiecesPerEdge;
+    return c;
+}
+
+void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd) {
+    VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    mb.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &mb;
+    ctx.fn().vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace
+
+ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph& graph, const PassFrame& frame,
+                                                               const std::vector<uint32_t>& casters,
+                                                               graph::ImageHandle shadowMap,
+                                                               graph::ImageHandle pyramid) const {
+    struct Data {
+        Silhouettes out;
+        graph::ImageHandle shadowMap, pyramid;
+    };
+    std::vector<CasterSlabs> info;
+    uint64_t slabBound = 1;  // slot 0 is the overflow's
+    uint64_t volumeBound = 0;
+    for (uint32_t c : casters) {
+        info.push_back(casterSlabs(frame, c));
+        // A closed mesh's edge (1.5 per triangle) gets its quad and slabs from one of its two triangles, an
+        // open mesh's from up to both; every processed triangle is a cap.
+        const bool closed = frame.scene->meshes()[frame.scene->items()[c].mesh].closed;
+        const uint64_t edges = (uint64_t(info.back().triangles) * (closed ? 3u : 6u) + 1u) / 2u;
+        slabBound += edges * info.back().pieces;
+        volumeBound += edges + info.back().triangles;
+    }
+    const uint32_t slabCapacity = uint32_t(std::min<uint64_t>(slabBound, slabCapacity_));
+    const uint32_t volumeCapacity =
+        uint32_t(std::max<uint64_t>(std::min<uint64_t>(volumeBound, 2ull * slabCapacity_), 1));
+    const auto& data = graph.addPass<Data>(
+        frame.passName("shadow_silhouettes"),
+        [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::Volumes));
+            // Reset first: the extraction dispatches read and write after a barrier.
+            d.out.volumes =
+                b.write(b.createBuffer(frame.passName("shadow_volume_records"),
+                                       {kRecordHeaderBytes + VkDeviceSize(volumeCapacity) * kVolumeRecordBytes}),
+                        graph::Access::ComputeStorageWrite);
+            d.out.slabs = b.write(b.createBuffer(frame.passName("shadow_slab_records"),
+                                                 {kRecordHeaderBytes + VkDeviceSize(slabCapacity) * kSlabRecordBytes}),
+                                  graph::Access::ComputeStorageWrite);
+            d.shadowMap = b.read(shadowMap, graph::Access::ComputeSampled);
+            d.pyramid = b.read(pyramid, graph::Access::ComputeSampled);
+        },
+        [this, frame, casters, info, slabCapacity, volumeCapacity](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, extractPipeline_.handle());
+            const VkBuffer volumes = pc.buffer(d.out.volumes).buffer, slabs = pc.buffer(d.out.slabs).buffer;
+            auto bind = [&](VkBuffer vertices, VkBuffer adjacency) {
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
+                    .sampled(gpu::kBindingPyramid, pc.image(d.pyramid).view, frame.samplers->nearestClamp.handle())
+                    .storageBuffer(gpu::kBindingMeshVertices, vertices, 0, VK_WHOLE_SIZE)
+                    .storageBuffer(gpu::kBindingMeshAdjacency, adjacency, 0, VK_WHOLE_SIZE)
+                    .storageBuffer(gpu::kBindingSlabs, slabs, 0, VK_WHOLE_SIZE)
+                    .storageBuffer(gpu::kBindingVolumeRecords, volumes, 0, VK_WHOLE_SIZE)
+                    .push(*frame.ctx, cmd, extractPipeline_);
+            };
+            gpu::SilhouettePush push{};
+            push.mode = glm::uvec4(0u, slabCapacity, volumeCapacity, 0u);
+            auto dispatch = [&](uint32_t groups) {
+                fn.vkCmdPushConstants(cmd, extractPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
+                                      &push);
+                fn.vkCmdDispatch(cmd, groups, 1, 1);
+            };
+            bool reset = false;
+            for (size_t i = 0; i < casters.size(); ++i) {
+                const auto& item = frame.scene->items()[casters[i]];
+                const auto& mesh = frame.scene->meshes()[item.mesh];
+                if (!info[i].triangles) continue;
+                bind(mesh.vertices.handle(), mesh.adjacency.handle());
+                if (!reset) {  // once, before every extraction
+                    dispatch(1);
+                    reset = true;
+                }
+                // Every dispatch hands out slots of the same buffers: one after the other.
+                computeBarrier(*frame.ctx, cmd);
+                push.model = (*frame.world)[item.node];
+                push.mesh =
+                    glm::uvec4(info[i].triangles, mesh.closed ? 1u : 0u, floatBits(info[i].start), info[i].pieces);
+                push.mode.x = 1u;
+                dispatch((info[i].triangles * info[i].pieces + 63u) / 64u);
+                push.mode.x = 0u;
+            }
+            if (!reset) {  // no caster has triangles: the reset alone (both draws then draw nothing)
+                bind(slabs, slabs);
+                dispatch(1);
+            }
+        });
+    return data.out;
 }
 
 ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
@@ -89,8 +217,10 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                                           graph::ImageHandle pyramid, graph::ImageHandle mask) const {
     struct Data {
         ShadowVolumeOutputs out;
-        graph::ImageHandle distance, shadowMap, pyramid, mask;
+        graph::ImageHandle distance, mask;
+        Silhouettes records;
     };
+    const Silhouettes records = addSilhouettes(graph, frame, casters, shadowMap, pyramid);
     const bool masked = mask.valid();
     const auto& data = graph.addPass<Data>(
         frame.passName("shadow_volumes"),
@@ -103,11 +233,11 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                 b.write(b.createImage(frame.passName("volume_count"), {kVolumeCountFormat, frame.width, frame.height}),
                         graph::Access::ColorWrite);
             d.distance = b.read(distance, graph::Access::FragmentSampled);
-            d.shadowMap = b.read(shadowMap, graph::Access::GeometryShaderSampled);
-            d.pyramid = b.read(pyramid, graph::Access::GeometryShaderSampled);
+            d.records.volumes = b.read(records.volumes, graph::Access::IndirectDrawStorageRead);
+            d.records.slabs = b.read(records.slabs, graph::Access::IndirectDrawStorageRead);
             if (masked) d.mask = b.read(mask, graph::Access::DepthStencilRead);
         },
-        [this, frame, casters, masked](graph::PassContext& pc, const Data& d) {
+        [this, frame, masked](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo colors[2] = {
@@ -122,49 +252,23 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
-            // First the volumes (bounds and count), then every caster's slabs (bounds only): those with long
-            // edges through the pipeline that cuts them into pieces.
-            // Per caster, once: where its slabs start and whether its edges are long in the map.
-            const frame::LightState& light = *frame.light;
-            std::vector<float> starts(casters.size());
-            std::vector<bool> longEdges(casters.size());
-            for (size_t i = 0; i < casters.size(); ++i) {
-                const auto& item = frame.scene->items()[casters[i]];
-                const auto& mesh = frame.scene->meshes()[item.mesh];
-                const glm::mat4& m = (*frame.world)[item.node];
-                starts[i] = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
-                const float scale = std::max(
-                    {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-                const float texel = light.type == scene::LightType::Directional
-                                        ? light.shadowTexel
-                                        : light.shadowTexel * std::max(starts[i], 0.5f * light.znear);
-                // A point light's slabs are one piece each: its faces have no one depth plane.
-                longEdges[i] =
-                    light.type != scene::LightType::Point && mesh.longestEdge * scale > kSlabPieceTexels * texel;
-            }
-            const vk::Pipeline* volumes = masked ? &maskedPipeline_ : &pipeline_;
-            const vk::Pipeline* shortSlabs = masked ? &maskedSlabPipeline_ : &slabPipeline_;
-            const vk::Pipeline* longSlabs = masked ? &maskedSlabPiecesPipeline_ : &slabPiecesPipeline_;
-            for (const vk::Pipeline* pipeline : {volumes, shortSlabs, longSlabs}) {
+            const VkImageView distanceView = pc.image(d.distance).view;
+            // First the volumes (bounds and count), then the slabs (bounds only): an indirect draw each.
+            const std::pair<const vk::Pipeline*, graph::BufferHandle> draws[] = {
+                {masked ? &maskedPipeline_ : &pipeline_, d.records.volumes},
+                {masked ? &maskedSlabPipeline_ : &slabPipeline_, d.records.slabs}};
+            for (const auto& [pipeline, records] : draws) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle());
                 if (masked) setStencilLightTest(frame, cmd);
-                vk::DescriptorWriter writer;
-                writer.uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                    .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle());
-                if (pipeline != volumes)
-                    writer.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
-                        .sampled(gpu::kBindingPyramid, pc.image(d.pyramid).view, frame.samplers->nearestClamp.handle());
-                writer.push(*frame.ctx, cmd, *pipeline);
-                for (size_t i = 0; i < casters.size(); ++i) {
-                    if (pipeline != volumes && longEdges[i] != (pipeline == longSlabs)) continue;
-                    const auto& item = frame.scene->items()[casters[i]];
-                    const auto& mesh = frame.scene->meshes()[item.mesh];
-                    gpu::DrawPush push{};
-                    push.model = (*frame.world)[item.node];
-                    push.baseColor = mesh.baseColor;
-                    push.flags = glm::uvec4(mesh.closed ? 1u : 0u, floatBits(starts[i]), 0u, 0u);
-                    drawMesh(*frame.ctx, cmd, *pipeline, mesh, push, MeshTopology::Adjacency);
-                }
+                const VkBuffer buffer = pc.buffer(records).buffer;
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .sampled(gpu::kBindingSceneDepth, distanceView, frame.samplers->nearestClamp.handle())
+                    .storageBuffer(pipeline == &pipeline_ || pipeline == &maskedPipeline_ ? gpu::kBindingVolumeRecords
+                                                                                          : gpu::kBindingSlabs,
+                                   buffer, 0, VK_WHOLE_SIZE)
+                    .push(*frame.ctx, cmd, *pipeline);
+                fn.vkCmdDrawIndirect(cmd, buffer, 0, 1, sizeof(VkDrawIndirectCommand));
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -1,8 +1,11 @@
 // Shadow volumes (Wyman & Ramsey 2008, hybrid ray marching): the casters' silhouettes, extruded from the
-// light in a geometry shader, rasterised from the camera. Per pixel: the nearest and farthest crossing
-// in front of the visible surface and the count of volumes entered minus left (shaders/shadow_volume.*).
-// The bounds are widened by the slabs around the silhouette quads (shaders/shadow_volume_slab.*), so that
-// every point outside [front, back] is lit in the shadow-map comparison too, not only geometrically.
+// light, rasterised from the camera. Per pixel: the nearest and farthest crossing in front of the visible
+// surface and the count of volumes entered minus left (shaders/shadow_volume.*). The bounds are widened by
+// the slabs around the silhouette quads, so that every point outside [front, back] is lit in the
+// shadow-map comparison too, not only geometrically (shaders/shadow_volume_slab.*). A compute pass
+// (`shadow_silhouettes`, shaders/shadow_silhouettes.comp) extracts both, the volumes' polygons and the
+// slabs, into buffers of records, and the volume pass (`shadow_volumes`) draws each buffer in one indirect
+// draw.
 #pragma once
 #include <vector>
 
@@ -16,17 +19,27 @@ struct ShadowVolumeOutputs {
     graph::ImageHandle count;   // R32F: entries - exits before t_hit
 };
 
-// An edge longer than this many shadow-map texels gets its slab cut into pieces
-// (shaders/common/shadow_volume_slab_gs.glsl's kPieceTexels).
+// An edge longer than this many shadow-map texels gets its slab cut into pieces, at most
+// kSlabPiecesPerEdge (shaders/shadow_slabs.comp's kPieceTexels).
 constexpr float kSlabPieceTexels = 64.0f;
+constexpr uint32_t kSlabPiecesPerEdge = 32;
+// The buffers hold at most this many records: slabs 240 bytes each (30 MiB), volume polygons 96 bytes each
+// (24 MiB). A frame with more than that marks every pixel's whole ray instead: exact, only slower
+// (shaders/common/silhouette_records.glsl).
+constexpr uint32_t kMaxSlabRecords = 1u << 17;
+constexpr uint32_t kMaxVolumeRecords = 1u << 18;
+constexpr uint32_t kSlabRecordBytes = 240;
+constexpr uint32_t kVolumeRecordBytes = 96;
+constexpr uint32_t kRecordHeaderBytes = 32;
 
 constexpr VkFormat kVolumeBoundsFormat = VK_FORMAT_R32G32_SFLOAT;
 constexpr VkFormat kVolumeCountFormat = VK_FORMAT_R32_SFLOAT;
 
 class ShadowVolumePass {
 public:
-    // stencilFormat: the motion mask's format (the masked variant tests it).
-    ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat);
+    // stencilFormat: the motion mask's format (the masked variant tests it). slabCapacity: records the slab
+    // buffer holds at most (at least 1: the overflow's); the volume buffer holds twice as many.
+    ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, uint32_t slabCapacity = kMaxSlabRecords);
     // casters: indices into frame.scene->items() whose volumes can reach the view. `shadowMap` and its
     // min/max `pyramid` place where the slabs start (passes/shadow_minmax_pass.h). With a valid `mask`
     // (a temporal frame's motion mask, as the masked scatter pass tests it) only the masked pixels are
@@ -36,11 +49,20 @@ public:
                             graph::ImageHandle pyramid, graph::ImageHandle mask = {}) const;
 
 private:
+    struct Silhouettes {
+        graph::BufferHandle volumes, slabs;
+    };
+    // The `shadow_silhouettes` pass: the casters' volume polygons and slabs into the buffers the volume
+    // pass draws indirectly.
+    Silhouettes addSilhouettes(graph::FrameGraph& graph, const PassFrame& frame, const std::vector<uint32_t>& casters,
+                               graph::ImageHandle shadowMap, graph::ImageHandle pyramid) const;
+
     VkFormat stencilFormat_;
+    uint32_t slabCapacity_;
     vk::Pipeline pipeline_;
     vk::Pipeline maskedPipeline_;
-    vk::Pipeline slabPipeline_, slabPiecesPipeline_;
-    vk::Pipeline maskedSlabPipeline_, maskedSlabPiecesPipeline_;
+    vk::Pipeline slabPipeline_, maskedSlabPipeline_;
+    vk::Pipeline extractPipeline_;
 };
 
 }  // namespace tavs::passes

@@ -57,9 +57,10 @@ void addUploadPass(graph::FrameGraph& graph, const PassFrame& frame, frame::Uplo
             VkMemoryBarrier2 bar{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
             bar.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
             bar.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-            // Vertex and index buffers, and the texture coordinates the vertex shaders read as storage.
+            // Vertex and index buffers, the texture coordinates the vertex shaders read as storage, and the
+            // vertices and adjacency the slab extraction reads as storage.
             bar.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
-                               VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+                               VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
             bar.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
             dep.memoryBarrierCount = 1;

@@ -1,16 +1,18 @@
 #version 460
-// Shadow volumes, the bounds' widening (common/shadow_volume_slab_gs.glsl): the view ray's interval inside
-// a silhouette edge's slab, before the visible surface, widens [front, back] by MAX blending of (-t0, t1)
+// Shadow volumes, the bounds' widening, stage 3 (shadow_silhouettes.comp extracts the slabs, shadow_volume_slab.vert
+// draws them): the view ray's interval inside a silhouette edge's slab, before the visible surface, widens [front, back] by MAX blending of (-t0, t1)
 // like a volume crossing; the count is left alone. So every point of the ray outside [front, back] is one
 // whose shadow-map comparison reads no texel nearer the light than itself: lit in the march exactly as it
 // is geometrically (docs/scattering.md, "One discretization").
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
+#include "common/silhouette_records.glsl"
 
 layout(early_fragment_tests) in;  // the masked variant's stencil test runs first
 
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
-layout(location = 0) flat in vec4 slabPlane[6];  // inward normal, offset relative to the camera
+SLAB_BUFFER(readonly)
+layout(location = 0) flat in uint slabIndex;
 layout(location = 0) out vec2 outBounds;
 layout(location = 1) out float outCount;
 
@@ -22,8 +24,9 @@ void main() {
     cameraRay(vec2(p), o, w);
     float t0 = 0.0, t1 = tHit;
     for (int k = 0; k < 6; ++k) {
-        float along = dot(slabPlane[k].xyz, w);
-        float need = slabPlane[k].w - dot(slabPlane[k].xyz, o - frame.cameraPos.xyz);  // inside: t along >= need
+        vec4 plane = slab[slabIndex].plane[k];  // inward normal, offset relative to the camera
+        float along = dot(plane.xyz, w);
+        float need = plane.w - dot(plane.xyz, o - frame.cameraPos.xyz);  // inside: t along >= need
         if (along > 0.0) t0 = max(t0, need / along);
         else if (along < 0.0) t1 = min(t1, need / along);
         else if (need > 0.0) t1 = -1.0;  // parallel and outside

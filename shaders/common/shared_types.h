@@ -38,6 +38,11 @@ TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
 TAVS_CONST kBindingLightScatter = 8;  // scatter sum: light i's in-scatter at binding 8 + i (kMaxLights of them)
 TAVS_CONST kBindingTexcoords = 4;     // surface, masked shadow map: the mesh's texture coordinates (vec2 per vertex)
 TAVS_CONST kBindingBaseColorTexture = 5;  // surface, masked shadow map: the mesh's base-colour texture (sRGB)
+TAVS_CONST kBindingMeshVertices = 4;   // silhouette extraction: the caster's vertices (24 bytes each, position first)
+TAVS_CONST kBindingMeshAdjacency = 5;  // silhouette extraction: its triangles with adjacency (6 indices each)
+// Silhouette extraction (written), the shadow-volume pass's draws (read): common/silhouette_records.glsl.
+TAVS_CONST kBindingSlabs = 7;
+TAVS_CONST kBindingVolumeRecords = 8;
 
 TAVS_CONST kMaxLights = 8;  // lights per scene (scene::kMaxLights); each has its own uniform slice
 
@@ -86,6 +91,13 @@ struct DrawPush {
     // x: alpha cutoff (alpha-masked meshes: fragments with alpha < x are discarded; 0: opaque);
     // y: 1 when the texcoord binding holds this mesh's texture coordinates, 0 when it has none
     vec4 material;
+};
+
+// Push constants of the silhouette extraction (shaders/shadow_silhouettes.comp), one dispatch per caster.
+struct SilhouettePush {
+    mat4 model;
+    uvec4 mesh;  // x: triangles, y: 1 = closed mesh, z: the caster's slab start (float bits, point light), w: pieces per edge
+    uvec4 mode;  // x: 0 = reset the buffers, 1 = extract; y: slab records (slot 0 included); z: volume records
 };
 
 // ScatterPush::method: the scatter shader's two modes.

@@ -133,6 +133,27 @@ INSTANTIATE_TEST_SUITE_P(Maps, OneDiscretizationMaps,
                                     std::to_string(std::get<1>(p.param));
                          });
 
+// The slabs are extracted into a buffer (passes/shadow_volume_pass.h) that a scene with more silhouette
+// pieces than its capacity overflows: then its overflow record marks every pixel's whole ray, so hybrid
+// marches full's cells, in full's order, and equals full bit for bit. With room for every slab it equals
+// full to rounding only (its unmarked cells are added in closed form): so the overflow case is the one
+// that ran.
+TEST_F(GpuTest, SlabBufferOverflowMarchesTheWholeRay) {
+    const TestScene s = accScene(AccScene::SpotRoom);
+    const Frame full = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64));
+    render::RendererSettings h = settings(frame::ScatterMethod::Hybrid, frame::MarchMode::Plain, 64);
+    const Frame roomy = render(s.engine, h);
+    EXPECT_TRUE(contains(roomy.timed, "shadow_silhouettes")) << "the extraction is timed as its own pass";
+    EXPECT_GT(diffAgainst(roomy.scatter, full.scatter).worst, 0.0f) << "with room, the closed form's rounding shows";
+    EXPECT_LE(worstOfPeak(roomy, full, "SpotRoom hybrid, every slab stored"), kRounding);
+    for (uint32_t capacity : {1u, 2u}) {
+        h.slabCapacity = capacity;
+        const Frame overflow = render(s.engine, h);
+        EXPECT_EQ(diffAgainst(overflow.scatter, full.scatter).worst, 0.0f)
+            << "capacity " << capacity << ": an overflowing slab buffer marks the whole ray";
+    }
+}
+
 // The pyramid runs as its own timed pass, and only where something can cast: a scene without a caster in
 // the light's view has no shadow map to reduce.
 TEST_F(GpuTest, PyramidIsTimedAndSkippedWithoutCasters) {

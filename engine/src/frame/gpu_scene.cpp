@@ -23,13 +23,15 @@ void upload(StagedUploads& staging, const scene::Mesh& m, GpuMesh& g) {
     }
     const std::string name = m.name.empty() ? "mesh" : m.name;
     g.vertices = staging.upload(interleaved.data(), interleaved.size() * sizeof(float),
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ".vertices");
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                name + ".vertices");
     g.indices = staging.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                name + ".indices");
     g.indexCount = uint32_t(m.indices.size());
     if (!m.adjacency.empty()) {
         g.adjacency = staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t),
-                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ".adjacency");
+                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                     name + ".adjacency");
         g.adjacencyCount = uint32_t(m.adjacency.size());
     }
 }

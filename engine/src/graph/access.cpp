@@ -23,6 +23,7 @@ const char* accessName(Access a) {
         case Access::TransferSrc: return "TransferSrc";
         case Access::TransferDst: return "TransferDst";
         case Access::IndirectRead: return "IndirectRead";
+        case Access::IndirectDrawStorageRead: return "IndirectDrawStorageRead";
         case Access::VertexBufferRead: return "VertexBufferRead";
         case Access::IndexBufferRead: return "IndexBufferRead";
         case Access::UniformRead: return "UniformRead";

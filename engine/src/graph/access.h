@@ -25,6 +25,7 @@ enum class Access : uint8_t {
     TransferSrc,
     TransferDst,
     IndirectRead,
+    IndirectDrawStorageRead,  // a buffer holding a draw's indirect command and the storage its vertex and fragment shaders read
     VertexBufferRead,
     IndexBufferRead,
     UniformRead,    // uniform buffer read by any graphics or compute stage

@@ -23,14 +23,15 @@ struct PassSet {
     // withMinmax: the scatter pass can walk the min/max pyramid (frame::MarchMode::Minmax).
     // withMasked: the scatter pass can march a stencil mask's pixels only (the temporal method's motion
     // mask, reduced-resolution marching's refine mask).
+    // slabCapacity: the shadow volumes' slab buffer's records.
     PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax,
-            bool withMasked)
+            bool withMasked, uint32_t slabCapacity = passes::kMaxSlabRecords)
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
           combine(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           depthToDistance(ctx),
-          shadowVolume(ctx, stencilFormat),
+          shadowVolume(ctx, stencilFormat, slabCapacity),
           scatter(ctx, stencilFormat, withMinmax, withMasked),
           scatterSum(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           motionMask(ctx, stencilFormat),

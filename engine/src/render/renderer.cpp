@@ -83,7 +83,7 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       backend_(ctx, resources_, settings.framesInFlight),
       stencilFormat_(chooseStencilFormat(ctx)),
       passes_(ctx, stencilFormat_, surfaceDepthFormat(stencilFormat_), settings.march == frame::MarchMode::Minmax,
-              settings.method == frame::ScatterMethod::Temporal || settings.marchScale > 1),
+              settings.method == frame::ScatterMethod::Temporal || settings.marchScale > 1, settings.slabCapacity),
       temporal_(ctx, resources_, passes_, stencilFormat_, temporalSettings(settings), settings.framesInFlight) {
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
     samplers_.shadowCompareReversedZ =

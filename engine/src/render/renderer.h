@@ -58,6 +58,9 @@ struct RendererSettings {
     float maskDilationTexels = 2.5f;  // motion-mask slab half-width in shadow-map texels (>= sqrt(2): bilinear taps)
     bool exportMask = false;          // host path: also publish the mask view (maskResult())
     uint32_t framesInFlight = 1;
+    // Records in the shadow volumes' slab buffer per light (passes/shadow_volume_pass.h); tests lower it
+    // to make the buffer overflow.
+    uint32_t slabCapacity = passes::kMaxSlabRecords;
 };
 
 // A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface
