@@ -15,7 +15,10 @@ struct ScatterInputs {
     graph::ImageHandle shadowMap;
     graph::ImageHandle distance;
     ShadowVolumeOutputs volumes;  // hybrid with casters; invalid handles when no caster can shadow the view
-    graph::ImageHandle pyramid;   // the shadow map's min/max pyramid (march minmax); invalid: plain
+    // The camera's depth image where tavs drew the surfaces (invalid on the host path): the shadow volumes
+    // test it, so that nothing behind the visible surface is shaded.
+    graph::ImageHandle cameraDepth;
+    graph::ImageHandle pyramid;  // the shadow map's min/max pyramid (march minmax); invalid: plain
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t steps = 64;
     uint32_t cameraVolumeCount = 0;  // shadow volumes the camera starts in

@@ -19,7 +19,8 @@ void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
 
 }  // namespace
 
-ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, uint32_t slabCapacity)
+ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, VkFormat depthFormat,
+                                   uint32_t slabCapacity)
     : stencilFormat_(stencilFormat), slabCapacity_(std::max(slabCapacity, 1u)) {
     requireBlendable(ctx, kVolumeBoundsFormat, "R32G32_SFLOAT");
     requireBlendable(ctx, kVolumeCountFormat, "R32_SFLOAT");
@@ -56,15 +57,28 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     slab.bindings[2] = {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
     slabPipeline_ = vk::Pipeline(ctx, slab);
-    // Masked variants: stencil EQUAL 1, no writes; the shaders declare early_fragment_tests, so the
-    // fragments of unmasked pixels never run them.
+    // Depth-tested variants (read-only): the shaders declare early_fragment_tests, so a polygon's fragments
+    // behind the visible surface never run them.
+    auto depthTested = [](vk::GraphicsPipelineDesc p, VkFormat format, const char* suffix) {
+        p.name += suffix;
+        p.depthFormat = format;
+        p.depthTest = true;
+        p.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+        return p;
+    };
+    if (graph::aspectOf(depthFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) {
+        depthPipeline_ = vk::Pipeline(ctx, depthTested(d, depthFormat, "_depth"));
+        depthSlabPipeline_ = vk::Pipeline(ctx, depthTested(slab, depthFormat, "_depth"));
+    }
+    // Masked variants: stencil EQUAL 1, no writes, early (the shaders' early_fragment_tests), so the
+    // fragments of unmasked pixels never run them; depth-tested too where the mask has a depth aspect.
     for (vk::GraphicsPipelineDesc* m : {&d, &slab}) {
+        if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) *m = depthTested(*m, stencilFormat, "");
         m->name += "_masked";
         m->stencilTest = true;
         m->stencilFront = m->stencilBack = stencilLightTest();  // this light's bit of the mask
         m->dynamicStencilMasks = true;
         m->stencilFormat = stencilFormat;
-        if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m->depthFormat = stencilFormat;
     }
     maskedPipeline_ = vk::Pipeline(ctx, d);
     maskedSlabPipeline_ = vk::Pipeline(ctx, slab);
@@ -214,14 +228,16 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
 
 ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
                                           const std::vector<uint32_t>& casters, graph::ImageHandle shadowMap,
-                                          graph::ImageHandle pyramid, graph::ImageHandle mask) const {
+                                          graph::ImageHandle pyramid, graph::ImageHandle mask,
+                                          graph::ImageHandle cameraDepth) const {
     struct Data {
         ShadowVolumeOutputs out;
-        graph::ImageHandle distance, mask;
+        graph::ImageHandle distance, mask, depth;
         Silhouettes records;
     };
     const Silhouettes records = addSilhouettes(graph, frame, casters, shadowMap, pyramid);
     const bool masked = mask.valid();
+    const bool depthTested = !masked && cameraDepth.valid() && depthPipeline_.handle() != VK_NULL_HANDLE;
     const auto& data = graph.addPass<Data>(
         frame.passName("shadow_volumes"),
         [&](graph::PassBuilder& b, Data& d) {
@@ -236,8 +252,9 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             d.records.volumes = b.read(records.volumes, graph::Access::IndirectDrawStorageRead);
             d.records.slabs = b.read(records.slabs, graph::Access::IndirectDrawStorageRead);
             if (masked) d.mask = b.read(mask, graph::Access::DepthStencilRead);
+            if (depthTested) d.depth = b.read(cameraDepth, graph::Access::DepthStencilRead);
         },
-        [this, frame, masked](graph::PassContext& pc, const Data& d) {
+        [this, frame, masked, depthTested](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo colors[2] = {
@@ -250,13 +267,26 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             ri.pColorAttachments = colors;
             VkRenderingAttachmentInfo stencil{};
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            if (depthTested) {
+                depth.imageView = pc.image(d.depth).view;
+                depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+                depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+                depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+                ri.pDepthAttachment = &depth;
+            }
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             const VkImageView distanceView = pc.image(d.distance).view;
             // First the volumes (bounds and count), then the slabs (bounds only): an indirect draw each.
-            const std::pair<const vk::Pipeline*, graph::BufferHandle> draws[] = {
-                {masked ? &maskedPipeline_ : &pipeline_, d.records.volumes},
-                {masked ? &maskedSlabPipeline_ : &slabPipeline_, d.records.slabs}};
+            const std::pair<const vk::Pipeline*, graph::BufferHandle> draws[] = {{masked        ? &maskedPipeline_
+                                                                                  : depthTested ? &depthPipeline_
+                                                                                                : &pipeline_,
+                                                                                  d.records.volumes},
+                                                                                 {masked        ? &maskedSlabPipeline_
+                                                                                  : depthTested ? &depthSlabPipeline_
+                                                                                                : &slabPipeline_,
+                                                                                  d.records.slabs}};
             for (const auto& [pipeline, records] : draws) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle());
                 if (masked) setStencilLightTest(frame, cmd);
@@ -264,8 +294,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .sampled(gpu::kBindingSceneDepth, distanceView, frame.samplers->nearestClamp.handle())
-                    .storageBuffer(pipeline == &pipeline_ || pipeline == &maskedPipeline_ ? gpu::kBindingVolumeRecords
-                                                                                          : gpu::kBindingSlabs,
+                    .storageBuffer(records == d.records.volumes ? gpu::kBindingVolumeRecords : gpu::kBindingSlabs,
                                    buffer, 0, VK_WHOLE_SIZE)
                     .push(*frame.ctx, cmd, *pipeline);
                 fn.vkCmdDrawIndirect(cmd, buffer, 0, 1, sizeof(VkDrawIndirectCommand));

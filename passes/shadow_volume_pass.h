@@ -37,16 +37,24 @@ constexpr VkFormat kVolumeCountFormat = VK_FORMAT_R32_SFLOAT;
 
 class ShadowVolumePass {
 public:
-    // stencilFormat: the motion mask's format (the masked variant tests it). slabCapacity: records the slab
-    // buffer holds at most (at least 1: the overflow's); the volume buffer holds twice as many.
-    ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, uint32_t slabCapacity = kMaxSlabRecords);
+    // stencilFormat: the motion mask's format (the masked variant tests it); depthFormat: the camera depth
+    // image's (the unmasked variant can test it). slabCapacity: records the slab buffer holds at most (at
+    // least 1: the overflow's); the volume buffer holds twice as many.
+    ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, VkFormat depthFormat,
+                     uint32_t slabCapacity = kMaxSlabRecords);
     // casters: indices into frame.scene->items() whose volumes can reach the view. `shadowMap` and its
     // min/max `pyramid` place where the slabs start (passes/shadow_minmax_pass.h). With a valid `mask`
     // (a temporal frame's motion mask, as the masked scatter pass tests it) only the masked pixels are
     // rasterised; the bounds and count of the others are left cleared, and nothing reads them.
+    // Depth: polygons are depth-tested (LESS_OR_EQUAL, read-only) against the camera's depth, so nothing
+    // behind the visible surface is shaded: the mask's depth aspect (the camera's on the masked surface
+    // path, else cleared to the far plane), or without a mask `cameraDepth` where valid. A crossing behind
+    // the surface adds nothing to the bounds or the count, and one the test drops by rounding lies within
+    // depth precision of the surface, closer to it than any cell midpoint (docs/scattering.md).
     ShadowVolumeOutputs add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
                             const std::vector<uint32_t>& casters, graph::ImageHandle shadowMap,
-                            graph::ImageHandle pyramid, graph::ImageHandle mask = {}) const;
+                            graph::ImageHandle pyramid, graph::ImageHandle mask = {},
+                            graph::ImageHandle cameraDepth = {}) const;
 
 private:
     struct Silhouettes {
@@ -62,6 +70,7 @@ private:
     vk::Pipeline pipeline_;
     vk::Pipeline maskedPipeline_;
     vk::Pipeline slabPipeline_, maskedSlabPipeline_;
+    vk::Pipeline depthPipeline_, depthSlabPipeline_;  // unmasked, tested against the camera's depth
     vk::Pipeline extractPipeline_;
 };
 

@@ -236,7 +236,13 @@ void markedRange(inout Ray r, float m0, float m1) {
     r.end = i1;
 }
 
-vec3 markedCells(Ray r) { return kMarchMode == kMarchMinmax ? walkCells(r) : sampleCells(r); }
+// The walk pays where a ray has long runs of cells away from shadow boundaries. A short marked stretch
+// (hybrid's cells next to a boundary) is mostly undecidable, and there the walk's queries cost more than
+// the samples they save: such stretches are sampled, which gives every cell the same value.
+const int kWalkMinCells = 16;
+vec3 markedCells(Ray r) {
+    return kMarchMode == kMarchMinmax && r.end - r.first >= kWalkMinCells ? walkCells(r) : sampleCells(r);
+}
 
 void main() {
     ivec2 p = marchedPixel();

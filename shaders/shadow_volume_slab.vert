@@ -14,10 +14,11 @@ void main() {
     uint v = uint(gl_VertexIndex);
     slabIndex = s;
     uvec4 info = slab[s].info;
-    gl_Position = vec4(0.0, 0.0, 0.5, 1.0);  // collapsed
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);  // collapsed
     if (info.x == kSlabWholeScreen) {
+        // At depth 0: in front of every surface, so a depth test never drops it.
         const vec2 tri[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
-        if (v < 3u) gl_Position = vec4(tri[v], 0.5, 1.0);
+        if (v < 3u) gl_Position = vec4(tri[v], 0.0, 1.0);
         return;
     }
     // The slot-th face in `faces`, if there is one.

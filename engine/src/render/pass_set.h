@@ -31,7 +31,7 @@ struct PassSet {
           surface(ctx, surfaceDepthFormat),
           combine(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           depthToDistance(ctx),
-          shadowVolume(ctx, stencilFormat, slabCapacity),
+          shadowVolume(ctx, stencilFormat, surfaceDepthFormat, slabCapacity),
           scatter(ctx, stencilFormat, withMinmax, withMasked),
           scatterSum(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           motionMask(ctx, stencilFormat),

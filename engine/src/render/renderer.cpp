@@ -357,11 +357,12 @@ passes::SurfaceOutputs Renderer::addSurface(graph::FrameGraph& g, const FramePla
 }
 
 graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& plan,
-                                        const std::vector<passes::SurfaceLight>& lights, graph::ImageHandle distance) {
+                                        const std::vector<passes::SurfaceLight>& lights,
+                                        const passes::SurfaceOutputs& surf) {
     if (!scatterActive_) return {};
     std::vector<graph::ImageHandle> images;
     for (uint32_t i = 0; i < lights.size(); ++i)
-        if (lightScatters(i)) images.push_back(addLightScatter(g, plan, lights, i, distance));
+        if (lightScatters(i)) images.push_back(addLightScatter(g, plan, lights, i, surf));
     // One light: its image is the scatter AOV (and the host's output); several: their sum (on the host
     // path written into the published output).
     if (lights.size() == 1) return images[0];
@@ -376,7 +377,8 @@ graph::ImageHandle Renderer::addScatter(graph::FrameGraph& g, const FramePlan& p
 
 graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
                                              const std::vector<passes::SurfaceLight>& lights, uint32_t index,
-                                             graph::ImageHandle distance) {
+                                             const passes::SurfaceOutputs& surf) {
+    const graph::ImageHandle distance = surf.distance;
     const passes::PassFrame& pf = lights[index].frame;
     const frame::CasterAnalysis& casters = casters_[index];
     passes::ScatterInputs in;
@@ -385,6 +387,7 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     in.method = settings_.method;
     in.steps = settings_.steps;
     in.cameraVolumeCount = casters.cameraVolumeCount;
+    in.cameraDepth = surf.depth;
     const graph::ImageHandle pyramid = addPyramid(g, plan, index, in.shadowMap);
     if (settings_.march == frame::MarchMode::Minmax) in.pyramid = pyramid;
     if (plan.temporal) return temporal_.addScatter(g, lights, index, in, pyramid);
@@ -393,7 +396,8 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
         in.target = g.usePersistent(scatterOutput_);
     }
     if (plan.hybrid && !casters.casters.empty())
-        in.volumes = passes_.shadowVolume.add(g, pf, distance, casters.casters, in.shadowMap, pyramid);
+        in.volumes =
+            passes_.shadowVolume.add(g, pf, distance, casters.casters, in.shadowMap, pyramid, {}, in.cameraDepth);
     if (settings_.marchScale > 1) return addLowresScatter(g, pf, in, distance);
     return passes_.scatter.add(g, pf, in);
 }
@@ -521,7 +525,7 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
     const std::vector<passes::SurfaceLight> lights = addShadowMaps(g, plan);
     if (request.readShadowMaps) addShadowReadbacks(g, plan, lights);
     passes::SurfaceOutputs surf = addSurface(g, plan, lights);
-    graph::ImageHandle scatter = addScatter(g, plan, lights, surf.distance);
+    graph::ImageHandle scatter = addScatter(g, plan, lights, surf);
     if (plan.host) {
         addHostOutputs(g, plan, scatter);
     } else {

@@ -169,11 +169,11 @@ private:
     // The scatter image (invalid when nothing scatters and there is no host output to fill): the one
     // light's, or the sum of every light's.
     graph::ImageHandle addScatter(graph::FrameGraph& g, const FramePlan& plan,
-                                  const std::vector<passes::SurfaceLight>& lights, graph::ImageHandle distance);
+                                  const std::vector<passes::SurfaceLight>& lights, const passes::SurfaceOutputs& surf);
     // Light `index`'s scatter image.
     graph::ImageHandle addLightScatter(graph::FrameGraph& g, const FramePlan& plan,
                                        const std::vector<passes::SurfaceLight>& lights, uint32_t index,
-                                       graph::ImageHandle distance);
+                                       const passes::SurfaceOutputs& surf);
     // The shadow map's min/max pyramid when the marcher or the shadow volumes read it (invalid otherwise).
     graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle shadow);
