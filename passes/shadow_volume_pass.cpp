@@ -209,14 +209,19 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                     dispatch(1);
                     reset = true;
                 }
-                // Every dispatch hands out slots of the same buffers: one after the other.
-                computeBarrier(*frame.ctx, cmd);
                 push.model = (*frame.world)[item.node];
                 push.mesh =
                     glm::uvec4(info[i].triangles, mesh.closed ? 1u : 0u, floatBits(info[i].start), info[i].pieces);
                 push.mode.x = 1u;
-                dispatch((info[i].triangles * info[i].pieces + 63u) / 64u);
+                constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;  // the group count every device allows
+                for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {
+                    // Every dispatch hands out slots of the same buffers: one after the other.
+                    computeBarrier(*frame.ctx, cmd);
+                    push.mode.w = first;
+                    dispatch(std::min(kMaxGroups, (info[i].triangles - first + kGroupSize - 1) / kGroupSize));
+                }
                 push.mode.x = 0u;
+                push.mode.w = 0u;
             }
             if (!reset) {  // no caster has triangles: the reset alone (both draws then draw nothing)
                 bind(slabs, slabs);

@@ -1,5 +1,5 @@
 #version 460
-// Shadow volumes, stage 1 (one dispatch per caster, one invocation per triangle and edge piece): the
+// Shadow volumes, stage 1 (one dispatch per caster, one invocation per triangle): the
 // volumes' polygons and the slabs around them, as records for the shadow-volume pass's two indirect draws
 // (common/silhouette_records.glsl). Extracting once per triangle and drawing plain instances costs a
 // fraction of emitting the same polygons from a geometry shader on a software rasteriser.
@@ -28,8 +28,8 @@
 // and directional lights the slab starts at the least depth key of the map around the slab's projection
 // (the min/max pyramid, common/shadow_minmax.glsl): the projection of a slab, whose side planes pass
 // through the light (or along its direction), is that of its cross-section, and a comparison at a point in
-// it reads texels up to one texel further. Long edges are cut into pieces (SlabPush::mesh.w invocations
-// per triangle), each starting at the least depth around its own piece, so one near texel does not pull
+// it reads texels up to one texel further. Long edges are cut into pieces (at most SilhouettePush::mesh.w
+// per edge), each starting at the least depth around its own piece, so one near texel does not pull
 // the start of a whole edge's slab. A point light's six faces have no one depth: its slabs start at the
 // distance the CPU bounds for the whole caster (SilhouettePush::mesh.z).
 #extension GL_GOOGLE_include_directive : require
@@ -155,19 +155,10 @@ void extractCap(vec3 c0, vec3 c1, vec3 c2) {
     storeVolume(r);
 }
 
-void extractSlab(vec3 a, vec3 b, float start, float reach, int piece, int maxPieces) {
+// The slab of one piece a -> b of a silhouette edge.
+void extractPiece(vec3 a, vec3 b, float start, float reach) {
     float nearKey = start;
     bool point = frame.lightPos.w == float(kLightPoint);
-    if (point) {
-        if (piece != 0) return;
-    } else {
-        if (!clipToShadowNear(a, b)) return;
-        int pieces = pieceCount(a, b, maxPieces);
-        if (piece >= pieces) return;
-        vec3 a0 = a, d = b - a;
-        a = a0 + d * (float(piece) / float(pieces));
-        b = piece + 1 == pieces ? b : a0 + d * (float(piece + 1) / float(pieces));
-    }
     // An edge whose quad has no plane (a sliver triangle's edge, pointing at the light in float) extrudes no
     // volume polygon either (extractQuad): it bounds nothing, and its neighbours' slabs
     // reach past their ends over it.
@@ -207,6 +198,21 @@ void extractSlab(vec3 a, vec3 b, float start, float reach, int piece, int maxPie
     store(r);
 }
 
+// The slabs of silhouette edge a -> b: one piece for a point light, else as many as its clipped length in
+// the map asks for (at most maxPieces).
+void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces) {
+    if (frame.lightPos.w == float(kLightPoint)) {
+        extractPiece(a, b, start, reach);
+        return;
+    }
+    if (!clipToShadowNear(a, b)) return;
+    int pieces = pieceCount(a, b, maxPieces);
+    vec3 d = b - a;
+    for (int piece = 0; piece < pieces; ++piece)
+        extractPiece(a + d * (float(piece) / float(pieces)),
+                     piece + 1 == pieces ? b : a + d * (float(piece + 1) / float(pieces)), start, reach);
+}
+
 vec3 worldVertex(uint index) {
     uint o = index * 6u;  // frame::GpuScene::kVertexStride / 4
     // The same expression as shadow_volume.vert, so the silhouette is the volume pass's.
@@ -223,22 +229,17 @@ void main() {
         slab[0].info = uvec4(kSlabFaces, 0u, 0u, 0u);
         return;
     }
-    int maxPieces = int(push.mesh.w);
-    uint id = gl_GlobalInvocationID.x;
-    uint tri = id / uint(maxPieces);
+    uint tri = push.mode.w + gl_GlobalInvocationID.x;  // a dispatch covers at most 65,535 groups
     if (tri >= push.mesh.x) return;
-    int piece = int(id % uint(maxPieces));
     vec3 v[6];
     for (uint k = 0u; k < 6u; ++k) v[k] = worldVertex(adjacency[tri * 6u + k]);
     vec3 from[3], to[3];
     bool lit;
     int edges = silhouetteEdges(v[0], v[1], v[2], v[3], v[4], v[5], (push.mesh.y & 1u) != 0u, from, to, lit);
     if (edges < 0) return;  // not processed: no volume
-    if (piece == 0) {
-        for (int k = 0; k < edges; ++k) extractQuad(from[k], to[k]);
-        extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
-    }
+    for (int k = 0; k < edges; ++k) extractQuad(from[k], to[k]);
+    extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
     float start = uintBitsToFloat(push.mesh.z);
     float reach = slabReach();
-    for (int k = 0; k < edges; ++k) extractSlab(from[k], to[k], start, reach, piece, maxPieces);
+    for (int k = 0; k < edges; ++k) extractSlabs(from[k], to[k], start, reach, int(push.mesh.w));
 }

@@ -97,7 +97,8 @@ struct DrawPush {
 struct SilhouettePush {
     mat4 model;
     uvec4 mesh;  // x: triangles, y: 1 = closed mesh, z: the caster's slab start (float bits, point light), w: pieces per edge
-    uvec4 mode;  // x: 0 = reset the buffers, 1 = extract; y: slab records (slot 0 included); z: volume records
+    uvec4 mode;  // x: 0 = reset the buffers, 1 = extract; y: slab records (slot 0 included); z: volume records;
+                 // w: the dispatch's first triangle
 };
 
 // ScatterPush::method: the scatter shader's two modes.
