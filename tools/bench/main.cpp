@@ -48,7 +48,7 @@ int groupOf(const std::string& name) {
     if (pass == "scatter_sum" || pass == "scatter_sum_masked" || pass == "combine" || pass == "combine_masked")
         return Combine;
     if (pass.rfind("scatter_", 0) == 0) return March;
-    if (pass == "shadow_volumes") return Volumes;
+    if (pass == "shadow_volumes" || pass == "shadow_silhouettes") return Volumes;
     return Other;  // shadow_map, surface
 }
 
@@ -57,6 +57,7 @@ struct FrameStat {
     double group[GroupCount] = {};
     std::map<std::string, double> passes;  // ms per timed pass (read-backs too)
     double coverage = 0;  // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
+    double changed = 0;   // hybrid only: fraction of pixels whose scatter differs from the previous frame's
     render::TemporalMode mode = render::TemporalMode::Full;
     std::string reason;
     bool timed = false;
@@ -148,6 +149,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     const size_t pixels = size_t(base.width) * base.height;
     const int total = o.warmup + o.frames;
     std::vector<std::vector<float>> images(r.runs.size());
+    std::vector<float> previousHybrid;
     for (int k = 0; k < total; ++k) {
         render::FrameRequest req;
         req.time = double(k) / o.fps;
@@ -185,6 +187,19 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         float peak = 0.0f;
         for (size_t i = 0; i < h.size(); ++i)
             if (i % 4 != 3) peak = std::max(peak, h[i]);
+        // The pixels whose value changed since the last frame (beyond rounding, 1e-6 of the peak): the
+        // least any method must compute again ("ideal" = hybrid's time times their fraction).
+        if (previousHybrid.size() == h.size()) {
+            size_t changed = 0;
+            for (size_t p = 0; p < pixels; ++p)
+                for (size_t c = 0; c < 3; ++c)
+                    if (std::abs(h[4 * p + c] - previousHybrid[4 * p + c]) > 1e-6f * peak) {
+                        ++changed;
+                        break;
+                    }
+            r.runs[0].frames.back().changed = double(changed) / double(pixels);
+        }
+        previousHybrid = h;
         for (size_t j = 1; j < r.runs.size(); ++j) {
             Run& run = r.runs[j];
             const auto& t = images[j];
@@ -221,18 +236,21 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
 // Means over the measured frames (k >= warmup).
 struct Summary {
     double ms = 0, group[GroupCount] = {}, coverage = 0, covMin = 1, covMax = 0, maskedCoverage = 0;
+    double changed = 0, idealMs = 0;  // hybrid: mean changed fraction, and mean of frame ms x changed fraction
     int full = 0, masked = 0, reused = 0, n = 0;
 };
 
 Summary summarize(const Run& run, int warmup) {
     Summary s;
-    std::vector<double> ms, cov, maskedCov, groups[GroupCount];
+    std::vector<double> ms, cov, maskedCov, groups[GroupCount], changed, ideal;
     for (size_t k = size_t(warmup); k < run.frames.size(); ++k) {
         const auto& f = run.frames[k];
         if (!f.timed) continue;
         ms.push_back(f.ms);
         for (int g = 0; g < GroupCount; ++g) groups[g].push_back(f.group[g]);
         cov.push_back(f.coverage);
+        changed.push_back(f.changed);
+        ideal.push_back(f.ms * f.changed);
         if (f.mode == render::TemporalMode::Masked) {
             maskedCov.push_back(f.coverage);
             s.covMin = std::min(s.covMin, f.coverage);
@@ -246,6 +264,8 @@ Summary summarize(const Run& run, int warmup) {
     s.ms = mean(ms);
     for (int g = 0; g < GroupCount; ++g) s.group[g] = mean(groups[g]);
     s.coverage = mean(cov);
+    s.changed = mean(changed);
+    s.idealMs = mean(ideal);
     s.maskedCoverage = mean(maskedCov);
     if (maskedCov.empty()) s.covMin = s.covMax = 0;
     return s;
@@ -263,23 +283,26 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
         o.size.c_str(), o.frames, o.warmup, o.steps, o.shadowMap);
     std::printf(
         "fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
-        "interleaved), mean ratio in brackets.\n\n");
+        "interleaved), mean ratio in brackets. changed = pixels whose hybrid scatter differs from the previous "
+        "frame's (beyond 1e-6 of the peak); ideal = hybrid's frame time x that fraction, the least a method that "
+        "computes only what changed could take, as fps and as a speedup over hybrid.\n\n");
     std::printf(
         "| scene | moving tris | hybrid fps | temporal fps | speedup | frames m/f/r | mask coverage mean (min..max) | "
         "max err / peak | RMSE / peak | "
-        "temporal-r3 fps | speedup r3 | r3 max err / peak |\n");
-    std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|\n");
+        "temporal-r3 fps | speedup r3 | r3 max err / peak | changed | ideal fps (speedup) |\n");
+    std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results) {
         const Summary h = summarize(r.runs[0], o.warmup), t = summarize(r.runs[1], o.warmup),
                       t3 = summarize(r.runs[2], o.warmup);
         std::printf(
             "| %s | %zu | %.3f | %.3f | %.2fx (%.2fx) | %s | %.1f%% (%.1f..%.1f%%) | %.1e | %.1e | %.3f | %.2fx "
-            "(%.2fx) | %.1e |\n",
+            "(%.2fx) | %.1e | %.1f%% | %.1f (%.0fx) |\n",
             r.scene.name.c_str(), r.scene.moverTriangles, 1000.0 / h.ms, 1000.0 / t.ms,
             medianRatio(r.runs[0].frames, r.runs[1].frames, o.warmup), h.ms / t.ms, modes(t).c_str(),
             100 * t.maskedCoverage, 100 * t.covMin, 100 * t.covMax, r.runs[1].worstRel,
             std::sqrt(r.runs[1].sumSq / double(r.runs[1].count)), 1000.0 / t3.ms,
-            medianRatio(r.runs[0].frames, r.runs[2].frames, o.warmup), h.ms / t3.ms, r.runs[2].worstRel);
+            medianRatio(r.runs[0].frames, r.runs[2].frames, o.warmup), h.ms / t3.ms, r.runs[2].worstRel,
+            100 * h.changed, h.idealMs > 0 ? 1000.0 / h.idealMs : 0.0, h.idealMs > 0 ? h.ms / h.idealMs : 0.0);
     }
     std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
     std::printf(
