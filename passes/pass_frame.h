@@ -32,6 +32,7 @@ struct PassFrame {
     VkDeviceSize uniformOffset = 0;                 // this light's slice
     uint32_t width = 0, height = 0;
     float cameraFar = 100.0f;  // distance written where a ray hits nothing
+    const frame::CameraState* camera = nullptr;
     const Samplers* samplers = nullptr;
     const frame::LightState* light = nullptr;
     // Appended to the names of the passes this light has to itself ("[light 1]"); empty in a one-light scene.

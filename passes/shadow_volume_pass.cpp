@@ -1,8 +1,11 @@
 #include "passes/shadow_volume_pass.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
+#include "frame/casters.h"
 #include "passes/caster_slab.h"
 #include "shaders/embedded.h"
 #include "vk/check.h"
@@ -99,12 +102,40 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
 
 namespace {
 
-// Per caster, once: where its slabs start and how many pieces each of its edges may be cut into.
+// Per caster, once: where its slabs start, how many pieces each of its edges may be cut into, and whether
+// its volume needs its near caps.
 struct CasterSlabs {
     float start = 0.0f;
     uint32_t pieces = 1;
     uint32_t triangles = 0;
+    bool caps = true;
 };
+
+// The farthest point of the camera's near plane from the eye (every ray starts within that distance).
+float nearPlaneReach(const frame::CameraState& camera) {
+    const glm::mat4 inv = glm::inverse(camera.proj);
+    float reach = 0.0f;
+    for (float x : {-1.0f, 1.0f})
+        for (float y : {-1.0f, 1.0f}) {
+            const glm::vec4 p = inv * glm::vec4(x, y, 0.0f, 1.0f);
+            reach = std::max(reach, glm::length(glm::vec3(p) / p.w));
+        }
+    return std::isfinite(reach) ? reach : std::numeric_limits<float>::infinity();
+}
+
+// A near cap is crossed in front of the visible surface only where the caster's own surface is missing
+// from the depth buffer: cut by the camera's near plane, the camera inside it, or an alpha-masked
+// caster's holes (shaders/shadow_volume.frag drops a cap at the surface it lies on). A caster whose bounds
+// stay farther from the eye than any point of the near plane has every visible point of its surface in
+// the depth buffer (the surface pass culls no face), so its caps never count: they are not extracted.
+bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::mat4& model) {
+    if (!frame.camera || mesh.masked()) return true;
+    glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+    frame::expandByTransformedBox(mn, mx, model, mesh.boundsMin, mesh.boundsMax);
+    const glm::vec3 eye = frame.camera->position;
+    const float gap = glm::length(glm::max(glm::max(mn - eye, eye - mx), glm::vec3(0.0f)));
+    return !(gap > 1.01f * nearPlaneReach(*frame.camera) + 1e-4f * glm::length(mx - mn));
+}
 
 CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex) {
     const auto& item = frame.scene->items()[itemIndex];
@@ -113,6 +144,7 @@ CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex) {
     const frame::LightState& light = *frame.light;
     CasterSlabs c;
     c.start = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
+    c.caps = needsCaps(frame, mesh, m);
     c.triangles = mesh.adjacencyCount / 6;
     const float scale =
         std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
@@ -156,7 +188,7 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
         const bool closed = frame.scene->meshes()[frame.scene->items()[c].mesh].closed;
         const uint64_t edges = (uint64_t(info.back().triangles) * (closed ? 3u : 6u) + 1u) / 2u;
         slabBound += edges * info.back().pieces;
-        volumeBound += edges + info.back().triangles;
+        volumeBound += edges + (info.back().caps ? info.back().triangles : 0u);
     }
     const uint32_t slabCapacity = uint32_t(std::min<uint64_t>(slabBound, slabCapacity_));
     const uint32_t volumeCapacity =
@@ -210,8 +242,8 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                     reset = true;
                 }
                 push.model = (*frame.world)[item.node];
-                push.mesh =
-                    glm::uvec4(info[i].triangles, mesh.closed ? 1u : 0u, floatBits(info[i].start), info[i].pieces);
+                push.mesh = glm::uvec4(info[i].triangles, (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u),
+                                       floatBits(info[i].start), info[i].pieces);
                 push.mode.x = 1u;
                 constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;  // the group count every device allows
                 for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {

@@ -11,6 +11,7 @@
 // processed triangle is also its volume's near cap: normally the view ray ends on that very surface (the
 // cap is then ignored, see shadow_volume.frag), but where the surface is not in the depth buffer (clipped
 // by the camera's near plane, or the camera inside an object) the ray enters the volume through the cap.
+// Casters for which that cannot happen get no caps (SilhouettePush::mesh.y bit 1; needsCaps in passes/shadow_volume_pass.cpp).
 // The far cap is at infinity, beyond every ray. Each polygon carries its plane, so fragments compute the
 // exact ray/plane distance. Orientation: every processed triangle is taken in the winding that faces the
 // light, so each quad's plane normal points out of its volume; a view ray entering a volume has
@@ -238,7 +239,7 @@ void main() {
     int edges = silhouetteEdges(v[0], v[1], v[2], v[3], v[4], v[5], (push.mesh.y & 1u) != 0u, from, to, lit);
     if (edges < 0) return;  // not processed: no volume
     for (int k = 0; k < edges; ++k) extractQuad(from[k], to[k]);
-    extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
+    if ((push.mesh.y & 2u) != 0u) extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
     float start = uintBitsToFloat(push.mesh.z);
     float reach = slabReach();
     for (int k = 0; k < edges; ++k) extractSlabs(from[k], to[k], start, reach, int(push.mesh.w));

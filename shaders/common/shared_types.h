@@ -96,7 +96,8 @@ struct DrawPush {
 // Push constants of the silhouette extraction (shaders/shadow_silhouettes.comp), one dispatch per caster.
 struct SilhouettePush {
     mat4 model;
-    uvec4 mesh;  // x: triangles, y: 1 = closed mesh, z: the caster's slab start (float bits, point light), w: pieces per edge
+    uvec4 mesh;  // x: triangles, y: bit 0 closed mesh, bit 1 near caps; z: the caster's slab start (float bits,
+                 // point light); w: pieces per edge
     uvec4 mode;  // x: 0 = reset the buffers, 1 = extract; y: slab records (slot 0 included); z: volume records;
                  // w: the dispatch's first triangle
 };

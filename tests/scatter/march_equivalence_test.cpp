@@ -154,6 +154,20 @@ TEST_F(GpuTest, SlabBufferOverflowMarchesTheWholeRay) {
     }
 }
 
+// A caster whose surface the camera's near plane cuts: rays start past its light-facing top, so they enter
+// its volume through a near cap that is not in the depth buffer. The caps of such a caster are extracted
+// (casters far from the near plane get none); without them these rays would miss the entry, take the
+// shadow below the box for lit and differ from full.
+TEST_F(GpuTest, NearPlaneCuttingACasterKeepsItsCaps) {
+    TestScene s = spotRoom("NearPlaneCut");
+    addBox(s, {-0.6f, 2.2f, -0.5f}, {0.2f, 2.6f, 0.3f});
+    setCamera(s, {-0.2f, 3.3f, -0.1f}, {-0.25f, 0.0f, -0.05f}, 0.9f);
+    s.engine.camera.znear = 1.0f;  // the near plane at y = 2.3: inside the box, below its top at 2.6
+    const Frame full = render(s.engine, settings(frame::ScatterMethod::Full, frame::MarchMode::Plain, 64));
+    const Frame hybrid = render(s.engine, settings(frame::ScatterMethod::Hybrid, frame::MarchMode::Plain, 64));
+    EXPECT_LE(worstOfPeak(hybrid, full, "near plane cutting the box: hybrid vs full"), kRounding);
+}
+
 // The pyramid runs as its own timed pass, and only where something can cast: a scene without a caster in
 // the light's view has no shadow map to reduce.
 TEST_F(GpuTest, PyramidIsTimedAndSkippedWithoutCasters) {
