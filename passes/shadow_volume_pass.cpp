@@ -125,9 +125,11 @@ float nearPlaneReach(const frame::CameraState& camera) {
 
 // A near cap is crossed in front of the visible surface only where the caster's own surface is missing
 // from the depth buffer: cut by the camera's near plane, the camera inside it, or an alpha-masked
-// caster's holes (shaders/shadow_volume.frag drops a cap at the surface it lies on). A caster whose bounds
-// stay farther from the eye than any point of the near plane has every visible point of its surface in
-// the depth buffer (the surface pass culls no face), so its caps never count: they are not extracted.
+// caster's holes (shaders/shadow_volume.frag drops a cap at the surface it lies on). Where tavs drew every
+// caster into that depth (the tool path), a caster whose bounds stay farther from the eye than any point
+// of the near plane has every visible point of its surface there (the surface pass culls no face), so
+// its caps never count: they are not extracted. A host's depth may lack a caster (shadow-only objects):
+// there every caster keeps its caps.
 bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::mat4& model) {
     if (!frame.camera || mesh.masked()) return true;
     glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
@@ -137,14 +139,14 @@ bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::ma
     return !(gap > 1.01f * nearPlaneReach(*frame.camera) + 1e-4f * glm::length(mx - mn));
 }
 
-CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex) {
+CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surfacesInDepth) {
     const auto& item = frame.scene->items()[itemIndex];
     const auto& mesh = frame.scene->meshes()[item.mesh];
     const glm::mat4& m = (*frame.world)[item.node];
     const frame::LightState& light = *frame.light;
     CasterSlabs c;
     c.start = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
-    c.caps = needsCaps(frame, mesh, m);
+    c.caps = !surfacesInDepth || needsCaps(frame, mesh, m);
     c.triangles = mesh.adjacencyCount / 6;
     const float scale =
         std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
@@ -172,8 +174,8 @@ void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd) {
 
 ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph& graph, const PassFrame& frame,
                                                                const std::vector<uint32_t>& casters,
-                                                               graph::ImageHandle shadowMap,
-                                                               graph::ImageHandle pyramid) const {
+                                                               graph::ImageHandle shadowMap, graph::ImageHandle pyramid,
+                                                               bool surfacesInDepth) const {
     struct Data {
         Silhouettes out;
         graph::ImageHandle shadowMap, pyramid;
@@ -182,7 +184,7 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     uint64_t slabBound = 1;  // slot 0 is the overflow's
     uint64_t volumeBound = 0;
     for (uint32_t c : casters) {
-        info.push_back(casterSlabs(frame, c));
+        info.push_back(casterSlabs(frame, c, surfacesInDepth));
         // A closed mesh's edge (1.5 per triangle) gets its quad and slabs from one of its two triangles, an
         // open mesh's from up to both; every processed triangle is a cap.
         const bool closed = frame.scene->meshes()[frame.scene->items()[c].mesh].closed;
@@ -272,7 +274,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
         graph::ImageHandle distance, mask, depth;
         Silhouettes records;
     };
-    const Silhouettes records = addSilhouettes(graph, frame, casters, shadowMap, pyramid);
+    const Silhouettes records = addSilhouettes(graph, frame, casters, shadowMap, pyramid, cameraDepth.valid());
     const bool masked = mask.valid();
     const bool depthTested = !masked && cameraDepth.valid() && depthPipeline_.handle() != VK_NULL_HANDLE;
     const auto& data = graph.addPass<Data>(

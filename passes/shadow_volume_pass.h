@@ -46,11 +46,14 @@ public:
     // min/max `pyramid` place where the slabs start (passes/shadow_minmax_pass.h). With a valid `mask`
     // (a temporal frame's motion mask, as the masked scatter pass tests it) only the masked pixels are
     // rasterised; the bounds and count of the others are left cleared, and nothing reads them.
-    // Depth: polygons are depth-tested (LESS_OR_EQUAL, read-only) against the camera's depth, so nothing
-    // behind the visible surface is shaded: the mask's depth aspect (the camera's on the masked surface
-    // path, else cleared to the far plane), or without a mask `cameraDepth` where valid. A crossing behind
-    // the surface adds nothing to the bounds or the count, and one the test drops by rounding lies within
-    // depth precision of the surface, closer to it than any cell midpoint (docs/scattering.md).
+    // `cameraDepth`: the camera's depth image where tavs drew every caster's surface into it (the tool
+    // path; invalid on the host path, whose depth may lack shadow-only casters). Then casters the camera's
+    // near plane cannot cut get no near caps, and without a mask the polygons are depth-tested
+    // (LESS_OR_EQUAL, read-only) against it, so nothing behind the visible surface is shaded; a masked
+    // frame tests the mask's depth aspect instead (the camera's on the masked surface path, else cleared to
+    // the far plane). A crossing behind the surface adds nothing to the bounds or the count, and one the
+    // test drops by rounding lies within depth precision of the surface, closer to it than any cell
+    // midpoint (docs/scattering.md).
     ShadowVolumeOutputs add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle distance,
                             const std::vector<uint32_t>& casters, graph::ImageHandle shadowMap,
                             graph::ImageHandle pyramid, graph::ImageHandle mask = {},
@@ -62,8 +65,9 @@ private:
     };
     // The `shadow_silhouettes` pass: the casters' volume polygons and slabs into the buffers the volume
     // pass draws indirectly.
+    // surfacesInDepth: every caster's surface is in the camera's depth (caps only where the near plane cuts).
     Silhouettes addSilhouettes(graph::FrameGraph& graph, const PassFrame& frame, const std::vector<uint32_t>& casters,
-                               graph::ImageHandle shadowMap, graph::ImageHandle pyramid) const;
+                               graph::ImageHandle shadowMap, graph::ImageHandle pyramid, bool surfacesInDepth) const;
 
     VkFormat stencilFormat_;
     uint32_t slabCapacity_;

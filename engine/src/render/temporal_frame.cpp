@@ -207,8 +207,8 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
     const auto& casters = (*in_.casters)[index].casters;
     if (!casters.empty())
-        in.volumes = passes_.shadowVolume.add(g, pf, in.distance, casters, in.shadowMap, pyramid, in.mask,
-                                              in.mask.valid() ? graph::ImageHandle{} : in.cameraDepth);
+        in.volumes =
+            passes_.shadowVolume.add(g, pf, in.distance, casters, in.shadowMap, pyramid, in.mask, in.cameraDepth);
     return passes_.scatter.add(g, pf, in);
 }
 
