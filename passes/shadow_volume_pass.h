@@ -20,7 +20,7 @@ struct ShadowVolumeOutputs {
 };
 
 // An edge longer than this many shadow-map texels gets its slab cut into pieces, at most
-// kSlabPiecesPerEdge (shaders/shadow_slabs.comp's kPieceTexels).
+// kSlabPiecesPerEdge (shaders/shadow_silhouettes.comp's kPieceTexels).
 constexpr float kSlabPieceTexels = 64.0f;
 constexpr uint32_t kSlabPiecesPerEdge = 32;
 // The buffers hold at most this many records: slabs 240 bytes each (30 MiB), volume polygons 96 bytes each
