@@ -46,6 +46,10 @@ struct PassFrame {
     }
 };
 
+// A memory barrier between two compute dispatches inside one pass (the graph orders passes, not the
+// dispatches within one): `src` accesses of the first made visible to `dst` accesses of the next.
+void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst);
+
 // Viewport and scissor covering w x h (at x, y).
 void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x = 0, uint32_t y = 0);
 

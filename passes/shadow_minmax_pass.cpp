@@ -65,17 +65,9 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
             const glm::uvec2 size0 = mapExtent + 1u;
             const uint32_t levels = minmaxLevelCount(mapExtent);
             for (uint32_t k = 0; k < levels; ++k) {
-                if (k > 0) {
-                    // Level k reads what level k - 1 wrote.
-                    VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-                    mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-                    mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-                    mb.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-                    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-                    dep.memoryBarrierCount = 1;
-                    dep.pMemoryBarriers = &mb;
-                    fn.vkCmdPipelineBarrier2(cmd, &dep);
-                }
+                if (k > 0)  // level k reads what level k - 1 wrote
+                    computeBarrier(*frame.ctx, cmd, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
                 gpu::MinMaxPush push{};
                 push.level = k;
                 push.reversedZ = frame.light && frame.light->shadowReversedZ ? 1u : 0u;

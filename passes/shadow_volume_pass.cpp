@@ -130,23 +130,26 @@ float nearPlaneReach(const frame::CameraState& camera) {
 // of the near plane has every visible point of its surface there (the surface pass culls no face), so
 // its caps never count: they are not extracted. A host's depth may lack a caster (shadow-only objects):
 // there every caster keeps its caps.
-bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::mat4& model) {
+// nearReach: nearPlaneReach of the frame's camera.
+bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::mat4& model, float nearReach) {
     if (!frame.camera || mesh.masked()) return true;
     glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
     frame::expandByTransformedBox(mn, mx, model, mesh.boundsMin, mesh.boundsMax);
     const glm::vec3 eye = frame.camera->position;
     const float gap = glm::length(glm::max(glm::max(mn - eye, eye - mx), glm::vec3(0.0f)));
-    return !(gap > 1.01f * nearPlaneReach(*frame.camera) + 1e-4f * glm::length(mx - mn));
+    return !(gap > 1.01f * nearReach + 1e-4f * glm::length(mx - mn));
 }
 
-CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surfacesInDepth) {
+// nearReach: the camera's nearPlaneReach where every caster's surface is in its depth, else unused (every
+// caster keeps its caps).
+CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surfacesInDepth, float nearReach) {
     const auto& item = frame.scene->items()[itemIndex];
     const auto& mesh = frame.scene->meshes()[item.mesh];
     const glm::mat4& m = (*frame.world)[item.node];
     const frame::LightState& light = *frame.light;
     CasterSlabs c;
     c.start = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
-    c.caps = !surfacesInDepth || needsCaps(frame, mesh, m);
+    c.caps = !surfacesInDepth || needsCaps(frame, mesh, m, nearReach);
     c.triangles = mesh.adjacencyCount / 6;
     const float scale =
         std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
@@ -157,17 +160,6 @@ CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surface
     if (light.type != scene::LightType::Point && mesh.longestEdge * scale > kSlabPieceTexels * texel)
         c.pieces = kSlabPiecesPerEdge;
     return c;
-}
-
-void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd) {
-    VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-    mb.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &mb;
-    ctx.fn().vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 }  // namespace
@@ -183,8 +175,9 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     std::vector<CasterSlabs> info;
     uint64_t slabBound = 1;  // slot 0 is the overflow's
     uint64_t volumeBound = 0;
+    const float nearReach = surfacesInDepth && frame.camera ? nearPlaneReach(*frame.camera) : 0.0f;
     for (uint32_t c : casters) {
-        info.push_back(casterSlabs(frame, c, surfacesInDepth));
+        info.push_back(casterSlabs(frame, c, surfacesInDepth, nearReach));
         // A closed mesh's edge (1.5 per triangle) gets its quad and slabs from one of its two triangles, an
         // open mesh's from up to both; every processed triangle is a cap.
         const bool closed = frame.scene->meshes()[frame.scene->items()[c].mesh].closed;
@@ -193,8 +186,9 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
         volumeBound += edges + (info.back().caps ? info.back().triangles : 0u);
     }
     const uint32_t slabCapacity = uint32_t(std::min<uint64_t>(slabBound, slabCapacity_));
-    const uint32_t volumeCapacity =
-        uint32_t(std::max<uint64_t>(std::min<uint64_t>(volumeBound, 2ull * slabCapacity_), 1));
+    // The volume buffer holds kMaxVolumeRecords / kMaxSlabRecords times as many records as the slab buffer.
+    const uint64_t volumeLimit = uint64_t(slabCapacity_) * kMaxVolumeRecords / kMaxSlabRecords;
+    const uint32_t volumeCapacity = uint32_t(std::max<uint64_t>(std::min(volumeBound, volumeLimit), 1));
     const auto& data = graph.addPass<Data>(
         frame.passName("shadow_silhouettes"),
         [&](graph::PassBuilder& b, Data& d) {
@@ -246,16 +240,16 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                 push.model = (*frame.world)[item.node];
                 push.mesh = glm::uvec4(info[i].triangles, (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u),
                                        floatBits(info[i].start), info[i].pieces);
-                push.mode.x = 1u;
+                push.mode.x = 1u;  // extract from here on (the reset ran once, above)
                 constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;  // the group count every device allows
                 for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {
                     // Every dispatch hands out slots of the same buffers: one after the other.
-                    computeBarrier(*frame.ctx, cmd);
+                    constexpr VkAccessFlags2 kStorage =
+                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+                    computeBarrier(*frame.ctx, cmd, kStorage, kStorage);
                     push.mode.w = first;
                     dispatch(std::min(kMaxGroups, (info[i].triangles - first + kGroupSize - 1) / kGroupSize));
                 }
-                push.mode.x = 0u;
-                push.mode.w = 0u;
             }
             if (!reset) {  // no caster has triangles: the reset alone (both draws then draw nothing)
                 bind(slabs, slabs);
@@ -318,24 +312,24 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             const VkImageView distanceView = pc.image(d.distance).view;
             // First the volumes (bounds and count), then the slabs (bounds only): an indirect draw each.
-            const std::pair<const vk::Pipeline*, graph::BufferHandle> draws[] = {{masked        ? &maskedPipeline_
-                                                                                  : depthTested ? &depthPipeline_
-                                                                                                : &pipeline_,
-                                                                                  d.records.volumes},
-                                                                                 {masked        ? &maskedSlabPipeline_
-                                                                                  : depthTested ? &depthSlabPipeline_
-                                                                                                : &slabPipeline_,
-                                                                                  d.records.slabs}};
-            for (const auto& [pipeline, records] : draws) {
-                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle());
+            const vk::Pipeline& volumes = masked ? maskedPipeline_ : depthTested ? depthPipeline_ : pipeline_;
+            const vk::Pipeline& slabs = masked ? maskedSlabPipeline_ : depthTested ? depthSlabPipeline_ : slabPipeline_;
+            struct Draw {
+                const vk::Pipeline& pipeline;
+                graph::BufferHandle recordBuffer;
+                uint32_t binding;
+            };
+            const Draw draws[] = {{volumes, d.records.volumes, gpu::kBindingVolumeRecords},
+                                  {slabs, d.records.slabs, gpu::kBindingSlabs}};
+            for (const Draw& draw : draws) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline.handle());
                 if (masked) setStencilLightTest(frame, cmd);
-                const VkBuffer buffer = pc.buffer(records).buffer;
+                const VkBuffer buffer = pc.buffer(draw.recordBuffer).buffer;
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .sampled(gpu::kBindingSceneDepth, distanceView, frame.samplers->nearestClamp.handle())
-                    .storageBuffer(records == d.records.volumes ? gpu::kBindingVolumeRecords : gpu::kBindingSlabs,
-                                   buffer, 0, VK_WHOLE_SIZE)
-                    .push(*frame.ctx, cmd, *pipeline);
+                    .storageBuffer(draw.binding, buffer, 0, VK_WHOLE_SIZE)
+                    .push(*frame.ctx, cmd, draw.pipeline);
                 fn.vkCmdDrawIndirect(cmd, buffer, 0, 1, sizeof(VkDrawIndirectCommand));
             }
             fn.vkCmdEndRendering(cmd);
