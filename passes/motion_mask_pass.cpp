@@ -25,12 +25,28 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     d.pushConstantSize = sizeof(gpu::DrawPush);
     d.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT;
     pipeline_ = vk::Pipeline(ctx, d);
+    // The footprint alone: the mover's own triangles (not its mask proxy) through the same vertex shader,
+    // so exactly the surface pass's coverage of it, whatever a proxy's margin; no slabs.
+    vk::GraphicsPipelineDesc f = d;
+    f.name = "motion_mask_footprint";
+    f.geom = {};
+    f.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    f.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
+    f.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
+    footprintPipeline_ = vk::Pipeline(ctx, f);
+    vk::GraphicsPipelineDesc r = f;
+    r.name = "motion_mask_rows";
+    r.vert = shaders::motion_mask_rows_vert();
+    r.vertexInput = {};
+    r.pushConstantSize = sizeof(gpu::MaskRowsPush);
+    rowsPipeline_ = vk::Pipeline(ctx, r);
 }
 
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                                        const std::vector<uint32_t>& movers,
                                        std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth,
-                                       bool accumulate, const std::vector<bool>& footprintOnly) const {
+                                       bool accumulate, const std::vector<bool>& footprintOnly,
+                                       const MaskDeltaMarks& delta) const {
     struct Data {
         graph::ImageHandle stencil;
     };
@@ -41,7 +57,8 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             d.stencil = b.write(stencil, keepDepth || accumulate ? graph::Access::DepthStencilReadWrite
                                                                  : graph::Access::DepthStencilWrite);
         },
-        [this, frame, movers, poses, keepDepth, accumulate, footprintOnly](graph::PassContext& pc, const Data& d) {
+        [this, frame, movers, poses, keepDepth, accumulate, footprintOnly, delta](graph::PassContext& pc,
+                                                                                  const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att[2];
@@ -66,6 +83,32 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                         floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }
+            }
+            if (delta.footprints) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, footprintPipeline_.handle());
+                fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, kFootprintBit);
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .push(*frame.ctx, cmd, footprintPipeline_);
+                for (const auto* pose : poses)
+                    for (uint32_t m : movers) {
+                        const auto& item = frame.scene->items()[m];
+                        gpu::DrawPush push{};
+                        push.model = (*pose)[item.node];
+                        drawMesh(*frame.ctx, cmd, footprintPipeline_, frame.scene->meshes()[item.mesh], push,
+                                 MeshTopology::Triangles);
+                    }
+            }
+            if (delta.rows && delta.rowsFirst < frame.height) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, rowsPipeline_.handle());
+                fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit | kFootprintBit);
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .push(*frame.ctx, cmd, rowsPipeline_);
+                gpu::MaskRowsPush push{delta.rowsFirst, delta.rowsPeriod, 0u, 0u};
+                fn.vkCmdPushConstants(cmd, rowsPipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+                const uint32_t rows = (frame.height - delta.rowsFirst + delta.rowsPeriod - 1) / delta.rowsPeriod;
+                fn.vkCmdDraw(cmd, 6 * rows, 1, 0, 0);
             }
             fn.vkCmdEndRendering(cmd);
         });

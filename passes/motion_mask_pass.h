@@ -14,6 +14,15 @@
 
 namespace tavs::passes {
 
+// What the motion mask adds for differential re-marching (kFootprintBit, docs/temporal.md): the movers'
+// footprints at both poses (where a pixel's ray may change), and every `period`-th row from `first` (this
+// frame's refresh rows, marched whole and so marked in the light's bit too). Off: neither.
+struct MaskDeltaMarks {
+    bool footprints = false;
+    bool rows = false;
+    uint32_t rowsFirst = 0, rowsPeriod = 1;
+};
+
 class MotionMaskPass {
 public:
     MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat);
@@ -26,13 +35,15 @@ public:
     // that casts nothing this light's values can see (frame::boxMayCast false at both poses).
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                            const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
-                           bool keepDepth = false, bool accumulate = false,
-                           const std::vector<bool>& footprintOnly = {}) const;
+                           bool keepDepth = false, bool accumulate = false, const std::vector<bool>& footprintOnly = {},
+                           const MaskDeltaMarks& delta = {}) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
+    vk::Pipeline footprintPipeline_;  // the movers' triangles alone, into kFootprintBit
+    vk::Pipeline rowsPipeline_;       // the refresh rows (shaders/motion_mask_rows.vert)
 };
 
 }  // namespace tavs::passes

@@ -147,9 +147,10 @@ VkStencilOpState stencilLightTest() {
 
 void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd) {
     const auto& fn = frame.ctx->fn();
-    fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
+    fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK,
+                                  frame.maskBit | frame.maskAlso | frame.maskClear);
     fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);
-    fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit);
+    fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit | frame.maskAlso);
 }
 
 VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorValue clear) {
@@ -173,6 +174,19 @@ vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const 
     m.stencilFormat = maskFormat;
     if (graph::aspectOf(maskFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = maskFormat;
     return m;
+}
+
+VkPipelineColorBlendAttachmentState additiveBlend() {
+    VkPipelineColorBlendAttachmentState add{};
+    add.blendEnable = VK_TRUE;
+    add.srcColorBlendFactor = add.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+    add.colorBlendOp = VK_BLEND_OP_ADD;
+    add.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    add.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    add.alphaBlendOp = VK_BLEND_OP_ADD;
+    add.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    return add;
 }
 
 VkRenderingInfo maskedRendering(const PassFrame& frame, VkRenderingAttachmentInfo& color, VkImageView colorView,

@@ -38,6 +38,9 @@ struct PassFrame {
     // Appended to the names of the passes this light has to itself ("[light 1]"); empty in a one-light scene.
     std::string lightTag;
     uint32_t maskBit = 1;  // this light's bit in the motion mask's stencil (light i: 1 << i)
+    // Further stencil bits a light test requires set (maskAlso) or clear (maskClear): the temporal method's
+    // differential re-marching splits a light's masked pixels by kFootprintBit (setStencilLightTest).
+    uint32_t maskAlso = 0, maskClear = 0;
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
@@ -82,8 +85,14 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
 // change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),
 // writing nothing. stencilLightTest is the state of pipelines that test one light's bit, with dynamic
 // masks (GraphicsPipelineDesc::dynamicStencilMasks) that setStencilLightTest sets for `frame`'s light.
+// With differential re-marching the motion mask also sets kFootprintBit where a mover's surface is drawn
+// at either pose (and on the refresh rows): there a pixel's ray may have changed and it is marched whole;
+// the light's other masked pixels keep their ray and are corrected cell by cell (shaders/scatter_delta.frag).
+// Light i's bit is 1 << i, so this bit is free while a scene has at most seven lights.
+inline constexpr uint32_t kFootprintBit = 0x80;
 VkStencilOpState stencilMaskedTest();
 VkStencilOpState stencilLightTest();
+// The light's bit set, and frame.maskAlso's bits set and frame.maskClear's clear.
 void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd);
 
 // Passes that set this light's bit of a mask (motion mask, refine classify): the pipelines' stencil state
@@ -106,6 +115,9 @@ VkRenderingAttachmentInfo clearedColorAttachment(VkImageView view, VkClearColorV
 // A full-screen pass's pipeline that shades only where some light's bit of the motion mask (of
 // `maskFormat`) is set, into one kHdrFormat attachment: the masked variants of the sums over images.
 vk::GraphicsPipelineDesc maskedFullscreenDesc(const char* name, std::span<const uint32_t> frag, VkFormat maskFormat);
+
+// Blend state that adds the fragment's RGB to the attachment's and keeps the attachment's alpha.
+VkPipelineColorBlendAttachmentState additiveBlend();
 
 // Rendering over the frame's whole image into `color` (loaded and stored: pixels not drawn keep their
 // contents), behind the motion mask's stencil (`maskView` of `maskFormat`; `stencil` must outlive it).

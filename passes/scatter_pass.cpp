@@ -4,7 +4,8 @@
 
 namespace tavs::passes {
 
-ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked)
+ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked,
+                         bool withDelta)
     : stencilFormat_(stencilFormat) {
     vk::GraphicsPipelineDesc d;
     d.name = "scatter";
@@ -40,6 +41,19 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool wi
         d.name = march == gpu::kMarchMinmax ? "scatter_masked_minmax" : "scatter_masked";
         maskedPipeline_[march] = vk::Pipeline(ctx, d);
     }
+    if (!withDelta) return;
+    // Differential re-marching: the correction is added to the kept value (RGB; the kept alpha stays).
+    vk::GraphicsPipelineDesc delta = d;
+    delta.name = "scatter_delta";
+    delta.frag = shaders::scatter_delta_frag();
+    delta.fragConstants = {};
+    delta.bindings = {
+        {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+        {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+        {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+        {gpu::kBindingPreviousShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    delta.blend = {additiveBlend()};
+    deltaPipeline_ = vk::Pipeline(ctx, delta);
 }
 
 graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const {
@@ -48,11 +62,15 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     };
     const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
+    const bool split = masked && in.splitByFootprint;
+    const bool delta = split && in.previousShadowMap.valid();
     const bool pyramid = in.pyramid.valid();
     const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
     if (!(masked ? maskedPipeline_ : pipeline_)[march].handle())
         throwUnsupported(std::string("scatter pass: no ") + (masked ? "masked " : "") + (pyramid ? "minmax" : "plain") +
                          " variant was built for this renderer");
+    if (delta && !deltaPipeline_.handle())
+        throwUnsupported("scatter pass: no differential variant was built for this renderer");
     const char* name = in.name                                   ? in.name
                        : in.method == frame::ScatterMethod::Full ? "scatter_full"
                        : masked                                  ? "scatter_masked"
@@ -77,7 +95,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
             d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, split, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -97,7 +115,10 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, extent.x, extent.y);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
-            if (masked) setStencilLightTest(frame, cmd);
+            // With differential re-marching this draw marches the pixels whose ray may have changed.
+            PassFrame whole = frame;
+            if (split) whole.maskAlso = kFootprintBit;
+            if (masked) setStencilLightTest(whole, cmd);
             VkSampler nearest = frame.samplers->nearestClamp.handle();
             // Without volumes the shader never reads the volume bindings; the distance image keeps them valid.
             VkImageView boundsView = volumes ? pc.image(d.bounds).view : pc.image(d.distance).view;
@@ -122,6 +143,55 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (masked && in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             if (masked && in.coverage) in.coverage->end(cmd);
+            fn.vkCmdEndRendering(cmd);
+        });
+    return delta ? addDelta(graph, frame, in, data.scatter) : data.scatter;
+}
+
+graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in,
+                                         graph::ImageHandle target) const {
+    struct Data {
+        graph::ImageHandle shadowMap, previous, distance, mask, scatter;
+    };
+    const auto& data = graph.addPass<Data>(
+        frame.passName("scatter_delta"),
+        [&](graph::PassBuilder& b, Data& d) {
+            b.stage(stageId(FrameStage::March));
+            d.shadowMap = b.read(in.shadowMap, graph::Access::FragmentSampled);
+            d.previous = b.read(in.previousShadowMap, graph::Access::FragmentSampled);
+            d.distance = b.read(in.distance, graph::Access::FragmentSampled);
+            d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
+            d.scatter = b.write(target, graph::Access::ColorReadWrite);  // added to the kept values
+        },
+        [this, frame, in](graph::PassContext& pc, const Data& d) {
+            const auto& fn = frame.ctx->fn();
+            VkCommandBuffer cmd = pc.cmd();
+            VkRenderingAttachmentInfo color, stencil;
+            const VkRenderingInfo ri =
+                maskedRendering(frame, color, pc.image(d.scatter).view, stencil, pc.image(d.mask).view, stencilFormat_);
+            fn.vkCmdBeginRendering(cmd, &ri);
+            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, deltaPipeline_.handle());
+            PassFrame kept = frame;  // the light's masked pixels outside the footprints
+            kept.maskClear = kFootprintBit;
+            setStencilLightTest(kept, cmd);
+            vk::DescriptorWriter()
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
+                .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
+                .sampled(gpu::kBindingPreviousShadowMap, pc.image(d.previous).view, frame.shadowSampler())
+                .push(*frame.ctx, cmd, deltaPipeline_);
+            gpu::ScatterPush push{};
+            push.method = gpu::kScatterBounded;
+            push.steps = in.steps;
+            push.cameraVolumeCount = in.cameraVolumeCount;
+            push.pixelScale = 1;
+            in.region.write(push);
+            fn.vkCmdPushConstants(cmd, deltaPipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+            // The mask's coverage counts these pixels too: they are the mask's as much as the ones marched whole.
+            if (in.coverage) in.coverage->begin(cmd);
+            fn.vkCmdDraw(cmd, 3, 1, 0, 0);
+            if (in.coverage) in.coverage->end(cmd);
             fn.vkCmdEndRendering(cmd);
         });
     return data.scatter;

@@ -6,6 +6,7 @@
 #include "graph/frame_graph.h"
 #include "frame/settings.h"
 #include "passes/pass_frame.h"
+#include "passes/shadow_change_region.h"
 #include "passes/shadow_volume_pass.h"
 #include "vk/occlusion_counter.h"
 
@@ -27,6 +28,13 @@ struct ScatterInputs {
     graph::ImageHandle target;
     graph::ImageHandle mask;
     vk::OcclusionCounter* coverage = nullptr;  // counts the shaded pixels of a masked pass
+    // Differential re-marching (masked only; docs/temporal.md): with splitByFootprint only the masked
+    // pixels with kFootprintBit are marched whole; with `previousShadowMap` too (the map the target's
+    // values were marched with) a second pass, `scatter_delta`, corrects the others by the cells inside
+    // `region` whose lookups differ (shaders/scatter_delta.frag); without it nothing they read changed.
+    bool splitByFootprint = false;
+    graph::ImageHandle previousShadowMap;
+    ShadowChangeRegion region;
     // Reduced-resolution marching: > 1 marches one sample pixel per pixelScale x pixelScale block into an
     // image of lowresExtent() texels (common/lowres.glsl); 1 marches every pixel.
     uint32_t pixelScale = 1;
@@ -39,15 +47,20 @@ public:
     // withMasked: also build the stencil-masked variants (add() uses them for inputs with a mask). Each
     // variant is a whole compile of the shader, the dearest part of creating a renderer, so a renderer
     // builds only the ones its method can use.
-    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked);
+    // withDelta (with withMasked): also build the differential variant (ScatterInputs::previousShadowMap).
+    ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked,
+                bool withDelta = false);
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const;
 
 private:
+    graph::ImageHandle addDelta(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in,
+                                graph::ImageHandle target) const;
     VkFormat stencilFormat_;
     // [march]: plain or minmax, specialised so the plain variant carries no walk (on a SIMD rasteriser a
     // shader's size and divergent loops cost even where they are not taken).
     vk::Pipeline pipeline_[2];        // every pixel
     vk::Pipeline maskedPipeline_[2];  // stencil == 1 only
+    vk::Pipeline deltaPipeline_;      // masked, shaders/scatter_delta.frag, added to the kept values
 };
 
 }  // namespace tavs::passes

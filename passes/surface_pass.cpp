@@ -42,18 +42,9 @@ vk::GraphicsPipelineDesc additive(vk::GraphicsPipelineDesc d) {
     d.name += "_add";
     d.depthWrite = false;
     d.depthCompare = VK_COMPARE_OP_EQUAL;
-    VkPipelineColorBlendAttachmentState add{};
-    add.blendEnable = VK_TRUE;
-    add.srcColorBlendFactor = add.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    add.colorBlendOp = VK_BLEND_OP_ADD;
-    add.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    add.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    add.alphaBlendOp = VK_BLEND_OP_ADD;
-    add.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendAttachmentState keep{};
     keep.colorWriteMask = 0;
-    d.blend = {add, keep};
+    d.blend = {additiveBlend(), keep};
     return d;
 }
 

@@ -15,125 +15,14 @@
 // undecided cells (docs/scattering.md, "The min/max hierarchy"), which gives the same sum up to rounding.
 // early_fragment_tests: the temporal method's stencil mask rejects unchanged pixels before shading.
 #extension GL_GOOGLE_include_directive : require
-#include "common/frame.glsl"
-#include "common/scatter_math.glsl"
+#include "common/scatter_ray.glsl"
 #include "common/shadow_minmax.glsl"
-#include "common/lowres.glsl"
 
 layout(early_fragment_tests) in;
 layout(constant_id = 0) const uint kMarchMode = kMarchPlain;
-layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
-layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(set = 0, binding = kBindingVolumeBounds) uniform sampler2D volumeBounds;  // RG: (-front, back)
 layout(set = 0, binding = kBindingVolumeCount) uniform sampler2D volumeCount;   // R: entries - exits before t_hit
 layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;           // RG: (min, max) depth keys
-layout(push_constant) uniform Push { ScatterPush push; };
-layout(location = 0) out vec4 outScatter;
-
-// The full-resolution pixel this fragment marches: its own, or at reduced resolution (push.pixelScale > 1)
-// its block's sample pixel (common/lowres.glsl).
-ivec2 marchedPixel() {
-    ivec2 p = ivec2(gl_FragCoord.xy);
-    int s = int(push.pixelScale);
-    return s > 1 ? lowresSamplePixel(p, s, ivec2(frame.screen.xy)) : p;
-}
-
-SmMedium medium() {
-    SmMedium m;
-    m.sigmaS = frame.sigmaS.xyz;
-    m.sigmaT = frame.sigmaT.xyz;
-    m.g = clamp(frame.sigmaS.w, -0.999, 0.999);
-    return m;
-}
-
-SmSpotLight spotLight() {
-    SmSpotLight l;
-    l.position = frame.lightPos.xyz;
-    l.direction = frame.lightDir.xyz;
-    l.cosInner = frame.lightRadiance.w;
-    l.cosOuter = frame.lightDir.w;
-    l.intensity = 1.0;
-    l.color = frame.lightRadiance.rgb;
-    l.radius = frame.sigmaT.w;
-    l.range = frame.lightPlane.w;
-    return l;
-}
-
-SmDirLight dirLight() {
-    SmDirLight l;
-    l.direction = frame.lightDir.xyz;
-    l.planePoint = frame.lightPlane.xyz;
-    l.intensity = 1.0;
-    l.color = frame.lightRadiance.rgb;
-    return l;
-}
-
-// Visibility of a medium point given in light clip space: one hardware-filtered comparison (bilinear 2x2),
-// outside the map lit.
-float mediumVisibility(vec4 c) {
-    if (c.w <= 0.0) return 1.0;
-    vec3 ndc = c.xyz / c.w;
-    if (beyondShadowFar(ndc.z)) return 1.0;
-    return texture(shadowMap, vec3(ndc.xy * 0.5 + 0.5, ndc.z));
-}
-
-// The same for the point light at world point x: one comparison in the face x falls on (frame.glsl).
-float pointMediumVisibility(vec3 x) {
-    PointShadowCoord c = pointShadowCoord(x);
-    return c.lit ? 1.0 : pointShadowTap(shadowMap, c, vec2(0.0));
-}
-
-// Clips [t0, t1] to the directional light's orthographic shadow frustum (slabs in light clip space).
-bool clipToLightBox(vec3 o, vec3 w, inout float t0, inout float t1) {
-    vec3 a = (frame.lightViewProj * vec4(o, 1.0)).xyz;
-    vec3 d = (frame.lightViewProj * vec4(w, 0.0)).xyz;
-    vec3 lo = vec3(-1.0, -1.0, 0.0), hi = vec3(1.0);
-    for (int i = 0; i < 3; ++i) {
-        if (abs(d[i]) < 1e-20) {
-            if (a[i] < lo[i] || a[i] > hi[i]) return false;
-            continue;
-        }
-        float ta = (lo[i] - a[i]) / d[i], tb = (hi[i] - a[i]) / d[i];
-        t0 = max(t0, min(ta, tb));
-        t1 = min(t1, max(ta, tb));
-    }
-    return t1 > t0;
-}
-
-// ------------------------------------------------------------------------------------- the cell grid
-// Per-ray constants shared by every cell: the ray, the light's per-ray setup and the grid of `cells` cells
-// over [c0, c1], of which [first, end) are marched.
-struct Ray {
-    vec3 o, w;
-    vec4 clipO, clipW;  // the ray in light clip space: lightViewProj * (o + t w, 1) = clipO + t clipW
-    bool directional;
-    bool point;  // a point light: each midpoint is looked up in its own cube face
-    SmSpotRay sr;
-    SmSpotLight sl;
-    SmDirLight dl;
-    SmMedium m;
-    float c0, c1, dt;
-    int cells;
-    int first, end;
-};
-
-float cellStart(Ray r, int i) { return i >= r.cells ? r.c1 : r.c0 + r.dt * float(i); }
-float cellMid(Ray r, int i) { return 0.5 * (cellStart(r, i) + cellStart(r, i + 1)); }
-
-// The exact unshadowed integral over one cell (the cheap per-step primitive) and over a run of cells.
-vec3 cellLight(Ray r, float ta, float tb) {
-    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotStep(r.sr, r.sl, r.m, ta, tb);
-}
-vec3 runLight(Ray r, float ta, float tb) {
-    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotSegment(r.sr, r.sl, r.m, ta, tb);
-}
-
-vec3 sampledCell(Ray r, int i) {
-    float ta = cellStart(r, i), tb = cellStart(r, i + 1);
-    float tm = 0.5 * (ta + tb);
-    float v = r.point ? pointMediumVisibility(r.o + tm * r.w) : mediumVisibility(r.clipO + tm * r.clipW);
-    return v > 0.0 ? cellLight(r, ta, tb) * v : vec3(0.0);
-}
 
 // Lit stretches found by the walk, integrated after it: adjacent lit runs merge into one stretch, and the
 // quadrature runs outside the walk's divergent loop (on a SIMD rasteriser every lane would otherwise wait
@@ -219,23 +108,6 @@ vec3 sampleCells(Ray r) {
     return sum;
 }
 
-// The cells of the grid that overlap [m0, m1] (none when it is empty): cell i spans [cellStart(i),
-// cellStart(i + 1)]. The index from the division is corrected against cellStart itself, so that rounding
-// never drops a cell the bounds reach into.
-void markedRange(inout Ray r, float m0, float m1) {
-    if (!(m1 > m0)) {
-        r.first = r.end = r.cells;
-        return;
-    }
-    int i0 = clamp(int(floor((m0 - r.c0) / r.dt)), 0, r.cells - 1);
-    SM_ROLLED for (int k = 0; k < 2 && i0 > 0 && cellStart(r, i0) > m0; ++k) --i0;
-    SM_ROLLED for (int k = 0; k < 2 && i0 < r.cells - 1 && cellStart(r, i0 + 1) <= m0; ++k) ++i0;
-    int i1 = clamp(int(ceil((m1 - r.c0) / r.dt)), i0 + 1, r.cells);
-    SM_ROLLED for (int k = 0; k < 2 && i1 < r.cells && cellStart(r, i1) < m1; ++k) ++i1;
-    r.first = i0;
-    r.end = i1;
-}
-
 // The walk pays where a ray has long runs of cells away from shadow boundaries. A short marked stretch
 // (hybrid's cells next to a boundary) is mostly undecidable, and there the walk's queries cost more than
 // the samples they save: such stretches are sampled, which gives every cell the same value.
@@ -248,38 +120,11 @@ void main() {
     ivec2 p = marchedPixel();
     float tHit = texelFetch(sceneDistance, p, 0).r;
     Ray r;
-    cameraRay(vec2(p), r.o, r.w);
-    r.clipO = frame.lightViewProj * vec4(r.o, 1.0);
-    r.clipW = frame.lightViewProj * vec4(r.w, 0.0);
-    r.m = medium();
-    r.directional = frame.lightPos.w == float(kLightDirectional);
-    r.point = frame.lightPos.w == float(kLightPoint);
-    r.sl = spotLight();
-    r.dl = dirLight();
-    // The lit part of the ray: inside the spot cone / the directional light's frustum (a point light: all of it).
-    float c0 = 0.0, c1 = tHit;
-    if (r.directional) {
-        if (!clipToLightBox(r.o, r.w, c0, c1)) {
-            outScatter = vec4(0.0);
-            return;
-        }
-    } else {
-        r.sr = smSpotRaySetup(r.o, r.w, r.sl, tHit);
-        c0 = r.sr.tOut0;
-        c1 = r.sr.tOut1;
-        if (!(c1 > c0)) {  // the ray never enters the cone: no work
-            outScatter = vec4(0.0);
-            return;
-        }
+    if (!setupRay(p, tHit, r)) {
+        outScatter = vec4(0.0);
+        return;
     }
-
-    int steps = max(int(push.steps), 1);
-    r.c0 = c0;
-    r.c1 = c1;
-    r.cells = steps;
-    r.dt = (c1 - c0) / float(steps);
-    r.first = 0;
-    r.end = steps;
+    float c0 = r.c0, c1 = r.c1;
     vec3 L = vec3(0.0);
     if (push.method == kScatterBounded) {
         float front = 3.0e38, back = -3.0e38;

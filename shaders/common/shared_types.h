@@ -27,6 +27,7 @@ TAVS_CONST kBindingSceneDepth = 3;   // the camera's distance-to-hit image
 TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
 TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
 TAVS_CONST kBindingPyramid = 6;       // scatter: the shadow map's min/max pyramid (common/shadow_minmax.glsl)
+TAVS_CONST kBindingPreviousShadowMap = 7;  // scatter delta: sampler2DShadow of the map the history was marched with
 TAVS_CONST kBindingLowresScatter = 4;   // upsample, refine cells: the in-scatter marched at reduced resolution
 TAVS_CONST kBindingDistanceMinMax = 5;  // refine cells: per block of the reduced grid, the (min, max) distance
 TAVS_CONST kBindingLowresMean = 6;      // refine cells: the mean of the reduced grid's samples (1 x 1)
@@ -110,7 +111,7 @@ TAVS_CONST kScatterBounded = 1;  // march only between the shadow-volume bounds 
 TAVS_CONST kMarchPlain = 0;   // every cell sampled
 TAVS_CONST kMarchMinmax = 1;  // runs of cells decided lit or dark through the min/max pyramid, the rest sampled
 
-// Push constants of the scatter pass (32 bytes, scalars in groups of four: std430 packs them as C++ does).
+// Push constants of the scatter pass (64 bytes, scalars in groups of four: std430 packs them as C++ does).
 struct ScatterPush {
     uint method;             // kScatterFull / kScatterBounded
     uint steps;              // full: cells over the lit part of the ray
@@ -122,6 +123,26 @@ struct ScatterPush {
     uint pad0;
     uint pad1;
     uint pad2;
+    // Differential re-marching (shaders/scatter_delta.frag): the region of light clip space where the
+    // movers can have changed a lookup, as (x0, y0, x1, y1) NDC bounds on x/w and y/w, and the least depth
+    // key they can have written (changeNearZ; -3e38: no bound).
+    float changeX0;
+    float changeY0;
+    float changeX1;
+    float changeY1;
+    float changeNearZ;
+    float pad3;
+    float pad4;
+    float pad5;
+};
+
+// Push constants of the motion mask's refresh rows (shaders/motion_mask_rows.vert, 16 bytes): rows
+// first, first + period, ... of the image.
+struct MaskRowsPush {
+    uint first;
+    uint period;
+    uint pad0;
+    uint pad1;
 };
 
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).

@@ -27,11 +27,16 @@ void expectTemporalEqualsHybrid(const scene::Scene& scene, const std::string& na
         renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
     const Sequence temporal =
         renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, /*steps*/ 24, /*shadowMap*/ 512);
-    size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0;
+    size_t maskedTotal = 0, changedTotal = 0, maskedFrames = 0, deltaFrames = 0;
+    float worstRelative = 0.0f;
     for (int k = 0; k < frames; ++k) {
         const auto& h = hybrid.scatter[size_t(k)];
         const auto& t = temporal.scatter[size_t(k)];
         const ImageDiff d = diffAgainst(t, h);
+        worstRelative = std::max(worstRelative, d.worst / d.peak);
+        const auto& plan = temporal.plans[size_t(k)];
+        deltaFrames += std::any_of(plan.begin(), plan.end(),
+                                   [](const std::string& p) { return p.rfind("scatter_delta", 0) == 0; });
         ASSERT_GT(d.peak, 0.0f) << "frame " << k << ": the scene must scatter light";
         EXPECT_LE(d.worst, 1e-4f * d.peak)
             << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << "): pixel (" << d.worstPixel % size
@@ -69,9 +74,10 @@ void expectTemporalEqualsHybrid(const scene::Scene& scene, const std::string& na
     EXPECT_GT(maskedFrames, size_t(frames / 2)) << "most frames should be masked frames";
     const double over = changedTotal ? double(maskedTotal) / double(changedTotal) : 0.0;
     std::printf(
-        "[ temporal ] %s: %zu masked frames, mask covers %.1f%% of pixels, changed %.1f%%, over-estimate %.2fx\n",
-        name.c_str(), maskedFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
-        100.0 * double(changedTotal) / double(maskedFrames * size * size), over);
+        "[ temporal ] %s: %zu masked frames (%zu corrected differentially), mask covers %.1f%% of pixels, changed "
+        "%.1f%%, over-estimate %.2fx, worst %.2g of the peak\n",
+        name.c_str(), maskedFrames, deltaFrames, 100.0 * double(maskedTotal) / double(maskedFrames * size * size),
+        100.0 * double(changedTotal) / double(maskedFrames * size * size), over, double(worstRelative));
     ::testing::Test::RecordProperty("mask_over_estimate", std::to_string(over));
 }
 

@@ -20,7 +20,8 @@ struct Sequence {
 
 inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size,
                                uint32_t steps, uint32_t shadowMapSize, int pcfRadius = 1,
-                               frame::MarchMode march = frame::MarchMode::Plain) {
+                               frame::MarchMode march = frame::MarchMode::Plain,
+                               const render::TemporalSettings& temporal = {}) {
     render::RendererSettings settings;
     settings.width = settings.height = size;
     settings.method = method;
@@ -28,6 +29,7 @@ inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod m
     settings.shadow.size = shadowMapSize;
     settings.surface.pcfRadius = pcfRadius;
     settings.march = march;
+    settings.temporal = temporal;
     TestRenderer run(scene, settings);
     render::Renderer& renderer = run.renderer();
     Sequence out;

@@ -81,6 +81,8 @@ struct Options {
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024;
     bool thresholdSweep = false, verbose = false, passSplit = false;
+    bool differential = true;
+    uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
 
@@ -140,6 +142,8 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         render::RendererSettings s = base;
         s.method = c.method;
         s.temporal.refresh = c.refresh;
+        s.temporal.differential = o.differential;
+        s.temporal.deltaRefresh = o.deltaRefresh;
         s.temporal.maskThreshold = c.threshold;
         run.runner = std::make_unique<vk::CommandRunner>(ctx, 1);
         run.renderer = std::make_unique<render::Renderer>(ctx, s);
@@ -372,7 +376,8 @@ int run(int argc, char** argv) {
     CLI::App app{
         "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
         "tables.\n"
-        "Scenes: bunny, knot (393k triangles), fan, walker, ball, default (static bunny + moving torus), "
+        "Scenes: bunny, knot (393k triangles), fan, walker, ball, bigball (its shadow over 40% of the view), default "
+        "(static bunny + moving torus), "
         "slab:<half-width>; "
         "after a name, +lights<N> (N spot lights) and +dolly (a moving camera). "
         "Exit codes: 0 ok, 2 bad input, 1 runtime failure."};
@@ -394,6 +399,14 @@ int run(int argc, char** argv) {
                    "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
     app.add_flag("--threshold-sweep", o.thresholdSweep,
                  "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
+    app.add_option("--differential", o.differential,
+                   "temporal: correct masked pixels whose ray did not change cell by cell (on) or march them whole "
+                   "(off)")
+        ->capture_default_str();
+    app.add_option("--delta-refresh", o.deltaRefresh,
+                   "temporal with --differential on: march every N-th row whole per correcting frame (rotating), "
+                   "which bounds a pixel's run of corrections to N - 1; 0: never")
+        ->capture_default_str();
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
     app.add_flag("--pass-split", o.passSplit, "also print every pass's mean time per scene and configuration");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;

@@ -239,8 +239,9 @@ size_t triangles(const scene::Scene& s) {
 }  // namespace
 
 std::vector<std::string> knownSceneNames() {
-    return {"bunny",        "knot", "fan", "walker", "ball", "default", "slab:<half-width>", "<scene>+lights<N>",
-            "<scene>+dolly"};
+    return {
+        "bunny",        "knot", "fan", "walker", "ball", "bigball", "default", "slab:<half-width>", "<scene>+lights<N>",
+        "<scene>+dolly"};
 }
 
 namespace {
@@ -384,6 +385,15 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
         uint32_t n = addNode(s, "Ball", -1, at(c), {m});
         anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.6f, 0, 0), 0), glm::vec4(c, 0)}));
+    } else if (name == "bigball") {
+        // A big ball near the light: its shadow covers much of the screen (the paper's hard case).
+        b.description =
+            "ball (0.35 m, 440 triangles) moving 0.2 m/s 0.9 m from the light: a shadow over 40% of the view";
+        const glm::vec3 c = onAxis(s, 0.9f);
+        uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.35f, 12, 20), "bigball", {0.6f, 0.6f, 0.6f}));
+        uint32_t n = addNode(s, "BigBall", -1, at(c), {m});
+        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                                        {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.4f, 0, 0), 0), glm::vec4(c, 0)}));
     } else if (name.rfind("slab:", 0) == 0) {
         char* end = nullptr;
         const float w = std::strtof(name.c_str() + 5, &end);
@@ -399,7 +409,7 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.3f, 0, 0), 0), glm::vec4(c, 0)}));
     } else {
         throwBadInput("--scenes: unknown scene '" + name +
-                      "' (known: bunny, knot, fan, walker, ball, default, slab:<half-width>)");
+                      "' (known: bunny, knot, fan, walker, ball, bigball, default, slab:<half-width>)");
     }
     if (lights > 1) {
         addLightCopies(s, lights);

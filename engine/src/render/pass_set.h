@@ -23,16 +23,17 @@ struct PassSet {
     // withMinmax: the scatter pass can walk the min/max pyramid (frame::MarchMode::Minmax).
     // withMasked: the scatter pass can march a stencil mask's pixels only (the temporal method's motion
     // mask, reduced-resolution marching's refine mask).
+    // withDelta: differential re-marching (the temporal method's scatter_delta pass).
     // slabCapacity: the shadow volumes' slab buffer's records.
     PassSet(const vk::Context& ctx, VkFormat stencilFormat, VkFormat surfaceDepthFormat, bool withMinmax,
-            bool withMasked, uint32_t slabCapacity = passes::kMaxSlabRecords)
+            bool withMasked, bool withDelta = false, uint32_t slabCapacity = passes::kMaxSlabRecords)
         : shadowMap(ctx),
           shadowMinMax(ctx),
           surface(ctx, surfaceDepthFormat),
           combine(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           depthToDistance(ctx),
           shadowVolume(ctx, stencilFormat, surfaceDepthFormat, slabCapacity),
-          scatter(ctx, stencilFormat, withMinmax, withMasked),
+          scatter(ctx, stencilFormat, withMinmax, withMasked, withMasked && withDelta),
           scatterSum(ctx, keptImageMaskFormat(surfaceDepthFormat, withMasked)),
           motionMask(ctx, stencilFormat),
           maskView(ctx, stencilFormat),

@@ -83,7 +83,9 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
       backend_(ctx, resources_, settings.framesInFlight),
       stencilFormat_(chooseStencilFormat(ctx)),
       passes_(ctx, stencilFormat_, surfaceDepthFormat(stencilFormat_), settings.march == frame::MarchMode::Minmax,
-              settings.method == frame::ScatterMethod::Temporal || settings.marchScale > 1, settings.slabCapacity),
+              settings.method == frame::ScatterMethod::Temporal || settings.marchScale > 1,
+              settings.method == frame::ScatterMethod::Temporal && settings.temporal.differential,
+              settings.slabCapacity),
       temporal_(ctx, resources_, passes_, stencilFormat_, temporalSettings(settings), settings.framesInFlight) {
     samplers_.shadowCompare = vk::Sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, true);
     samplers_.shadowCompareReversedZ =
@@ -391,7 +393,18 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     in.cameraDepth = surf.depth;
     const graph::ImageHandle pyramid = addPyramid(g, plan, index, in.shadowMap);
     if (settings_.march == frame::MarchMode::Minmax) in.pyramid = pyramid;
-    if (plan.temporal) return temporal_.addScatter(g, lights, index, in, pyramid);
+    if (plan.temporal) {
+        // Differential re-marching compares this frame's map with the one the history was marched with,
+        // where both are maps tavs keeps.
+        TemporalShadowMaps maps;
+        if (plan.cacheShadows && plan.needShadowMap[index] && !(hostShadowMapUsed_ && index == 0)) {
+            maps.currentVersion = shadowCache_.version(index);
+            const uint64_t history = temporal_.historyMapVersion(index);
+            if (temporal_.plansDelta(index) && history != maps.currentVersion)
+                maps.previous = shadowCache_.keptMap(g, index, history);
+        }
+        return temporal_.addScatter(g, lights, index, in, pyramid, maps);
+    }
     if (plan.host && lights.size() == 1) {  // several lights: scatter_sum writes the output
         scatterOutput_.ensure(resources_, {passes::kHdrFormat, settings_.width, settings_.height});
         in.target = g.usePersistent(scatterOutput_);

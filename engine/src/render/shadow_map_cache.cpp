@@ -15,9 +15,9 @@ constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMEN
 
 ShadowMapCache::Entry::Entry(const std::string& tag)
     : statics("shadow_map_static" + tag, kDepthUsage),
-      map("shadow_map_kept" + tag, kDepthUsage),
       pyramid("shadow_minmax_kept" + tag,
-              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT) {}
+              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+      maps{Kept("shadow_map_kept" + tag, kDepthUsage), Kept("shadow_map_kept_b" + tag, kDepthUsage)} {}
 
 ShadowMapCache::ShadowMapCache() {
     for (uint32_t i = 0; i < scene::kMaxLights; ++i)
@@ -28,12 +28,14 @@ ShadowMapCache::~ShadowMapCache() { release(); }
 
 void ShadowMapCache::release() {
     for (auto& e : entries_)
-        for (Kept* k : {&e->statics, &e->map, &e->pyramid}) k->image.release();
+        for (Kept* k : e->all()) k->image.release();
 }
 
 void ShadowMapCache::beginFrame() {
-    for (auto& e : entries_)
-        for (Kept* k : {&e->statics, &e->map, &e->pyramid}) k->building = false;
+    for (auto& e : entries_) {
+        for (Kept* k : e->all()) k->building = false;
+        e->asked = false;
+    }
 }
 
 graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAllocator& alloc,
@@ -47,10 +49,11 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
     const bool held = e.last && *e.last == key;
     const bool statics = !key.staticWorld.empty();
     e.last = std::move(key);
+    e.asked = true;
     // A light, setting or static caster that changed since the last frame: draw everything in one pass
     // (it may change again next frame). Without static casters there is nothing to keep.
     if (!held || !statics) {
-        for (Kept* k : {&e.statics, &e.map}) k->image.setValid(false);
+        for (Kept* k : {&e.statics, &e.maps[0], &e.maps[1]}) k->image.setValid(false);
         e.current = ++versions_;
         return pass.add(g, frame, settings);
     }
@@ -65,16 +68,20 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
         e.current = e.statics.version;
         return cache;
     }
-    e.map.image.ensure(alloc, {passes::kShadowMapFormat, extent.x, extent.y});
-    graph::ImageHandle map = g.usePersistent(e.map.image);
-    // The same static depth and the movers where they were: the kept map is this frame's.
-    if (!e.map.image.valid() || e.statics.building || e.mapMovers != movers) {
-        e.map.build(++versions_);
+    // The same static depth and the movers where they were: the newest kept map is this frame's. Else the
+    // other image is drawn, and the newest stays as it was.
+    Kept* newest = &e.maps[e.newest];
+    if (!newest->image.valid() || e.statics.building || e.mapMovers != movers) {
+        e.newest ^= 1u;
+        newest = &e.maps[e.newest];
+        newest->image.ensure(alloc, {passes::kShadowMapFormat, extent.x, extent.y});
+        newest->build(++versions_);
         e.mapMovers = std::move(movers);
-        map = pass.addOverStatic(g, frame, settings, cache, map);
+        e.current = newest->version;
+        return pass.addOverStatic(g, frame, settings, cache, g.usePersistent(newest->image));
     }
-    e.current = e.map.version;
-    return map;
+    e.current = newest->version;
+    return g.usePersistent(newest->image);
 }
 
 graph::ImageHandle ShadowMapCache::addPyramid(graph::FrameGraph& g, graph::PersistentAllocator& alloc,
@@ -90,9 +97,17 @@ graph::ImageHandle ShadowMapCache::addPyramid(graph::FrameGraph& g, graph::Persi
     return pass.add(g, frame, shadow, extent, pyramid);
 }
 
+graph::ImageHandle ShadowMapCache::keptMap(graph::FrameGraph& g, uint32_t index, uint64_t v) {
+    Entry& e = *entries_.at(index);
+    if (v == 0) return {};
+    for (Kept* k : {&e.statics, &e.maps[0], &e.maps[1]})
+        if (k->image.valid() && !k->building && k->version == v) return g.usePersistent(k->image);
+    return {};
+}
+
 void ShadowMapCache::commit() {
     for (auto& e : entries_)
-        for (Kept* k : {&e->statics, &e->map, &e->pyramid}) {
+        for (Kept* k : e->all()) {
             if (k->building) k->image.setValid(true);
             k->building = false;
         }
@@ -100,7 +115,7 @@ void ShadowMapCache::commit() {
 
 void ShadowMapCache::invalidate() {
     for (auto& e : entries_) {
-        for (Kept* k : {&e->statics, &e->map, &e->pyramid}) {
+        for (Kept* k : e->all()) {
             k->image.setValid(false);
             k->building = false;
         }

@@ -4,7 +4,8 @@
 //     movers on top (ShadowMapPass::addOverStatic), which equals drawing every caster bit for bit (the
 //     depth test keeps the nearest depth whatever the draw order); a scene without movers uses it as is;
 //   - that frame's map itself: when no mover moved since it was drawn (the camera moved, say), the next
-//     frame uses it again with no shadow pass at all;
+//     frame uses it again with no shadow pass at all. Two such images alternate, so the map before the
+//     newest one survives it (differential re-marching compares the two: keptMap());
 //   - the map's min/max pyramid (the slabs, the minmax march): rebuilt only when the map changed.
 //
 // The cache is built on the second frame with the same key, so a light that moves every frame draws its
@@ -46,6 +47,11 @@ public:
     graph::ImageHandle addPyramid(graph::FrameGraph& g, graph::PersistentAllocator& alloc,
                                   const passes::ShadowMinMaxPass& pass, const passes::PassFrame& frame, uint32_t index,
                                   graph::ImageHandle shadow, glm::uvec2 extent);
+    // The version of the map add() returned for light `index` this frame (0: add() was not asked).
+    uint64_t version(uint32_t index) const { return entries_.at(index)->asked ? entries_.at(index)->current : 0; }
+    // The kept image holding version `v` of light `index`'s map, if one still does and this frame does not
+    // write it (else an invalid handle).
+    graph::ImageHandle keptMap(graph::FrameGraph& g, uint32_t index, uint64_t v);
     // After the frame was recorded: the images it built hold their contents.
     void commit();
     // New geometry or instances: every light's cache is rebuilt from scratch.
@@ -73,10 +79,14 @@ private:
     };
     struct Entry {
         explicit Entry(const std::string& tag);
-        Kept statics, map, pyramid;
+        Kept statics, pyramid;
+        Kept maps[2];                      // the movers over the static depth, alternating
+        uint32_t newest = 0;               // which of `maps` was drawn last
         std::optional<Key> last;           // the key of the last frame that asked for this light's map
-        std::vector<glm::mat4> mapMovers;  // the movers' transforms `map` was drawn with
+        std::vector<glm::mat4> mapMovers;  // the movers' transforms maps[newest] was drawn with
         uint64_t current = 0;              // the version of the map add() returned this frame
+        bool asked = false;                // add() ran this frame
+        std::vector<Kept*> all() { return {&statics, &pyramid, &maps[0], &maps[1]}; }
     };
     std::vector<std::unique_ptr<Entry>> entries_;
     uint64_t versions_ = 0;  // every map a frame returns has its own version

@@ -122,11 +122,59 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     for (const frame::CasterAnalysis& c : *in.casters) key_.cameraVolumeCounts.push_back(c.cameraVolumeCount);
     decision_ = state_.decide(key_, historyValid, in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
+    planDelta();
     surfaceMask_ = {};
     coverageCounted_ = false;
     beautyWritten_ = false;
     sumWritten_ = false;
     return decision_;
+}
+
+void TemporalFrame::planDelta() {
+    const auto& lights = *in_.lights;
+    deltaPlanned_.assign(lights.size(), false);
+    changeRegion_.assign(lights.size(), {});
+    frameMapVersion_.assign(lights.size(), 0);
+    // kFootprintBit is light 7's bit in a scene with eight lights.
+    if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8) return;
+    const auto& items = in_.gpuScene->items();
+    // Stored depths lie no nearer the light than the geometry while the biases push them away.
+    const bool depthBound = settings_.shadow.biasConstant >= 0.0f && settings_.shadow.biasSlope >= 0.0f;
+    for (uint32_t l = 0; l < lights.size(); ++l) {
+        const frame::LightState& light = lights[l];
+        // The point light's cube faces clamp their taps per face; a host's reversed-Z map is not kept.
+        if (!light.present || light.type == scene::LightType::Point || light.shadowReversedZ ||
+            historyMapVersion_[l] == 0 || lightMovers_[l].empty())
+            continue;
+        std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+        for (size_t m = 0; m < lightMovers_[l].size(); ++m) {
+            if (lightFootprintOnly_[l][m]) continue;  // casts nothing this light's values see
+            const auto& item = items[lightMovers_[l][m]];
+            const auto& mesh = in_.scene->meshes[item.mesh];
+            for (const std::vector<glm::mat4>* pose :
+                 {static_cast<const std::vector<glm::mat4>*>(&historyWorld_), in_.world}) {
+                glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+                frame::expandByTransformedBox(mn, mx, (*pose)[item.node], mesh.boundsMin, mesh.boundsMax);
+                boxes.emplace_back(mn, mx);
+            }
+        }
+        const auto region = passes::shadowChangeRegion(light, light.shadowExtent, boxes, depthBound);
+        if (!region) continue;
+        changeRegion_[l] = *region;
+        deltaPlanned_[l] = true;
+    }
+}
+
+passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
+    passes::MaskDeltaMarks marks;
+    if (!plansDelta(light)) return marks;
+    const uint32_t period = std::max(settings_.decisions.deltaRefresh, 1u);
+    marks.footprints = true;
+    // Rows only where corrections can happen: nothing that casts for this light moved, nothing to correct.
+    marks.rows = settings_.decisions.deltaRefresh > 0 && !changeRegion_[light].empty();
+    marks.rowsPeriod = period;
+    marks.rowsFirst = deltaFrames_[light] % period;
+    return marks;
 }
 
 bool TemporalFrame::scatters(uint32_t light) const {
@@ -167,7 +215,7 @@ graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vecto
     for (size_t i = 0; i < lights.size(); ++i) {
         if (lightMovers_[i].empty()) continue;
         stencil = passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world},
-                                         keepDepth, !first, lightFootprintOnly_[i]);
+                                         keepDepth, !first, lightFootprintOnly_[i], deltaMarks(uint32_t(i)));
         first = false;
     }
     return stencil;
@@ -190,10 +238,12 @@ passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const pas
 }
 
 graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
-                                             uint32_t index, passes::ScatterInputs in, graph::ImageHandle pyramid) {
-    const passes::PassFrame& pf = lights[index].frame;
+                                             uint32_t index, passes::ScatterInputs in, graph::ImageHandle pyramid,
+                                             const TemporalShadowMaps& maps) {
+    passes::PassFrame pf = lights[index].frame;
     in.target = g.usePersistent(*scatterHistory_[index]);
     if (decision_.mode == TemporalMode::Reused) return in.target;
+    frameMapVersion_[index] = maps.currentVersion;
     if (decision_.mode == TemporalMode::Masked) {
         // No mover changed what this light sees: its history is this frame's.
         if (lightMovers_[index].empty()) return in.target;
@@ -203,12 +253,26 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
         // The first masked march counts its pixels (the coverage the mask decisions look at).
         if (!coverageCounted_) in.coverage = &coverage_;
         coverageCounted_ = true;
+        // Differential re-marching: the pixels outside the movers' footprints keep their rays and are
+        // corrected by the cells whose lookups changed, against the map the history was marched with.
+        // (The same map as the history's: nothing they read changed.)
+        const bool sameMap = maps.currentVersion != 0 && maps.currentVersion == historyMapVersion_[index];
+        if (plansDelta(index) && (sameMap || (maps.currentVersion != 0 && maps.previous.valid()))) {
+            in.splitByFootprint = true;
+            pf.maskAlso = passes::kFootprintBit;  // the shadow volumes: only for the pixels marched whole
+            const passes::ShadowChangeRegion& region = changeRegion_[index];
+            if (!sameMap && !region.empty()) {
+                in.previousShadowMap = maps.previous;
+                in.region = region;
+            }
+        }
     }
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
     const auto& casters = (*in_.casters)[index].casters;
     if (!casters.empty())
         in.volumes =
             passes_.shadowVolume.add(g, pf, in.distance, casters, in.shadowMap, pyramid, in.mask, in.cameraDepth);
+    pf.maskAlso = 0;  // the scatter pass splits the mask itself
     return passes_.scatter.add(g, pf, in);
 }
 
@@ -252,6 +316,13 @@ void TemporalFrame::finishFrame() {
         if (scatters(i)) scatterHistory_[i]->setValid(true);
     if (beautyWritten_) beautyHistory_.setValid(true);
     if (sumWritten_) sumHistory_.setValid(true);
+    // A reused frame marched nothing: every history keeps the map it was marched with.
+    if (decision_.mode != TemporalMode::Reused)
+        for (uint32_t i = 0; i < in_.lights->size(); ++i) {
+            historyMapVersion_[i] = frameMapVersion_[i];
+            // The next correcting frame refreshes the next rows.
+            if (deltaMarks(i).rows) ++deltaFrames_[i];
+        }
     historyWorld_ = *in_.world;
     state_.committed(decision_, key_);
 }
@@ -262,6 +333,7 @@ void TemporalFrame::invalidate() {
     sumHistory_.setValid(false);
     state_.reset();
     historyWorld_.clear();
+    std::fill(historyMapVersion_.begin(), historyMapVersion_.end(), 0);
 }
 
 std::optional<double> TemporalFrame::lastMaskCoverage() {

@@ -57,6 +57,14 @@ struct TemporalInputs {
     bool reset = false;        // the caller asks to forget the history
 };
 
+// A light's shadow maps as differential re-marching sees them (TemporalFrame::addScatter): the version of
+// this frame's map (ShadowMapCache::version; 0 when it is not one tavs keeps, e.g. the host's) and the kept
+// image holding the map the light's history was marched with (invalid where none does).
+struct TemporalShadowMaps {
+    uint64_t currentVersion = 0;
+    graph::ImageHandle previous;
+};
+
 class TemporalFrame {
 public:
     TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& resources, const PassSet& passes,
@@ -87,7 +95,12 @@ public:
     passes::SurfaceOutputs addSurface(graph::FrameGraph& g, const passes::PassFrame& pf,
                                       const std::vector<passes::SurfaceLight>& lights);
     graph::ImageHandle addScatter(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights, uint32_t index,
-                                  passes::ScatterInputs in, graph::ImageHandle pyramid);
+                                  passes::ScatterInputs in, graph::ImageHandle pyramid,
+                                  const TemporalShadowMaps& maps = {});
+    // The version of the shadow map light `index`'s history was marched with (0: none known), and whether
+    // this frame corrects that light differentially if the map is still kept (decided in decide()).
+    uint64_t historyMapVersion(uint32_t index) const { return historyMapVersion_[index]; }
+    bool plansDelta(uint32_t index) const { return deltaPlanned_.size() > index && deltaPlanned_[index]; }
     // The sum of several lights' scatter images on the masked surface path (after addScatter): kept across
     // frames, summed again only under the mask on masked frames, not at all on reused ones.
     graph::ImageHandle addScatterSum(graph::FrameGraph& g, const passes::PassFrame& pf,
@@ -114,6 +127,9 @@ public:
 
 private:
     bool cameraNearMovers() const;
+    // Which lights may correct differentially this frame, and the regions their movers can have changed.
+    void planDelta();
+    passes::MaskDeltaMarks deltaMarks(uint32_t light) const;
     bool scatters(uint32_t light) const;
     // The union of every present light's mask into `stencil` (keepDepth: the camera's depth image's stencil).
     graph::ImageHandle addMask(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
@@ -144,6 +160,10 @@ private:
     graph::PersistentImage motionMask_{"motion_mask",
                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     std::vector<glm::mat4> historyWorld_;
+    // Differential re-marching, per light: the version of the shadow map the history was marched with, and
+    // how many frames the light has corrected differentially (which rows it marches whole next).
+    std::vector<uint64_t> historyMapVersion_ = std::vector<uint64_t>(scene::kMaxLights, 0);
+    std::vector<uint32_t> deltaFrames_ = std::vector<uint32_t>(scene::kMaxLights, 0);
 
     // This frame.
     TemporalInputs in_;
@@ -153,6 +173,12 @@ private:
     std::vector<std::vector<uint32_t>> lightMovers_;     // per light: those where the camera or that light sees them
     std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
     bool active_ = false;                                // decide() ran: finishFrame() commits
+    // Per light: whether this frame may correct differentially (its mask then carries kFootprintBit and the
+    // refresh rows), the region the movers can have changed in its map, and the version
+    // of the map it marched this frame.
+    std::vector<bool> deltaPlanned_;
+    std::vector<passes::ShadowChangeRegion> changeRegion_;
+    std::vector<uint64_t> frameMapVersion_;
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
     bool beautyWritten_ = false;      // this frame's combine leaves the whole beauty image in beautyHistory_

@@ -34,6 +34,13 @@ struct TemporalSettings {
     // masked marching costs 0.16 of full marching at 8% coverage, 0.6 at 27%, 0.92 at 60%, 0.99 at 75%.
     float maskThreshold = 0.8f;
     uint32_t probeInterval = 8;  // while skipping, build the mask again every this many frames to re-measure
+    // Differential re-marching (docs/temporal.md): a masked pixel whose ray did not change is corrected by
+    // the cells whose visibility changed instead of being marched whole (spot and directional lights with
+    // tavs's own shadow map, at most seven lights). Each light marches every deltaRefresh-th row whole on
+    // each of its correcting frames (rotating), so a pixel takes at most deltaRefresh - 1 corrections in
+    // a row, which bounds their rounding; 0: never (the drift test measures it unbounded).
+    bool differential = true;
+    uint32_t deltaRefresh = 128;
 };
 
 enum class TemporalMode { Full, Masked, Reused };

@@ -13,9 +13,9 @@ OcclusionCounter::OcclusionCounter(const Context& ctx, uint32_t framesInFlight) 
         for (auto& s : ring_) {
             VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
             qi.queryType = VK_QUERY_TYPE_OCCLUSION;
-            qi.queryCount = 1;
+            qi.queryCount = kRanges;
             TAVS_VK(ctx.fn().vkCreateQueryPool(ctx.device(), &qi, ctx.allocator(), &s.pool));
-            ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, 1);
+            ctx.fn().vkResetQueryPool(ctx.device(), s.pool, 0, kRanges);
         }
     } catch (...) {
         release();  // the destructor does not run for a constructor that throws
@@ -33,13 +33,20 @@ void OcclusionCounter::release() {
 void OcclusionCounter::collect() {
     for (auto& s : ring_) {
         if (!s.pending) continue;
-        uint64_t data[2] = {0, 0};
-        VkResult r = ctx_.fn().vkGetQueryPoolResults(ctx_.device(), s.pool, 0, 1, sizeof data, data, sizeof data,
-                                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
+        uint64_t data[kRanges][2] = {};  // per query: samples, availability
+        VkResult r =
+            ctx_.fn().vkGetQueryPoolResults(ctx_.device(), s.pool, 0, s.used, sizeof data, data, sizeof data[0],
+                                            VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
         if (r != VK_SUCCESS && r != VK_NOT_READY) throwVulkan("vkGetQueryPoolResults", r);
-        if (data[1] == 0) continue;
+        uint64_t samples = 0;
+        bool available = true;
+        for (uint32_t q = 0; q < s.used; ++q) {
+            samples += data[q][0];
+            available = available && data[q][1] != 0;
+        }
+        if (!available) continue;
         s.pending = false;
-        if (!last_ || last_->frame <= s.frame) last_ = OcclusionResult{s.frame, data[0], s.pixels};
+        if (!last_ || last_->frame <= s.frame) last_ = OcclusionResult{s.frame, samples, s.pixels};
     }
 }
 
@@ -47,7 +54,8 @@ void OcclusionCounter::beginFrame(uint64_t frame, uint64_t pixels) {
     collect();
     Slot& s = ring_[frame % ring_.size()];
     s.pending = false;
-    ctx_.fn().vkResetQueryPool(ctx_.device(), s.pool, 0, 1);
+    s.used = 0;
+    ctx_.fn().vkResetQueryPool(ctx_.device(), s.pool, 0, kRanges);
     s.frame = frame;
     s.pixels = pixels;
     current_ = &s;
@@ -55,12 +63,15 @@ void OcclusionCounter::beginFrame(uint64_t frame, uint64_t pixels) {
 
 void OcclusionCounter::begin(VkCommandBuffer cmd) {
     if (!current_) return;
-    ctx_.fn().vkCmdBeginQuery(cmd, current_->pool, 0, ctx_.info().preciseOcclusion ? VK_QUERY_CONTROL_PRECISE_BIT : 0);
+    if (current_->used >= kRanges)
+        throw Error(ErrorKind::Runtime, "occlusion counter: more draws than queries in a frame");
+    ctx_.fn().vkCmdBeginQuery(cmd, current_->pool, current_->used,
+                              ctx_.info().preciseOcclusion ? VK_QUERY_CONTROL_PRECISE_BIT : 0);
 }
 
 void OcclusionCounter::end(VkCommandBuffer cmd) {
     if (!current_) return;
-    ctx_.fn().vkCmdEndQuery(cmd, current_->pool, 0);
+    ctx_.fn().vkCmdEndQuery(cmd, current_->pool, current_->used++);
     current_->pending = true;
 }
 

@@ -1,5 +1,5 @@
-// Counts samples that pass the stencil test of one draw per frame (an occlusion query), read back
-// without stalling from a ring of query pools, like GpuTimer. The temporal method uses it to measure
+// Counts samples that pass the stencil test of up to kRanges draws per frame (occlusion queries, summed),
+// read back without stalling from a ring of query pools, like GpuTimer. The temporal method uses it to measure
 // how much of the screen its motion mask covered.
 #pragma once
 #include <cstdint>
@@ -26,7 +26,9 @@ public:
     OcclusionCounter& operator=(const OcclusionCounter&) = delete;
 
     void beginFrame(uint64_t frame, uint64_t pixels);  // collects finished results, selects this frame's pool
-    void begin(VkCommandBuffer cmd);                   // around one draw (inside rendering)
+    // Around one draw (inside rendering); a frame may count kRanges draws, which add up.
+    static constexpr uint32_t kRanges = 2;
+    void begin(VkCommandBuffer cmd);
     void end(VkCommandBuffer cmd);
     void collect();
     const std::optional<OcclusionResult>& lastCompleted() const { return last_; }
@@ -37,6 +39,7 @@ private:
         VkQueryPool pool = VK_NULL_HANDLE;
         uint64_t frame = 0;
         uint64_t pixels = 0;
+        uint32_t used = 0;  // queries begun this frame
         bool pending = false;
     };
     const Context& ctx_;

@@ -1,0 +1,31 @@
+// Differential re-marching's bound on what the movers changed in a light's shadow map (docs/temporal.md):
+// the region of light clip space where a lookup can read a texel the movers covered at either pose (their
+// bounds' projection, dilated by the bilinear footprint, behind their nearest depth key). The marcher
+// corrects only the cells whose midpoint lies there (shaders/scatter_delta.frag).
+#pragma once
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "frame/frame_setup.h"
+
+namespace tavs::passes {
+
+struct ShadowChangeRegion {
+    glm::vec4 ndc{0.0f, 0.0f, -1.0f, -1.0f};  // x0, y0, x1, y1: bounds on x/w and y/w (x0 > x1: none)
+    float nearZ = -3.0e38f;                   // the least depth key (z/w) a mover can have written; -3e38: unbounded
+    bool empty() const { return ndc.x > ndc.z || ndc.y > ndc.w; }
+    void write(gpu::ScatterPush& push) const;
+};
+
+// The region for movers with world bounds `boxes` (every pose; none: an empty region) in the map of a spot
+// or directional light (`light`, whose map has `extent` texels); nullopt where it cannot be bounded (a box
+// reaching behind a spot light). depthBound: whether stored depths are no nearer the light than the
+// geometry (the map's biases are >= 0), which bounds the region behind the movers' nearest depth key.
+std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& light, glm::uvec2 extent,
+                                                     const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes,
+                                                     bool depthBound);
+
+}  // namespace tavs::passes
