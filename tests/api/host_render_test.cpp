@@ -68,6 +68,41 @@ TEST_F(HostRender, MarchScaleStaysNearScaleOne) {
     EXPECT_LE(std::sqrt(num / den), 5e-3);
 }
 
+// Settings::differential on the host path: masked frames correct pixels (scatter_delta runs) and the image
+// equals marching them whole to within 1e-4 of the peak; off, no pixel is corrected.
+TEST_F(HostRender, DifferentialReMarchingEqualsMarchingWhole) {
+    const host::Scene scene = hostScene();
+    std::vector<float> images[2];
+    bool corrected[2] = {false, false};
+    for (int i = 0; i < 2; ++i) {
+        host::HostOptions options = hostOptions(96, 72, tavs::Method::Temporal);
+        options.settings.differential = i == 1;
+        options.shadow = host::ShadowSource::Tavs;  // a host map is not kept, so it is never corrected
+        host::ExampleHost app(hostDevice(), scene, options);
+        for (int k = 0; k < 6; ++k) {
+            ASSERT_EQ(app.frame(double(k) / 30.0), tavs::Status::Ok);
+            app.readScatter();  // the frame's timings are complete
+            uint32_t count = 0;
+            ASSERT_EQ(app.pass().lastTimings(nullptr, 0, &count), tavs::Status::Ok);
+            std::vector<tavs::PassTiming> t(count);
+            ASSERT_EQ(app.pass().lastTimings(t.data(), count, &count), tavs::Status::Ok);
+            for (const auto& p : t) corrected[i] = corrected[i] || std::string(p.name) == "scatter_delta";
+        }
+        images[i] = app.readScatter();
+    }
+    EXPECT_FALSE(corrected[0]);
+    EXPECT_TRUE(corrected[1]) << "the host's moving instances must make masked frames that correct pixels";
+    ASSERT_EQ(images[0].size(), images[1].size());
+    float peak = 0.0f, worst = 0.0f;
+    for (size_t i = 0; i < images[0].size(); ++i) {
+        if (i % 4 == 3) continue;
+        peak = std::max(peak, images[0][i]);
+        worst = std::max(worst, std::abs(images[1][i] - images[0][i]));
+    }
+    ASSERT_GT(peak, 0.0f);
+    EXPECT_LE(worst, 1e-4f * peak);
+}
+
 // A host shadow map cannot stand for a point light's six cube faces: the frame is refused as Unsupported.
 TEST_F(HostRender, PointLightRefusesAHostShadowMap) {
     host::HostOptions options = hostOptions(48, 36, tavs::Method::Hybrid);

@@ -242,7 +242,7 @@ TEST_F(GpuTest, TemporalMinmaxEqualsHybridPlain) {
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast,
                                            Motion::Several, Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly,
-                                           Motion::HullProxy, Motion::MaskedGrille),
+                                           Motion::HullProxy, Motion::MaskedGrille, Motion::BigOccluder),
                          [](const ::testing::TestParamInfo<Motion>& param) {
                              return std::string(motionName(param.param));
                          });

@@ -56,7 +56,8 @@ enum class Motion {
     EnterLeaveLight,
     HighPoly,
     HullProxy,
-    MaskedGrille
+    MaskedGrille,
+    BigOccluder
 };
 inline const char* motionName(Motion m) {
     switch (m) {
@@ -70,6 +71,7 @@ inline const char* motionName(Motion m) {
         case Motion::HighPoly: return "HighPoly";
         case Motion::HullProxy: return "HullProxy";
         case Motion::MaskedGrille: return "MaskedGrille";
+        case Motion::BigOccluder: return "BigOccluder";
     }
     return "?";
 }
@@ -144,6 +146,14 @@ inline scene::Scene temporalScene(Motion motion) {
         return addMovingMesh(s, boxMesh("mover", glm::vec3(-half), glm::vec3(half), {0.7f, 0.4f, 0.3f}), at);
     };
     switch (motion) {
+        case Motion::BigOccluder: {
+            // A big box near the light, drifting: its shadow fills most of the cone (the paper's hard case).
+            // On the far side of the light from the camera, so the camera's ray to the light stays clear of it.
+            uint32_t n = addBox({-0.6f, 2.9f, -0.5f}, 0.35f);
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.6f, 2.9f, -0.5f, 0}, {-0.3f, 2.9f, -0.7f, 0}, {-0.6f, 2.9f, -0.5f, 0}}));
+            break;
+        }
         case Motion::Translation: {
             uint32_t n = addBox({-0.8f, 2.2f, 0.0f}, 0.3f);
             anim.channels.push_back(channel(n, scene::Path::Translation, t3,

@@ -389,8 +389,8 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
         // A big ball near the light: its shadow covers much of the screen (the paper's hard case).
         b.description =
             "ball (0.35 m, 440 triangles) moving 0.2 m/s 0.9 m from the light: a shadow over 40% of the view";
-        const glm::vec3 c = onAxis(s, 0.9f);
-        uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.35f, 12, 20), "bigball", {0.6f, 0.6f, 0.6f}));
+        const glm::vec3 c = onAxis(s, 1.2f) + glm::vec3(0.0f, 0.0f, -0.2f);
+        uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.5f, 12, 20), "bigball", {0.6f, 0.6f, 0.6f}));
         uint32_t n = addNode(s, "BigBall", -1, at(c), {m});
         anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.4f, 0, 0), 0), glm::vec4(c, 0)}));

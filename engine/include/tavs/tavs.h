@@ -98,6 +98,11 @@ struct Settings {
     // at depth edges and shadow boundaries (docs/scattering.md, "Reduced-resolution marching"). 1 marches
     // every pixel. Method::Temporal supports only 1 (Unsupported).
     uint32_t marchScale = 1;
+    // Default true (since 0.7; a host built against an older header gets the default): temporal: a masked
+    // pixel outside the moving instances' footprints is corrected by the cells whose shadow-map lookups
+    // changed instead of marched whole (docs/temporal.md, "Differential re-marching"); the same result to
+    // within rounding. Spot and directional lights with tavs's own shadow map.
+    bool differential = true;
 };
 
 using MeshId = uint32_t;

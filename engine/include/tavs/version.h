@@ -3,7 +3,7 @@
 #pragma once
 
 #define TAVS_VERSION_MAJOR 0
-#define TAVS_VERSION_MINOR 6
+#define TAVS_VERSION_MINOR 7
 #define TAVS_VERSION_PATCH 0
 #define TAVS_MAKE_VERSION(major, minor, patch) (((major) << 22) | ((minor) << 12) | (patch))
 #define TAVS_VERSION TAVS_MAKE_VERSION(TAVS_VERSION_MAJOR, TAVS_VERSION_MINOR, TAVS_VERSION_PATCH)

@@ -40,6 +40,7 @@ render::RendererSettings toRendererSettings(const Settings& s, uint32_t framesIn
     r.marchScale = s.marchScale;
     r.temporal.refresh = s.refresh;
     r.temporal.maskThreshold = s.maskThreshold;
+    r.temporal.differential = s.differential;
     r.maskDilationTexels = s.maskDilationTexels;
     r.shadow.size = s.shadowMapSize;
     r.shadow.biasConstant = s.shadowBiasConstant;
@@ -95,13 +96,17 @@ size_t passTimingSize(uint32_t headerVersion) {
     return headerMinor(headerVersion) >= 3 ? sizeof(PassTiming) : offsetof(PassTiming, stage);
 }
 
-// Settings gained `march` (appended) in 0.4 and `marchScale` in 0.6: a host built against an older header
-// passes the shorter struct, so only its fields are read and the rest keep their defaults.
+// Settings gained `march` (appended) in 0.4, `marchScale` in 0.6 and `differential` in 0.7: a host built
+// against an older header passes the shorter struct, so only its fields are read and the rest keep their
+// defaults.
 Settings hostSettings(const Settings& s, uint32_t headerVersion) {
     const uint32_t minor = headerMinor(headerVersion);
-    if (minor >= 6) return s;
+    if (minor >= 7) return s;
     Settings out;
-    std::memcpy(static_cast<void*>(&out), &s, minor >= 4 ? offsetof(Settings, marchScale) : offsetof(Settings, march));
+    const size_t known = minor >= 6   ? offsetof(Settings, differential)
+                         : minor >= 4 ? offsetof(Settings, marchScale)
+                                      : offsetof(Settings, march);
+    std::memcpy(static_cast<void*>(&out), &s, known);
     return out;
 }
 
