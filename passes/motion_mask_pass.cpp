@@ -72,33 +72,37 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             for (const auto* pose : poses) {
                 for (size_t m = 0; m < movers.size(); ++m) {
                     const auto& item = frame.scene->items()[movers[m]];
-                    const bool slabs = footprintOnly.empty() || !footprintOnly[m];
+                    // Casts nothing this light's values see: its footprint alone (drawn below).
+                    if (!footprintOnly.empty() && footprintOnly[m]) continue;
                     const auto& full = frame.scene->meshes()[item.mesh];
                     const auto& mesh = full.maskProxy ? *full.maskProxy : full;
                     gpu::DrawPush push{};
                     push.model = (*pose)[item.node];
                     push.baseColor = mesh.baseColor;
                     push.flags = glm::uvec4(
-                        (mesh.closed ? 1u : 0u) | (slabs ? 0u : 2u),
+                        mesh.closed ? 1u : 0u,
                         floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }
             }
-            if (delta.footprints) {
-                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, footprintPipeline_.handle());
-                fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, kFootprintBit);
-                vk::DescriptorWriter()
-                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                    .push(*frame.ctx, cmd, footprintPipeline_);
-                for (const auto* pose : poses)
-                    for (uint32_t m : movers) {
-                        const auto& item = frame.scene->items()[m];
-                        gpu::DrawPush push{};
-                        push.model = (*pose)[item.node];
-                        drawMesh(*frame.ctx, cmd, footprintPipeline_, frame.scene->meshes()[item.mesh], push,
-                                 MeshTopology::Triangles);
-                    }
-            }
+            // The footprints: every pixel whose visible surface may change. Drawn from the movers' own
+            // triangles through the surface pass's vertex expression, so they are the surface pass's coverage
+            // bit for bit; a proxy's footprint contains the mover's only up to vertex snapping (1/256 pixel on
+            // lavapipe), which its 1e-5 margin does not always exceed.
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, footprintPipeline_.handle());
+            fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK,
+                                        frame.maskBit | (delta.footprints ? kFootprintBit : 0u));
+            vk::DescriptorWriter()
+                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                .push(*frame.ctx, cmd, footprintPipeline_);
+            for (const auto* pose : poses)
+                for (uint32_t m : movers) {
+                    const auto& item = frame.scene->items()[m];
+                    gpu::DrawPush push{};
+                    push.model = (*pose)[item.node];
+                    drawMesh(*frame.ctx, cmd, footprintPipeline_, frame.scene->meshes()[item.mesh], push,
+                             MeshTopology::Triangles);
+                }
             if (delta.rows && delta.rowsFirst < frame.height) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, rowsPipeline_.handle());
                 fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit | kFootprintBit);

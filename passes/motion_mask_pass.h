@@ -3,7 +3,8 @@
 // stencil attachment: the light's bit (PassFrame::maskBit) set where that light's value may change; the
 // mask of several lights is their union, one bit each. shaders/motion_mask.geom states why the mask is conservative.
 // Movers with a mask proxy (frame::GpuMesh::maskProxy: the convex hull of a large mesh, or the bounding
-// box of a very large one) are drawn as the proxy, which contains them.
+// box of a very large one) cast their slabs from the proxy, which contains them; every mover's footprint
+// (the pixels whose surface may change) is drawn from its own triangles.
 #pragma once
 #include <vector>
 
@@ -15,8 +16,8 @@
 namespace tavs::passes {
 
 // What the motion mask adds for differential re-marching (kFootprintBit, docs/temporal.md): the movers'
-// footprints at both poses (where a pixel's ray may change), and every `period`-th row from `first` (this
-// frame's refresh rows, marched whole and so marked in the light's bit too). Off: neither.
+// footprints at both poses (where a pixel's ray may change) also into that bit, and every `period`-th row
+// from `first` (this frame's refresh rows, marched whole and so marked in the light's bit too).
 struct MaskDeltaMarks {
     bool footprints = false;
     bool rows = false;
@@ -42,7 +43,7 @@ public:
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
-    vk::Pipeline footprintPipeline_;  // the movers' triangles alone, into kFootprintBit
+    vk::Pipeline footprintPipeline_;  // the movers' own triangles: their footprints
     vk::Pipeline rowsPipeline_;       // the refresh rows (shaders/motion_mask_rows.vert)
 };
 

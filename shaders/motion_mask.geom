@@ -1,7 +1,6 @@
 #version 460
-// Motion mask, stage 2 (Lin et al. 2013, Sec. 3, made conservative): for one pose of a moving object,
-// emit (a) the triangle itself, so every pixel whose visible surface may change is covered, and (b) for
-// every silhouette edge (common/silhouette.glsl), a slab around the extruded quad,
+// Motion mask, stage 2 (Lin et al. 2013, Sec. 3, made conservative): for one pose of a moving object (or
+// its mask proxy), emit for every silhouette edge (common/silhouette.glsl) a slab around the extruded quad,
 // dilated by the angle (spot, point) or distance (directional) of `dilation` shadow-map texels on every side and
 // past both edge ends, with a near cap at the edge. Every medium point whose shadow-map lookup can read a
 // texel this object covers lies inside the union of the slabs and the undilated volume, so every view ray
@@ -57,16 +56,8 @@ void slab(vec3 a, vec3 b) {
 
 void main() {
     vec3 v0 = worldPos[0], v1 = worldPos[1], v2 = worldPos[2], v3 = worldPos[3], v4 = worldPos[4], v5 = worldPos[5];
-    // (a) the object's own footprint, with the vertex shader's invariant positions.
-    gl_Position = gl_in[0].gl_Position;
-    EmitVertex();
-    gl_Position = gl_in[2].gl_Position;
-    EmitVertex();
-    gl_Position = gl_in[4].gl_Position;
-    EmitVertex();
-    EndPrimitive();
+    // (The footprint is drawn from the object's own triangles by the pass, not here: see motion_mask_pass.cpp.)
     if (frame.lightMode.x == kLightAbsent) return;  // no light: only the footprint matters
-    if ((draw.flags.x & 2u) != 0u) return;  // casts nothing this light's values see: footprint only
     vec3 from[3], to[3];
     bool lit;
     int edges = silhouetteEdges(v0, v1, v2, v3, v4, v5, (draw.flags.x & 1u) != 0u, from, to, lit);
