@@ -159,6 +159,25 @@ TEST(ProfileCli, TemporalRunCountsDecisionsAndMaskCoverage) {
     EXPECT_EQ(png.height, uint32_t(profile::kFramePlotHeight));
 }
 
+// --differential: on, masked frames run scatter_delta (the default scene's torus moves); off, none does.
+TEST(ProfileCli, DifferentialOnAndOff) {
+    const auto dir = freshDir();
+    for (const std::string value : {"on", "off"}) {
+        const auto r = runProfile(with(kSmall, {"--method", "temporal", "--frames", "4", "--warmup", "1", "--json",
+                                                (dir / "d.json").string(), "--differential", value}),
+                                  dir);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const json s = json::parse(readFile(dir / "d.json"));
+        size_t corrected = 0;
+        for (const auto& f : s["frames"])
+            for (const auto& p : f["plan"]) corrected += p.get<std::string>() == "scatter_delta";
+        if (value == "on")
+            EXPECT_GT(corrected, 0u);
+        else
+            EXPECT_EQ(corrected, 0u);
+    }
+}
+
 TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
     const auto dir = freshDir();
     const std::vector<std::vector<std::string>> cases = {
@@ -167,6 +186,8 @@ TEST(ProfileCli, BadArgumentsExit2WithOneLine) {
         {"--size", "0x4"},
         {"--no-such-flag"},
         {"--refresh", "3", "--method", "hybrid"},
+        {"--differential", "off", "--method", "hybrid"},
+        {"--differential", "maybe", "--method", "temporal"},
         {"/no/such/scene.glb"},
         {"sweep", "--steps-list", "8,x"},
         {"sweep", "--methods", "full,nope"},

@@ -37,6 +37,9 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
            "(hybrid, then re-marching only the pixels moving objects can change)")
         ->capture_default_str();
     app.add_option("--refresh", o.refresh, "temporal method only: force a full frame every N frames (0 = never)");
+    app.add_option("--differential", o.differential,
+                   "temporal method only: on (default) corrects masked pixels whose ray did not change by the cells "
+                   "whose shadow lookups changed; off marches them whole (the same image up to rounding)");
     app.add_option("--steps", o.steps, "marching steps per marched interval (1..4096)")->capture_default_str();
     app.add_flag("--strict", o.strict,
                  "fail (exit 2) when the scene holds anything tavs does not render, instead of warning");
@@ -137,6 +140,12 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
         if (o.method != "temporal") throwBadInput("--refresh: applies to --method temporal only");
         if (*o.refresh > 100000) throwBadInput("--refresh: must be between 0 and 100000");
         r.temporal.refresh = *o.refresh;
+    }
+    if (o.differential) {
+        if (o.method != "temporal") throwBadInput("--differential: applies to --method temporal only");
+        if (*o.differential != "on" && *o.differential != "off")
+            throwBadInput("--differential: must be on or off, got '" + *o.differential + "'");
+        r.temporal.differential = *o.differential == "on";
     }
     if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
     r.steps = o.steps;

@@ -24,10 +24,11 @@ struct SceneOptions {
     std::string method = "hybrid";
     uint32_t steps = 64;
     std::string march = "plain";
-    uint32_t scale = 1;               // reduced-resolution marching: 1, 2 or 4 (RendererSettings::marchScale)
-    std::optional<uint32_t> refresh;  // temporal method: a full frame every N frames (0 = never)
-    bool strict = false;              // a scene warning (something the file holds that tavs ignores) is an error
-    std::optional<int> light;         // render only this light (0-based index into the scene's lights)
+    uint32_t scale = 1;                       // reduced-resolution marching: 1, 2 or 4 (RendererSettings::marchScale)
+    std::optional<uint32_t> refresh;          // temporal method: a full frame every N frames (0 = never)
+    std::optional<std::string> differential;  // temporal method: "on" / "off" (TemporalSettings::differential)
+    bool strict = false;       // a scene warning (something the file holds that tavs ignores) is an error
+    std::optional<int> light;  // render only this light (0-based index into the scene's lights)
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& o);
