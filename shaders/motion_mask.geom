@@ -11,7 +11,7 @@
 #include "common/silhouette.glsl"
 
 layout(triangles_adjacency) in;
-layout(triangle_strip, max_vertices = 63) out;
+layout(triangle_strip, max_vertices = 60) out;  // up to three silhouette edges, five quads each
 layout(push_constant) uniform Push { DrawPush draw; };
 layout(location = 0) in vec3 worldPos[];
 
