@@ -52,4 +52,16 @@ std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& li
     return r;
 }
 
+std::optional<MapTexelRect> regionTexels(const ShadowChangeRegion& region, glm::uvec2 extent) {
+    if (region.empty() || extent.x == 0 || extent.y == 0) return std::nullopt;
+    // uv = ndc * 0.5 + 0.5 (common/frame.glsl), texel i's centre at uv (i + 0.5) / size.
+    const glm::vec2 size(extent);
+    const glm::vec2 lo = (glm::vec2(region.ndc.x, region.ndc.y) * 0.5f + 0.5f) * size - 0.5f;
+    const glm::vec2 hi = (glm::vec2(region.ndc.z, region.ndc.w) * 0.5f + 0.5f) * size - 0.5f;
+    const glm::vec2 first = glm::max(glm::floor(lo) - 1.0f, glm::vec2(0.0f));
+    const glm::vec2 last = glm::min(glm::ceil(hi) + 1.0f, size - 1.0f);
+    if (!(first.x <= last.x && first.y <= last.y)) return std::nullopt;  // outside the map (or NaN)
+    return MapTexelRect{glm::uvec2(first), glm::uvec2(last)};
+}
+
 }  // namespace tavs::passes

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "frame/frame_setup.h"
+#include "passes/shadow_minmax_pass.h"
 
 namespace tavs::passes {
 
@@ -27,5 +28,9 @@ struct ShadowChangeRegion {
 std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& light, glm::uvec2 extent,
                                                      const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes,
                                                      bool depthBound);
+
+// The texels of a map of `extent` texels whose centres lie in `region` (with a texel to spare each side),
+// nullopt when none does: where movers with those bounds can have written depth.
+std::optional<MapTexelRect> regionTexels(const ShadowChangeRegion& region, glm::uvec2 extent);
 
 }  // namespace tavs::passes

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
@@ -26,6 +27,16 @@ glm::uvec2 minmaxAtlasExtent(glm::uvec2 mapExtent) {
     return {size0.x + levelSize(size0, 1).x, std::max(size0.y, column)};
 }
 
+glm::uvec2 minmaxLevelOrigin(glm::uvec2 mapExtent, uint32_t k) {
+    const glm::uvec2 size0 = mapExtent + 1u;
+    if (k == 0) return {0u, 0u};
+    uint32_t y = 0;
+    for (uint32_t j = 1; j < k; ++j) y += levelSize(size0, j).y;
+    return {size0.x, y};
+}
+
+glm::uvec2 minmaxLevelExtent(glm::uvec2 mapExtent, uint32_t k) { return levelSize(mapExtent + 1u, k); }
+
 ShadowMinMaxPass::ShadowMinMaxPass(const vk::Context& ctx) {
     vk::ComputePipelineDesc d;
     d.name = "shadow_minmax";
@@ -37,22 +48,30 @@ ShadowMinMaxPass::ShadowMinMaxPass(const vk::Context& ctx) {
 }
 
 graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle shadowMap,
-                                         glm::uvec2 mapExtent, graph::ImageHandle target) const {
+                                         glm::uvec2 mapExtent, graph::ImageHandle target,
+                                         const MapTexelRect* changed) const {
     struct Data {
         graph::ImageHandle depth, pyramid;
     };
+    if (changed && !target.valid()) throw Error(ErrorKind::Runtime, "shadow_minmax: an update needs its target");
     const glm::uvec2 atlas = minmaxAtlasExtent(mapExtent);
+    const glm::uvec2 size0 = mapExtent + 1u;
+    // Level 0's footprint p reads texels p - 1 and p per axis: texels first .. last reach footprints
+    // first .. last + 1. Level k's texel p reduces level k - 1's 2p and 2p + 1.
+    MapTexelRect footprints{{0u, 0u}, size0 - 1u};
+    if (changed) footprints = {changed->first, glm::min(changed->last + 1u, size0 - 1u)};
     const auto& data = graph.addPass<Data>(
-        frame.passName("shadow_minmax"),
+        frame.passName(changed ? "shadow_minmax_update" : "shadow_minmax"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Shadow));
             d.depth = b.read(shadowMap, graph::Access::ComputeSampled);
             if (!target.valid())
                 target = b.createImage(frame.passName("shadow_minmax"), {kMinmaxPyramidFormat, atlas.x, atlas.y});
+            // Levels read earlier levels (barriers inside); an update also keeps what it does not write.
             d.pyramid =
-                b.write(target, graph::Access::ComputeStorageWrite);  // levels read earlier levels: barriers inside
+                b.write(target, changed ? graph::Access::ComputeStorageReadWrite : graph::Access::ComputeStorageWrite);
         },
-        [this, frame, mapExtent](graph::PassContext& pc, const Data& d) {
+        [this, frame, mapExtent, size0, footprints](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
@@ -62,7 +81,6 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
                          frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.pyramid).view)
                 .push(*frame.ctx, cmd, pipeline_);
-            const glm::uvec2 size0 = mapExtent + 1u;
             const uint32_t levels = minmaxLevelCount(mapExtent);
             for (uint32_t k = 0; k < levels; ++k) {
                 if (k > 0)  // level k reads what level k - 1 wrote
@@ -71,8 +89,14 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
                 gpu::MinMaxPush push{};
                 push.level = k;
                 push.reversedZ = frame.light && frame.light->shadowReversedZ ? 1u : 0u;
+                const glm::uvec2 first = footprints.first >> k;
+                const glm::uvec2 last = glm::min(footprints.last >> k, levelSize(size0, k) - 1u);
+                push.firstX = first.x;
+                push.firstY = first.y;
+                push.lastX = last.x;
+                push.lastY = last.y;
                 fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-                const glm::uvec2 n = levelSize(size0, k);
+                const glm::uvec2 n = last - first + 1u;
                 fn.vkCmdDispatch(cmd, (n.x + 7) / 8, (n.y + 7) / 8, 1);
             }
         });

@@ -1,6 +1,7 @@
 #version 460
 // The shadow map's min/max pyramid (layout and keys: common/shadow_minmax.glsl). Dispatched once per
 // level: level 0 reduces the 2x2 bilinear footprints of the depth map, level k the 2x2 texels of level k-1.
+// A dispatch writes one rectangle of its level (all of it, or what a change of the map can have touched).
 #extension GL_GOOGLE_include_directive : require
 #include "common/shared_types.h"
 #include "common/shadow_minmax.glsl"
@@ -21,8 +22,8 @@ void main() {
     ivec2 size = textureSize(shadowDepth, 0);
     ivec2 size0 = size + 1;
     int k = int(push.level);
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(p, minmaxLevelSize(size0, k)))) return;
+    ivec2 p = ivec2(push.firstX, push.firstY) + ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThan(p, ivec2(push.lastX, push.lastY))) || any(greaterThanEqual(p, minmaxLevelSize(size0, k)))) return;
     vec2 mm;
     if (k == 0) {
         float a = depthKey(p - ivec2(1, 1), size), b = depthKey(p - ivec2(0, 1), size);

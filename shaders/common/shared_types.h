@@ -24,20 +24,20 @@ TAVS_CONST kBindingShadowMap = 1;    // sampler2DShadow (comparison) of the ligh
 TAVS_CONST kBindingShadowDepth = 2;  // sampler2D of the same depth (raw values)
 TAVS_CONST kBindingSceneDepth = 3;   // the camera's distance-to-hit image
 // Pass-specific bindings (4 and up), named for what they hold.
-TAVS_CONST kBindingVolumeBounds = 4;  // scatter: the shadow-volume pass's (-front, back)
-TAVS_CONST kBindingVolumeCount = 5;   // scatter: volumes entered minus left before the surface
-TAVS_CONST kBindingPyramid = 6;       // scatter: the shadow map's min/max pyramid (common/shadow_minmax.glsl)
+TAVS_CONST kBindingVolumeBounds = 4;       // scatter: the shadow-volume pass's (-front, back)
+TAVS_CONST kBindingVolumeCount = 5;        // scatter: volumes entered minus left before the surface
+TAVS_CONST kBindingPyramid = 6;            // scatter: the shadow map's min/max pyramid (common/shadow_minmax.glsl)
 TAVS_CONST kBindingPreviousShadowMap = 7;  // scatter delta: sampler2DShadow of the map the history was marched with
-TAVS_CONST kBindingLowresScatter = 4;   // upsample, refine cells: the in-scatter marched at reduced resolution
-TAVS_CONST kBindingDistanceMinMax = 5;  // refine cells: per block of the reduced grid, the (min, max) distance
-TAVS_CONST kBindingLowresMean = 6;      // refine cells: the mean of the reduced grid's samples (1 x 1)
-TAVS_CONST kBindingLowresCurvature = 4;  // refine cells: per sample, (second difference, largest channel)
-TAVS_CONST kBindingRefineCells = 4;     // refine classify: 1 per footprint to march again (refine_cells.comp)
-TAVS_CONST kBindingSurfaceImage = 4;  // combine: the surface radiance
-TAVS_CONST kBindingScatterImage = 5;  // combine: the in-scatter
-TAVS_CONST kBindingOutput = 7;        // a compute pass's output image
-TAVS_CONST kBindingLightScatter = 8;  // scatter sum: light i's in-scatter at binding 8 + i (kMaxLights of them)
-TAVS_CONST kBindingTexcoords = 4;     // surface, masked shadow map: the mesh's texture coordinates (vec2 per vertex)
+TAVS_CONST kBindingLowresScatter = 4;      // upsample, refine cells: the in-scatter marched at reduced resolution
+TAVS_CONST kBindingDistanceMinMax = 5;     // refine cells: per block of the reduced grid, the (min, max) distance
+TAVS_CONST kBindingLowresMean = 6;         // refine cells: the mean of the reduced grid's samples (1 x 1)
+TAVS_CONST kBindingLowresCurvature = 4;    // refine cells: per sample, (second difference, largest channel)
+TAVS_CONST kBindingRefineCells = 4;        // refine classify: 1 per footprint to march again (refine_cells.comp)
+TAVS_CONST kBindingSurfaceImage = 4;       // combine: the surface radiance
+TAVS_CONST kBindingScatterImage = 5;       // combine: the in-scatter
+TAVS_CONST kBindingOutput = 7;             // a compute pass's output image
+TAVS_CONST kBindingLightScatter = 8;       // scatter sum: light i's in-scatter at binding 8 + i (kMaxLights of them)
+TAVS_CONST kBindingTexcoords = 4;  // surface, masked shadow map: the mesh's texture coordinates (vec2 per vertex)
 TAVS_CONST kBindingBaseColorTexture = 5;  // surface, masked shadow map: the mesh's base-colour texture (sRGB)
 TAVS_CONST kBindingMeshVertices = 4;   // silhouette extraction: the caster's vertices (24 bytes each, position first)
 TAVS_CONST kBindingMeshAdjacency = 5;  // silhouette extraction: its triangles with adjacency (6 indices each)
@@ -147,8 +147,8 @@ struct MaskRowsPush {
 
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
 struct LowresPush {
-    uint scale;   // full-resolution pixels per reduced pixel, per axis
-    uint width;   // the full resolution
+    uint scale;  // full-resolution pixels per reduced pixel, per axis
+    uint width;  // the full resolution
     uint height;
     uint pad0;
     float depthTolerance;  // refine where the footprint's max / min distance exceeds 1 + this
@@ -163,6 +163,10 @@ struct MinMaxPush {
     uint reversedZ;  // 1: a reversed-Z map (GREATER_OR_EQUAL comparison, border 0)
     uint pad0;
     uint pad1;
+    uint firstX;  // the level's texels this dispatch writes: first .. last (inclusive, in the level)
+    uint firstY;
+    uint lastX;
+    uint lastY;
 };
 
 #ifdef __cplusplus

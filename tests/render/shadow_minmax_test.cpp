@@ -1,6 +1,7 @@
 // The shadow map's min/max pyramid (passes/shadow_minmax_pass.*) against a CPU reduction of the same
 // depth values: level 0's bilinear footprints with the sampler's border, every level's 2x2 reduction and
-// the atlas layout, for odd, tiny and non-square maps and both depth conventions.
+// the atlas layout, for odd, tiny and non-square maps and both depth conventions; and an update over the
+// texels that changed against the reduction of the changed map.
 #include <algorithm>
 #include <cstring>
 #include <random>
@@ -60,7 +61,11 @@ std::vector<std::vector<MinMax>> cpuPyramid(const std::vector<float>& depth, glm
 }
 
 // Uploads `depth` into a D32 image, builds its pyramid on the GPU and reads the atlas back (RG pairs).
-std::vector<float> gpuPyramid(const std::vector<float>& depth, glm::uvec2 size, bool reversedZ) {
+// With `changed`: then uploads `updated` (which differs from depth only in those texels) and updates the
+// pyramid for it in place, reading back the result.
+std::vector<float> gpuPyramid(const std::vector<float>& depth, glm::uvec2 size, bool reversedZ,
+                              const std::vector<float>* updated = nullptr,
+                              const passes::MapTexelRect* changed = nullptr) {
     vk::Context& ctx = gpuContext();
     vk::MemoryAllocator memory(ctx);
     vk::ResourceAllocator resources(ctx, memory);
@@ -78,8 +83,11 @@ std::vector<float> gpuPyramid(const std::vector<float>& depth, glm::uvec2 size, 
         passes::ShadowMinMaxPass pass(ctx);
         const glm::uvec2 atlas = passes::minmaxAtlasExtent(size);
         graph::PersistentBuffer staging("depth_upload", VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-        staging.ensure(resources, {VkDeviceSize(depth.size() * 4)});
+        staging.ensure(resources, {VkDeviceSize(depth.size() * 8)});
         std::memcpy(staging.physical().mapped, depth.data(), depth.size() * 4);
+        if (updated)
+            std::memcpy(static_cast<char*>(staging.physical().mapped) + depth.size() * 4, updated->data(),
+                        depth.size() * 4);
         graph::PersistentBuffer readback("pyramid_readback", VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
         readback.ensure(resources, {VkDeviceSize(atlas.x) * atlas.y * 8});
 
@@ -88,22 +96,29 @@ std::vector<float> gpuPyramid(const std::vector<float>& depth, glm::uvec2 size, 
             graph::BufferHandle src;
             graph::ImageHandle depth;
         };
-        const auto& up = g.addPass<Upload>(
-            "upload_depth",
-            [&](graph::PassBuilder& b, Upload& d) {
-                b.stage(stageId(FrameStage::Shadow));
-                d.src = b.read(g.usePersistent(staging), graph::Access::TransferSrc);
-                d.depth = b.write(b.createImage("depth", {passes::kShadowMapFormat, size.x, size.y}),
-                                  graph::Access::TransferDst);
-            },
-            [&](graph::PassContext& pc, const Upload& d) {
-                VkBufferImageCopy region{};
-                region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-                region.imageExtent = {size.x, size.y, 1};
-                ctx.fn().vkCmdCopyBufferToImage(pc.cmd(), pc.buffer(d.src).buffer, pc.image(d.depth).image,
-                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-            });
-        graph::ImageHandle pyramid = pass.add(g, pf, up.depth, size);
+        const graph::BufferHandle src = g.usePersistent(staging);
+        auto upload = [&](const char* name, VkDeviceSize offset) {
+            return g
+                .addPass<Upload>(
+                    name,
+                    [&](graph::PassBuilder& b, Upload& d) {
+                        b.stage(stageId(FrameStage::Shadow));
+                        d.src = b.read(src, graph::Access::TransferSrc);
+                        d.depth = b.write(b.createImage(name, {passes::kShadowMapFormat, size.x, size.y}),
+                                          graph::Access::TransferDst);
+                    },
+                    [&ctx, size, offset](graph::PassContext& pc, const Upload& d) {
+                        VkBufferImageCopy region{};
+                        region.bufferOffset = offset;
+                        region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+                        region.imageExtent = {size.x, size.y, 1};
+                        ctx.fn().vkCmdCopyBufferToImage(pc.cmd(), pc.buffer(d.src).buffer, pc.image(d.depth).image,
+                                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                    })
+                .depth;
+        };
+        graph::ImageHandle pyramid = pass.add(g, pf, upload("depth", 0), size);
+        if (updated) pyramid = pass.add(g, pf, upload("depth_updated", depth.size() * 4), size, pyramid, changed);
         passes::addReadbackPass(g, pf, "pyramid", pyramid, readback);
         g.compile();
         vk::CommandRunner runner(ctx);
@@ -120,18 +135,11 @@ std::vector<float> gpuPyramid(const std::vector<float>& depth, glm::uvec2 size, 
     return result;
 }
 
-class ShadowMinMax : public GpuTest, public ::testing::WithParamInterface<std::tuple<glm::uvec2, bool>> {};
-
-TEST_P(ShadowMinMax, MatchesTheCpuReduction) {
-    const auto [size, reversedZ] = GetParam();
-    std::mt19937 rng(size.x * 131u + size.y);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    std::vector<float> depth(size_t(size.x) * size.y);
-    for (float& d : depth) d = u(rng) < 0.3f ? (reversedZ ? 0.0f : 1.0f) : u(rng);  // cleared texels too
+// Compares a GPU atlas with the CPU reduction of `depth`, level by level.
+void expectPyramid(const std::vector<float>& atlas, const std::vector<float>& depth, glm::uvec2 size, bool reversedZ) {
     std::vector<glm::uvec2> levelSizes;
     const auto ref = cpuPyramid(depth, size, reversedZ, levelSizes);
     ASSERT_EQ(levelSizes.size(), passes::minmaxLevelCount(size));
-    const std::vector<float> atlas = gpuPyramid(depth, size, reversedZ);
     const glm::uvec2 extent = passes::minmaxAtlasExtent(size);
     size_t mismatches = 0;
     uint32_t originY = 0;
@@ -153,6 +161,48 @@ TEST_P(ShadowMinMax, MatchesTheCpuReduction) {
     }
     EXPECT_EQ(mismatches, 0u);
     EXPECT_EQ(levelSizes.back(), glm::uvec2(1u));
+}
+
+class ShadowMinMax : public GpuTest, public ::testing::WithParamInterface<std::tuple<glm::uvec2, bool>> {};
+
+std::vector<float> randomDepth(std::mt19937& rng, glm::uvec2 size, bool reversedZ) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::vector<float> depth(size_t(size.x) * size.y);
+    for (float& d : depth) d = u(rng) < 0.3f ? (reversedZ ? 0.0f : 1.0f) : u(rng);  // cleared texels too
+    return depth;
+}
+
+TEST_P(ShadowMinMax, MatchesTheCpuReduction) {
+    const auto [size, reversedZ] = GetParam();
+    std::mt19937 rng(size.x * 131u + size.y);
+    const std::vector<float> depth = randomDepth(rng, size, reversedZ);
+    expectPyramid(gpuPyramid(depth, size, reversedZ), depth, size, reversedZ);
+}
+
+// An update over the texels that changed equals a whole build of the new map: a rectangle inside, one on
+// the last row and column (whose footprints reach the border), and the whole map.
+TEST_P(ShadowMinMax, UpdateOverChangedTexelsEqualsAWholeBuild) {
+    const auto [size, reversedZ] = GetParam();
+    std::mt19937 rng(size.x * 7u + size.y * 3u);
+    const std::vector<float> depth = randomDepth(rng, size, reversedZ);
+    const glm::uvec2 last = size - 1u;
+    for (const passes::MapTexelRect rect : {passes::MapTexelRect{size / 3u, glm::min(size / 3u + size / 4u, last)},
+                                            passes::MapTexelRect{size - glm::max(size / 5u, glm::uvec2(1u)), last},
+                                            passes::MapTexelRect{{0u, 0u}, last}}) {
+        SCOPED_TRACE("texels (" + std::to_string(rect.first.x) + ", " + std::to_string(rect.first.y) + ") .. (" +
+                     std::to_string(rect.last.x) + ", " + std::to_string(rect.last.y) + ")");
+        std::vector<float> updated = depth;
+        const std::vector<float> fresh = randomDepth(rng, size, reversedZ);
+        size_t differing = 0;
+        for (uint32_t y = rect.first.y; y <= rect.last.y; ++y)
+            for (uint32_t x = rect.first.x; x <= rect.last.x; ++x) {
+                const size_t i = size_t(y) * size.x + x;
+                updated[i] = fresh[i];
+                differing += updated[i] != depth[i];
+            }
+        ASSERT_GT(differing, 0u);  // the update has something to do
+        expectPyramid(gpuPyramid(depth, size, reversedZ, &updated, &rect), updated, size, reversedZ);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, ShadowMinMax,

@@ -2,8 +2,9 @@
 // temporal frame copies the static casters' kept depth and draws only the movers on top, and a frame in
 // which no mover moved uses the last map and its min/max pyramid again with no pass at all. The map must
 // equal the one hybrid draws from every caster, bit for bit, on every frame: with moving occluders, a
-// light that moves and then stops, point lights' cube atlases, new geometry and a moving camera. The plan
-// shows when each image is built, used and bypassed.
+// light that moves and then stops, point lights' cube atlases, new geometry and a moving camera; the kept
+// min/max pyramid, updated over what the movers changed, must equal hybrid's whole build. The plan shows
+// when each image is built, used and bypassed.
 #include <algorithm>
 #include <cstring>
 
@@ -55,6 +56,18 @@ public:
             EXPECT_EQ(std::memcmp(t.data(), h.data(), t.size() * sizeof(float)), 0)
                 << what << " frame " << k << " light " << l << ": the map differs from drawing every caster";
         }
+        // The kept pyramid (updated over what the movers changed) against hybrid's, built whole from its map.
+        for (uint32_t l = 0; l < lights; ++l) {
+            glm::uvec2 et{}, eh{};
+            const auto t = temporal_.renderer().readPyramid(l, uint64_t(k), &et);
+            const auto h = hybrid_.renderer().readPyramid(l, uint64_t(k), &eh);
+            if (t.empty() || h.empty()) continue;
+            ASSERT_EQ(et, eh);
+            ASSERT_EQ(t.size(), h.size());
+            ++pyramidsCompared_;
+            EXPECT_EQ(std::memcmp(t.data(), h.data(), t.size() * sizeof(float)), 0)
+                << what << " frame " << k << " light " << l << ": the kept pyramid differs from a whole build";
+        }
         const auto want = hybrid_.renderer().readAov(render::Aov::Scatter, uint64_t(k));
         EXPECT_LE(diffAgainst(temporal_.renderer().readAov(render::Aov::Scatter, uint64_t(k)), want).worst,
                   1e-4f * rgbPeak(want))
@@ -62,9 +75,11 @@ public:
     }
     render::Renderer& temporal() { return temporal_.renderer(); }
     render::Renderer& hybrid() { return hybrid_.renderer(); }
+    int pyramidsCompared() const { return pyramidsCompared_; }
 
 private:
     TestRenderer temporal_, hybrid_;
+    int pyramidsCompared_ = 0;
 };
 
 struct CacheCase {
@@ -96,7 +111,13 @@ TEST_P(StaticShadowCache, EqualsDrawingEveryCasterWhileOccludersMove) {
         if (k > 0) {
             EXPECT_EQ(r.lastTemporal().mode, render::TemporalMode::Masked) << "frame " << k;
         }
+        // From the third frame the pyramid is kept and updated over the movers' texels (a spot light's);
+        // a point light's cube atlas is rebuilt whole.
+        const bool spot = GetParam().light == scene::LightType::Spot;
+        EXPECT_EQ(inPlan(r, "shadow_minmax_update"), spot && k >= 2) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_minmax"), !spot || k < 2) << "frame " << k;
     }
+    EXPECT_EQ(pair.pyramidsCompared(), 6);  // every frame's (hybrid marching on full and masked frames)
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, StaticShadowCache,
@@ -179,7 +200,10 @@ TEST_F(GpuTest, KeptShadowMapAndPyramidWhileOnlyTheCameraMoves) {
         }
         const bool kept = k >= 2 && cameraMoves;  // frame 1 builds the static depth and the kept map
         EXPECT_EQ(anyShadowPass(r), !kept) << "frame " << k;
-        EXPECT_EQ(inPlan(r, "shadow_minmax"), !kept) << "frame " << k;
+        // Frames 1 (the kept map's first) and 2 (the camera moved) keep the map the pyramid was built from
+        // and nothing is redone; when the occluder moves again, the pyramid is updated over its texels.
+        EXPECT_EQ(inPlan(r, "shadow_minmax"), k < 2) << "frame " << k;
+        EXPECT_EQ(inPlan(r, "shadow_minmax_update"), !cameraMoves) << "frame " << k;
         EXPECT_EQ(inPlan(r, "shadow_map_copy"), k == 1 || !cameraMoves) << "frame " << k;
         EXPECT_TRUE(inPlan(pair.hybrid(), "shadow_minmax")) << "hybrid builds its pyramid every frame";
     }

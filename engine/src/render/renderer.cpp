@@ -280,6 +280,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     // The temporal method keeps the shadow maps while the light holds still (a reused frame needs no
     // shadow map: building the cache there would be the one pass it runs).
     plan.cacheShadows = plan.temporal && temporal_.decision().mode != TemporalMode::Reused;
+    plan.readShadowMaps = request.readShadowMaps;
     frame::SurfaceSettings surface = settings_.surface;
     surface.shadowMapSize = settings_.shadow.size;
     plan.slot = uint32_t(frameNumber % settings_.framesInFlight);
@@ -392,6 +393,7 @@ graph::ImageHandle Renderer::addLightScatter(graph::FrameGraph& g, const FramePl
     in.cameraVolumeCount = casters.cameraVolumeCount;
     in.cameraDepth = surf.depth;
     const graph::ImageHandle pyramid = addPyramid(g, plan, index, in.shadowMap);
+    if (plan.readShadowMaps && pyramid.valid()) addPyramidReadback(g, plan, index, pyramid);
     if (settings_.march == frame::MarchMode::Minmax) in.pyramid = pyramid;
     if (plan.temporal) {
         // Differential re-marching compares this frame's map with the one the history was marched with,
@@ -481,7 +483,7 @@ void Renderer::addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan,
                                   const std::vector<passes::SurfaceLight>& maps) {
     for (size_t i = 0; i < maps.size(); ++i) {
         ShadowReadback& r = shadowReadback_[plan.slot][i];
-        r.extent = {0, 0};
+        r.extent = r.pyramidMap = {0, 0};
         if (!plan.needShadowMap[i] || (i == 0 && hostShadowMapUsed_)) continue;
         r.extent = passes::shadowMapExtent(lights_[i], settings_.shadow);
         if (!r.buffer)
@@ -490,6 +492,20 @@ void Renderer::addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan,
         r.buffer->ensure(resources_, {VkDeviceSize(r.extent.x) * r.extent.y * 4});
         passes::addReadbackPass(g, plan.pf, plan.lightFrames[i].passName("shadow_map"), maps[i].shadowMap, *r.buffer);
     }
+}
+
+void Renderer::addPyramidReadback(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
+                                  graph::ImageHandle pyramid) {
+    ShadowReadback& r = shadowReadback_[plan.slot][index];
+    r.pyramidMap = hostShadowMapUsed_ && index == 0
+                       ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
+                       : passes::shadowMapExtent(lights_[index], settings_.shadow);
+    const glm::uvec2 atlas = passes::minmaxAtlasExtent(r.pyramidMap);
+    if (!r.pyramid)
+        r.pyramid = std::make_unique<graph::PersistentBuffer>(plan.lightFrames[index].passName("readback_pyramid"),
+                                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    r.pyramid->ensure(resources_, {VkDeviceSize(atlas.x) * atlas.y * 8});
+    passes::addReadbackPass(g, plan.pf, plan.lightFrames[index].passName("shadow_minmax"), pyramid, *r.pyramid);
 }
 
 void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
@@ -592,6 +608,24 @@ std::vector<float> Renderer::readShadowMap(uint32_t light, uint64_t frameNumber,
     if (!r.buffer || r.extent.x == 0) return {};
     const float* src = static_cast<const float*>(r.buffer->physical().mapped);
     return std::vector<float>(src, src + size_t(r.extent.x) * r.extent.y);
+}
+
+std::vector<float> Renderer::readPyramid(uint32_t light, uint64_t frameNumber, glm::uvec2* mapExtent) const {
+    const ShadowReadback& r = shadowReadback_.at(frameNumber % settings_.framesInFlight).at(light);
+    if (mapExtent) *mapExtent = r.pyramidMap;
+    if (!r.pyramid || r.pyramidMap.x == 0) return {};
+    // The atlas's texels outside every level are never written: only the levels are returned.
+    const glm::uvec2 atlas = passes::minmaxAtlasExtent(r.pyramidMap);
+    const float* src = static_cast<const float*>(r.pyramid->physical().mapped);
+    std::vector<float> out;
+    for (uint32_t k = 0; k < passes::minmaxLevelCount(r.pyramidMap); ++k) {
+        const glm::uvec2 o = passes::minmaxLevelOrigin(r.pyramidMap, k), n = passes::minmaxLevelExtent(r.pyramidMap, k);
+        for (uint32_t y = 0; y < n.y; ++y) {
+            const float* row = src + (size_t(o.y + y) * atlas.x + o.x) * 2;
+            out.insert(out.end(), row, row + size_t(n.x) * 2);
+        }
+    }
+    return out;
 }
 
 std::optional<vk::FrameTimings> Renderer::lastTimings() {

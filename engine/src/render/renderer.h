@@ -123,6 +123,9 @@ public:
     // After the frame's fence, with FrameRequest::readShadowMaps: light `light`'s shadow-map depth (its
     // extent in `extent`, row 0 first), or nothing where that light had no map of tavs's own this frame.
     std::vector<float> readShadowMap(uint32_t light, uint64_t frameNumber, glm::uvec2* extent = nullptr) const;
+    // The same for the map's min/max pyramid, where this frame had one: its levels' (min, max) pairs, level 0
+    // first, row by row (the map's extent in `mapExtent`; passes::minmaxLevelExtent gives each level's size).
+    std::vector<float> readPyramid(uint32_t light, uint64_t frameNumber, glm::uvec2* mapExtent = nullptr) const;
     // Per-pass GPU times of the newest frame whose timestamps are available (never waits).
     std::optional<vk::FrameTimings> lastTimings();
     const graph::CompiledPlan& lastPlan() const { return lastPlan_; }
@@ -155,6 +158,7 @@ private:
         bool maskSurface = false;         // temporal tool path: surface images kept and redrawn under the mask
         bool cacheShadows = false;        // temporal, not reused: shadow maps kept across frames (ShadowMapCache)
         std::vector<bool> needShadowMap;  // per light
+        bool readShadowMaps = false;      // FrameRequest::readShadowMaps
         passes::PassFrame pf;             // the frame's passes (light 0's uniform slice)
         std::vector<passes::PassFrame> lightFrames;  // per light: its uniform slice, light and pass-name tag
     };
@@ -185,6 +189,7 @@ private:
     // Host path: the scatter output (zero when nothing scatters) and the mask view, left for the host's shaders.
     void addHostOutputs(graph::FrameGraph& g, const FramePlan& plan, graph::ImageHandle scatter);
     void addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<passes::SurfaceLight>& maps);
+    void addPyramidReadback(graph::FrameGraph& g, const FramePlan& plan, uint32_t index, graph::ImageHandle pyramid);
     void addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const std::vector<Aov>& aovs,
                       const passes::SurfaceOutputs& surf, graph::ImageHandle scatter, graph::ImageHandle beauty);
     // The shadow map's projection quantities in light_ (texel size, depth convention), for tavs's own
@@ -215,8 +220,9 @@ private:
     std::vector<std::array<std::unique_ptr<graph::PersistentBuffer>, size_t(Aov::Count)>> readback_;
     // Shadow-map readbacks per frame-in-flight slot and light, with the extent each holds (0: none).
     struct ShadowReadback {
-        std::unique_ptr<graph::PersistentBuffer> buffer;
+        std::unique_ptr<graph::PersistentBuffer> buffer, pyramid;
         glm::uvec2 extent{0, 0};
+        glm::uvec2 pyramidMap{0, 0};  // the extent of the map the pyramid read back belongs to (0: none)
     };
     std::vector<std::array<ShadowReadback, gpu::kMaxLights>> shadowReadback_;
     // This frame's inputs (they must outlive the graph's execution).

@@ -1,7 +1,10 @@
 #include "render/shadow_map_cache.h"
 
+#include <limits>
 #include <string>
 
+#include "frame/casters.h"
+#include "passes/shadow_change_region.h"
 #include "scene/scene.h"
 
 namespace tavs::render {
@@ -44,8 +47,16 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
     Entry& e = *entries_.at(index);
     Key key{*frame.light, settings, {}};
     std::vector<glm::mat4> movers;
-    for (const scene::DrawItem& item : frame.scene->items())
-        (item.moving ? movers : key.staticWorld).push_back((*frame.world)[item.node]);
+    Contents drawn;  // what a map drawn over the static depth holds (its statics version set below)
+    for (const scene::DrawItem& item : frame.scene->items()) {
+        const glm::mat4& world = (*frame.world)[item.node];
+        (item.moving ? movers : key.staticWorld).push_back(world);
+        if (!item.moving) continue;
+        const frame::GpuMesh& mesh = frame.scene->meshes()[item.mesh];
+        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+        frame::expandByTransformedBox(mn, mx, world, mesh.boundsMin, mesh.boundsMax);
+        drawn.movers.emplace_back(mn, mx);
+    }
     const bool held = e.last && *e.last == key;
     const bool statics = !key.staticWorld.empty();
     e.last = std::move(key);
@@ -61,9 +72,11 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
     e.statics.image.ensure(alloc, {passes::kShadowMapFormat, extent.x, extent.y});
     graph::ImageHandle cache = g.usePersistent(e.statics.image);
     if (!e.statics.image.valid()) {
-        e.statics.build(++versions_);
+        e.statics.build(++versions_, {});
+        e.statics.contents.statics = e.statics.version;
         cache = pass.addStatic(g, frame, settings, cache);
     }
+    drawn.statics = e.statics.version;
     if (movers.empty()) {
         e.current = e.statics.version;
         return cache;
@@ -75,7 +88,7 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
         e.newest ^= 1u;
         newest = &e.maps[e.newest];
         newest->image.ensure(alloc, {passes::kShadowMapFormat, extent.x, extent.y});
-        newest->build(++versions_);
+        newest->build(++versions_, std::move(drawn));
         e.mapMovers = std::move(movers);
         e.current = newest->version;
         return pass.addOverStatic(g, frame, settings, cache, g.usePersistent(newest->image));
@@ -93,8 +106,34 @@ graph::ImageHandle ShadowMapCache::addPyramid(graph::FrameGraph& g, graph::Persi
     graph::ImageHandle pyramid = g.usePersistent(e.pyramid.image);
     // Built from this very map (same version, still valid): nothing to do.
     if (e.pyramid.image.valid() && e.pyramid.version == e.current) return pyramid;
-    e.pyramid.build(e.current);
-    return pass.add(g, frame, shadow, extent, pyramid);
+    const Kept* source = e.map(e.current);
+    Contents contents = source ? source->contents : Contents{};
+    Difference diff;
+    if (e.pyramid.image.valid()) diff = difference(e.pyramid.contents, contents, *frame.light, extent);
+    e.pyramid.build(e.current, std::move(contents));
+    if (diff.kind == Difference::Kind::Nowhere) return pyramid;
+    return pass.add(g, frame, shadow, extent, pyramid, diff.kind == Difference::Kind::Texels ? &diff.texels : nullptr);
+}
+
+const ShadowMapCache::Kept* ShadowMapCache::Entry::map(uint64_t v) const {
+    for (const Kept* k : {&statics, &maps[0], &maps[1]})
+        if (k->version == v && k->contents.statics != 0) return k;
+    return nullptr;
+}
+
+ShadowMapCache::Difference ShadowMapCache::difference(const Contents& a, const Contents& b,
+                                                      const frame::LightState& light, glm::uvec2 extent) {
+    Difference d;
+    // Different static depth, or contents not known: anywhere. A point light's faces are not one projection.
+    if (a.statics == 0 || a.statics != b.statics || light.type == scene::LightType::Point) return d;
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes = a.movers;
+    boxes.insert(boxes.end(), b.movers.begin(), b.movers.end());
+    const auto region = passes::shadowChangeRegion(light, extent, boxes, false);
+    if (!region) return d;  // a mover reaches behind a spot light
+    const auto texels = passes::regionTexels(*region, extent);
+    d.kind = texels ? Difference::Kind::Texels : Difference::Kind::Nowhere;
+    if (texels) d.texels = *texels;
+    return d;
 }
 
 graph::ImageHandle ShadowMapCache::keptMap(graph::FrameGraph& g, uint32_t index, uint64_t v) {

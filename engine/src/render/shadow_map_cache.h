@@ -6,7 +6,9 @@
 //   - that frame's map itself: when no mover moved since it was drawn (the camera moved, say), the next
 //     frame uses it again with no shadow pass at all. Two such images alternate, so the map before the
 //     newest one survives it (differential re-marching compares the two: keptMap());
-//   - the map's min/max pyramid (the slabs, the minmax march): rebuilt only when the map changed.
+//   - the map's min/max pyramid (the slabs, the minmax march): rebuilt only when the map changed, and then
+//     only over the texels the movers can have covered in the map it was built from or in the new one
+//     (both are the same static depth with movers on top, so they differ nowhere else).
 //
 // The cache is built on the second frame with the same key, so a light that moves every frame draws its
 // map in one pass as before and pays no copy. The key is the light's state (its projection and extent),
@@ -65,15 +67,23 @@ private:
         std::vector<glm::mat4> staticWorld;  // the static items' transforms, in item order
         friend bool operator==(const Key&, const Key&) = default;
     };
+    // What a kept map holds: the static depth of version `statics` (0: unknown contents) and the movers
+    // drawn on top, inside these world bounds.
+    struct Contents {
+        uint64_t statics = 0;
+        std::vector<std::pair<glm::vec3, glm::vec3>> movers;
+    };
     struct Kept {
         Kept(std::string name, VkImageUsageFlags usage) : image(std::move(name), usage) {}
         graph::PersistentImage image;
         uint64_t version = 0;   // of the contents: which map they belong to
+        Contents contents;      // maps: what they hold; the pyramid: what its map held
         bool building = false;  // this frame writes the image: valid once it is recorded
         // Starts writing the image (its contents invalid until commit()).
-        void build(uint64_t v) {
+        void build(uint64_t v, Contents c) {
             image.setValid(false);
             version = v;
+            contents = std::move(c);
             building = true;
         }
     };
@@ -87,7 +97,16 @@ private:
         uint64_t current = 0;              // the version of the map add() returned this frame
         bool asked = false;                // add() ran this frame
         std::vector<Kept*> all() { return {&statics, &pyramid, &maps[0], &maps[1]}; }
+        // The kept map holding version v, if one does.
+        const Kept* map(uint64_t v) const;
     };
+    // Where two maps of `extent` texels with contents a and b can differ.
+    struct Difference {
+        enum class Kind { Anywhere, Nowhere, Texels } kind = Kind::Anywhere;
+        passes::MapTexelRect texels;  // Kind::Texels: these
+    };
+    static Difference difference(const Contents& a, const Contents& b, const frame::LightState& light,
+                                 glm::uvec2 extent);
     std::vector<std::unique_ptr<Entry>> entries_;
     uint64_t versions_ = 0;  // every map a frame returns has its own version
 };
