@@ -1,5 +1,7 @@
 #include "passes/motion_mask_pass.h"
 
+#include <algorithm>
+
 #include "passes/caster_slab.h"
 #include "shaders/embedded.h"
 
@@ -103,16 +105,16 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                     drawMesh(*frame.ctx, cmd, footprintPipeline_, frame.scene->meshes()[item.mesh], push,
                              MeshTopology::Triangles);
                 }
-            if (delta.rows && delta.rowsFirst < frame.height) {
+            if (delta.rows && delta.rowsCount > 0 && delta.rowsFirst < frame.height) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, rowsPipeline_.handle());
                 fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit | kFootprintBit);
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .push(*frame.ctx, cmd, rowsPipeline_);
-                gpu::MaskRowsPush push{delta.rowsFirst, delta.rowsPeriod, 0u, 0u};
+                gpu::MaskRowsPush push{delta.rowsFirst, std::min(delta.rowsCount, frame.height - delta.rowsFirst), 0u,
+                                       0u};
                 fn.vkCmdPushConstants(cmd, rowsPipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-                const uint32_t rows = (frame.height - delta.rowsFirst + delta.rowsPeriod - 1) / delta.rowsPeriod;
-                fn.vkCmdDraw(cmd, 6 * rows, 1, 0, 0);
+                fn.vkCmdDraw(cmd, 6, 1, 0, 0);
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -16,12 +16,13 @@
 namespace tavs::passes {
 
 // What the motion mask adds for differential re-marching (kFootprintBit, docs/temporal.md): the movers'
-// footprints at both poses (where a pixel's ray may change) also into that bit, and every `period`-th row
-// from `first` (this frame's refresh rows, marched whole and so marked in the light's bit too).
+// footprints at both poses (where a pixel's ray may change) also into that bit, and on a correcting frame
+// (`rows`) the band of `rowsCount` rows from `rowsFirst` (this frame's refresh band, marched whole and so
+// marked in the light's bit too; it may be empty).
 struct MaskDeltaMarks {
     bool footprints = false;
     bool rows = false;
-    uint32_t rowsFirst = 0, rowsPeriod = 1;
+    uint32_t rowsFirst = 0, rowsCount = 0;
 };
 
 class MotionMaskPass {
@@ -44,7 +45,7 @@ private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
     vk::Pipeline footprintPipeline_;  // the movers' own triangles: their footprints
-    vk::Pipeline rowsPipeline_;       // the refresh rows (shaders/motion_mask_rows.vert)
+    vk::Pipeline rowsPipeline_;       // the refresh band (shaders/motion_mask_rows.vert)
 };
 
 }  // namespace tavs::passes

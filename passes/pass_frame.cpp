@@ -145,6 +145,20 @@ VkStencilOpState stencilLightTest() {
     return test;
 }
 
+void drawPerFootprintRect(const PassFrame& frame, VkCommandBuffer cmd, const std::function<void()>& draw) {
+    if (!(frame.maskAlso & kFootprintBit) || frame.footprintRects.empty()) {
+        draw();
+        return;
+    }
+    const auto& fn = frame.ctx->fn();
+    for (const VkRect2D& r : frame.footprintRects) {
+        fn.vkCmdSetScissor(cmd, 0, 1, &r);
+        draw();
+    }
+    const VkRect2D whole{{0, 0}, {frame.width, frame.height}};
+    fn.vkCmdSetScissor(cmd, 0, 1, &whole);
+}
+
 void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd) {
     const auto& fn = frame.ctx->fn();
     fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK,

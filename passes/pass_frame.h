@@ -2,6 +2,7 @@
 // buffers, this frame's node transforms, the frame's uniform block and shared samplers. Owned by the
 // renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct PassFrame {
     // Further stencil bits a light test requires set (maskAlso) or clear (maskClear): the temporal method's
     // differential re-marching splits a light's masked pixels by kFootprintBit (setStencilLightTest).
     uint32_t maskAlso = 0, maskClear = 0;
+    // Disjoint rectangles holding every pixel whose stencil has kFootprintBit set (the movers' footprints
+    // and the refresh band); empty: not known. A draw whose test requires that bit is issued once per
+    // rectangle under its scissor (drawPerFootprintRect), so the rasteriser skips the rest of the screen.
+    std::vector<VkRect2D> footprintRects;
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
@@ -86,7 +91,7 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
 // writing nothing. stencilLightTest is the state of pipelines that test one light's bit, with dynamic
 // masks (GraphicsPipelineDesc::dynamicStencilMasks) that setStencilLightTest sets for `frame`'s light.
 // With differential re-marching the motion mask also sets kFootprintBit where a mover's surface is drawn
-// at either pose (and on the refresh rows): there a pixel's ray may have changed and it is marched whole;
+// at either pose (and on the refresh band): there a pixel's ray may have changed and it is marched whole;
 // the light's other masked pixels keep their ray and are corrected cell by cell (shaders/scatter_delta.frag).
 // Light i's bit is 1 << i, so this bit is free while a scene has at most seven lights.
 inline constexpr uint32_t kFootprintBit = 0x80;
@@ -94,6 +99,10 @@ VkStencilOpState stencilMaskedTest();
 VkStencilOpState stencilLightTest();
 // The light's bit set, and frame.maskAlso's bits set and frame.maskClear's clear.
 void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd);
+// Runs `draw` once per rectangle of frame.footprintRects with the scissor on it where its stencil test
+// requires kFootprintBit (frame.maskAlso) and they are known, else once as the scissor is; the scissor
+// covers the frame afterwards. The rectangles are disjoint, so each pixel is drawn once.
+void drawPerFootprintRect(const PassFrame& frame, VkCommandBuffer cmd, const std::function<void()>& draw);
 
 // Passes that set this light's bit of a mask (motion mask, refine classify): the pipelines' stencil state
 // (always pass, replace under a dynamic write mask), and the start of their rendering into `view` (of

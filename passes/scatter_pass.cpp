@@ -141,7 +141,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             push.pixelScale = in.pixelScale;
             fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             if (masked && in.coverage) in.coverage->begin(cmd);
-            fn.vkCmdDraw(cmd, 3, 1, 0, 0);
+            drawPerFootprintRect(whole, cmd, [&] { fn.vkCmdDraw(cmd, 3, 1, 0, 0); });
             if (masked && in.coverage) in.coverage->end(cmd);
             fn.vkCmdEndRendering(cmd);
         });

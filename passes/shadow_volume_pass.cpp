@@ -330,7 +330,9 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                     .sampled(gpu::kBindingSceneDepth, distanceView, frame.samplers->nearestClamp.handle())
                     .storageBuffer(draw.binding, buffer, 0, VK_WHOLE_SIZE)
                     .push(*frame.ctx, cmd, draw.pipeline);
-                fn.vkCmdDrawIndirect(cmd, buffer, 0, 1, sizeof(VkDrawIndirectCommand));
+                // Under the mask's pixels marched whole, only inside the rectangles that hold them.
+                drawPerFootprintRect(frame, cmd,
+                                     [&] { fn.vkCmdDrawIndirect(cmd, buffer, 0, 1, sizeof(VkDrawIndirectCommand)); });
             }
             fn.vkCmdEndRendering(cmd);
         });

@@ -136,11 +136,10 @@ struct ScatterPush {
     float pad5;
 };
 
-// Push constants of the motion mask's refresh rows (shaders/motion_mask_rows.vert, 16 bytes): rows
-// first, first + period, ... of the image.
+// Push constants of the motion mask's refresh band (shaders/motion_mask_rows.vert, 16 bytes).
 struct MaskRowsPush {
-    uint first;
-    uint period;
+    uint first;  // the refresh band: rows first .. first + count - 1
+    uint count;
     uint pad0;
     uint pad1;
 };

@@ -78,8 +78,8 @@ TEST(TemporalDifferentialPoint, PointLightsAreMarchedWhole) {
     }
 }
 
-// 600 frames of corrections with no refresh at all (no periodic full frame, no refresh rows): the float
-// drift of the kept values stays within 1e-4 of the peak. Then the same with the default refresh rows,
+// 600 frames of corrections with no refresh at all (no periodic full frame, no refresh band): the float
+// drift of the kept values stays within 1e-4 of the peak. Then the same with refresh bands,
 // which bound every pixel's run of corrections to deltaRefresh - 1 (docs/temporal.md).
 void expectDriftBounded(uint32_t deltaRefresh) {
     const scene::Scene scene = temporalScene(Motion::Translation);
@@ -111,12 +111,12 @@ void expectDriftBounded(uint32_t deltaRefresh) {
         EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k;
     }
     EXPECT_GT(corrected, frames / 2) << "the frames must correct pixels differentially";
-    std::printf("[ differential ] %d frames, refresh rows every %u: %d correcting frames, worst %.2g of the peak\n",
-                frames, deltaRefresh, corrected, double(worst));
+    std::printf("[ differential ] %d frames, refresh bands %u: %d correcting frames, worst %.2g of the peak\n", frames,
+                deltaRefresh, corrected, double(worst));
 }
 
 TEST(TemporalDifferentialDrift, SixHundredFramesWithoutRefreshStayExact) { expectDriftBounded(0); }
-TEST(TemporalDifferentialDrift, SixHundredFramesWithRefreshRowsStayExact) { expectDriftBounded(8); }
+TEST(TemporalDifferentialDrift, SixHundredFramesWithRefreshBandsStayExact) { expectDriftBounded(8); }
 
 }  // namespace
 }  // namespace tavs::test

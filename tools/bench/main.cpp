@@ -404,7 +404,8 @@ int run(int argc, char** argv) {
                    "(off)")
         ->capture_default_str();
     app.add_option("--delta-refresh", o.deltaRefresh,
-                   "temporal with --differential on: march every N-th row whole per correcting frame (rotating), "
+                   "temporal with --differential on: cut the rows into N bands and march the next one whole per "
+                   "correcting frame, "
                    "which bounds a pixel's run of corrections to N - 1; 0: never")
         ->capture_default_str();
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");

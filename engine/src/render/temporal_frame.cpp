@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "passes/screen_rects.h"
 #include "scene/scene.h"
 
 namespace tavs::render {
@@ -130,14 +131,24 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     return decision_;
 }
 
+void TemporalFrame::addPoseBoxes(uint32_t item, std::vector<std::pair<glm::vec3, glm::vec3>>& boxes) const {
+    const auto& drawn = in_.gpuScene->items()[item];
+    const auto& mesh = in_.scene->meshes[drawn.mesh];
+    for (const std::vector<glm::mat4>* pose : {static_cast<const std::vector<glm::mat4>*>(&historyWorld_), in_.world}) {
+        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+        frame::expandByTransformedBox(mn, mx, (*pose)[drawn.node], mesh.boundsMin, mesh.boundsMax);
+        boxes.emplace_back(mn, mx);
+    }
+}
+
 void TemporalFrame::planDelta() {
     const auto& lights = *in_.lights;
+    footprintRects_.clear();
     deltaPlanned_.assign(lights.size(), false);
     changeRegion_.assign(lights.size(), {});
     frameMapVersion_.assign(lights.size(), 0);
     // kFootprintBit is light 7's bit in a scene with eight lights.
     if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8) return;
-    const auto& items = in_.gpuScene->items();
     // Stored depths lie no nearer the light than the geometry while the biases push them away.
     const bool depthBound = settings_.shadow.biasConstant >= 0.0f && settings_.shadow.biasSlope >= 0.0f;
     for (uint32_t l = 0; l < lights.size(); ++l) {
@@ -147,22 +158,36 @@ void TemporalFrame::planDelta() {
             historyMapVersion_[l] == 0 || lightMovers_[l].empty())
             continue;
         std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
-        for (size_t m = 0; m < lightMovers_[l].size(); ++m) {
-            if (lightFootprintOnly_[l][m]) continue;  // casts nothing this light's values see
-            const auto& item = items[lightMovers_[l][m]];
-            const auto& mesh = in_.scene->meshes[item.mesh];
-            for (const std::vector<glm::mat4>* pose :
-                 {static_cast<const std::vector<glm::mat4>*>(&historyWorld_), in_.world}) {
-                glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-                frame::expandByTransformedBox(mn, mx, (*pose)[item.node], mesh.boundsMin, mesh.boundsMax);
-                boxes.emplace_back(mn, mx);
-            }
-        }
+        for (size_t m = 0; m < lightMovers_[l].size(); ++m)
+            if (!lightFootprintOnly_[l][m]) addPoseBoxes(lightMovers_[l][m], boxes);  // else it casts nothing here
         const auto region = passes::shadowChangeRegion(light, light.shadowExtent, boxes, depthBound);
         if (!region) continue;
         changeRegion_[l] = *region;
         deltaPlanned_[l] = true;
     }
+    planFootprintRects();
+}
+
+void TemporalFrame::planFootprintRects() {
+    footprintRects_.clear();
+    // kFootprintBit is set by every planned light's footprints (its movers, both poses: all within the
+    // movers' screen rectangle) and refresh band; a light's pixels marched whole have it set.
+    std::vector<VkRect2D> rects;
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    for (uint32_t m : movers_) addPoseBoxes(m, boxes);
+    const auto footprints =
+        passes::screenRectOfBoxes(in_.camera->proj * in_.camera->view, boxes, in_.width, in_.height);
+    if (!footprints) return;  // a mover reaches behind the camera: anywhere
+    rects.push_back(*footprints);
+    for (uint32_t l = 0; l < deltaPlanned_.size(); ++l) {
+        if (!deltaPlanned_[l]) continue;
+        const passes::MaskDeltaMarks marks = deltaMarks(l);
+        if (marks.rows && marks.rowsCount > 0)
+            rects.push_back({{0, int32_t(marks.rowsFirst)}, {in_.width, marks.rowsCount}});
+    }
+    footprintRects_ = passes::disjointUnion(rects);
+    // Nothing has the bit (every mover off screen, no band): one pixel, which the stencil test rejects.
+    if (footprintRects_.empty()) footprintRects_.push_back({{0, 0}, {1, 1}});
 }
 
 passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
@@ -172,8 +197,11 @@ passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
     marks.footprints = true;
     // Rows only where corrections can happen: nothing that casts for this light moved, nothing to correct.
     marks.rows = settings_.decisions.deltaRefresh > 0 && !changeRegion_[light].empty();
-    marks.rowsPeriod = period;
-    marks.rowsFirst = deltaFrames_[light] % period;
+    // The rows cut into `period` bands, the next one each correcting frame: every row is in one band, so
+    // each pixel is marched whole at least once every `period` correcting frames.
+    const uint64_t band = deltaFrames_[light] % period, height = in_.height;
+    marks.rowsFirst = uint32_t(band * height / period);
+    marks.rowsCount = uint32_t((band + 1) * height / period) - marks.rowsFirst;
     return marks;
 }
 
@@ -260,6 +288,7 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
         if (plansDelta(index) && (sameMap || (maps.currentVersion != 0 && maps.previous.valid()))) {
             in.splitByFootprint = true;
             pf.maskAlso = passes::kFootprintBit;  // the shadow volumes: only for the pixels marched whole
+            pf.footprintRects = footprintRects_;
             const passes::ShadowChangeRegion& region = changeRegion_[index];
             if (!sameMap && !region.empty()) {
                 in.previousShadowMap = maps.previous;

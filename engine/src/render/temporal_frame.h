@@ -129,6 +129,10 @@ private:
     bool cameraNearMovers() const;
     // Which lights may correct differentially this frame, and the regions their movers can have changed.
     void planDelta();
+    // Draw item `item`'s world bounds at the history's pose and at this frame's, appended to `boxes`.
+    void addPoseBoxes(uint32_t item, std::vector<std::pair<glm::vec3, glm::vec3>>& boxes) const;
+    // The rectangles holding the pixels marched whole this frame (footprintRects_), after planDelta().
+    void planFootprintRects();
     passes::MaskDeltaMarks deltaMarks(uint32_t light) const;
     bool scatters(uint32_t light) const;
     // The union of every present light's mask into `stencil` (keepDepth: the camera's depth image's stencil).
@@ -174,10 +178,11 @@ private:
     std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
     bool active_ = false;                                // decide() ran: finishFrame() commits
     // Per light: whether this frame may correct differentially (its mask then carries kFootprintBit and the
-    // refresh rows), the region the movers can have changed in its map, and the version
+    // refresh band), the region the movers can have changed in its map, and the version
     // of the map it marched this frame.
     std::vector<bool> deltaPlanned_;
     std::vector<passes::ShadowChangeRegion> changeRegion_;
+    std::vector<VkRect2D> footprintRects_;  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
     std::vector<uint64_t> frameMapVersion_;
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels

@@ -36,9 +36,9 @@ struct TemporalSettings {
     uint32_t probeInterval = 8;  // while skipping, build the mask again every this many frames to re-measure
     // Differential re-marching (docs/temporal.md): a masked pixel whose ray did not change is corrected by
     // the cells whose visibility changed instead of being marched whole (spot and directional lights with
-    // tavs's own shadow map, at most seven lights). Each light marches every deltaRefresh-th row whole on
-    // each of its correcting frames (rotating), so a pixel takes at most deltaRefresh - 1 corrections in
-    // a row, which bounds their rounding; 0: never (the drift test measures it unbounded).
+    // tavs's own shadow map, at most seven lights). The rows are cut into deltaRefresh bands and each light marches
+    // the next band whole on each of its correcting frames, so a pixel takes at most deltaRefresh - 1
+    // corrections in a row, which bounds their rounding; 0: never (the drift test measures it unbounded).
     bool differential = true;
     uint32_t deltaRefresh = 128;
 };

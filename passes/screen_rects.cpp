@@ -1,0 +1,71 @@
+#include "passes/screen_rects.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tavs::passes {
+namespace {
+
+bool isEmpty(const VkRect2D& r) { return r.extent.width == 0 || r.extent.height == 0; }
+
+// a minus b: at most four rectangles (the rows above and below b, then the columns left and right of it).
+void subtract(const VkRect2D& a, const VkRect2D& b, std::vector<VkRect2D>& out) {
+    const int64_t ax0 = a.offset.x, ay0 = a.offset.y, ax1 = ax0 + a.extent.width, ay1 = ay0 + a.extent.height;
+    const int64_t bx0 = b.offset.x, by0 = b.offset.y, bx1 = bx0 + b.extent.width, by1 = by0 + b.extent.height;
+    if (bx1 <= ax0 || bx0 >= ax1 || by1 <= ay0 || by0 >= ay1) {
+        out.push_back(a);
+        return;
+    }
+    auto add = [&](int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
+        if (x1 > x0 && y1 > y0) out.push_back({{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}});
+    };
+    const int64_t my0 = std::max(ay0, by0), my1 = std::min(ay1, by1);
+    add(ax0, ay0, ax1, my0);                 // above b
+    add(ax0, my1, ax1, ay1);                 // below b
+    add(ax0, my0, std::max(ax0, bx0), my1);  // left of b
+    add(std::min(ax1, bx1), my0, ax1, my1);  // right of b
+}
+
+}  // namespace
+
+std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
+                                          const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes, uint32_t width,
+                                          uint32_t height) {
+    glm::vec2 lo(3.0e38f), hi(-3.0e38f);
+    // x/w and y/w are ratios of linear functions, monotonic along every edge while w > 0: the extremes of
+    // a box's projection lie at its corners, and every point of the box projects inside them.
+    for (const auto& [mn, mx] : boxes)
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 p((c & 1) ? mx.x : mn.x, (c & 2) ? mx.y : mn.y, (c & 4) ? mx.z : mn.z);
+            const glm::vec4 q = clip * glm::vec4(p, 1.0f);
+            if (!(q.w > 1e-6f) || !std::isfinite(q.x) || !std::isfinite(q.y)) return std::nullopt;
+            const glm::vec2 ndc = glm::vec2(q) / q.w;
+            lo = glm::min(lo, ndc);
+            hi = glm::max(hi, ndc);
+        }
+    if (boxes.empty()) return VkRect2D{};
+    // Framebuffer coordinate (ndc * 0.5 + 0.5) * size; pixel i's centre is at i + 0.5.
+    const glm::vec2 size{float(width), float(height)};
+    const glm::vec2 first = glm::max(glm::floor((lo * 0.5f + 0.5f) * size) - 1.0f, glm::vec2(0.0f));
+    const glm::vec2 end = glm::min(glm::ceil((hi * 0.5f + 0.5f) * size) + 1.0f, size);
+    if (!(first.x < end.x && first.y < end.y)) return VkRect2D{};
+    return VkRect2D{{int32_t(first.x), int32_t(first.y)}, {uint32_t(end.x - first.x), uint32_t(end.y - first.y)}};
+}
+
+std::vector<VkRect2D> disjointUnion(const std::vector<VkRect2D>& rects) {
+    std::vector<VkRect2D> out;
+    for (const VkRect2D& r : rects) {
+        if (isEmpty(r)) continue;
+        // The part of r that no earlier rectangle covers.
+        std::vector<VkRect2D> pieces{r};
+        for (const VkRect2D& kept : out) {
+            std::vector<VkRect2D> next;
+            for (const VkRect2D& p : pieces) subtract(p, kept, next);
+            pieces = std::move(next);
+        }
+        out.insert(out.end(), pieces.begin(), pieces.end());
+    }
+    return out;
+}
+
+}  // namespace tavs::passes

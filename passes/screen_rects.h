@@ -1,0 +1,24 @@
+// Pixel rectangles that bound what a masked draw can touch: the screen rectangle of boxes seen through a
+// camera, and a union of rectangles cut into disjoint ones (a draw issued once per rectangle then shades
+// each pixel once, which the shadow volumes' additive counts need).
+#pragma once
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+namespace tavs::passes {
+
+// The pixels (of a width x height target) whose centres the boxes' projection through `clip` (world ->
+// clip space, the viewport covering the target) can cover, with a pixel to spare each side; nullopt when
+// the projection is unbounded (a corner at or behind the camera's plane). An empty extent: off screen.
+std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
+                                          const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes, uint32_t width,
+                                          uint32_t height);
+
+// Disjoint rectangles covering exactly the union of `rects` (empty ones dropped).
+std::vector<VkRect2D> disjointUnion(const std::vector<VkRect2D>& rects);
+
+}  // namespace tavs::passes

@@ -1,0 +1,67 @@
+// The rectangles that bound the pixels a masked draw is issued over (passes/screen_rects.*): a union cut
+// into disjoint rectangles covers exactly the union, each pixel once; a box's screen rectangle holds the
+// pixel of every point of the box, and is unbounded for a box reaching behind the camera.
+#include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "passes/screen_rects.h"
+
+namespace tavs::test {
+namespace {
+
+bool inside(const VkRect2D& r, int x, int y) {
+    return x >= r.offset.x && y >= r.offset.y && x < r.offset.x + int(r.extent.width) &&
+           y < r.offset.y + int(r.extent.height);
+}
+
+TEST(ScreenRects, DisjointUnionCoversEachPixelOfTheUnionOnce) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> pos(0, 40), len(0, 25);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::vector<VkRect2D> rects(1 + trial % 6);
+        for (VkRect2D& r : rects) r = {{pos(rng), pos(rng)}, {uint32_t(len(rng)), uint32_t(len(rng))}};
+        const std::vector<VkRect2D> pieces = passes::disjointUnion(rects);
+        for (int y = 0; y < 70; ++y)
+            for (int x = 0; x < 70; ++x) {
+                bool inUnion = false;
+                for (const VkRect2D& r : rects) inUnion = inUnion || inside(r, x, y);
+                int covered = 0;
+                for (const VkRect2D& p : pieces) covered += inside(p, x, y);
+                ASSERT_EQ(covered, inUnion ? 1 : 0) << "trial " << trial << " pixel (" << x << ", " << y << ")";
+            }
+        for (const VkRect2D& p : pieces) EXPECT_TRUE(p.extent.width > 0 && p.extent.height > 0);
+    }
+}
+
+TEST(ScreenRects, BoxRectangleHoldsEveryPointsPixel) {
+    const uint32_t w = 320, h = 200;
+    glm::mat4 proj = glm::perspective(glm::radians(60.0f), float(w) / float(h), 0.1f, 50.0f);
+    proj[1][1] *= -1.0f;  // Vulkan's y
+    const glm::mat4 clip = proj * glm::lookAt(glm::vec3(0.0f, 1.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const std::vector<std::pair<glm::vec3, glm::vec3>> boxes = {{{-0.6f, -0.2f, -0.5f}, {0.1f, 0.7f, 0.3f}},
+                                                                {{0.8f, 0.0f, 0.4f}, {1.1f, 0.4f, 0.6f}}};
+    const auto rect = passes::screenRectOfBoxes(clip, boxes, w, h);
+    ASSERT_TRUE(rect.has_value());
+    ASSERT_GT(rect->extent.width, 0u);
+    EXPECT_LT(uint64_t(rect->extent.width) * rect->extent.height, uint64_t(w) * h / 2);  // a bound, not the screen
+    for (int i = 0; i < 20000; ++i) {
+        const auto& [mn, mx] = boxes[size_t(i) % boxes.size()];
+        const glm::vec3 p = mn + (mx - mn) * glm::vec3(u(rng), u(rng), u(rng));
+        const glm::vec4 q = clip * glm::vec4(p, 1.0f);
+        const glm::vec2 px = (glm::vec2(q) / q.w * 0.5f + 0.5f) * glm::vec2(float(w), float(h));
+        ASSERT_TRUE(inside(*rect, int(std::floor(px.x)), int(std::floor(px.y))))
+            << "point (" << p.x << ", " << p.y << ", " << p.z << ") at pixel (" << px.x << ", " << px.y << ")";
+    }
+    // Behind the camera: unbounded. Off to the side: nothing on screen.
+    EXPECT_FALSE(passes::screenRectOfBoxes(clip, {{{-0.5f, 0.0f, 3.0f}, {0.5f, 1.0f, 6.0f}}}, w, h).has_value());
+    const auto away = passes::screenRectOfBoxes(clip, {{{40.0f, 0.0f, -1.0f}, {41.0f, 1.0f, 0.0f}}}, w, h);
+    ASSERT_TRUE(away.has_value());
+    EXPECT_EQ(uint64_t(away->extent.width) * away->extent.height, 0u);
+}
+
+}  // namespace
+}  // namespace tavs::test
