@@ -64,6 +64,33 @@ INSTANTIATE_TEST_SUITE_P(Motions, TemporalDifferential,
                              return std::string(motionName(param.param));
                          });
 
+// The diagnostics mode behind `tavs-bench-temporal --mask-everything`: every masked frame's mask holds
+// every pixel (so the masked passes run on hybrid's pixels), and the frames still equal hybrid.
+TEST(TemporalMaskEverything, EveryPixelIsMaskedAndTheFramesEqualHybrid) {
+    const scene::Scene scene = temporalScene(Motion::Translation);
+    render::TemporalSettings t;
+    t.maskEverything = true;
+    t.differential = false;
+    t.maskThreshold = 2.0f;  // a full mask is still used
+    const int frames = 6;
+    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, 48, 16, 256);
+    const Sequence temporal =
+        renderSequence(scene, frame::ScatterMethod::Temporal, frames, 48, 16, 256, 1, frame::MarchMode::Plain, t);
+    int masked = 0;
+    for (int k = 0; k < frames; ++k) {
+        const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k;
+        if (temporal.decisions[size_t(k)].mode != render::TemporalMode::Masked) continue;
+        ++masked;
+        const auto& mask = temporal.mask[size_t(k)];
+        size_t unmarked = 0;
+        for (size_t i = 0; i < mask.size(); i += 4) unmarked += mask[i] == 0.0f;
+        EXPECT_EQ(unmarked, 0u) << "frame " << k << ": pixels left out of the mask";
+        EXPECT_TRUE(ran(temporal.plans[size_t(k)], "scatter_masked")) << "frame " << k;
+    }
+    EXPECT_EQ(masked, frames - 1);
+}
+
 // A point light is marched whole (its cube faces clamp their taps per face): no scatter_delta, still exact.
 TEST(TemporalDifferentialPoint, PointLightsAreMarchedWhole) {
     scene::Scene scene = temporalScene(Motion::Translation);

@@ -36,6 +36,7 @@ struct Config {
     frame::ScatterMethod method = frame::ScatterMethod::Hybrid;
     uint32_t refresh = 0;
     float threshold = 0.5f;
+    bool maskEverything = false;  // temporal: every masked frame's mask marks every pixel, marched whole
 };
 
 // Pass-name groups of the time split.
@@ -80,7 +81,7 @@ struct Options {
     double fps = 30.0;
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024;
-    bool thresholdSweep = false, verbose = false, passSplit = false;
+    bool thresholdSweep = false, maskEverything = false, verbose = false, passSplit = false;
     bool differential = true;
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
@@ -142,9 +143,10 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         render::RendererSettings s = base;
         s.method = c.method;
         s.temporal.refresh = c.refresh;
-        s.temporal.differential = o.differential;
+        s.temporal.differential = o.differential && !c.maskEverything;
         s.temporal.deltaRefresh = o.deltaRefresh;
         s.temporal.maskThreshold = c.threshold;
+        s.temporal.maskEverything = c.maskEverything;
         run.runner = std::make_unique<vk::CommandRunner>(ctx, 1);
         run.renderer = std::make_unique<render::Renderer>(ctx, s);
         run.renderer->setScene(r.scene.scene);
@@ -372,6 +374,44 @@ void printSweep(const std::vector<SceneResult>& results, const Options& o) {
     }
 }
 
+// The masked passes on exactly hybrid's pixels (every pixel masked): their per-pixel cost against the
+// unmasked passes', same frame.
+void printMaskEverything(const std::vector<SceneResult>& results, const Options& o) {
+    std::printf("\n### Masked passes on every pixel against the unmasked ones (%s, %d frames after %d warm-up)\n\n",
+                o.size.c_str(), o.frames, o.warmup);
+    std::printf(
+        "The temporal renderer masks every pixel and marches each whole, so each masked pass does the unmasked "
+        "pass's work on the same pixels plus its stencil test (and the march's occlusion query); ms are means, "
+        "ratios the medians over frames of masked / unmasked on the same frame.\n\n");
+    std::printf("| scene | coverage | pass | unmasked ms | masked ms | masked / unmasked |\n");
+    std::printf("|---|---:|---|---:|---:|---:|\n");
+    const std::pair<const char*, const char*> pairs[] = {
+        {"scatter_hybrid", "scatter_masked"}, {"shadow_volumes", "shadow_volumes"}, {"surface", "surface_masked"}};
+    for (const auto& r : results) {
+        const Summary t = summarize(r.runs[1], o.warmup);
+        for (const auto& [plain, masked] : pairs) {
+            std::vector<double> ratio;
+            double a = 0, b = 0;
+            int n = 0;
+            for (size_t k = size_t(o.warmup); k < r.runs[0].frames.size() && k < r.runs[1].frames.size(); ++k) {
+                const FrameStat &h = r.runs[0].frames[k], &m = r.runs[1].frames[k];
+                const auto ph = h.passes.find(plain), pm = m.passes.find(masked);
+                // Masked frames only (the temporal renderer's first frame is full).
+                if (!h.timed || !m.timed || m.mode != render::TemporalMode::Masked || ph == h.passes.end() ||
+                    pm == m.passes.end() || !(ph->second > 0))
+                    continue;
+                a += ph->second;
+                b += pm->second;
+                ++n;
+                ratio.push_back(pm->second / ph->second);
+            }
+            if (n == 0) continue;
+            std::printf("| %s | %.1f%% | `%s` | %.2f | %.2f | %.2f |\n", r.scene.name.c_str(), 100 * t.maskedCoverage,
+                        masked, a / n, b / n, median(ratio));
+        }
+    }
+}
+
 int run(int argc, char** argv) {
     CLI::App app{
         "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
@@ -399,6 +439,9 @@ int run(int argc, char** argv) {
                    "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
     app.add_flag("--threshold-sweep", o.thresholdSweep,
                  "compare hybrid with a temporal renderer that always masks (for the maskThreshold measurement)");
+    app.add_flag("--mask-everything", o.maskEverything,
+                 "compare the unmasked passes with a temporal renderer whose mask marks every pixel (the masked "
+                 "passes' per-pixel cost on the same pixels)");
     app.add_option("--differential", o.differential,
                    "temporal: correct masked pixels whose ray did not change cell by cell (on) or march them whole "
                    "(off)")
@@ -423,8 +466,11 @@ int run(int argc, char** argv) {
     for (const auto& n : names) makeBenchScene(n, o.roomFile);  // validate names before the long run
 
     std::vector<Config> configs = {{"hybrid", frame::ScatterMethod::Hybrid, 0, 0.5f}};
+    if (o.thresholdSweep && o.maskEverything) throwBadInput("--threshold-sweep and --mask-everything: pick one");
     if (o.thresholdSweep) {
         configs.push_back({"temporal-always-masked", frame::ScatterMethod::Temporal, 0, 2.0f});
+    } else if (o.maskEverything) {
+        configs.push_back({"temporal-mask-everything", frame::ScatterMethod::Temporal, 0, 2.0f, true});
     } else {
         configs.push_back({"temporal", frame::ScatterMethod::Temporal, 0, render::TemporalSettings{}.maskThreshold});
         configs.push_back({"temporal-r3", frame::ScatterMethod::Temporal, 3, render::TemporalSettings{}.maskThreshold});
@@ -443,6 +489,8 @@ int run(int argc, char** argv) {
     }
     if (o.thresholdSweep)
         printSweep(results, o);
+    else if (o.maskEverything)
+        printMaskEverything(results, o);
     else
         printMain(results, o);
     if (o.passSplit) printPassSplit(results, o);

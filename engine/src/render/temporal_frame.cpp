@@ -192,6 +192,11 @@ void TemporalFrame::planFootprintRects() {
 
 passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
     passes::MaskDeltaMarks marks;
+    if (settings_.decisions.maskEverything) {  // one band over every row: the light's bit everywhere
+        marks.rows = true;
+        marks.rowsCount = in_.height;
+        return marks;
+    }
     if (!plansDelta(light)) return marks;
     const uint32_t period = std::max(settings_.decisions.deltaRefresh, 1u);
     marks.footprints = true;

@@ -41,6 +41,9 @@ struct TemporalSettings {
     // corrections in a row, which bounds their rounding; 0: never (the drift test measures it unbounded).
     bool differential = true;
     uint32_t deltaRefresh = 128;
+    // Diagnostics (tavs-bench-temporal --mask-everything): every masked frame's mask marks every pixel, so
+    // the masked passes run on exactly the pixels the unmasked ones do and their per-pixel cost compares.
+    bool maskEverything = false;
 };
 
 enum class TemporalMode { Full, Masked, Reused };
