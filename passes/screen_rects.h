@@ -18,6 +18,16 @@ std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
                                           const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes, uint32_t width,
                                           uint32_t height);
 
+// The pixels (as screenRectOfBoxes) that the bounded convex region {p : dot(h.xyz, p) + h.w >= 0 for every h
+// in halfSpaces} can cover, found from its vertices (every triple of planes, kept where all half-spaces
+// hold within rounding); nullopt where no vertex is found or one projects at or behind the camera's plane
+// (callers then assume the whole screen). halfSpaces must bound the region (include a box's six).
+std::optional<VkRect2D> screenRectOfRegion(const glm::mat4& clip, const std::vector<glm::dvec4>& halfSpaces,
+                                           uint32_t width, uint32_t height);
+
+// The smallest rectangle holding every one of `rects`.
+VkRect2D boundingRect(const std::vector<VkRect2D>& rects);
+
 // Disjoint rectangles covering exactly the union of `rects` (empty ones dropped).
 std::vector<VkRect2D> disjointUnion(const std::vector<VkRect2D>& rects);
 

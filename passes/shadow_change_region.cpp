@@ -25,7 +25,7 @@ void ShadowChangeRegion::write(gpu::ScatterPush& push) const {
 
 std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& light, glm::uvec2 extent,
                                                      const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes,
-                                                     bool depthBound) {
+                                                     bool depthBound, float extraTexels) {
     ShadowChangeRegion r;
     if (boxes.empty()) return r;
     glm::vec2 lo(3.0e38f), hi(-3.0e38f);
@@ -44,7 +44,8 @@ std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& li
             hi = glm::max(hi, glm::vec2(ndc));
             zmin = std::min(zmin, ndc.z);
         }
-    const glm::vec2 reach = 2.0f * kReachTexels / glm::vec2(glm::max(extent, glm::uvec2(1)));  // a texel: 2 / size
+    const glm::vec2 reach =
+        2.0f * (kReachTexels + extraTexels) / glm::vec2(glm::max(extent, glm::uvec2(1)));  // a texel: 2 / size
     lo -= reach;
     hi += reach;
     r.ndc = {lo.x, lo.y, hi.x, hi.y};

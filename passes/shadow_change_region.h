@@ -25,9 +25,10 @@ struct ShadowChangeRegion {
 // or directional light (`light`, whose map has `extent` texels); nullopt where it cannot be bounded (a box
 // reaching behind a spot light). depthBound: whether stored depths are no nearer the light than the
 // geometry (the map's biases are >= 0), which bounds the region behind the movers' nearest depth key.
+// extraTexels: further reach of the lookups, in texels (a PCF kernel's radius).
 std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& light, glm::uvec2 extent,
                                                      const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes,
-                                                     bool depthBound);
+                                                     bool depthBound, float extraTexels = 0.0f);
 
 // The texels of a map of `extent` texels whose centres lie in `region` (with a texel to spare each side),
 // nullopt when none does: where movers with those bounds can have written depth.

@@ -108,7 +108,8 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             for (const SurfaceLight& l : lights)
                 d.shadowMaps.push_back(b.read(l.shadowMap, graph::Access::FragmentSampled));
         },
-        [this, frame, lights, masked](graph::PassContext& pc, const Data& d) {
+        [this, frame, lights, masked, bounds = masked ? targets->bounds : std::nullopt](graph::PassContext& pc,
+                                                                                        const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             // Rays that hit nothing run to the camera's far distance.
@@ -138,6 +139,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             if (masked) ri.pStencilAttachment = &stencil;
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            if (bounds) fn.vkCmdSetScissor(cmd, 0, 1, &*bounds);
             if (masked) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline_.handle());
                 vk::DescriptorWriter()

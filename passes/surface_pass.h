@@ -12,6 +12,8 @@
 // pipeline state, shader, draw order and depth format) and the others keep the previous frame's values,
 // which the conservative mask guarantees are this frame's (docs/temporal.md).
 #pragma once
+#include <optional>
+
 #include "graph/frame_graph.h"
 #include "passes/pass_frame.h"
 
@@ -30,9 +32,12 @@ struct SurfaceLight {
 };
 
 // Persistent images to render into (all three valid), and whether only stencil-masked pixels are drawn.
+// bounds (masked): a rectangle holding every masked pixel whose values can differ from the kept ones; the
+// draws are scissored to it and the masked pixels outside keep their values.
 struct SurfaceTargets {
     SurfaceOutputs images;
     bool masked = false;
+    std::optional<VkRect2D> bounds;
 };
 
 class SurfacePass {

@@ -1,6 +1,7 @@
 // The rectangles that bound the pixels a masked draw is issued over (passes/screen_rects.*): a union cut
 // into disjoint rectangles covers exactly the union, each pixel once; a box's screen rectangle holds the
-// pixel of every point of the box, and is unbounded for a box reaching behind the camera.
+// pixel of every point of the box, and is unbounded for a box reaching behind the camera; a convex region's
+// rectangle holds the pixel of every point of the region.
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -61,6 +62,56 @@ TEST(ScreenRects, BoxRectangleHoldsEveryPointsPixel) {
     const auto away = passes::screenRectOfBoxes(clip, {{{40.0f, 0.0f, -1.0f}, {41.0f, 1.0f, 0.0f}}}, w, h);
     ASSERT_TRUE(away.has_value());
     EXPECT_EQ(uint64_t(away->extent.width) * away->extent.height, 0u);
+}
+
+// A region cut from a box by two planes: every point of it (rejection-sampled in the box) lands in the
+// rectangle, which lies inside the box's and is smaller; a region behind the camera has none.
+TEST(ScreenRects, RegionRectangleHoldsEveryPointsPixel) {
+    const uint32_t w = 256, h = 192;
+    glm::mat4 proj = glm::perspective(glm::radians(70.0f), float(w) / float(h), 0.1f, 50.0f);
+    proj[1][1] *= -1.0f;
+    const glm::mat4 clip = proj * glm::lookAt(glm::vec3(0.5f, 1.5f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    const glm::vec3 mn(-2.0f, -1.0f, -2.0f), mx(2.0f, 2.0f, 1.5f);
+    std::vector<glm::dvec4> halfSpaces = {{1, 0, 0, -mn.x}, {-1, 0, 0, mx.x}, {0, 1, 0, -mn.y},
+                                          {0, -1, 0, mx.y}, {0, 0, 1, -mn.z}, {0, 0, -1, mx.z}};
+    const std::vector<glm::dvec4> cuts = {{1.0, 1.0, 0.0, -1.2}, {-0.3, 0.2, 1.0, 0.1}};  // x + y >= 1.2, ...
+    halfSpaces.insert(halfSpaces.end(), cuts.begin(), cuts.end());
+    const auto rect = passes::screenRectOfRegion(clip, halfSpaces, w, h);
+    ASSERT_TRUE(rect.has_value());
+    const auto whole = passes::screenRectOfBoxes(clip, {{mn, mx}}, w, h);
+    ASSERT_TRUE(whole.has_value());
+    EXPECT_LT(uint64_t(rect->extent.width) * rect->extent.height,
+              uint64_t(whole->extent.width) * whole->extent.height);  // the cuts tighten it
+    EXPECT_GE(rect->offset.x, whole->offset.x);
+    EXPECT_GE(rect->offset.y, whole->offset.y);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    int inRegion = 0;
+    for (int i = 0; i < 200000 && inRegion < 20000; ++i) {
+        const glm::vec3 p = mn + (mx - mn) * glm::vec3(u(rng), u(rng), u(rng));
+        bool kept = true;
+        for (const glm::dvec4& c : cuts) kept = kept && glm::dot(glm::dvec3(c), glm::dvec3(p)) + c.w >= 0.0;
+        if (!kept) continue;
+        ++inRegion;
+        const glm::vec4 q = clip * glm::vec4(p, 1.0f);
+        const glm::vec2 px = (glm::vec2(q) / q.w * 0.5f + 0.5f) * glm::vec2(float(w), float(h));
+        ASSERT_TRUE(inside(*rect, int(std::floor(px.x)), int(std::floor(px.y))))
+            << "point (" << p.x << ", " << p.y << ", " << p.z << ") at pixel (" << px.x << ", " << px.y << ")";
+    }
+    EXPECT_GT(inRegion, 1000);
+    // Cut by a plane no point of the box satisfies: no vertex, so no bound (the caller takes the screen).
+    std::vector<glm::dvec4> none = halfSpaces;
+    none.push_back({1.0, 0.0, 0.0, -10.0});
+    EXPECT_FALSE(passes::screenRectOfRegion(clip, none, w, h).has_value());
+}
+
+TEST(ScreenRects, BoundingRectHoldsEveryRectangle) {
+    const VkRect2D b = passes::boundingRect({{{5, 7}, {3, 2}}, {{0, 0}, {0, 9}}, {{1, 10}, {2, 4}}});
+    EXPECT_EQ(b.offset.x, 1);
+    EXPECT_EQ(b.offset.y, 7);
+    EXPECT_EQ(b.extent.width, 7u);   // 1 .. 8
+    EXPECT_EQ(b.extent.height, 7u);  // 7 .. 14
+    EXPECT_EQ(passes::boundingRect({}).extent.width, 0u);
 }
 
 }  // namespace

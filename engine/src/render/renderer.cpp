@@ -269,6 +269,8 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         in.lights = &lights_;
         in.casters = &casters_;
         in.rayReach = rayReach;
+        in.sceneMin = lightBounds_.min();
+        in.sceneMax = lightBounds_.max();
         in.width = w;
         in.height = h;
         in.maskSurface = plan.maskSurface;

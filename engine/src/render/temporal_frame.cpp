@@ -1,6 +1,8 @@
 #include "render/temporal_frame.h"
 
 #include <algorithm>
+
+#include <glm/gtc/matrix_access.hpp>
 #include <limits>
 #include <string>
 
@@ -124,6 +126,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     decision_ = state_.decide(key_, historyValid, in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
     planDelta();
+    planSurfaceRect();
     surfaceMask_ = {};
     coverageCounted_ = false;
     beautyWritten_ = false;
@@ -188,6 +191,56 @@ void TemporalFrame::planFootprintRects() {
     footprintRects_ = passes::disjointUnion(rects);
     // Nothing has the bit (every mover off screen, no band): one pixel, which the stencil test rejects.
     if (footprintRects_.empty()) footprintRects_.push_back({{0, 0}, {1, 1}});
+}
+
+void TemporalFrame::planSurfaceRect() {
+    surfaceRect_.reset();
+    if (decision_.mode != TemporalMode::Masked || !in_.maskSurface) return;
+    // Where the geometry can change: the movers' footprints, inside their bounds at both poses.
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    for (uint32_t m : movers_) addPoseBoxes(m, boxes);
+    const glm::mat4 cameraClip = in_.camera->proj * in_.camera->view;
+    const auto footprints = passes::screenRectOfBoxes(cameraClip, boxes, in_.width, in_.height);
+    if (!footprints) return;
+    std::vector<VkRect2D> rects{*footprints};
+    // Where a light's shading can change: a surface point whose PCF taps read a texel the movers covered at
+    // either pose (common/frame.glsl's shadowVisibility: (2r + 1)^2 bilinear taps r texels apart) and that
+    // lies behind the movers' nearest depth key (nearer points compare lit against both maps), inside the
+    // scene's bounds and in front of the camera: a convex region, bounded by its vertices' projection.
+    const bool depthBound = settings_.shadow.biasConstant >= 0.0f && settings_.shadow.biasSlope >= 0.0f;
+    const glm::dmat4 camera(cameraClip);
+    for (uint32_t l = 0; l < in_.lights->size(); ++l) {
+        const frame::LightState& light = (*in_.lights)[l];
+        if (!light.present || lightMovers_[l].empty()) continue;
+        if (light.type == scene::LightType::Point || light.shadowReversedZ) return;  // no one projection / not kept
+        std::vector<std::pair<glm::vec3, glm::vec3>> casting;
+        for (size_t m = 0; m < lightMovers_[l].size(); ++m)
+            if (!lightFootprintOnly_[l][m]) addPoseBoxes(lightMovers_[l][m], casting);
+        if (casting.empty()) continue;
+        const auto region = passes::shadowChangeRegion(light, light.shadowExtent, casting, depthBound,
+                                                       float(settings_.surfacePcfRadius));
+        if (!region) return;
+        if (region->empty()) continue;
+        const glm::dmat4 m(light.viewProj);
+        const glm::dvec4 x = glm::row(m, 0), y = glm::row(m, 1), z = glm::row(m, 2), w = glm::row(m, 3);
+        std::vector<glm::dvec4> halfSpaces = {x - double(region->ndc.x) * w, double(region->ndc.z) * w - x,
+                                              y - double(region->ndc.y) * w, double(region->ndc.w) * w - y};
+        if (region->nearZ > -1.0e30f) halfSpaces.push_back(z - double(region->nearZ) * w);
+        for (int a = 0; a < 3; ++a) {
+            glm::dvec4 lo(0.0), hi(0.0);
+            lo[a] = 1.0;
+            lo.w = -double(in_.sceneMin[a]);
+            hi[a] = -1.0;
+            hi.w = double(in_.sceneMax[a]);
+            halfSpaces.push_back(lo);
+            halfSpaces.push_back(hi);
+        }
+        halfSpaces.push_back(glm::row(camera, 3) - glm::dvec4(0.0, 0.0, 0.0, 1e-5));  // w > 0: in front of the eye
+        const auto shaded = passes::screenRectOfRegion(cameraClip, halfSpaces, in_.width, in_.height);
+        if (!shaded) return;
+        rects.push_back(*shaded);
+    }
+    surfaceRect_ = passes::boundingRect(rects);
 }
 
 passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
@@ -264,6 +317,7 @@ passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const pas
         // only those pixels, and the scatter pass tests the same stencil.
         t.images.depth = addMask(g, lights, t.images.depth, /*keepDepth*/ true);
         t.masked = true;
+        t.bounds = surfaceRect_;
     }
     passes::SurfaceOutputs out = passes_.surface.add(g, pf, lights, &t);
     if (t.masked) surfaceMask_ = out.depth;

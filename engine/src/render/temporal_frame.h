@@ -51,7 +51,8 @@ struct TemporalInputs {
     const frame::CameraState* camera = nullptr;
     const std::vector<frame::LightState>* lights = nullptr;       // every light (absent ones too)
     const std::vector<frame::CasterAnalysis>* casters = nullptr;  // per light
-    float rayReach = 0.0f;  // how far a camera or light ray can run through the scene
+    float rayReach = 0.0f;                     // how far a camera or light ray can run through the scene
+    glm::vec3 sceneMin{0.0f}, sceneMax{0.0f};  // world bounds holding every surface (the lights' fitted bounds)
     uint32_t width = 0, height = 0;
     bool maskSurface = false;  // keep the surface images too and redraw them under the mask
     bool reset = false;        // the caller asks to forget the history
@@ -133,6 +134,9 @@ private:
     void addPoseBoxes(uint32_t item, std::vector<std::pair<glm::vec3, glm::vec3>>& boxes) const;
     // The rectangles holding the pixels marched whole this frame (footprintRects_), after planDelta().
     void planFootprintRects();
+    // A rectangle holding every pixel whose surface (radiance, distance, depth) can differ from the kept
+    // one on this masked frame (surfaceRect_; none: anywhere).
+    void planSurfaceRect();
     passes::MaskDeltaMarks deltaMarks(uint32_t light) const;
     bool scatters(uint32_t light) const;
     // The union of every present light's mask into `stencil` (keepDepth: the camera's depth image's stencil).
@@ -182,7 +186,9 @@ private:
     // of the map it marched this frame.
     std::vector<bool> deltaPlanned_;
     std::vector<passes::ShadowChangeRegion> changeRegion_;
-    std::vector<VkRect2D> footprintRects_;  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
+    std::vector<VkRect2D> footprintRects_;
+    std::optional<VkRect2D>
+        surfaceRect_;  // masked frame: holds every pixel whose surface can change (planSurfaceRect)  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
     std::vector<uint64_t> frameMapVersion_;
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
     bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
