@@ -133,8 +133,7 @@ float nearPlaneReach(const frame::CameraState& camera) {
 // nearReach: nearPlaneReach of the frame's camera.
 bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::mat4& model, float nearReach) {
     if (!frame.camera || mesh.masked()) return true;
-    glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-    frame::expandByTransformedBox(mn, mx, model, mesh.boundsMin, mesh.boundsMax);
+    const auto [mn, mx] = frame::transformedBox(model, mesh.boundsMin, mesh.boundsMax);
     const glm::vec3 eye = frame.camera->position;
     const float gap = glm::length(glm::max(glm::max(mn - eye, eye - mx), glm::vec3(0.0f)));
     return !(gap > 1.01f * nearReach + 1e-4f * glm::length(mx - mn));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace tavs::frame {
 namespace {
@@ -34,6 +35,12 @@ void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, gl
         mn = glm::min(mn, w);
         mx = glm::max(mx, w);
     }
+}
+
+std::pair<glm::vec3, glm::vec3> transformedBox(const glm::mat4& m, glm::vec3 a, glm::vec3 b) {
+    glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
+    expandByTransformedBox(mn, mx, m, a, b);
+    return {mn, mx};
 }
 
 bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx) {

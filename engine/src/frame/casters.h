@@ -2,6 +2,7 @@
 // in: CPU-side decisions that let a frame skip the shadow-volume and marching work a scene does not need,
 // and make the hybrid bounds exact when the camera sits inside a shadow.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -27,6 +28,8 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
 
 // Grows [mn, mx] to contain the box [a, b] transformed by m (its eight corners).
 void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b);
+// The box [a, b] transformed by m, as (min, max) world bounds.
+std::pair<glm::vec3, glm::vec3> transformedBox(const glm::mat4& m, glm::vec3 a, glm::vec3 b);
 
 // Whether the segment p + s d, s in [0, 1], meets the box [mn, mx] (slab test).
 bool segmentMayHitBox(glm::vec3 p, glm::vec3 d, glm::vec3 mn, glm::vec3 mx);

@@ -13,6 +13,8 @@ struct ShadowMapSettings {
     // PCF radius r reads (r + 1/2) texels along x and y (bilinear 2x2 compare), where a receiving plane's
     // depth changes by up to 2 (r + 1/2) m, m the slope Vulkan's factor scales: 3 m for r = 1, plus margin.
     float biasSlope = 4.0f;
+    // Stored depths lie no nearer the light than the geometry while the biases push them away.
+    bool depthBounded() const { return biasConstant >= 0.0f && biasSlope >= 0.0f; }
     friend bool operator==(const ShadowMapSettings&, const ShadowMapSettings&) = default;
 };
 

@@ -445,6 +445,12 @@ graph::ImageHandle Renderer::addLowresScatter(graph::FrameGraph& g, const passes
     return passes_.scatter.add(g, pf, refine);
 }
 
+glm::uvec2 Renderer::mapExtent(const FramePlan& plan, uint32_t index) const {
+    return hostShadowMapUsed_ && index == 0
+               ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
+               : passes::shadowMapExtent(lights_[index], settings_.shadow);
+}
+
 graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                         graph::ImageHandle shadow) {
     // The minmax march and the shadow volumes' slabs read it, and without a caster in view there is nothing to
@@ -452,10 +458,7 @@ graph::ImageHandle Renderer::addPyramid(graph::FrameGraph& g, const FramePlan& p
     if ((settings_.march != frame::MarchMode::Minmax && !plan.hybrid) || !plan.needShadowMap[index] ||
         casters_[index].casters.empty())
         return {};
-    const glm::uvec2 extent =
-        hostShadowMapUsed_ && index == 0
-            ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
-            : passes::shadowMapExtent(lights_[index], settings_.shadow);
+    const glm::uvec2 extent = mapExtent(plan, index);
     // tavs's own map on a temporal frame: the pyramid is kept and rebuilt only when the map changed.
     if (plan.cacheShadows && !(hostShadowMapUsed_ && index == 0))
         return shadowCache_.addPyramid(g, resources_, passes_.shadowMinMax, plan.lightFrames[index], index, shadow,
@@ -499,9 +502,7 @@ void Renderer::addShadowReadbacks(graph::FrameGraph& g, const FramePlan& plan,
 void Renderer::addPyramidReadback(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle pyramid) {
     ShadowReadback& r = shadowReadback_[plan.slot][index];
-    r.pyramidMap = hostShadowMapUsed_ && index == 0
-                       ? glm::uvec2(plan.host->shadowMap->image.desc.width, plan.host->shadowMap->image.desc.height)
-                       : passes::shadowMapExtent(lights_[index], settings_.shadow);
+    r.pyramidMap = mapExtent(plan, index);
     const glm::uvec2 atlas = passes::minmaxAtlasExtent(r.pyramidMap);
     if (!r.pyramid)
         r.pyramid = std::make_unique<graph::PersistentBuffer>(plan.lightFrames[index].passName("readback_pyramid"),

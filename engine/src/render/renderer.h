@@ -179,6 +179,8 @@ private:
                                        const std::vector<passes::SurfaceLight>& lights, uint32_t index,
                                        const passes::SurfaceOutputs& surf);
     // The shadow map's min/max pyramid when the marcher or the shadow volumes read it (invalid otherwise).
+    // Light `index`'s shadow map size this frame (the host's map, or tavs's own).
+    glm::uvec2 mapExtent(const FramePlan& plan, uint32_t index) const;
     graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle shadow);
     // Reduced-resolution marching of one light: march_lowres, upsample (into in.target when valid),

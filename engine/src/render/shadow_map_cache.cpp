@@ -1,6 +1,5 @@
 #include "render/shadow_map_cache.h"
 
-#include <limits>
 #include <string>
 
 #include "frame/casters.h"
@@ -53,9 +52,7 @@ graph::ImageHandle ShadowMapCache::add(graph::FrameGraph& g, graph::PersistentAl
         (item.moving ? movers : key.staticWorld).push_back(world);
         if (!item.moving) continue;
         const frame::GpuMesh& mesh = frame.scene->meshes()[item.mesh];
-        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-        frame::expandByTransformedBox(mn, mx, world, mesh.boundsMin, mesh.boundsMax);
-        drawn.movers.emplace_back(mn, mx);
+        drawn.movers.push_back(frame::transformedBox(world, mesh.boundsMin, mesh.boundsMax));
     }
     const bool held = e.last && *e.last == key;
     const bool statics = !key.staticWorld.empty();

@@ -1,10 +1,9 @@
 #include "render/temporal_frame.h"
 
 #include <algorithm>
+#include <string>
 
 #include <glm/gtc/matrix_access.hpp>
-#include <limits>
-#include <string>
 
 #include "core/error.h"
 #include "passes/screen_rects.h"
@@ -85,16 +84,16 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     movers_.clear();
     lightMovers_.assign(lights.size(), {});
     lightFootprintOnly_.assign(lights.size(), {});
+    poseBoxes_.resize(items.size());
     for (uint32_t i = 0; i < items.size(); ++i) {
         const auto& mesh = in.scene->meshes[items[i].mesh];
         const uint32_t node = items[i].node;
         if (!items[i].moving || mesh.indices.empty() || historyWorld_[node] == world[node]) continue;
         bool inView = false;
         std::vector<bool> casts(lights.size(), false);
-        const glm::mat4* poses[] = {&historyWorld_[node], &world[node]};
-        for (const glm::mat4* pose : poses) {
-            glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-            frame::expandByTransformedBox(mn, mx, *pose, mesh.boundsMin, mesh.boundsMax);
+        poseBoxes_[i] = {frame::transformedBox(historyWorld_[node], mesh.boundsMin, mesh.boundsMax),
+                         frame::transformedBox(world[node], mesh.boundsMin, mesh.boundsMax)};
+        for (const auto& [mn, mx] : poseBoxes_[i]) {
             inView = inView || frame::boxMayIntersectFrustum(cameraClip, mn, mx);
             for (size_t l = 0; l < lights.size(); ++l)
                 casts[l] = casts[l] || (lights[l].present &&
@@ -125,6 +124,9 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     for (const frame::CasterAnalysis& c : *in.casters) key_.cameraVolumeCounts.push_back(c.cameraVolumeCount);
     decision_ = state_.decide(key_, historyValid, in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    for (uint32_t m : movers_) boxes.insert(boxes.end(), poseBoxes_[m].begin(), poseBoxes_[m].end());
+    moversRect_ = passes::screenRectOfBoxes(cameraClip, boxes, w, h);
     planDelta();
     planSurfaceRect();
     surfaceMask_ = {};
@@ -134,14 +136,13 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     return decision_;
 }
 
-void TemporalFrame::addPoseBoxes(uint32_t item, std::vector<std::pair<glm::vec3, glm::vec3>>& boxes) const {
-    const auto& drawn = in_.gpuScene->items()[item];
-    const auto& mesh = in_.scene->meshes[drawn.mesh];
-    for (const std::vector<glm::mat4>* pose : {static_cast<const std::vector<glm::mat4>*>(&historyWorld_), in_.world}) {
-        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-        frame::expandByTransformedBox(mn, mx, (*pose)[drawn.node], mesh.boundsMin, mesh.boundsMax);
-        boxes.emplace_back(mn, mx);
-    }
+std::vector<std::pair<glm::vec3, glm::vec3>> TemporalFrame::castingBoxes(uint32_t light) const {
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    for (size_t m = 0; m < lightMovers_[light].size(); ++m)
+        if (!lightFootprintOnly_[light][m])  // else it casts nothing this light's values see
+            boxes.insert(boxes.end(), poseBoxes_[lightMovers_[light][m]].begin(),
+                         poseBoxes_[lightMovers_[light][m]].end());
+    return boxes;
 }
 
 void TemporalFrame::planDelta() {
@@ -152,18 +153,14 @@ void TemporalFrame::planDelta() {
     frameMapVersion_.assign(lights.size(), 0);
     // kFootprintBit is light 7's bit in a scene with eight lights.
     if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8) return;
-    // Stored depths lie no nearer the light than the geometry while the biases push them away.
-    const bool depthBound = settings_.shadow.biasConstant >= 0.0f && settings_.shadow.biasSlope >= 0.0f;
     for (uint32_t l = 0; l < lights.size(); ++l) {
         const frame::LightState& light = lights[l];
         // The point light's cube faces clamp their taps per face; a host's reversed-Z map is not kept.
         if (!light.present || light.type == scene::LightType::Point || light.shadowReversedZ ||
             historyMapVersion_[l] == 0 || lightMovers_[l].empty())
             continue;
-        std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
-        for (size_t m = 0; m < lightMovers_[l].size(); ++m)
-            if (!lightFootprintOnly_[l][m]) addPoseBoxes(lightMovers_[l][m], boxes);  // else it casts nothing here
-        const auto region = passes::shadowChangeRegion(light, light.shadowExtent, boxes, depthBound);
+        const auto region =
+            passes::shadowChangeRegion(light, light.shadowExtent, castingBoxes(l), settings_.shadow.depthBounded());
         if (!region) continue;
         changeRegion_[l] = *region;
         deltaPlanned_[l] = true;
@@ -172,16 +169,10 @@ void TemporalFrame::planDelta() {
 }
 
 void TemporalFrame::planFootprintRects() {
-    footprintRects_.clear();
     // kFootprintBit is set by every planned light's footprints (its movers, both poses: all within the
     // movers' screen rectangle) and refresh band; a light's pixels marched whole have it set.
-    std::vector<VkRect2D> rects;
-    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
-    for (uint32_t m : movers_) addPoseBoxes(m, boxes);
-    const auto footprints =
-        passes::screenRectOfBoxes(in_.camera->proj * in_.camera->view, boxes, in_.width, in_.height);
-    if (!footprints) return;  // a mover reaches behind the camera: anywhere
-    rects.push_back(*footprints);
+    if (!moversRect_) return;  // a mover reaches behind the camera: anywhere
+    std::vector<VkRect2D> rects{*moversRect_};
     for (uint32_t l = 0; l < deltaPlanned_.size(); ++l) {
         if (!deltaPlanned_[l]) continue;
         const passes::MaskDeltaMarks marks = deltaMarks(l);
@@ -197,28 +188,22 @@ void TemporalFrame::planSurfaceRect() {
     surfaceRect_.reset();
     if (decision_.mode != TemporalMode::Masked || !in_.maskSurface) return;
     // Where the geometry can change: the movers' footprints, inside their bounds at both poses.
-    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
-    for (uint32_t m : movers_) addPoseBoxes(m, boxes);
+    if (!moversRect_) return;
+    std::vector<VkRect2D> rects{*moversRect_};
     const glm::mat4 cameraClip = in_.camera->proj * in_.camera->view;
-    const auto footprints = passes::screenRectOfBoxes(cameraClip, boxes, in_.width, in_.height);
-    if (!footprints) return;
-    std::vector<VkRect2D> rects{*footprints};
     // Where a light's shading can change: a surface point whose PCF taps read a texel the movers covered at
     // either pose (common/frame.glsl's shadowVisibility: (2r + 1)^2 bilinear taps r texels apart) and that
     // lies behind the movers' nearest depth key (nearer points compare lit against both maps), inside the
     // scene's bounds and in front of the camera: a convex region, bounded by its vertices' projection.
-    const bool depthBound = settings_.shadow.biasConstant >= 0.0f && settings_.shadow.biasSlope >= 0.0f;
     const glm::dmat4 camera(cameraClip);
     for (uint32_t l = 0; l < in_.lights->size(); ++l) {
         const frame::LightState& light = (*in_.lights)[l];
         if (!light.present || lightMovers_[l].empty()) continue;
         if (light.type == scene::LightType::Point || light.shadowReversedZ) return;  // no one projection / not kept
-        std::vector<std::pair<glm::vec3, glm::vec3>> casting;
-        for (size_t m = 0; m < lightMovers_[l].size(); ++m)
-            if (!lightFootprintOnly_[l][m]) addPoseBoxes(lightMovers_[l][m], casting);
+        const std::vector<std::pair<glm::vec3, glm::vec3>> casting = castingBoxes(l);
         if (casting.empty()) continue;
-        const auto region = passes::shadowChangeRegion(light, light.shadowExtent, casting, depthBound,
-                                                       float(settings_.surfacePcfRadius));
+        const auto region = passes::shadowChangeRegion(
+            light, light.shadowExtent, casting, settings_.shadow.depthBounded(), float(settings_.surfacePcfRadius));
         if (!region) return;
         if (region->empty()) continue;
         const glm::dmat4 m(light.viewProj);
@@ -271,25 +256,20 @@ bool TemporalFrame::cameraNearMovers() const {
     // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
     // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
     // Several lights: any light's segment.
-    const auto& items = in_.gpuScene->items();
     const glm::vec3 camera = in_.camera->position;
     for (const frame::LightState& light : *in_.lights) {
         if (!light.present) continue;
         const bool directional = light.type == scene::LightType::Directional;
         const glm::vec3 seg = directional ? -light.direction * in_.rayReach : light.position - camera;
         const float delta = 2.0f * maskDilation(light, in_.maskSurface);
-        for (const auto* pose : {&historyWorld_, in_.world}) {
-            for (uint32_t i : movers_) {
-                const auto& mesh = in_.scene->meshes[items[i].mesh];
-                glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-                frame::expandByTransformedBox(mn, mx, (*pose)[items[i].node], mesh.boundsMin, mesh.boundsMax);
+        for (uint32_t i : movers_)
+            for (const auto& [mn, mx] : poseBoxes_[i]) {
                 float pad = directional
                                 ? delta
                                 : delta * (glm::length(0.5f * (mn + mx) - light.position) + glm::length(mx - mn));
                 pad += 1e-4f * glm::length(mx - mn);
                 if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
             }
-        }
     }
     return false;
 }

@@ -13,9 +13,11 @@
 //   where the mask is decided:     decide() -> TemporalState::decide (temporal_state.*)
 //   where the history is swapped:  finishFrame()
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -130,8 +132,8 @@ private:
     bool cameraNearMovers() const;
     // Which lights may correct differentially this frame, and the regions their movers can have changed.
     void planDelta();
-    // Draw item `item`'s world bounds at the history's pose and at this frame's, appended to `boxes`.
-    void addPoseBoxes(uint32_t item, std::vector<std::pair<glm::vec3, glm::vec3>>& boxes) const;
+    // The world bounds, at both poses, of light `light`'s movers that cast for it (poseBoxes_).
+    std::vector<std::pair<glm::vec3, glm::vec3>> castingBoxes(uint32_t light) const;
     // The rectangles holding the pixels marched whole this frame (footprintRects_), after planDelta().
     void planFootprintRects();
     // A rectangle holding every pixel whose surface (radiance, distance, depth) can differ from the kept
@@ -180,7 +182,10 @@ private:
     std::vector<uint32_t> movers_;  // movers that changed this frame where the camera or a light sees them
     std::vector<std::vector<uint32_t>> lightMovers_;     // per light: those where the camera or that light sees them
     std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
-    bool active_ = false;                                // decide() ran: finishFrame() commits
+    // Per draw item that is in movers_: its world bounds at the history's pose and at this frame's.
+    std::vector<std::array<std::pair<glm::vec3, glm::vec3>, 2>> poseBoxes_;
+    std::optional<VkRect2D> moversRect_;  // the movers' poseBoxes_ on screen (nullopt: unbounded)
+    bool active_ = false;                 // decide() ran: finishFrame() commits
     // Per light: whether this frame may correct differentially (its mask then carries kFootprintBit and the
     // refresh band), the region the movers can have changed in its map, and the version
     // of the map it marched this frame.
