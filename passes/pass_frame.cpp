@@ -105,6 +105,24 @@ VkStencilOpState stencilMarkLight() {
     return mark;
 }
 
+vk::GraphicsPipelineDesc fullscreenMarkingPipeline(const char* name, std::span<const uint32_t> frag,
+                                                   const std::vector<uint32_t>& bindings, VkFormat stencilFormat) {
+    vk::GraphicsPipelineDesc d;
+    d.name = name;
+    d.vert = shaders::fullscreen_vert();
+    d.frag = frag;
+    for (uint32_t binding : bindings)
+        d.bindings.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    d.pushConstantSize = sizeof(gpu::LowresPush);
+    d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
+    d.stencilTest = true;
+    d.stencilFront = d.stencilBack = stencilMarkLight();
+    d.dynamicStencilMasks = true;
+    d.stencilFormat = stencilFormat;
+    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
+    return d;
+}
+
 void beginMaskMarking(const PassFrame& frame, VkCommandBuffer cmd, VkImageView view, VkFormat format, bool loadStencil,
                       bool loadDepth, VkRenderingAttachmentInfo (&att)[2]) {
     const auto& fn = frame.ctx->fn();

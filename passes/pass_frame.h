@@ -110,6 +110,11 @@ void drawPerFootprintRect(const PassFrame& frame, VkCommandBuffer cmd, const std
 // (else cleared to 1), the viewport set and the write mask set to the light's bit. `att` must outlive the
 // rendering.
 VkStencilOpState stencilMarkLight();
+// A full-screen pipeline (shaders/fullscreen.vert, `frag` with LowresPush constants and `bindings`, each a
+// fragment-stage combined image sampler) that marks with stencilMarkLight: the pixels it does not discard
+// get the bit.
+vk::GraphicsPipelineDesc fullscreenMarkingPipeline(const char* name, std::span<const uint32_t> frag,
+                                                   const std::vector<uint32_t>& bindings, VkFormat stencilFormat);
 void beginMaskMarking(const PassFrame& frame, VkCommandBuffer cmd, VkImageView view, VkFormat format, bool loadStencil,
                       bool loadDepth, VkRenderingAttachmentInfo (&att)[2]);
 

@@ -64,19 +64,13 @@ vk::Pipeline computePipeline(const vk::Context& ctx, const char* name, std::span
 }  // namespace
 
 RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
-    vk::GraphicsPipelineDesc d;
-    d.name = "refine_classify";
-    d.vert = shaders::fullscreen_vert();
-    d.frag = shaders::refine_classify_frag();
-    d.bindings = {{gpu::kBindingRefineCells, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-    d.pushConstantSize = sizeof(gpu::LowresPush);
-    d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilMarkLight();
-    d.dynamicStencilMasks = true;
-    d.stencilFormat = stencilFormat;
-    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
-    pipeline_ = vk::Pipeline(ctx, d);
+    pipeline_ = vk::Pipeline(ctx, fullscreenMarkingPipeline("refine_classify", shaders::refine_classify_frag(),
+                                                            {gpu::kBindingRefineCells}, stencilFormat));
+    newCellsPipeline_ = vk::Pipeline(
+        ctx, fullscreenMarkingPipeline("refine_new_cells", shaders::refine_new_cells_frag(),
+                                       {gpu::kBindingRefineCells, gpu::kBindingPreviousRefineCells,
+                                        gpu::kBindingMotionMask},
+                                       stencilFormat));
     meanPipeline_ = computePipeline(ctx, "lowres_mean", shaders::lowres_mean_comp(), {gpu::kBindingLowresScatter});
     curvaturePipeline_ =
         computePipeline(ctx, "lowres_curvature", shaders::lowres_curvature_comp(), {gpu::kBindingLowresScatter});
@@ -87,10 +81,15 @@ RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilF
 
 graph::ImageHandle RefineClassifyPass::add(graph::FrameGraph& graph, const PassFrame& frame,
                                            const RefineClassifyInputs& in) const {
-    struct Data {
-        graph::ImageHandle cells, stencil;
-    };
-    const bool accumulate = in.accumulate.valid();
+    RefineMarkInputs marks;
+    marks.cells = addCells(graph, frame, in);
+    marks.scale = in.scale;
+    marks.stencil = in.accumulate;
+    return addMarks(graph, frame, marks);
+}
+
+graph::ImageHandle RefineClassifyPass::addCells(graph::FrameGraph& graph, const PassFrame& frame,
+                                                const RefineClassifyInputs& in) const {
     const gpu::LowresPush push = lowresPush(frame, in.scale, in.rule);
     const glm::uvec2 low = lowresExtent(frame.width, frame.height, in.scale), cellGrid = 2u * low - 1u;
     const graph::ImageHandle mean =
@@ -99,33 +98,57 @@ graph::ImageHandle RefineClassifyPass::add(graph::FrameGraph& graph, const PassF
     const graph::ImageHandle curvature = addComputeStep(
         graph, frame, curvaturePipeline_,
         {"lowres_curvature", {{gpu::kBindingLowresScatter, in.lowres}}, {VK_FORMAT_R32G32_SFLOAT, low.x, low.y}}, push);
-    const graph::ImageHandle cells = addComputeStep(graph, frame, cellsPipeline_,
-                                                    {"refine_cells",
-                                                     {{gpu::kBindingLowresCurvature, curvature},
-                                                      {gpu::kBindingDistanceMinMax, in.minmax},
-                                                      {gpu::kBindingLowresMean, mean}},
-                                                     {VK_FORMAT_R32_SFLOAT, cellGrid.x, cellGrid.y}},
-                                                    push);
+    return addComputeStep(graph, frame, cellsPipeline_,
+                          {"refine_cells",
+                           {{gpu::kBindingLowresCurvature, curvature},
+                            {gpu::kBindingDistanceMinMax, in.minmax},
+                            {gpu::kBindingLowresMean, mean}},
+                           {VK_FORMAT_R32_SFLOAT, cellGrid.x, cellGrid.y}},
+                          push);
+}
+
+graph::ImageHandle RefineClassifyPass::addMarks(graph::FrameGraph& graph, const PassFrame& frame,
+                                                const RefineMarkInputs& in) const {
+    struct Data {
+        graph::ImageHandle cells, previous, motion, stencil;
+    };
+    const bool load = in.stencil.valid();
+    const bool newCells = in.previousCells.valid();
+    gpu::LowresPush push = lowresPush(frame, in.scale);
+    push.mode = newCells ? frame.maskBit : in.mode;
+    const vk::Pipeline& pipeline = newCells ? newCellsPipeline_ : pipeline_;
     const auto& data = graph.addPass<Data>(
-        frame.passName("refine_classify"),
+        frame.passName(in.name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
-            d.cells = b.read(cells, graph::Access::FragmentSampled);
+            d.cells = b.read(in.cells, graph::Access::FragmentSampled);
+            if (newCells) {
+                d.previous = b.read(in.previousCells, graph::Access::FragmentSampled);
+                d.motion = b.read(in.motionMask, graph::Access::FragmentSampled);
+            }
             graph::ImageHandle stencil =
-                accumulate ? in.accumulate : b.createImage("refine_mask", {stencilFormat_, frame.width, frame.height});
+                load ? in.stencil : b.createImage("refine_mask", {stencilFormat_, frame.width, frame.height});
             d.stencil =
-                b.write(stencil, accumulate ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
+                b.write(stencil, load ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
         },
-        [this, frame, push, accumulate](graph::PassContext& pc, const Data& d) {
+        [frame, push, load, newCells, &pipeline, clear = in.clear, format = stencilFormat_](graph::PassContext& pc,
+                                                                                            const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att[2];
-            beginMaskMarking(frame, cmd, pc.image(d.stencil).view, stencilFormat_, accumulate, accumulate, att);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorWriter()
-                .sampled(gpu::kBindingRefineCells, pc.image(d.cells).view, frame.samplers->nearestClamp.handle())
-                .push(*frame.ctx, cmd, pipeline_);
-            fn.vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+            beginMaskMarking(frame, cmd, pc.image(d.stencil).view, format, load, load, att);
+            if (clear) fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+            VkSampler nearest = frame.samplers->nearestClamp.handle();
+            vk::DescriptorWriter w;
+            w.sampled(gpu::kBindingRefineCells, pc.image(d.cells).view, nearest);
+            if (newCells) {
+                const graph::PhysicalImage& motion = pc.image(d.motion);
+                w.sampled(gpu::kBindingPreviousRefineCells, pc.image(d.previous).view, nearest)
+                    .sampled(gpu::kBindingMotionMask, motion.stencilView ? motion.stencilView : motion.view, nearest);
+            }
+            w.push(*frame.ctx, cmd, pipeline);
+            fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             fn.vkCmdEndRendering(cmd);
         });

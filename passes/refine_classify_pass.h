@@ -1,9 +1,11 @@
 // Reduced-resolution marching: the refine mask. `lowres_mean` measures the samples' mean, the scale their
 // disagreement is judged against (shaders/lowres_mean.comp); `lowres_curvature` measures per sample how far
-// its neighbours are from linear; `refine_cells` decides the refine rule once per footprint, a depth edge inside it or samples that curve (shaders/refine_cells.comp); and
-// `refine_classify` sets this light's bit (PassFrame::maskBit) of a stencil at the pixels of marked
-// footprints (shaders/refine_classify.frag). `march_refine` marches those pixels at full resolution
-// through the scatter pass's stencil-masked variant, the machinery of the temporal method's motion mask.
+// its neighbours are from linear; `refine_cells` decides the refine rule once per footprint, a depth edge
+// inside it or samples that curve (shaders/refine_cells.comp); and `refine_classify` sets this light's bit
+// (PassFrame::maskBit) of a stencil at the pixels of marked footprints (shaders/refine_classify.frag).
+// `march_refine` marches those pixels at full resolution through the scatter pass's stencil-masked variant,
+// the machinery of the temporal method's motion mask. The temporal method marks its own subsets
+// (RefineMarkInputs; `refine_moved`, `refine_new_cells`: docs/temporal.md, "At a reduced march scale").
 #pragma once
 #include "frame/settings.h"
 #include "graph/frame_graph.h"
@@ -20,14 +22,35 @@ struct RefineClassifyInputs {
     graph::ImageHandle accumulate;
 };
 
+// Which pixels refine_classify gives this light's bit (gpu::kRefineMark*): those of the marked cells, or
+// (`clear`: the bit is cleared, not set) of the others. With previousCells and motionMask (the temporal
+// method), refine_new_cells: those of cells marked now and not in previousCells that the motion mask does
+// not hold (this light's bit).
+struct RefineMarkInputs {
+    graph::ImageHandle cells;  // addCells' output
+    graph::ImageHandle previousCells, motionMask;
+    uint32_t mode = 0;  // gpu::kRefineMarkCells
+    uint32_t scale = 2;
+    bool clear = false;  // write 0 into the bit instead of 1
+    // The stencil to mark, loaded; invalid: a new, cleared one.
+    graph::ImageHandle stencil;
+    const char* name = "refine_classify";
+};
+
 class RefineClassifyPass {
 public:
     RefineClassifyPass(const vk::Context& ctx, VkFormat stencilFormat);
+    // The refine stencil with this light's bit at the pixels to march again (addCells, then addMarks).
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const RefineClassifyInputs& in) const;
+    // The rule once per footprint: 1 where a footprint is marched again (lowres_mean, lowres_curvature,
+    // refine_cells; R32F, 2 n - 1 cells per axis for n samples).
+    graph::ImageHandle addCells(graph::FrameGraph& graph, const PassFrame& frame, const RefineClassifyInputs& in) const;
+    graph::ImageHandle addMarks(graph::FrameGraph& graph, const PassFrame& frame, const RefineMarkInputs& in) const;
 
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
+    vk::Pipeline newCellsPipeline_;
     vk::Pipeline meanPipeline_;
     vk::Pipeline curvaturePipeline_;
     vk::Pipeline cellsPipeline_;

@@ -1,5 +1,7 @@
 #include "passes/shadow_map_pass.h"
 
+#include "passes/image_copy_pass.h"
+
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
@@ -50,29 +52,11 @@ graph::ImageHandle ShadowMapPass::addStatic(graph::FrameGraph& graph, const Pass
 graph::ImageHandle ShadowMapPass::addOverStatic(graph::FrameGraph& graph, const PassFrame& frame,
                                                 const frame::ShadowMapSettings& settings, graph::ImageHandle cache,
                                                 graph::ImageHandle target) const {
-    struct Copy {
-        graph::ImageHandle src, dst;
-    };
     const glm::uvec2 extent = shadowMapExtent(*frame.light, settings);
-    const auto& copy = graph.addPass<Copy>(
-        frame.passName("shadow_map_copy"),
-        [&](graph::PassBuilder& b, Copy& d) {
-            b.stage(stageId(FrameStage::Shadow));
-            d.src = b.read(cache, graph::Access::TransferSrc);
-            d.dst = target.valid()
-                        ? target
-                        : b.createImage(frame.passName("shadow_map"), {kShadowMapFormat, extent.x, extent.y});
-            d.dst = b.write(d.dst, graph::Access::TransferDst);
-        },
-        [frame, extent](graph::PassContext& pc, const Copy& d) {
-            VkImageCopy region{};
-            region.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-            region.dstSubresource = region.srcSubresource;
-            region.extent = {extent.x, extent.y, 1};
-            frame.ctx->fn().vkCmdCopyImage(pc.cmd(), pc.image(d.src).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                           pc.image(d.dst).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        });
-    return addDraw(graph, frame, settings, "shadow_map", copy.dst, false, ItemMotion::Moving);
+    const graph::ImageHandle copy =
+        addImageCopyPass(graph, frame, frame.passName("shadow_map_copy"), FrameStage::Shadow, cache, target,
+                         {kShadowMapFormat, extent.x, extent.y}, VK_IMAGE_ASPECT_DEPTH_BIT);
+    return addDraw(graph, frame, settings, "shadow_map", copy, false, ItemMotion::Moving);
 }
 
 graph::ImageHandle ShadowMapPass::addDraw(graph::FrameGraph& graph, const PassFrame& frame,

@@ -3,7 +3,8 @@
 // exact value of its sample pixel, common/lowres.glsl). Nearest-depth upsampling: bilinear between the
 // pixel's 2 x 2 samples when all of them lie within the depth tolerance of the pixel's own distance,
 // otherwise the value of the sample nearest in depth, so no pixel takes a value from the other side of a
-// depth edge. The refine pass re-marches the pixels where either can be wrong (refine_cells.comp).
+// depth edge. The refine pass re-marches the pixels where either can be wrong (refine_cells.comp); with
+// kUpsampleSkipRefined those pixels are not written at all (the temporal method keeps their marched values).
 #extension GL_GOOGLE_include_directive : require
 #include "common/shared_types.h"
 #include "common/lowres.glsl"
@@ -11,6 +12,7 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(set = 0, binding = kBindingLowresScatter) uniform sampler2D lowresScatter;
+layout(set = 0, binding = kBindingUpsampleRefineCells) uniform sampler2D refineCells;
 layout(set = 0, binding = kBindingOutput, rgba32f) uniform writeonly image2D scatterImage;
 layout(push_constant) uniform Push { LowresPush push; };
 
@@ -21,6 +23,7 @@ void main() {
     int s = int(push.scale);
     float d = texelFetch(sceneDistance, p, 0).r;
     LowresFootprint fp = lowresFootprint(p, s, size);
+    if (push.mode == kUpsampleSkipRefined && texelFetch(refineCells, fp.b[0] + fp.b[3], 0).r >= 0.5) return;
     vec3 bilinear = vec3(0.0), nearest = vec3(0.0);
     float nearestGap = 3.0e38;
     bool sameDepth = true;

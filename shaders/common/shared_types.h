@@ -33,6 +33,9 @@ TAVS_CONST kBindingDistanceMinMax = 5;     // refine cells: per block of the red
 TAVS_CONST kBindingLowresMean = 6;         // refine cells: the mean of the reduced grid's samples (1 x 1)
 TAVS_CONST kBindingLowresCurvature = 4;    // refine cells: per sample, (second difference, largest channel)
 TAVS_CONST kBindingRefineCells = 4;        // refine classify: 1 per footprint to march again (refine_cells.comp)
+TAVS_CONST kBindingPreviousRefineCells = 5;  // refine classify (temporal): the cells the history was refined by
+TAVS_CONST kBindingUpsampleRefineCells = 6;  // upsample (temporal): the cells whose pixels it leaves to the refine march
+TAVS_CONST kBindingMotionMask = 6;           // lowres mask, refine new cells: the motion mask's stencil aspect (usampler2D)
 TAVS_CONST kBindingSurfaceImage = 4;       // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;       // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;             // a compute pass's output image
@@ -144,12 +147,21 @@ struct MaskRowsPush {
     uint pad1;
 };
 
+// LowresPush::mode of refine classify: which pixels of the cells get this light's bit. The temporal method
+// clears, in a copy of the motion mask, the bit of the moved pixels no cell marks (kRefineMarkUnrefined,
+// reference 0); refine_new_cells.frag marks the unmoved pixels whose cells are new since the history's.
+TAVS_CONST kRefineMarkCells = 0;      // pixels of marked cells
+TAVS_CONST kRefineMarkUnrefined = 1;  // pixels of unmarked cells
+// LowresPush::mode of upsample.
+TAVS_CONST kUpsampleAll = 0;          // every pixel
+TAVS_CONST kUpsampleSkipRefined = 1;  // not the pixels of marked cells (their values are the refine march's)
+
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
 struct LowresPush {
     uint scale;  // full-resolution pixels per reduced pixel, per axis
     uint width;  // the full resolution
     uint height;
-    uint pad0;
+    uint mode;             // refine classify: kRefineMark*; upsample: kUpsample*; lowres mask: the light's bit
     float depthTolerance;  // refine where the footprint's max / min distance exceeds 1 + this
     float valueTolerance;  // refine where the samples' second difference exceeds this x their level
     float pad1;

@@ -68,6 +68,40 @@ TEST_F(HostRender, MarchScaleStaysNearScaleOne) {
     EXPECT_LE(std::sqrt(num / den), 5e-3);
 }
 
+// The temporal method at Settings::marchScale 2 on the host path: every frame equals hybrid at the same
+// scale within 1e-4 of the peak, and masked frames carry the mask to the reduced grid (lowres_mask runs).
+TEST_F(HostRender, TemporalAtMarchScaleEqualsHybridAtIt) {
+    const host::Scene scene = hostScene();
+    std::vector<std::vector<float>> images[2];
+    bool reducedMask = false;
+    for (int i = 0; i < 2; ++i) {
+        host::HostOptions options = hostOptions(96, 72, i == 0 ? tavs::Method::Hybrid : tavs::Method::Temporal);
+        options.settings.marchScale = 2;
+        host::ExampleHost app(hostDevice(), scene, options);
+        for (int k = 0; k < 6; ++k) {
+            ASSERT_EQ(app.frame(double(k) / 30.0), tavs::Status::Ok);
+            images[i].push_back(app.readScatter());
+            uint32_t count = 0;
+            ASSERT_EQ(app.pass().lastTimings(nullptr, 0, &count), tavs::Status::Ok);
+            std::vector<tavs::PassTiming> t(count);
+            ASSERT_EQ(app.pass().lastTimings(t.data(), count, &count), tavs::Status::Ok);
+            for (const auto& p : t) reducedMask = reducedMask || (i == 1 && std::string(p.name) == "lowres_mask");
+        }
+    }
+    EXPECT_TRUE(reducedMask) << "the host's moving instances must make masked frames";
+    for (size_t k = 0; k < images[0].size(); ++k) {
+        ASSERT_EQ(images[0][k].size(), images[1][k].size());
+        float peak = 0.0f, worst = 0.0f;
+        for (size_t i = 0; i < images[0][k].size(); ++i) {
+            if (i % 4 == 3) continue;
+            peak = std::max(peak, images[0][k][i]);
+            worst = std::max(worst, std::abs(images[1][k][i] - images[0][k][i]));
+        }
+        ASSERT_GT(peak, 0.0f) << "frame " << k;
+        EXPECT_LE(worst, 1e-4f * peak) << "frame " << k;
+    }
+}
+
 // Settings::differential on the host path: masked frames correct pixels (scatter_delta runs) and the image
 // equals marching them whole to within 1e-4 of the peak; off, no pixel is corrected.
 TEST_F(HostRender, DifferentialReMarchingEqualsMarchingWhole) {

@@ -117,27 +117,12 @@ TEST_F(SettingsRanges, SetSettingsNamesTheFieldAndKeepsThePass) {
     edges.maskDilationTexels = 64.0f;
     edges.steps = 1;
     EXPECT_EQ(pass->setSettings(edges), tavs::Status::Ok);
-    for (uint32_t scale : {2u, 4u}) {
-        edges.method = tavs::Method::Hybrid;
-        edges.marchScale = scale;
-        EXPECT_EQ(pass->setSettings(edges), tavs::Status::Ok) << "marchScale " << scale;
-    }
-}
-
-// Reduced-resolution marching with the temporal method is not an out-of-range value but a combination
-// tavs does not support: Unsupported, naming the field.
-TEST_F(SettingsRanges, TemporalWithMarchScaleIsUnsupported) {
-    Log log;
-    tavs::HostDevice hd = hostDevice().hostDevice(2);
-    hd.log = &Log::callback;
-    hd.logUser = &log;
-    tavs::Settings s = valid();
-    s.method = tavs::Method::Temporal;
-    s.marchScale = 2;
-    std::unique_ptr<tavs::VolumetricPass> pass;
-    EXPECT_EQ(tavs::createPass(hd, s, &pass), tavs::Status::Unsupported);
-    EXPECT_FALSE(pass);
-    EXPECT_TRUE(log.names("marchScale"));
+    for (tavs::Method method : {tavs::Method::Hybrid, tavs::Method::Temporal})
+        for (uint32_t scale : {2u, 4u}) {
+            edges.method = method;
+            edges.marchScale = scale;
+            EXPECT_EQ(pass->setSettings(edges), tavs::Status::Ok) << "marchScale " << scale;
+        }
 }
 
 }  // namespace

@@ -169,17 +169,13 @@ TEST_F(Cli, PointLightWithMinmaxMarchIsOneError) {
     EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << r.err;
 }
 
-// Reduced-resolution marching is not supported by the temporal method: one typed error line (exit 1, as
-// for every Unsupported), before any device work.
-TEST_F(Cli, TemporalWithScaleIsOneError) {
-    const ProcessResult r = runProcess(
-        renderBinary(), {"--size", "16x16", "--method", "temporal", "--scale", "2", "--out", path("out"), "--quiet"});
-    EXPECT_EQ(r.exitCode, 1) << r.err;
-    const bool oneLine = !r.err.empty() && r.err.back() == '\n' && r.err.find('\n') == r.err.size() - 1;
-    EXPECT_TRUE(oneLine) << "stderr is not exactly one line:\n" << r.err;
-    EXPECT_EQ(r.err.rfind("tavs-render: error: --scale 2:", 0), 0u) << r.err;
-    EXPECT_NE(r.err.find("temporal"), std::string::npos) << r.err;
-    EXPECT_TRUE(outputFiles().empty()) << "partial output left in " << path("out");
+// The temporal method at a reduced march scale renders (the default scene's torus moves: masked frames).
+TEST_F(Cli, TemporalWithScaleRenders) {
+    const ProcessResult r = runProcess(renderBinary(), {"--size", "32x24", "--method", "temporal", "--scale", "2",
+                                                        "--frames", "3", "--aov", "scatter", "--out", path("out")});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    for (const char* f : {"scatter_0000.exr", "scatter_0001.exr", "scatter_0002.exr"})
+        EXPECT_TRUE(fs::exists(fs::path(path("out")) / f)) << f;
 }
 
 TEST_F(Cli, DefaultSceneWritesPngAndExr) {

@@ -93,10 +93,10 @@ TEST(ProfileSweep, ErrorFallsWithStepsAndReferenceIsCached) {
     EXPECT_EQ(readCsv(dir / "s.csv").size(), rows.size());
 }
 
-// --scales adds reduced-resolution rows for full and hybrid (the temporal method marches at scale 1 only),
-// each within a little of its scale-1 row's error against the reference; a scale other than 1, 2, 4 is bad
-// input.
-TEST(ProfileSweep, ScalesAddRowsForFullAndHybrid) {
+// --scales adds reduced-resolution rows for every method, each within a little of its scale-1 row's error
+// against the reference (the temporal method's equal to hybrid's at the same scale); a scale other than 1,
+// 2, 4 is bad input.
+TEST(ProfileSweep, ScalesAddRowsForEveryMethod) {
     const auto dir = freshDir();
     std::vector<std::string> args = {"sweep",
                                      "--size",
@@ -128,16 +128,18 @@ TEST(ProfileSweep, ScalesAddRowsForFullAndHybrid) {
     const auto run = runProfile(args, dir);
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const auto rows = readCsv(dir / "s.csv");
-    ASSERT_EQ(rows.size(), 1u + 4u);
+    ASSERT_EQ(rows.size(), 1u + 6u);
     const auto& h = rows[0];
     auto col = [&](const std::string& name) { return size_t(std::find(h.begin(), h.end(), name) - h.begin()); };
     ASSERT_LT(col("scale"), h.size());
     std::map<std::string, double> err;  // method/scale -> rmse_rel
     for (size_t i = 1; i < rows.size(); ++i)
         err[rows[i][col("method")] + "/" + rows[i][col("scale")]] = std::stod(rows[i][col("rmse_rel")]);
-    ASSERT_EQ(err.count("temporal/1"), 1u);
-    for (const char* s : {"hybrid/1", "hybrid/2", "hybrid/4"}) ASSERT_EQ(err.count(s), 1u) << s;
+    for (const char* s : {"hybrid/1", "hybrid/2", "hybrid/4", "temporal/1", "temporal/2", "temporal/4"})
+        ASSERT_EQ(err.count(s), 1u) << s;
     for (const char* s : {"hybrid/2", "hybrid/4"}) EXPECT_LE(err[s], err["hybrid/1"] + 2e-2) << s;
+    for (const char* s : {"2", "4"})
+        EXPECT_NEAR(err[std::string("temporal/") + s], err[std::string("hybrid/") + s], 1e-4) << "scale " << s;
 
     args[10] = "1,3";
     const auto bad = runProfile(args, dir);

@@ -84,19 +84,7 @@ void expectTemporalEqualsHybrid(const scene::Scene& scene, const std::string& na
 // Several lights (two spots and a point light), only an occluder moves: every light keeps its own history
 // and re-marches the union of the lights' masks; every frame equals hybrid, surface and distance exactly.
 TEST_F(GpuTest, TemporalEqualsHybridWithSeveralLightsAndAMovingOccluder) {
-    scene::Scene s = temporalScene(Motion::Translation);
-    scene::Light point;
-    point.type = scene::LightType::Point;
-    point.position = {1.2f, 3.0f, 0.9f};
-    point.color = {0.7f, 0.85f, 1.0f};
-    point.intensity = 8.0f;
-    scene::Light spot = s.lights[0];
-    spot.position = {1.5f, 3.8f, -1.2f};
-    spot.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, 0.3f));
-    spot.color = {1.0f, 0.7f, 0.5f};
-    s.lights.push_back(point);
-    s.lights.push_back(spot);
-    expectTemporalEqualsHybrid(s, "ThreeLights");
+    expectTemporalEqualsHybrid(threeLightScene(), "ThreeLights");
 }
 
 // Two spot lights, one mover above the camera's view inside light 0's cone only: its shadow from light 0

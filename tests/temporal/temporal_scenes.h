@@ -269,4 +269,21 @@ inline scene::Scene temporalScene(Motion motion) {
     return s;
 }
 
+// The Translation scene under three lights: its spot, a point light and a second spot from the side.
+inline scene::Scene threeLightScene() {
+    scene::Scene s = temporalScene(Motion::Translation);
+    scene::Light point;
+    point.type = scene::LightType::Point;
+    point.position = {1.2f, 3.0f, 0.9f};
+    point.color = {0.7f, 0.85f, 1.0f};
+    point.intensity = 8.0f;
+    scene::Light spot = s.lights[0];
+    spot.position = {1.5f, 3.8f, -1.2f};
+    spot.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, 0.3f));
+    spot.color = {1.0f, 0.7f, 0.5f};
+    s.lights.push_back(point);
+    s.lights.push_back(spot);
+    return s;
+}
+
 }  // namespace tavs::test

@@ -21,7 +21,7 @@ struct Sequence {
 inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod method, int frames, uint32_t size,
                                uint32_t steps, uint32_t shadowMapSize, int pcfRadius = 1,
                                frame::MarchMode march = frame::MarchMode::Plain,
-                               const render::TemporalSettings& temporal = {}) {
+                               const render::TemporalSettings& temporal = {}, uint32_t marchScale = 1) {
     render::RendererSettings settings;
     settings.width = settings.height = size;
     settings.method = method;
@@ -30,6 +30,7 @@ inline Sequence renderSequence(const scene::Scene& scene, frame::ScatterMethod m
     settings.surface.pcfRadius = pcfRadius;
     settings.march = march;
     settings.temporal = temporal;
+    settings.marchScale = marchScale;
     TestRenderer run(scene, settings);
     render::Renderer& renderer = run.renderer();
     Sequence out;

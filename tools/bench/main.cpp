@@ -45,10 +45,14 @@ enum Group { Mask, March, Volumes, Combine, Other, GroupCount };
 // lights' images, which belongs with combining.
 int groupOf(const std::string& name) {
     const std::string pass = name.substr(0, name.find('['));
-    if (pass == "motion_mask") return Mask;
+    auto starts = [&](const char* prefix) { return pass.rfind(prefix, 0) == 0; };
+    if (pass == "motion_mask" || pass == "lowres_mask") return Mask;
     if (pass == "scatter_sum" || pass == "scatter_sum_masked" || pass == "combine" || pass == "combine_masked")
         return Combine;
-    if (pass.rfind("scatter_", 0) == 0) return March;
+    // The march and, at a march scale above 1, the reduced-resolution passes around it.
+    if (starts("scatter_") || starts("march_") || starts("lowres_") || starts("refine_") || pass == "upsample" ||
+        pass == "distance_minmax")
+        return March;
     if (pass == "shadow_volumes" || pass == "shadow_silhouettes") return Volumes;
     return Other;  // shadow_map, surface
 }
@@ -80,7 +84,7 @@ struct Options {
     int frames = 30, warmup = 2;
     double fps = 30.0;
     std::string scenes = "default,bunny,walker,knot,fan";
-    uint32_t steps = 64, shadowMap = 1024;
+    uint32_t steps = 64, shadowMap = 1024, scale = 1;
     bool thresholdSweep = false, maskEverything = false, verbose = false, passSplit = false;
     bool differential = true;
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
@@ -136,6 +140,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     tools::parseSize(o.size, base.width, base.height);
     base.steps = o.steps;
     base.shadow.size = o.shadowMap;
+    base.marchScale = o.scale;
     base.framesInFlight = 1;
     for (const auto& c : configs) {
         Run run;
@@ -285,8 +290,9 @@ std::string modes(const Summary& s) {
 
 void printMain(const std::vector<SceneResult>& results, const Options& o) {
     std::printf(
-        "\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u)\n\n",
-        o.size.c_str(), o.frames, o.warmup, o.steps, o.shadowMap);
+        "\n### Frame rate, mask coverage and error (%s, %d frames after %d warm-up, %u steps, shadow map %u%s)\n\n",
+        o.size.c_str(), o.frames, o.warmup, o.steps, o.shadowMap,
+        o.scale > 1 ? (", march scale " + std::to_string(o.scale)).c_str() : "");
     std::printf(
         "fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
         "interleaved), mean ratio in brackets. changed = pixels whose hybrid scatter differs from the previous "
@@ -312,7 +318,8 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
     }
     std::printf("\n### Time split, ms per frame (mean over the measured frames)\n\n");
     std::printf(
-        "| scene | config | frame | mask (motion_mask) | march (scatter_*) | shadow volumes | combine (+ scatter_sum) "
+        "| scene | config | frame | mask (motion_mask, lowres_mask) | march (scatter_*; march_*, refine_*, lowres_*, "
+        "upsample, distance_minmax) | shadow volumes | combine (+ scatter_sum) "
         "| shadow map + "
         "surface |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
@@ -435,6 +442,9 @@ int run(int argc, char** argv) {
                    "marching steps (RendererSettings::steps: over the lit part of the ray; hybrid marches its share)")
         ->capture_default_str();
     app.add_option("--shadow-map", o.shadowMap, "shadow map size")->capture_default_str();
+    app.add_option("--scale", o.scale,
+                   "march scale of every configuration, hybrid included (reduced-resolution marching: 1, 2 or 4)")
+        ->capture_default_str();
     app.add_option("--room", o.roomFile,
                    "the scene file whose Room, Bunny, light, camera and medium are used (default: bundled)");
     app.add_flag("--threshold-sweep", o.thresholdSweep,
@@ -460,6 +470,7 @@ int run(int argc, char** argv) {
     if (o.frames < 1 || o.frames > 100000 || o.warmup < 1 || o.warmup > 1000)
         throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
     if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
+    if (o.scale != 1 && o.scale != 2 && o.scale != 4) throwBadInput("--scale: must be 1, 2 or 4");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");

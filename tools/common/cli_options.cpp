@@ -51,7 +51,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->capture_default_str();
     app.add_option("--scale", o.scale,
                    "march one pixel per SxS block (1, 2 or 4), upsample by depth and re-march at full resolution the "
-                   "pixels at depth edges and shadow boundaries; 1 marches every pixel (not with --method temporal)")
+                   "pixels at depth edges and shadow boundaries; 1 marches every pixel")
         ->capture_default_str();
 }
 
@@ -154,9 +154,6 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     r.march = *march;
     if (o.scale != 1 && o.scale != 2 && o.scale != 4)
         throwBadInput("--scale: must be 1, 2 or 4, not " + std::to_string(o.scale));
-    if (o.scale > 1 && r.method == frame::ScatterMethod::Temporal)
-        throwUnsupported("--scale " + std::to_string(o.scale) +
-                         ": the temporal method does not support reduced-resolution marching (use --scale 1)");
     r.marchScale = o.scale;
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;

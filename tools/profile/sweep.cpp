@@ -19,7 +19,6 @@ std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, cons
         for (const auto& m : methods)
             for (const auto& march : marches)
                 for (uint32_t scale : scales) {
-                    if (m == "temporal" && scale != 1) continue;
                     for (uint32_t s : steps) {
                         if (m == "temporal") {
                             for (uint32_t r : refreshes) out.push_back({m, march, s, r, w, h, scale});

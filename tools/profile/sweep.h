@@ -18,7 +18,7 @@ struct SweepConfig {
     uint32_t steps = 64;
     std::optional<uint32_t> refresh;  // temporal only
     uint32_t width = 0, height = 0;
-    uint32_t scale = 1;  // reduced-resolution marching (not temporal)
+    uint32_t scale = 1;  // reduced-resolution marching
 };
 
 struct SweepPoint {
@@ -31,7 +31,7 @@ struct SweepPoint {
 };
 
 // method x march x scale x steps x refresh x size; refresh applies to temporal only (other methods get one
-// point), scales above 1 to full and hybrid only (the temporal method marches at scale 1).
+// point).
 std::vector<SweepConfig> buildGrid(const std::vector<std::string>& methods, const std::vector<uint32_t>& steps,
                                    const std::vector<uint32_t>& refreshes,
                                    const std::vector<std::pair<uint32_t, uint32_t>>& sizes,

@@ -88,7 +88,7 @@ int sweepCommand(int argc, char** argv) {
     app.add_option("--marches", marches, "comma-separated ways to visit the cells: plain, minmax")
         ->capture_default_str();
     app.add_option("--scales", scales,
-                   "comma-separated march scales: 1, 2, 4 (reduced-resolution marching; full and hybrid only)")
+                   "comma-separated march scales: 1, 2, 4 (reduced-resolution marching)")
         ->capture_default_str();
     app.add_option("--steps-list", stepsList, "comma-separated marching steps")->capture_default_str();
     app.add_option("--refresh-list", refreshList, "comma-separated full-frame intervals (temporal only)")

@@ -96,7 +96,7 @@ struct Settings {
     // 1, 2 or 4, default 1 (since 0.6; a host built against an older header gets the default): march one
     // pixel per marchScale x marchScale block, upsample by depth and re-march at full resolution the pixels
     // at depth edges and shadow boundaries (docs/scattering.md, "Reduced-resolution marching"). 1 marches
-    // every pixel. Method::Temporal supports only 1 (Unsupported).
+    // every pixel. Every method takes 2 and 4 (Method::Temporal: docs/temporal.md).
     uint32_t marchScale = 1;
     // Default true (since 0.7; a host built against an older header gets the default): temporal: a masked
     // pixel outside the moving instances' footprints is corrected by the cells whose shadow-map lookups

@@ -25,8 +25,6 @@ void validateSettings(const Settings& s) {
     if (s.march != March::Plain && s.march != March::Minmax) throwBadInput("Settings.march must be Plain or Minmax");
     if (s.marchScale != 1 && s.marchScale != 2 && s.marchScale != 4)
         throwBadInput("Settings.marchScale must be 1, 2 or 4 (got " + std::to_string(s.marchScale) + ")");
-    if (s.marchScale > 1 && s.method == Method::Temporal)
-        throwUnsupported("Settings.marchScale above 1 is not supported with Method::Temporal");
     if (!(s.maskThreshold >= 0.0f && s.maskThreshold <= 1.0f))
         throwBadInput("Settings.maskThreshold must be in [0, 1]");
     if (!(s.maskDilationTexels >= 1.5f && s.maskDilationTexels <= 64.0f))

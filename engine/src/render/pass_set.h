@@ -4,6 +4,7 @@
 #include "passes/combine_pass.h"
 #include "passes/depth_to_distance_pass.h"
 #include "passes/distance_minmax_pass.h"
+#include "passes/lowres_mask_pass.h"
 #include "passes/mask_view_pass.h"
 #include "passes/motion_mask_pass.h"
 #include "passes/refine_classify_pass.h"
@@ -39,7 +40,8 @@ struct PassSet {
           maskView(ctx, stencilFormat),
           distanceMinMax(ctx),
           upsample(ctx),
-          refineClassify(ctx, stencilFormat) {}
+          refineClassify(ctx, stencilFormat),
+          lowresMask(ctx, stencilFormat) {}
     // The masked combine and scatter sum test the mask where it is the camera depth image's stencil (the
     // masked surface path); otherwise they have no masked variant.
     static VkFormat keptImageMaskFormat(VkFormat surfaceDepthFormat, bool withMasked) {
@@ -60,6 +62,7 @@ struct PassSet {
     passes::DistanceMinMaxPass distanceMinMax;
     passes::UpsamplePass upsample;
     passes::RefineClassifyPass refineClassify;
+    passes::LowresMaskPass lowresMask;  // the temporal method at a march scale above 1
 };
 
 }  // namespace tavs::render

@@ -40,6 +40,8 @@ TemporalFrameSettings temporalSettings(const RendererSettings& s) {
     t.surfacePcfRadius = s.surface.pcfRadius;
     t.steps = s.steps;
     t.shadow = s.shadow;
+    t.marchScale = s.marchScale;
+    t.refine = s.refine;
     return t;
 }
 
@@ -51,8 +53,6 @@ const RendererSettings& checked(const RendererSettings& s) {
     if (s.steps == 0 || s.steps > 4096) throwBadInput("steps must be between 1 and 4096");
     if (s.marchScale != 1 && s.marchScale != 2 && s.marchScale != 4)
         throwBadInput("march scale must be 1, 2 or 4 (got " + std::to_string(s.marchScale) + ")");
-    if (s.marchScale > 1 && s.method == frame::ScatterMethod::Temporal)
-        throwUnsupported("the temporal method does not support a march scale above 1");
     return s;
 }
 
@@ -574,7 +574,9 @@ void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequ
 void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t frameNumber) {
     g.compile();
     backend_.beginFrame(frameNumber);
-    temporal_.beginFrame(frameNumber, uint64_t(settings_.width) * settings_.height);
+    // The mask's coverage is counted where it is marched: on the reduced grid at a march scale above 1.
+    const glm::uvec2 marched = passes::lowresExtent(settings_.width, settings_.height, settings_.marchScale);
+    temporal_.beginFrame(frameNumber, uint64_t(marched.x) * marched.y);
     g.execute(backend_, cmd, frameNumber);
     shadowCache_.commit();
     lastPlan_ = g.plan();

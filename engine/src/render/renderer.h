@@ -51,7 +51,7 @@ struct RendererSettings {
     frame::MarchMode march = frame::MarchMode::Plain;
     // 1, 2 or 4: march one pixel per marchScale x marchScale block, upsample by depth and re-march at full
     // resolution the pixels `refine` marks (docs/scattering.md, "Reduced-resolution marching"); 1 marches
-    // every pixel. Not with the temporal method (Unsupported).
+    // every pixel. The temporal method keeps the samples and refined values too (temporal_lowres.cpp).
     uint32_t marchScale = 1;
     frame::RefineRule refine;
     TemporalSettings temporal;

@@ -19,15 +19,21 @@ TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& reso
       settings_(settings),
       state_(settings.decisions),
       coverage_(ctx, framesInFlight) {
-    for (uint32_t i = 0; i < scene::kMaxLights; ++i)
-        scatterHistory_.push_back(std::make_unique<graph::PersistentImage>(
-            i == 0 ? std::string("scatter_history") : "scatter_history[light " + std::to_string(i) + "]",
-            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+    const VkImageUsageFlags kept = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    for (uint32_t i = 0; i < scene::kMaxLights; ++i) {
+        const std::string tag = i == 0 ? std::string() : "[light " + std::to_string(i) + "]";
+        scatterHistory_.push_back(std::make_unique<graph::PersistentImage>("scatter_history" + tag, kept));
+        sampleHistory_.push_back(std::make_unique<graph::PersistentImage>("lowres_history" + tag, kept));
+        cellsHistory_.push_back(std::make_unique<graph::PersistentImage>(
+            "refine_cells_history" + tag, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+    }
 }
 
 TemporalFrame::~TemporalFrame() {
     for (auto& h : scatterHistory_) h->release();
+    for (auto& h : sampleHistory_) h->release();
+    for (auto& h : cellsHistory_) h->release();
     surfaceHistory_.release();
     distanceHistory_.release();
     beautyHistory_.release();
@@ -64,6 +70,13 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         if (scatters(i)) {
             scatterHistory_[i]->ensure(resources_, {passes::kHdrFormat, w, h});
             historyValid = historyValid && scatterHistory_[i]->valid();
+            if (settings_.marchScale > 1) {
+                // The samples and the refine cells are history as much as the full-resolution image.
+                const glm::uvec2 low = passes::lowresExtent(w, h, settings_.marchScale), cells = 2u * low - 1u;
+                sampleHistory_[i]->ensure(resources_, {passes::kHdrFormat, low.x, low.y});
+                cellsHistory_[i]->ensure(resources_, {VK_FORMAT_R32_SFLOAT, cells.x, cells.y});
+                historyValid = historyValid && cellsHistory_[i]->valid();
+            }
         }
     motionMask_.ensure(resources_, {stencilFormat_, w, h});
     if (in.maskSurface) {
@@ -129,7 +142,8 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     moversRect_ = passes::screenRectOfBoxes(cameraClip, boxes, w, h);
     planDelta();
     planSurfaceRect();
-    surfaceMask_ = {};
+    surfaceMask_ = lowresMask_ = movedRefine_ = newRefine_ = distanceMinMax_ = {};
+    std::fill(cellsWritten_.begin(), cellsWritten_.end(), false);
     coverageCounted_ = false;
     beautyWritten_ = false;
     sumWritten_ = false;
@@ -151,8 +165,11 @@ void TemporalFrame::planDelta() {
     deltaPlanned_.assign(lights.size(), false);
     changeRegion_.assign(lights.size(), {});
     frameMapVersion_.assign(lights.size(), 0);
-    // kFootprintBit is light 7's bit in a scene with eight lights.
-    if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8) return;
+    // kFootprintBit is light 7's bit in a scene with eight lights. At a reduced march scale the masked
+    // samples and refined pixels are marched whole.
+    if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8 ||
+        settings_.marchScale > 1)
+        return;
     for (uint32_t l = 0; l < lights.size(); ++l) {
         const frame::LightState& light = lights[l];
         // The point light's cube faces clamp their taps per face; a host's reversed-Z map is not kept.
@@ -335,6 +352,7 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
             }
         }
     }
+    if (settings_.marchScale > 1) return addLowresScatter(g, pf, index, in, pyramid);
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
     const auto& casters = (*in_.casters)[index].casters;
     if (!casters.empty())
@@ -352,8 +370,10 @@ graph::ImageHandle TemporalFrame::addScatterSum(graph::FrameGraph& g, const pass
     if (sumHistory_.valid()) {
         // Every light's image is its history: so is their sum.
         if (decision_.mode == TemporalMode::Reused) return target;
-        // A light's image changed only under its bit of the mask, so the sum only under their union.
-        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) mask = surfaceMask_;
+        // A light's image changed only under its bit of the mask, so the sum only under their union (at a
+        // reduced march scale also where the upsample or the refine cells changed: anywhere).
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid() && settings_.marchScale == 1)
+            mask = surfaceMask_;
     }
     sumWritten_ = true;
     return passes_.scatterSum.add(g, pf, images, target, mask);
@@ -367,8 +387,10 @@ graph::ImageHandle TemporalFrame::addCombine(graph::FrameGraph& g, const passes:
     if (beautyHistory_.valid()) {
         // Surface and scatter are the history's: so is their sum.
         if (decision_.mode == TemporalMode::Reused) return target.beauty;
-        // Only masked pixels' surface or scatter changed: the sum changes there alone.
-        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid()) target.mask = surfaceMask_;
+        // Only masked pixels' surface or scatter changed: the sum changes there alone (not so at a reduced
+        // march scale: the upsample and the refine cells change beyond the mask).
+        if (decision_.mode == TemporalMode::Masked && surfaceMask_.valid() && settings_.marchScale == 1)
+            target.mask = surfaceMask_;
     }
     beautyWritten_ = true;
     return passes_.combine.add(g, pf, surface, scatter, target);
@@ -380,8 +402,10 @@ void TemporalFrame::finishFrame() {
     if (!active_) return;
     // The recorded frame leaves a complete result in the persistent image (masked frames keep the rest
     // from before): it becomes the history for the poses of this frame.
-    for (uint32_t i = 0; i < in_.lights->size(); ++i)
+    for (uint32_t i = 0; i < in_.lights->size(); ++i) {
         if (scatters(i)) scatterHistory_[i]->setValid(true);
+        if (cellsWritten_[i]) cellsHistory_[i]->setValid(true);
+    }
     if (beautyWritten_) beautyHistory_.setValid(true);
     if (sumWritten_) sumHistory_.setValid(true);
     // A reused frame marched nothing: every history keeps the map it was marched with.
@@ -397,6 +421,7 @@ void TemporalFrame::finishFrame() {
 
 void TemporalFrame::invalidate() {
     for (auto& h : scatterHistory_) h->setValid(false);
+    for (auto& h : cellsHistory_) h->setValid(false);
     beautyHistory_.setValid(false);
     sumHistory_.setValid(false);
     state_.reset();

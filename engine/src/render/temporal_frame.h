@@ -43,6 +43,10 @@ struct TemporalFrameSettings {
     int surfacePcfRadius = 1;         // the surface pass's PCF kernel, which a masked surface pass must cover
     uint32_t steps = 64;
     frame::ShadowMapSettings shadow;
+    // Reduced-resolution marching (RendererSettings::marchScale): each light keeps its samples and refine
+    // cells too, and re-marches the samples and refined pixels the mask holds (addLowresScatter).
+    uint32_t marchScale = 1;
+    frame::RefineRule refine;
 };
 
 // This frame, as the renderer computed it.
@@ -140,6 +144,11 @@ private:
     // one on this masked frame (surfaceRect_; none: anywhere).
     void planSurfaceRect();
     passes::MaskDeltaMarks deltaMarks(uint32_t light) const;
+    // addScatter at a march scale above 1 (temporal_lowres.cpp), after the mask is set up in `in`.
+    graph::ImageHandle addLowresScatter(graph::FrameGraph& g, const passes::PassFrame& pf, uint32_t index,
+                                        passes::ScatterInputs in, graph::ImageHandle pyramid);
+    // The lights' bits of this frame's motion mask (those with movers).
+    uint32_t maskedBits() const;
     bool scatters(uint32_t light) const;
     // The union of every present light's mask into `stencil` (keepDepth: the camera's depth image's stencil).
     graph::ImageHandle addMask(graph::FrameGraph& g, const std::vector<passes::SurfaceLight>& lights,
@@ -167,8 +176,12 @@ private:
     graph::PersistentImage sumHistory_{"scatter_sum_history",
                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-    graph::PersistentImage motionMask_{"motion_mask",
-                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+    // Reduced march scale, per light (made on first use): the reduced grid's samples and the refine cells
+    // whose pixels hold marched values in the scatter history.
+    std::vector<std::unique_ptr<graph::PersistentImage>> sampleHistory_, cellsHistory_;
+    std::vector<bool> cellsWritten_ = std::vector<bool>(scene::kMaxLights, false);  // this frame
     std::vector<glm::mat4> historyWorld_;
     // Differential re-marching, per light: the version of the shadow map the history was marched with, and
     // how many frames the light has corrected differentially (which rows it marches whole next).
@@ -191,14 +204,16 @@ private:
     // of the map it marched this frame.
     std::vector<bool> deltaPlanned_;
     std::vector<passes::ShadowChangeRegion> changeRegion_;
-    std::vector<VkRect2D> footprintRects_;
-    std::optional<VkRect2D>
-        surfaceRect_;  // masked frame: holds every pixel whose surface can change (planSurfaceRect)  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
+    std::vector<VkRect2D> footprintRects_;  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
+    std::optional<VkRect2D> surfaceRect_;  // masked frame: holds every pixel whose surface can change (planSurfaceRect)
     std::vector<uint64_t> frameMapVersion_;
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
-    bool coverageCounted_ = false;    // the first masked scatter pass of the frame counts the mask's pixels
-    bool beautyWritten_ = false;      // this frame's combine leaves the whole beauty image in beautyHistory_
-    bool sumWritten_ = false;         // this frame's scatter sum leaves the whole sum in sumHistory_
+    // Reduced march scale, this frame: the mask on the reduced grid, the refine stencils (the moved refined
+    // pixels, and the ones whose cells are new) and the distance's per-block min/max, shared by the lights.
+    graph::ImageHandle lowresMask_, movedRefine_, newRefine_, distanceMinMax_;
+    bool coverageCounted_ = false;  // the first masked scatter pass of the frame counts the mask's pixels
+    bool beautyWritten_ = false;    // this frame's combine leaves the whole beauty image in beautyHistory_
+    bool sumWritten_ = false;       // this frame's scatter sum leaves the whole sum in sumHistory_
 };
 
 }  // namespace tavs::render
