@@ -156,8 +156,8 @@ CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surface
                             ? light.shadowTexel
                             : light.shadowTexel * std::max(c.start, 0.5f * light.znear);
     // A point light's slabs are one piece each: its faces have no one depth plane.
-    if (light.type != scene::LightType::Point && mesh.longestEdge * scale > kSlabPieceTexels * texel)
-        c.pieces = kSlabPiecesPerEdge;
+    if (light.type != scene::LightType::Point && mesh.longestEdge * scale > gpu::kSlabPieceTexels * texel)
+        c.pieces = gpu::kSlabPiecesPerEdge;
     return c;
 }
 

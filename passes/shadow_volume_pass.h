@@ -19,10 +19,7 @@ struct ShadowVolumeOutputs {
     graph::ImageHandle count;   // R32F: entries - exits before t_hit
 };
 
-// An edge longer than this many shadow-map texels gets its slab cut into pieces, at most
-// kSlabPiecesPerEdge (shaders/shadow_silhouettes.comp's kPieceTexels).
-constexpr float kSlabPieceTexels = 64.0f;
-constexpr uint32_t kSlabPiecesPerEdge = 32;
+// Slab pieces per long edge: gpu::kSlabPieceTexels, gpu::kSlabPiecesPerEdge (shared_types.h).
 // The buffers hold at most this many records: slabs 240 bytes each (30 MiB), volume polygons 96 bytes each
 // (24 MiB). A frame with more than that marks every pixel's whole ray instead: exact, only slower
 // (shaders/common/silhouette_records.glsl).

@@ -48,7 +48,6 @@ SLAB_BUFFER(coherent)
 VOLUME_BUFFER(coherent)
 layout(push_constant) uniform Push { SilhouettePush push; };
 
-const float kPieceTexels = 64.0;   // the length in shadow-map texels above which an edge is cut (passes::kSlabPieceTexels)
 const float kKeyMargin = 2.0e-6;   // depth keys: the slab's cap sits this much nearer than the least key
 const float kInsideMargin = 1e-4;  // "the camera is inside" counts rounding off a face as inside: when in doubt, yes
 
@@ -84,13 +83,13 @@ bool clipToShadowNear(inout vec3 a, inout vec3 b) {
     return true;
 }
 
-// How many pieces edge a -> b is cut into (after clipping): one per kPieceTexels of its projection.
+// How many pieces edge a -> b is cut into (after clipping): one per kSlabPieceTexels of its projection.
 int pieceCount(vec3 a, vec3 b, int maxPieces) {
     vec2 size = vec2(textureSize(shadowMap, 0));
     vec4 ca = frame.lightViewProj * vec4(a, 1.0), cb = frame.lightViewProj * vec4(b, 1.0);
     if (!(ca.w > 0.0) || !(cb.w > 0.0)) return 1;
     float texels = length((ca.xy / ca.w - cb.xy / cb.w) * 0.5 * size);
-    return isnan(texels) ? 1 : clamp(int(ceil(texels / kPieceTexels)), 1, maxPieces);
+    return isnan(texels) ? 1 : clamp(int(ceil(texels / kSlabPieceTexels)), 1, maxPieces);
 }
 
 SlabRecord wholeRay() {

@@ -14,8 +14,10 @@ using mat4 = glm::mat4;
 using uvec4 = glm::uvec4;
 using uint = uint32_t;
 #define TAVS_CONST constexpr uint32_t
+#define TAVS_CONST_FLOAT constexpr float
 #else
 #define TAVS_CONST const uint
+#define TAVS_CONST_FLOAT const float
 #endif
 
 // Descriptor bindings (set 0, push descriptors).
@@ -155,6 +157,11 @@ TAVS_CONST kRefineMarkUnrefined = 1;  // pixels of unmarked cells
 // LowresPush::mode of upsample.
 TAVS_CONST kUpsampleAll = 0;          // every pixel
 TAVS_CONST kUpsampleSkipRefined = 1;  // not the pixels of marked cells (their values are the refine march's)
+
+// Shadow-volume slabs: an edge whose projection is longer than kSlabPieceTexels shadow-map texels gets its
+// slab cut into pieces, one per kSlabPieceTexels, at most kSlabPiecesPerEdge (shaders/shadow_silhouettes.comp).
+TAVS_CONST_FLOAT kSlabPieceTexels = 64.0;
+TAVS_CONST kSlabPiecesPerEdge = 32;
 
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
 struct LowresPush {

@@ -86,7 +86,7 @@ struct Options {
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024, scale = 1;
     bool thresholdSweep = false, maskEverything = false, verbose = false, passSplit = false;
-    bool differential = true;
+    std::string differential = "on";
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
@@ -148,7 +148,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         render::RendererSettings s = base;
         s.method = c.method;
         s.temporal.refresh = c.refresh;
-        s.temporal.differential = o.differential && !c.maskEverything;
+        s.temporal.differential = o.differential == "on" && !c.maskEverything;
         s.temporal.deltaRefresh = o.deltaRefresh;
         s.temporal.maskThreshold = c.threshold;
         s.temporal.maskEverything = c.maskEverything;
@@ -471,6 +471,8 @@ int run(int argc, char** argv) {
         throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
     if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
     if (o.scale != 1 && o.scale != 2 && o.scale != 4) throwBadInput("--scale: must be 1, 2 or 4");
+    if (o.differential != "on" && o.differential != "off")
+        throwBadInput("--differential: must be on or off, got '" + o.differential + "'");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");
