@@ -245,6 +245,7 @@ gpu::LowresPush lowresPush(const PassFrame& frame, uint32_t scale, const frame::
     push.height = frame.height;
     push.depthTolerance = rule.depthTolerance;
     push.valueTolerance = rule.valueTolerance;
+    push.blendBand = rule.blendBand;
     return push;
 }
 

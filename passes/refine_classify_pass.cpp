@@ -66,11 +66,10 @@ vk::Pipeline computePipeline(const vk::Context& ctx, const char* name, std::span
 RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilFormat) : stencilFormat_(stencilFormat) {
     pipeline_ = vk::Pipeline(ctx, fullscreenMarkingPipeline("refine_classify", shaders::refine_classify_frag(),
                                                             {gpu::kBindingRefineCells}, stencilFormat));
-    newCellsPipeline_ = vk::Pipeline(
-        ctx, fullscreenMarkingPipeline("refine_new_cells", shaders::refine_new_cells_frag(),
-                                       {gpu::kBindingRefineCells, gpu::kBindingPreviousRefineCells,
-                                        gpu::kBindingMotionMask},
-                                       stencilFormat));
+    historyPipeline_ = vk::Pipeline(
+        ctx, fullscreenMarkingPipeline(
+                 "refine_history", shaders::refine_history_frag(),
+                 {gpu::kBindingRefineCells, gpu::kBindingPreviousRefineCells, gpu::kBindingMotionMask}, stencilFormat));
     meanPipeline_ = computePipeline(ctx, "lowres_mean", shaders::lowres_mean_comp(), {gpu::kBindingLowresScatter});
     curvaturePipeline_ =
         computePipeline(ctx, "lowres_curvature", shaders::lowres_curvature_comp(), {gpu::kBindingLowresScatter});
@@ -113,16 +112,17 @@ graph::ImageHandle RefineClassifyPass::addMarks(graph::FrameGraph& graph, const 
         graph::ImageHandle cells, previous, motion, stencil;
     };
     const bool load = in.stencil.valid();
-    const bool newCells = in.previousCells.valid();
+    const bool history = in.previousCells.valid();
     gpu::LowresPush push = lowresPush(frame, in.scale);
-    push.mode = newCells ? frame.maskBit : in.mode;
-    const vk::Pipeline& pipeline = newCells ? newCellsPipeline_ : pipeline_;
+    push.mode = in.mode;
+    push.bits = frame.maskBit | in.footprintBits << 8;
+    const vk::Pipeline& pipeline = history ? historyPipeline_ : pipeline_;
     const auto& data = graph.addPass<Data>(
         frame.passName(in.name),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
             d.cells = b.read(in.cells, graph::Access::FragmentSampled);
-            if (newCells) {
+            if (history) {
                 d.previous = b.read(in.previousCells, graph::Access::FragmentSampled);
                 d.motion = b.read(in.motionMask, graph::Access::FragmentSampled);
             }
@@ -131,8 +131,8 @@ graph::ImageHandle RefineClassifyPass::addMarks(graph::FrameGraph& graph, const 
             d.stencil =
                 b.write(stencil, load ? graph::Access::DepthStencilReadWrite : graph::Access::DepthStencilWrite);
         },
-        [frame, push, load, newCells, &pipeline, clear = in.clear, format = stencilFormat_](graph::PassContext& pc,
-                                                                                            const Data& d) {
+        [frame, push, load, history, &pipeline, clear = in.clear, format = stencilFormat_](graph::PassContext& pc,
+                                                                                           const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att[2];
@@ -142,7 +142,7 @@ graph::ImageHandle RefineClassifyPass::addMarks(graph::FrameGraph& graph, const 
             VkSampler nearest = frame.samplers->nearestClamp.handle();
             vk::DescriptorWriter w;
             w.sampled(gpu::kBindingRefineCells, pc.image(d.cells).view, nearest);
-            if (newCells) {
+            if (history) {
                 const graph::PhysicalImage& motion = pc.image(d.motion);
                 w.sampled(gpu::kBindingPreviousRefineCells, pc.image(d.previous).view, nearest)
                     .sampled(gpu::kBindingMotionMask, motion.stencilView ? motion.stencilView : motion.view, nearest);

@@ -22,16 +22,16 @@ struct RefineClassifyInputs {
     graph::ImageHandle accumulate;
 };
 
-// Which pixels refine_classify gives this light's bit (gpu::kRefineMark*): those of the marked cells, or
-// (`clear`: the bit is cleared, not set) of the others. With previousCells and motionMask (the temporal
-// method), refine_new_cells: those of cells marked now and not in previousCells that the motion mask does
-// not hold (this light's bit).
+// Which pixels refine_classify gives this light's bit (gpu::kRefineMark*): those of the marked cells, or of
+// the others. With previousCells and motionMask, the temporal method's marks against its history
+// (kRefineMarkNewCells, kRefineMarkUnkept: shaders/refine_history.frag). `clear`: the bit is cleared, not set.
 struct RefineMarkInputs {
     graph::ImageHandle cells;  // addCells' output
     graph::ImageHandle previousCells, motionMask;
-    uint32_t mode = 0;  // gpu::kRefineMarkCells
+    uint32_t footprintBits = 0xff;  // with motionMask: the bits that make a moved pixel marched whole
+    uint32_t mode = 0;              // gpu::kRefineMarkCells
     uint32_t scale = 2;
-    bool clear = false;  // write 0 into the bit instead of 1
+    bool clear = false;
     // The stencil to mark, loaded; invalid: a new, cleared one.
     graph::ImageHandle stencil;
     const char* name = "refine_classify";
@@ -50,7 +50,7 @@ public:
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
-    vk::Pipeline newCellsPipeline_;
+    vk::Pipeline historyPipeline_;  // refine_history.frag
     vk::Pipeline meanPipeline_;
     vk::Pipeline curvaturePipeline_;
     vk::Pipeline cellsPipeline_;

@@ -62,6 +62,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     };
     const bool volumes = in.method != frame::ScatterMethod::Full && in.volumes.bounds.valid();
     const bool masked = in.mask.valid();
+    const bool keep = masked && in.target.valid();
     const bool split = masked && in.splitByFootprint;
     const bool delta = split && in.previousShadowMap.valid();
     const bool pyramid = in.pyramid.valid();
@@ -92,17 +93,18 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
                 in.target.valid() ? in.target
                                   : b.createImage(frame.passName(in.pixelScale > 1 ? "scatter_lowres" : "scatter"),
                                                   {kHdrFormat, extent.x, extent.y});
-            // Masked: unshaded pixels keep the history, so the earlier contents are read (kept) too.
-            d.scatter = b.write(target, masked ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
+            // Masked into a given image: unshaded pixels keep its contents (the history), so they are read
+            // too. Masked into a new one: only the shaded pixels are meant to be read.
+            d.scatter = b.write(target, keep ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked, split, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, keep, split, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             color.imageView = pc.image(d.scatter).view;
             color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
             // Unmasked: every pixel is written. Masked: the rest is the history, loaded.
-            color.loadOp = masked ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+            color.loadOp = keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {extent.x, extent.y}};
@@ -153,8 +155,9 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
     struct Data {
         graph::ImageHandle shadowMap, previous, distance, mask, scatter;
     };
+    const glm::uvec2 extent = lowresExtent(frame.width, frame.height, in.pixelScale);
     const auto& data = graph.addPass<Data>(
-        frame.passName("scatter_delta"),
+        frame.passName(in.deltaName),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::March));
             d.shadowMap = b.read(in.shadowMap, graph::Access::FragmentSampled);
@@ -163,14 +166,17 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
             d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             d.scatter = b.write(target, graph::Access::ColorReadWrite);  // added to the kept values
         },
-        [this, frame, in](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, extent](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color, stencil;
+            PassFrame area = frame;  // the marched grid: the reduced one at a march scale above 1
+            area.width = extent.x;
+            area.height = extent.y;
             const VkRenderingInfo ri =
-                maskedRendering(frame, color, pc.image(d.scatter).view, stencil, pc.image(d.mask).view, stencilFormat_);
+                maskedRendering(area, color, pc.image(d.scatter).view, stencil, pc.image(d.mask).view, stencilFormat_);
             fn.vkCmdBeginRendering(cmd, &ri);
-            setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            setViewport(*frame.ctx, cmd, extent.x, extent.y);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, deltaPipeline_.handle());
             PassFrame kept = frame;  // the light's masked pixels outside the footprints
             kept.maskClear = kFootprintBit;
@@ -185,7 +191,7 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
             push.method = gpu::kScatterBounded;
             push.steps = in.steps;
             push.cameraVolumeCount = in.cameraVolumeCount;
-            push.pixelScale = 1;
+            push.pixelScale = in.pixelScale;
             in.region.write(push);
             fn.vkCmdPushConstants(cmd, deltaPipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             // The mask's coverage counts these pixels too: they are the mask's as much as the ones marched whole.

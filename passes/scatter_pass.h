@@ -24,7 +24,8 @@ struct ScatterInputs {
     uint32_t steps = 64;
     uint32_t cameraVolumeCount = 0;  // shadow volumes the camera starts in
     // Temporal: write into this (persistent) image instead of a new one; with `mask`, only pixels whose
-    // stencil is 1 are shaded (early stencil test) and the rest keep their contents.
+    // stencil is 1 are shaded (early stencil test) and the rest keep their contents (in a new image: are
+    // undefined).
     graph::ImageHandle target;
     graph::ImageHandle mask;
     vk::OcclusionCounter* coverage = nullptr;  // counts the shaded pixels of a masked pass
@@ -39,6 +40,7 @@ struct ScatterInputs {
     // image of lowresExtent() texels (common/lowres.glsl); 1 marches every pixel.
     uint32_t pixelScale = 1;
     const char* name = nullptr;  // the pass's name (before the light tag); null: scatter_full / _hybrid / _masked
+    const char* deltaName = "scatter_delta";  // the differential correction's
 };
 
 class ScatterPass {

@@ -12,6 +12,6 @@ layout(push_constant) uniform Push { LowresPush push; };
 
 void main() {
     LowresFootprint fp = lowresFootprint(ivec2(gl_FragCoord.xy), int(push.scale), ivec2(push.width, push.height));
-    bool marked = texelFetch(refineCells, fp.b[0] + fp.b[3], 0).r >= 0.5;
+    bool marked = texelFetch(refineCells, fp.b[0] + fp.b[3], 0).r > 0.0;
     if (marked == (push.mode == kRefineMarkUnrefined)) discard;
 }

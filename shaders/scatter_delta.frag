@@ -70,7 +70,7 @@ vec3 deltaCells(inout Ray r) {
 }
 
 void main() {
-    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 p = marchedPixel();  // at a reduced march scale, the sample's pixel
     Ray r;
     vec3 delta = setupRay(p, texelFetch(sceneDistance, p, 0).r, r) ? deltaCells(r) : vec3(0.0);
     if (any(isnan(delta)) || any(isinf(delta))) delta = vec3(0.0);  // never let a NaN into the history

@@ -36,7 +36,8 @@ TAVS_CONST kBindingLowresMean = 6;         // refine cells: the mean of the redu
 TAVS_CONST kBindingLowresCurvature = 4;    // refine cells: per sample, (second difference, largest channel)
 TAVS_CONST kBindingRefineCells = 4;        // refine classify: 1 per footprint to march again (refine_cells.comp)
 TAVS_CONST kBindingPreviousRefineCells = 5;  // refine classify (temporal): the cells the history was refined by
-TAVS_CONST kBindingUpsampleRefineCells = 6;  // upsample (temporal): the cells whose pixels it leaves to the refine march
+TAVS_CONST kBindingUpsampleRefineCells = 6;  // upsample: the refine cells' weights (refine_cells.comp)
+TAVS_CONST kBindingRefinedScatter = 5;       // upsample: the refined pixels' full-resolution march
 TAVS_CONST kBindingMotionMask = 6;           // lowres mask, refine new cells: the motion mask's stencil aspect (usampler2D)
 TAVS_CONST kBindingSurfaceImage = 4;       // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;       // combine: the in-scatter
@@ -149,30 +150,29 @@ struct MaskRowsPush {
     uint pad1;
 };
 
-// LowresPush::mode of refine classify: which pixels of the cells get this light's bit. The temporal method
-// clears, in a copy of the motion mask, the bit of the moved pixels no cell marks (kRefineMarkUnrefined,
-// reference 0); refine_new_cells.frag marks the unmoved pixels whose cells are new since the history's.
-TAVS_CONST kRefineMarkCells = 0;      // pixels of marked cells
-TAVS_CONST kRefineMarkUnrefined = 1;  // pixels of unmarked cells
-// LowresPush::mode of upsample.
-TAVS_CONST kUpsampleAll = 0;          // every pixel
-TAVS_CONST kUpsampleSkipRefined = 1;  // not the pixels of marked cells (their values are the refine march's)
-
 // Shadow-volume slabs: an edge whose projection is longer than kSlabPieceTexels shadow-map texels gets its
 // slab cut into pieces, one per kSlabPieceTexels, at most kSlabPiecesPerEdge (shaders/shadow_silhouettes.comp).
 TAVS_CONST_FLOAT kSlabPieceTexels = 64.0;
 TAVS_CONST kSlabPiecesPerEdge = 32;
+
+// LowresPush::mode of refine classify (refine_classify.frag): which pixels of the cells get this light's bit.
+TAVS_CONST kRefineMarkCells = 0;      // pixels of marked cells
+TAVS_CONST kRefineMarkUnrefined = 1;  // pixels of unmarked cells
+// The temporal method's marks against its history (refine_history.frag, docs/temporal.md "At a reduced march
+// scale"); "whole": the pixel's motion mask has one of the footprint bits (LowresPush::bits >> 8).
+TAVS_CONST kRefineMarkNewCells = 2;  // marked now, not in the kept cells, not (moved and whole): marched with full
+TAVS_CONST kRefineMarkUnkept = 3;    // not (marked now and (kept or whole)): cleared from the moved ones
 
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
 struct LowresPush {
     uint scale;  // full-resolution pixels per reduced pixel, per axis
     uint width;  // the full resolution
     uint height;
-    uint mode;             // refine classify: kRefineMark*; upsample: kUpsample*; lowres mask: the light's bit
+    uint mode;             // refine classify: kRefineMark*; lowres mask: the light's bit
     float depthTolerance;  // refine where the footprint's max / min distance exceeds 1 + this
     float valueTolerance;  // refine where the samples' second difference exceeds this x their level
-    float pad1;
-    float pad2;
+    float blendBand;       // refine where it exceeds (1 - this) x that tolerance, blended (frame::RefineRule)
+    uint bits;             // refine history: this light's mask bit | the footprint bits << 8
 };
 
 // Push constants of the min/max pyramid pass (16 bytes).

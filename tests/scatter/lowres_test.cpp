@@ -4,7 +4,8 @@
 //   * every sample is its sample pixel's scale-1 value, and every unrefined pixel is the upsample, here
 //     computed on the CPU from those values with the same filter (tight: float rounding only);
 //   * the refine mask (the Mask AOV) is the rule computed on the CPU, and contains every depth-edge pixel;
-//   * refined pixels are their scale-1 values;
+//   * refined pixels are their scale-1 values blended with that upsample by the rule's weight (their
+//     scale-1 values at weight 1);
 //   * the image is within the error targets of scale 1, and on a thin occluder in front of a bright
 //     shaft no depth-edge pixel is worse than the interior;
 //   * scale 1 is the unscaled path, bit for bit; every scale stays finite and >= 0 across the medium's range.
@@ -111,8 +112,8 @@ public:
         return same ? bilinear : nearest;
     }
 
-    // Whether the rule marks pixel (x, y) for refinement.
-    bool refine(int x, int y) const {
+    // The rule's weight of pixel (x, y)'s full-resolution march against its upsample (refined where > 0).
+    float weight(int x, int y) const {
         const Axis ax = axis(x, w_, nx_), ay = axis(y, h_, ny_);
         float lo = distance(x, y), hi = lo, peak = 0.0f, curvature = 0.0f;
         for (int byi : {ay.b0, ay.b1})
@@ -133,8 +134,13 @@ public:
                 }
             }
         const bool edge = !(hi <= lo * (1.0f + rule_.depthTolerance));
-        return edge || curvature > rule_.valueTolerance * std::max(peak, mean_);
+        if (edge) return 1.0f;
+        const float tolerance = rule_.valueTolerance * std::max(peak, mean_);
+        const float ratio = tolerance > 0.0f ? curvature / tolerance : (curvature > 0.0f ? 2.0f : 0.0f);
+        if (rule_.blendBand <= 0.0f) return ratio > 1.0f ? 1.0f : 0.0f;
+        return std::clamp((ratio - (1.0f - rule_.blendBand)) / rule_.blendBand, 0.0f, 1.0f);
     }
+    bool refine(int x, int y) const { return weight(x, y) > 0.0f; }
 
     // Whether (x, y) has an 8-neighbour across a depth edge (distances beyond the rule's ratio).
     bool depthEdge(int x, int y) const {
@@ -198,8 +204,8 @@ TEST_P(LowresVsScaleOne, UpsampleAndRefineMaskFollowTheRule) {
     const render::RendererSettings base = caseSettings(c);
     const Images one = renderImages(sc, base);
     const Images low = renderImages(sc, scaled(base, c.scale));
-    for (const char* pass :
-         {"march_lowres", "distance_minmax", "upsample", "lowres_mean", "lowres_curvature", "refine_cells", "refine_classify", "march_refine"})
+    for (const char* pass : {"march_lowres", "distance_minmax", "upsample", "lowres_mean", "lowres_curvature",
+                             "refine_cells", "refine_classify", "march_refine"})
         EXPECT_TRUE(contains(low.plan, pass)) << pass << " is not in the plan";
     EXPECT_FALSE(contains(one.plan, "march_lowres")) << "scale 1 marches every pixel";
     EXPECT_EQ(low.depth, one.depth) << "the surface pass does not depend on the scale";
@@ -220,10 +226,14 @@ TEST_P(LowresVsScaleOne, UpsampleAndRefineMaskFollowTheRule) {
                 ++edges;
                 edgesMissed += !marked;
             }
+            const float wt = rule.weight(x, y);
             for (int ch = 0; ch < 3; ++ch) {
                 const float got = low.scatter[4 * i + size_t(ch)];
                 if (marked) {
-                    const double e = std::abs(double(got) - one.scatter[4 * i + size_t(ch)]) / peak;
+                    // The march blended with the upsample by the rule's weight (the march itself at weight 1).
+                    const float m = one.scatter[4 * i + size_t(ch)];
+                    const float want = wt >= 1.0f ? m : wt * m + (1.0f - wt) * rule.upsample(x, y, ch);
+                    const double e = std::abs(double(got) - want) / peak;
                     worstRefine = std::max(worstRefine, e);
                     refineOff += e > 1e-6;
                 } else {
@@ -245,7 +255,8 @@ TEST_P(LowresVsScaleOne, UpsampleAndRefineMaskFollowTheRule) {
     // Float rounding of the bilinear weights (the CPU evaluates the same float expressions).
     EXPECT_EQ(upsampleOff, 0u) << "unrefined pixels are the upsample of the scale-1 samples (worst " << worstUpsample
                                << " of peak)";
-    EXPECT_EQ(refineOff, 0u) << "refined pixels are their full-resolution march (worst " << worstRefine << " of peak)";
+    EXPECT_EQ(refineOff, 0u) << "refined pixels are their full-resolution march blended by the rule's weight (worst "
+                             << worstRefine << " of peak)";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, LowresVsScaleOne,
@@ -329,7 +340,8 @@ TEST_F(Lowres, PassesAreTimedPerLight) {
     TestScene s = thinOccluderScene();
     setPoint(s, {1.0f, 3.0f, -1.0f}, 8.0f, 1);
     const Images f = renderImages(s.engine, scaled(settingsFor(40, frame::ScatterMethod::Hybrid, 16), 2), 2);
-    for (const char* pass : {"march_lowres", "upsample", "lowres_mean", "lowres_curvature", "refine_cells", "refine_classify", "march_refine"})
+    for (const char* pass : {"march_lowres", "upsample", "lowres_mean", "lowres_curvature", "refine_cells",
+                             "refine_classify", "march_refine"})
         for (const char* light : {"[light 0]", "[light 1]"})
             EXPECT_TRUE(contains(f.timed, std::string(pass) + light)) << pass << light << " is not timed";
     EXPECT_TRUE(contains(f.timed, "distance_minmax"));

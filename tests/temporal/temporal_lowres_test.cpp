@@ -1,7 +1,7 @@
 // The temporal method at a reduced march scale (docs/temporal.md, "At a reduced march scale"): every frame
 // equals the per-frame hybrid result at the same scale within 1e-4 of the peak (surface and distance bit for
-// bit), while masked frames re-march only the samples the mask holds on the reduced grid and, at full
-// resolution, the refined pixels that moved or whose cells are new.
+// bit), while masked frames re-march or correct only the samples the mask holds on the reduced grid and, at
+// full resolution, the refined pixels that moved or whose cells are new.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -28,7 +28,7 @@ void expectTemporalEqualsPerFrame(const scene::Scene& scene, uint32_t scale, con
                                            frame::MarchMode::Plain, {}, scale);
     const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, 24, 512, 1,
                                              frame::MarchMode::Plain, {}, scale);
-    int masked = 0;
+    int masked = 0, corrected = 0;
     float worst = 0.0f;
     for (int k = 0; k < frames; ++k) {
         const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
@@ -47,10 +47,13 @@ void expectTemporalEqualsPerFrame(const scene::Scene& scene, uint32_t scale, con
         EXPECT_TRUE(ran(plan, "refine_moved" + tag)) << name << ", frame " << k;
         EXPECT_TRUE(ran(plan, "refine_new_cells" + tag)) << name << ", frame " << k;
         EXPECT_TRUE(ran(plan, "march_refine_new" + tag)) << name << ", frame " << k;
+        corrected += ran(plan, "march_lowres_delta" + tag);
     }
     EXPECT_GT(masked, frames / 2) << name << ": most frames should be masked frames";
-    std::printf("[ temporal ] %s at scale %u: %d masked frames, worst %.2g of the peak\n", name.c_str(), scale, masked,
-                double(worst));
+    // Differential re-marching: the samples outside the footprints are corrected on most masked frames.
+    EXPECT_GT(corrected, masked / 2) << name << ": masked frames should correct samples";
+    std::printf("[ temporal ] %s at scale %u: %d masked frames (%d corrected), worst %.2g of the peak\n", name.c_str(),
+                scale, masked, corrected, double(worst));
 }
 
 struct Case {

@@ -40,6 +40,11 @@ struct RefineRule {
     float depthTolerance = 0.05f;  // a footprint whose max / min camera distance exceeds 1 + this is a depth edge
     // Samples curving by more than this x their level mark a boundary (shaders/refine_cells.comp).
     float valueTolerance = 0.1f;
+    // Cells whose curvature lies within this fraction below the value tolerance are marched too, and their
+    // pixels blend the march with the upsample by a weight rising from 0 to 1 across the band, so the image
+    // is a continuous function of the samples (a sample that moves by a rounding moves the image by about
+    // as much, where a hard threshold could flip a cell).
+    float blendBand = 0.25f;
     friend bool operator==(const RefineRule&, const RefineRule&) = default;
 };
 

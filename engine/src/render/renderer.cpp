@@ -430,19 +430,25 @@ graph::ImageHandle Renderer::addLowresScatter(graph::FrameGraph& g, const passes
     low.name = "march_lowres";
     const graph::ImageHandle samples = passes_.scatter.add(g, pf, low);
     if (!distanceMinMax_.valid()) distanceMinMax_ = passes_.distanceMinMax.add(g, pf, distance, scale);
-    const graph::ImageHandle full = passes_.upsample.add(g, pf, samples, distance, scale, settings_.refine, in.target);
     passes::RefineClassifyInputs classify;
     classify.lowres = samples;
     classify.minmax = distanceMinMax_;
     classify.scale = scale;
     classify.rule = settings_.refine;
-    classify.accumulate = refineMask_;
-    refineMask_ = passes_.refineClassify.add(g, pf, classify);
+    const graph::ImageHandle cells = passes_.refineClassify.addCells(g, pf, classify);
+    passes::RefineMarkInputs marks;
+    marks.cells = cells;
+    marks.scale = scale;
+    marks.stencil = refineMask_;
+    refineMask_ = passes_.refineClassify.addMarks(g, pf, marks);
+    // The refined pixels' march into an image of their own (a new one: only they are read), which the
+    // upsample blends in by the cells' weights.
     passes::ScatterInputs refine = in;
-    refine.target = full;
+    refine.target = {};
     refine.mask = refineMask_;
     refine.name = "march_refine";
-    return passes_.scatter.add(g, pf, refine);
+    const graph::ImageHandle refined = passes_.scatter.add(g, pf, refine);
+    return passes_.upsample.add(g, pf, samples, distance, cells, refined, scale, settings_.refine, in.target);
 }
 
 glm::uvec2 Renderer::mapExtent(const FramePlan& plan, uint32_t index) const {

@@ -27,6 +27,7 @@ TemporalFrame::TemporalFrame(const vk::Context& ctx, vk::ResourceAllocator& reso
         sampleHistory_.push_back(std::make_unique<graph::PersistentImage>("lowres_history" + tag, kept));
         cellsHistory_.push_back(std::make_unique<graph::PersistentImage>(
             "refine_cells_history" + tag, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+        refinedHistory_.push_back(std::make_unique<graph::PersistentImage>("refined_history" + tag, kept));
     }
 }
 
@@ -34,6 +35,7 @@ TemporalFrame::~TemporalFrame() {
     for (auto& h : scatterHistory_) h->release();
     for (auto& h : sampleHistory_) h->release();
     for (auto& h : cellsHistory_) h->release();
+    for (auto& h : refinedHistory_) h->release();
     surfaceHistory_.release();
     distanceHistory_.release();
     beautyHistory_.release();
@@ -75,6 +77,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
                 const glm::uvec2 low = passes::lowresExtent(w, h, settings_.marchScale), cells = 2u * low - 1u;
                 sampleHistory_[i]->ensure(resources_, {passes::kHdrFormat, low.x, low.y});
                 cellsHistory_[i]->ensure(resources_, {VK_FORMAT_R32_SFLOAT, cells.x, cells.y});
+                refinedHistory_[i]->ensure(resources_, {passes::kHdrFormat, w, h});
                 historyValid = historyValid && cellsHistory_[i]->valid();
             }
         }
@@ -165,11 +168,8 @@ void TemporalFrame::planDelta() {
     deltaPlanned_.assign(lights.size(), false);
     changeRegion_.assign(lights.size(), {});
     frameMapVersion_.assign(lights.size(), 0);
-    // kFootprintBit is light 7's bit in a scene with eight lights. At a reduced march scale the masked
-    // samples and refined pixels are marched whole.
-    if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8 ||
-        settings_.marchScale > 1)
-        return;
+    // kFootprintBit is light 7's bit in a scene with eight lights.
+    if (!settings_.decisions.differential || decision_.mode != TemporalMode::Masked || lights.size() >= 8) return;
     for (uint32_t l = 0; l < lights.size(); ++l) {
         const frame::LightState& light = lights[l];
         // The point light's cube faces clamp their taps per face; a host's reversed-Z map is not kept.
@@ -352,7 +352,7 @@ graph::ImageHandle TemporalFrame::addScatter(graph::FrameGraph& g, const std::ve
             }
         }
     }
-    if (settings_.marchScale > 1) return addLowresScatter(g, pf, index, in, pyramid);
+    if (settings_.marchScale > 1) return addLowresScatter(g, pf, index, in, pyramid);  // pf: the volumes' test
     // A masked frame's volumes are rasterised under its mask: the masked march reads no other pixel.
     const auto& casters = (*in_.casters)[index].casters;
     if (!casters.empty())

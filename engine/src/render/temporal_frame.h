@@ -178,9 +178,9 @@ private:
                                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
     graph::PersistentImage motionMask_{"motion_mask", VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
                                                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
-    // Reduced march scale, per light (made on first use): the reduced grid's samples and the refine cells
-    // whose pixels hold marched values in the scatter history.
-    std::vector<std::unique_ptr<graph::PersistentImage>> sampleHistory_, cellsHistory_;
+    // Reduced march scale, per light (made on first use): the reduced grid's samples, the refine cells whose
+    // pixels hold marches in refinedHistory_, and those marches.
+    std::vector<std::unique_ptr<graph::PersistentImage>> sampleHistory_, cellsHistory_, refinedHistory_;
     std::vector<bool> cellsWritten_ = std::vector<bool>(scene::kMaxLights, false);  // this frame
     std::vector<glm::mat4> historyWorld_;
     // Differential re-marching, per light: the version of the shadow map the history was marched with, and
