@@ -209,22 +209,27 @@ TEST(TemporalSurfacePcf, WideKernelsStayExact) {
 }
 
 // The min/max march under the temporal method: the masked pixels are walked through this frame's pyramid,
-// the rest kept, and every frame still equals per-frame hybrid with the plain march.
+// the rest kept, and every frame still equals per-frame hybrid with the plain march; at march scale 2 too
+// (the masked samples and refined pixels walked, docs/temporal.md "At a reduced march scale").
 TEST_F(GpuTest, TemporalMinmaxEqualsHybridPlain) {
     const scene::Scene scene = temporalScene(Motion::Several);
     const int frames = 12;
-    const uint32_t size = 96;
-    const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, 24, 512);
-    const Sequence temporal =
-        renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, 24, 512, 1, frame::MarchMode::Minmax);
-    int masked = 0;
-    for (int k = 0; k < frames; ++k) {
-        const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
-        ASSERT_GT(d.peak, 0.0f);
-        EXPECT_LE(d.worst, 1e-4f * d.peak) << "frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
-        masked += temporal.decisions[size_t(k)].mode == render::TemporalMode::Masked;
+    for (uint32_t scale : {1u, 2u}) {
+        const uint32_t size = scale == 1 ? 96 : 94;
+        const Sequence hybrid = renderSequence(scene, frame::ScatterMethod::Hybrid, frames, size, 24, 512, 1,
+                                               frame::MarchMode::Plain, {}, scale);
+        const Sequence temporal = renderSequence(scene, frame::ScatterMethod::Temporal, frames, size, 24, 512, 1,
+                                                 frame::MarchMode::Minmax, {}, scale);
+        int masked = 0;
+        for (int k = 0; k < frames; ++k) {
+            const ImageDiff d = diffAgainst(temporal.scatter[size_t(k)], hybrid.scatter[size_t(k)]);
+            ASSERT_GT(d.peak, 0.0f);
+            EXPECT_LE(d.worst, 1e-4f * d.peak)
+                << "scale " << scale << ", frame " << k << " (" << temporal.decisions[size_t(k)].reason << ")";
+            masked += temporal.decisions[size_t(k)].mode == render::TemporalMode::Masked;
+        }
+        EXPECT_GE(masked, frames / 2) << "scale " << scale << ": the sequence must exercise masked frames";
     }
-    EXPECT_GE(masked, frames / 2) << "the sequence must exercise masked frames";
 }
 
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
