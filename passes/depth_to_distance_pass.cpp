@@ -35,7 +35,7 @@ graph::ImageHandle DepthToDistancePass::add(graph::FrameGraph& graph, const Pass
             const auto& depth = pc.image(d.depth);
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                .sampled(gpu::kBindingSceneDepth, depth.depthView ? depth.depthView : depth.view,
+                .sampled(gpu::kBindingSceneDepth, aspectView(depth, VK_IMAGE_ASPECT_DEPTH_BIT),
                          frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.distance).view)
                 .push(*frame.ctx, cmd, pipeline_);

@@ -34,7 +34,7 @@ graph::ImageHandle LowresMaskPass::add(graph::FrameGraph& graph, const PassFrame
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             const graph::PhysicalImage& mask = pc.image(d.mask);
             vk::DescriptorWriter()
-                .sampled(gpu::kBindingMotionMask, mask.stencilView ? mask.stencilView : mask.view,
+                .sampled(gpu::kBindingMotionMask, aspectView(mask, VK_IMAGE_ASPECT_STENCIL_BIT),
                          frame.samplers->nearestClamp.handle())
                 .push(*frame.ctx, cmd, pipeline_);
             gpu::LowresPush push = lowresPush(frame, scale);

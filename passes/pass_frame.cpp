@@ -72,6 +72,11 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
     }
 }
 
+VkImageView aspectView(const graph::PhysicalImage& image, VkImageAspectFlagBits aspect) {
+    const VkImageView only = aspect == VK_IMAGE_ASPECT_DEPTH_BIT ? image.depthView : image.stencilView;
+    return only ? only : image.view;
+}
+
 void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst) {
     VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;

@@ -13,6 +13,7 @@
 #include "frame/frame_setup.h"
 #include "frame/gpu_scene.h"
 #include "frame/settings.h"
+#include "graph/backend.h"
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
@@ -53,6 +54,10 @@ struct PassFrame {
                                                : samplers->shadowCompare.handle();
     }
 };
+
+// The view to sample one aspect of an image through: a depth/stencil image's depth- or stencil-only view,
+// a single-aspect image's own view.
+VkImageView aspectView(const graph::PhysicalImage& image, VkImageAspectFlagBits aspect);
 
 // A memory barrier between two compute dispatches inside one pass (the graph orders passes, not the
 // dispatches within one): `src` accesses of the first made visible to `dst` accesses of the next.

@@ -78,29 +78,21 @@ RefineClassifyPass::RefineClassifyPass(const vk::Context& ctx, VkFormat stencilF
                         {gpu::kBindingLowresCurvature, gpu::kBindingDistanceMinMax, gpu::kBindingLowresMean});
 }
 
-graph::ImageHandle RefineClassifyPass::add(graph::FrameGraph& graph, const PassFrame& frame,
-                                           const RefineClassifyInputs& in) const {
-    RefineMarkInputs marks;
-    marks.cells = addCells(graph, frame, in);
-    marks.scale = in.scale;
-    marks.stencil = in.accumulate;
-    return addMarks(graph, frame, marks);
-}
-
 graph::ImageHandle RefineClassifyPass::addCells(graph::FrameGraph& graph, const PassFrame& frame,
-                                                const RefineClassifyInputs& in) const {
-    const gpu::LowresPush push = lowresPush(frame, in.scale, in.rule);
-    const glm::uvec2 low = lowresExtent(frame.width, frame.height, in.scale), cellGrid = 2u * low - 1u;
+                                                graph::ImageHandle lowres, graph::ImageHandle minmax, uint32_t scale,
+                                                const frame::RefineRule& rule) const {
+    const gpu::LowresPush push = lowresPush(frame, scale, rule);
+    const glm::uvec2 low = lowresExtent(frame.width, frame.height, scale), cellGrid = 2u * low - 1u;
     const graph::ImageHandle mean =
         addComputeStep(graph, frame, meanPipeline_,
-                       {"lowres_mean", {{gpu::kBindingLowresScatter, in.lowres}}, {kHdrFormat, 1, 1}, true}, push);
+                       {"lowres_mean", {{gpu::kBindingLowresScatter, lowres}}, {kHdrFormat, 1, 1}, true}, push);
     const graph::ImageHandle curvature = addComputeStep(
         graph, frame, curvaturePipeline_,
-        {"lowres_curvature", {{gpu::kBindingLowresScatter, in.lowres}}, {VK_FORMAT_R32G32_SFLOAT, low.x, low.y}}, push);
+        {"lowres_curvature", {{gpu::kBindingLowresScatter, lowres}}, {VK_FORMAT_R32G32_SFLOAT, low.x, low.y}}, push);
     return addComputeStep(graph, frame, cellsPipeline_,
                           {"refine_cells",
                            {{gpu::kBindingLowresCurvature, curvature},
-                            {gpu::kBindingDistanceMinMax, in.minmax},
+                            {gpu::kBindingDistanceMinMax, minmax},
                             {gpu::kBindingLowresMean, mean}},
                            {VK_FORMAT_R32_SFLOAT, cellGrid.x, cellGrid.y}},
                           push);
@@ -145,7 +137,7 @@ graph::ImageHandle RefineClassifyPass::addMarks(graph::FrameGraph& graph, const 
             if (history) {
                 const graph::PhysicalImage& motion = pc.image(d.motion);
                 w.sampled(gpu::kBindingPreviousRefineCells, pc.image(d.previous).view, nearest)
-                    .sampled(gpu::kBindingMotionMask, motion.stencilView ? motion.stencilView : motion.view, nearest);
+                    .sampled(gpu::kBindingMotionMask, aspectView(motion, VK_IMAGE_ASPECT_STENCIL_BIT), nearest);
             }
             w.push(*frame.ctx, cmd, pipeline);
             fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);

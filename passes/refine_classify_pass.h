@@ -13,23 +13,14 @@
 
 namespace tavs::passes {
 
-struct RefineClassifyInputs {
-    graph::ImageHandle lowres;  // the reduced grid's samples
-    graph::ImageHandle minmax;  // DistanceMinMaxPass's output
-    uint32_t scale = 2;
-    frame::RefineRule rule;
-    // Another light's refine stencil to add this light's bit to; invalid: a new, cleared one.
-    graph::ImageHandle accumulate;
-};
-
-// Which pixels refine_classify gives this light's bit (gpu::kRefineMark*): those of the marked cells, or of
-// the others. With previousCells and motionMask, the temporal method's marks against its history
-// (kRefineMarkNewCells, kRefineMarkUnkept: shaders/refine_history.frag). `clear`: the bit is cleared, not set.
+// Which pixels refine_classify gives this light's bit: those of the marked cells; with previousCells and
+// motionMask, the temporal method's marks against its history (`mode`: gpu::kRefineMarkNewCells or
+// kRefineMarkUnkept, shaders/refine_history.frag). `clear`: the bit is cleared, not set.
 struct RefineMarkInputs {
     graph::ImageHandle cells;  // addCells' output
     graph::ImageHandle previousCells, motionMask;
     uint32_t footprintBits = 0xff;  // with motionMask: the bits that make a moved pixel marched whole
-    uint32_t mode = 0;              // gpu::kRefineMarkCells
+    uint32_t mode = 0;              // with previousCells: gpu::kRefineMark*
     uint32_t scale = 2;
     bool clear = false;
     // The stencil to mark, loaded; invalid: a new, cleared one.
@@ -40,11 +31,11 @@ struct RefineMarkInputs {
 class RefineClassifyPass {
 public:
     RefineClassifyPass(const vk::Context& ctx, VkFormat stencilFormat);
-    // The refine stencil with this light's bit at the pixels to march again (addCells, then addMarks).
-    graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const RefineClassifyInputs& in) const;
-    // The rule once per footprint: 1 where a footprint is marched again (lowres_mean, lowres_curvature,
-    // refine_cells; R32F, 2 n - 1 cells per axis for n samples).
-    graph::ImageHandle addCells(graph::FrameGraph& graph, const PassFrame& frame, const RefineClassifyInputs& in) const;
+    // The rule once per footprint: the weight of its full-resolution march, > 0 where it is marched again
+    // (lowres_mean, lowres_curvature, refine_cells; R32F, 2 n - 1 cells per axis for n samples). lowres: the
+    // reduced grid's samples; minmax: DistanceMinMaxPass's output.
+    graph::ImageHandle addCells(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle lowres,
+                                graph::ImageHandle minmax, uint32_t scale, const frame::RefineRule& rule) const;
     graph::ImageHandle addMarks(graph::FrameGraph& graph, const PassFrame& frame, const RefineMarkInputs& in) const;
 
 private:

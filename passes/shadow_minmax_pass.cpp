@@ -77,7 +77,7 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             const auto& depth = pc.image(d.depth);
             vk::DescriptorWriter()
-                .sampled(gpu::kBindingShadowDepth, depth.depthView ? depth.depthView : depth.view,
+                .sampled(gpu::kBindingShadowDepth, aspectView(depth, VK_IMAGE_ASPECT_DEPTH_BIT),
                          frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.pyramid).view)
                 .push(*frame.ctx, cmd, pipeline_);

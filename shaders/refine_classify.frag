@@ -1,8 +1,7 @@
 #version 460
-// Reduced-resolution marching: marks in a stencil (this light's bit) pixels by the refine cells
-// (refine_cells.comp: 1 where a footprint is marched again at full resolution): kRefineMarkCells those of
-// marked cells, what march_refine marches; kRefineMarkUnrefined those of the others (the temporal method
-// clears their bit). Unmarked pixels discard, so only marked ones write the stencil.
+// Reduced-resolution marching: marks in the stencil (this light's bit) the pixels march_refine marches at
+// full resolution, those whose footprint refine_cells.comp gave a weight. Unmarked pixels discard, so only
+// marked ones write the stencil.
 #extension GL_GOOGLE_include_directive : require
 #include "common/shared_types.h"
 #include "common/lowres.glsl"
@@ -12,6 +11,5 @@ layout(push_constant) uniform Push { LowresPush push; };
 
 void main() {
     LowresFootprint fp = lowresFootprint(ivec2(gl_FragCoord.xy), int(push.scale), ivec2(push.width, push.height));
-    bool marked = texelFetch(refineCells, fp.b[0] + fp.b[3], 0).r > 0.0;
-    if (marked == (push.mode == kRefineMarkUnrefined)) discard;
+    if (texelFetch(refineCells, fp.b[0] + fp.b[3], 0).r <= 0.0) discard;
 }

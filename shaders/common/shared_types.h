@@ -38,7 +38,7 @@ TAVS_CONST kBindingRefineCells = 4;        // refine classify: 1 per footprint t
 TAVS_CONST kBindingPreviousRefineCells = 5;  // refine classify (temporal): the cells the history was refined by
 TAVS_CONST kBindingUpsampleRefineCells = 6;  // upsample: the refine cells' weights (refine_cells.comp)
 TAVS_CONST kBindingRefinedScatter = 5;       // upsample: the refined pixels' full-resolution march
-TAVS_CONST kBindingMotionMask = 6;           // lowres mask, refine new cells: the motion mask's stencil aspect (usampler2D)
+TAVS_CONST kBindingMotionMask = 6;           // lowres mask, refine history: the motion mask's stencil aspect (usampler2D)
 TAVS_CONST kBindingSurfaceImage = 4;       // combine: the surface radiance
 TAVS_CONST kBindingScatterImage = 5;       // combine: the in-scatter
 TAVS_CONST kBindingOutput = 7;             // a compute pass's output image
@@ -155,20 +155,18 @@ struct MaskRowsPush {
 TAVS_CONST_FLOAT kSlabPieceTexels = 64.0;
 TAVS_CONST kSlabPiecesPerEdge = 32;
 
-// LowresPush::mode of refine classify (refine_classify.frag): which pixels of the cells get this light's bit.
-TAVS_CONST kRefineMarkCells = 0;      // pixels of marked cells
-TAVS_CONST kRefineMarkUnrefined = 1;  // pixels of unmarked cells
-// The temporal method's marks against its history (refine_history.frag, docs/temporal.md "At a reduced march
-// scale"); "whole": the pixel's motion mask has one of the footprint bits (LowresPush::bits >> 8).
-TAVS_CONST kRefineMarkNewCells = 2;  // marked now, not in the kept cells, not (moved and whole): marched with full
-TAVS_CONST kRefineMarkUnkept = 3;    // not (marked now and (kept or whole)): cleared from the moved ones
+// LowresPush::mode of the temporal method's refine marks against its history (refine_history.frag,
+// docs/temporal.md "At a reduced march scale"); "whole": the pixel's motion mask has one of the footprint
+// bits (LowresPush::bits >> 8).
+TAVS_CONST kRefineMarkNewCells = 0;  // marked now, not in the kept cells, not (moved and whole): marched with full
+TAVS_CONST kRefineMarkUnkept = 1;    // not (marked now and (kept or whole)): cleared from the moved ones
 
 // Push constants of the reduced-resolution passes (distance min/max, upsample, refine classify; 32 bytes).
 struct LowresPush {
     uint scale;  // full-resolution pixels per reduced pixel, per axis
     uint width;  // the full resolution
     uint height;
-    uint mode;             // refine classify: kRefineMark*; lowres mask: the light's bit
+    uint mode;             // refine history: kRefineMark*; lowres mask: the light's bit
     float depthTolerance;  // refine where the footprint's max / min distance exceeds 1 + this
     float valueTolerance;  // refine where the samples' second difference exceeds this x their level
     float blendBand;       // refine where it exceeds (1 - this) x that tolerance, blended (frame::RefineRule)

@@ -86,7 +86,8 @@ struct Options {
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024, scale = 1;
     bool thresholdSweep = false, maskEverything = false, verbose = false, passSplit = false;
-    std::string differential = "on";
+    std::string differential = "on";  // --differential as given
+    bool corrects = true;             // ... parsed
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
@@ -148,7 +149,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
         render::RendererSettings s = base;
         s.method = c.method;
         s.temporal.refresh = c.refresh;
-        s.temporal.differential = o.differential == "on" && !c.maskEverything;
+        s.temporal.differential = o.corrects && !c.maskEverything;
         s.temporal.deltaRefresh = o.deltaRefresh;
         s.temporal.maskThreshold = c.threshold;
         s.temporal.maskEverything = c.maskEverything;
@@ -470,9 +471,8 @@ int run(int argc, char** argv) {
     if (o.frames < 1 || o.frames > 100000 || o.warmup < 1 || o.warmup > 1000)
         throwBadInput("--frames must be >= 1 and --warmup in 1..1000");
     if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
-    if (o.scale != 1 && o.scale != 2 && o.scale != 4) throwBadInput("--scale: must be 1, 2 or 4");
-    if (o.differential != "on" && o.differential != "off")
-        throwBadInput("--differential: must be on or off, got '" + o.differential + "'");
+    tools::checkedMarchScale(o.scale, "--scale");
+    o.corrects = tools::parseOnOff(o.differential, "--differential");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");

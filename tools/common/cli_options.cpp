@@ -143,18 +143,14 @@ render::RendererSettings rendererSettings(const SceneOptions& o) {
     }
     if (o.differential) {
         if (o.method != "temporal") throwBadInput("--differential: applies to --method temporal only");
-        if (*o.differential != "on" && *o.differential != "off")
-            throwBadInput("--differential: must be on or off, got '" + *o.differential + "'");
-        r.temporal.differential = *o.differential == "on";
+        r.temporal.differential = parseOnOff(*o.differential, "--differential");
     }
     if (o.steps < 1 || o.steps > 4096) throwBadInput("--steps: must be between 1 and 4096");
     r.steps = o.steps;
     const auto march = marchModeFromName(o.march);
     if (!march) throwBadInput("--march: must be plain or minmax, not '" + o.march + "'");
     r.march = *march;
-    if (o.scale != 1 && o.scale != 2 && o.scale != 4)
-        throwBadInput("--scale: must be 1, 2 or 4, not " + std::to_string(o.scale));
-    r.marchScale = o.scale;
+    r.marchScale = checkedMarchScale(o.scale, "--scale");
     r.shadow.size = o.shadowMapSize;
     r.shadow.biasConstant = o.biasConstant;
     r.shadow.biasSlope = o.biasSlope;
@@ -181,6 +177,18 @@ std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& nam
 void checkMethodName(const std::string& name, const char* option) {
     if (!scatterMethodFromName(name))
         throwBadInput(std::string(option) + ": expected full, hybrid or temporal, got '" + name + "'");
+}
+
+bool parseOnOff(const std::string& value, const char* option) {
+    if (value != "on" && value != "off")
+        throwBadInput(std::string(option) + ": must be on or off, got '" + value + "'");
+    return value == "on";
+}
+
+uint32_t checkedMarchScale(uint32_t scale, const char* option) {
+    if (scale != 1 && scale != 2 && scale != 4)
+        throwBadInput(std::string(option) + ": must be 1, 2 or 4, not " + std::to_string(scale));
+    return scale;
 }
 
 int reportError(const char* tool, const std::exception& e) {

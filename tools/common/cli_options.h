@@ -47,6 +47,10 @@ const char* marchModeName(frame::MarchMode m);
 std::optional<frame::ScatterMethod> scatterMethodFromName(const std::string& name);
 // Throws BadInput naming `option` for unknown names.
 void checkMethodName(const std::string& name, const char* option);
+// "on" -> true, "off" -> false; throws BadInput naming `option` for anything else.
+bool parseOnOff(const std::string& value, const char* option);
+// 1, 2 or 4 (RendererSettings::marchScale); throws BadInput naming `option` for anything else.
+uint32_t checkedMarchScale(uint32_t scale, const char* option);
 // "512x384" -> (512, 384); throws BadInput naming the option.
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h);
 glm::vec3 parseRgb(const std::string& text, const char* option);

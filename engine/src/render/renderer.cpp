@@ -430,12 +430,8 @@ graph::ImageHandle Renderer::addLowresScatter(graph::FrameGraph& g, const passes
     low.name = "march_lowres";
     const graph::ImageHandle samples = passes_.scatter.add(g, pf, low);
     if (!distanceMinMax_.valid()) distanceMinMax_ = passes_.distanceMinMax.add(g, pf, distance, scale);
-    passes::RefineClassifyInputs classify;
-    classify.lowres = samples;
-    classify.minmax = distanceMinMax_;
-    classify.scale = scale;
-    classify.rule = settings_.refine;
-    const graph::ImageHandle cells = passes_.refineClassify.addCells(g, pf, classify);
+    const graph::ImageHandle cells =
+        passes_.refineClassify.addCells(g, pf, samples, distanceMinMax_, scale, settings_.refine);
     passes::RefineMarkInputs marks;
     marks.cells = cells;
     marks.scale = scale;

@@ -183,8 +183,8 @@ private:
     glm::uvec2 mapExtent(const FramePlan& plan, uint32_t index) const;
     graph::ImageHandle addPyramid(graph::FrameGraph& g, const FramePlan& plan, uint32_t index,
                                   graph::ImageHandle shadow);
-    // Reduced-resolution marching of one light: march_lowres, upsample (into in.target when valid),
-    // refine_classify and march_refine; returns the full-resolution scatter image.
+    // Reduced-resolution marching of one light: march_lowres, the refine cells and refine_classify,
+    // march_refine, then upsample (into in.target when valid); returns the full-resolution scatter image.
     graph::ImageHandle addLowresScatter(graph::FrameGraph& g, const passes::PassFrame& pf,
                                         const passes::ScatterInputs& in, graph::ImageHandle distance);
     bool lightScatters(uint32_t index) const;

@@ -60,12 +60,8 @@ graph::ImageHandle TemporalFrame::addLowresScatter(graph::FrameGraph& g, const p
     const graph::ImageHandle lowres = passes_.scatter.add(g, reduced, samples);
 
     if (!distanceMinMax_.valid()) distanceMinMax_ = passes_.distanceMinMax.add(g, pf, in.distance, scale);
-    passes::RefineClassifyInputs rule;
-    rule.lowres = lowres;
-    rule.minmax = distanceMinMax_;
-    rule.scale = scale;
-    rule.rule = settings_.refine;
-    const graph::ImageHandle cells = passes_.refineClassify.addCells(g, pf, rule);
+    const graph::ImageHandle cells =
+        passes_.refineClassify.addCells(g, pf, lowres, distanceMinMax_, scale, settings_.refine);
     graph::PersistentImage& keptCells = *cellsHistory_[index];
     // decide() counts the kept cells as history, so a masked frame has them.
     const bool history = masked && keptCells.valid();
