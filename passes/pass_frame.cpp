@@ -77,9 +77,12 @@ VkImageView aspectView(const graph::PhysicalImage& image, VkImageAspectFlagBits 
     return only ? only : image.view;
 }
 
-void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst) {
+void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst,
+                    bool indirect) {
     VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    mb.srcStageMask = mb.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    mb.srcStageMask = mb.dstStageMask =
+        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | (indirect ? VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT : 0);
+    if (indirect) dst |= VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;
     mb.srcAccessMask = src;
     mb.dstAccessMask = dst;
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};

@@ -26,6 +26,8 @@ struct Samplers {
     vk::Sampler nearestClamp;
 };
 
+class KeptSilhouettes;
+
 struct PassFrame {
     const vk::Context* ctx = nullptr;
     const frame::GpuScene* scene = nullptr;
@@ -47,6 +49,8 @@ struct PassFrame {
     // and the refresh band); empty: not known. A draw whose test requires that bit is issued once per
     // rectangle under its scissor (drawPerFootprintRect), so the rasteriser skips the rest of the screen.
     std::vector<VkRect2D> footprintRects;
+    // This light's kept static-caster silhouettes (passes/kept_silhouettes.h); null: extract every caster.
+    KeptSilhouettes* keptSilhouettes = nullptr;
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
@@ -61,7 +65,10 @@ VkImageView aspectView(const graph::PhysicalImage& image, VkImageAspectFlagBits 
 
 // A memory barrier between two compute dispatches inside one pass (the graph orders passes, not the
 // dispatches within one): `src` accesses of the first made visible to `dst` accesses of the next.
-void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst);
+// indirect: the next one is an indirect dispatch whose arguments the first wrote or whose argument
+// buffer it writes (the indirect read is ordered both ways too).
+void computeBarrier(const vk::Context& ctx, VkCommandBuffer cmd, VkAccessFlags2 src, VkAccessFlags2 dst,
+                    bool indirect = false);
 
 // Viewport and scissor covering w x h (at x, y).
 void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32_t h, uint32_t x = 0, uint32_t y = 0);

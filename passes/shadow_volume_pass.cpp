@@ -7,6 +7,7 @@
 
 #include "frame/casters.h"
 #include "passes/caster_slab.h"
+#include "passes/kept_silhouettes.h"
 #include "shaders/embedded.h"
 #include "vk/check.h"
 
@@ -95,7 +96,9 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
         {gpu::kBindingMeshVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
         {gpu::kBindingMeshAdjacency, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
         {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {gpu::kBindingVolumeRecords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+        {gpu::kBindingVolumeRecords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingKeptVolumes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingKeptPieces, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     extract.pushConstantSize = sizeof(gpu::SilhouettePush);
     extractPipeline_ = vk::Pipeline(ctx, extract);
 }
@@ -170,26 +173,42 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     struct Data {
         Silhouettes out;
         graph::ImageHandle shadowMap, pyramid;
+        graph::BufferHandle keptVolumes, keptPieces;
     };
     std::vector<CasterSlabs> info;
     uint64_t slabBound = 1;  // slot 0 is the overflow's
     uint64_t volumeBound = 0;
+    uint64_t staticVolumes = 0, staticPieces = 0;  // the static casters' share of the bounds
+    KeptSilhouettes::Key key;
+    key.light = *frame.light;
     const float nearReach = surfacesInDepth && frame.camera ? nearPlaneReach(*frame.camera) : 0.0f;
     for (uint32_t c : casters) {
         info.push_back(casterSlabs(frame, c, surfacesInDepth, nearReach));
+        const CasterSlabs& ci = info.back();
         // A closed mesh's edge (1.5 per triangle) gets its quad and slabs from one of its two triangles, an
         // open mesh's from up to both; every processed triangle is a cap.
-        const bool closed = frame.scene->meshes()[frame.scene->items()[c].mesh].closed;
-        const uint64_t edges = (uint64_t(info.back().triangles) * (closed ? 3u : 6u) + 1u) / 2u;
-        slabBound += edges * info.back().pieces;
-        volumeBound += edges + (info.back().caps ? info.back().triangles : 0u);
+        const auto& item = frame.scene->items()[c];
+        const bool closed = frame.scene->meshes()[item.mesh].closed;
+        const uint64_t edges = (uint64_t(ci.triangles) * (closed ? 3u : 6u) + 1u) / 2u;
+        slabBound += edges * ci.pieces;
+        volumeBound += edges + (ci.caps ? ci.triangles : 0u);
+        if (!item.moving && ci.triangles) {
+            staticPieces += edges * ci.pieces;
+            staticVolumes += edges + (ci.caps ? ci.triangles : 0u);
+            key.casters.push_back({c, (*frame.world)[item.node], ci.triangles, ci.pieces, ci.start, ci.caps});
+        }
     }
     const uint32_t slabCapacity = uint32_t(std::min<uint64_t>(slabBound, slabCapacity_));
     // The volume buffer holds kMaxVolumeRecords / kMaxSlabRecords times as many records as the slab buffer.
     const uint64_t volumeLimit = uint64_t(slabCapacity_) * kMaxVolumeRecords / kMaxSlabRecords;
     const uint32_t volumeCapacity = uint32_t(std::max<uint64_t>(std::min(volumeBound, volumeLimit), 1));
+    // The kept buffers hold what the static casters put into the record buffers, at most as much as those.
+    KeptSilhouettes* kept = key.casters.empty() ? nullptr : frame.keptSilhouettes;
+    const KeptSilhouettes::Use use = kept ? kept->plan(key, uint32_t(std::min<uint64_t>(staticVolumes, volumeCapacity)),
+                                                       uint32_t(std::min<uint64_t>(staticPieces, slabCapacity)))
+                                          : KeptSilhouettes::Use::None;
     const auto& data = graph.addPass<Data>(
-        frame.passName("shadow_silhouettes"),
+        frame.passName(use == KeptSilhouettes::Use::Replay ? "shadow_silhouettes_kept" : "shadow_silhouettes"),
         [&](graph::PassBuilder& b, Data& d) {
             b.stage(stageId(FrameStage::Volumes));
             // Reset first: the extraction dispatches read and write after a barrier.
@@ -202,12 +221,24 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                                   graph::Access::ComputeStorageWrite);
             d.shadowMap = b.read(shadowMap, graph::Access::ComputeSampled);
             d.pyramid = b.read(pyramid, graph::Access::ComputeSampled);
+            if (use == KeptSilhouettes::Use::Build) {
+                d.keptVolumes = b.write(graph.usePersistent(kept->volumes()), graph::Access::ComputeStorageWrite);
+                d.keptPieces = b.write(graph.usePersistent(kept->pieces()), graph::Access::ComputeStorageWrite);
+            } else if (use == KeptSilhouettes::Use::Replay) {
+                d.keptVolumes =
+                    b.read(graph.usePersistent(kept->volumes()), graph::Access::IndirectDispatchStorageRead);
+                d.keptPieces = b.read(graph.usePersistent(kept->pieces()), graph::Access::IndirectDispatchStorageRead);
+            }
         },
-        [this, frame, casters, info, slabCapacity, volumeCapacity](graph::PassContext& pc, const Data& d) {
+        [this, frame, casters, info, slabCapacity, volumeCapacity, use, kept](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, extractPipeline_.handle());
             const VkBuffer volumes = pc.buffer(d.out.volumes).buffer, slabs = pc.buffer(d.out.slabs).buffer;
+            // Without a cache the kept bindings alias the record buffers (no mode reaches them then).
+            const bool withKept = use != KeptSilhouettes::Use::None;
+            const VkBuffer keptVolumes = withKept ? pc.buffer(d.keptVolumes).buffer : volumes;
+            const VkBuffer keptPieces = withKept ? pc.buffer(d.keptPieces).buffer : slabs;
             auto bind = [&](VkBuffer vertices, VkBuffer adjacency) {
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
@@ -217,43 +248,60 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                     .storageBuffer(gpu::kBindingMeshAdjacency, adjacency, 0, VK_WHOLE_SIZE)
                     .storageBuffer(gpu::kBindingSlabs, slabs, 0, VK_WHOLE_SIZE)
                     .storageBuffer(gpu::kBindingVolumeRecords, volumes, 0, VK_WHOLE_SIZE)
+                    .storageBuffer(gpu::kBindingKeptVolumes, keptVolumes, 0, VK_WHOLE_SIZE)
+                    .storageBuffer(gpu::kBindingKeptPieces, keptPieces, 0, VK_WHOLE_SIZE)
                     .push(*frame.ctx, cmd, extractPipeline_);
             };
             gpu::SilhouettePush push{};
-            push.mode = glm::uvec4(0u, slabCapacity, volumeCapacity, 0u);
-            auto dispatch = [&](uint32_t groups) {
+            push.mode = glm::uvec4(gpu::kSilhouetteReset, slabCapacity, volumeCapacity, 0u);
+            if (withKept) push.kept = glm::uvec4(kept->volumeCapacity(), kept->pieceCapacity(), 0u, 0u);
+            auto pushConstants = [&] {
                 fn.vkCmdPushConstants(cmd, extractPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                                       &push);
-                fn.vkCmdDispatch(cmd, groups, 1, 1);
             };
-            bool reset = false;
+            // Every dispatch hands out slots of the same buffers: one after the other.
+            constexpr VkAccessFlags2 kStorage =
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+            // The reset (with a build, of the kept buffers too), before every extraction; the mesh buffers it
+            // is bound with are not read.
+            bind(slabs, slabs);
+            if (use == KeptSilhouettes::Use::Build) push.mesh.y = gpu::kSilhouetteKeep;
+            pushConstants();
+            fn.vkCmdDispatch(cmd, 1, 1, 1);
+            if (use == KeptSilhouettes::Use::Replay) {
+                // The kept polygons and pieces; their headers hold the dispatches' group counts.
+                for (uint32_t mode : {gpu::kSilhouetteReplayVolumes, gpu::kSilhouetteReplayPieces}) {
+                    computeBarrier(*frame.ctx, cmd, kStorage, kStorage, true);
+                    push.mode.x = mode;
+                    pushConstants();
+                    fn.vkCmdDispatchIndirect(cmd, mode == gpu::kSilhouetteReplayVolumes ? keptVolumes : keptPieces, 0);
+                }
+            }
             for (size_t i = 0; i < casters.size(); ++i) {
                 const auto& item = frame.scene->items()[casters[i]];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
                 if (!info[i].triangles) continue;
+                const bool isStatic = !item.moving;
+                if (use == KeptSilhouettes::Use::Replay && isStatic) continue;  // replayed above
                 bind(mesh.vertices.handle(), mesh.adjacency.handle());
-                if (!reset) {  // once, before every extraction
-                    dispatch(1);
-                    reset = true;
-                }
                 push.model = (*frame.world)[item.node];
-                push.mesh = glm::uvec4(info[i].triangles, (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u),
-                                       floatBits(info[i].start), info[i].pieces);
-                push.mode.x = 1u;  // extract from here on (the reset ran once, above)
-                constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;  // the group count every device allows
+                const bool keep = use == KeptSilhouettes::Use::Build && isStatic;
+                push.mesh =
+                    glm::uvec4(info[i].triangles,
+                               (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u) | (keep ? gpu::kSilhouetteKeep : 0u),
+                               floatBits(info[i].start), info[i].pieces);
+                push.mode.x = gpu::kSilhouetteExtract;
+                // The group count and the group size (shadow_silhouettes.comp) every device allows.
+                constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;
                 for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {
-                    // Every dispatch hands out slots of the same buffers: one after the other.
-                    constexpr VkAccessFlags2 kStorage =
-                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-                    computeBarrier(*frame.ctx, cmd, kStorage, kStorage);
+                    computeBarrier(*frame.ctx, cmd, kStorage, kStorage, use == KeptSilhouettes::Use::Replay);
                     push.mode.w = first;
-                    dispatch(std::min(kMaxGroups, (info[i].triangles - first + kGroupSize - 1) / kGroupSize));
+                    pushConstants();
+                    fn.vkCmdDispatch(
+                        cmd, std::min(kMaxGroups, (info[i].triangles - first + kGroupSize - 1) / kGroupSize), 1, 1);
                 }
             }
-            if (!reset) {  // no caster has triangles: the reset alone (both draws then draw nothing)
-                bind(slabs, slabs);
-                dispatch(1);
-            }
+            if (use == KeptSilhouettes::Use::Build) kept->recorded();
         });
     return data.out;
 }

@@ -33,20 +33,40 @@
 // per edge), each starting at the least depth around its own piece, so one near texel does not pull
 // the start of a whole edge's slab. A point light's six faces have no one depth: its slabs start at the
 // distance the CPU bounds for the whole caster (SilhouettePush::mesh.z).
+//
+// Kept silhouettes (passes/kept_silhouettes.h): a static caster's volume polygons and its slabs' edge
+// pieces depend only on the light and the caster, so with kSilhouetteKeep they are also written to the kept
+// buffers, and later frames replay them: the polygons copied, each piece's slab derived again, since where a
+// slab starts (the pyramid) and which of its faces the camera sees change with the movers and the camera.
+// A kept buffer that ran out of room makes the replaying frame's slab record 0 the whole ray, like a full
+// record buffer.
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
 #include "common/shadow_minmax.glsl"
 #include "common/silhouette.glsl"
 #include "common/silhouette_records.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = 64) in;  // kGroupSize
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;
 layout(set = 0, binding = kBindingMeshVertices, std430) readonly buffer Vertices { float vertexData[]; };
 layout(set = 0, binding = kBindingMeshAdjacency, std430) readonly buffer Adjacency { uint adjacency[]; };
 SLAB_BUFFER(coherent)
 VOLUME_BUFFER(coherent)
+// The kept buffers' headers: [0..2] the replay's indirect dispatch (groups, 1, 1), [3] records handed out,
+// [4] 1 once one did not fit.
+layout(set = 0, binding = kBindingKeptVolumes, std430) coherent buffer KeptVolumes {
+    uint keptVolumeHeader[8];
+    VolumeRecord keptVolume[];
+};
+layout(set = 0, binding = kBindingKeptPieces, std430) coherent buffer KeptPieces {
+    uint keptPieceHeader[8];
+    vec4 keptPiece[];  // two per piece: (a, start), (b, 0)
+};
 layout(push_constant) uniform Push { SilhouettePush push; };
+
+const uint kGroupSize = 64u;  // local_size_x
+bool keeping() { return (push.mesh.y & kSilhouetteKeep) != 0u; }
 
 const float kKeyMargin = 2.0e-6;   // depth keys: the slab's cap sits this much nearer than the least key
 const float kInsideMargin = 1e-4;  // "the camera is inside" counts rounding off a face as inside: when in doubt, yes
@@ -111,6 +131,27 @@ void storeVolume(VolumeRecord r) {
     }
 }
 
+void keepVolume(VolumeRecord r) {
+    uint slot = atomicAdd(keptVolumeHeader[3], 1u);
+    if (slot < push.kept.x) {
+        keptVolume[slot] = r;
+        atomicMax(keptVolumeHeader[0], slot / kGroupSize + 1u);
+    } else {
+        keptVolumeHeader[4] = 1u;
+    }
+}
+
+void keepPiece(vec3 a, vec3 b, float start) {
+    uint slot = atomicAdd(keptPieceHeader[3], 1u);
+    if (slot < push.kept.y) {
+        keptPiece[2u * slot] = vec4(a, start);
+        keptPiece[2u * slot + 1u] = vec4(b, 0.0);
+        atomicMax(keptPieceHeader[0], slot / kGroupSize + 1u);
+    } else {
+        keptPieceHeader[4] = 1u;
+    }
+}
+
 void store(SlabRecord r) {
     uint slot = atomicAdd(slabHeader[4], 1u) + 1u;
     if (slot < push.mode.y) {
@@ -140,6 +181,7 @@ void extractQuad(vec3 a, vec3 b) {
     r.p[3] = vec4(db, 0.0);
     r.info = uvec4(kVolumeQuad, 4u, 0u, 0u);
     storeVolume(r);
+    if (keeping()) keepVolume(r);
 }
 
 // The near cap: the triangle in the light-facing winding, its plane's normal towards the light (out of
@@ -153,6 +195,7 @@ void extractCap(vec3 c0, vec3 c1, vec3 c2) {
     r.p[2] = r.p[3] = vec4(c2, 1.0);
     r.info = uvec4(kVolumeCap, 3u, 0u, 0u);
     storeVolume(r);
+    if (keeping()) keepVolume(r);
 }
 
 // The slab of one piece a -> b of a silhouette edge.
@@ -202,15 +245,19 @@ void extractPiece(vec3 a, vec3 b, float start, float reach) {
 // the map asks for (at most maxPieces).
 void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces) {
     if (frame.lightPos.w == float(kLightPoint)) {
+        if (keeping()) keepPiece(a, b, start);
         extractPiece(a, b, start, reach);
         return;
     }
     if (!clipToShadowNear(a, b)) return;
     int pieces = pieceCount(a, b, maxPieces);
     vec3 d = b - a;
-    for (int piece = 0; piece < pieces; ++piece)
-        extractPiece(a + d * (float(piece) / float(pieces)),
-                     piece + 1 == pieces ? b : a + d * (float(piece + 1) / float(pieces)), start, reach);
+    for (int piece = 0; piece < pieces; ++piece) {
+        vec3 pa = a + d * (float(piece) / float(pieces));
+        vec3 pb = piece + 1 == pieces ? b : a + d * (float(piece + 1) / float(pieces));
+        if (keeping()) keepPiece(pa, pb, start);
+        extractPiece(pa, pb, start, reach);
+    }
 }
 
 vec3 worldVertex(uint index) {
@@ -220,13 +267,28 @@ vec3 worldVertex(uint index) {
 }
 
 void main() {
-    if (push.mode.x == 0u) {  // reset: no volume polygon, and slab record 0 alone, which draws nothing
+    if (push.mode.x == kSilhouetteReset) {  // no volume polygon, and slab record 0 alone, which draws nothing
         volumeHeader[0] = kVolumeVerticesPerInstance;
         slabHeader[0] = kSlabVerticesPerInstance;
         volumeHeader[1] = 0u;
         slabHeader[1] = 1u;
         for (uint k = 2u; k < 5u; ++k) volumeHeader[k] = slabHeader[k] = 0u;
         slab[0].info = uvec4(kSlabFaces, 0u, 0u, 0u);
+        if (keeping()) {
+            for (uint k = 0u; k < 5u; ++k) keptVolumeHeader[k] = keptPieceHeader[k] = k == 1u || k == 2u ? 1u : 0u;
+        }
+        return;
+    }
+    if (push.mode.x == kSilhouetteReplayVolumes || push.mode.x == kSilhouetteReplayPieces) {
+        bool volumes = push.mode.x == kSilhouetteReplayVolumes;
+        uint i = gl_GlobalInvocationID.x;
+        if (i == 0u && (volumes ? keptVolumeHeader[4] : keptPieceHeader[4]) != 0u) slab[0] = wholeRay();
+        if (volumes) {
+            if (i < min(keptVolumeHeader[3], push.kept.x)) storeVolume(keptVolume[i]);
+        } else if (i < min(keptPieceHeader[3], push.kept.y)) {
+            vec4 a = keptPiece[2u * i], b = keptPiece[2u * i + 1u];
+            extractPiece(a.xyz, b.xyz, a.w, slabReach());
+        }
         return;
     }
     uint tri = push.mode.w + gl_GlobalInvocationID.x;  // a dispatch covers at most 65,535 groups

@@ -86,8 +86,10 @@ struct Options {
     std::string scenes = "default,bunny,walker,knot,fan";
     uint32_t steps = 64, shadowMap = 1024, scale = 1;
     bool thresholdSweep = false, maskEverything = false, verbose = false, passSplit = false;
-    std::string differential = "on";  // --differential as given
-    bool corrects = true;             // ... parsed
+    std::string differential = "on";     // --differential as given
+    bool corrects = true;                // ... parsed
+    std::string keepSilhouettes = "on";  // --keep-silhouettes as given
+    bool keeps = true;                   // ... parsed
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
@@ -143,6 +145,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     base.shadow.size = o.shadowMap;
     base.marchScale = o.scale;
     base.framesInFlight = 1;
+    base.keepSilhouettes = o.keeps;
     for (const auto& c : configs) {
         Run run;
         run.config = c;
@@ -424,7 +427,8 @@ int run(int argc, char** argv) {
     CLI::App app{
         "tavs-bench-temporal: hybrid vs temporal (refresh 0 and 3) on animated box-room scenes; prints markdown "
         "tables.\n"
-        "Scenes: bunny, knot (393k triangles), fan, walker, ball, bigball (its shadow over 40% of the view), default "
+        "Scenes: bunny, knot (393k triangles), fan, walker, ball, bigball (its shadow over 40% of the view), knotball "
+        "(a static 393k-triangle knot, a small moving ball), default "
         "(static bunny + moving torus), "
         "slab:<half-width>; "
         "after a name, +lights<N> (N spot lights) and +dolly (a moving camera). "
@@ -462,6 +466,10 @@ int run(int argc, char** argv) {
                    "correcting frame, "
                    "which bounds a pixel's run of corrections to N - 1; 0: never")
         ->capture_default_str();
+    app.add_option("--keep-silhouettes", o.keepSilhouettes,
+                   "every configuration: replay the static casters' silhouettes while the light holds still (on) or "
+                   "extract every caster every frame (off)")
+        ->capture_default_str();
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
     app.add_flag("--pass-split", o.passSplit, "also print every pass's mean time per scene and configuration");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;
@@ -473,6 +481,7 @@ int run(int argc, char** argv) {
     if (!(o.fps > 0.0)) throwBadInput("--fps: must be > 0");
     tools::checkedMarchScale(o.scale, "--scale");
     o.corrects = tools::parseOnOff(o.differential, "--differential");
+    o.keeps = tools::parseOnOff(o.keepSilhouettes, "--keep-silhouettes");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");

@@ -239,12 +239,32 @@ size_t triangles(const scene::Scene& s) {
 }  // namespace
 
 std::vector<std::string> knownSceneNames() {
-    return {
-        "bunny",        "knot", "fan", "walker", "ball", "bigball", "default", "slab:<half-width>", "<scene>+lights<N>",
-        "<scene>+dolly"};
+    return {"bunny",
+            "knot",
+            "fan",
+            "walker",
+            "ball",
+            "bigball",
+            "default",
+            "knotball",
+            "slab:<half-width>",
+            "<scene>+lights<N>",
+            "<scene>+dolly"};
 }
 
 namespace {
+
+// The ball of `ball` and `knotball`: 0.15 m, 0.35 m above the lit floor, moving 0.6 m across the beam and back
+// in 4 s.
+void addLowBall(scene::Scene& s, scene::Animation& anim) {
+    const scene::Light& l = s.lights.at(0);
+    const glm::vec3 floor = l.position + l.direction * (l.position.y / std::max(-l.direction.y, 0.1f));
+    const glm::vec3 c = floor + glm::vec3(-0.3f, 0.35f, 0.0f);
+    uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.15f, 12, 20), "ball", {0.6f, 0.6f, 0.6f}));
+    uint32_t n = addNode(s, "Ball", -1, at(c), {m});
+    anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
+                                    {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.6f, 0, 0), 0), glm::vec4(c, 0)}));
+}
 
 // `+lights<N>`: N spot lights in all, the room's own and N - 1 copies of it moved sideways in a row
 // (0.5 m apart, aimed at the same point of the floor), so every light sees the mover.
@@ -378,13 +398,16 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
     } else if (name == "ball") {
         // A small ball moving low in the beam (0.3 m/s, 0.35 m above the lit floor): a small mask.
         b.description = "ball (0.15 m, 440 triangles) moving 0.3 m/s low in the beam, 0.35 m above the floor";
-        const scene::Light& l = s.lights.at(0);
-        const glm::vec3 floor = l.position + l.direction * (l.position.y / std::max(-l.direction.y, 0.1f));
-        const glm::vec3 c = floor + glm::vec3(-0.3f, 0.35f, 0.0f);
-        uint32_t m = addMeshTo(s, finishMesh(uvSphere(0.15f, 12, 20), "ball", {0.6f, 0.6f, 0.6f}));
-        uint32_t n = addNode(s, "Ball", -1, at(c), {m});
-        anim.channels.push_back(channel(n, scene::Path::Translation, {0.0f, 2.0f, 4.0f},
-                                        {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.6f, 0, 0), 0), glm::vec4(c, 0)}));
+        addLowBall(s, anim);
+    } else if (name == "knotball") {
+        // A high-polygon STATIC caster with a small mover: the knot of `knot` held still high in the beam,
+        // the ball of `ball` moving low beside its shadow. Per frame, hybrid extracts the knot's silhouettes;
+        // the temporal method keeps them (and the knot's shadow-map depth) and works on the ball.
+        b.description = "static (2,3) torus knot (393k triangles) high in the beam, the 0.15 m ball moving low";
+        uint32_t k =
+            addMeshTo(s, finishMesh(torusKnot(2, 3, 0.3f, 0.12f, 0.045f, 2048, 96), "knot", {0.55f, 0.45f, 0.35f}));
+        addNode(s, "Knot", -1, at(onAxis(s, 2.3f)), {k});
+        addLowBall(s, anim);
     } else if (name == "bigball") {
         // A big ball near the light: its shadow covers much of the screen (the paper's hard case).
         b.description =
@@ -409,7 +432,7 @@ BenchScene makeBenchScene(const std::string& fullName, const std::string& roomFi
                                         {glm::vec4(c, 0), glm::vec4(c + glm::vec3(0.3f, 0, 0), 0), glm::vec4(c, 0)}));
     } else {
         throwBadInput("--scenes: unknown scene '" + name +
-                      "' (known: bunny, knot, fan, walker, ball, bigball, default, slab:<half-width>)");
+                      "' (known: bunny, knot, fan, walker, ball, bigball, default, knotball, slab:<half-width>)");
     }
     if (lights > 1) {
         addLightCopies(s, lights);

@@ -24,6 +24,7 @@ const char* accessName(Access a) {
         case Access::TransferDst: return "TransferDst";
         case Access::IndirectRead: return "IndirectRead";
         case Access::IndirectDrawStorageRead: return "IndirectDrawStorageRead";
+        case Access::IndirectDispatchStorageRead: return "IndirectDispatchStorageRead";
         case Access::VertexBufferRead: return "VertexBufferRead";
         case Access::IndexBufferRead: return "IndexBufferRead";
         case Access::UniformRead: return "UniformRead";

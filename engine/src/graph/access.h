@@ -26,6 +26,7 @@ enum class Access : uint8_t {
     TransferDst,
     IndirectRead,
     IndirectDrawStorageRead,  // a buffer holding a draw's indirect command and the storage its vertex and fragment shaders read
+    IndirectDispatchStorageRead,  // a buffer holding a dispatch's indirect command and the storage its compute shader reads
     VertexBufferRead,
     IndexBufferRead,
     UniformRead,    // uniform buffer read by any graphics or compute stage

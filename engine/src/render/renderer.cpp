@@ -100,6 +100,8 @@ Renderer::Renderer(const vk::Context& ctx, const RendererSettings& settings)
     readback_.resize(settings.framesInFlight);
     shadowReadback_.resize(settings.framesInFlight);
     noShadow_.ensure(resources_, {passes::kShadowMapFormat, 1, 1});
+    for (uint32_t i = 0; i < gpu::kMaxLights; ++i)
+        keptSilhouettes_.push_back(std::make_unique<passes::KeptSilhouettes>(resources_, "." + std::to_string(i)));
 }
 
 Renderer::~Renderer() {
@@ -111,6 +113,7 @@ Renderer::~Renderer() {
     // frame's history is a member declared after the allocators, so it goes before them too).
     noShadow_.release();
     shadowCache_.release();
+    for (auto& k : keptSilhouettes_) k->release();
     scatterOutput_.release();
     maskOutput_.release();
     readback_.clear();
@@ -125,6 +128,7 @@ void Renderer::setScene(const scene::Scene& scene) {
     gpuScene_ = std::make_unique<frame::GpuScene>(resources_, scene_);
     temporal_.invalidate();
     shadowCache_.invalidate();
+    for (auto& k : keptSilhouettes_) k->invalidate();
     lightBounds_.fitAnimation(scene_);
 }
 
@@ -192,6 +196,7 @@ void Renderer::setInstances(std::vector<scene::DrawItem> items) {
     gpuScene_->setItems(std::move(items), scene_);
     temporal_.invalidate();
     shadowCache_.invalidate();
+    for (auto& k : keptSilhouettes_) k->invalidate();
     lightBounds_.forget();
 }
 
@@ -318,6 +323,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         lf.light = &lights_[i];
         if (n > 1) lf.lightTag = "[light " + std::to_string(i) + "]";
         lf.maskBit = 1u << i;
+        if (settings_.keepSilhouettes) lf.keptSilhouettes = keptSilhouettes_[i].get();
         plan.lightFrames.push_back(std::move(lf));
     }
     return plan;
@@ -549,6 +555,7 @@ void Renderer::addReadbacks(graph::FrameGraph& g, const FramePlan& plan, const s
 void Renderer::record(VkCommandBuffer cmd, uint64_t frameNumber, const FrameRequest& request) {
     if (!gpuScene_) throw Error(ErrorKind::Runtime, "Renderer::record before setScene");
     shadowCache_.beginFrame();
+    for (auto& k : keptSilhouettes_) k->beginFrame();
     const FramePlan plan = prepareFrame(frameNumber, request);
     graph::FrameGraph g;
     distanceMinMax_ = {};
@@ -581,6 +588,7 @@ void Renderer::executeFrame(graph::FrameGraph& g, VkCommandBuffer cmd, uint64_t 
     temporal_.beginFrame(frameNumber, uint64_t(marched.x) * marched.y);
     g.execute(backend_, cmd, frameNumber);
     shadowCache_.commit();
+    for (auto& k : keptSilhouettes_) k->commit();
     lastPlan_ = g.plan();
     temporal_.finishFrame();
 }

@@ -23,6 +23,7 @@
 #include "frame/settings.h"
 #include "graph/frame_graph.h"
 #include "graph/persistent.h"
+#include "passes/kept_silhouettes.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
 #include "passes/surface_pass.h"
@@ -61,6 +62,9 @@ struct RendererSettings {
     // Records in the shadow volumes' slab buffer per light (passes/shadow_volume_pass.h); tests lower it
     // to make the buffer overflow.
     uint32_t slabCapacity = passes::kMaxSlabRecords;
+    // Keep the static casters' silhouettes while the light holds still (passes/kept_silhouettes.h); tests
+    // compare with extracting every caster every frame.
+    bool keepSilhouettes = true;
 };
 
 // A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface
@@ -210,6 +214,7 @@ private:
     PassSet passes_;
     TemporalFrame temporal_;
     ShadowMapCache shadowCache_;
+    std::vector<std::unique_ptr<passes::KeptSilhouettes>> keptSilhouettes_;  // per light
 
     scene::Scene scene_;
     std::unique_ptr<frame::GpuScene> gpuScene_;

@@ -106,6 +106,7 @@ TAVS_DEVICE_FN(vkCmdUpdateBuffer)
 TAVS_DEVICE_FN(vkCmdBeginQuery)
 TAVS_DEVICE_FN(vkCmdEndQuery)
 TAVS_DEVICE_FN(vkCmdDrawIndirect)
+TAVS_DEVICE_FN(vkCmdDispatchIndirect)
 
 #undef TAVS_INSTANCE_FN
 #undef TAVS_INSTANCE_FN_OPTIONAL
