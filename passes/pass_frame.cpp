@@ -1,5 +1,7 @@
 #include "passes/pass_frame.h"
 
+#include "frame/casters.h"
+#include "passes/screen_rects.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
@@ -57,11 +59,17 @@ void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& 
 }
 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
-                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace, ItemMotion motion) {
+                       const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace, ItemMotion motion,
+                       const VkRect2D* within) {
     const frame::GpuScene& scene = *frame.scene;
+    const glm::mat4 clip = frame.camera ? frame.camera->proj * frame.camera->view : glm::mat4(1.0f);
     for (const auto& item : scene.items()) {
         const auto& mesh = scene.meshes()[item.mesh];
         if (!accepts(filter, mesh) || !accepts(motion, item) || !mesh.indexCount) continue;
+        if (within && frame.camera &&
+            !boxMayCoverRect(clip, frame::transformedBox((*frame.world)[item.node], mesh.boundsMin, mesh.boundsMax),
+                             *within, frame.width, frame.height))
+            continue;
         const frame::GpuTexture& texture = scene.textures()[mesh.texture];
         vk::DescriptorWriter w = common;
         w.storageBuffer(gpu::kBindingTexcoords, mesh.texcoords.handle() ? mesh.texcoords.handle() : scene.noTexcoords(),

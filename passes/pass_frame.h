@@ -94,9 +94,11 @@ void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& 
 
 // The same for pipelines that read the material: per item, `common` plus that mesh's texture
 // coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
+// within: a draw scissored to this rectangle skips the items whose bounds cannot cover a pixel of it
+// through frame.camera (screenRectOfBoxes).
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
                        const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0,
-                       ItemMotion motion = ItemMotion::Any);
+                       ItemMotion motion = ItemMotion::Any, const VkRect2D* within = nullptr);
 
 // The motion mask holds one stencil bit per light (PassFrame::maskBit): set where that light's value may
 // change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),

@@ -92,6 +92,19 @@ std::optional<VkRect2D> screenRectOfRegion(const glm::mat4& clip, const std::vec
     return rectOfPoints(clip, vertices, width, height);
 }
 
+bool boxMayCoverRect(const glm::mat4& clip, const std::pair<glm::vec3, glm::vec3>& box, const VkRect2D& rect,
+                     uint32_t width, uint32_t height) {
+    const std::optional<VkRect2D> r = screenRectOfBoxes(clip, {box}, width, height);
+    if (!r) return true;
+    const int64_t x0 = std::max<int64_t>(r->offset.x, rect.offset.x),
+                  y0 = std::max<int64_t>(r->offset.y, rect.offset.y);
+    const int64_t x1 =
+        std::min<int64_t>(int64_t(r->offset.x) + r->extent.width, int64_t(rect.offset.x) + rect.extent.width);
+    const int64_t y1 =
+        std::min<int64_t>(int64_t(r->offset.y) + r->extent.height, int64_t(rect.offset.y) + rect.extent.height);
+    return x0 < x1 && y0 < y1;
+}
+
 VkRect2D boundingRect(const std::vector<VkRect2D>& rects) {
     int64_t x0 = INT64_MAX, y0 = INT64_MAX, x1 = INT64_MIN, y1 = INT64_MIN;
     for (const VkRect2D& r : rects) {

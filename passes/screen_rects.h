@@ -25,6 +25,11 @@ std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
 std::optional<VkRect2D> screenRectOfRegion(const glm::mat4& clip, const std::vector<glm::dvec4>& halfSpaces,
                                            uint32_t width, uint32_t height);
 
+// Whether the box's projection (as screenRectOfBoxes) can cover a pixel of `rect`: false only where its
+// rectangle is bounded and disjoint from `rect`.
+bool boxMayCoverRect(const glm::mat4& clip, const std::pair<glm::vec3, glm::vec3>& box, const VkRect2D& rect,
+                     uint32_t width, uint32_t height);
+
 // The smallest rectangle holding every one of `rects`.
 VkRect2D boundingRect(const std::vector<VkRect2D>& rects);
 

@@ -157,7 +157,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                 vk::DescriptorWriter w;
                 w.uniform(gpu::kBindingFrame, lf.uniforms, lf.uniformOffset, sizeof(gpu::FrameUniforms));
                 w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMaps[i]).view, lf.shadowSampler());
-                drawMaterialItems(lf, cmd, pipeline, w);
+                // Scissored to the bounds: only the items that can reach them.
+                drawMaterialItems(lf, cmd, pipeline, w, ItemFilter::All, 0, ItemMotion::Any,
+                                  bounds ? &*bounds : nullptr);
             }
             fn.vkCmdEndRendering(cmd);
         });

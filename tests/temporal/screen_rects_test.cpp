@@ -17,6 +17,13 @@ bool inside(const VkRect2D& r, int x, int y) {
            y < r.offset.y + int(r.extent.height);
 }
 
+// A camera 4 m from the origin looking at it, 60 degrees vertical field of view, Vulkan's y: world -> clip.
+glm::mat4 testCameraClip(uint32_t w, uint32_t h) {
+    glm::mat4 proj = glm::perspective(glm::radians(60.0f), float(w) / float(h), 0.1f, 50.0f);
+    proj[1][1] *= -1.0f;
+    return proj * glm::lookAt(glm::vec3(0.0f, 1.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+}
+
 TEST(ScreenRects, DisjointUnionCoversEachPixelOfTheUnionOnce) {
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> pos(0, 40), len(0, 25);
@@ -36,11 +43,38 @@ TEST(ScreenRects, DisjointUnionCoversEachPixelOfTheUnionOnce) {
     }
 }
 
+// The masked surface pass skips an item whose box cannot reach its rectangle: never one with a point whose
+// pixel lies in the rectangle, and it does skip boxes well away from it.
+TEST(ScreenRects, BoxMayCoverRectNeverMissesAPixelOfTheRect) {
+    const uint32_t w = 160, h = 100;
+    const glm::mat4 clip = testCameraClip(w, h);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f), c(-2.5f, 2.5f), e(0.05f, 0.8f);
+    std::uniform_int_distribution<int> pos(0, 150), len(1, 40);
+    int skipped = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const glm::vec3 lo(c(rng), c(rng), c(rng));
+        const std::pair<glm::vec3, glm::vec3> box{lo, lo + glm::vec3(e(rng), e(rng), e(rng))};
+        const VkRect2D rect{{pos(rng), pos(rng) % int(h)}, {uint32_t(len(rng)), uint32_t(len(rng))}};
+        if (passes::boxMayCoverRect(clip, box, rect, w, h)) continue;
+        ++skipped;
+        for (int i = 0; i < 2000; ++i) {
+            const glm::vec3 p = box.first + (box.second - box.first) * glm::vec3(u(rng), u(rng), u(rng));
+            const glm::vec4 q = clip * glm::vec4(p, 1.0f);
+            ASSERT_GT(q.w, 0.0f) << "a box reaching behind the camera was skipped";
+            const glm::vec2 px = (glm::vec2(q) / q.w * 0.5f + 0.5f) * glm::vec2(float(w), float(h));
+            ASSERT_FALSE(inside(rect, int(std::floor(px.x)), int(std::floor(px.y))))
+                << "trial " << trial << ": point (" << p.x << ", " << p.y << ", " << p.z << ") lies in the rectangle";
+        }
+    }
+    EXPECT_GT(skipped, 100);  // most random boxes miss a small rectangle
+    // Behind the camera: never skipped.
+    EXPECT_TRUE(passes::boxMayCoverRect(clip, {{-1.0f, 0.0f, 3.0f}, {1.0f, 1.0f, 6.0f}}, {{0, 0}, {1, 1}}, w, h));
+}
+
 TEST(ScreenRects, BoxRectangleHoldsEveryPointsPixel) {
     const uint32_t w = 320, h = 200;
-    glm::mat4 proj = glm::perspective(glm::radians(60.0f), float(w) / float(h), 0.1f, 50.0f);
-    proj[1][1] *= -1.0f;  // Vulkan's y
-    const glm::mat4 clip = proj * glm::lookAt(glm::vec3(0.0f, 1.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    const glm::mat4 clip = testCameraClip(w, h);
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const std::vector<std::pair<glm::vec3, glm::vec3>> boxes = {{{-0.6f, -0.2f, -0.5f}, {0.1f, 0.7f, 0.3f}},
