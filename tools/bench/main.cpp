@@ -53,7 +53,7 @@ int groupOf(const std::string& name) {
     if (starts("scatter_") || starts("march_") || starts("lowres_") || starts("refine_") || pass == "upsample" ||
         pass == "distance_minmax")
         return March;
-    if (pass == "shadow_volumes" || pass == "shadow_silhouettes") return Volumes;
+    if (pass == "shadow_volumes" || starts("shadow_silhouettes")) return Volumes;  // _kept: replayed
     return Other;  // shadow_map, surface
 }
 
