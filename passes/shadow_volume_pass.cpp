@@ -337,9 +337,14 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
         [this, frame, masked, depthTested](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            VkRenderingAttachmentInfo colors[2] = {
-                clearedColorAttachment(pc.image(d.out.bounds).view, {{-3.0e38f, -3.0e38f, 0.0f, 0.0f}}),
-                clearedColorAttachment(pc.image(d.out.count).view, {{0.0f, 0.0f, 0.0f, 0.0f}})};
+            const VkClearColorValue boundsClear{{-3.0e38f, -3.0e38f, 0.0f, 0.0f}}, countClear{{0.0f, 0.0f, 0.0f, 0.0f}};
+            VkRenderingAttachmentInfo colors[2] = {clearedColorAttachment(pc.image(d.out.bounds).view, boundsClear),
+                                                   clearedColorAttachment(pc.image(d.out.count).view, countClear)};
+            // Drawn only inside the footprint rectangles (drawPerFootprintRect), and read only at the pixels
+            // drawn: cleared there alone, so the pass costs what the rectangles hold.
+            const bool inRects = masked && (frame.maskAlso & kFootprintBit) && !frame.footprintRects.empty();
+            if (inRects)
+                for (auto& c : colors) c.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, {frame.width, frame.height}};
             ri.layerCount = 1;
@@ -357,6 +362,13 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
             }
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
+            if (inRects) {
+                const VkClearAttachment clears[2] = {{VK_IMAGE_ASPECT_COLOR_BIT, 0, {boundsClear}},
+                                                     {VK_IMAGE_ASPECT_COLOR_BIT, 1, {countClear}}};
+                std::vector<VkClearRect> rects;
+                for (const VkRect2D& r : frame.footprintRects) rects.push_back({r, 0, 1});
+                fn.vkCmdClearAttachments(cmd, 2, clears, uint32_t(rects.size()), rects.data());
+            }
             const VkImageView distanceView = pc.image(d.distance).view;
             // First the volumes (bounds and count), then the slabs (bounds only): an indirect draw each.
             const vk::Pipeline& volumes = masked ? maskedPipeline_ : depthTested ? depthPipeline_ : pipeline_;

@@ -107,6 +107,7 @@ TAVS_DEVICE_FN(vkCmdBeginQuery)
 TAVS_DEVICE_FN(vkCmdEndQuery)
 TAVS_DEVICE_FN(vkCmdDrawIndirect)
 TAVS_DEVICE_FN(vkCmdDispatchIndirect)
+TAVS_DEVICE_FN(vkCmdClearAttachments)
 
 #undef TAVS_INSTANCE_FN
 #undef TAVS_INSTANCE_FN_OPTIONAL
