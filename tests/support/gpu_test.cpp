@@ -1,5 +1,6 @@
 #include "support/gpu_test.h"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "scene/defaults.h"
@@ -35,6 +36,11 @@ void GpuTest::SetUp() {
 }
 
 void GpuTest::TearDown() { expectNoNewValidationErrors(); }
+
+bool inPlan(const render::Renderer& r, const std::string& pass) {
+    const auto& p = r.lastPlan().passes;
+    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
+}
 
 render::FrameRequest animationFrame(int k, double fps, std::vector<render::Aov> readback) {
     render::FrameRequest req;

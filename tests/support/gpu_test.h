@@ -34,6 +34,9 @@ struct RenderResult {
     std::vector<std::string> passes;  // names of passes that ran in the last frame
 };
 
+// Whether a pass of this name is in the renderer's last frame graph (after culling).
+bool inPlan(const render::Renderer& r, const std::string& pass);
+
 // The request for frame k of an animation played at `fps`: t = k / fps, the previous frame's time before it.
 render::FrameRequest animationFrame(int k, double fps, std::vector<render::Aov> readback = {});
 

@@ -4,7 +4,6 @@
 // (the volume pass combines the records order-independently): with the movers moving, the camera moving,
 // the light moving and stopping, a point light, new geometry with the same transforms, and a kept buffer
 // too small for the static casters. The plan shows when the kept records are replayed.
-#include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -25,11 +24,6 @@ render::RendererSettings keptSettings(frame::ScatterMethod method, bool keep, ui
     s.keepSilhouettes = keep;
     s.slabCapacity = slabCapacity;
     return s;
-}
-
-bool inPlan(const render::Renderer& r, const std::string& pass) {
-    const auto& p = r.lastPlan().passes;
-    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
 }
 
 // The temporal scene with a static sphere (many silhouette edges) beside the movers.

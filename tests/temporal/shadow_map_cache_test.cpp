@@ -5,7 +5,6 @@
 // light that moves and then stops, point lights' cube atlases, new geometry and a moving camera; the kept
 // min/max pyramid, updated over what the movers changed, must equal hybrid's whole build. The plan shows
 // when each image is built, used and bypassed.
-#include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -25,11 +24,6 @@ render::RendererSettings cacheSettings(frame::ScatterMethod method, frame::March
     s.steps = 8;
     s.shadow.size = 128;
     return s;
-}
-
-bool inPlan(const render::Renderer& r, const std::string& pass) {
-    const auto& p = r.lastPlan().passes;
-    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
 }
 
 // A temporal renderer (with the cache) and a hybrid one (every caster drawn each frame) on one scene.

@@ -3,7 +3,6 @@
 // `scatter_sum_masked`), a reused frame not at all. On every frame each pixel must still be the sum of that
 // frame's surface and scatter AOVs (computed here on the CPU); the scatter sum's own exactness is
 // checked against hybrid by TemporalEqualsHybridWithSeveralLightsAndAMovingOccluder.
-#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -14,11 +13,6 @@
 
 namespace tavs::test {
 namespace {
-
-bool inPlan(const render::Renderer& r, const std::string& pass) {
-    const auto& p = r.lastPlan().passes;
-    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
-}
 
 // Pixels where beauty differs from fl(surface + scatter); a difference below the smallest normal float
 // is a flushed denormal, not a wrong sum.

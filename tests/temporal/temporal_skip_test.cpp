@@ -14,11 +14,6 @@
 namespace tavs::test {
 namespace {
 
-bool ran(const render::Renderer& r, const std::string& pass) {
-    const auto& p = r.lastPlan().passes;
-    return std::any_of(p.begin(), p.end(), [&](const auto& c) { return c.name == pass; });
-}
-
 bool timed(render::Renderer& r, const std::string& pass) {
     auto t = r.lastTimings();
     if (!t) return false;
@@ -82,10 +77,10 @@ TEST_F(TemporalSkip, NothingMovedMarchesNothingAndReusesTheHistory) {
         // The surface images are kept too: no surface pass, and so no shadow map either.
         for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes", "surface",
                                  "surface_masked", "shadow_map"}) {
-            EXPECT_FALSE(ran(run.r(), pass)) << pass;
+            EXPECT_FALSE(inPlan(run.r(), pass)) << pass;
             EXPECT_FALSE(timed(run.r(), pass)) << pass;
         }
-        EXPECT_TRUE(ran(run.r(), "readback_scatter"));
+        EXPECT_TRUE(inPlan(run.r(), "readback_scatter"));
         EXPECT_EQ(again, first) << "the history is the result, bit for bit";
     }
 }
@@ -97,17 +92,17 @@ TEST_F(TemporalSkip, ChangesOutsideMotionRecomputeEverything) {
     run.frame(0.0);
     run.frame(0.1);
     EXPECT_EQ(run.r().lastTemporal().mode, render::TemporalMode::Masked);
-    EXPECT_TRUE(ran(run.r(), "motion_mask"));
-    EXPECT_TRUE(ran(run.r(), "scatter_masked"));
-    EXPECT_TRUE(ran(run.r(), "surface_masked")) << "masked frames redraw only the masked surface pixels";
-    EXPECT_FALSE(ran(run.r(), "surface"));
+    EXPECT_TRUE(inPlan(run.r(), "motion_mask"));
+    EXPECT_TRUE(inPlan(run.r(), "scatter_masked"));
+    EXPECT_TRUE(inPlan(run.r(), "surface_masked")) << "masked frames redraw only the masked surface pixels";
+    EXPECT_FALSE(inPlan(run.r(), "surface"));
 
     scene::Camera cam = scene.camera;
     cam.cameraToWorld = lookAtCameraToWorld({2.3f, 1.7f, 2.6f}, {-0.2f, 1.4f, -0.4f});
     expectRecomputed(run, hybrid, 0.2, "camera changed", [&](render::Renderer& r) { r.setCamera(cam); });
-    EXPECT_FALSE(ran(run.r(), "motion_mask"));
-    EXPECT_TRUE(ran(run.r(), "scatter_hybrid"));
-    EXPECT_TRUE(ran(run.r(), "surface"));
+    EXPECT_FALSE(inPlan(run.r(), "motion_mask"));
+    EXPECT_TRUE(inPlan(run.r(), "scatter_hybrid"));
+    EXPECT_TRUE(inPlan(run.r(), "surface"));
 
     scene::Light light = scene.lights[0];
     light.intensity *= 1.5f;
@@ -158,7 +153,7 @@ TEST_F(TemporalSkip, TooMuchMovedMarchesEverythingWithoutAMask) {
         EXPECT_LE(diff.worst, 1e-4f * diff.peak) << "frame " << k;
         d.push_back(run.r().lastTemporal());
         if (d.back().reason == "too much moved") {
-            EXPECT_FALSE(ran(run.r(), "motion_mask"));
+            EXPECT_FALSE(inPlan(run.r(), "motion_mask"));
             EXPECT_FALSE(timed(run.r(), "motion_mask"));
         }
     }
@@ -203,7 +198,7 @@ TEST_F(TemporalSkip, AMoverNeitherCameraNorLightSeesCostsNothing) {
             EXPECT_EQ(d.mode, render::TemporalMode::Reused) << "frame " << k << ": " << d.reason;
             EXPECT_EQ(d.reason, "nothing moved") << "frame " << k;
             for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"})
-                EXPECT_FALSE(ran(temporal.r(), pass)) << "frame " << k << ": " << pass;
+                EXPECT_FALSE(inPlan(temporal.r(), pass)) << "frame " << k << ": " << pass;
         }
         EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
     }
@@ -321,7 +316,7 @@ TEST_F(TemporalSkip, AMoverShadowingOnlyOutsideTheConeReMarchesNothing) {
         if (k > 0) {
             EXPECT_EQ(d.mode, render::TemporalMode::Reused) << "frame " << k << ": " << d.reason;
             for (const char* pass : {"motion_mask", "scatter_masked", "scatter_hybrid", "shadow_volumes"})
-                EXPECT_FALSE(ran(temporal.r(), pass)) << "frame " << k << ": " << pass;
+                EXPECT_FALSE(inPlan(temporal.r(), pass)) << "frame " << k << ": " << pass;
         }
         EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
     }
