@@ -2,11 +2,16 @@
 
 #include <algorithm>
 
+#include "passes/shadow_volume_pass.h"
+
 namespace tavs::passes {
 
 namespace {
 constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
-}
+// A kept buffer: the record buffers' header layout, then volume records as theirs or pieces of two vec4
+// (shaders/shadow_silhouettes.comp).
+constexpr VkDeviceSize kPieceBytes = 32;
+}  // namespace
 
 KeptSilhouettes::KeptSilhouettes(graph::PersistentAllocator& alloc, const std::string& tag)
     : alloc_(alloc),
@@ -22,16 +27,16 @@ KeptSilhouettes::Use KeptSilhouettes::plan(const Key& key, uint32_t volumeCapaci
     kept_.reset();
     volumeCapacity_ = std::max(volumeCapacity, 1u);
     pieceCapacity_ = std::max(pieceCapacity, 1u);
-    volumes_.ensure(alloc_, {kHeaderBytes + VkDeviceSize(volumeCapacity_) * kVolumeRecordBytes});
-    pieces_.ensure(alloc_, {kHeaderBytes + VkDeviceSize(pieceCapacity_) * kPieceBytes});
-    building_key_ = key;
-    building_ = true;
+    volumes_.ensure(alloc_, {kRecordHeaderBytes + VkDeviceSize(volumeCapacity_) * kVolumeRecordBytes});
+    pieces_.ensure(alloc_, {kRecordHeaderBytes + VkDeviceSize(pieceCapacity_) * kPieceBytes});
+    building_ = key;
     return Use::Build;
 }
 
 void KeptSilhouettes::commit() {
-    if (building_ && recorded_) kept_ = building_key_;
-    building_ = recorded_ = false;
+    if (building_ && recorded_) kept_ = std::move(building_);
+    building_.reset();
+    recorded_ = false;
 }
 
 void KeptSilhouettes::invalidate() {

@@ -30,7 +30,7 @@ public:
     KeptSilhouettes(graph::PersistentAllocator& alloc, const std::string& tag);
     // Before a frame's graph is built.
     void beginFrame() {
-        building_ = false;
+        building_.reset();
         recorded_ = false;
     }
     // After the frame was recorded: what it wrote into the kept buffers is theirs.
@@ -63,17 +63,13 @@ public:
     uint32_t volumeCapacity() const { return volumeCapacity_; }
     uint32_t pieceCapacity() const { return pieceCapacity_; }
 
-    static constexpr uint32_t kHeaderBytes = 32;  // shaders/shadow_silhouettes.comp: the kept headers
-    static constexpr uint32_t kPieceBytes = 32;   // two vec4 per piece
-    static constexpr uint32_t kVolumeRecordBytes = 96;
-
 private:
     graph::PersistentAllocator& alloc_;
     graph::PersistentBuffer volumes_, pieces_;
-    std::optional<Key> last_;  // the key of the last frame that asked
-    std::optional<Key> kept_;  // the key of the contents, once a build was recorded
-    std::optional<Key> building_key_;
-    bool building_ = false, recorded_ = false;
+    std::optional<Key> last_;      // the key of the last frame that asked
+    std::optional<Key> kept_;      // the key of the contents, once a build was recorded
+    std::optional<Key> building_;  // the key this frame builds for
+    bool recorded_ = false;
     uint32_t volumeCapacity_ = 0, pieceCapacity_ = 0;
 };
 

@@ -179,8 +179,12 @@ VkStencilOpState stencilLightTest() {
     return test;
 }
 
+bool drawsInFootprintRects(const PassFrame& frame) {
+    return (frame.maskAlso & kFootprintBit) && !frame.footprintRects.empty();
+}
+
 void drawPerFootprintRect(const PassFrame& frame, VkCommandBuffer cmd, const std::function<void()>& draw) {
-    if (!(frame.maskAlso & kFootprintBit) || frame.footprintRects.empty()) {
+    if (!drawsInFootprintRects(frame)) {
         draw();
         return;
     }

@@ -117,6 +117,8 @@ void setStencilLightTest(const PassFrame& frame, VkCommandBuffer cmd);
 // requires kFootprintBit (frame.maskAlso) and they are known, else once as the scissor is; the scissor
 // covers the frame afterwards. The rectangles are disjoint, so each pixel is drawn once.
 void drawPerFootprintRect(const PassFrame& frame, VkCommandBuffer cmd, const std::function<void()>& draw);
+// Whether drawPerFootprintRect draws inside frame.footprintRects only.
+bool drawsInFootprintRects(const PassFrame& frame);
 
 // Passes that set this light's bit of a mask (motion mask, refine classify): the pipelines' stencil state
 // (always pass, replace under a dynamic write mask), and the start of their rendering into `view` (of

@@ -9,14 +9,21 @@ namespace {
 
 bool isEmpty(const VkRect2D& r) { return r.extent.width == 0 || r.extent.height == 0; }
 
-// a minus b: at most four rectangles (the rows above and below b, then the columns left and right of it).
-void subtract(const VkRect2D& a, const VkRect2D& b, std::vector<VkRect2D>& out) {
+// Whether two rectangles share a pixel.
+bool overlaps(const VkRect2D& a, const VkRect2D& b) {
     const int64_t ax0 = a.offset.x, ay0 = a.offset.y, ax1 = ax0 + a.extent.width, ay1 = ay0 + a.extent.height;
     const int64_t bx0 = b.offset.x, by0 = b.offset.y, bx1 = bx0 + b.extent.width, by1 = by0 + b.extent.height;
-    if (bx1 <= ax0 || bx0 >= ax1 || by1 <= ay0 || by0 >= ay1) {
+    return !isEmpty(a) && !isEmpty(b) && bx1 > ax0 && bx0 < ax1 && by1 > ay0 && by0 < ay1;
+}
+
+// a minus b: at most four rectangles (the rows above and below b, then the columns left and right of it).
+void subtract(const VkRect2D& a, const VkRect2D& b, std::vector<VkRect2D>& out) {
+    if (!overlaps(a, b)) {
         out.push_back(a);
         return;
     }
+    const int64_t ax0 = a.offset.x, ay0 = a.offset.y, ax1 = ax0 + a.extent.width, ay1 = ay0 + a.extent.height;
+    const int64_t bx0 = b.offset.x, by0 = b.offset.y, bx1 = bx0 + b.extent.width, by1 = by0 + b.extent.height;
     auto add = [&](int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
         if (x1 > x0 && y1 > y0) out.push_back({{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}});
     };
@@ -95,14 +102,7 @@ std::optional<VkRect2D> screenRectOfRegion(const glm::mat4& clip, const std::vec
 bool boxMayCoverRect(const glm::mat4& clip, const std::pair<glm::vec3, glm::vec3>& box, const VkRect2D& rect,
                      uint32_t width, uint32_t height) {
     const std::optional<VkRect2D> r = screenRectOfBoxes(clip, {box}, width, height);
-    if (!r) return true;
-    const int64_t x0 = std::max<int64_t>(r->offset.x, rect.offset.x),
-                  y0 = std::max<int64_t>(r->offset.y, rect.offset.y);
-    const int64_t x1 =
-        std::min<int64_t>(int64_t(r->offset.x) + r->extent.width, int64_t(rect.offset.x) + rect.extent.width);
-    const int64_t y1 =
-        std::min<int64_t>(int64_t(r->offset.y) + r->extent.height, int64_t(rect.offset.y) + rect.extent.height);
-    return x0 < x1 && y0 < y1;
+    return !r || overlaps(*r, rect);
 }
 
 VkRect2D boundingRect(const std::vector<VkRect2D>& rects) {

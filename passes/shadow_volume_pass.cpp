@@ -342,7 +342,7 @@ ShadowVolumeOutputs ShadowVolumePass::add(graph::FrameGraph& graph, const PassFr
                                                    clearedColorAttachment(pc.image(d.out.count).view, countClear)};
             // Drawn only inside the footprint rectangles (drawPerFootprintRect), and read only at the pixels
             // drawn: cleared there alone, so the pass costs what the rectangles hold.
-            const bool inRects = masked && (frame.maskAlso & kFootprintBit) && !frame.footprintRects.empty();
+            const bool inRects = masked && drawsInFootprintRects(frame);
             if (inRects)
                 for (auto& c : colors) c.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
