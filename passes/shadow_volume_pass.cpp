@@ -98,9 +98,27 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
         {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
         {gpu::kBindingVolumeRecords, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
         {gpu::kBindingKeptVolumes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-        {gpu::kBindingKeptPieces, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+        {gpu::kBindingKeptPieces, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+        {gpu::kBindingSilhouetteEdges, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     extract.pushConstantSize = sizeof(gpu::SilhouettePush);
-    extractPipeline_ = vk::Pipeline(ctx, extract);
+    const struct {
+        SilhouetteJob job;
+        uint32_t mode;
+        bool keep;
+        const char* suffix;
+    } jobs[] = {{SilhouetteJob::Reset, gpu::kSilhouetteReset, false, "_reset"},
+                {SilhouetteJob::ResetKeep, gpu::kSilhouetteReset, true, "_reset_keep"},
+                {SilhouetteJob::Extract, gpu::kSilhouetteExtract, false, ""},
+                {SilhouetteJob::ExtractKeep, gpu::kSilhouetteExtract, true, "_keep"},
+                {SilhouetteJob::Edges, gpu::kSilhouetteEdges, false, "_edges"},
+                {SilhouetteJob::ReplayVolumes, gpu::kSilhouetteReplayVolumes, false, "_replay_volumes"},
+                {SilhouetteJob::ReplayPieces, gpu::kSilhouetteReplayPieces, false, "_replay_pieces"}};
+    for (const auto& j : jobs) {
+        vk::ComputePipelineDesc d = extract;
+        d.name += j.suffix;
+        d.constants = {j.mode, j.keep ? 1u : 0u};
+        silhouettePipelines_[uint32_t(j.job)] = vk::Pipeline(ctx, d);
+    }
 }
 
 namespace {
@@ -173,12 +191,12 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     struct Data {
         Silhouettes out;
         graph::ImageHandle shadowMap, pyramid;
-        graph::BufferHandle keptVolumes, keptPieces;
+        graph::BufferHandle keptVolumes, keptPieces, edges;
     };
     std::vector<CasterSlabs> info;
     uint64_t slabBound = 1;  // slot 0 is the overflow's
-    uint64_t volumeBound = 0;
-    uint64_t staticVolumes = 0, staticPieces = 0;  // the static casters' share of the bounds
+    uint64_t volumeBound = 0, edgeBound = 0;
+    uint64_t staticVolumes = 0, staticPieces = 0, staticEdges = 0;  // the static casters' share of the bounds
     KeptSilhouettes::Key key;
     key.light = *frame.light;
     const float nearReach = surfacesInDepth && frame.camera ? nearPlaneReach(*frame.camera) : 0.0f;
@@ -191,9 +209,11 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
         const bool closed = frame.scene->meshes()[item.mesh].closed;
         const uint64_t edges = (uint64_t(ci.triangles) * (closed ? 3u : 6u) + 1u) / 2u;
         slabBound += edges * ci.pieces;
+        edgeBound += edges;
         volumeBound += edges + (ci.caps ? ci.triangles : 0u);
         if (!item.moving && ci.triangles) {
             staticPieces += edges * ci.pieces;
+            staticEdges += edges;
             staticVolumes += edges + (ci.caps ? ci.triangles : 0u);
             key.casters.push_back({c, (*frame.world)[item.node], ci.triangles, ci.pieces, ci.start, ci.caps});
         }
@@ -207,6 +227,10 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     const KeptSilhouettes::Use use = kept ? kept->plan(key, uint32_t(std::min<uint64_t>(staticVolumes, volumeCapacity)),
                                                        uint32_t(std::min<uint64_t>(staticPieces, slabCapacity)))
                                           : KeptSilhouettes::Use::None;
+    // The edges of the casters extracted this frame (a replay brings its own pieces); every edge is one volume
+    // polygon, so no more than those fit either.
+    const uint64_t extractedEdges = use == KeptSilhouettes::Use::Replay ? edgeBound - staticEdges : edgeBound;
+    const uint32_t edgeCapacity = uint32_t(std::max<uint64_t>(std::min<uint64_t>(extractedEdges, volumeCapacity), 1));
     const auto& data = graph.addPass<Data>(
         frame.passName(use == KeptSilhouettes::Use::Replay ? "shadow_silhouettes_kept" : "shadow_silhouettes"),
         [&](graph::PassBuilder& b, Data& d) {
@@ -219,6 +243,9 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
             d.out.slabs = b.write(b.createBuffer(frame.passName("shadow_slab_records"),
                                                  {kRecordHeaderBytes + VkDeviceSize(slabCapacity) * kSlabRecordBytes}),
                                   graph::Access::ComputeStorageWrite);
+            d.edges = b.write(b.createBuffer(frame.passName("shadow_silhouette_edges"),
+                                             {kRecordHeaderBytes + VkDeviceSize(edgeCapacity) * kEdgeRecordBytes}),
+                              graph::Access::IndirectDispatchStorageWrite);
             d.shadowMap = b.read(shadowMap, graph::Access::ComputeSampled);
             d.pyramid = b.read(pyramid, graph::Access::ComputeSampled);
             if (use == KeptSilhouettes::Use::Build) {
@@ -230,16 +257,26 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                 d.keptPieces = b.read(graph.usePersistent(kept->pieces()), graph::Access::IndirectDispatchStorageRead);
             }
         },
-        [this, frame, casters, info, slabCapacity, volumeCapacity, use, kept](graph::PassContext& pc, const Data& d) {
+        [this, frame, casters, info, slabCapacity, volumeCapacity, edgeCapacity, use, kept](graph::PassContext& pc,
+                                                                                            const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, extractPipeline_.handle());
             const VkBuffer volumes = pc.buffer(d.out.volumes).buffer, slabs = pc.buffer(d.out.slabs).buffer;
-            // Without a cache the kept bindings alias the record buffers (no mode reaches them then).
+            const VkBuffer edges = pc.buffer(d.edges).buffer;
+            // Without a cache the kept bindings alias the record buffers (no job reaches them then).
             const bool withKept = use != KeptSilhouettes::Use::None;
             const VkBuffer keptVolumes = withKept ? pc.buffer(d.keptVolumes).buffer : volumes;
             const VkBuffer keptPieces = withKept ? pc.buffer(d.keptPieces).buffer : slabs;
-            auto bind = [&](VkBuffer vertices, VkBuffer adjacency) {
+            gpu::SilhouettePush push{};
+            push.mode = glm::uvec4(edgeCapacity, slabCapacity, volumeCapacity, 0u);
+            if (withKept) push.kept = glm::uvec4(kept->volumeCapacity(), kept->pieceCapacity(), 0u, 0u);
+            // Every job's pipeline gets its own descriptors and push constants (the layouts are alike, but
+            // nothing is left to carry over between pipelines).
+            const vk::Pipeline* bound = nullptr;
+            auto run = [&](SilhouetteJob job, VkBuffer vertices, VkBuffer adjacency) {
+                const vk::Pipeline& p = silhouettePipeline(job);
+                if (bound != &p) fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.handle());
+                bound = &p;
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
@@ -250,56 +287,52 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
                     .storageBuffer(gpu::kBindingVolumeRecords, volumes, 0, VK_WHOLE_SIZE)
                     .storageBuffer(gpu::kBindingKeptVolumes, keptVolumes, 0, VK_WHOLE_SIZE)
                     .storageBuffer(gpu::kBindingKeptPieces, keptPieces, 0, VK_WHOLE_SIZE)
-                    .push(*frame.ctx, cmd, extractPipeline_);
-            };
-            gpu::SilhouettePush push{};
-            push.mode = glm::uvec4(gpu::kSilhouetteReset, slabCapacity, volumeCapacity, 0u);
-            if (withKept) push.kept = glm::uvec4(kept->volumeCapacity(), kept->pieceCapacity(), 0u, 0u);
-            auto pushConstants = [&] {
-                fn.vkCmdPushConstants(cmd, extractPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
-                                      &push);
+                    .storageBuffer(gpu::kBindingSilhouetteEdges, edges, 0, VK_WHOLE_SIZE)
+                    .push(*frame.ctx, cmd, p);
+                fn.vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
             };
             // Every dispatch hands out slots of the same buffers: one after the other.
             constexpr VkAccessFlags2 kStorage =
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
             // The reset (with a build, of the kept buffers too), before every extraction; the mesh buffers it
             // is bound with are not read.
-            bind(slabs, slabs);
-            if (use == KeptSilhouettes::Use::Build) push.mesh.y = gpu::kSilhouetteKeep;
-            pushConstants();
+            run(use == KeptSilhouettes::Use::Build ? SilhouetteJob::ResetKeep : SilhouetteJob::Reset, slabs, slabs);
             fn.vkCmdDispatch(cmd, 1, 1, 1);
             if (use == KeptSilhouettes::Use::Replay) {
                 // The kept polygons and pieces; their headers hold the dispatches' group counts.
-                for (uint32_t mode : {gpu::kSilhouetteReplayVolumes, gpu::kSilhouetteReplayPieces}) {
+                for (SilhouetteJob job : {SilhouetteJob::ReplayVolumes, SilhouetteJob::ReplayPieces}) {
                     computeBarrier(*frame.ctx, cmd, kStorage, kStorage, true);
-                    push.mode.x = mode;
-                    pushConstants();
-                    fn.vkCmdDispatchIndirect(cmd, mode == gpu::kSilhouetteReplayVolumes ? keptVolumes : keptPieces, 0);
+                    run(job, slabs, slabs);
+                    fn.vkCmdDispatchIndirect(cmd, job == SilhouetteJob::ReplayVolumes ? keptVolumes : keptPieces, 0);
                 }
             }
+            bool extracted = false;
             for (size_t i = 0; i < casters.size(); ++i) {
                 const auto& item = frame.scene->items()[casters[i]];
                 const auto& mesh = frame.scene->meshes()[item.mesh];
                 if (!info[i].triangles) continue;
                 const bool isStatic = !item.moving;
                 if (use == KeptSilhouettes::Use::Replay && isStatic) continue;  // replayed above
-                bind(mesh.vertices.handle(), mesh.adjacency.handle());
                 push.model = (*frame.world)[item.node];
                 const bool keep = use == KeptSilhouettes::Use::Build && isStatic;
-                push.mesh =
-                    glm::uvec4(info[i].triangles,
-                               (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u) | (keep ? gpu::kSilhouetteKeep : 0u),
-                               floatBits(info[i].start), info[i].pieces);
-                push.mode.x = gpu::kSilhouetteExtract;
+                push.mesh = glm::uvec4(info[i].triangles, (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u),
+                                       floatBits(info[i].start), info[i].pieces);
                 // The group count and the group size (shadow_silhouettes.comp) every device allows.
                 constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;
                 for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {
                     computeBarrier(*frame.ctx, cmd, kStorage, kStorage, use == KeptSilhouettes::Use::Replay);
                     push.mode.w = first;
-                    pushConstants();
+                    run(keep ? SilhouetteJob::ExtractKeep : SilhouetteJob::Extract, mesh.vertices.handle(),
+                        mesh.adjacency.handle());
                     fn.vkCmdDispatch(
                         cmd, std::min(kMaxGroups, (info[i].triangles - first + kGroupSize - 1) / kGroupSize), 1, 1);
+                    extracted = true;
                 }
+            }
+            if (extracted) {  // the edges' quads and slabs; the edge buffer's header holds the group count
+                computeBarrier(*frame.ctx, cmd, kStorage, kStorage, true);
+                run(SilhouetteJob::Edges, slabs, slabs);
+                fn.vkCmdDispatchIndirect(cmd, edges, 0);
             }
             if (use == KeptSilhouettes::Use::Build) kept->recorded();
         });

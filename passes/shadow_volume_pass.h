@@ -28,6 +28,7 @@ constexpr uint32_t kMaxVolumeRecords = 1u << 18;
 constexpr uint32_t kSlabRecordBytes = 240;
 constexpr uint32_t kVolumeRecordBytes = 96;
 constexpr uint32_t kRecordHeaderBytes = 32;
+constexpr uint32_t kEdgeRecordBytes = 32;  // a silhouette edge between extraction and its quad and slabs
 
 constexpr VkFormat kVolumeBoundsFormat = VK_FORMAT_R32G32_SFLOAT;
 constexpr VkFormat kVolumeCountFormat = VK_FORMAT_R32_SFLOAT;
@@ -72,7 +73,19 @@ private:
     vk::Pipeline maskedPipeline_;
     vk::Pipeline slabPipeline_, maskedSlabPipeline_;
     vk::Pipeline depthPipeline_, depthSlabPipeline_;  // unmasked, tested against the camera's depth
-    vk::Pipeline extractPipeline_;
+    // The silhouette pipelines, one per specialization (shadow_silhouettes.comp): indexed by SilhouetteJob.
+    enum class SilhouetteJob : uint32_t {
+        Reset,
+        ResetKeep,
+        Extract,
+        ExtractKeep,
+        Edges,
+        ReplayVolumes,
+        ReplayPieces,
+        Count
+    };
+    const vk::Pipeline& silhouettePipeline(SilhouetteJob job) const { return silhouettePipelines_[uint32_t(job)]; }
+    vk::Pipeline silhouettePipelines_[uint32_t(SilhouetteJob::Count)];
 };
 
 }  // namespace tavs::passes

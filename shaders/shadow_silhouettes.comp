@@ -1,8 +1,11 @@
 #version 460
-// Shadow volumes, stage 1 (one dispatch per caster, one invocation per triangle): the
-// volumes' polygons and the slabs around them, as records for the shadow-volume pass's two indirect draws
-// (common/silhouette_records.glsl). Extracting once per triangle and drawing plain instances costs a
-// fraction of emitting the same polygons from a geometry shader on a software rasteriser.
+// Shadow volumes, stage 1: the volumes' polygons and the slabs around them, as records for the
+// shadow-volume pass's two indirect draws (common/silhouette_records.glsl). One dispatch per caster, one
+// invocation per triangle, finds its silhouette edges and appends them to the edge buffer; then one
+// indirect dispatch, one invocation per edge, builds their quads and slabs (kSilhouetteEdges). Extracting
+// once per triangle and drawing plain instances costs a fraction of emitting the same polygons from a
+// geometry shader on a software rasteriser, and the per-edge job keeps the triangles without an edge (most
+// of them) from paying for the slab code their SIMD lanes would run masked.
 //
 // The volumes (Wyman & Ramsey 2008). Every silhouette edge (common/silhouette.glsl) is extruded away from
 // the light to infinity (w = 0: point light (v - L, 0); directional (dir, 0)), which the camera's far plane
@@ -35,7 +38,7 @@
 // distance the CPU bounds for the whole caster (SilhouettePush::mesh.z).
 //
 // Kept silhouettes (passes/kept_silhouettes.h): a static caster's volume polygons and its slabs' edge
-// pieces depend only on the light and the caster, so with kSilhouetteKeep they are also written to the kept
+// pieces depend only on the light and the caster, so with kKeep they are also written to the kept
 // buffers, and later frames replay them: the polygons copied, each piece's slab derived again, since where a
 // slab starts (the pyramid) and which of its faces the camera sees change with the movers and the camera.
 // A kept buffer that ran out of room makes the replaying frame's slab record 0 the whole ray, like a full
@@ -63,10 +66,21 @@ layout(set = 0, binding = kBindingKeptPieces, std430) coherent buffer KeptPieces
     uint keptPieceHeader[8];
     vec4 keptPiece[];  // two per piece: (a, start), (b, 0)
 };
+// The silhouette edges the extraction found, for the edge job: [0..2] its indirect dispatch (groups, 1, 1),
+// [3] edges handed out, [4] 1 once one did not fit.
+layout(set = 0, binding = kBindingSilhouetteEdges, std430) coherent buffer Edges {
+    uint edgeHeader[8];
+    vec4 edge[];  // two per edge: (a, the caster's slab start), (b, uintBitsToFloat(pieces | kEdgeKept))
+};
 layout(push_constant) uniform Push { SilhouettePush push; };
+// Which job this pipeline does (kSilhouetteReset..kSilhouetteReplayPieces) and whether it also fills the kept
+// buffers: specialization constants, so each pipeline holds only its own code. A software rasteriser runs
+// both sides of every branch its lanes take, masked, and pays for the code a branch skips.
+layout(constant_id = 0) const uint kMode = kSilhouetteExtract;
+layout(constant_id = 1) const bool kKeep = false;
 
 const uint kGroupSize = 64u;  // local_size_x
-bool keeping() { return (push.mesh.y & kSilhouetteKeep) != 0u; }
+const uint kEdgeKept = 0x10000u;  // an edge record's flag: its caster's polygons and pieces are kept too
 
 const float kKeyMargin = 2.0e-6;   // depth keys: the slab's cap sits this much nearer than the least key
 const float kInsideMargin = 1e-4;  // "the camera is inside" counts rounding off a face as inside: when in doubt, yes
@@ -163,7 +177,7 @@ void store(SlabRecord r) {
 }
 
 // The extruded quad of edge a -> b (in the light-facing winding) with its outward plane.
-void extractQuad(vec3 a, vec3 b) {
+void extractQuad(vec3 a, vec3 b, bool keep) {
     bool directional = frame.lightPos.w == float(kLightDirectional);
     vec3 L = frame.lightPos.xyz;
     vec3 da = directional ? frame.lightDir.xyz : a - L;
@@ -181,7 +195,7 @@ void extractQuad(vec3 a, vec3 b) {
     r.p[3] = vec4(db, 0.0);
     r.info = uvec4(kVolumeQuad, 4u, 0u, 0u);
     storeVolume(r);
-    if (keeping()) keepVolume(r);
+    if (keep) keepVolume(r);
 }
 
 // The near cap: the triangle in the light-facing winding, its plane's normal towards the light (out of
@@ -195,7 +209,7 @@ void extractCap(vec3 c0, vec3 c1, vec3 c2) {
     r.p[2] = r.p[3] = vec4(c2, 1.0);
     r.info = uvec4(kVolumeCap, 3u, 0u, 0u);
     storeVolume(r);
-    if (keeping()) keepVolume(r);
+    if (kKeep) keepVolume(r);
 }
 
 // The slab of one piece a -> b of a silhouette edge.
@@ -243,9 +257,9 @@ void extractPiece(vec3 a, vec3 b, float start, float reach) {
 
 // The slabs of silhouette edge a -> b: one piece for a point light, else as many as its clipped length in
 // the map asks for (at most maxPieces).
-void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces) {
+void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces, bool keep) {
     if (frame.lightPos.w == float(kLightPoint)) {
-        if (keeping()) keepPiece(a, b, start);
+        if (keep) keepPiece(a, b, start);
         extractPiece(a, b, start, reach);
         return;
     }
@@ -255,7 +269,7 @@ void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces) {
     for (int piece = 0; piece < pieces; ++piece) {
         vec3 pa = a + d * (float(piece) / float(pieces));
         vec3 pb = piece + 1 == pieces ? b : a + d * (float(piece + 1) / float(pieces));
-        if (keeping()) keepPiece(pa, pb, start);
+        if (keep) keepPiece(pa, pb, start);
         extractPiece(pa, pb, start, reach);
     }
 }
@@ -267,20 +281,21 @@ vec3 worldVertex(uint index) {
 }
 
 void main() {
-    if (push.mode.x == kSilhouetteReset) {  // no volume polygon, and slab record 0 alone, which draws nothing
+    if (kMode == kSilhouetteReset) {  // no volume polygon, and slab record 0 alone, which draws nothing
         volumeHeader[0] = kVolumeVerticesPerInstance;
         slabHeader[0] = kSlabVerticesPerInstance;
         volumeHeader[1] = 0u;
         slabHeader[1] = 1u;
         for (uint k = 2u; k < 5u; ++k) volumeHeader[k] = slabHeader[k] = 0u;
         slab[0].info = uvec4(kSlabFaces, 0u, 0u, 0u);
-        if (keeping()) {
+        for (uint k = 0u; k < 5u; ++k) edgeHeader[k] = k == 1u || k == 2u ? 1u : 0u;
+        if (kKeep) {
             for (uint k = 0u; k < 5u; ++k) keptVolumeHeader[k] = keptPieceHeader[k] = k == 1u || k == 2u ? 1u : 0u;
         }
         return;
     }
-    if (push.mode.x == kSilhouetteReplayVolumes || push.mode.x == kSilhouetteReplayPieces) {
-        bool volumes = push.mode.x == kSilhouetteReplayVolumes;
+    if (kMode == kSilhouetteReplayVolumes || kMode == kSilhouetteReplayPieces) {
+        bool volumes = kMode == kSilhouetteReplayVolumes;
         uint i = gl_GlobalInvocationID.x;
         if (i == 0u && (volumes ? keptVolumeHeader[4] : keptPieceHeader[4]) != 0u) slab[0] = wholeRay();
         if (volumes) {
@@ -291,6 +306,17 @@ void main() {
         }
         return;
     }
+    if (kMode == kSilhouetteEdges) {
+        uint i = gl_GlobalInvocationID.x;
+        if (i == 0u && edgeHeader[4] != 0u) slab[0] = wholeRay();
+        if (i >= min(edgeHeader[3], push.mode.x)) return;
+        vec4 a = edge[2u * i], b = edge[2u * i + 1u];
+        uint info = floatBitsToUint(b.w);
+        bool keep = (info & kEdgeKept) != 0u;
+        extractQuad(a.xyz, b.xyz, keep);
+        extractSlabs(a.xyz, b.xyz, a.w, slabReach(), int(info & 0xffffu), keep);
+        return;
+    }
     uint tri = push.mode.w + gl_GlobalInvocationID.x;  // a dispatch covers at most 65,535 groups
     if (tri >= push.mesh.x) return;
     vec3 v[6];
@@ -299,9 +325,18 @@ void main() {
     bool lit;
     int edges = silhouetteEdges(v[0], v[1], v[2], v[3], v[4], v[5], (push.mesh.y & 1u) != 0u, from, to, lit);
     if (edges < 0) return;  // not processed: no volume
-    for (int k = 0; k < edges; ++k) extractQuad(from[k], to[k]);
     if ((push.mesh.y & 2u) != 0u) extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
-    float start = uintBitsToFloat(push.mesh.z);
-    float reach = slabReach();
-    for (int k = 0; k < edges; ++k) extractSlabs(from[k], to[k], start, reach, int(push.mesh.w));
+    // The edges go to the edge job: only a few triangles have one, and here every lane would pay for the
+    // longest one's quad and slabs.
+    uint info = push.mesh.w | (kKeep ? kEdgeKept : 0u);
+    for (int k = 0; k < edges; ++k) {
+        uint slot = atomicAdd(edgeHeader[3], 1u);
+        if (slot < push.mode.x) {
+            edge[2u * slot] = vec4(from[k], uintBitsToFloat(push.mesh.z));
+            edge[2u * slot + 1u] = vec4(to[k], uintBitsToFloat(info));
+            atomicMax(edgeHeader[0], slot / kGroupSize + 1u);
+        } else {
+            edgeHeader[4] = 1u;
+        }
+    }
 }

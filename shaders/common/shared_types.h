@@ -52,6 +52,7 @@ TAVS_CONST kBindingSlabs = 7;
 TAVS_CONST kBindingVolumeRecords = 8;
 TAVS_CONST kBindingKeptVolumes = 9;  // silhouette extraction: the static casters' kept volume records
 TAVS_CONST kBindingKeptPieces = 10;  // ... and their kept slab pieces
+TAVS_CONST kBindingSilhouetteEdges = 11;  // silhouette extraction: the edges found, for the edge job
 
 TAVS_CONST kMaxLights = 8;  // lights per scene (scene::kMaxLights); each has its own uniform slice
 
@@ -105,21 +106,23 @@ struct DrawPush {
 // Push constants of the silhouette extraction (shaders/shadow_silhouettes.comp), one dispatch per caster.
 struct SilhouettePush {
     mat4 model;
-    uvec4 mesh;  // x: triangles, y: bit 0 closed mesh, bit 1 near caps, bit 2 keep (kSilhouetteKeep); z: the
-                 // caster's slab start (float bits, point light); w: pieces per edge
-    uvec4 mode;  // x: kSilhouetteReset..kSilhouetteReplayPieces; y: slab records (slot 0 included); z: volume
-                 // records; w: the dispatch's first triangle
+    uvec4 mesh;  // x: triangles, y: bit 0 closed mesh, bit 1 near caps; z: the caster's slab start (float
+                 // bits, point light); w: pieces per edge
+    uvec4 mode;  // x: silhouette edge records; y: slab records (slot 0 included); z: volume records; w: the
+                 // dispatch's first triangle
     uvec4 kept;  // x: kept volume records, y: kept slab pieces (the kept buffers' capacities)
 };
 
-// SilhouettePush::mode.x. Reset: empty record buffers (and, with kSilhouetteKeep, the kept ones); extract: one
-// invocation per triangle of a caster (kSilhouetteKeep: also into the kept buffers); replay: one invocation per
-// kept volume record (copied) or kept slab piece (its slab derived for this frame).
+// The silhouette pipelines' specialization constant 0 (constant 1: also keep, for reset and extract). Reset: empty
+// record buffers (and, keeping, the kept ones); extract: one invocation per triangle of a caster, its near cap
+// and its silhouette edges into the edge buffer (keeping: the cap also into the kept buffers, the edges marked
+// kept); edges: one invocation per silhouette edge, its quad and slabs; replay: one invocation per kept volume
+// record (copied) or kept slab piece (its slab derived for this frame).
 TAVS_CONST kSilhouetteReset = 0;
 TAVS_CONST kSilhouetteExtract = 1;
 TAVS_CONST kSilhouetteReplayVolumes = 2;
 TAVS_CONST kSilhouetteReplayPieces = 3;
-TAVS_CONST kSilhouetteKeep = 4;  // SilhouettePush::mesh.y bit
+TAVS_CONST kSilhouetteEdges = 4;
 
 // ScatterPush::method: the scatter shader's two modes.
 TAVS_CONST kScatterFull = 0;     // march the whole lit part of the ray

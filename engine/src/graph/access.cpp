@@ -25,6 +25,7 @@ const char* accessName(Access a) {
         case Access::IndirectRead: return "IndirectRead";
         case Access::IndirectDrawStorageRead: return "IndirectDrawStorageRead";
         case Access::IndirectDispatchStorageRead: return "IndirectDispatchStorageRead";
+        case Access::IndirectDispatchStorageWrite: return "IndirectDispatchStorageWrite";
         case Access::VertexBufferRead: return "VertexBufferRead";
         case Access::IndexBufferRead: return "IndexBufferRead";
         case Access::UniformRead: return "UniformRead";

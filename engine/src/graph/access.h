@@ -27,6 +27,9 @@ enum class Access : uint8_t {
     IndirectRead,
     IndirectDrawStorageRead,  // a buffer holding a draw's indirect command and the storage its vertex and fragment shaders read
     IndirectDispatchStorageRead,  // a buffer holding a dispatch's indirect command and the storage its compute shader reads
+    // A buffer a pass's compute shaders fill and the same pass then dispatches from (its indirect command
+    // and the storage that dispatch reads); the pass orders the two with its own barrier.
+    IndirectDispatchStorageWrite,
     VertexBufferRead,
     IndexBufferRead,
     UniformRead,    // uniform buffer read by any graphics or compute stage

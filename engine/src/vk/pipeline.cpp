@@ -161,14 +161,14 @@ Pipeline::Pipeline(const Context& ctx, const ComputePipelineDesc& desc) : ctx_(&
         destroy();
         throw;
     }
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < desc.constants.size(); ++i)
+        entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                              desc.constants.size() * sizeof(uint32_t), desc.constants.data()};
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                nullptr,
-                0,
-                VK_SHADER_STAGE_COMPUTE_BIT,
-                m,
-                "main",
-                nullptr};
+    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, m, "main",
+                entries.empty() ? nullptr : &specialization};
     ci.layout = layout_;
     VkResult r = ctx.fn().vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, ctx.allocator(), &pipeline_);
     ctx.fn().vkDestroyShaderModule(ctx.device(), m, ctx.allocator());

@@ -52,6 +52,8 @@ struct GraphicsPipelineDesc {
 struct ComputePipelineDesc {
     std::string name;
     std::span<const uint32_t> comp;
+    // Specialization constants: value i for constant_id i (32-bit each), as GraphicsPipelineDesc::fragConstants.
+    std::vector<uint32_t> constants;
     std::vector<DescriptorBinding> bindings;
     uint32_t pushConstantSize = 0;
 };
