@@ -50,11 +50,38 @@ bool clipToChangeRegion(Ray r, inout float t0, inout float t1) {
     return t1 >= t0;
 }
 
+// The cells whose two lookups differ, listed by the lookup loop and integrated after it: on a SIMD
+// rasteriser every lane runs every branch any lane takes, so an integral inside the lookup loop would be
+// evaluated for every cell of every ray. A ray with more changed cells than the list holds sums them all in
+// the second loop. Either way each term and the order they are summed in are the same.
+const int kMaxChangedCells = 8;
+
 vec3 deltaCells(inout Ray r) {
     float t0 = r.c0, t1 = r.c1;
     if (!clipToChangeRegion(r, t0, t1)) return vec3(0.0);
     markedRange(r, t0, t1);  // every cell the interval reaches into: a superset of those whose midpoint it holds
+    vec3 changed[kMaxChangedCells];  // (cell start, cell end, V_new - V_old)
+    int count = 0;
+    bool overflow = false;
+    for (int i = r.first; i < r.end; ++i) {
+        float ta = cellStart(r, i), tb = cellStart(r, i + 1);
+        precise float tm = 0.5 * (ta + tb);
+        vec4 c = cellClip(r, tm);
+        float vNew = visibilityIn(shadowMap, c), vOld = visibilityIn(previousShadowMap, c);
+        if (vNew == vOld) continue;
+        if (count < kMaxChangedCells) changed[count++] = vec3(ta, tb, vNew - vOld);
+        else overflow = true;
+    }
     precise vec3 sum = vec3(0.0), carry = vec3(0.0);
+    if (!overflow) {
+        for (int k = 0; k < count; ++k) {
+            precise vec3 term = cellLight(r, changed[k].x, changed[k].y) * changed[k].z - carry;
+            precise vec3 next = sum + term;
+            carry = (next - sum) - term;
+            sum = next;
+        }
+        return sum;
+    }
     for (int i = r.first; i < r.end; ++i) {
         float ta = cellStart(r, i), tb = cellStart(r, i + 1);
         precise float tm = 0.5 * (ta + tb);
