@@ -3,11 +3,31 @@
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
+namespace {
+
+const char* kindSuffix(uint32_t kind) {
+    return kind == gpu::kLightDirectional ? "_directional" : kind == gpu::kLightPoint ? "_point" : "_spot";
+}
+
+// The light kind the scatter shaders are specialised for (shaders/common/scatter_ray.glsl).
+// (The frame's uniforms carry the same kind: frame::frameUniforms; without a light the march adds nothing.)
+uint32_t lightKind(const PassFrame& frame) {
+    if (!frame.light) return gpu::kLightSpot;
+    return frame.light->type == scene::LightType::Directional ? gpu::kLightDirectional
+           : frame.light->type == scene::LightType::Point     ? gpu::kLightPoint
+                                                              : gpu::kLightSpot;
+}
+
+}  // namespace
 
 ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked,
                          bool withDelta)
-    : stencilFormat_(stencilFormat) {
-    vk::GraphicsPipelineDesc d;
+    : ctx_(&ctx),
+      stencilFormat_(stencilFormat),
+      withMinmax_(withMinmax),
+      withMasked_(withMasked),
+      withDelta_(withMasked && withDelta) {
+    vk::GraphicsPipelineDesc& d = unmaskedDesc_;
     d.name = "scatter";
     d.vert = shaders::fullscreen_vert();
     d.frag = shaders::scatter_frag();
@@ -20,40 +40,53 @@ ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool wi
                   {gpu::kBindingPyramid, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.pushConstantSize = sizeof(gpu::ScatterPush);
     d.pushConstantStages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    // The minmax variants only where the renderer walks (each is a whole compile of the shader).
-    std::vector<uint32_t> marches = {gpu::kMarchPlain};
-    if (withMinmax) marches.push_back(gpu::kMarchMinmax);
-    for (uint32_t march : marches) {
-        d.fragConstants = {march};
-        d.name = march == gpu::kMarchMinmax ? "scatter_minmax" : "scatter";
-        pipeline_[march] = vk::Pipeline(ctx, d);
-    }
-    if (!withMasked) return;
     // Masked variant: stencil EQUAL 1, no writes; the shader declares early_fragment_tests, so rejected
     // pixels never run it.
-    d.stencilTest = true;
-    d.stencilFront = d.stencilBack = stencilLightTest();  // this light's bit of the mask
-    d.dynamicStencilMasks = true;
-    d.stencilFormat = stencilFormat;
-    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) d.depthFormat = stencilFormat;
-    for (uint32_t march : marches) {
-        d.fragConstants = {march};
-        d.name = march == gpu::kMarchMinmax ? "scatter_masked_minmax" : "scatter_masked";
-        maskedPipeline_[march] = vk::Pipeline(ctx, d);
-    }
-    if (!withDelta) return;
+    vk::GraphicsPipelineDesc& m = maskedDesc_;
+    m = d;
+    m.name = "scatter_masked";
+    m.stencilTest = true;
+    m.stencilFront = m.stencilBack = stencilLightTest();  // this light's bit of the mask
+    m.dynamicStencilMasks = true;
+    m.stencilFormat = stencilFormat;
+    if (graph::aspectOf(stencilFormat) & VK_IMAGE_ASPECT_DEPTH_BIT) m.depthFormat = stencilFormat;
     // Differential re-marching: the correction is added to the kept value (RGB; the kept alpha stays).
-    vk::GraphicsPipelineDesc delta = d;
+    vk::GraphicsPipelineDesc& delta = deltaDesc_;
+    delta = m;
     delta.name = "scatter_delta";
     delta.frag = shaders::scatter_delta_frag();
-    delta.fragConstants = {};
     delta.bindings = {
         {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
         {gpu::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
         {gpu::kBindingSceneDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
         {gpu::kBindingPreviousShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     delta.blend = {additiveBlend()};
-    deltaPipeline_ = vk::Pipeline(ctx, delta);
+}
+
+const vk::Pipeline& ScatterPass::pipeline(Variant variant, uint32_t march, uint32_t kind) const {
+    const bool built = variant == Variant::Delta    ? withDelta_
+                       : variant == Variant::Masked ? withMasked_ && (march == gpu::kMarchPlain || withMinmax_)
+                                                    : march == gpu::kMarchPlain || withMinmax_;
+    if (!built)
+        throwUnsupported(std::string("scatter pass: no ") +
+                         (variant == Variant::Delta    ? "differential"
+                          : variant == Variant::Masked ? (march == gpu::kMarchMinmax ? "masked minmax" : "masked plain")
+                          : march == gpu::kMarchMinmax ? "minmax"
+                                                       : "plain") +
+                         " variant was built for this renderer");
+    vk::Pipeline& p = variant == Variant::Delta    ? deltaPipeline_[kind]
+                      : variant == Variant::Masked ? maskedPipeline_[march][kind]
+                                                   : pipeline_[march][kind];
+    if (p.handle()) return p;
+    vk::GraphicsPipelineDesc d = variant == Variant::Delta    ? deltaDesc_
+                                 : variant == Variant::Masked ? maskedDesc_
+                                                              : unmaskedDesc_;
+    // Constant 0: the march (not the delta shader's); 1: the light's kind (common/scatter_ray.glsl).
+    d.fragConstants = {variant == Variant::Delta ? 0u : march, kind};
+    if (variant != Variant::Delta && march == gpu::kMarchMinmax) d.name += "_minmax";
+    d.name += kindSuffix(kind);
+    p = vk::Pipeline(*ctx_, d);
+    return p;
 }
 
 graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const {
@@ -67,11 +100,10 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     const bool delta = split && in.previousShadowMap.valid();
     const bool pyramid = in.pyramid.valid();
     const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
-    if (!(masked ? maskedPipeline_ : pipeline_)[march].handle())
-        throwUnsupported(std::string("scatter pass: no ") + (masked ? "masked " : "") + (pyramid ? "minmax" : "plain") +
-                         " variant was built for this renderer");
-    if (delta && !deltaPipeline_.handle())
-        throwUnsupported("scatter pass: no differential variant was built for this renderer");
+    const uint32_t kind = lightKind(frame);
+    // Built (or found) now, while the graph is built: a variant the renderer lacks fails before recording.
+    const vk::Pipeline* scatterPipeline = &pipeline(masked ? Variant::Masked : Variant::Unmasked, march, kind);
+    const vk::Pipeline* deltaPipeline = delta ? &pipeline(Variant::Delta, gpu::kMarchPlain, kind) : nullptr;
     const char* name = in.name                                   ? in.name
                        : in.method == frame::ScatterMethod::Full ? "scatter_full"
                        : masked                                  ? "scatter_masked"
@@ -97,7 +129,9 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             // too. Masked into a new one: only the shaded pixels are meant to be read.
             d.scatter = b.write(target, keep ? graph::Access::ColorReadWrite : graph::Access::ColorWrite);
         },
-        [this, frame, in, volumes, masked, keep, split, pyramid, march, extent](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, volumes, masked, keep, split, pyramid, scatterPipeline, extent](graph::PassContext& pc,
+                                                                                          const Data& d) {
+            const vk::Pipeline& pipeline = *scatterPipeline;
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -113,7 +147,6 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             ri.pColorAttachments = &color;
             VkRenderingAttachmentInfo stencil{};
             if (masked) attachMaskStencil(ri, stencil, pc.image(d.mask).view, stencilFormat_);
-            const vk::Pipeline& pipeline = masked ? maskedPipeline_[march] : pipeline_[march];
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, extent.x, extent.y);
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
@@ -147,11 +180,11 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
             if (masked && in.coverage) in.coverage->end(cmd);
             fn.vkCmdEndRendering(cmd);
         });
-    return delta ? addDelta(graph, frame, in, data.scatter) : data.scatter;
+    return delta ? addDelta(graph, frame, in, data.scatter, *deltaPipeline) : data.scatter;
 }
 
 graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in,
-                                         graph::ImageHandle target) const {
+                                         graph::ImageHandle target, const vk::Pipeline& deltaPipeline) const {
     struct Data {
         graph::ImageHandle shadowMap, previous, distance, mask, scatter;
     };
@@ -166,7 +199,8 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
             d.mask = b.read(in.mask, graph::Access::DepthStencilRead);
             d.scatter = b.write(target, graph::Access::ColorReadWrite);  // added to the kept values
         },
-        [this, frame, in, extent](graph::PassContext& pc, const Data& d) {
+        [this, frame, in, extent, delta = &deltaPipeline](graph::PassContext& pc, const Data& d) {
+            const vk::Pipeline& deltaPipeline = *delta;
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color, stencil;
@@ -177,7 +211,7 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
                 maskedRendering(area, color, pc.image(d.scatter).view, stencil, pc.image(d.mask).view, stencilFormat_);
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, extent.x, extent.y);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, deltaPipeline_.handle());
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, deltaPipeline.handle());
             PassFrame kept = frame;  // the light's masked pixels outside the footprints
             kept.maskClear = kFootprintBit;
             setStencilLightTest(kept, cmd);
@@ -186,14 +220,14 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
                 .sampled(gpu::kBindingPreviousShadowMap, pc.image(d.previous).view, frame.shadowSampler())
-                .push(*frame.ctx, cmd, deltaPipeline_);
+                .push(*frame.ctx, cmd, deltaPipeline);
             gpu::ScatterPush push{};
             push.method = gpu::kScatterBounded;
             push.steps = in.steps;
             push.cameraVolumeCount = in.cameraVolumeCount;
             push.pixelScale = in.pixelScale;
             in.region.write(push);
-            fn.vkCmdPushConstants(cmd, deltaPipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+            fn.vkCmdPushConstants(cmd, deltaPipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             // The mask's coverage counts these pixels too: they are the mask's as much as the ones marched whole.
             if (in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -45,24 +45,34 @@ struct ScatterInputs {
 
 class ScatterPass {
 public:
-    // withMinmax: also build the minmax variants (add() uses them for inputs with a pyramid).
-    // withMasked: also build the stencil-masked variants (add() uses them for inputs with a mask). Each
-    // variant is a whole compile of the shader, the dearest part of creating a renderer, so a renderer
-    // builds only the ones its method can use.
-    // withDelta (with withMasked): also build the differential variant (ScatterInputs::previousShadowMap).
+    // withMinmax: also the minmax variants (add() uses them for inputs with a pyramid).
+    // withMasked: also the stencil-masked variants (add() uses them for inputs with a mask). Each variant is
+    // a whole compile of the shader, the dearest part of creating a renderer, so a renderer has only the
+    // ones its method can use, and builds each the first time a frame needs it (per light kind).
+    // withDelta (with withMasked): also the differential variant (ScatterInputs::previousShadowMap).
     ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked,
                 bool withDelta = false);
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in) const;
 
 private:
     graph::ImageHandle addDelta(graph::FrameGraph& graph, const PassFrame& frame, const ScatterInputs& in,
-                                graph::ImageHandle target) const;
+                                graph::ImageHandle target, const vk::Pipeline& deltaPipeline) const;
+    // The variant for `kind` (gpu::kLightSpot, kLightDirectional, kLightPoint), built on first use; throws
+    // ErrorKind::Unsupported for one the renderer was not created with.
+    enum class Variant : uint32_t { Unmasked, Masked, Delta };
+    const vk::Pipeline& pipeline(Variant variant, uint32_t march, uint32_t kind) const;
+
+    const vk::Context* ctx_;
     VkFormat stencilFormat_;
-    // [march]: plain or minmax, specialised so the plain variant carries no walk (on a SIMD rasteriser a
-    // shader's size and divergent loops cost even where they are not taken).
-    vk::Pipeline pipeline_[2];        // every pixel
-    vk::Pipeline maskedPipeline_[2];  // stencil == 1 only
-    vk::Pipeline deltaPipeline_;      // masked, shaders/scatter_delta.frag, added to the kept values
+    bool withMinmax_, withMasked_, withDelta_;
+    vk::GraphicsPipelineDesc unmaskedDesc_, maskedDesc_, deltaDesc_;
+    // [march][light kind]: plain or minmax, and the light's kind, specialised so a variant carries neither
+    // the walk it does not take nor the other lights' integrals (on a SIMD rasteriser a shader's size and
+    // branches cost even where they are not taken).
+    static constexpr uint32_t kLightKinds = 3;
+    mutable vk::Pipeline pipeline_[2][kLightKinds];        // every pixel
+    mutable vk::Pipeline maskedPipeline_[2][kLightKinds];  // stencil == 1 only
+    mutable vk::Pipeline deltaPipeline_[kLightKinds];  // masked, shaders/scatter_delta.frag, added to the kept values
 };
 
 }  // namespace tavs::passes

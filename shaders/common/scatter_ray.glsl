@@ -9,6 +9,10 @@
 #include "common/scatter_math.glsl"
 #include "common/lowres.glsl"
 
+// Specialization constant 1: the light's kind (kLightSpot, kLightDirectional, kLightPoint), one pipeline each,
+// so a cell evaluates only its light's integral and lookup: a SIMD rasteriser runs both sides of a branch,
+// uniform or not.
+layout(constant_id = 1) const uint kLightKind = kLightSpot;
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(push_constant) uniform Push { ScatterPush push; };
@@ -158,8 +162,8 @@ bool setupRay(ivec2 p, float tHit, out Ray r) {
     r.clipO = frame.lightViewProj * vec4(r.o, 1.0);
     r.clipW = frame.lightViewProj * vec4(r.w, 0.0);
     r.m = medium();
-    r.directional = frame.lightPos.w == float(kLightDirectional);
-    r.point = frame.lightPos.w == float(kLightPoint);
+    r.directional = kLightKind == kLightDirectional;
+    r.point = kLightKind == kLightPoint;
     r.sl = spotLight();
     r.dl = dirLight();
     // The lit part of the ray: inside the spot cone / the directional light's frustum (a point light: all of it).
