@@ -26,19 +26,20 @@ layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;           
 
 // Lit stretches found by the walk, integrated after it: adjacent lit runs merge into one stretch, and the
 // quadrature runs outside the walk's divergent loop (on a SIMD rasteriser every lane would otherwise wait
-// for each lane's every run). Overflow is integrated at once.
+// for each lane's every run).
 const int kMaxStretches = 8;
 vec2 litStretch[kMaxStretches];
 int litStretches = 0;
 
-void addLit(Ray r, float ta, float tb, inout vec3 sum) {
+// False when the list is full (the walk then stops; the cells from there on are sampled).
+bool addLit(float ta, float tb) {
     if (litStretches > 0 && litStretch[litStretches - 1].y == ta) {
         litStretch[litStretches - 1].y = tb;
-    } else if (litStretches < kMaxStretches) {
-        litStretch[litStretches++] = vec2(ta, tb);
-    } else {
-        sum += runLight(r, ta, tb);
+        return true;
     }
+    if (litStretches == kMaxStretches) return false;
+    litStretch[litStretches++] = vec2(ta, tb);
+    return true;
 }
 
 vec3 integrateLitStretches(Ray r) {
@@ -79,26 +80,35 @@ int runState(Ray r, float tA, float tB) {
 }
 
 // The ray's cells through the pyramid: try the longest run first, halve until decided, grow again after a
-// decided run; a single undecided cell is sampled. Every cell gets what sampledCell would give it.
+// decided run; a single undecided cell is listed and sampled after the walk. The walk's loop holds only the
+// decisions: a SIMD rasteriser runs every branch of a loop body for every lane, so a sample or a quadrature
+// in it would cost every iteration. When either list is full the walk stops and the remaining cells are
+// sampled. Every cell gets what sampledCell would give it.
+const int kMaxListed = 16;
 vec3 walkCells(Ray r) {
-    vec3 sum = vec3(0.0);
+    int listed[kMaxListed];
+    int count = 0;
     int i = r.first;
     int n = r.end - r.first;
-    while (i < r.end) {
+    while (i < r.end && count < kMaxListed) {
         n = min(n, r.end - i);
         int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
         if (state == kRunLit) {
-            addLit(r, cellStart(r, i), cellStart(r, i + n), sum);
+            if (!addLit(cellStart(r, i), cellStart(r, i + n))) break;
         } else if (state == kRunUndecided) {
             if (n > 1) {
                 n = (n + 1) / 2;
                 continue;
             }
-            sum += sampledCell(r, i);
+            listed[count++] = i;
         }
         i += n;
         n *= 2;
     }
+    // The listed cells, then those the walk did not reach: one call site.
+    vec3 sum = vec3(0.0);
+    int rest = r.end - i;
+    for (int k = 0; k < count + rest; ++k) sum += sampledCell(r, k < count ? listed[k] : i + (k - count));
     return sum;
 }
 
