@@ -73,9 +73,10 @@ layout(set = 0, binding = kBindingSilhouetteEdges, std430) coherent buffer Edges
     vec4 edge[];  // two per edge: (a, the caster's slab start), (b, uintBitsToFloat(pieces | kEdgeKept))
 };
 layout(push_constant) uniform Push { SilhouettePush push; };
-// Which job this pipeline does (kSilhouetteReset..kSilhouetteReplayPieces) and whether it also fills the kept
-// buffers: specialization constants, so each pipeline holds only its own code. A software rasteriser runs
-// both sides of every branch its lanes take, masked, and pays for the code a branch skips.
+// Which job this pipeline does (kSilhouetteReset..kSilhouetteEdges) and whether it also fills the kept
+// buffers (reset and extract; the edge job reads that from each edge's kEdgeKept): specialization
+// constants, so each pipeline holds only its own code. A software rasteriser runs both sides of every
+// branch its lanes take, masked, and pays for the code a branch skips.
 layout(constant_id = 0) const uint kMode = kSilhouetteExtract;
 layout(constant_id = 1) const bool kKeep = false;
 
