@@ -9,13 +9,10 @@ const char* kindSuffix(uint32_t kind) {
     return kind == gpu::kLightDirectional ? "_directional" : kind == gpu::kLightPoint ? "_point" : "_spot";
 }
 
-// The light kind the scatter shaders are specialised for (shaders/common/scatter_ray.glsl).
-// (The frame's uniforms carry the same kind: frame::frameUniforms; without a light the march adds nothing.)
+// The light kind the scatter shaders are specialised for (shaders/common/scatter_ray.glsl), the one the
+// frame's uniforms carry; without a light the march adds nothing.
 uint32_t lightKind(const PassFrame& frame) {
-    if (!frame.light) return gpu::kLightSpot;
-    return frame.light->type == scene::LightType::Directional ? gpu::kLightDirectional
-           : frame.light->type == scene::LightType::Point     ? gpu::kLightPoint
-                                                              : gpu::kLightSpot;
+    return frame.light ? frame::gpuLightKind(frame.light->type) : gpu::kLightSpot;
 }
 
 }  // namespace

@@ -110,6 +110,12 @@ float volumeSlabHalfWidth(const LightState& light) {
     return texels * light.shadowTexel;
 }
 
+uint32_t gpuLightKind(scene::LightType type) {
+    return type == scene::LightType::Directional ? gpu::kLightDirectional
+           : type == scene::LightType::Point     ? gpu::kLightPoint
+                                                 : gpu::kLightSpot;
+}
+
 gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height) {
     gpu::FrameUniforms u{};
@@ -118,10 +124,7 @@ gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light
     u.lightViewProj = light.viewProj;
     u.invLightViewProj = glm::inverse(light.viewProj);
     u.cameraPos = glm::vec4(cam.position, cam.zfar);
-    const uint32_t type = light.type == scene::LightType::Directional ? gpu::kLightDirectional
-                          : light.type == scene::LightType::Point     ? gpu::kLightPoint
-                                                                      : gpu::kLightSpot;
-    u.lightPos = glm::vec4(light.position, float(type));
+    u.lightPos = glm::vec4(light.position, float(gpuLightKind(light.type)));
     u.lightDir = glm::vec4(light.direction, light.cosOuter);
     u.lightRadiance = glm::vec4(light.present ? light.radiance : glm::vec3(0.0f), light.cosInner);
     u.sigmaS = glm::vec4(medium.sigmaS, medium.g);

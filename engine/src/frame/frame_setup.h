@@ -56,6 +56,10 @@ LightState lightState(const scene::Light& light, glm::vec3 boundsMin, glm::vec3 
 // (spot, point) or distance (directional) of the texels one medium comparison can read around its point.
 float volumeSlabHalfWidth(const LightState& light);
 
+// The light's kind as the shaders name it (gpu::kLightSpot, kLightDirectional, kLightPoint): FrameUniforms'
+// lightPos.w, and the scatter shaders' specialization constant.
+uint32_t gpuLightKind(scene::LightType type);
+
 gpu::FrameUniforms frameUniforms(const CameraState& cam, const LightState& light, const scene::Medium& medium,
                                  const SurfaceSettings& surface, uint32_t width, uint32_t height);
 
