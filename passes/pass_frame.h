@@ -51,6 +51,8 @@ struct PassFrame {
     std::vector<VkRect2D> footprintRects;
     // This light's kept static-caster silhouettes (passes/kept_silhouettes.h); null: extract every caster.
     KeptSilhouettes* keptSilhouettes = nullptr;
+    // Moving casters with a mask proxy get their shadow-volume bounds from it (passes/bounds_proxy.h).
+    bool boundsProxies = true;
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {

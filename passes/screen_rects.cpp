@@ -69,6 +69,11 @@ std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
     return rectOfPoints(clip, corners, width, height);
 }
 
+std::optional<VkRect2D> screenRectOfPoints(const glm::mat4& clip, const std::vector<glm::dvec3>& points, uint32_t width,
+                                           uint32_t height) {
+    return rectOfPoints(clip, points, width, height);
+}
+
 std::optional<VkRect2D> screenRectOfRegion(const glm::mat4& clip, const std::vector<glm::dvec4>& halfSpaces,
                                            uint32_t width, uint32_t height) {
     std::vector<glm::dvec3> vertices;

@@ -18,6 +18,10 @@ std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
                                           const std::vector<std::pair<glm::vec3, glm::vec3>>& boxes, uint32_t width,
                                           uint32_t height);
 
+// The pixels (as screenRectOfBoxes) that the convex hull of the points' projection can cover.
+std::optional<VkRect2D> screenRectOfPoints(const glm::mat4& clip, const std::vector<glm::dvec3>& points, uint32_t width,
+                                           uint32_t height);
+
 // The pixels (as screenRectOfBoxes) that the bounded convex region {p : dot(h.xyz, p) + h.w >= 0 for every h
 // in halfSpaces} can cover, found from its vertices (every triple of planes, kept where all half-spaces
 // hold within rounding); nullopt where no vertex is found or one projects at or behind the camera's plane

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frame/casters.h"
+#include "passes/bounds_proxy.h"
 #include "passes/caster_slab.h"
 #include "passes/kept_silhouettes.h"
 #include "shaders/embedded.h"
@@ -126,6 +127,8 @@ namespace {
 // Per caster, once: where its slabs start, how many pieces each of its edges may be cut into, and whether
 // its volume needs its near caps.
 struct CasterSlabs {
+    const frame::GpuMesh* mesh = nullptr;  // the triangles extracted: the caster's, or its bounds proxy's
+    std::optional<float> capDepth;         // with its proxy: the depth the proxy is flattened to
     float start = 0.0f;
     uint32_t pieces = 1;
     uint32_t triangles = 0;
@@ -162,14 +165,20 @@ bool needsCaps(const PassFrame& frame, const frame::GpuMesh& mesh, const glm::ma
 
 // nearReach: the camera's nearPlaneReach where every caster's surface is in its depth, else unused (every
 // caster keeps its caps).
-CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surfacesInDepth, float nearReach) {
+// cameraReach: nearPlaneReach of the frame's camera (bounds proxies).
+CasterSlabs casterSlabs(const PassFrame& frame, uint32_t itemIndex, bool surfacesInDepth, float nearReach,
+                        float cameraReach) {
     const auto& item = frame.scene->items()[itemIndex];
-    const auto& mesh = frame.scene->meshes()[item.mesh];
     const glm::mat4& m = (*frame.world)[item.node];
     const frame::LightState& light = *frame.light;
     CasterSlabs c;
+    c.mesh = &frame.scene->meshes()[item.mesh];
+    if (item.moving && frame.boundsProxies) c.capDepth = proxyCapDepth(light, *c.mesh, m, frame.camera, cameraReach);
+    // A flattened proxy's caps lie in front of the mesh, where no surface of the depth buffer ends a ray.
+    if (c.capDepth) c.mesh = c.mesh->maskProxy.get();
+    const auto& mesh = *c.mesh;
     c.start = slabStart(light, m, mesh.boundsMin, mesh.boundsMax);
-    c.caps = !surfacesInDepth || needsCaps(frame, mesh, m, nearReach);
+    c.caps = c.capDepth || !surfacesInDepth || needsCaps(frame, mesh, m, nearReach);
     c.triangles = mesh.adjacencyCount / 6;
     const float scale =
         std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
@@ -199,14 +208,15 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
     uint64_t staticVolumes = 0, staticPieces = 0, staticEdges = 0;  // the static casters' share of the bounds
     KeptSilhouettes::Key key;
     key.light = *frame.light;
-    const float nearReach = surfacesInDepth && frame.camera ? nearPlaneReach(*frame.camera) : 0.0f;
+    const float cameraReach = frame.camera ? nearPlaneReach(*frame.camera) : 0.0f;
+    const float nearReach = surfacesInDepth ? cameraReach : 0.0f;
     for (uint32_t c : casters) {
-        info.push_back(casterSlabs(frame, c, surfacesInDepth, nearReach));
+        info.push_back(casterSlabs(frame, c, surfacesInDepth, nearReach, cameraReach));
         const CasterSlabs& ci = info.back();
         // A closed mesh's edge (1.5 per triangle) gets its quad and slabs from one of its two triangles, an
         // open mesh's from up to both; every processed triangle is a cap.
         const auto& item = frame.scene->items()[c];
-        const bool closed = frame.scene->meshes()[item.mesh].closed;
+        const bool closed = ci.mesh->closed;
         const uint64_t edges = (uint64_t(ci.triangles) * (closed ? 3u : 6u) + 1u) / 2u;
         slabBound += edges * ci.pieces;
         edgeBound += edges;
@@ -309,14 +319,17 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
             bool extracted = false;
             for (size_t i = 0; i < casters.size(); ++i) {
                 const auto& item = frame.scene->items()[casters[i]];
-                const auto& mesh = frame.scene->meshes()[item.mesh];
+                const auto& mesh = *info[i].mesh;
                 if (!info[i].triangles) continue;
                 const bool isStatic = !item.moving;
                 if (use == KeptSilhouettes::Use::Replay && isStatic) continue;  // replayed above
                 push.model = (*frame.world)[item.node];
                 const bool keep = use == KeptSilhouettes::Use::Build && isStatic;
-                push.mesh = glm::uvec4(info[i].triangles, (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u),
+                push.mesh = glm::uvec4(info[i].triangles,
+                                       (mesh.closed ? 1u : 0u) | (info[i].caps ? 2u : 0u) |
+                                           (info[i].capDepth ? gpu::kSilhouetteFlattened : 0u),
                                        floatBits(info[i].start), info[i].pieces);
+                push.flatten = glm::uvec4(floatBits(info[i].capDepth.value_or(0.0f)), 0u, 0u, 0u);
                 // The group count and the group size (shadow_silhouettes.comp) every device allows.
                 constexpr uint32_t kMaxGroups = 65535, kGroupSize = 64;
                 for (uint32_t first = 0; first < info[i].triangles; first += kMaxGroups * kGroupSize) {

@@ -82,6 +82,7 @@ layout(constant_id = 1) const bool kKeep = false;
 
 const uint kGroupSize = 64u;  // local_size_x
 const uint kEdgeKept = 0x10000u;  // an edge record's flag: its caster's polygons and pieces are kept too
+const uint kEdgeFlattened = 0x20000u;  // an edge record's flag: a flattened bounds proxy's edge
 
 const float kKeyMargin = 2.0e-6;   // depth keys: the slab's cap sits this much nearer than the least key
 const float kInsideMargin = 1e-4;  // "the camera is inside" counts rounding off a face as inside: when in doubt, yes
@@ -200,15 +201,15 @@ void extractQuad(vec3 a, vec3 b, bool keep) {
 }
 
 // The near cap: the triangle in the light-facing winding, its plane's normal towards the light (out of
-// the volume).
-void extractCap(vec3 c0, vec3 c1, vec3 c2) {
+// the volume). tag: kVolumeCap (on the caster's surface), or kVolumeFreeCap (a flattened proxy's).
+void extractCap(vec3 c0, vec3 c1, vec3 c2, uint tag) {
     vec3 cn = normalize(cross(c1 - c0, c2 - c0));
     VolumeRecord r;
     r.plane = vec4(cn, dot(cn, c0));
     r.p[0] = vec4(c0, 1.0);
     r.p[1] = vec4(c1, 1.0);
     r.p[2] = r.p[3] = vec4(c2, 1.0);
-    r.info = uvec4(kVolumeCap, 3u, 0u, 0u);
+    r.info = uvec4(tag, 3u, 0u, 0u);
     storeVolume(r);
     if (kKeep) keepVolume(r);
 }
@@ -275,6 +276,15 @@ void extractSlabs(vec3 a, vec3 b, float start, float reach, int maxPieces, bool 
     }
 }
 
+// Point p slid along its light ray to shadow-map depth z (light clip z / w): where a flattened bounds
+// proxy's caps and quads lie (passes/bounds_proxy.h). The ray keeps p's place in the map.
+vec3 atShadowDepth(vec3 p, float z) {
+    mat4 m = frame.lightViewProj;
+    vec4 plane = vec4(m[0][2], m[1][2], m[2][2], m[3][2]) - z * vec4(m[0][3], m[1][3], m[2][3], m[3][3]);
+    vec3 d = frame.lightPos.w == float(kLightDirectional) ? frame.lightDir.xyz : p - frame.lightPos.xyz;
+    return p - d * (dot(plane, vec4(p, 1.0)) / dot(plane.xyz, d));
+}
+
 vec3 worldVertex(uint index) {
     uint o = index * 6u;  // frame::GpuScene::kVertexStride / 4
     // The same expression as shadow_volume.vert, so the silhouette is the volume pass's.
@@ -314,7 +324,12 @@ void main() {
         vec4 a = edge[2u * i], b = edge[2u * i + 1u];
         uint info = floatBitsToUint(b.w);
         bool keep = (info & kEdgeKept) != 0u;
-        extractQuad(a.xyz, b.xyz, keep);
+        // A flattened proxy's quad starts at its caps' depth (a.w); its slabs are the edge's, which the
+        // slide along light rays leaves as they are.
+        if ((info & kEdgeFlattened) != 0u)
+            extractQuad(atShadowDepth(a.xyz, a.w), atShadowDepth(b.xyz, a.w), keep);
+        else
+            extractQuad(a.xyz, b.xyz, keep);
         extractSlabs(a.xyz, b.xyz, a.w, slabReach(), int(info & 0xffffu), keep);
         return;
     }
@@ -326,14 +341,24 @@ void main() {
     bool lit;
     int edges = silhouetteEdges(v[0], v[1], v[2], v[3], v[4], v[5], (push.mesh.y & 1u) != 0u, from, to, lit);
     if (edges < 0) return;  // not processed: no volume
-    if ((push.mesh.y & 2u) != 0u) extractCap(v[0], lit ? v[2] : v[4], lit ? v[4] : v[2]);
+    bool flattened = (push.mesh.y & kSilhouetteFlattened) != 0u;
+    float capDepth = uintBitsToFloat(push.flatten.x);
+    if ((push.mesh.y & 2u) != 0u) {
+        vec3 c0 = v[0], c1 = lit ? v[2] : v[4], c2 = lit ? v[4] : v[2];
+        if (flattened)
+            extractCap(atShadowDepth(c0, capDepth), atShadowDepth(c1, capDepth), atShadowDepth(c2, capDepth),
+                       kVolumeFreeCap);
+        else
+            extractCap(c0, c1, c2, kVolumeCap);
+    }
     // The edges go to the edge job: only a few triangles have one, and here every lane would pay for the
-    // longest one's quad and slabs.
-    uint info = push.mesh.w | (kKeep ? kEdgeKept : 0u);
+    // longest one's quad and slabs. A flattened proxy's edge carries its caps' depth in place of the slab
+    // start, which only a point light's slabs read (and a point light's casters are never flattened).
+    uint info = push.mesh.w | (kKeep ? kEdgeKept : 0u) | (flattened ? kEdgeFlattened : 0u);
     for (int k = 0; k < edges; ++k) {
         uint slot = atomicAdd(edgeHeader[3], 1u);
         if (slot < push.mode.x) {
-            edge[2u * slot] = vec4(from[k], uintBitsToFloat(push.mesh.z));
+            edge[2u * slot] = vec4(from[k], flattened ? capDepth : uintBitsToFloat(push.mesh.z));
             edge[2u * slot + 1u] = vec4(to[k], uintBitsToFloat(info));
             atomicMax(edgeHeader[0], slot / kGroupSize + 1u);
         } else {

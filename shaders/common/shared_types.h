@@ -106,12 +106,15 @@ struct DrawPush {
 // Push constants of the silhouette extraction (shaders/shadow_silhouettes.comp), one dispatch per caster.
 struct SilhouettePush {
     mat4 model;
-    uvec4 mesh;  // x: triangles, y: bit 0 closed mesh, bit 1 near caps; z: the caster's slab start (float
-                 // bits, point light); w: pieces per edge
+    uvec4 mesh;  // x: triangles, y: bit 0 closed mesh, bit 1 near caps, kSilhouetteFlattened; z: the caster's
+                 // slab start (float bits, point light); w: pieces per edge
     uvec4 mode;  // x: silhouette edge records; y: slab records (slot 0 included); z: volume records; w: the
                  // dispatch's first triangle
     uvec4 kept;  // x: kept volume records, y: kept slab pieces (the kept buffers' capacities)
+    uvec4 flatten;  // x: with kSilhouetteFlattened, the shadow-map depth its vertices slide to (float bits)
 };
+// SilhouettePush::mesh.y: the mesh is a bounds proxy whose volume is flattened (passes/bounds_proxy.h).
+TAVS_CONST kSilhouetteFlattened = 4;
 
 // The silhouette pipelines' specialization constant 0 (constant 1: also keep, for reset and extract). Reset: empty
 // record buffers (and, keeping, the kept ones); extract: one invocation per triangle of a caster, its near cap

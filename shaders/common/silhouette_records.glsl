@@ -10,7 +10,8 @@
 #define TAVS_SILHOUETTE_RECORDS_GLSL
 
 const uint kVolumeQuad = 0u;  // VolumeRecord::info.x: a silhouette quad (tag 0 of shadow_volume.frag)
-const uint kVolumeCap = 1u;   // a near cap (tag 1)
+const uint kVolumeCap = 1u;   // a near cap on the caster's surface (tag 1)
+const uint kVolumeFreeCap = 2u;  // a near cap in front of the caster (a flattened bounds proxy's): a crossing like a quad's
 const uint kVolumeVerticesPerInstance = 6u;  // two triangles (a cap: one, and a collapsed one)
 
 struct VolumeRecord {

@@ -54,7 +54,7 @@ int groupOf(const std::string& name) {
         pass == "distance_minmax")
         return March;
     if (pass == "shadow_volumes" || starts("shadow_silhouettes")) return Volumes;  // _kept: replayed
-    return Other;  // shadow_map, surface
+    return Other;                                                                  // shadow_map, surface
 }
 
 struct FrameStat {
@@ -90,6 +90,8 @@ struct Options {
     bool corrects = true;                // ... parsed
     std::string keepSilhouettes = "on";  // --keep-silhouettes as given
     bool keeps = true;                   // ... parsed
+    std::string boundsProxies = "on";    // --bounds-proxies as given
+    bool proxies = true;                 // ... parsed
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
@@ -146,6 +148,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     base.marchScale = o.scale;
     base.framesInFlight = 1;
     base.keepSilhouettes = o.keeps;
+    base.boundsProxies = o.proxies;
     for (const auto& c : configs) {
         Run run;
         run.config = c;
@@ -470,6 +473,10 @@ int run(int argc, char** argv) {
                    "every configuration: replay the static casters' silhouettes while the light holds still (on) or "
                    "extract every caster every frame (off)")
         ->capture_default_str();
+    app.add_option("--bounds-proxies", o.boundsProxies,
+                   "every configuration: bound the moving casters' shadow volumes by their mask proxies (on) or by "
+                   "their own triangles (off)")
+        ->capture_default_str();
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
     app.add_flag("--pass-split", o.passSplit, "also print every pass's mean time per scene and configuration");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;
@@ -482,6 +489,7 @@ int run(int argc, char** argv) {
     tools::checkedMarchScale(o.scale, "--scale");
     o.corrects = tools::parseOnOff(o.differential, "--differential");
     o.keeps = tools::parseOnOff(o.keepSilhouettes, "--keep-silhouettes");
+    o.proxies = tools::parseOnOff(o.boundsProxies, "--bounds-proxies");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");

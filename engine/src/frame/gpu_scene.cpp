@@ -22,18 +22,29 @@ void upload(StagedUploads& staging, const scene::Mesh& m, GpuMesh& g) {
         interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
     }
     const std::string name = m.name.empty() ? "mesh" : m.name;
-    g.vertices = staging.upload(interleaved.data(), interleaved.size() * sizeof(float),
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                name + ".vertices");
+    g.vertices =
+        staging.upload(interleaved.data(), interleaved.size() * sizeof(float),
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, name + ".vertices");
     g.indices = staging.upload(m.indices.data(), m.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                name + ".indices");
     g.indexCount = uint32_t(m.indices.size());
     if (!m.adjacency.empty()) {
-        g.adjacency = staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t),
-                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                     name + ".adjacency");
+        g.adjacency =
+            staging.upload(m.adjacency.data(), m.adjacency.size() * sizeof(uint32_t),
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, name + ".adjacency");
         g.adjacencyCount = uint32_t(m.adjacency.size());
     }
+}
+
+float longestEdge(const scene::Mesh& m) {
+    float longest = 0.0f;
+    for (size_t i = 0; i + 2 < m.indices.size(); i += 3)
+        for (int e = 0; e < 3; ++e) {
+            const uint32_t a = m.indices[i + e], b = m.indices[i + (e + 1) % 3];
+            if (a < m.positions.size() && b < m.positions.size())
+                longest = std::max(longest, glm::length(m.positions[a] - m.positions[b]));
+        }
+    return longest;
 }
 
 // The closed box [lo, hi] (outward winding), with adjacency.
@@ -159,12 +170,7 @@ void GpuScene::addMesh(const scene::Mesh& m) {
     g.closed = m.closed;
     g.boundsMin = m.boundsMin;
     g.boundsMax = m.boundsMax;
-    for (size_t i = 0; i + 2 < m.indices.size(); i += 3)
-        for (int e = 0; e < 3; ++e) {
-            const uint32_t a = m.indices[i + e], b = m.indices[i + (e + 1) % 3];
-            if (a < m.positions.size() && b < m.positions.size())
-                g.longestEdge = std::max(g.longestEdge, glm::length(m.positions[a] - m.positions[b]));
-        }
+    g.longestEdge = longestEdge(m);
     if (!m.positions.empty() && !m.indices.empty()) {
         const size_t staged = uploads_.pendingCount();
         try {
@@ -189,18 +195,22 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
         proxyConsidered_[item.mesh] = true;
         const scene::Mesh& m = scene.meshes[item.mesh];
         GpuMesh& g = meshes_[item.mesh];
+        if (m.positions.empty() || !(m.boundsMin.x <= m.boundsMax.x)) continue;
         const size_t triangles = m.indices.size() / 3;
-        if (triangles <= kMaskHullTriangles || m.positions.empty() || !(m.boundsMin.x <= m.boundsMax.x)) continue;
+        std::optional<scene::Mesh> hull;
+        if (triangles > kMaskHullTriangles) hull = scene::convexHull(m.positions);
+        setOutline(g, m, hull ? &hull->positions : nullptr);
+        if (triangles <= kMaskHullTriangles) continue;
         // The mask draws a conservative proxy with far fewer silhouette edges: the convex hull when it
         // is small (at most a quarter of the mesh and kMaskHullMaxTriangles), else (very large meshes)
         // the bounding box.
-        std::optional<scene::Mesh> hull = scene::convexHull(m.positions);
         if (hull && hull->indices.size() / 3 * 4 <= triangles && hull->indices.size() / 3 <= kMaskHullMaxTriangles) {
             g.maskProxy = std::make_unique<GpuMesh>();
             upload(uploads_, *hull, *g.maskProxy);
             g.maskProxy->closed = true;
             g.maskProxy->boundsMin = hull->boundsMin;
             g.maskProxy->boundsMax = hull->boundsMax;
+            g.maskProxy->longestEdge = longestEdge(*hull);
         } else if (triangles > kMaskProxyTriangles) {
             // Pad by a relative epsilon: the box must contain every vertex after rounding.
             const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
@@ -209,8 +219,23 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
             g.maskProxy->closed = true;
             g.maskProxy->boundsMin = m.boundsMin - pad;
             g.maskProxy->boundsMax = m.boundsMax + pad;
+            g.maskProxy->longestEdge = glm::length(m.boundsMax - m.boundsMin + 2.0f * pad);
         }
     }
+}
+
+void GpuScene::setOutline(GpuMesh& g, const scene::Mesh& m, const std::vector<glm::vec3>* hull) {
+    // The hull (it contains every vertex), else the vertices themselves, whichever is fewer.
+    const std::vector<glm::vec3>* points = &m.positions;
+    if (hull && hull->size() < points->size()) points = hull;
+    if (points->size() <= kOutlineMaxPoints) {
+        g.outline = *points;
+        return;
+    }
+    g.outline.clear();
+    for (int c = 0; c < 8; ++c)
+        g.outline.emplace_back((c & 1) ? m.boundsMax.x : m.boundsMin.x, (c & 2) ? m.boundsMax.y : m.boundsMin.y,
+                               (c & 4) ? m.boundsMax.z : m.boundsMin.z);
 }
 
 }  // namespace tavs::frame

@@ -35,6 +35,10 @@ struct GpuMesh {
     // the mesh, its footprint and its shadow), trading a larger mask for far fewer silhouette edges in
     // the mask's geometry shader.
     std::unique_ptr<GpuMesh> maskProxy;
+    // Meshes that some moving item draws: a few local points whose convex hull contains the mesh (its
+    // convex hull's vertices, its own vertices when they are few, else its bounding box's corners), so the
+    // temporal method bounds a mover's screen footprint by projecting them rather than its box.
+    std::vector<glm::vec3> outline;
 };
 
 // A base-colour texture as a draw binds it.
@@ -68,11 +72,14 @@ public:
     static constexpr size_t kMaskHullTriangles = 1024;     // above this the mask may use the convex hull
     static constexpr size_t kMaskHullMaxTriangles = 2048;  // ... if the hull has at most this many
     static constexpr size_t kMaskProxyTriangles = 20000;   // above this, without a small hull, the bounding box
+    static constexpr size_t kOutlineMaxPoints = 4096;      // GpuMesh::outline: at most this many points
 
 private:
     // Mask proxies (convex hull or box) are built only for meshes that some moving item draws: the
     // hull costs ~1 ms per 1,000 vertices, wasted on static geometry.
     void buildMaskProxies(const scene::Scene& scene);
+    // GpuMesh::outline for mesh m; hull: its convex hull's vertices, where they were computed.
+    static void setOutline(GpuMesh& g, const scene::Mesh& m, const std::vector<glm::vec3>* hull);
     void addImage(const scene::Image& image);
     uint32_t textureFor(uint32_t image, const scene::Sampler& sampler);  // image: index into images_
     vk::ResourceAllocator& alloc_;

@@ -324,6 +324,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
         if (n > 1) lf.lightTag = "[light " + std::to_string(i) + "]";
         lf.maskBit = 1u << i;
         if (settings_.keepSilhouettes) lf.keptSilhouettes = keptSilhouettes_[i].get();
+        lf.boundsProxies = settings_.boundsProxies;
         plan.lightFrames.push_back(std::move(lf));
     }
     return plan;

@@ -65,6 +65,9 @@ struct RendererSettings {
     // Keep the static casters' silhouettes while the light holds still (passes/kept_silhouettes.h); tests
     // compare with extracting every caster every frame.
     bool keepSilhouettes = true;
+    // Bound moving casters' shadow volumes by their mask proxies (passes/bounds_proxy.h); tests and the
+    // benchmark compare with their own triangles.
+    bool boundsProxies = true;
 };
 
 // A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface

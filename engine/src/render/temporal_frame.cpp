@@ -140,9 +140,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     for (const frame::CasterAnalysis& c : *in.casters) key_.cameraVolumeCounts.push_back(c.cameraVolumeCount);
     decision_ = state_.decide(key_, historyValid, in.reset, moved, moved && cameraNearMovers(), lastMaskCoverage());
     active_ = true;
-    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
-    for (uint32_t m : movers_) boxes.insert(boxes.end(), poseBoxes_[m].begin(), poseBoxes_[m].end());
-    moversRect_ = passes::screenRectOfBoxes(cameraClip, boxes, w, h);
+    moversRect_ = moversScreenRect(cameraClip);
     planDelta();
     planSurfaceRect();
     surfaceMask_ = lowresMask_ = movedRefine_ = newRefine_ = distanceMinMax_ = {};
@@ -151,6 +149,29 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
     beautyWritten_ = false;
     sumWritten_ = false;
     return decision_;
+}
+
+std::optional<VkRect2D> TemporalFrame::moversScreenRect(const glm::mat4& cameraClip) const {
+    // Each mover's outline (points whose convex hull holds it) at both poses: the projection of the hull
+    // holds the footprint, and lies within the projected points' rectangle. A mover without one: its boxes.
+    std::vector<glm::dvec3> points;
+    std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
+    const auto& items = in_.gpuScene->items();
+    for (uint32_t m : movers_) {
+        const auto& outline = in_.gpuScene->meshes()[items[m].mesh].outline;
+        if (outline.empty()) {
+            boxes.insert(boxes.end(), poseBoxes_[m].begin(), poseBoxes_[m].end());
+            continue;
+        }
+        for (const glm::mat4* pose : {&historyWorld_[items[m].node], &(*in_.world)[items[m].node]}) {
+            const glm::dmat4 world(*pose);
+            for (const glm::vec3& p : outline) points.emplace_back(world * glm::dvec4(glm::dvec3(p), 1.0));
+        }
+    }
+    const auto fromPoints = passes::screenRectOfPoints(cameraClip, points, in_.width, in_.height);
+    const auto fromBoxes = passes::screenRectOfBoxes(cameraClip, boxes, in_.width, in_.height);
+    if (!fromPoints || !fromBoxes) return std::nullopt;
+    return passes::boundingRect({*fromPoints, *fromBoxes});
 }
 
 std::vector<std::pair<glm::vec3, glm::vec3>> TemporalFrame::castingBoxes(uint32_t light) const {

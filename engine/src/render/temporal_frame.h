@@ -140,6 +140,8 @@ private:
     std::vector<std::pair<glm::vec3, glm::vec3>> castingBoxes(uint32_t light) const;
     // The rectangles holding the pixels marched whole this frame (footprintRects_), after planDelta().
     void planFootprintRects();
+    // The movers' footprints' rectangle at both poses (moversRect_).
+    std::optional<VkRect2D> moversScreenRect(const glm::mat4& cameraClip) const;
     // A rectangle holding every pixel whose surface (radiance, distance, depth) can differ from the kept
     // one on this masked frame (surfaceRect_; none: anywhere).
     void planSurfaceRect();
@@ -197,7 +199,7 @@ private:
     std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
     // Per draw item that is in movers_: its world bounds at the history's pose and at this frame's.
     std::vector<std::array<std::pair<glm::vec3, glm::vec3>, 2>> poseBoxes_;
-    std::optional<VkRect2D> moversRect_;  // the movers' poseBoxes_ on screen (nullopt: unbounded)
+    std::optional<VkRect2D> moversRect_;  // the movers at both poses on screen (nullopt: unbounded)
     bool active_ = false;                 // decide() ran: finishFrame() commits
     // Per light: whether this frame may correct differentially (its mask then carries kFootprintBit and the
     // refresh band), the region the movers can have changed in its map, and the version
