@@ -3,19 +3,6 @@
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
-namespace {
-
-const char* kindSuffix(uint32_t kind) {
-    return kind == gpu::kLightDirectional ? "_directional" : kind == gpu::kLightPoint ? "_point" : "_spot";
-}
-
-// The light kind the scatter shaders are specialised for (shaders/common/scatter_ray.glsl), the one the
-// frame's uniforms carry; without a light the march adds nothing.
-uint32_t lightKind(const PassFrame& frame) {
-    return frame.light ? frame::gpuLightKind(frame.light->type) : gpu::kLightSpot;
-}
-
-}  // namespace
 
 ScatterPass::ScatterPass(const vk::Context& ctx, VkFormat stencilFormat, bool withMinmax, bool withMasked,
                          bool withDelta)
@@ -81,7 +68,7 @@ const vk::Pipeline& ScatterPass::pipeline(Variant variant, uint32_t march, uint3
     // Constant 0: the march (not the delta shader's); 1: the light's kind (common/scatter_ray.glsl).
     d.fragConstants = {variant == Variant::Delta ? 0u : march, kind};
     if (variant != Variant::Delta && march == gpu::kMarchMinmax) d.name += "_minmax";
-    d.name += kindSuffix(kind);
+    d.name += lightKindSuffix(kind);
     p = vk::Pipeline(*ctx_, d);
     return p;
 }
@@ -97,7 +84,7 @@ graph::ImageHandle ScatterPass::add(graph::FrameGraph& graph, const PassFrame& f
     const bool delta = split && in.previousShadowMap.valid();
     const bool pyramid = in.pyramid.valid();
     const uint32_t march = pyramid ? gpu::kMarchMinmax : gpu::kMarchPlain;
-    const uint32_t kind = lightKind(frame);
+    const uint32_t kind = lightKindOf(frame);
     // Built (or found) now, while the graph is built: a variant the renderer lacks fails before recording.
     const vk::Pipeline* scatterPipeline = &pipeline(masked ? Variant::Masked : Variant::Unmasked, march, kind);
     const vk::Pipeline* deltaPipeline = delta ? &pipeline(Variant::Delta, gpu::kMarchPlain, kind) : nullptr;

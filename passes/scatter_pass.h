@@ -5,6 +5,7 @@
 #pragma once
 #include "graph/frame_graph.h"
 #include "frame/settings.h"
+#include "passes/light_kind_pipelines.h"
 #include "passes/pass_frame.h"
 #include "passes/shadow_change_region.h"
 #include "passes/shadow_volume_pass.h"
@@ -69,7 +70,6 @@ private:
     // [march][light kind]: plain or minmax, and the light's kind, specialised so a variant carries neither
     // the walk it does not take nor the other lights' integrals (on a SIMD rasteriser a shader's size and
     // branches cost even where they are not taken).
-    static constexpr uint32_t kLightKinds = 3;
     mutable vk::Pipeline pipeline_[2][kLightKinds];        // every pixel
     mutable vk::Pipeline maskedPipeline_[2][kLightKinds];  // stencil == 1 only
     mutable vk::Pipeline deltaPipeline_[kLightKinds];  // masked, shaders/scatter_delta.frag, added to the kept values

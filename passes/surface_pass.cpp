@@ -51,16 +51,16 @@ vk::GraphicsPipelineDesc additive(vk::GraphicsPipelineDesc d) {
 }  // namespace
 
 SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFormat_(depthFormat) {
-    pipeline_ = vk::Pipeline(ctx, surfaceDesc(depthFormat));
-    addPipeline_ = vk::Pipeline(ctx, additive(surfaceDesc(depthFormat)));
+    pipeline_ = LightKindPipelines(ctx, surfaceDesc(depthFormat));
+    addPipeline_ = LightKindPipelines(ctx, additive(surfaceDesc(depthFormat)));
     if (!(graph::aspectOf(depthFormat) & VK_IMAGE_ASPECT_STENCIL_BIT)) return;
     vk::GraphicsPipelineDesc m = surfaceDesc(depthFormat);
     m.name = "surface_masked";
     m.stencilFormat = depthFormat;
     m.stencilTest = true;
     m.stencilFront = m.stencilBack = stencilMaskedTest();
-    maskedPipeline_ = vk::Pipeline(ctx, m);
-    maskedAddPipeline_ = vk::Pipeline(ctx, additive(m));
+    maskedPipeline_ = LightKindPipelines(ctx, m);
+    maskedAddPipeline_ = LightKindPipelines(ctx, additive(m));
     vk::GraphicsPipelineDesc c;
     c.name = "surface_clear";
     c.vert = shaders::surface_clear_vert();
@@ -151,8 +151,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                 const PassFrame& lf = lights[i].frame;
                 // A further light without light adds nothing.
                 if (i > 0 && !lf.light->present) continue;
-                const vk::Pipeline& pipeline =
+                const LightKindPipelines& variants =
                     i == 0 ? (masked ? maskedPipeline_ : pipeline_) : (masked ? maskedAddPipeline_ : addPipeline_);
+                const vk::Pipeline& pipeline = variants.get(lightKindOf(lf));
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
                 vk::DescriptorWriter w;
                 w.uniform(gpu::kBindingFrame, lf.uniforms, lf.uniformOffset, sizeof(gpu::FrameUniforms));

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "graph/frame_graph.h"
+#include "passes/light_kind_pipelines.h"
 #include "passes/pass_frame.h"
 
 namespace tavs::passes {
@@ -49,15 +50,16 @@ public:
     SurfaceOutputs add(graph::FrameGraph& graph, const PassFrame& frame, const std::vector<SurfaceLight>& lights,
                        const SurfaceTargets* targets = nullptr) const;
     VkFormat depthFormat() const { return depthFormat_; }
-    bool canMask() const { return maskedPipeline_.handle() != VK_NULL_HANDLE; }
+    bool canMask() const { return maskedPipeline_.valid(); }
 
 private:
     VkFormat depthFormat_;
-    vk::Pipeline pipeline_;           // every pixel (depth attachment only)
-    vk::Pipeline maskedPipeline_;     // stencil == 1 only (depth + stencil attachments of the same image)
-    vk::Pipeline clearPipeline_;      // resets stencil == 1 pixels to the clear values
-    vk::Pipeline addPipeline_;        // a further light: depth EQUAL, its direct term added to the radiance
-    vk::Pipeline maskedAddPipeline_;  // the same under the stencil mask
+    // Per light kind (surface.frag's specialization): each light's draw shades only its own kind's light.
+    LightKindPipelines pipeline_;           // every pixel (depth attachment only)
+    LightKindPipelines maskedPipeline_;     // stencil == 1 only (depth + stencil attachments of the same image)
+    LightKindPipelines addPipeline_;        // a further light: depth EQUAL, its direct term added to the radiance
+    LightKindPipelines maskedAddPipeline_;  // the same under the stencil mask
+    vk::Pipeline clearPipeline_;            // resets stencil == 1 pixels to the clear values
 };
 
 }  // namespace tavs::passes

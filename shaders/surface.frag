@@ -5,6 +5,7 @@
 // the fragments below their cutoff. Also writes the ray distance dp (the scatter passes integrate up to it).
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
+#include "common/light_kind.glsl"
 #include "common/material.glsl"
 
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
@@ -31,7 +32,7 @@ void main() {
         vec3 l;
         float falloff;
         float lightPath;
-        if (frame.lightPos.w == float(kLightDirectional)) {
+        if (kLightKind == kLightDirectional) {
             l = -frame.lightDir.xyz;
             falloff = 1.0;
             lightPath = max(0.0, dot(worldPos - frame.lightPlane.xyz, frame.lightDir.xyz));
@@ -45,7 +46,7 @@ void main() {
         float ndl = max(0.0, dot(n, l));
         if (ndl > 0.0 && falloff > 0.0) {
             // No caster can shadow the view: the shadow map was not rendered.
-            float v = frame.lightMode.x == kLightUnshadowed ? 1.0 : shadowVisibility(shadowMap, worldPos);
+            float v = frame.lightMode.x == kLightUnshadowed ? 1.0 : shadowVisibility(shadowMap, worldPos, kLightKind == kLightPoint);
             direct = albedo * (1.0 / 3.14159265358979) * frame.lightRadiance.rgb * ndl * falloff * v * exp(-sigmaT * lightPath);
         }
     }

@@ -88,9 +88,11 @@ float pointShadowTap(sampler2DShadow shadowMap, PointShadowCoord c, vec2 offset)
 }
 
 // PCF visibility of world point p from the light: (2r+1)^2 hardware comparisons. Outside the map = lit.
-float shadowVisibility(sampler2DShadow shadowMap, vec3 p) {
+// point: the light is a point light (callers pass a constant, common/light_kind.glsl, so the other
+// kind's lookup is compiled out).
+float shadowVisibility(sampler2DShadow shadowMap, vec3 p, bool point) {
     int r = int(frame.shadowParams.y);
-    if (frame.lightPos.w == float(kLightPoint)) {
+    if (point) {
         PointShadowCoord pc = pointShadowCoord(p);
         if (pc.lit) return 1.0;
         float sum = 0.0;

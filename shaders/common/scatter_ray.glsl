@@ -6,13 +6,10 @@
 #ifndef TAVS_SCATTER_RAY_GLSL
 #define TAVS_SCATTER_RAY_GLSL
 #include "common/frame.glsl"
+#include "common/light_kind.glsl"
 #include "common/scatter_math.glsl"
 #include "common/lowres.glsl"
 
-// Specialization constant 1: the light's kind (kLightSpot, kLightDirectional, kLightPoint), one pipeline each,
-// so a cell evaluates only its light's integral and lookup: a SIMD rasteriser runs both sides of a branch,
-// uniform or not.
-layout(constant_id = 1) const uint kLightKind = kLightSpot;
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
 layout(push_constant) uniform Push { ScatterPush push; };
