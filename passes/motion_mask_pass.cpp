@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "passes/caster_slab.h"
+#include "passes/proxy_footprint.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
@@ -36,6 +37,11 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     f.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
     f.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
     footprintPipeline_ = vk::Pipeline(ctx, f);
+    vk::GraphicsPipelineDesc dilated = f;
+    dilated.name = "motion_mask_proxy_footprint";
+    dilated.vert = shaders::motion_mask_dilated_vert();
+    dilated.pushConstantSize = sizeof(gpu::FootprintPush);
+    proxyFootprintPipeline_ = vk::Pipeline(ctx, dilated);
     vk::GraphicsPipelineDesc r = f;
     r.name = "motion_mask_rows";
     r.vert = shaders::motion_mask_rows_vert();
@@ -91,20 +97,39 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             // triangles through the surface pass's vertex expression, so they are the surface pass's coverage
             // bit for bit; a proxy's footprint contains the mover's only up to vertex snapping (1/256 pixel on
             // lavapipe), which its 1e-5 margin does not always exceed.
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, footprintPipeline_.handle());
-            fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK,
-                                        frame.maskBit | (delta.footprints ? kFootprintBit : 0u));
-            vk::DescriptorWriter()
-                .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                .push(*frame.ctx, cmd, footprintPipeline_);
-            for (const auto* pose : poses)
-                for (uint32_t m : movers) {
-                    const auto& item = frame.scene->items()[m];
-                    gpu::DrawPush push{};
-                    push.model = (*pose)[item.node];
-                    drawMesh(*frame.ctx, cmd, footprintPipeline_, frame.scene->meshes()[item.mesh], push,
-                             MeshTopology::Triangles);
-                }
+            // A high-polygon mover's footprint is its proxy's, scaled to hold it (passes/proxy_footprint.h):
+            // drawing its own triangles twice would cost more than the rest of the mask.
+            const uint32_t footprintBits = frame.maskBit | (delta.footprints ? kFootprintBit : 0u);
+            const glm::mat4 cameraClip = frame.camera ? frame.camera->proj * frame.camera->view : glm::mat4(0.0f);
+            for (const bool proxies : {false, true}) {
+                const vk::Pipeline& pipeline = proxies ? proxyFootprintPipeline_ : footprintPipeline_;
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+                fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, footprintBits);
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .push(*frame.ctx, cmd, pipeline);
+                for (const auto* pose : poses)
+                    for (uint32_t m : movers) {
+                        const auto& item = frame.scene->items()[m];
+                        const auto& mesh = frame.scene->meshes()[item.mesh];
+                        const glm::mat4& model = (*pose)[item.node];
+                        const auto scaled = frame.camera
+                                                ? proxyFootprint(cameraClip, mesh, model, frame.width, frame.height)
+                                                : std::nullopt;
+                        if (scaled.has_value() != proxies) continue;
+                        if (!proxies) {
+                            gpu::DrawPush push{};
+                            push.model = model;
+                            drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
+                            continue;
+                        }
+                        gpu::FootprintPush push{};
+                        push.model = model;
+                        push.dilation = glm::vec4(scaled->centre, scaled->scale, 0.0f);
+                        drawMesh(*frame.ctx, cmd, pipeline, *mesh.maskProxy, std::as_bytes(std::span(&push, 1)),
+                                 MeshTopology::Triangles);
+                    }
+            }
             if (delta.rows && delta.rowsCount > 0 && delta.rowsFirst < frame.height) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, rowsPipeline_.handle());
                 fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, frame.maskBit | kFootprintBit);

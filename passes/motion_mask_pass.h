@@ -44,8 +44,9 @@ public:
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
-    vk::Pipeline footprintPipeline_;  // the movers' own triangles: their footprints
-    vk::Pipeline rowsPipeline_;       // the refresh band (shaders/motion_mask_rows.vert)
+    vk::Pipeline footprintPipeline_;       // the movers' own triangles: their footprints
+    vk::Pipeline proxyFootprintPipeline_;  // a high-polygon mover's proxy, scaled (passes/proxy_footprint.h)
+    vk::Pipeline rowsPipeline_;            // the refresh band (shaders/motion_mask_rows.vert)
 };
 
 }  // namespace tavs::passes

@@ -15,11 +15,16 @@ void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32
 
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology) {
+    drawMesh(ctx, cmd, pipeline, mesh, std::as_bytes(std::span(&push, 1)), topology);
+}
+
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
+              std::span<const std::byte> push, MeshTopology topology) {
     const bool adjacency = topology == MeshTopology::Adjacency;
     const uint32_t count = adjacency ? mesh.adjacencyCount : mesh.indexCount;
     if (!count) return;
     const auto& fn = ctx.fn();
-    fn.vkCmdPushConstants(cmd, pipeline.layout(), pipeline.pushStages(), 0, sizeof(push), &push);
+    fn.vkCmdPushConstants(cmd, pipeline.layout(), pipeline.pushStages(), 0, uint32_t(push.size()), push.data());
     VkDeviceSize offset = 0;
     VkBuffer vb = mesh.vertices.handle();
     fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);

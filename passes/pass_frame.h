@@ -3,6 +3,7 @@
 // renderer; valid for the duration of one FrameGraph::execute().
 #pragma once
 #include <functional>
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
@@ -80,6 +81,9 @@ void setViewport(const vk::Context& ctx, VkCommandBuffer cmd, uint32_t w, uint32
 enum class MeshTopology { Triangles, Adjacency };
 void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
               const gpu::DrawPush& push, MeshTopology topology);
+// The same with another push-constant block (its bytes).
+void drawMesh(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const frame::GpuMesh& mesh,
+              std::span<const std::byte> push, MeshTopology topology);
 
 // Which draw items a mesh pass draws: all, or only those with (without) an alpha-masked material; and
 // all, or only those that may move (scene::DrawItem::moving) or only those that may not.

@@ -184,7 +184,7 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
             d.scatter = b.write(target, graph::Access::ColorReadWrite);  // added to the kept values
         },
         [this, frame, in, extent, delta = &deltaPipeline](graph::PassContext& pc, const Data& d) {
-            const vk::Pipeline& deltaPipeline = *delta;
+            const vk::Pipeline& variant = *delta;
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo color, stencil;
@@ -195,7 +195,7 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
                 maskedRendering(area, color, pc.image(d.scatter).view, stencil, pc.image(d.mask).view, stencilFormat_);
             fn.vkCmdBeginRendering(cmd, &ri);
             setViewport(*frame.ctx, cmd, extent.x, extent.y);
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, deltaPipeline.handle());
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, variant.handle());
             PassFrame kept = frame;  // the light's masked pixels outside the footprints
             kept.maskClear = kFootprintBit;
             setStencilLightTest(kept, cmd);
@@ -204,14 +204,14 @@ graph::ImageHandle ScatterPass::addDelta(graph::FrameGraph& graph, const PassFra
                 .sampled(gpu::kBindingShadowMap, pc.image(d.shadowMap).view, frame.shadowSampler())
                 .sampled(gpu::kBindingSceneDepth, pc.image(d.distance).view, frame.samplers->nearestClamp.handle())
                 .sampled(gpu::kBindingPreviousShadowMap, pc.image(d.previous).view, frame.shadowSampler())
-                .push(*frame.ctx, cmd, deltaPipeline);
+                .push(*frame.ctx, cmd, variant);
             gpu::ScatterPush push{};
             push.method = gpu::kScatterBounded;
             push.steps = in.steps;
             push.cameraVolumeCount = in.cameraVolumeCount;
             push.pixelScale = in.pixelScale;
             in.region.write(push);
-            fn.vkCmdPushConstants(cmd, deltaPipeline.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+            fn.vkCmdPushConstants(cmd, variant.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             // The mask's coverage counts these pixels too: they are the mask's as much as the ones marched whole.
             if (in.coverage) in.coverage->begin(cmd);
             fn.vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -26,7 +26,7 @@ void requireBlendable(const vk::Context& ctx, VkFormat f, const char* what) {
 
 ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilFormat, VkFormat depthFormat,
                                    uint32_t slabCapacity)
-    : stencilFormat_(stencilFormat), slabCapacity_(std::max(slabCapacity, 1u)) {
+    : ctx_(&ctx), stencilFormat_(stencilFormat), slabCapacity_(std::max(slabCapacity, 1u)) {
     requireBlendable(ctx, kVolumeBoundsFormat, "R32G32_SFLOAT");
     requireBlendable(ctx, kVolumeCountFormat, "R32_SFLOAT");
     vk::GraphicsPipelineDesc d;
@@ -87,7 +87,7 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     }
     maskedPipeline_ = vk::Pipeline(ctx, d);
     maskedSlabPipeline_ = vk::Pipeline(ctx, slab);
-    vk::ComputePipelineDesc extract;
+    vk::ComputePipelineDesc& extract = extractDesc_;
     extract.name = "shadow_silhouettes";
     extract.comp = shaders::shadow_silhouettes_comp();
     extract.bindings = {
@@ -102,6 +102,10 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
         {gpu::kBindingKeptPieces, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
         {gpu::kBindingSilhouetteEdges, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     extract.pushConstantSize = sizeof(gpu::SilhouettePush);
+}
+
+void ShadowVolumePass::ensureSilhouettePipelines() const {
+    if (silhouettePipelines_[0].handle()) return;
     const struct {
         SilhouetteJob job;
         uint32_t mode;
@@ -114,11 +118,12 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
                 {SilhouetteJob::Edges, gpu::kSilhouetteEdges, false, "_edges"},
                 {SilhouetteJob::ReplayVolumes, gpu::kSilhouetteReplayVolumes, false, "_replay_volumes"},
                 {SilhouetteJob::ReplayPieces, gpu::kSilhouetteReplayPieces, false, "_replay_pieces"}};
-    for (const auto& j : jobs) {
-        vk::ComputePipelineDesc d = extract;
-        d.name += j.suffix;
-        d.constants = {j.mode, j.keep ? 1u : 0u};
-        silhouettePipelines_[uint32_t(j.job)] = vk::Pipeline(ctx, d);
+    // Reset last: it is what says the others are built.
+    for (size_t k = std::size(jobs); k-- > 0;) {
+        vk::ComputePipelineDesc jobDesc = extractDesc_;
+        jobDesc.name += jobs[k].suffix;
+        jobDesc.constants = {jobs[k].mode, jobs[k].keep ? 1u : 0u};
+        silhouettePipelines_[uint32_t(jobs[k].job)] = vk::Pipeline(*ctx_, jobDesc);
     }
 }
 
@@ -202,6 +207,8 @@ ShadowVolumePass::Silhouettes ShadowVolumePass::addSilhouettes(graph::FrameGraph
         graph::ImageHandle shadowMap, pyramid;
         graph::BufferHandle keptVolumes, keptPieces, edges;
     };
+    // Built the first time a frame extracts (here, while the graph is built, so a failure comes before recording).
+    ensureSilhouettePipelines();
     std::vector<CasterSlabs> info;
     uint64_t slabBound = 1;  // slot 0 is the overflow's
     uint64_t volumeBound = 0, edgeBound = 0;

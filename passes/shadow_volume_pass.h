@@ -67,6 +67,7 @@ private:
     Silhouettes addSilhouettes(graph::FrameGraph& graph, const PassFrame& frame, const std::vector<uint32_t>& casters,
                                graph::ImageHandle shadowMap, graph::ImageHandle pyramid, bool surfacesInDepth) const;
 
+    const vk::Context* ctx_;
     VkFormat stencilFormat_;
     uint32_t slabCapacity_;
     vk::Pipeline pipeline_;
@@ -85,7 +86,11 @@ private:
         Count
     };
     const vk::Pipeline& silhouettePipeline(SilhouetteJob job) const { return silhouettePipelines_[uint32_t(job)]; }
-    vk::Pipeline silhouettePipelines_[uint32_t(SilhouetteJob::Count)];
+    // Every job's pipeline, built by the first frame that extracts: a renderer that never bounds a march
+    // (the full method) never compiles them.
+    void ensureSilhouettePipelines() const;
+    vk::ComputePipelineDesc extractDesc_;
+    mutable vk::Pipeline silhouettePipelines_[uint32_t(SilhouetteJob::Count)];
 };
 
 }  // namespace tavs::passes

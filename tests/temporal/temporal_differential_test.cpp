@@ -58,8 +58,8 @@ TEST_P(TemporalDifferential, EqualsHybridEveryFrame) {
 
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalDifferential,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Several, Motion::Open,
-                                           Motion::EnterLeaveLight, Motion::HullProxy, Motion::MaskedGrille,
-                                           Motion::BigOccluder),
+                                           Motion::EnterLeaveLight, Motion::HighPoly, Motion::HullProxy,
+                                           Motion::MaskedGrille, Motion::BigOccluder),
                          [](const ::testing::TestParamInfo<Motion>& param) {
                              return std::string(motionName(param.param));
                          });

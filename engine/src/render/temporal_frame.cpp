@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_access.hpp>
 
 #include "core/error.h"
+#include "passes/proxy_footprint.h"
 #include "passes/screen_rects.h"
 #include "scene/scene.h"
 
@@ -157,21 +158,29 @@ std::optional<VkRect2D> TemporalFrame::moversScreenRect(const glm::mat4& cameraC
     std::vector<glm::dvec3> points;
     std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
     const auto& items = in_.gpuScene->items();
+    // A footprint drawn from a scaled proxy (passes/proxy_footprint.h): that scaled projection's rectangle.
+    std::vector<VkRect2D> rects;
     for (uint32_t m : movers_) {
-        const auto& outline = in_.gpuScene->meshes()[items[m].mesh].outline;
-        if (outline.empty()) {
+        const auto& mesh = in_.gpuScene->meshes()[items[m].mesh];
+        if (mesh.outline.empty()) {
             boxes.insert(boxes.end(), poseBoxes_[m].begin(), poseBoxes_[m].end());
             continue;
         }
         for (const glm::mat4* pose : {&historyWorld_[items[m].node], &(*in_.world)[items[m].node]}) {
+            if (const auto scaled = passes::proxyFootprint(cameraClip, mesh, *pose, in_.width, in_.height)) {
+                rects.push_back(scaled->rect);
+                continue;
+            }
             const glm::dmat4 world(*pose);
-            for (const glm::vec3& p : outline) points.emplace_back(world * glm::dvec4(glm::dvec3(p), 1.0));
+            for (const glm::vec3& p : mesh.outline) points.emplace_back(world * glm::dvec4(glm::dvec3(p), 1.0));
         }
     }
     const auto fromPoints = passes::screenRectOfPoints(cameraClip, points, in_.width, in_.height);
     const auto fromBoxes = passes::screenRectOfBoxes(cameraClip, boxes, in_.width, in_.height);
     if (!fromPoints || !fromBoxes) return std::nullopt;
-    return passes::boundingRect({*fromPoints, *fromBoxes});
+    rects.push_back(*fromPoints);
+    rects.push_back(*fromBoxes);
+    return passes::boundingRect(rects);
 }
 
 std::vector<std::pair<glm::vec3, glm::vec3>> TemporalFrame::castingBoxes(uint32_t light) const {

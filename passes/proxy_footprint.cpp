@@ -1,0 +1,88 @@
+#include "passes/proxy_footprint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace tavs::passes {
+namespace {
+
+double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// Framebuffer coordinates (pixel i's centre at i + 0.5) of world point p, or nullopt at or behind the eye.
+std::optional<glm::dvec2> toPixels(const glm::mat4& clip, glm::vec3 p, glm::dvec2 size) {
+    const glm::vec4 q = clip * glm::vec4(p, 1.0f);
+    if (!(q.w > 1e-6f) || !std::isfinite(q.x) || !std::isfinite(q.y)) return std::nullopt;
+    return (glm::dvec2(q.x, q.y) / double(q.w) * 0.5 + 0.5) * size;
+}
+
+}  // namespace
+
+std::vector<glm::dvec2> convexHull2d(std::vector<glm::dvec2> p) {
+    std::sort(p.begin(), p.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    if (p.size() < 3) return p;
+    std::vector<glm::dvec2> h(2 * p.size());
+    size_t k = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+        h[k++] = p[i];
+    }
+    for (size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+        h[k++] = p[i];
+    }
+    h.resize(k - 1);
+    return h;
+}
+
+std::optional<ProxyFootprint> proxyFootprint(const glm::mat4& cameraClip, const frame::GpuMesh& mesh,
+                                             const glm::mat4& model, uint32_t width, uint32_t height) {
+    if (mesh.indexCount / 3 <= kProxyFootprintTriangles || !mesh.maskProxy || mesh.outline.empty()) return std::nullopt;
+    const glm::dvec2 size(width, height);
+    const glm::mat4 clip = cameraClip * model;
+    // The proxy lies in its bounds' box; w > 0 at the box's corners holds over the whole box.
+    std::vector<glm::dvec2> corners;
+    const glm::vec3 lo = mesh.maskProxy->boundsMin, hi = mesh.maskProxy->boundsMax;
+    for (int c = 0; c < 8; ++c) {
+        const auto q = toPixels(clip, {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, size);
+        if (!q) return std::nullopt;
+        corners.push_back(*q);
+    }
+    // The outline's projection holds the mesh's and lies in the proxy's: a lower bound of the distance
+    // from its centre to the proxy projection's boundary.
+    std::vector<glm::dvec2> points;
+    for (const glm::vec3& p : mesh.outline) {
+        const auto q = toPixels(clip, p, size);
+        if (!q) return std::nullopt;
+        points.push_back(*q);
+    }
+    const std::vector<glm::dvec2> hull = convexHull2d(std::move(points));
+    if (hull.size() < 3) return std::nullopt;
+    glm::dvec2 centre(0.0);
+    for (const glm::dvec2& h : hull) centre += h;
+    centre /= double(hull.size());
+    double inside = 1e300;
+    for (size_t i = 0; i < hull.size(); ++i) {
+        const glm::dvec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+        inside = std::min(inside, cross(a, b, centre) / glm::length(b - a));
+    }
+    const double s = kProxyFootprintMarginPixels / inside;
+    if (!(inside > 0.0) || !(s <= 1.0)) return std::nullopt;
+    ProxyFootprint f;
+    f.centre = glm::vec2(centre / size * 2.0 - 1.0);
+    f.scale = float(1.0 + s);
+    // The scaled projection lies in the scaled box corners' rectangle (scaling about a point keeps containment).
+    glm::dvec2 mn(1e300), mx(-1e300);
+    for (const glm::dvec2& c : corners) {
+        const glm::dvec2 q = centre + (c - centre) * (1.0 + s);
+        mn = glm::min(mn, q);
+        mx = glm::max(mx, q);
+    }
+    const glm::dvec2 first = glm::max(glm::floor(mn) - 1.0, glm::dvec2(0.0));
+    const glm::dvec2 end = glm::min(glm::ceil(mx) + 1.0, size);
+    if (first.x < end.x && first.y < end.y)
+        f.rect = {{int32_t(first.x), int32_t(first.y)}, {uint32_t(end.x - first.x), uint32_t(end.y - first.y)}};
+    return f;
+}
+
+}  // namespace tavs::passes
