@@ -58,7 +58,8 @@ int groupOf(const std::string& name) {
 }
 
 struct FrameStat {
-    double ms = 0;  // all timed passes but read-backs
+    double ms = 0;          // GPU frame: the first pass's start to the last's end (read-backs left out)
+    double attributed = 0;  // ... of which inside the passes' own timestamps
     double group[GroupCount] = {};
     std::map<std::string, double> passes;  // ms per timed pass (read-backs too)
     double coverage = 0;  // fraction of pixels marched (mask AOV: masked 1, full 1 everywhere, reused 0)
@@ -186,12 +187,19 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             f.reason = run.renderer->lastTemporal().reason;
             if (auto t = run.renderer->lastTimings(); t && t->frame == uint64_t(k)) {
                 f.timed = true;
+                // The frame: from the first pass's start to the last one's end. On lavapipe part of a pass's
+                // work can fall between its timestamps and the next pass's, so the passes sum to less.
+                double first = 1e300, last = -1e300, sum = 0.0;
                 for (const auto& p : t->passes) {
                     f.passes[p.name] += p.ms();
                     if (p.name.rfind("readback_", 0) == 0) continue;
-                    f.ms += p.ms();
+                    sum += p.ms();
+                    first = std::min(first, p.beginMs);
+                    last = std::max(last, p.endMs);
                     f.group[groupOf(p.name)] += p.ms();
                 }
+                f.ms = last >= first ? last - first : sum;
+                f.attributed = sum;
             }
             const auto mask = run.renderer->readAov(render::Aov::Mask, uint64_t(k));
             size_t marked = 0;
@@ -253,18 +261,19 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
 
 // Means over the measured frames (k >= warmup).
 struct Summary {
-    double ms = 0, group[GroupCount] = {}, coverage = 0, covMin = 1, covMax = 0, maskedCoverage = 0;
+    double ms = 0, attributed = 0, group[GroupCount] = {}, coverage = 0, covMin = 1, covMax = 0, maskedCoverage = 0;
     double changed = 0, idealMs = 0;  // hybrid: mean changed fraction, and mean of frame ms x changed fraction
     int full = 0, masked = 0, reused = 0, n = 0;
 };
 
 Summary summarize(const Run& run, int warmup) {
     Summary s;
-    std::vector<double> ms, cov, maskedCov, groups[GroupCount], changed, ideal;
+    std::vector<double> ms, attributed, cov, maskedCov, groups[GroupCount], changed, ideal;
     for (size_t k = size_t(warmup); k < run.frames.size(); ++k) {
         const auto& f = run.frames[k];
         if (!f.timed) continue;
         ms.push_back(f.ms);
+        attributed.push_back(f.attributed);
         for (int g = 0; g < GroupCount; ++g) groups[g].push_back(f.group[g]);
         cov.push_back(f.coverage);
         changed.push_back(f.changed);
@@ -280,6 +289,7 @@ Summary summarize(const Run& run, int warmup) {
     }
     s.n = int(ms.size());
     s.ms = mean(ms);
+    s.attributed = mean(attributed);
     for (int g = 0; g < GroupCount; ++g) s.group[g] = mean(groups[g]);
     s.coverage = mean(cov);
     s.changed = mean(changed);
@@ -301,6 +311,7 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
         o.size.c_str(), o.frames, o.warmup, o.steps, o.shadowMap,
         o.scale > 1 ? (", march scale " + std::to_string(o.scale)).c_str() : "");
     std::printf(
+        "frame time = GPU time from the first pass's start to the last one's end (read-backs left out); "
         "fps = 1000 / mean frame time; speedup = median over frames of hybrid / temporal frame time (same frame, "
         "interleaved), mean ratio in brackets. changed = pixels whose hybrid scatter differs from the previous "
         "frame's (beyond 1e-6 of the peak); ideal = hybrid's frame time x that fraction, the least a method that "
@@ -328,14 +339,14 @@ void printMain(const std::vector<SceneResult>& results, const Options& o) {
         "| scene | config | frame | mask (motion_mask, lowres_mask) | march (scatter_*; march_*, refine_*, lowres_*, "
         "upsample, distance_minmax) | shadow volumes | combine (+ scatter_sum) "
         "| shadow map + "
-        "surface |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
+        "surface | between passes |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : results)
         for (const auto& run : r.runs) {
             const Summary s = summarize(run, o.warmup);
-            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.scene.name.c_str(),
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", r.scene.name.c_str(),
                         run.config.name.c_str(), s.ms, s.group[Mask], s.group[March], s.group[Volumes],
-                        s.group[Combine], s.group[Other]);
+                        s.group[Combine], s.group[Other], s.ms - s.attributed);
         }
     std::printf("\nScenes:\n");
     for (const auto& r : results) std::printf("- `%s`: %s\n", r.scene.name.c_str(), r.scene.description.c_str());
