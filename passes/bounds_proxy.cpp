@@ -1,8 +1,9 @@
 #include "passes/bounds_proxy.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#include "frame/casters.h"
 
 namespace tavs::passes {
 namespace {
@@ -29,12 +30,6 @@ struct Projected {
     }
 };
 
-std::array<glm::vec3, 8> corners(glm::vec3 mn, glm::vec3 mx) {
-    std::array<glm::vec3, 8> c;
-    for (int i = 0; i < 8; ++i) c[i] = {(i & 1) ? mx.x : mn.x, (i & 2) ? mx.y : mn.y, (i & 4) ? mx.z : mn.z};
-    return c;
-}
-
 }  // namespace
 
 std::optional<float> proxyCapDepth(const frame::LightState& light, const frame::GpuMesh& mesh, const glm::mat4& model,
@@ -49,13 +44,14 @@ std::optional<float> proxyCapDepth(const frame::LightState& light, const frame::
     if (!outline.bounded || !(capDepth > 0.0f)) return std::nullopt;
     // The prism's place in the map: within the proxy's projection, within that of its bounds' corners.
     Projected proxy;
-    for (const glm::vec3& p : corners(mesh.maskProxy->boundsMin, mesh.maskProxy->boundsMax))
+    for (const glm::vec3& p : frame::boxCorners(mesh.maskProxy->boundsMin, mesh.maskProxy->boundsMax))
         proxy.add(light.viewProj, glm::vec3(model * glm::vec4(p, 1.0f)));
     if (!proxy.bounded) return std::nullopt;
     // Every camera ray starts within nearReach of the eye: the cube around it, a margin for rounding.
     const float reach = 1.01f * nearReach + 1e-4f * std::max(1.0f, glm::length(camera->position));
     Projected eye;
-    for (const glm::vec3& p : corners(camera->position - reach, camera->position + reach)) eye.add(light.viewProj, p);
+    for (const glm::vec3& p : frame::boxCorners(camera->position - reach, camera->position + reach))
+        eye.add(light.viewProj, p);
     if (!eye.bounded) return std::nullopt;
     const glm::vec2 pad = 1e-3f * (proxy.hi - proxy.lo) + 1e-5f;
     const bool overlaps2d =

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <limits>
 
+#include "frame/casters.h"
+
 namespace tavs::passes {
 
 // Spot: light-space depth z >= r cos(fov/2) for every point in the frustum,
@@ -14,8 +16,7 @@ namespace tavs::passes {
 float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec3 bmin, glm::vec3 bmax) {
     if (light.type == scene::LightType::Directional) {
         float d = std::numeric_limits<float>::max();
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 p((c & 1) ? bmax.x : bmin.x, (c & 2) ? bmax.y : bmin.y, (c & 4) ? bmax.z : bmin.z);
+        for (const glm::vec3& p : frame::boxCorners(bmin, bmax)) {
             d = std::min(d, glm::dot(glm::vec3(model * glm::vec4(p, 1.0f)) - light.planePoint, light.direction));
         }
         return d;

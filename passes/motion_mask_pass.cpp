@@ -1,6 +1,8 @@
 #include "passes/motion_mask_pass.h"
 
 #include <algorithm>
+#include <optional>
+#include <vector>
 
 #include "passes/caster_slab.h"
 #include "passes/proxy_footprint.h"
@@ -98,9 +100,24 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             // bit for bit; a proxy's footprint contains the mover's only up to vertex snapping (1/256 pixel on
             // lavapipe), which its 1e-5 margin does not always exceed.
             // A high-polygon mover's footprint is its proxy's, scaled to hold it (passes/proxy_footprint.h):
-            // drawing its own triangles twice would cost more than the rest of the mask.
-            const uint32_t footprintBits = frame.maskBit | (delta.footprints ? kFootprintBit : 0u);
+            // drawing its own triangles twice would cost more than the rest of the mask. Decided once per
+            // mover and pose, from the same inputs as the temporal frame's rectangle that holds it.
+            struct Footprint {
+                const frame::GpuMesh* mesh;
+                glm::mat4 model;
+                std::optional<ProxyFootprint> scaled;
+            };
+            std::vector<Footprint> footprints;
             const glm::mat4 cameraClip = frame.camera ? frame.camera->proj * frame.camera->view : glm::mat4(0.0f);
+            for (const auto* pose : poses)
+                for (uint32_t m : movers) {
+                    const auto& item = frame.scene->items()[m];
+                    Footprint f{&frame.scene->meshes()[item.mesh], (*pose)[item.node], std::nullopt};
+                    if (frame.camera)
+                        f.scaled = proxyFootprint(cameraClip, *f.mesh, f.model, frame.width, frame.height);
+                    footprints.push_back(f);
+                }
+            const uint32_t footprintBits = frame.maskBit | (delta.footprints ? kFootprintBit : 0u);
             for (const bool proxies : {false, true}) {
                 const vk::Pipeline& pipeline = proxies ? proxyFootprintPipeline_ : footprintPipeline_;
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
@@ -108,27 +125,20 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .push(*frame.ctx, cmd, pipeline);
-                for (const auto* pose : poses)
-                    for (uint32_t m : movers) {
-                        const auto& item = frame.scene->items()[m];
-                        const auto& mesh = frame.scene->meshes()[item.mesh];
-                        const glm::mat4& model = (*pose)[item.node];
-                        const auto scaled = frame.camera
-                                                ? proxyFootprint(cameraClip, mesh, model, frame.width, frame.height)
-                                                : std::nullopt;
-                        if (scaled.has_value() != proxies) continue;
-                        if (!proxies) {
-                            gpu::DrawPush push{};
-                            push.model = model;
-                            drawMesh(*frame.ctx, cmd, pipeline, mesh, push, MeshTopology::Triangles);
-                            continue;
-                        }
+                for (const Footprint& f : footprints) {
+                    if (f.scaled.has_value() != proxies) continue;
+                    if (proxies) {
                         gpu::FootprintPush push{};
-                        push.model = model;
-                        push.dilation = glm::vec4(scaled->centre, scaled->scale, 0.0f);
-                        drawMesh(*frame.ctx, cmd, pipeline, *mesh.maskProxy, std::as_bytes(std::span(&push, 1)),
+                        push.model = f.model;
+                        push.dilation = glm::vec4(f.scaled->centre, f.scaled->scale, 0.0f);
+                        drawMesh(*frame.ctx, cmd, pipeline, *f.mesh->maskProxy, std::as_bytes(std::span(&push, 1)),
                                  MeshTopology::Triangles);
+                    } else {
+                        gpu::DrawPush push{};
+                        push.model = f.model;
+                        drawMesh(*frame.ctx, cmd, pipeline, *f.mesh, push, MeshTopology::Triangles);
                     }
+                }
             }
             if (delta.rows && delta.rowsCount > 0 && delta.rowsFirst < frame.height) {
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, rowsPipeline_.handle());

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "frame/casters.h"
+
 namespace tavs::passes {
 namespace {
 
@@ -42,9 +44,8 @@ std::optional<ProxyFootprint> proxyFootprint(const glm::mat4& cameraClip, const 
     const glm::mat4 clip = cameraClip * model;
     // The proxy lies in its bounds' box; w > 0 at the box's corners holds over the whole box.
     std::vector<glm::dvec2> corners;
-    const glm::vec3 lo = mesh.maskProxy->boundsMin, hi = mesh.maskProxy->boundsMax;
-    for (int c = 0; c < 8; ++c) {
-        const auto q = toPixels(clip, {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, size);
+    for (const glm::vec3& c : frame::boxCorners(mesh.maskProxy->boundsMin, mesh.maskProxy->boundsMax)) {
+        const auto q = toPixels(clip, c, size);
         if (!q) return std::nullopt;
         corners.push_back(*q);
     }

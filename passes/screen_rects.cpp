@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "frame/casters.h"
+
 namespace tavs::passes {
 namespace {
 
@@ -64,8 +66,7 @@ std::optional<VkRect2D> screenRectOfBoxes(const glm::mat4& clip,
     // x/w and y/w are ratios of linear functions, monotonic along every edge while w > 0: the extremes of
     // a box's projection lie at its corners, and every point of the box projects inside them.
     for (const auto& [mn, mx] : boxes)
-        for (int c = 0; c < 8; ++c)
-            corners.emplace_back((c & 1) ? mx.x : mn.x, (c & 2) ? mx.y : mn.y, (c & 4) ? mx.z : mn.z);
+        for (const glm::vec3& c : frame::boxCorners(mn, mx)) corners.emplace_back(c);
     return rectOfPoints(clip, corners, width, height);
 }
 

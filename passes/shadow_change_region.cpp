@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "frame/casters.h"
+
 namespace tavs::passes {
 namespace {
 
@@ -33,8 +35,7 @@ std::optional<ShadowChangeRegion> shadowChangeRegion(const frame::LightState& li
     // The projection maps the box to a region whose x/w, y/w and z/w extremes lie at corners (each is a
     // ratio of linear functions, monotonic along every edge while w > 0).
     for (const auto& [mn, mx] : boxes)
-        for (int c = 0; c < 8; ++c) {
-            const glm::vec3 p((c & 1) ? mx.x : mn.x, (c & 2) ? mx.y : mn.y, (c & 4) ? mx.z : mn.z);
+        for (const glm::vec3& p : frame::boxCorners(mn, mx)) {
             const glm::vec4 clip = light.viewProj * glm::vec4(p, 1.0f);
             // A corner at or behind a spot light's plane: the box's projection is unbounded.
             if (!(clip.w > 1e-6f) || !std::isfinite(clip.x) || !std::isfinite(clip.y) || !std::isfinite(clip.z))

@@ -28,9 +28,14 @@ bool segmentHitsTriangle(glm::dvec3 p, glm::dvec3 d, glm::dvec3 a, glm::dvec3 b,
 
 }  // namespace
 
+std::array<glm::vec3, 8> boxCorners(glm::vec3 lo, glm::vec3 hi) {
+    std::array<glm::vec3, 8> c;
+    for (int i = 0; i < 8; ++i) c[i] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    return c;
+}
+
 void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b) {
-    for (int i = 0; i < 8; ++i) {
-        glm::vec3 c((i & 1) ? b.x : a.x, (i & 2) ? b.y : a.y, (i & 4) ? b.z : a.z);
+    for (const glm::vec3& c : boxCorners(a, b)) {
         glm::vec3 w = glm::vec3(m * glm::vec4(c, 1.0f));
         mn = glm::min(mn, w);
         mx = glm::max(mx, w);
@@ -111,14 +116,7 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
         const auto& mesh = scene.meshes[items[i].mesh];
         if (mesh.indices.empty()) continue;
         const glm::mat4& m = world[items[i].node];
-        glm::vec3 mn(std::numeric_limits<float>::max()), mx(-std::numeric_limits<float>::max());
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 p((c & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (c & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
-                        (c & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
-            glm::vec3 wp(m * glm::vec4(p, 1.0f));
-            mn = glm::min(mn, wp);
-            mx = glm::max(mx, wp);
-        }
+        const auto [mn, mx] = transformedBox(m, mesh.boundsMin, mesh.boundsMax);
         if (!boxMayCast(light, mn, mx)) continue;
         // Per triangle (world space): facing the light, and whether the camera segment crosses it.
         const glm::vec3 pad = 1e-4f * (mx - mn) + 1e-6f;

@@ -2,6 +2,7 @@
 // in: CPU-side decisions that let a frame skip the shadow-volume and marching work a scene does not need,
 // and make the hybrid bounds exact when the camera sits inside a shadow.
 #pragma once
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,8 @@ CasterAnalysis analyzeCasters(const scene::Scene& scene, const std::vector<scene
                               const std::vector<glm::mat4>& world, const LightState& light, glm::vec3 cameraPos,
                               float rayLength);
 
+// The eight corners of the box [lo, hi]; corner c takes hi on axis k where bit k of c is set.
+std::array<glm::vec3, 8> boxCorners(glm::vec3 lo, glm::vec3 hi);
 // Grows [mn, mx] to contain the box [a, b] transformed by m (its eight corners).
 void expandByTransformedBox(glm::vec3& mn, glm::vec3& mx, const glm::mat4& m, glm::vec3 a, glm::vec3 b);
 // The box [a, b] transformed by m, as (min, max) world bounds.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "frame/casters.h"
 #include "frame/mip_chain.h"
 #include "scene/adjacency.h"
 #include "scene/convex_hull.h"
@@ -51,8 +52,7 @@ float longestEdge(const scene::Mesh& m) {
 scene::Mesh boxProxy(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
     scene::Mesh m;
     m.name = name + ".mask_proxy";
-    for (int c = 0; c < 8; ++c)
-        m.positions.push_back({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
+    for (const glm::vec3& c : boxCorners(lo, hi)) m.positions.push_back(c);
     // Two triangles per face, counter-clockwise seen from outside (corner index bits: x = 1, y = 2, z = 4).
     m.indices = {0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5, 0, 1, 5, 0, 5, 4,
                  2, 6, 7, 2, 7, 3, 0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6};
@@ -232,10 +232,8 @@ void GpuScene::setOutline(GpuMesh& g, const scene::Mesh& m, const std::vector<gl
         g.outline = *points;
         return;
     }
-    g.outline.clear();
-    for (int c = 0; c < 8; ++c)
-        g.outline.emplace_back((c & 1) ? m.boundsMax.x : m.boundsMin.x, (c & 2) ? m.boundsMax.y : m.boundsMin.y,
-                               (c & 4) ? m.boundsMax.z : m.boundsMin.z);
+    const auto corners = boxCorners(m.boundsMin, m.boundsMax);
+    g.outline.assign(corners.begin(), corners.end());
 }
 
 }  // namespace tavs::frame
