@@ -50,13 +50,40 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     r.vertexInput = {};
     r.pushConstantSize = sizeof(gpu::MaskRowsPush);
     rowsPipeline_ = vk::Pipeline(ctx, r);
+    vk::GraphicsPipelineDesc q = r;
+    q.name = "motion_mask_pyramid";
+    q.vert = shaders::motion_mask_quad_vert();
+    q.pushConstantSize = sizeof(gpu::MaskQuadPush);
+    pyramidPipeline_ = vk::Pipeline(ctx, q);
 }
+
+namespace {
+
+// The pyramid's faces as quads: each side (two near corners, their two directions to infinity), then the
+// near cap as a fan of degenerate-cornered quads.
+void drawPyramid(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const MaskPyramid& p) {
+    const size_t n = p.nearCorners.size();
+    auto quad = [&](glm::vec4 a, glm::vec4 b, glm::vec4 c, glm::vec4 d) {
+        gpu::MaskQuadPush push{{a, b, c, d}};
+        ctx.fn().vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+        ctx.fn().vkCmdDraw(cmd, 6, 1, 0, 0);
+    };
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = (i + 1) % n;
+        quad(p.nearCorners[i], p.nearCorners[j], p.farCorners[i], p.farCorners[j]);
+    }
+    for (size_t i = 1; i + 1 < n; ++i)
+        quad(p.nearCorners[0], p.nearCorners[i], p.nearCorners[i + 1], p.nearCorners[i + 1]);
+}
+
+}  // namespace
 
 graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                                        const std::vector<uint32_t>& movers,
                                        std::vector<const std::vector<glm::mat4>*> poses, bool keepDepth,
                                        bool accumulate, const std::vector<bool>& footprintOnly,
-                                       const MaskDeltaMarks& delta) const {
+                                       const MaskDeltaMarks& delta,
+                                       const std::vector<std::optional<MaskPyramid>>& pyramids) const {
     struct Data {
         graph::ImageHandle stencil;
     };
@@ -67,8 +94,8 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             d.stencil = b.write(stencil, keepDepth || accumulate ? graph::Access::DepthStencilReadWrite
                                                                  : graph::Access::DepthStencilWrite);
         },
-        [this, frame, movers, poses, keepDepth, accumulate, footprintOnly, delta](graph::PassContext& pc,
-                                                                                  const Data& d) {
+        [this, frame, movers, poses, keepDepth, accumulate, footprintOnly, delta, pyramids](graph::PassContext& pc,
+                                                                                            const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             VkRenderingAttachmentInfo att[2];
@@ -79,21 +106,37 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             vk::DescriptorWriter()
                 .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                 .push(*frame.ctx, cmd, pipeline_);
-            for (const auto* pose : poses) {
+            auto pyramidOf = [&](size_t pose, size_t m) -> const MaskPyramid* {
+                const size_t k = pose * movers.size() + m;
+                return k < pyramids.size() && pyramids[k] ? &*pyramids[k] : nullptr;
+            };
+            for (size_t pose = 0; pose < poses.size(); ++pose) {
                 for (size_t m = 0; m < movers.size(); ++m) {
                     const auto& item = frame.scene->items()[movers[m]];
                     // Casts nothing this light's values see: its footprint alone (drawn below).
                     if (!footprintOnly.empty() && footprintOnly[m]) continue;
+                    if (pyramidOf(pose, m)) continue;  // drawn below
                     const auto& full = frame.scene->meshes()[item.mesh];
                     const auto& mesh = full.maskProxy ? *full.maskProxy : full;
                     gpu::DrawPush push{};
-                    push.model = (*pose)[item.node];
+                    push.model = (*poses[pose])[item.node];
                     push.baseColor = mesh.baseColor;
                     push.flags = glm::uvec4(
                         mesh.closed ? 1u : 0u,
                         floatBits(slabStart(*frame.light, push.model, mesh.boundsMin, mesh.boundsMax)), 0u, 0u);
                     drawMesh(*frame.ctx, cmd, pipeline_, mesh, push, MeshTopology::Adjacency);
                 }
+            }
+            if (!pyramids.empty()) {
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pyramidPipeline_.handle());
+                vk::DescriptorWriter()
+                    .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
+                    .push(*frame.ctx, cmd, pyramidPipeline_);
+                for (size_t pose = 0; pose < poses.size(); ++pose)
+                    for (size_t m = 0; m < movers.size(); ++m)
+                        if (const MaskPyramid* p = pyramidOf(pose, m);
+                            p && (footprintOnly.empty() || !footprintOnly[m]))
+                            drawPyramid(*frame.ctx, cmd, pyramidPipeline_, *p);
             }
             // The footprints: every pixel whose visible surface may change. Drawn from the movers' own
             // triangles through the surface pass's vertex expression, so they are the surface pass's coverage

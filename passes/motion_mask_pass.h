@@ -3,14 +3,17 @@
 // stencil attachment: the light's bit (PassFrame::maskBit) set where that light's value may change; the
 // mask of several lights is their union, one bit each. shaders/motion_mask.geom states why the mask is conservative.
 // Movers with a mask proxy (frame::GpuMesh::maskProxy: the convex hull of a large mesh, or the bounding
-// box of a very large one) cast their slabs from the proxy, which contains them; every mover's footprint
-// (the pixels whose surface may change) is drawn from its own triangles.
+// box of a very large one) cast their slabs from the proxy, which contains them; a convex one's slabs are
+// drawn as one pyramid that holds them (passes/mask_pyramid.h). Every mover's footprint (the pixels whose
+// surface may change) is drawn from its own triangles.
 #pragma once
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "graph/frame_graph.h"
+#include "passes/mask_pyramid.h"
 #include "passes/pass_frame.h"
 
 namespace tavs::passes {
@@ -35,10 +38,13 @@ public:
     // their union); otherwise it is cleared first.
     // footprintOnly (empty, or one flag per mover): draw that mover's footprint but no slabs, for a mover
     // that casts nothing this light's values can see (frame::boxMayCast false at both poses).
+    // pyramids (empty, or one per pose and mover: [pose * movers.size() + mover]): where one is given, the
+    // mover's slabs at that pose are drawn as that pyramid, which holds them (passes/mask_pyramid.h).
     graph::ImageHandle add(graph::FrameGraph& graph, const PassFrame& frame, graph::ImageHandle stencil,
                            const std::vector<uint32_t>& movers, std::vector<const std::vector<glm::mat4>*> poses,
                            bool keepDepth = false, bool accumulate = false, const std::vector<bool>& footprintOnly = {},
-                           const MaskDeltaMarks& delta = {}) const;
+                           const MaskDeltaMarks& delta = {},
+                           const std::vector<std::optional<MaskPyramid>>& pyramids = {}) const;
     VkFormat stencilFormat() const { return stencilFormat_; }
 
 private:
@@ -47,6 +53,7 @@ private:
     vk::Pipeline footprintPipeline_;       // the movers' own triangles: their footprints
     vk::Pipeline proxyFootprintPipeline_;  // a high-polygon mover's proxy, scaled (passes/proxy_footprint.h)
     vk::Pipeline rowsPipeline_;            // the refresh band (shaders/motion_mask_rows.vert)
+    vk::Pipeline pyramidPipeline_;         // a convex mover's pyramid (shaders/motion_mask_quad.vert)
 };
 
 }  // namespace tavs::passes

@@ -8,8 +8,9 @@
 // where only cells whose lookup can differ contribute: those whose midpoint lies in the region of light
 // clip space the movers could write at either pose (their bounds' projection dilated by the lookup's
 // reach, behind their nearest depth key: passes/shadow_change_region.h), one interval of the ray. Those
-// cells are looked up in both maps, and the ones whose two values differ add their term. (A per-cell test
-// of which texels changed costs about as much as the lookups it saves on lavapipe: docs/temporal.md.)
+// cells are looked up in both maps, and the ones whose two values differ add their term. (Skipping the
+// cells whose lookups read no changed texel, per cell or in runs, costs more than the lookups it saves on
+// lavapipe: docs/temporal.md.)
 // The terms are summed with compensation (Kahan), so one update adds about one rounding of the pixel's
 // value; the temporal method bounds how many updates a pixel takes between whole marches (docs/temporal.md,
 // "Differential re-marching").
@@ -54,7 +55,7 @@ bool clipToChangeRegion(Ray r, inout float t0, inout float t1) {
 // rasteriser every lane runs every branch any lane takes, so an integral inside the lookup loop would be
 // evaluated for every cell of every ray. A ray with more changed cells than the list holds sums them all in
 // the second loop. Either way each term and the order they are summed in are the same.
-const int kMaxChangedCells = 8;
+const int kMaxChangedCells = 32;
 
 vec3 deltaCells(inout Ray r) {
     float t0 = r.c0, t1 = r.c1;

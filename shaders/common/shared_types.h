@@ -166,6 +166,12 @@ struct ScatterPush {
     float pad5;
 };
 
+// Push constants of one quad of a mask pyramid (shaders/motion_mask_quad.vert, passes/mask_pyramid.h, 64
+// bytes): its corners in world space, w = 0 for a corner at infinity; drawn as triangles 0 1 2 and 1 3 2.
+struct MaskQuadPush {
+    vec4 corner[4];
+};
+
 // Push constants of the motion mask's refresh band (shaders/motion_mask_rows.vert, 16 bytes).
 struct MaskRowsPush {
     uint first;  // the refresh band: rows first .. first + count - 1

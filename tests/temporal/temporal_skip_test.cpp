@@ -365,3 +365,36 @@ TEST_F(TemporalSkip, AMoverInViewCastingOutsideTheConeMasksOnlyItsFootprint) {
 
 }  // namespace
 }  // namespace tavs::test
+
+namespace tavs::test {
+namespace {
+
+// A camera between the spot light and a convex mover, above it: outside the mover's shadow and its slabs,
+// but inside the pyramid the mask draws for them (passes/mask_pyramid.h), whose faces a ray from there may
+// never cross. Every frame the mover moves is full, and equals the per-frame hybrid image.
+TEST_F(TemporalSkip, ACameraInsideAMaskPyramidRendersFull) {
+    scene::Scene s = temporalScene(Motion::Translation);
+    s.animations[0].channels.clear();
+    const uint32_t n = addMovingMesh(s, boxMesh("under", glm::vec3(-0.15f), glm::vec3(0.15f), {0.6f, 0.5f, 0.4f}),
+                                     {-0.2f, 1.0f, -0.15f});
+    s.animations[0].channels.push_back(
+        channel(n, scene::Path::Translation, {0.0f, 1.0f, 2.0f},
+                {{-0.2f, 1.0f, -0.15f, 0}, {-0.1f, 1.0f, -0.1f, 0}, {-0.2f, 1.0f, -0.15f, 0}}));
+    s.camera.cameraToWorld = lookAtCameraToWorld({-0.2f, 1.75f, -0.1f}, {1.5f, 0.0f, 1.0f});
+    scene::updateMotionFlags(s);
+    finishScene(s);
+    TemporalRun temporal(s, frame::ScatterMethod::Temporal);
+    TemporalRun hybrid(s, frame::ScatterMethod::Hybrid);
+    for (int k = 0; k < 4; ++k) {
+        const double t = k / 30.0;
+        const auto got = temporal.frame(t);
+        const auto want = hybrid.frame(t);
+        if (k > 0) {
+            EXPECT_EQ(temporal.r().lastTemporal().reason, std::string("camera near a moving object's shadow"));
+        }
+        EXPECT_LE(diffAgainst(got, want).worst, 1e-4f * rgbPeak(want)) << "frame " << k;
+    }
+}
+
+}  // namespace
+}  // namespace tavs::test

@@ -200,7 +200,10 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
         std::optional<scene::Mesh> hull;
         if (triangles > kMaskHullTriangles) hull = scene::convexHull(m.positions);
         setOutline(g, m, hull ? &hull->positions : nullptr);
-        if (triangles <= kMaskHullTriangles) continue;
+        if (triangles <= kMaskHullTriangles) {
+            if (m.closed && isConvex(m)) g.maskPoints = m.positions;
+            continue;
+        }
         // The mask draws a conservative proxy with far fewer silhouette edges: the convex hull when it
         // is small (at most a quarter of the mesh and kMaskHullMaxTriangles), else (very large meshes)
         // the bounding box.
@@ -211,6 +214,7 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
             g.maskProxy->boundsMin = hull->boundsMin;
             g.maskProxy->boundsMax = hull->boundsMax;
             g.maskProxy->longestEdge = longestEdge(*hull);
+            g.maskPoints = hull->positions;
         } else if (triangles > kMaskProxyTriangles) {
             // Pad by a relative epsilon: the box must contain every vertex after rounding.
             const glm::vec3 pad = 1e-5f * (m.boundsMax - m.boundsMin) + 1e-7f;
@@ -220,8 +224,33 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
             g.maskProxy->boundsMin = m.boundsMin - pad;
             g.maskProxy->boundsMax = m.boundsMax + pad;
             g.maskProxy->longestEdge = glm::length(m.boundsMax - m.boundsMin + 2.0f * pad);
+            const auto corners = boxCorners(m.boundsMin - pad, m.boundsMax + pad);
+            g.maskPoints.assign(corners.begin(), corners.end());
         }
     }
+}
+
+bool GpuScene::isConvex(const scene::Mesh& m) {
+    // Every face's plane has all the vertices on one side (within a rounding of the mesh's size): the
+    // faces are the hull's. (Only the mask's tightness rests on it: a pyramid over any vertices holds the
+    // mesh's slabs.)
+    const float tolerance = 1e-5f * glm::length(m.boundsMax - m.boundsMin);
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                        c = m.positions[m.indices[t + 2]];
+        glm::vec3 n = glm::cross(b - a, c - a);
+        const float len = glm::length(n);
+        if (!(len > 0.0f)) continue;  // degenerate: no plane
+        n /= len;
+        bool above = false, below = false;
+        for (const glm::vec3& p : m.positions) {
+            const float s = glm::dot(n, p - a);
+            above = above || s > tolerance;
+            below = below || s < -tolerance;
+        }
+        if (above && below) return false;
+    }
+    return true;
 }
 
 void GpuScene::setOutline(GpuMesh& g, const scene::Mesh& m, const std::vector<glm::vec3>* hull) {

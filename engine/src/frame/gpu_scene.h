@@ -39,6 +39,10 @@ struct GpuMesh {
     // convex hull's vertices, its own vertices when they are few, else its bounding box's corners), so the
     // temporal method bounds a mover's screen footprint by projecting them rather than its box.
     std::vector<glm::vec3> outline;
+    // Moving meshes whose mask geometry (their proxy, else themselves) is convex: its vertices. The motion
+    // mask then draws one pyramid from the light over them instead of a slab per silhouette edge
+    // (passes/mask_pyramid.h); empty: the slabs.
+    std::vector<glm::vec3> maskPoints;
 };
 
 // A base-colour texture as a draw binds it.
@@ -80,6 +84,8 @@ private:
     void buildMaskProxies(const scene::Scene& scene);
     // GpuMesh::outline for mesh m; hull: its convex hull's vertices, where they were computed.
     static void setOutline(GpuMesh& g, const scene::Mesh& m, const std::vector<glm::vec3>* hull);
+    // Whether the closed mesh m is convex: every face lies in a supporting plane of its vertices.
+    static bool isConvex(const scene::Mesh& m);
     void addImage(const scene::Image& image);
     uint32_t textureFor(uint32_t image, const scene::Sampler& sampler);  // image: index into images_
     vk::ResourceAllocator& alloc_;

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_access.hpp>
 
 #include "core/error.h"
+#include "passes/caster_slab.h"
 #include "passes/proxy_footprint.h"
 #include "passes/screen_rects.h"
 #include "scene/scene.h"
@@ -127,6 +128,7 @@ const TemporalDecision& TemporalFrame::decide(const TemporalInputs& in) {
         if (seen) movers_.push_back(i);
     }
     const bool moved = !movers_.empty();
+    planPyramids();
 
     key_ = {};
     key_.camera = *in.camera;
@@ -299,6 +301,31 @@ bool TemporalFrame::scatters(uint32_t light) const {
     return (*in_.lights)[light].present && glm::any(glm::greaterThan(in_.scene->medium.sigmaS, glm::vec3(0.0f)));
 }
 
+void TemporalFrame::planPyramids() {
+    const auto& lights = *in_.lights;
+    lightPyramids_.assign(lights.size(), {});
+    for (uint32_t l = 0; l < lights.size(); ++l) {
+        const size_t count = lightMovers_[l].size();
+        lightPyramids_[l].resize(2 * count);
+        for (size_t m = 0; m < count; ++m) {
+            const scene::DrawItem& item = in_.gpuScene->items()[lightMovers_[l][m]];
+            const frame::GpuMesh& mesh = in_.gpuScene->meshes()[item.mesh];
+            if (lightFootprintOnly_[l][m] || mesh.maskPoints.empty()) continue;  // no slabs, or the slabs
+            const frame::GpuMesh& drawn = mesh.maskProxy ? *mesh.maskProxy : mesh;
+            const float halfWidth = maskDilation(lights[l], in_.maskSurface);
+            for (int pose = 0; pose < 2; ++pose) {
+                const glm::mat4& model = pose == 0 ? historyWorld_[item.node] : (*in_.world)[item.node];
+                std::vector<glm::vec3> points;
+                points.reserve(mesh.maskPoints.size());
+                for (const glm::vec3& p : mesh.maskPoints) points.emplace_back(model * glm::vec4(p, 1.0f));
+                lightPyramids_[l][size_t(pose) * count + m] =
+                    passes::maskPyramid(lights[l], points, halfWidth,
+                                        passes::slabStart(lights[l], model, drawn.boundsMin, drawn.boundsMax));
+            }
+        }
+    }
+}
+
 bool TemporalFrame::cameraNearMovers() const {
     // The mask cannot see a change along a ray that starts inside a changing shadow without crossing its
     // slab: if the camera-to-light segment comes near a mover (at either pose), recompute everything.
@@ -318,6 +345,10 @@ bool TemporalFrame::cameraNearMovers() const {
                 if (frame::segmentMayHitBox(camera, seg, mn - pad, mx + pad)) return true;
             }
     }
+    // A mover drawn as a pyramid: a ray from a camera inside it may cross none of its faces.
+    for (const auto& pyramids : lightPyramids_)
+        for (const auto& p : pyramids)
+            if (p && p->contains(camera, 1e-3)) return true;
     return false;
 }
 
@@ -327,8 +358,9 @@ graph::ImageHandle TemporalFrame::addMask(graph::FrameGraph& g, const std::vecto
     bool first = true;
     for (size_t i = 0; i < lights.size(); ++i) {
         if (lightMovers_[i].empty()) continue;
-        stencil = passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world},
-                                         keepDepth, !first, lightFootprintOnly_[i], deltaMarks(uint32_t(i)));
+        stencil =
+            passes_.motionMask.add(g, lights[i].frame, stencil, lightMovers_[i], {&historyWorld_, in_.world}, keepDepth,
+                                   !first, lightFootprintOnly_[i], deltaMarks(uint32_t(i)), lightPyramids_[i]);
         first = false;
     }
     return stencil;

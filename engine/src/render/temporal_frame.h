@@ -27,6 +27,7 @@
 #include "frame/gpu_scene.h"
 #include "graph/frame_graph.h"
 #include "graph/persistent.h"
+#include "passes/mask_pyramid.h"
 #include "passes/pass_frame.h"
 #include "passes/scatter_pass.h"
 #include "passes/surface_pass.h"
@@ -134,6 +135,8 @@ public:
 
 private:
     bool cameraNearMovers() const;
+    // lightPyramids_ for this frame's movers.
+    void planPyramids();
     // Which lights may correct differentially this frame, and the regions their movers can have changed.
     void planDelta();
     // The world bounds, at both poses, of light `light`'s movers that cast for it (poseBoxes_).
@@ -197,6 +200,9 @@ private:
     std::vector<uint32_t> movers_;  // movers that changed this frame where the camera or a light sees them
     std::vector<std::vector<uint32_t>> lightMovers_;     // per light: those where the camera or that light sees them
     std::vector<std::vector<bool>> lightFootprintOnly_;  // per light and mover: seen by the camera, casting nothing
+    // Per light, for mover m at pose p (0: the history's, 1: this frame's) at [p * movers + m]: the
+    // pyramid the mask draws for it instead of its slabs (passes/mask_pyramid.h), where it has one.
+    std::vector<std::vector<std::optional<passes::MaskPyramid>>> lightPyramids_;
     // Per draw item that is in movers_: its world bounds at the history's pose and at this frame's.
     std::vector<std::array<std::pair<glm::vec3, glm::vec3>, 2>> poseBoxes_;
     std::optional<VkRect2D> moversRect_;  // the movers at both poses on screen (nullopt: unbounded)
