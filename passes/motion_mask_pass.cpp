@@ -160,7 +160,8 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                         f.scaled = proxyFootprint(cameraClip, *f.mesh, f.model, frame.width, frame.height);
                     footprints.push_back(f);
                 }
-            const uint32_t footprintBits = frame.maskBit | (delta.footprints ? kFootprintBit : 0u);
+            const uint32_t footprintBits =
+                frame.maskBit | (delta.footprints ? kFootprintBit : 0u) | (delta.surface ? kSurfaceBit : 0u);
             for (const bool proxies : {false, true}) {
                 const vk::Pipeline& pipeline = proxies ? proxyFootprintPipeline_ : footprintPipeline_;
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());

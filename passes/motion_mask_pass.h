@@ -24,6 +24,7 @@ namespace tavs::passes {
 // marked in the light's bit too; it may be empty).
 struct MaskDeltaMarks {
     bool footprints = false;
+    bool surface = false;  // the footprints also into kSurfaceBit (passes/surface_mark_pass.h)
     bool rows = false;
     uint32_t rowsFirst = 0, rowsCount = 0;
 };

@@ -115,6 +115,10 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
 // the light's other masked pixels keep their ray and are corrected cell by cell (shaders/scatter_delta.frag).
 // Light i's bit is 1 << i, so this bit is free while a scene has at most seven lights.
 inline constexpr uint32_t kFootprintBit = 0x80;
+// With the masked surface pass, kSurfaceBit marks the masked pixels whose surface can change (the movers'
+// footprints, and the pixels whose visible point a light's changed texels can shade: passes/surface_mark_pass.h);
+// the surface pass redraws only those. Free while a scene has at most six lights.
+inline constexpr uint32_t kSurfaceBit = 0x40;
 VkStencilOpState stencilMaskedTest();
 VkStencilOpState stencilLightTest();
 // The light's bit set, and frame.maskAlso's bits set and frame.maskClear's clear.

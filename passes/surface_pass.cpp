@@ -59,6 +59,7 @@ SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFo
     m.stencilFormat = depthFormat;
     m.stencilTest = true;
     m.stencilFront = m.stencilBack = stencilMaskedTest();
+    m.dynamicStencilMasks = true;  // which bits: SurfaceTargets::stencilBits
     maskedPipeline_ = LightKindPipelines(ctx, m);
     maskedAddPipeline_ = LightKindPipelines(ctx, additive(m));
     vk::GraphicsPipelineDesc c;
@@ -70,6 +71,7 @@ SurfacePass::SurfacePass(const vk::Context& ctx, VkFormat depthFormat) : depthFo
     c.depthCompare = VK_COMPARE_OP_ALWAYS;
     c.stencilTest = true;
     c.stencilFront = c.stencilBack = stencilMaskedTest();
+    c.dynamicStencilMasks = true;
     c.colorFormats = {kHdrFormat, kDistanceFormat};
     c.depthFormat = c.stencilFormat = depthFormat;
     c.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
@@ -108,8 +110,8 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             for (const SurfaceLight& l : lights)
                 d.shadowMaps.push_back(b.read(l.shadowMap, graph::Access::FragmentSampled));
         },
-        [this, frame, lights, masked, bounds = masked ? targets->bounds : std::nullopt](graph::PassContext& pc,
-                                                                                        const Data& d) {
+        [this, frame, lights, masked, bounds = masked ? targets->bounds : std::nullopt,
+         stencilBits = masked ? targets->stencilBits : 0xffu](graph::PassContext& pc, const Data& d) {
             const auto& fn = frame.ctx->fn();
             VkCommandBuffer cmd = pc.cmd();
             // Rays that hit nothing run to the camera's far distance.
@@ -141,6 +143,9 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
             setViewport(*frame.ctx, cmd, frame.width, frame.height);
             if (bounds) fn.vkCmdSetScissor(cmd, 0, 1, &*bounds);
             if (masked) {
+                fn.vkCmdSetStencilCompareMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencilBits);
+                fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);
+                fn.vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 0);
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clearPipeline_.handle());
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))

@@ -39,6 +39,7 @@ struct SurfaceTargets {
     SurfaceOutputs images;
     bool masked = false;
     std::optional<VkRect2D> bounds;
+    uint32_t stencilBits = 0xff;  // masked: the pixels with one of these stencil bits set are redrawn
 };
 
 class SurfacePass {

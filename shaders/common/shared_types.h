@@ -172,6 +172,19 @@ struct MaskQuadPush {
     vec4 corner[4];
 };
 
+// Push constants of the surface mark (shaders/surface_mark.frag, 32 bytes): the region of light clip space
+// where the movers can have changed a surface point's PCF lookups (passes::ShadowChangeRegion).
+struct SurfaceMarkPush {
+    float changeX0;  // bounds on x/w and y/w
+    float changeY0;
+    float changeX1;
+    float changeY1;
+    float changeNearZ;  // the least depth key; -3e38: no bound
+    uint bounded;       // 0: every masked pixel with a surface
+    uint pad0;
+    uint pad1;
+};
+
 // Push constants of the motion mask's refresh band (shaders/motion_mask_rows.vert, 16 bytes).
 struct MaskRowsPush {
     uint first;  // the refresh band: rows first .. first + count - 1

@@ -13,6 +13,7 @@
 #include "passes/shadow_map_pass.h"
 #include "passes/shadow_minmax_pass.h"
 #include "passes/shadow_volume_pass.h"
+#include "passes/surface_mark_pass.h"
 #include "passes/surface_pass.h"
 #include "passes/upsample_pass.h"
 
@@ -41,7 +42,8 @@ struct PassSet {
           distanceMinMax(ctx),
           upsample(ctx),
           refineClassify(ctx, stencilFormat),
-          lowresMask(ctx, stencilFormat) {}
+          lowresMask(ctx, stencilFormat),
+          surfaceMark(ctx, stencilFormat) {}
     // The masked combine and scatter sum test the mask where it is the camera depth image's stencil (the
     // masked surface path); otherwise they have no masked variant.
     static VkFormat keptImageMaskFormat(VkFormat surfaceDepthFormat, bool withMasked) {
@@ -62,7 +64,8 @@ struct PassSet {
     passes::DistanceMinMaxPass distanceMinMax;
     passes::UpsamplePass upsample;
     passes::RefineClassifyPass refineClassify;
-    passes::LowresMaskPass lowresMask;  // the temporal method at a march scale above 1
+    passes::LowresMaskPass lowresMask;    // the temporal method at a march scale above 1
+    passes::SurfaceMarkPass surfaceMark;  // the temporal method's masked surface (kSurfaceBit)
 };
 
 }  // namespace tavs::render

@@ -235,6 +235,8 @@ void TemporalFrame::planFootprintRects() {
 
 void TemporalFrame::planSurfaceRect() {
     surfaceRect_.reset();
+    surfaceMarked_ = false;
+    surfaceRegions_.assign(in_.lights->size(), std::nullopt);
     if (decision_.mode != TemporalMode::Masked || !in_.maskSurface) return;
     // Where the geometry can change: the movers' footprints, inside their bounds at both poses.
     if (!moversRect_) return;
@@ -255,6 +257,7 @@ void TemporalFrame::planSurfaceRect() {
             light, light.shadowExtent, casting, settings_.shadow.depthBounded(), float(settings_.surfacePcfRadius));
         if (!region) return;
         if (region->empty()) continue;
+        surfaceRegions_[l] = *region;
         const glm::dmat4 m(light.viewProj);
         const glm::dvec4 x = glm::row(m, 0), y = glm::row(m, 1), z = glm::row(m, 2), w = glm::row(m, 3);
         std::vector<glm::dvec4> halfSpaces = {x - double(region->ndc.x) * w, double(region->ndc.z) * w - x,
@@ -275,10 +278,14 @@ void TemporalFrame::planSurfaceRect() {
         rects.push_back(*shaded);
     }
     surfaceRect_ = passes::boundingRect(rects);
+    // Every light's region bounded: the surface pass can redraw just the pixels they and the footprints
+    // mark (kSurfaceBit, free with at most six lights; not while the mask marks everything).
+    surfaceMarked_ = in_.lights->size() <= 6 && !settings_.decisions.maskEverything;
 }
 
 passes::MaskDeltaMarks TemporalFrame::deltaMarks(uint32_t light) const {
     passes::MaskDeltaMarks marks;
+    marks.surface = surfaceMarked_;
     if (settings_.decisions.maskEverything) {  // one band over every row: the light's bit everywhere
         marks.rows = true;
         marks.rowsCount = in_.height;
@@ -377,6 +384,16 @@ passes::SurfaceOutputs TemporalFrame::addSurface(graph::FrameGraph& g, const pas
         t.images.depth = addMask(g, lights, t.images.depth, /*keepDepth*/ true);
         t.masked = true;
         t.bounds = surfaceRect_;
+        if (surfaceMarked_) {
+            // The footprints have kSurfaceBit; each light marks the pixels its changed texels can shade.
+            uint32_t lightBits = 0;
+            for (const passes::SurfaceLight& l : lights) lightBits |= l.frame.maskBit;
+            for (size_t l = 0; l < lights.size(); ++l)
+                if (surfaceRegions_[l])
+                    t.images.depth = passes_.surfaceMark.add(g, lights[l].frame, t.images.depth, t.images.distance,
+                                                             surfaceRegions_[l], lightBits, surfaceRect_);
+            t.stencilBits = passes::kSurfaceBit;
+        }
     }
     passes::SurfaceOutputs out = passes_.surface.add(g, pf, lights, &t);
     if (t.masked) surfaceMask_ = out.depth;

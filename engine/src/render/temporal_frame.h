@@ -213,6 +213,10 @@ private:
     std::vector<bool> deltaPlanned_;
     std::vector<passes::ShadowChangeRegion> changeRegion_;
     std::vector<VkRect2D> footprintRects_;  // this frame's, for the pixels marched whole (PassFrame::footprintRects)
+    // Masked frame, masked surface: each light's region where its changed texels can shade a surface point
+    // (none: nothing it casts moved), and whether the surface pass redraws only kSurfaceBit's pixels.
+    std::vector<std::optional<passes::ShadowChangeRegion>> surfaceRegions_;
+    bool surfaceMarked_ = false;
     std::optional<VkRect2D> surfaceRect_;  // masked frame: holds every pixel whose surface can change (planSurfaceRect)
     std::vector<uint64_t> frameMapVersion_;
     graph::ImageHandle surfaceMask_;  // masked frame: the mask (in the camera's depth image on the masked surface path)
