@@ -226,6 +226,9 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
             g.maskProxy->longestEdge = glm::length(m.boundsMax - m.boundsMin + 2.0f * pad);
             const auto corners = boxCorners(m.boundsMin - pad, m.boundsMax + pad);
             g.maskPoints.assign(corners.begin(), corners.end());
+        } else if (hull && hull->positions.size() <= kOutlineMaxPoints) {
+            // No proxy: the mask draws the mesh's own slabs, which the pyramid over its hull holds.
+            g.maskPoints = hull->positions;
         }
     }
 }

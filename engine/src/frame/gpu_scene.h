@@ -39,9 +39,10 @@ struct GpuMesh {
     // convex hull's vertices, its own vertices when they are few, else its bounding box's corners), so the
     // temporal method bounds a mover's screen footprint by projecting them rather than its box.
     std::vector<glm::vec3> outline;
-    // Moving meshes whose mask geometry (their proxy, else themselves) is convex: its vertices. The motion
-    // mask then draws one pyramid from the light over them instead of a slab per silhouette edge
-    // (passes/mask_pyramid.h); empty: the slabs.
+    // Moving meshes whose mask geometry (their proxy, else themselves) is convex, or whose own slabs are
+    // dear (more than kMaskHullTriangles triangles, no proxy): points whose convex hull holds that geometry
+    // (the proxy's vertices, the mesh's, or its hull's). The motion mask then draws one pyramid from the
+    // light over them instead of a slab per silhouette edge (passes/mask_pyramid.h); empty: the slabs.
     std::vector<glm::vec3> maskPoints;
 };
 
