@@ -23,10 +23,8 @@ float slabStart(const frame::LightState& light, const glm::mat4& model, glm::vec
     }
     glm::vec3 c = glm::vec3(model * glm::vec4(0.5f * (bmin + bmax), 1.0f));
     float radius = 0.0f;
-    for (int k = 0; k < 8; ++k) {
-        glm::vec3 p((k & 1) ? bmax.x : bmin.x, (k & 2) ? bmax.y : bmin.y, (k & 4) ? bmax.z : bmin.z);
+    for (const glm::vec3& p : frame::boxCorners(bmin, bmax))
         radius = std::max(radius, glm::length(glm::vec3(model * glm::vec4(p, 1.0f)) - c));
-    }
     float nearest = std::max(glm::length(c - light.position) - radius, 0.0f);
     const float cosWidest = light.type == scene::LightType::Point ? 0.57735027f : std::cos(0.5f * light.fov);
     return std::max(nearest * cosWidest, 0.5f * light.znear);

@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "frame/casters.h"
 #include "passes/proxy_footprint.h"
 
 namespace tavs::test {
@@ -65,8 +66,7 @@ TEST(ProxyFootprint, HoldsTheMeshWithItsMargin) {
         const glm::dvec2 centre = (glm::dvec2(f->centre) * 0.5 + 0.5) * glm::dvec2(kWidth, kHeight);
         std::vector<glm::dvec2> scaled;
         const glm::vec3 lo = mesh.maskProxy->boundsMin, hi = mesh.maskProxy->boundsMax;
-        for (int c = 0; c < 8; ++c) {
-            const glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+        for (const glm::vec3& corner : frame::boxCorners(lo, hi)) {
             const glm::dvec2 q = centre + (pixels(clip * model, corner) - centre) * double(f->scale);
             scaled.push_back(q);
             EXPECT_GE(q.x, double(f->rect.offset.x));
@@ -91,8 +91,7 @@ TEST(ProxyFootprint, HoldsABoxWithItsMarginAtEveryEdge) {
     frame::GpuMesh mesh;
     mesh.indexCount = 3 * 30000;
     const glm::vec3 half(0.4f, 0.15f, 0.25f);
-    for (int c = 0; c < 8; ++c)
-        mesh.outline.emplace_back((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+    for (const glm::vec3& c : frame::boxCorners(-half, half)) mesh.outline.push_back(c);
     mesh.maskProxy = std::make_unique<frame::GpuMesh>();
     mesh.maskProxy->boundsMin = -half;
     mesh.maskProxy->boundsMax = half;

@@ -314,12 +314,12 @@ void TemporalFrame::planPyramids() {
     for (uint32_t l = 0; l < lights.size(); ++l) {
         const size_t count = lightMovers_[l].size();
         lightPyramids_[l].resize(2 * count);
+        const float halfWidth = maskDilation(lights[l], in_.maskSurface);
         for (size_t m = 0; m < count; ++m) {
             const scene::DrawItem& item = in_.gpuScene->items()[lightMovers_[l][m]];
             const frame::GpuMesh& mesh = in_.gpuScene->meshes()[item.mesh];
             if (lightFootprintOnly_[l][m] || mesh.maskPoints.empty()) continue;  // no slabs, or the slabs
             const frame::GpuMesh& drawn = mesh.maskProxy ? *mesh.maskProxy : mesh;
-            const float halfWidth = maskDilation(lights[l], in_.maskSurface);
             for (int pose = 0; pose < 2; ++pose) {
                 const glm::mat4& model = pose == 0 ? historyWorld_[item.node] : (*in_.world)[item.node];
                 std::vector<glm::vec3> points;
