@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "passes/proxy_footprint.h"
+#include "passes/outline_footprint.h"
 
 namespace tavs::passes {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "passes/caster_slab.h"
-#include "passes/proxy_footprint.h"
+#include "passes/outline_footprint.h"
 #include "shaders/embedded.h"
 
 namespace tavs::passes {
@@ -39,11 +39,6 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     f.bindings = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
     f.pushConstantStages = VK_SHADER_STAGE_VERTEX_BIT;
     footprintPipeline_ = vk::Pipeline(ctx, f);
-    vk::GraphicsPipelineDesc dilated = f;
-    dilated.name = "motion_mask_proxy_footprint";
-    dilated.vert = shaders::motion_mask_dilated_vert();
-    dilated.pushConstantSize = sizeof(gpu::FootprintPush);
-    proxyFootprintPipeline_ = vk::Pipeline(ctx, dilated);
     vk::GraphicsPipelineDesc r = f;
     r.name = "motion_mask_rows";
     r.vert = shaders::motion_mask_rows_vert();
@@ -55,6 +50,9 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     q.vert = shaders::motion_mask_quad_vert();
     q.pushConstantSize = sizeof(gpu::MaskQuadPush);
     pyramidPipeline_ = vk::Pipeline(ctx, q);
+    // A high-polygon mover's footprint (passes/outline_footprint.h): its polygon as quads of the same shader.
+    q.name = "motion_mask_outline_footprint";
+    outlineFootprintPipeline_ = vk::Pipeline(ctx, q);
 }
 
 namespace {
@@ -142,13 +140,14 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             // triangles through the surface pass's vertex expression, so they are the surface pass's coverage
             // bit for bit; a proxy's footprint contains the mover's only up to vertex snapping (1/256 pixel on
             // lavapipe), which its 1e-5 margin does not always exceed.
-            // A high-polygon mover's footprint is its proxy's, scaled to hold it (passes/proxy_footprint.h):
-            // drawing its own triangles twice would cost more than the rest of the mask. Decided once per
-            // mover and pose, from the same inputs as the temporal frame's rectangle that holds it.
+            // A high-polygon mover's footprint is its outline's polygon, grown to hold it
+            // (passes/outline_footprint.h): drawing its own triangles twice would cost more than the rest of
+            // the mask. Decided once per mover and pose, from the same inputs as the temporal frame's
+            // rectangle that holds it.
             struct Footprint {
                 const frame::GpuMesh* mesh;
                 glm::mat4 model;
-                std::optional<ProxyFootprint> scaled;
+                std::optional<OutlineFootprint> polygon;
             };
             std::vector<Footprint> footprints;
             const glm::mat4 cameraClip = frame.camera ? frame.camera->proj * frame.camera->view : glm::mat4(0.0f);
@@ -157,30 +156,38 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                     const auto& item = frame.scene->items()[m];
                     Footprint f{&frame.scene->meshes()[item.mesh], (*pose)[item.node], std::nullopt};
                     if (frame.camera)
-                        f.scaled = proxyFootprint(cameraClip, *f.mesh, f.model, frame.width, frame.height);
+                        f.polygon = outlineFootprint(cameraClip, *f.mesh, f.model, frame.width, frame.height);
                     footprints.push_back(f);
                 }
             const uint32_t footprintBits =
                 frame.maskBit | (delta.footprints ? kFootprintBit : 0u) | (delta.surface ? kSurfaceBit : 0u);
-            for (const bool proxies : {false, true}) {
-                const vk::Pipeline& pipeline = proxies ? proxyFootprintPipeline_ : footprintPipeline_;
+            // The world point whose projection is NDC point p (on depth 0.5): the quad shader projects it back.
+            const glm::mat4 clipToWorld = glm::inverse(cameraClip);
+            auto unprojected = [&](glm::vec2 p) { return clipToWorld * glm::vec4(p, 0.5f, 1.0f); };
+            for (const bool polygons : {false, true}) {
+                const vk::Pipeline& pipeline = polygons ? outlineFootprintPipeline_ : footprintPipeline_;
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
                 fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, footprintBits);
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
                     .push(*frame.ctx, cmd, pipeline);
                 for (const Footprint& f : footprints) {
-                    if (f.scaled.has_value() != proxies) continue;
-                    if (proxies) {
-                        gpu::FootprintPush push{};
-                        push.model = f.model;
-                        push.dilation = glm::vec4(f.scaled->centre, f.scaled->scale, 0.0f);
-                        drawMesh(*frame.ctx, cmd, pipeline, *f.mesh->maskProxy, std::as_bytes(std::span(&push, 1)),
-                                 MeshTopology::Triangles);
-                    } else {
+                    if (f.polygon.has_value() != polygons) continue;
+                    if (!polygons) {
                         gpu::DrawPush push{};
                         push.model = f.model;
                         drawMesh(*frame.ctx, cmd, pipeline, *f.mesh, push, MeshTopology::Triangles);
+                        continue;
+                    }
+                    // A fan from the first corner, two triangles a quad: (c_i, c_i+1, c_0) and (c_i+1, c_i+2, c_0).
+                    const std::vector<glm::vec2>& c = f.polygon->polygon;
+                    for (size_t i = 1; i + 1 < c.size(); i += 2) {
+                        const glm::vec2 last = i + 2 < c.size() ? c[i + 2] : c[i + 1];
+                        gpu::MaskQuadPush push{
+                            {unprojected(c[i]), unprojected(c[i + 1]), unprojected(c[0]), unprojected(last)}};
+                        fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push),
+                                              &push);
+                        fn.vkCmdDraw(cmd, 6, 1, 0, 0);
                     }
                 }
             }

@@ -51,10 +51,10 @@ public:
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
-    vk::Pipeline footprintPipeline_;       // the movers' own triangles: their footprints
-    vk::Pipeline proxyFootprintPipeline_;  // a high-polygon mover's proxy, scaled (passes/proxy_footprint.h)
-    vk::Pipeline rowsPipeline_;            // the refresh band (shaders/motion_mask_rows.vert)
-    vk::Pipeline pyramidPipeline_;         // a convex mover's pyramid (shaders/motion_mask_quad.vert)
+    vk::Pipeline footprintPipeline_;         // the movers' own triangles: their footprints
+    vk::Pipeline outlineFootprintPipeline_;  // a high-polygon mover's outline polygon (passes/outline_footprint.h)
+    vk::Pipeline rowsPipeline_;              // the refresh band (shaders/motion_mask_rows.vert)
+    vk::Pipeline pyramidPipeline_;           // a convex mover's pyramid (shaders/motion_mask_quad.vert)
 };
 
 }  // namespace tavs::passes

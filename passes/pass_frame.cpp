@@ -42,6 +42,17 @@ bool accepts(ItemMotion motion, const scene::DrawItem& item) {
     return motion == ItemMotion::Any || (motion == ItemMotion::Moving) == item.moving;
 }
 
+// The dynamic cull state of a draw of `item` through `view` (passes/face_culling.h).
+void setFaceCulling(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
+                    const scene::DrawItem& item, const DrawView* view) {
+    if (!pipeline.dynamicCull()) return;
+    const FaceCulling c = view && frame.cullHiddenFaces
+                              ? hiddenFaceCulling(frame.scene->meshes()[item.mesh], (*frame.world)[item.node], *view)
+                              : FaceCulling{};
+    frame.ctx->fn().vkCmdSetCullMode(cmd, c.mode);
+    frame.ctx->fn().vkCmdSetFrontFace(cmd, c.front);
+}
+
 }  // namespace
 
 gpu::DrawPush drawPush(const PassFrame& frame, const scene::DrawItem& item, uint32_t lightFace) {
@@ -65,7 +76,7 @@ void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& 
 
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
                        const vk::DescriptorWriter& common, ItemFilter filter, uint32_t lightFace, ItemMotion motion,
-                       const VkRect2D* within) {
+                       const VkRect2D* within, const DrawView* view) {
     const frame::GpuScene& scene = *frame.scene;
     const glm::mat4 clip = frame.camera ? frame.camera->proj * frame.camera->view : glm::mat4(1.0f);
     for (const auto& item : scene.items()) {
@@ -81,6 +92,7 @@ void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pi
                         0, VK_WHOLE_SIZE);
         w.sampled(gpu::kBindingBaseColorTexture, texture.view, texture.sampler);
         w.push(*frame.ctx, cmd, pipeline);
+        setFaceCulling(frame, cmd, pipeline, item, view);
         drawMesh(*frame.ctx, cmd, pipeline, mesh, drawPush(frame, item, lightFace), MeshTopology::Triangles);
     }
 }

@@ -18,6 +18,7 @@
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
+#include "passes/face_culling.h"
 
 namespace tavs::passes {
 
@@ -54,6 +55,8 @@ struct PassFrame {
     KeptSilhouettes* keptSilhouettes = nullptr;
     // Moving casters with a mask proxy get their shadow-volume bounds from it (passes/bounds_proxy.h).
     bool boundsProxies = true;
+    // The surface pass culls the back faces of closed meshes seen from outside (passes/face_culling.h).
+    bool cullHiddenFaces = true;
     std::string passName(const char* name) const { return name + lightTag; }
     // The comparison sampler for this frame's shadow map (its depth convention).
     VkSampler shadowSampler() const {
@@ -101,10 +104,13 @@ void drawItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& 
 // The same for pipelines that read the material: per item, `common` plus that mesh's texture
 // coordinates (kBindingTexcoords) and base-colour texture (kBindingBaseColorTexture) are pushed.
 // within: a draw scissored to this rectangle skips the items whose bounds cannot cover a pixel of it
-// through frame.camera (screenRectOfBoxes).
+// through frame.camera (screenRectOfBoxes). A pipeline with dynamic culling (vk::GraphicsPipelineDesc::
+// dynamicCull) gets each item's hiddenFaceCulling through `view` (nothing culled without one, or with
+// frame.cullHiddenFaces off).
 void drawMaterialItems(const PassFrame& frame, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
                        const vk::DescriptorWriter& common, ItemFilter filter = ItemFilter::All, uint32_t lightFace = 0,
-                       ItemMotion motion = ItemMotion::Any, const VkRect2D* within = nullptr);
+                       ItemMotion motion = ItemMotion::Any, const VkRect2D* within = nullptr,
+                       const DrawView* view = nullptr);
 
 // The motion mask holds one stencil bit per light (PassFrame::maskBit): set where that light's value may
 // change. stencilMaskedTest passes where any bit is set (the union: what the surface pass redraws),

@@ -13,7 +13,7 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthFormat) {
     d.frag = shaders::surface_frag();
     d.vertexInput.stride = frame::GpuScene::kVertexStride;
     d.vertexInput.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
-    d.cull = VK_CULL_MODE_NONE;
+    d.dynamicCull = true;  // closed meshes seen from outside: back faces culled (passes/face_culling.h)
     d.depthTest = true;
     d.depthWrite = true;
     d.depthCompare = VK_COMPARE_OP_LESS;
@@ -152,6 +152,8 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                     .push(*frame.ctx, cmd, clearPipeline_);
                 fn.vkCmdDraw(cmd, 3, 1, 0, 0);
             }
+            const std::optional<DrawView> view =
+                frame.camera ? std::optional(cameraDrawView(*frame.camera)) : std::nullopt;
             for (size_t i = 0; i < lights.size(); ++i) {
                 const PassFrame& lf = lights[i].frame;
                 // A further light without light adds nothing.
@@ -165,7 +167,7 @@ SurfaceOutputs SurfacePass::add(graph::FrameGraph& graph, const PassFrame& frame
                 w.sampled(gpu::kBindingShadowMap, pc.image(d.shadowMaps[i]).view, lf.shadowSampler());
                 // Scissored to the bounds: only the items that can reach them.
                 drawMaterialItems(lf, cmd, pipeline, w, ItemFilter::All, 0, ItemMotion::Any,
-                                  bounds ? &*bounds : nullptr);
+                                  bounds ? &*bounds : nullptr, view ? &*view : nullptr);
             }
             fn.vkCmdEndRendering(cmd);
         });

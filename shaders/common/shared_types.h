@@ -103,12 +103,6 @@ struct DrawPush {
     vec4 material;
 };
 
-// Push constants of the motion mask's proxy footprints (shaders/motion_mask_dilated.vert).
-struct FootprintPush {
-    mat4 model;
-    vec4 dilation;  // xy: the centre (NDC) the projection is scaled about, z: the scale (passes/proxy_footprint.h)
-};
-
 // Push constants of the silhouette extraction (shaders/shadow_silhouettes.comp), one dispatch per caster.
 struct SilhouettePush {
     mat4 model;

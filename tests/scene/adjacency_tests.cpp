@@ -72,6 +72,54 @@ TEST(SceneAdjacency, ClosedCubeWithSplitNormals) {
     EXPECT_EQ(m.boundsMax, glm::vec3(0.5f));
 }
 
+// Outward: every connected piece winds counter-clockwise seen from outside (positive volume).
+Mesh flipped(Mesh m) {
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
+    return m;
+}
+Mesh joined(Mesh a, const Mesh& b, glm::vec3 offset) {
+    const auto base = static_cast<uint32_t>(a.positions.size());
+    for (const glm::vec3& p : b.positions) a.positions.push_back(p + offset);
+    a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+    for (uint32_t i : b.indices) a.indices.push_back(base + i);
+    return a;
+}
+
+TEST(SceneAdjacency, OutwardNeedsEveryPieceToEncloseVolume) {
+    Mesh out = cube();
+    buildAdjacency(out);
+    EXPECT_TRUE(out.outward);
+    Mesh in = flipped(cube());  // a room seen from inside
+    buildAdjacency(in);
+    EXPECT_TRUE(in.closed);
+    EXPECT_FALSE(in.outward);
+    Mesh two = joined(cube(), cube(), {3.0f, 0.0f, 0.0f});
+    buildAdjacency(two);
+    EXPECT_TRUE(two.outward);
+    // One piece inside out (as a hollow's inner wall is): still closed, not outward.
+    Mesh mixed = joined(cube(), flipped(cube()), {3.0f, 0.0f, 0.0f});
+    buildAdjacency(mixed);
+    EXPECT_TRUE(mixed.closed);
+    EXPECT_FALSE(mixed.outward);
+    Mesh hollow = joined(cube(), flipped(cube()), {0.0f, 0.0f, 0.0f});
+    for (size_t i = 24; i < hollow.positions.size(); ++i) hollow.positions[i] *= 0.5f;
+    buildAdjacency(hollow);
+    EXPECT_TRUE(hollow.closed);
+    EXPECT_FALSE(hollow.outward);
+    // A flat closed piece (a triangle and its back face) encloses nothing.
+    Mesh flat;
+    flat.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+    flat.indices = {0, 1, 2, 0, 2, 1};
+    buildAdjacency(flat);
+    EXPECT_TRUE(flat.closed);
+    EXPECT_FALSE(flat.outward);
+    Mesh quad;
+    quad.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    buildAdjacency(quad);
+    EXPECT_FALSE(quad.outward);
+}
+
 TEST(SceneAdjacency, CubeLoadedFromFileIsClosed) {
     const Mesh c = cube();
     GltfBuilder b;

@@ -93,6 +93,8 @@ struct Options {
     bool keeps = true;                   // ... parsed
     std::string boundsProxies = "on";    // --bounds-proxies as given
     bool proxies = true;                 // ... parsed
+    std::string cullHiddenFaces = "on";  // --cull-hidden-faces as given
+    bool culls = true;                   // ... parsed
     uint32_t deltaRefresh = render::TemporalSettings{}.deltaRefresh;
     std::string roomFile;
 };
@@ -150,6 +152,7 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
     base.framesInFlight = 1;
     base.keepSilhouettes = o.keeps;
     base.boundsProxies = o.proxies;
+    base.cullHiddenFaces = o.culls;
     for (const auto& c : configs) {
         Run run;
         run.config = c;
@@ -488,6 +491,10 @@ int run(int argc, char** argv) {
                    "every configuration: bound the moving casters' shadow volumes by their mask proxies (on) or by "
                    "their own triangles (off)")
         ->capture_default_str();
+    app.add_option("--cull-hidden-faces", o.cullHiddenFaces,
+                   "every configuration: draw closed meshes seen from outside without their back faces in the surface "
+                   "pass (on) or draw every face (off)")
+        ->capture_default_str();
     app.add_flag("--verbose", o.verbose, "per-frame lines on stderr");
     app.add_flag("--pass-split", o.passSplit, "also print every pass's mean time per scene and configuration");
     if (const auto exitCode = tools::parseOrExit(app, argc, argv, "tavs-bench-temporal")) return *exitCode;
@@ -501,6 +508,7 @@ int run(int argc, char** argv) {
     o.corrects = tools::parseOnOff(o.differential, "--differential");
     o.keeps = tools::parseOnOff(o.keepSilhouettes, "--keep-silhouettes");
     o.proxies = tools::parseOnOff(o.boundsProxies, "--bounds-proxies");
+    o.culls = tools::parseOnOff(o.cullHiddenFaces, "--cull-hidden-faces");
     if (o.roomFile.empty()) o.roomFile = tools::defaultScenePath();
     const auto names = split(o.scenes);
     if (names.empty()) throwBadInput("--scenes: empty list");

@@ -14,7 +14,6 @@ static_assert(sizeof(gpu::ScatterPush) == 64, "ScatterPush must match its std430
 static_assert(sizeof(gpu::LowresPush) == 32, "LowresPush must match its std430 layout");
 static_assert(sizeof(gpu::MinMaxPush) == 32, "MinMaxPush must match its std430 layout");
 static_assert(sizeof(gpu::MaskRowsPush) == 16, "MaskRowsPush must match its std430 layout");
-static_assert(sizeof(gpu::FootprintPush) == 64 + 16, "FootprintPush must match its std430 layout");
 static_assert(sizeof(gpu::SilhouettePush) == 64 + 4 * 16, "SilhouettePush must match its std430 layout");
 static_assert(gpu::kMaxLights == scene::kMaxLights, "the shaders' light count must be the scene's");
 

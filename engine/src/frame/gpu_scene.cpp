@@ -168,6 +168,7 @@ void GpuScene::addMesh(const scene::Mesh& m) {
         g.texture = textureFor(image, ref.sampler);
     }
     g.closed = m.closed;
+    g.outward = m.outward;
     g.boundsMin = m.boundsMin;
     g.boundsMax = m.boundsMax;
     g.longestEdge = longestEdge(m);

@@ -26,7 +26,8 @@ struct GpuMesh {
     uint32_t texture = 0;      // index into GpuScene::textures(); 0: none (white)
     float alphaCutoff = 0.0f;  // alpha-masked: fragments with alpha < alphaCutoff are discarded; 0: opaque
     bool masked() const { return alphaCutoff > 0.0f; }
-    bool closed = false;                         // closed 2-manifold: only its light-facing side needs silhouettes
+    bool closed = false;   // closed 2-manifold: only its light-facing side needs silhouettes
+    bool outward = false;  // closed and wound counter-clockwise seen from outside (scene::Mesh::outward)
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
     float longestEdge = 0.0f;                    // local space: the shadow volumes cut long edges' slabs
     // Meshes with many triangles also get a closed proxy that contains them: their convex hull when it

@@ -315,6 +315,7 @@ Renderer::FramePlan Renderer::prepareFrame(uint64_t frameNumber, const FrameRequ
     plan.pf.height = h;
     plan.pf.cameraFar = camera_.zfar;
     plan.pf.camera = &camera_;
+    plan.pf.cullHiddenFaces = settings_.cullHiddenFaces;
     plan.pf.samplers = &samplers_;
     plan.pf.light = &lights_[0];
     for (size_t i = 0; i < n; ++i) {

@@ -68,6 +68,9 @@ struct RendererSettings {
     // Bound moving casters' shadow volumes by their mask proxies (passes/bounds_proxy.h); tests and the
     // benchmark compare with their own triangles.
     bool boundsProxies = true;
+    // Draw closed meshes seen from outside without their back faces in the surface pass
+    // (passes/face_culling.h: the same image); tests and the benchmark compare with drawing every face.
+    bool cullHiddenFaces = true;
 };
 
 // A frame recorded for a host engine (the public API): the host's depth buffer replaces the surface

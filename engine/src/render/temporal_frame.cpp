@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "passes/caster_slab.h"
-#include "passes/proxy_footprint.h"
+#include "passes/outline_footprint.h"
 #include "passes/screen_rects.h"
 #include "scene/scene.h"
 
@@ -160,7 +160,7 @@ std::optional<VkRect2D> TemporalFrame::moversScreenRect(const glm::mat4& cameraC
     std::vector<glm::dvec3> points;
     std::vector<std::pair<glm::vec3, glm::vec3>> boxes;
     const auto& items = in_.gpuScene->items();
-    // A footprint drawn from a scaled proxy (passes/proxy_footprint.h): that scaled projection's rectangle.
+    // A footprint drawn as its outline's grown polygon (passes/outline_footprint.h): that polygon's rectangle.
     std::vector<VkRect2D> rects;
     for (uint32_t m : movers_) {
         const auto& mesh = in_.gpuScene->meshes()[items[m].mesh];
@@ -169,8 +169,8 @@ std::optional<VkRect2D> TemporalFrame::moversScreenRect(const glm::mat4& cameraC
             continue;
         }
         for (const glm::mat4* pose : {&historyWorld_[items[m].node], &(*in_.world)[items[m].node]}) {
-            if (const auto scaled = passes::proxyFootprint(cameraClip, mesh, *pose, in_.width, in_.height)) {
-                rects.push_back(scaled->rect);
+            if (const auto polygon = passes::outlineFootprint(cameraClip, mesh, *pose, in_.width, in_.height)) {
+                rects.push_back(polygon->rect);
                 continue;
             }
             const glm::dmat4 world(*pose);

@@ -47,6 +47,40 @@ bool collinear(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
     return area2 <= 1e-24 * glm::dot(e1, e1) * glm::dot(e2, e2);
 }
 
+// Whether each connected piece of a closed mesh (triangles joined through the paired half-edges, sorted by
+// key) encloses a positive signed volume, sum over its triangles of v0 . (v1 x v2) / 6: its triangles wind
+// counter-clockwise seen from outside (glTF's front faces face out). A piece of (nearly) zero volume, or an
+// inverted one (a hollow's inner wall), makes the answer no.
+template <class HalfEdges>
+bool everyComponentEnclosesVolume(const Mesh& mesh, const HalfEdges& edges) {
+    const size_t triCount = mesh.indices.size() / 3;
+    std::vector<uint32_t> parent(triCount);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto root = [&](uint32_t t) {
+        while (parent[t] != t) t = parent[t] = parent[parent[t]];
+        return t;
+    };
+    for (size_t i = 0; i + 1 < edges.size(); i += 2) parent[root(edges[i].slot / 3)] = root(edges[i + 1].slot / 3);
+    // Relative to the mesh's extent: cancellation leaves ~1e-7 of it in a flat piece's sum.
+    const glm::dvec3 extent = glm::dvec3(mesh.boundsMax) - glm::dvec3(mesh.boundsMin);
+    const double size = std::max({extent.x, extent.y, extent.z});
+    const double minVolume = 1e-9 * size * size * size;
+    std::vector<double> volume(triCount, 0.0);
+    const glm::dvec3 origin = 0.5 * (glm::dvec3(mesh.boundsMin) + glm::dvec3(mesh.boundsMax));
+    std::vector<bool> solid(triCount, false);
+    for (size_t i = 0; i < edges.size(); ++i) solid[edges[i].slot / 3] = true;
+    for (size_t t = 0; t < triCount; ++t) {
+        if (!solid[t]) continue;  // degenerate: no area, no volume
+        const uint32_t* v = &mesh.indices[3 * t];
+        const glm::dvec3 a = glm::dvec3(mesh.positions[v[0]]) - origin, b = glm::dvec3(mesh.positions[v[1]]) - origin,
+                         c = glm::dvec3(mesh.positions[v[2]]) - origin;
+        volume[root(uint32_t(t))] += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    for (size_t t = 0; t < triCount; ++t)
+        if (solid[t] && root(uint32_t(t)) == t && !(volume[t] > minVolume)) return false;
+    return true;
+}
+
 }  // namespace
 
 void buildAdjacency(Mesh& mesh) {
@@ -116,6 +150,7 @@ void buildAdjacency(Mesh& mesh) {
         i = j;
     }
     mesh.closed = closed;
+    mesh.outward = closed && everyComponentEnclosesVolume(mesh, edges);
 }
 
 }  // namespace tavs::scene

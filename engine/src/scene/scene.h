@@ -61,6 +61,9 @@ struct Mesh {
     // shadow-volume geometry shader detects and always extrudes. Built by buildAdjacency().
     std::vector<uint32_t> adjacency;
     bool closed = false;  // every edge has exactly two triangles (a closed 2-manifold)
+    // Closed, and every connected piece encloses a positive volume: its triangles wind counter-clockwise seen
+    // from outside, so seen from outside its bounds its back faces lie behind its front faces.
+    bool outward = false;
     glm::vec4 baseColor{1.0f};
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local-space AABB of positions
     // TEXCOORD_0 and TEXCOORD_1, one per position each (empty when the primitive has none).

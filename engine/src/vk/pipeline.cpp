@@ -39,6 +39,7 @@ void Pipeline::createLayout(const std::vector<DescriptorBinding>& bindings, uint
 
 Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(&ctx) {
     bindPoint_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    dynamicCull_ = desc.dynamicCull;
     VkShaderStageFlags pushStages = desc.pushConstantStages;
     if (desc.pushConstantSize && !pushStages) {
         pushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -112,6 +113,7 @@ Pipeline::Pipeline(const Context& ctx, const GraphicsPipelineDesc& desc) : ctx_(
         cb.pAttachments = blend.data();
         std::vector<VkDynamicState> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
         if (desc.depthBias) dyn.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
+        if (desc.dynamicCull) dyn.insert(dyn.end(), {VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE});
         if (desc.dynamicStencilMasks)
             dyn.insert(dyn.end(), {VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK, VK_DYNAMIC_STATE_STENCIL_WRITE_MASK,
                                    VK_DYNAMIC_STATE_STENCIL_REFERENCE});
@@ -202,6 +204,7 @@ Pipeline& Pipeline::operator=(Pipeline&& o) noexcept {
         pipeline_ = o.pipeline_;
         bindPoint_ = o.bindPoint_;
         pushStages_ = o.pushStages_;
+        dynamicCull_ = o.dynamicCull_;
         o.ctx_ = nullptr;
         o.setLayout_ = VK_NULL_HANDLE;
         o.layout_ = VK_NULL_HANDLE;

@@ -33,6 +33,7 @@ struct GraphicsPipelineDesc {
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cull = VK_CULL_MODE_NONE;
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    bool dynamicCull = false;  // cull mode and front face set while recording (per draw)
     bool depthClamp = false;
     bool depthBias = false;  // dynamic depth bias
     bool depthTest = false, depthWrite = false;
@@ -73,6 +74,7 @@ public:
     VkPipelineLayout layout() const { return layout_; }
     VkPipelineBindPoint bindPoint() const { return bindPoint_; }
     VkShaderStageFlags pushStages() const { return pushStages_; }
+    bool dynamicCull() const { return dynamicCull_; }
 
 private:
     void createLayout(const std::vector<DescriptorBinding>& bindings, uint32_t pushSize, VkShaderStageFlags pushStages);
@@ -83,6 +85,7 @@ private:
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkPipelineBindPoint bindPoint_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
     VkShaderStageFlags pushStages_ = 0;
+    bool dynamicCull_ = false;
 };
 
 // Push-descriptor writes for one draw/dispatch.

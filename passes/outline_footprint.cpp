@@ -1,10 +1,10 @@
-#include "passes/proxy_footprint.h"
+#include "passes/outline_footprint.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "frame/casters.h"
+#include <glm/gtc/constants.hpp>
 
 namespace tavs::passes {
 namespace {
@@ -37,47 +37,34 @@ std::vector<glm::dvec2> convexHull2d(std::vector<glm::dvec2> p) {
     return h;
 }
 
-std::optional<ProxyFootprint> proxyFootprint(const glm::mat4& cameraClip, const frame::GpuMesh& mesh,
-                                             const glm::mat4& model, uint32_t width, uint32_t height) {
-    if (mesh.indexCount / 3 <= kProxyFootprintTriangles || !mesh.maskProxy || mesh.outline.empty()) return std::nullopt;
+std::optional<OutlineFootprint> outlineFootprint(const glm::mat4& cameraClip, const frame::GpuMesh& mesh,
+                                                 const glm::mat4& model, uint32_t width, uint32_t height) {
+    if (mesh.indexCount / 3 <= kOutlineFootprintTriangles || mesh.outline.empty()) return std::nullopt;
     const glm::dvec2 size(width, height);
     const glm::mat4 clip = cameraClip * model;
-    // The proxy lies in its bounds' box; w > 0 at the box's corners holds over the whole box.
-    std::vector<glm::dvec2> corners;
-    for (const glm::vec3& c : frame::boxCorners(mesh.maskProxy->boundsMin, mesh.maskProxy->boundsMax)) {
-        const auto q = toPixels(clip, c, size);
-        if (!q) return std::nullopt;
-        corners.push_back(*q);
-    }
-    // The outline's projection holds the mesh's and lies in the proxy's: a lower bound of the distance
-    // from its centre to the proxy projection's boundary.
     std::vector<glm::dvec2> points;
+    points.reserve(mesh.outline.size());
     for (const glm::vec3& p : mesh.outline) {
         const auto q = toPixels(clip, p, size);
         if (!q) return std::nullopt;
         points.push_back(*q);
     }
-    const std::vector<glm::dvec2> hull = convexHull2d(std::move(points));
-    if (hull.size() < 3) return std::nullopt;
-    glm::dvec2 centre(0.0);
-    for (const glm::dvec2& h : hull) centre += h;
-    centre /= double(hull.size());
-    double inside = 1e300;
-    for (size_t i = 0; i < hull.size(); ++i) {
-        const glm::dvec2 a = hull[i], b = hull[(i + 1) % hull.size()];
-        inside = std::min(inside, cross(a, b, centre) / glm::length(b - a));
-    }
-    const double s = kProxyFootprintMarginPixels / inside;
-    if (!(inside > 0.0) || !(s <= 1.0)) return std::nullopt;
-    ProxyFootprint f;
-    f.centre = glm::vec2(centre / size * 2.0 - 1.0);
-    f.scale = float(1.0 + s);
-    // The scaled projection lies in the scaled box corners' rectangle (scaling about a point keeps containment).
+    // Grown: each hull vertex moved to the corners of the octagon whose inscribed circle has the margin's
+    // radius; the hull of those holds every point within the margin of the hull.
+    const double corner = kOutlineFootprintMarginPixels / std::cos(glm::pi<double>() / 8.0);
+    std::vector<glm::dvec2> grown;
+    for (const glm::dvec2& v : convexHull2d(std::move(points)))
+        for (int k = 0; k < 8; ++k) {
+            const double a = glm::pi<double>() / 4.0 * k;
+            grown.push_back(v + corner * glm::dvec2(std::cos(a), std::sin(a)));
+        }
+    const std::vector<glm::dvec2> hull = convexHull2d(std::move(grown));
+    OutlineFootprint f;
     glm::dvec2 mn(1e300), mx(-1e300);
-    for (const glm::dvec2& c : corners) {
-        const glm::dvec2 q = centre + (c - centre) * (1.0 + s);
-        mn = glm::min(mn, q);
-        mx = glm::max(mx, q);
+    for (const glm::dvec2& h : hull) {
+        f.polygon.push_back(glm::vec2(h / size * 2.0 - 1.0));
+        mn = glm::min(mn, h);
+        mx = glm::max(mx, h);
     }
     const glm::dvec2 first = glm::max(glm::floor(mn) - 1.0, glm::dvec2(0.0));
     const glm::dvec2 end = glm::min(glm::ceil(mx) + 1.0, size);
