@@ -73,6 +73,46 @@ TEST(ConvexHull, RandomCloudsAreContained) {
     }
 }
 
+// A (2, 3) torus knot tube as the benchmark's knot has it: tens of thousands of hull vertices.
+std::vector<glm::vec3> knotPoints(glm::vec3 offset) {
+    std::vector<glm::vec3> pts;
+    const int segments = 1024, ring = 48;
+    for (int i = 0; i < segments; ++i) {
+        const double t = 6.283185307179586 * i / segments;
+        const glm::dvec3 c((0.3 + 0.12 * std::cos(3 * t)) * std::cos(2 * t),
+                           (0.3 + 0.12 * std::cos(3 * t)) * std::sin(2 * t), 0.12 * std::sin(3 * t));
+        for (int j = 0; j < ring; ++j) {
+            const double a = 6.283185307179586 * j / ring;
+            pts.push_back(glm::vec3(c + 0.045 * glm::dvec3(std::cos(a) * std::cos(2 * t), std::cos(a) * std::sin(2 * t),
+                                                           std::sin(a))) +
+                          offset);
+        }
+    }
+    return pts;
+}
+
+TEST(ConvexHull, LatticeHullHoldsThePointsWithFewVertices) {
+    for (const glm::vec3 offset : {glm::vec3(0.0f), glm::vec3(1000.0f, -300.0f, 20.0f)}) {
+        const std::vector<glm::vec3> pts = knotPoints(offset);
+        const auto exact = convexHull(pts);
+        ASSERT_TRUE(exact);
+        const auto coarse = latticeHull(exact->positions, 24);
+        ASSERT_TRUE(coarse);
+        expectContainsAll(*coarse, pts);
+        EXPECT_LT(coarse->positions.size(), exact->positions.size() / 4)
+            << exact->positions.size() << " hull vertices, " << coarse->positions.size() << " lattice hull vertices";
+        // Within a cell's diagonal of the points: every lattice hull vertex is that close to the bounds.
+        glm::vec3 lo = pts[0], hi = pts[0];
+        for (const glm::vec3& p : pts) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const float diagonal = glm::length(hi - lo) / 24.0f;
+        for (const glm::vec3& v : coarse->positions) {
+            EXPECT_LE(glm::length(glm::max(glm::max(lo - v, v - hi), glm::vec3(0.0f))), diagonal * 1.01f);
+        }
+    }
+    EXPECT_FALSE(latticeHull({}, 24));
+    EXPECT_FALSE(latticeHull({{0, 0, 0}, {1, 1, 1}}, 0));
+}
+
 TEST(ConvexHull, FlatOrTooFewPointsHaveNoHull) {
     EXPECT_FALSE(convexHull({}));
     EXPECT_FALSE(convexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));

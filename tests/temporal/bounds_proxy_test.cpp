@@ -121,7 +121,7 @@ std::vector<std::vector<float>> scatterFrames(const scene::Scene& scene, frame::
 
 class BoundsProxy : public GpuTest, public ::testing::WithParamInterface<Motion> {};
 
-// The HullProxy cross is bounded by its hull, the HighPoly sphere by its box.
+// The HullProxy cross is bounded by its hull, the HighPoly sphere by its lattice hull, the sheet by its box.
 TEST_P(BoundsProxy, HybridEqualsFullEveryFrame) {
     const scene::Scene scene = temporalScene(GetParam());
     const int frames = 12;
@@ -145,7 +145,8 @@ TEST_P(BoundsProxy, HybridEqualsFullEveryFrame) {
                 motionName(GetParam()), differing);
 }
 
-INSTANTIATE_TEST_SUITE_P(Motions, BoundsProxy, ::testing::Values(Motion::HullProxy, Motion::HighPoly),
+INSTANTIATE_TEST_SUITE_P(Motions, BoundsProxy,
+                         ::testing::Values(Motion::HullProxy, Motion::HighPoly, Motion::HighPolySheet),
                          [](const ::testing::TestParamInfo<Motion>& p) { return std::string(motionName(p.param)); });
 
 }  // namespace

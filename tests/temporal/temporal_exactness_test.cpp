@@ -184,6 +184,22 @@ TEST(TemporalHullProxy, TheCrossIsMaskedThroughItsHull) {
     std::printf("[ temporal ] cross: %zu triangles, hull %zu\n", triangles, hull->indices.size() / 3);
 }
 
+// The HighPoly sphere's hull has as many triangles as the sphere: its lattice hull stands in for it.
+TEST(TemporalHullProxy, TheDenseSphereIsMaskedThroughItsLatticeHull) {
+    const scene::Mesh sphere = sphereMesh("dense", 0.3f, 100, 160);
+    const size_t triangles = sphere.indices.size() / 3;
+    ASSERT_GT(triangles, frame::GpuScene::kMaskProxyTriangles);
+    const auto hull = scene::convexHull(sphere.positions);
+    ASSERT_TRUE(hull);
+    EXPECT_GT(hull->indices.size() / 3, frame::GpuScene::kMaskHullMaxTriangles);
+    const auto lattice = scene::latticeHull(hull->positions, frame::GpuScene::kLatticeHullCells);
+    ASSERT_TRUE(lattice);
+    EXPECT_LE(lattice->indices.size() / 3 * 4, triangles);
+    EXPECT_LE(lattice->indices.size() / 3, frame::GpuScene::kMaskHullMaxTriangles);
+    std::printf("[ temporal ] dense sphere: %zu triangles, hull %zu, lattice hull %zu\n", triangles,
+                hull->indices.size() / 3, lattice->indices.size() / 3);
+}
+
 // A wider surface PCF kernel reads texels further from the point; the mask's slabs widen with it
 // (Renderer::maskDilation), so the masked surface pass stays exact.
 // The camera sits by the light looking along it: view rays run nearly parallel to the light's, so a
@@ -235,7 +251,8 @@ TEST_F(GpuTest, TemporalMinmaxEqualsHybridPlain) {
 INSTANTIATE_TEST_SUITE_P(Motions, TemporalExactness,
                          ::testing::Values(Motion::Translation, Motion::Rotation, Motion::Scaling, Motion::Fast,
                                            Motion::Several, Motion::Open, Motion::EnterLeaveLight, Motion::HighPoly,
-                                           Motion::HullProxy, Motion::MaskedGrille, Motion::BigOccluder),
+                                           Motion::HullProxy, Motion::MaskedGrille, Motion::BigOccluder,
+                                           Motion::HighPolySheet),
                          [](const ::testing::TestParamInfo<Motion>& param) {
                              return std::string(motionName(param.param));
                          });

@@ -57,7 +57,8 @@ enum class Motion {
     HighPoly,
     HullProxy,
     MaskedGrille,
-    BigOccluder
+    BigOccluder,
+    HighPolySheet
 };
 inline const char* motionName(Motion m) {
     switch (m) {
@@ -72,6 +73,7 @@ inline const char* motionName(Motion m) {
         case Motion::HullProxy: return "HullProxy";
         case Motion::MaskedGrille: return "MaskedGrille";
         case Motion::BigOccluder: return "BigOccluder";
+        case Motion::HighPolySheet: return "HighPolySheet";
     }
     return "?";
 }
@@ -150,8 +152,9 @@ inline scene::Scene temporalScene(Motion motion) {
             // A big box near the light, drifting: its shadow fills most of the cone (the paper's hard case).
             // On the far side of the light from the camera, so the camera's ray to the light stays clear of it.
             uint32_t n = addBox({-0.6f, 2.9f, -0.5f}, 0.35f);
-            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
-                                            {{-0.6f, 2.9f, -0.5f, 0}, {-0.3f, 2.9f, -0.7f, 0}, {-0.6f, 2.9f, -0.5f, 0}}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Translation, t3,
+                        {{-0.6f, 2.9f, -0.5f, 0}, {-0.3f, 2.9f, -0.7f, 0}, {-0.6f, 2.9f, -0.5f, 0}}));
             break;
         }
         case Motion::Translation: {
@@ -208,8 +211,30 @@ inline scene::Scene temporalScene(Motion motion) {
                         {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(2.0f, {1, 0.2f, 0}), quatXYZW(0.0f, {1, 0, 0})}));
             break;
         }
+        case Motion::HighPolySheet: {
+            // A flat grid of 20,480 triangles tilting and drifting under the light: above
+            // GpuScene::kMaskProxyTriangles with no convex hull (it is flat), so the mask and the bounds
+            // proxies take its bounding box.
+            scene::Mesh sheet = emptyMesh("sheet", {0.5f, 0.6f, 0.4f});
+            const int nx = 128, nz = 80;
+            for (int i = 0; i < nx; ++i)
+                for (int j = 0; j < nz; ++j) {
+                    const float x0 = -0.45f + 0.9f * float(i) / nx, x1 = -0.45f + 0.9f * float(i + 1) / nx;
+                    const float z0 = -0.3f + 0.6f * float(j) / nz, z1 = -0.3f + 0.6f * float(j + 1) / nz;
+                    appendQuad(sheet, {x0, 0.0f, z1}, {x1, 0.0f, z1}, {x1, 0.0f, z0}, {x0, 0.0f, z0}, {0, 1, 0});
+                }
+            scene::buildAdjacency(sheet);
+            uint32_t n = addMovingMesh(s, std::move(sheet), {-0.3f, 2.2f, 0.1f});
+            anim.channels.push_back(channel(n, scene::Path::Translation, t3,
+                                            {{-0.3f, 2.2f, 0.1f, 0}, {0.4f, 2.0f, -0.2f, 0}, {-0.3f, 2.2f, 0.1f, 0}}));
+            anim.channels.push_back(
+                channel(n, scene::Path::Rotation, t3,
+                        {quatXYZW(0.0f, {1, 0, 0}), quatXYZW(0.8f, {1, 0, 0.3f}), quatXYZW(0.0f, {1, 0, 0})}));
+            break;
+        }
         case Motion::HighPoly: {
-            // 32k triangles: above GpuScene::kMaskProxyTriangles, so the mask draws its bounding box.
+            // 32k triangles whose hull has as many: the mask and the bounds proxies take the lattice hull
+            // over it (scene::latticeHull).
             uint32_t n = addMovingMesh(s, sphereMesh("dense", 0.3f, 100, 160), {-0.6f, 2.2f, 0.1f});
             anim.channels.push_back(channel(n, scene::Path::Translation, t3,
                                             {{-0.6f, 2.2f, 0.1f, 0}, {0.5f, 1.9f, -0.3f, 0}, {-0.6f, 2.2f, 0.1f, 0}}));

@@ -199,7 +199,13 @@ void GpuScene::buildMaskProxies(const scene::Scene& scene) {
         if (m.positions.empty() || !(m.boundsMin.x <= m.boundsMax.x)) continue;
         const size_t triangles = m.indices.size() / 3;
         std::optional<scene::Mesh> hull;
-        if (triangles > kMaskHullTriangles) hull = scene::convexHull(m.positions);
+        if (triangles > kMaskHullTriangles) {
+            hull = scene::convexHull(m.positions);
+            // A hull too big to stand in for the mesh (a smooth one of many thousand vertices): the coarser
+            // lattice hull over its vertices, which still holds the mesh, within a cell of its hull.
+            if (hull && hull->indices.size() / 3 > kMaskHullMaxTriangles)
+                if (auto coarse = scene::latticeHull(hull->positions, kLatticeHullCells)) hull = std::move(coarse);
+        }
         setOutline(g, m, hull ? &hull->positions : nullptr);
         if (triangles <= kMaskHullTriangles) {
             if (m.closed && isConvex(m)) g.maskPoints = m.positions;

@@ -30,9 +30,10 @@ struct GpuMesh {
     bool outward = false;  // closed and wound counter-clockwise seen from outside (scene::Mesh::outward)
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // local space
     float longestEdge = 0.0f;                    // local space: the shadow volumes cut long edges' slabs
-    // Meshes with many triangles also get a closed proxy that contains them: their convex hull when it
-    // has at most a quarter of the triangles and kMaskHullMaxTriangles, else (above kMaskProxyTriangles)
-    // their bounding box. The motion mask rasterises the proxy instead (still conservative: it contains
+    // Meshes with many triangles also get a closed proxy that contains them: their convex hull (or, where
+    // that has more than kMaskHullMaxTriangles, the coarser scene::latticeHull over it) when it has at most
+    // a quarter of the triangles and kMaskHullMaxTriangles, else (above kMaskProxyTriangles) their bounding
+    // box. The motion mask rasterises the proxy instead (still conservative: it contains
     // the mesh, its footprint and its shadow), trading a larger mask for far fewer silhouette edges in
     // the mask's geometry shader.
     std::unique_ptr<GpuMesh> maskProxy;
@@ -77,6 +78,7 @@ public:
     static constexpr uint32_t kVertexStride = 24;
     static constexpr size_t kMaskHullTriangles = 1024;     // above this the mask may use the convex hull
     static constexpr size_t kMaskHullMaxTriangles = 2048;  // ... if the hull has at most this many
+    static constexpr int kLatticeHullCells = 24;           // a larger hull: scene::latticeHull on this lattice
     static constexpr size_t kMaskProxyTriangles = 20000;   // above this, without a small hull, the bounding box
     static constexpr size_t kOutlineMaxPoints = 4096;      // GpuMesh::outline: at most this many points
 

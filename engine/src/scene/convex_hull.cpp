@@ -216,4 +216,41 @@ std::optional<Mesh> convexHull(const std::vector<glm::vec3>& points) {
     return m;
 }
 
+std::optional<Mesh> latticeHull(const std::vector<glm::vec3>& points, int cells) {
+    if (points.empty() || cells < 1) return std::nullopt;
+    glm::dvec3 lo(points[0]), hi(points[0]);
+    for (const glm::vec3& p : points) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const glm::dvec3 cell = glm::max((hi - lo) / double(cells), glm::dvec3(1e-30));
+    // A cell's lower corner rounded down to float and its upper one up, so the float corners still hold every
+    // point of the cell: lattice plane q on an axis is 2q (rounded down) or 2q + 1 (rounded up) in the key.
+    const auto n = 2 * (int64_t(cells) + 1);
+    std::vector<int64_t> keys;
+    keys.reserve(points.size() * 8);
+    for (const glm::vec3& p : points) {
+        const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor((glm::dvec3(p) - lo) / cell)), 0, cells - 1);
+        for (int k = 0; k < 8; ++k) {
+            const glm::ivec3 up(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+            const glm::ivec3 q = 2 * (c + up) + up;
+            keys.push_back((int64_t(q.z) * n + q.y) * n + q.x);
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    auto coordinate = [&](int64_t q, int axis) {
+        const double x = lo[axis] + double(q / 2) * cell[axis];
+        const float f = float(x);
+        if (q % 2 == 0) return double(f) <= x ? f : std::nextafter(f, -INFINITY);
+        return double(f) >= x ? f : std::nextafter(f, INFINITY);
+    };
+    std::vector<glm::vec3> corners;
+    corners.reserve(keys.size());
+    for (int64_t key : keys)
+        corners.emplace_back(coordinate(key % n, 0), coordinate(key / n % n, 1), coordinate(key / (n * n), 2));
+    return convexHull(corners);
+}
+
 }  // namespace tavs::scene

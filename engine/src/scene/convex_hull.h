@@ -18,4 +18,10 @@ namespace tavs::scene {
 // centroid (plus 1e-7 of the extent), which moves every face out by more than that.
 std::optional<Mesh> convexHull(const std::vector<glm::vec3>& points);
 
+// A coarser convex polytope that still contains every point: the convex hull of the corners of the cells of
+// a cells^3 lattice over the points' bounds that hold a point. It lies within one cell's diagonal of the
+// points' hull and has O(cells^2) vertices however many points there are (a smooth hull of many thousand
+// vertices becomes a few hundred to a few thousand). nullopt as convexHull.
+std::optional<Mesh> latticeHull(const std::vector<glm::vec3>& points, int cells);
+
 }  // namespace tavs::scene
