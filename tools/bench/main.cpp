@@ -259,6 +259,12 @@ SceneResult benchScene(const vk::Context& ctx, const Options& o, const std::stri
             std::fprintf(stderr, "\n");
         }
     }
+    // Only the statistics outlive the scene: renderers kept alive for every scene of a run held gigabytes by
+    // its end, and the last scenes' draws ran two to four times slower than they do alone.
+    for (Run& run : r.runs) {
+        run.renderer.reset();
+        run.runner.reset();
+    }
     return r;
 }
 
