@@ -1,6 +1,5 @@
 #include "passes/face_culling.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "frame/casters.h"
