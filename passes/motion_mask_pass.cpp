@@ -46,32 +46,39 @@ MotionMaskPass::MotionMaskPass(const vk::Context& ctx, VkFormat stencilFormat) :
     r.pushConstantSize = sizeof(gpu::MaskRowsPush);
     rowsPipeline_ = vk::Pipeline(ctx, r);
     vk::GraphicsPipelineDesc q = r;
-    q.name = "motion_mask_pyramid";
+    q.name = "motion_mask_quad";
     q.vert = shaders::motion_mask_quad_vert();
     q.pushConstantSize = sizeof(gpu::MaskQuadPush);
-    pyramidPipeline_ = vk::Pipeline(ctx, q);
-    // A high-polygon mover's footprint (passes/outline_footprint.h): its polygon as quads of the same shader.
-    q.name = "motion_mask_outline_footprint";
-    outlineFootprintPipeline_ = vk::Pipeline(ctx, q);
+    quadPipeline_ = vk::Pipeline(ctx, q);
 }
 
 namespace {
 
+// One quad through shaders/motion_mask_quad.vert: triangles (a, b, c) and (b, d, c).
+void drawQuad(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, glm::vec4 a, glm::vec4 b,
+              glm::vec4 c, glm::vec4 d) {
+    gpu::MaskQuadPush push{{a, b, c, d}};
+    ctx.fn().vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+    ctx.fn().vkCmdDraw(cmd, 6, 1, 0, 0);
+}
+
+// A convex polygon as the fan from its first corner, two triangles a quad: (c_i, c_i+1, c_0) and
+// (c_i+1, c_i+2, c_0), the last quad of an even count degenerate.
+void drawConvexFan(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline,
+                   const std::vector<glm::vec4>& c) {
+    for (size_t i = 1; i + 1 < c.size(); i += 2)
+        drawQuad(ctx, cmd, pipeline, c[i], c[i + 1], c[0], i + 2 < c.size() ? c[i + 2] : c[i + 1]);
+}
+
 // The pyramid's faces as quads: each side (two near corners, their two directions to infinity), then the
-// near cap as a fan of degenerate-cornered quads.
+// near cap as a fan.
 void drawPyramid(const vk::Context& ctx, VkCommandBuffer cmd, const vk::Pipeline& pipeline, const MaskPyramid& p) {
     const size_t n = p.nearCorners.size();
-    auto quad = [&](glm::vec4 a, glm::vec4 b, glm::vec4 c, glm::vec4 d) {
-        gpu::MaskQuadPush push{{a, b, c, d}};
-        ctx.fn().vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-        ctx.fn().vkCmdDraw(cmd, 6, 1, 0, 0);
-    };
     for (size_t i = 0; i < n; ++i) {
         const size_t j = (i + 1) % n;
-        quad(p.nearCorners[i], p.nearCorners[j], p.farCorners[i], p.farCorners[j]);
+        drawQuad(ctx, cmd, pipeline, p.nearCorners[i], p.nearCorners[j], p.farCorners[i], p.farCorners[j]);
     }
-    for (size_t i = 1; i + 1 < n; ++i)
-        quad(p.nearCorners[0], p.nearCorners[i], p.nearCorners[i + 1], p.nearCorners[i + 1]);
+    drawConvexFan(ctx, cmd, pipeline, p.nearCorners);
 }
 
 }  // namespace
@@ -126,15 +133,15 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                 }
             }
             if (!pyramids.empty()) {
-                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pyramidPipeline_.handle());
+                fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, quadPipeline_.handle());
                 vk::DescriptorWriter()
                     .uniform(gpu::kBindingFrame, frame.uniforms, frame.uniformOffset, sizeof(gpu::FrameUniforms))
-                    .push(*frame.ctx, cmd, pyramidPipeline_);
+                    .push(*frame.ctx, cmd, quadPipeline_);
                 for (size_t pose = 0; pose < poses.size(); ++pose)
                     for (size_t m = 0; m < movers.size(); ++m)
                         if (const MaskPyramid* p = pyramidOf(pose, m);
                             p && (footprintOnly.empty() || !footprintOnly[m]))
-                            drawPyramid(*frame.ctx, cmd, pyramidPipeline_, *p);
+                            drawPyramid(*frame.ctx, cmd, quadPipeline_, *p);
             }
             // The footprints: every pixel whose visible surface may change. Drawn from the movers' own
             // triangles through the surface pass's vertex expression, so they are the surface pass's coverage
@@ -165,7 +172,7 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
             const glm::mat4 clipToWorld = glm::inverse(cameraClip);
             auto unprojected = [&](glm::vec2 p) { return clipToWorld * glm::vec4(p, 0.5f, 1.0f); };
             for (const bool polygons : {false, true}) {
-                const vk::Pipeline& pipeline = polygons ? outlineFootprintPipeline_ : footprintPipeline_;
+                const vk::Pipeline& pipeline = polygons ? quadPipeline_ : footprintPipeline_;
                 fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
                 fn.vkCmdSetStencilWriteMask(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, footprintBits);
                 vk::DescriptorWriter()
@@ -179,16 +186,9 @@ graph::ImageHandle MotionMaskPass::add(graph::FrameGraph& graph, const PassFrame
                         drawMesh(*frame.ctx, cmd, pipeline, *f.mesh, push, MeshTopology::Triangles);
                         continue;
                     }
-                    // A fan from the first corner, two triangles a quad: (c_i, c_i+1, c_0) and (c_i+1, c_i+2, c_0).
-                    const std::vector<glm::vec2>& c = f.polygon->polygon;
-                    for (size_t i = 1; i + 1 < c.size(); i += 2) {
-                        const glm::vec2 last = i + 2 < c.size() ? c[i + 2] : c[i + 1];
-                        gpu::MaskQuadPush push{
-                            {unprojected(c[i]), unprojected(c[i + 1]), unprojected(c[0]), unprojected(last)}};
-                        fn.vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push),
-                                              &push);
-                        fn.vkCmdDraw(cmd, 6, 1, 0, 0);
-                    }
+                    std::vector<glm::vec4> corners;
+                    for (const glm::vec2& c : f.polygon->polygon) corners.push_back(unprojected(c));
+                    drawConvexFan(*frame.ctx, cmd, pipeline, corners);
                 }
             }
             if (delta.rows && delta.rowsCount > 0 && delta.rowsFirst < frame.height) {

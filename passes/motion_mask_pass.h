@@ -51,10 +51,11 @@ public:
 private:
     VkFormat stencilFormat_;
     vk::Pipeline pipeline_;
-    vk::Pipeline footprintPipeline_;         // the movers' own triangles: their footprints
-    vk::Pipeline outlineFootprintPipeline_;  // a high-polygon mover's outline polygon (passes/outline_footprint.h)
-    vk::Pipeline rowsPipeline_;              // the refresh band (shaders/motion_mask_rows.vert)
-    vk::Pipeline pyramidPipeline_;           // a convex mover's pyramid (shaders/motion_mask_quad.vert)
+    vk::Pipeline footprintPipeline_;  // the movers' own triangles: their footprints
+    vk::Pipeline rowsPipeline_;       // the refresh band (shaders/motion_mask_rows.vert)
+    // Quads given by their corners (shaders/motion_mask_quad.vert): a convex mover's pyramid, and a
+    // high-polygon mover's outline polygon (passes/outline_footprint.h).
+    vk::Pipeline quadPipeline_;
 };
 
 }  // namespace tavs::passes

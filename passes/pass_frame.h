@@ -15,10 +15,10 @@
 #include "frame/gpu_scene.h"
 #include "frame/settings.h"
 #include "graph/backend.h"
+#include "passes/face_culling.h"
 #include "shaders/common/shared_types.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
-#include "passes/face_culling.h"
 
 namespace tavs::passes {
 
