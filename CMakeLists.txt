@@ -26,6 +26,7 @@ tavs_strip_missing_include_dirs(OpenImageIO::OpenImageIO)
 tavs_strip_missing_include_dirs(OpenImageIO::OpenImageIO_Util)
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val REQUIRED)  # every compiled shader is validated at build time
 
 # Install / package config helpers (the rules are in engine/CMakeLists.txt: the tavs::tavs package).
 include(GNUInstallDirs)

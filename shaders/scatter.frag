@@ -24,28 +24,80 @@ layout(set = 0, binding = kBindingVolumeBounds) uniform sampler2D volumeBounds; 
 layout(set = 0, binding = kBindingVolumeCount) uniform sampler2D volumeCount;   // R: entries - exits before t_hit
 layout(set = 0, binding = kBindingPyramid) uniform sampler2D pyramid;           // RG: (min, max) depth keys
 
-// Lit stretches found by the walk, integrated after it: adjacent lit runs merge into one stretch, and the
-// quadrature runs outside the walk's divergent loop (on a SIMD rasteriser every lane would otherwise wait
-// for each lane's every run).
-const int kMaxStretches = 8;
-vec2 litStretch[kMaxStretches];
-int litStretches = 0;
+// Pieces of the ray left to the segment quadrature, integrated after the marching in one loop with one
+// call site of it: the parts of the ray hybrid does not mark, the lit stretches the walk finds (weight 1,
+// adjacent ones merge) and the sampled cells the cheap rule does not cover (z = -visibility: a cell keeps
+// its own grid, so it is integrated as cellLight would, never merged).
+const int kMaxPieces = 16;
+const int kPieceLimit = kMaxPieces - 1;  // the marching leaves one slot for hybrid's tail
+vec3 piece[kMaxPieces];                  // (ta, tb, z)
+int pieces = 0;
 
-// False when the list is full (the walk then stops; the cells from there on are sampled).
-bool addLit(float ta, float tb) {
-    if (litStretches > 0 && litStretch[litStretches - 1].y == ta) {
-        litStretch[litStretches - 1].y = tb;
+// False when the list holds `limit` pieces already (the marching then stops; the cells from there on are
+// integrated with the pieces).
+bool addStretch(float ta, float tb, int limit) {
+    if (!(tb > ta)) return true;
+    if (pieces > 0 && piece[pieces - 1].z == 1.0 && piece[pieces - 1].y == ta) {
+        piece[pieces - 1].y = tb;
         return true;
     }
-    if (litStretches == kMaxStretches) return false;
-    litStretch[litStretches++] = vec2(ta, tb);
+    if (pieces >= limit) return false;
+    piece[pieces++] = vec3(ta, tb, 1.0);
     return true;
 }
 
-vec3 integrateLitStretches(Ray r) {
+// The cells to sample, in ray order within each part: the walk's undecided cells listed[0 .. listedCount),
+// then the cells [from, r.end) it did not reach (all of [first, end) without the walk).
+const int kMaxListed = 16;
+int listed[kMaxListed];
+int listedCount = 0;
+int sequenceCell(int k, int from) { return k < listedCount ? listed[k] : from + (k - listedCount); }
+
+// Samples the sequence by the cheap rule into sum; a cell the rule does not cover becomes a piece. Returns
+// where it stopped: the sequence's length, or the first cell that found the piece list full.
+int sampleSequence(Ray r, int from, inout vec3 sum) {
+    int n = listedCount + (r.end - from);
+    int k = 0;
+    for (; k < n; ++k) {
+        int i = sequenceCell(k, from);
+        float ta = cellStart(r, i), tb = cellStart(r, i + 1);
+        float v = cellVisibility(r, ta, tb);
+        if (!(v > 0.0)) continue;
+        bool benign = false;
+        vec3 c = cellRule(r, ta, tb, benign);
+        if (benign) {
+            sum += c * v;
+        } else {
+            if (pieces >= kPieceLimit) break;
+            piece[pieces++] = vec3(ta, tb, -v);
+        }
+    }
+    return k;
+}
+
+// The pieces, then the sequence's cells from k0 on (those sampleSequence did not reach): every cell gets
+// cellLight(cell) * V(mid(cell)), every stretch its quadrature.
+vec3 integratePieces(Ray r, int from, int k0) {
+    int n = pieces + (listedCount + (r.end - from) - k0);
     vec3 sum = vec3(0.0);
-    for (int k = 0; k < litStretches; ++k) sum += runLight(r, litStretch[k].x, litStretch[k].y);
-    litStretches = 0;
+    for (int j = 0; j < n; ++j) {
+        bool isPiece = j < pieces;
+        float ta, tb, w;
+        bool isCell;
+        if (isPiece) {
+            ta = piece[j].x;
+            tb = piece[j].y;
+            w = abs(piece[j].z);
+            isCell = piece[j].z < 0.0;
+        } else {
+            int i = sequenceCell(k0 + (j - pieces), from);
+            ta = cellStart(r, i);
+            tb = cellStart(r, i + 1);
+            w = cellVisibility(r, ta, tb);
+            isCell = true;
+        }
+        if (w > 0.0) sum += cellOrStretchLight(r, ta, tb, isCell) * w;
+    }
     return sum;
 }
 
@@ -82,49 +134,33 @@ int runState(Ray r, float tA, float tB) {
 // The ray's cells through the pyramid: try the longest run first, halve until decided, grow again after a
 // decided run; a single undecided cell is listed and sampled after the walk. The walk's loop holds only the
 // decisions: a SIMD rasteriser runs every branch of a loop body for every lane, so a sample or a quadrature
-// in it would cost every iteration. When either list is full the walk stops and the remaining cells are
-// sampled. Every cell gets what sampledCell would give it.
-const int kMaxListed = 16;
-vec3 walkCells(Ray r) {
-    int listed[kMaxListed];
-    int count = 0;
+// in it would cost every iteration. When either list is full the walk stops; the cells from there on are
+// sampled. Returns where it stopped. Every cell gets what sampling it would give it.
+int walkCells(Ray r) {
     int i = r.first;
     int n = r.end - r.first;
-    while (i < r.end && count < kMaxListed) {
+    while (i < r.end && listedCount < kMaxListed) {
         n = min(n, r.end - i);
         int state = runState(r, cellMid(r, i), cellMid(r, i + n - 1));
         if (state == kRunLit) {
-            if (!addLit(cellStart(r, i), cellStart(r, i + n))) break;
+            if (!addStretch(cellStart(r, i), cellStart(r, i + n), kPieceLimit)) break;
         } else if (state == kRunUndecided) {
             if (n > 1) {
                 n = (n + 1) / 2;
                 continue;
             }
-            listed[count++] = i;
+            listed[listedCount++] = i;
         }
         i += n;
         n *= 2;
     }
-    // The listed cells, then those the walk did not reach: one call site.
-    vec3 sum = vec3(0.0);
-    int rest = r.end - i;
-    for (int k = 0; k < count + rest; ++k) sum += sampledCell(r, k < count ? listed[k] : i + (k - count));
-    return sum;
-}
-
-vec3 sampleCells(Ray r) {
-    vec3 sum = vec3(0.0);
-    for (int i = r.first; i < r.end; ++i) sum += sampledCell(r, i);
-    return sum;
+    return i;
 }
 
 // The walk pays where a ray has long runs of cells away from shadow boundaries. A short marked stretch
 // (hybrid's cells next to a boundary) is mostly undecidable, and there the walk's queries cost more than
 // the samples they save: such stretches are sampled, which gives every cell the same value.
 const int kWalkMinCells = 16;
-vec3 markedCells(Ray r) {
-    return kMarchMode == kMarchMinmax && r.end - r.first >= kWalkMinCells ? walkCells(r) : sampleCells(r);
-}
 
 void main() {
     ivec2 p = marchedPixel();
@@ -135,8 +171,8 @@ void main() {
         return;
     }
     float c0 = r.c0, c1 = r.c1;
-    vec3 L = vec3(0.0);
-    if (push.method == kScatterBounded) {
+    bool bounded = push.method == kScatterBounded;
+    if (bounded) {
         float front = 3.0e38, back = -3.0e38;
         if (push.hasVolumes != 0u) {
             vec2 b = texelFetch(volumeBounds, p, 0).rg;
@@ -146,11 +182,14 @@ void main() {
             if (float(push.cameraVolumeCount) + texelFetch(volumeCount, p, 0).r > 0.5) back = tHit;  // surface point in shadow
         }
         markedRange(r, clamp(front, c0, c1), clamp(back, c0, c1));
-        // The unmarked cells are lit: closed form / quadrature on [c0, first) and [end, c1], through one call site.
-        SM_ROLLED for (int k = 0; k < 2; ++k)
-            L += runLight(r, k == 0 ? c0 : cellStart(r, r.end), k == 0 ? cellStart(r, r.first) : c1);
+        addStretch(c0, cellStart(r, r.first), kPieceLimit);  // the unmarked cells are lit: quadrature
     }
-    L += markedCells(r) + integrateLitStretches(r);
+    bool walk = kMarchMode == kMarchMinmax && r.end - r.first >= kWalkMinCells;
+    int from = walk ? walkCells(r) : r.first;
+    vec3 L = vec3(0.0);
+    int k0 = sampleSequence(r, from, L);
+    if (bounded) addStretch(cellStart(r, r.end), c1, kMaxPieces);
+    L += integratePieces(r, from, k0);
     if (any(isnan(L)) || any(isinf(L))) L = vec3(0.0);  // never let a NaN into an image or the history
     outScatter = vec4(max(L, vec3(0.0)), 1.0);
 }

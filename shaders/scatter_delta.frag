@@ -53,9 +53,20 @@ bool clipToChangeRegion(Ray r, inout float t0, inout float t1) {
 
 // The cells whose two lookups differ, listed by the lookup loop and integrated after it: on a SIMD
 // rasteriser every lane runs every branch any lane takes, so an integral inside the lookup loop would be
-// evaluated for every cell of every ray. A ray with more changed cells than the list holds sums them all in
-// the second loop. Either way each term and the order they are summed in are the same.
+// evaluated for every cell of every ray. The list is integrated by the cheap rule (cellRule), and the cells
+// it does not cover go to a last loop, the one call site of the quadrature. A ray with more changed cells
+// than the list holds sums them all in that last loop. Either way each term is cellLight(cell) * (V_new -
+// V_old); only the order they are summed in differs.
 const int kMaxChangedCells = 32;
+
+// Compensated (Kahan) summation: sum + carry holds the terms added so far to about one rounding.
+void addTerm(inout vec3 sum, inout vec3 carry, vec3 t) {
+    precise vec3 term = t - carry;
+    precise vec3 next = sum + term;
+    precise vec3 lost = (next - sum) - term;
+    carry = lost;
+    sum = next;
+}
 
 vec3 deltaCells(inout Ray r) {
     float t0 = r.c0, t1 = r.c1;
@@ -73,26 +84,33 @@ vec3 deltaCells(inout Ray r) {
         if (count < kMaxChangedCells) changed[count++] = vec3(ta, tb, vNew - vOld);
         else overflow = true;
     }
-    precise vec3 sum = vec3(0.0), carry = vec3(0.0);
-    if (!overflow) {
-        for (int k = 0; k < count; ++k) {
-            precise vec3 term = cellLight(r, changed[k].x, changed[k].y) * changed[k].z - carry;
-            precise vec3 next = sum + term;
-            carry = (next - sum) - term;
-            sum = next;
-        }
-        return sum;
+    if (overflow) count = 0;  // every cell goes to the last loop
+    vec3 sum = vec3(0.0), carry = vec3(0.0);
+    int slow = 0;             // the listed cells the rule does not cover, moved to the list's front
+    for (int k = 0; k < count; ++k) {
+        bool benign = false;
+        vec3 c = cellRule(r, changed[k].x, changed[k].y, benign);
+        if (benign) addTerm(sum, carry, c * changed[k].z);
+        else changed[slow++] = changed[k];
     }
-    for (int i = r.first; i < r.end; ++i) {
-        float ta = cellStart(r, i), tb = cellStart(r, i + 1);
-        precise float tm = 0.5 * (ta + tb);
-        vec4 c = cellClip(r, tm);
-        float vNew = visibilityIn(shadowMap, c), vOld = visibilityIn(previousShadowMap, c);
-        if (vNew == vOld) continue;
-        precise vec3 term = cellLight(r, ta, tb) * (vNew - vOld) - carry;
-        precise vec3 next = sum + term;
-        carry = (next - sum) - term;
-        sum = next;
+    int n = slow + (overflow ? r.end - r.first : 0);
+    for (int j = 0; j < n; ++j) {
+        bool listedCell = j < slow;
+        float ta, tb, dv;
+        if (listedCell) {
+            ta = changed[j].x;
+            tb = changed[j].y;
+            dv = changed[j].z;
+        } else {
+            int i = r.first + (j - slow);
+            ta = cellStart(r, i);
+            tb = cellStart(r, i + 1);
+            precise float tm = 0.5 * (ta + tb);
+            vec4 c = cellClip(r, tm);
+            dv = visibilityIn(shadowMap, c) - visibilityIn(previousShadowMap, c);
+        }
+        // A listed cell is one the rule does not cover: its value is the quadrature's.
+        if (dv != 0.0) addTerm(sum, carry, cellOrStretchLight(r, ta, tb, !listedCell) * dv);
     }
     return sum;
 }

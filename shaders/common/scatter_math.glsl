@@ -75,6 +75,7 @@
 //   SmSpotRay smSpotRaySetup(vec3 o, vec3 w, SmSpotLight light, float tMax)      once per ray, tMax finite
 //   vec3  smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1)  lit integral
 //   vec3  smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1)     cheap step
+//   vec3  smSpotStepRule(SmSpotRay r, ..., float t0, float t1, inout bool benign)      its cheap case alone
 //   vec3  smSpotLitSegment(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t0, float t1)
 //   vec3  smSpotIntegrand(vec3 o, vec3 w, SmSpotLight light, SmMedium m, float t)   per unit length
 //   vec3  smDirSegment(vec3 o, vec3 w, SmDirLight light, SmMedium m, float t0, float t1)   closed form
@@ -473,46 +474,98 @@ SM_FN float smSpotHgNext(float h, float g, float E) {
     return p > E ? p : min(1.41421356f * p, highest);
 }
 
-// Integral over one smooth piece [Ea, Eb] of E (no cone kink inside), without the factor sigma_s I color 2/h.
+// The panels of one smooth piece [lo, hi] of E (no cone kink inside), walked one at a time. The grid
+// (QUADRATURE in the header) is set up per piece; the walk's state is cheap to start, so that
+// smSpotSegment can walk all its pieces in one loop: on a SIMD rasteriser every loop body runs at least
+// once for every lane, so a loop per piece would cost a panel for each empty piece.
+struct SmPieceGrid {
+    float lo;
+    float hi;
+    int nUni;        // the uniform psi grid: nUni panels of stepPsi from lo
+    float stepPsi;
+    float firstUni;  // its first point above lo (3e38: none)
+};
+
+SM_FN SmPieceGrid smPieceGrid(SmSpotRay r, float lo, float hi) {
+    SmPieceGrid g;
+    g.lo = lo;
+    g.hi = hi;
+    float dpsi = smSpotDeltaPsi(r.h, lo, hi);
+    g.nUni = clamp(int(ceil(dpsi / SM_PANEL_PSI)), 1, 16);
+    g.stepPsi = dpsi / float(g.nUni);
+    g.firstUni = g.nUni > 1 ? smSpotEAdvance(r.h, lo, g.stepPsi) : 3.0e38f;
+    return g;
+}
+
+struct SmPanelWalk {
+    SmPieceGrid g;
+    float Ecur;     // start of the next panel
+    int it;         // panels done in this piece
+    int kUni;       // next point of each grid
+    float nextUni;
+    int kOpt;
+    bool optGrid;   // optical-depth grid (dense media)
+    float optStep;
+    bool geoGrid;   // E-doubling grid towards the pole (varying extinction)
+};
+
+SM_FN SmPanelWalk smPanelWalkStart(SmPieceGrid g, SmMedium m) {
+    SmPanelWalk w;
+    w.g = g;
+    w.Ecur = g.lo;
+    w.it = 0;
+    w.kUni = 1;
+    w.nextUni = g.firstUni;
+    w.kOpt = 1;
+    float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
+    w.optGrid = sigMax * (g.hi - g.lo) > SM_PANEL_TAU;
+    w.optStep = w.optGrid ? SM_PANEL_TAU / sigMax : 0.0f;  // guarded: sigMax > 0 here
+    // E = h tan(psi) has a pole at psi = pi/2: a function of E that varies there (the extinction) is not
+    // polynomial-like in psi on a panel reaching towards the pole, so panels past E = h keep Eb <= 2 Ea.
+    w.geoGrid = sigMax * (g.hi - g.lo) > 1e-6f;
+    return w;
+}
+
+// The integral over the walk's next panel, without the factor sigma_s I color 2/h; done is set once the
+// piece is finished (its end reached, or every channel decayed by e^-60 since its start).
+SM_FN vec3 smPanelWalkNext(SmSpotRay r, SmMedium m, SM_INOUT(SmPanelWalk) w, SM_INOUT(bool) done) {
+    float h = r.h;
+    float Ea = w.g.lo;
+    float Eb = w.g.hi;
+    float limit = w.Ecur * 1.000001f;  // grid points closer than this are skipped (relative: E spans decades)
+    while (w.kUni < w.g.nUni && w.nextUni <= limit) {
+        ++w.kUni;
+        w.nextUni = w.kUni < w.g.nUni ? smSpotEAdvance(h, Ea, w.g.stepPsi * float(w.kUni)) : 3.0e38f;
+    }
+    float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
+    float sigMin = min(m.sigmaT.x, min(m.sigmaT.y, m.sigmaT.z));
+    float nextOpt = 3.0e38f;
+    if (w.optGrid && sigMax * (w.Ecur - Ea) < SM_TAU_CUTOFF) {  // quotient below < 30: no int overflow
+        w.kOpt = max(w.kOpt, int(floor((w.Ecur - Ea) / w.optStep)) + 1);
+        nextOpt = Ea + w.optStep * float(w.kOpt);
+        if (nextOpt <= limit) nextOpt += w.optStep;
+    }
+    float nextHg = smSpotHgNext(h, m.g, limit);
+    float nextGeo = w.geoGrid ? 2.0f * max(w.Ecur, h) : 3.0e38f;
+    float Enext = min(min(Eb, nextGeo), min(w.nextUni, min(nextOpt, nextHg)));
+    if (w.it == SM_MAX_PANELS - 1) Enext = Eb;
+    vec3 panel = smSpotPanel(r, m, w.Ecur, Enext);
+    ++w.it;
+    // Every channel has decayed by e^-60 relative to the start of the piece: the rest is negligible.
+    done = Enext >= Eb || sigMin * (Enext - Ea) > SM_TAU_CUTOFF;
+    w.Ecur = Enext;
+    return panel;
+}
+
+// Integral over one smooth piece [Ea, Eb] of E, without the factor sigma_s I color 2/h.
 SM_FN vec3 smSpotPiece(SmSpotRay r, SmMedium m, float Ea, float Eb) {
     vec3 sum = vec3(0.0f);
     if (!(Eb > Ea)) return sum;
-    float h = r.h;
-    float dpsi = smSpotDeltaPsi(h, Ea, Eb);
-    int nUni = clamp(int(ceil(dpsi / SM_PANEL_PSI)), 1, 16);
-    float stepPsi = dpsi / float(nUni);
-    float sigMax = max(m.sigmaT.x, max(m.sigmaT.y, m.sigmaT.z));
-    float sigMin = min(m.sigmaT.x, min(m.sigmaT.y, m.sigmaT.z));
-    bool optGrid = sigMax * (Eb - Ea) > SM_PANEL_TAU;
-    float optStep = optGrid ? SM_PANEL_TAU / sigMax : 0.0f;  // guarded: sigMax > 0 here
-    // E = h tan(psi) has a pole at psi = pi/2: a function of E that varies there (the extinction) is not
-    // polynomial-like in psi on a panel reaching towards the pole, so panels past E = h keep Eb <= 2 Ea.
-    bool geoGrid = sigMax * (Eb - Ea) > 1e-6f;
-    int kUni = 1;
-    int kOpt = 1;
-    float nextUni = nUni > 1 ? smSpotEAdvance(h, Ea, stepPsi) : 3.0e38f;
-    float Ecur = Ea;
+    SmPanelWalk w = smPanelWalkStart(smPieceGrid(r, Ea, Eb), m);
+    bool done = false;
     for (int it = 0; it < SM_MAX_PANELS; ++it) {
-        float limit = Ecur * 1.000001f;  // grid points closer than this are skipped (relative: E spans decades)
-        while (kUni < nUni && nextUni <= limit) {
-            ++kUni;
-            nextUni = kUni < nUni ? smSpotEAdvance(h, Ea, stepPsi * float(kUni)) : 3.0e38f;
-        }
-        float nextOpt = 3.0e38f;
-        if (optGrid && sigMax * (Ecur - Ea) < SM_TAU_CUTOFF) {  // quotient below < 30: no int overflow
-            kOpt = max(kOpt, int(floor((Ecur - Ea) / optStep)) + 1);
-            nextOpt = Ea + optStep * float(kOpt);
-            if (nextOpt <= limit) nextOpt += optStep;
-        }
-        float nextHg = smSpotHgNext(h, m.g, limit);
-        float nextGeo = geoGrid ? 2.0f * max(Ecur, h) : 3.0e38f;
-        float Enext = min(min(Eb, nextGeo), min(nextUni, min(nextOpt, nextHg)));
-        if (it == SM_MAX_PANELS - 1) Enext = Eb;
-        sum += smSpotPanel(r, m, Ecur, Enext);
-        if (Enext >= Eb) break;
-        // Every channel has decayed by e^-60 relative to the start of the piece: the rest is negligible.
-        if (sigMin * (Enext - Ea) > SM_TAU_CUTOFF) break;
-        Ecur = Enext;
+        sum += smPanelWalkNext(r, m, w, done);
+        if (done) break;
     }
     return sum;
 }
@@ -535,12 +588,26 @@ SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, f
     float Eia = max(smSpotE(r.h, ia - r.tc), Ea);
     float Eib = max(smSpotE(r.h, ib - r.tc), Eia);
     float Eb = max(smSpotE(r.h, b - r.tc), Eib);
-    // The three pieces through one call site (SM_ROLLED); summed in the same order as written out.
+    // The pieces [Ea, Eia], [Eia, Eib], [Eib, Eb]; the empty ones are skipped. Each piece's panels are
+    // summed on their own and the pieces' sums added in order (the same sums as smSpotPiece per piece).
+    SmPieceGrid g0 = smPieceGrid(r, Ea, Eia);
+    SmPieceGrid g1 = smPieceGrid(r, Eia, Eib);
+    SmPieceGrid g2 = smPieceGrid(r, Eib, Eb);
+    bool has1 = Eib > Eia;
+    bool has2 = Eb > Eib;
+    int k = Eia > Ea ? 0 : (has1 ? 1 : (has2 ? 2 : 3));
+    SmPanelWalk w = smPanelWalkStart(k == 0 ? g0 : (k == 1 ? g1 : g2), m);
     vec3 s = vec3(0.0f);
-    SM_ROLLED for (int k = 0; k < 3; ++k) {
-        float lo = k == 0 ? Ea : (k == 1 ? Eia : Eib);
-        float hi = k == 0 ? Eia : (k == 1 ? Eib : Eb);
-        s += smSpotPiece(r, m, lo, hi);
+    vec3 sum = vec3(0.0f);
+    for (int n = 0; n < 3 * SM_MAX_PANELS && k < 3; ++n) {
+        bool done = false;
+        sum += smPanelWalkNext(r, m, w, done);
+        if (done) {
+            s += sum;
+            sum = vec3(0.0f);
+            k = k == 0 ? (has1 ? 1 : (has2 ? 2 : 3)) : (k == 1 && has2 ? 2 : 3);
+            w = smPanelWalkStart(k == 1 ? g1 : g2, m);
+        }
     }
     return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
 }
@@ -550,9 +617,13 @@ SM_FN vec3 smSpotSegment(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, f
 // channel, E changes by at most 5-50% depending on the phase lobe's width), else the full smSpotSegment. Same units and
 // constant factor as smSpotSegment. 2-point GL on such a step: relative error <~ 1e-5 (measured in
 // tests/math/spot_segment_test.cpp, StepsFastSumToWhole).
-SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
+// smSpotStepRule is the benign case alone: it sets benign to false (and returns 0) for a step that needs
+// smSpotSegment, so that a marcher can integrate those steps after its loop. On a SIMD rasteriser every
+// lane runs a branch any lane takes, so a fallback inside the loop would cost every step of every ray.
+SM_FN vec3 smSpotStepRule(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1, SM_INOUT(bool) benign) {
     float a = max(t0, r.tOut0);
     float b = min(t1, r.tOut1);
+    benign = true;
     if (!(b > a)) return vec3(0.0f);
     bool kinkInside = r.tIn1 > r.tIn0 && ((r.tIn0 > a && r.tIn0 < b) || (r.tIn1 > a && r.tIn1 < b));
     float Ea = smSpotE(r.h, a - r.tc);
@@ -565,13 +636,19 @@ SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, floa
     bool aniso = abs(m.g) > 0.1f;
     float ratioBase = aniso ? Ea : max(Ea, r.h);
     float allow = aniso ? clamp(0.25f * (1.0f - abs(m.g)) / sqrt(abs(m.g)), 0.05f, 0.5f) : 0.5f;
-    bool benign = !kinkInside && dpsi <= 0.25f * SM_PANEL_PSI && sigMax * (Eb - Ea) <= 0.5f &&
-                  Eb <= (1.0f + allow) * ratioBase;
-    if (!benign) return smSpotSegment(r, light, m, t0, t1);
+    benign = !kinkInside && dpsi <= 0.25f * SM_PANEL_PSI && sigMax * (Eb - Ea) <= 0.5f &&
+             Eb <= (1.0f + allow) * ratioBase;
+    if (!benign) return vec3(0.0f);
     float hw = 0.5f * dpsi;
     const float x = 0.577350269189626f;  // 2-point Gauss-Legendre node on [-1, 1], weights 1
     vec3 s = (smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f - x)) + smSpotPanelNode(r, m, Ea, Eb, hw * (1.0f + x))) * hw;
     return s * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
+}
+
+SM_FN vec3 smSpotStep(SmSpotRay r, SmSpotLight light, SmMedium m, float t0, float t1) {
+    bool benign = true;
+    vec3 s = smSpotStepRule(r, light, m, t0, t1, benign);
+    return benign ? s : smSpotSegment(r, light, m, t0, t1);
 }
 
 // Convenience: setup + segment for one call.

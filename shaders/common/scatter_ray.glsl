@@ -119,19 +119,30 @@ vec4 cellClip(Ray r, float tm) {
     return c;
 }
 
-// The exact unshadowed integral over one cell (the cheap per-step primitive) and over a run of cells.
-vec3 cellLight(Ray r, float ta, float tb) {
-    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotStep(r.sr, r.sl, r.m, ta, tb);
-}
+// The exact unshadowed integral over a stretch of the ray (the segment quadrature) and over one cell: the
+// cheap per-step rule where it applies (benign), else the quadrature, so a cell's value is
+//   cellLight(r, ta, tb) = benign ? cellRule(r, ta, tb, benign) : runLight(r, ta, tb).
+// Marchers call cellRule in their loops and integrate the cells it does not cover after them (on a SIMD
+// rasteriser a quadrature inside the loop would cost every cell of every ray, whichever lane needed it).
 vec3 runLight(Ray r, float ta, float tb) {
     return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotSegment(r.sr, r.sl, r.m, ta, tb);
 }
+vec3 cellRule(Ray r, float ta, float tb, inout bool benign) {
+    benign = true;
+    return r.directional ? smDirSegment(r.o, r.w, r.dl, r.m, ta, tb) : smSpotStepRule(r.sr, r.sl, r.m, ta, tb, benign);
+}
+// A cell's value (isCell) or a stretch's, through one call site of the quadrature.
+vec3 cellOrStretchLight(Ray r, float ta, float tb, bool isCell) {
+    bool benign = false;
+    vec3 rule = cellRule(r, ta, tb, benign);
+    if (isCell && benign) return rule;
+    return runLight(r, ta, tb);
+}
 
-vec3 sampledCell(Ray r, int i) {
-    float ta = cellStart(r, i), tb = cellStart(r, i + 1);
+// The shadow-map visibility at the midpoint of cell [ta, tb].
+float cellVisibility(Ray r, float ta, float tb) {
     precise float tm = 0.5 * (ta + tb);
-    float v = r.point ? pointMediumVisibility(r.o + tm * r.w) : mediumVisibility(cellClip(r, tm));
-    return v > 0.0 ? cellLight(r, ta, tb) * v : vec3(0.0);
+    return r.point ? pointMediumVisibility(r.o + tm * r.w) : mediumVisibility(cellClip(r, tm));
 }
 
 // The cells of the grid that overlap [m0, m1] (none when it is empty): cell i spans [cellStart(i),

@@ -180,6 +180,61 @@ TEST(SpotSegment, StepsFastSumToWhole) {
         worst, fastSteps, total);
 }
 
+// smSpotSegment walks the panels of its three pieces (outer cone to the kink, inside it, back out) in one
+// loop; each piece's panels must be exactly those smSpotPiece takes for the piece alone, summed the same way.
+TEST(SpotSegment, OneLoopOverThePiecesEqualsEachPieceAlone) {
+    for (const ConeCase& cone : kCones) {
+        const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, cone.inner, cone.outer, 3.0f, 1e-4f);
+        forEachRayAndMedium(
+            light, {-0.9f, 0.0f, 0.5f, 0.99f}, {0.0f, 0.3f, 20.0f},
+            [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3 whole) {
+                const float a = std::max(rc.t0, r.tOut0), b = std::min(rc.t1, r.tOut1);
+                glm::vec3 pieces(0.0f);
+                if (b > a) {
+                    const bool kink = r.tIn1 > r.tIn0;
+                    const float ia = kink ? glm::clamp(r.tIn0, a, b) : b, ib = kink ? glm::clamp(r.tIn1, a, b) : b;
+                    const float Ea = smSpotE(r.h, a - r.tc);
+                    const float Eia = std::max(smSpotE(r.h, ia - r.tc), Ea);
+                    const float Eib = std::max(smSpotE(r.h, ib - r.tc), Eia);
+                    const float Eb = std::max(smSpotE(r.h, b - r.tc), Eib);
+                    pieces = smSpotPiece(r, m, Ea, Eia);
+                    pieces += smSpotPiece(r, m, Eia, Eib);
+                    pieces += smSpotPiece(r, m, Eib, Eb);
+                    pieces = pieces * (m.sigmaS * light.color) * (light.intensity * (2.0f / r.h));
+                }
+                EXPECT_EQ(whole, pieces) << cone.name << "/" << rc.name << " g=" << m.g << " sigma=" << m.sigmaT.x;
+            });
+    }
+}
+
+// smSpotStepRule is smSpotStep's cheap case alone: where it says benign it gives smSpotStep's value, and
+// elsewhere smSpotStep is the whole segment quadrature.
+TEST(SpotSegment, StepRuleIsTheCheapCaseOfTheStep) {
+    const SmSpotLight light = spot({0.0f, 5.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, 20.0f, 30.0f, 3.0f);
+    int benignSteps = 0, otherSteps = 0;
+    forEachRayAndMedium(light, {-0.99f, 0.0f, 0.9f}, {0.0f, 0.3f, 5.0f},
+                        [&](const RayCase& rc, const SmSpotRay& r, const SmMedium& m, glm::vec3) {
+                            for (int n : {8, 64, 512}) {
+                                for (int i = 0; i < n; ++i) {
+                                    const auto [a, b] = marchStep(rc.t0, rc.t1, i, n);
+                                    bool benign = false;
+                                    const glm::vec3 rule = smSpotStepRule(r, light, m, a, b, benign);
+                                    const glm::vec3 step = smSpotStep(r, light, m, a, b);
+                                    if (benign) {
+                                        EXPECT_EQ(rule, step) << rc.name << " step " << i << "/" << n;
+                                        ++benignSteps;
+                                    } else {
+                                        EXPECT_EQ(rule, glm::vec3(0.0f));
+                                        EXPECT_EQ(step, smSpotSegment(r, light, m, a, b)) << rc.name << " step " << i;
+                                        ++otherSteps;
+                                    }
+                                }
+                            }
+                        });
+    EXPECT_GT(benignSteps, 0);
+    EXPECT_GT(otherSteps, 0);
+}
+
 // Shadowed marching against the reference: a sphere occluder; the float marcher adds
 // smSpotSegment(step) * V(step midpoint) with V from the analytic test, so the only error is V's
 // quantisation: at most the step that contains each shadow boundary is misassigned, i.e. the error is

@@ -1,6 +1,7 @@
 # Compiles GLSL to SPIR-V (SPIR-V 1.5 via --target-env vulkan1.2: 1.6 would emit LocalSizeId, which
 # needs the maintenance4 feature a host may not enable) at build time with glslangValidator and embeds each module as a C array
-# (glslangValidator --vn). A shader error fails the build. Generates shaders/embedded.h with one
+# (glslangValidator --vn). A shader error fails the build, and so does a module spirv-val rejects (the
+# compiler can emit invalid SPIR-V, which a driver may then miscompile). Generates shaders/embedded.h with one
 # `tavs::shaders::<name>()` accessor per shader returning a std::span<const uint32_t>.
 function(tavs_embed_shaders target)
   cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES" ${ARGN})
@@ -16,8 +17,11 @@ function(tavs_embed_shaders target)
     string(REPLACE "." "" ext_clean ${ext})
     set(var "spv_${name_we}_${ext_clean}")
     set(header ${out_dir}/${name_we}_${ext_clean}.h)
+    set(module ${out_dir}/${name_we}_${ext_clean}.spv)
     add_custom_command(
       OUTPUT ${header}
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${ARG_INCLUDE_DIR} -o ${module} ${src}
+      COMMAND ${SPIRV_VAL} --target-env vulkan1.2 ${module}
       COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${ARG_INCLUDE_DIR} --vn ${var} -o ${header} ${src}
       DEPENDS ${src} ${common_headers}
       COMMENT "glslang: ${name_we}${ext}"
