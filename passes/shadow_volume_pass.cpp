@@ -59,8 +59,7 @@ ShadowVolumePass::ShadowVolumePass(const vk::Context& ctx, VkFormat stencilForma
     slab.name = "shadow_volume_slabs";
     slab.vert = shaders::shadow_volume_slab_vert();
     slab.frag = shaders::shadow_volume_slab_frag();
-    slab.bindings[2] = {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT};
+    slab.bindings[2] = {gpu::kBindingSlabs, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT};
     slabPipeline_ = vk::Pipeline(ctx, slab);
     // Depth-tested variants (read-only): the shaders declare early_fragment_tests, so a polygon's fragments
     // behind the visible surface never run them.

@@ -6,13 +6,11 @@
 // is geometrically (docs/scattering.md, "One discretization").
 #extension GL_GOOGLE_include_directive : require
 #include "common/frame.glsl"
-#include "common/silhouette_records.glsl"
 
 layout(early_fragment_tests) in;  // the masked variant's stencil test runs first
 
 layout(set = 0, binding = kBindingSceneDepth) uniform sampler2D sceneDistance;
-SLAB_BUFFER(readonly)
-layout(location = 0) flat in uint slabIndex;
+layout(location = 0) flat in vec4 slabPlane[6];  // the record's planes (shadow_volume_slab.vert)
 layout(location = 0) out vec2 outBounds;
 layout(location = 1) out float outCount;
 
@@ -24,7 +22,7 @@ void main() {
     cameraRay(vec2(p), o, w);
     float t0 = 0.0, t1 = tHit;
     for (int k = 0; k < 6; ++k) {
-        vec4 plane = slab[slabIndex].plane[k];  // inward normal, offset relative to the camera
+        vec4 plane = slabPlane[k];  // inward normal, offset relative to the camera
         float along = dot(plane.xyz, w);
         float need = plane.w - dot(plane.xyz, o - frame.cameraPos.xyz);  // inside: t along >= need
         if (along > 0.0) t0 = max(t0, need / along);

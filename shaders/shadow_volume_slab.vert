@@ -7,12 +7,14 @@
 #include "common/silhouette_records.glsl"
 
 SLAB_BUFFER(readonly)
-layout(location = 0) flat out uint slabIndex;
+// The slab's six planes, flat: on a SIMD rasteriser a storage-buffer read in the fragment shader is a
+// gather per lane and plane, a flat input one value per triangle.
+layout(location = 0) flat out vec4 slabPlane[6];
 
 void main() {
     uint s = uint(gl_InstanceIndex);
     uint v = uint(gl_VertexIndex);
-    slabIndex = s;
+    for (int k = 0; k < 6; ++k) slabPlane[k] = slab[s].plane[k];
     uvec4 info = slab[s].info;
     gl_Position = vec4(0.0, 0.0, 0.0, 1.0);  // collapsed
     if (info.x == kSlabWholeScreen) {
