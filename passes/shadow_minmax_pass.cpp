@@ -81,16 +81,19 @@ graph::ImageHandle ShadowMinMaxPass::add(graph::FrameGraph& graph, const PassFra
                          frame.samplers->nearestClamp.handle())
                 .storageImage(gpu::kBindingOutput, pc.image(d.pyramid).view)
                 .push(*frame.ctx, cmd, pipeline_);
+            // The first dispatch writes levels 0 and 1 (one invocation per level-1 texel, shadow_minmax.comp),
+            // each later one level k >= 2.
             const uint32_t levels = minmaxLevelCount(mapExtent);
-            for (uint32_t k = 0; k < levels; ++k) {
+            for (uint32_t k = 0; k < levels; k += k == 0 ? 2 : 1) {
                 if (k > 0)  // level k reads what level k - 1 wrote
                     computeBarrier(*frame.ctx, cmd, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
                 gpu::MinMaxPush push{};
                 push.level = k;
                 push.reversedZ = frame.light && frame.light->shadowReversedZ ? 1u : 0u;
-                const glm::uvec2 first = footprints.first >> k;
-                const glm::uvec2 last = glm::min(footprints.last >> k, levelSize(size0, k) - 1u);
+                const uint32_t written = std::max(k, 1u);  // the level whose texels the invocations are
+                const glm::uvec2 first = footprints.first >> written;
+                const glm::uvec2 last = glm::min(footprints.last >> written, levelSize(size0, written) - 1u);
                 push.firstX = first.x;
                 push.firstY = first.y;
                 push.lastX = last.x;

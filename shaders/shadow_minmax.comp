@@ -1,6 +1,7 @@
 #version 460
 // The shadow map's min/max pyramid (layout and keys: common/shadow_minmax.glsl). Dispatched once per
-// level: level 0 reduces the 2x2 bilinear footprints of the depth map, level k the 2x2 texels of level k-1.
+// level: the first dispatch (push.level 0) writes levels 0 and 1, level 0 reducing the 2x2 bilinear
+// footprints of the depth map; each later one (level k >= 2) reduces the 2x2 texels of level k-1.
 // A dispatch writes one rectangle of its level (all of it, or what a change of the map can have touched).
 #extension GL_GOOGLE_include_directive : require
 #include "common/shared_types.h"
@@ -23,12 +24,25 @@ void main() {
     ivec2 size0 = size + 1;
     int k = int(push.level);
     ivec2 p = ivec2(push.firstX, push.firstY) + ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThan(p, ivec2(push.lastX, push.lastY))) || any(greaterThanEqual(p, minmaxLevelSize(size0, k)))) return;
+    // Level 0 is written together with level 1: p is a level-1 texel, and its four footprints 2p .. 2p + 1
+    // come from the 3 x 3 texels 2p - 1 .. 2p + 1 (each texel read once instead of four times).
+    if (any(greaterThan(p, ivec2(push.lastX, push.lastY))) || any(greaterThanEqual(p, minmaxLevelSize(size0, max(k, 1)))))
+        return;
     vec2 mm;
     if (k == 0) {
-        float a = depthKey(p - ivec2(1, 1), size), b = depthKey(p - ivec2(0, 1), size);
-        float c = depthKey(p - ivec2(1, 0), size), d = depthKey(p, size);
-        mm = vec2(min(min(a, b), min(c, d)), max(max(a, b), max(c, d)));
+        float key[9];
+        for (int t = 0; t < 9; ++t) key[t] = depthKey(2 * p - 1 + ivec2(t % 3, t / 3), size);
+        mm = vec2(3.0e38, -3.0e38);
+        for (int f = 0; f < 4; ++f) {
+            ivec2 o = ivec2(f & 1, f >> 1);
+            if (any(greaterThanEqual(2 * p + o, size0))) continue;
+            float a = key[o.y * 3 + o.x], b = key[o.y * 3 + o.x + 1];
+            float c = key[o.y * 3 + o.x + 3], d = key[o.y * 3 + o.x + 4];
+            vec2 fm = vec2(min(min(a, b), min(c, d)), max(max(a, b), max(c, d)));
+            imageStore(pyramid, 2 * p + o, vec4(fm, 0.0, 0.0));
+            mm = minmaxCombine(mm, fm);
+        }
+        k = 1;
     } else {
         ivec2 below = minmaxLevelSize(size0, k - 1), from = minmaxLevelOrigin(size0, k - 1);
         ivec2 q = 2 * p, q1 = min(q + 1, below - 1);
