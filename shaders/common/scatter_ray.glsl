@@ -133,9 +133,11 @@ vec3 cellRule(Ray r, float ta, float tb, inout bool benign) {
 }
 // A cell's value (isCell) or a stretch's, through one call site of the quadrature.
 vec3 cellOrStretchLight(Ray r, float ta, float tb, bool isCell) {
-    bool benign = false;
-    vec3 rule = cellRule(r, ta, tb, benign);
-    if (isCell && benign) return rule;
+    if (isCell) {
+        bool benign = false;
+        vec3 rule = cellRule(r, ta, tb, benign);
+        if (benign) return rule;
+    }
     return runLight(r, ta, tb);
 }
 
